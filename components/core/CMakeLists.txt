@@ -1,0 +1,17 @@
+# The control mathematics of the paper: model, environment, force filter, trajectory, laws,
+# inverse dynamics, design check, metrics, configuration. No DDS.
+add_library(imp_core
+  src/arm_config.cc
+  src/arm_model.cc
+  src/config_node.cc
+  src/contact.cc
+  src/design_check.cc
+  src/force_filter.cc
+  src/impedance_law.cc
+  src/inverse_dynamics.cc
+  src/metrics.cc
+  src/trajectory.cc
+)
+add_library(Imp::core ALIAS imp_core)
+target_include_directories(imp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(imp_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE Imp::warnings)

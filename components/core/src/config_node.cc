@@ -1,0 +1,154 @@
+#include "imp/config_node.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "imp/error.h"
+
+namespace imp {
+namespace {
+
+std::string Location(const std::string& file, const YAML::Mark& mark) {
+  std::ostringstream s;
+  s << file;
+  if (mark.line >= 0) s << ":" << mark.line + 1 << ":" << mark.column + 1;
+  return s.str();
+}
+
+
+}  // namespace
+
+ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+ConfigNode ConfigNode::LoadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open configuration file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return LoadString(text.str(), path);
+}
+
+ConfigNode ConfigNode::LoadString(const std::string& text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(Location(name, e.mark) + ": YAML syntax error: " + e.msg);
+  }
+  ConfigNode n(root, std::make_shared<const std::string>(name), "");
+  if (!root.IsMap()) n.Fail("the document must be a mapping of sections");
+  return n;
+}
+
+std::string ConfigNode::Where() const {
+  const std::string loc = Location(*file_, node_.Mark());
+  return path_.empty() ? loc : loc + ": " + path_;
+}
+
+void ConfigNode::Fail(const std::string& reason) const { throw Error(Where() + ": " + reason); }
+
+ConfigNode ConfigNode::Child(const YAML::Node& n, const std::string& key) const {
+  return ConfigNode(n, file_, path_.empty() ? key : path_ + "." + key);
+}
+
+bool ConfigNode::Has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+
+ConfigNode ConfigNode::operator[](const std::string& key) const {
+  if (!node_.IsMap()) Fail("expected a mapping containing '" + key + "'");
+  const YAML::Node child = node_[key];
+  if (!child) Fail("missing key '" + key + "'");
+  if (child.IsNull()) Child(child, key).Fail("missing value");
+  return Child(child, key);
+}
+
+std::optional<ConfigNode> ConfigNode::Find(const std::string& key) const {
+  if (!Has(key)) return std::nullopt;
+  return (*this)[key];
+}
+
+void ConfigNode::AllowOnly(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) Fail("expected a mapping");
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    bool known = false;
+    for (const char* a : allowed) known = known || key == a;
+    if (known) continue;
+    std::string list;
+    for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+    throw Error(Location(*file_, kv.first.Mark()) + ": " + (path_.empty() ? "" : path_ + ": ") +
+                "unknown key '" + key + "' (allowed: " + list + ")");
+  }
+}
+
+std::string ConfigNode::Scalar(const char* expected) const {
+  if (!node_.IsScalar()) Fail(std::string("expected ") + expected);
+  return node_.Scalar();
+}
+
+double ConfigNode::AsDouble() const {
+  const std::string text = Scalar("a number");
+  double v = 0;
+  if (!YAML::convert<double>::decode(node_, v)) Fail("expected a number, got '" + text + "'");
+  if (!std::isfinite(v)) Fail("expected a finite number, got '" + text + "'");
+  return v;
+}
+
+int ConfigNode::AsInt() const {
+  const std::string text = Scalar("an integer");
+  int v = 0;
+  if (!YAML::convert<int>::decode(node_, v)) Fail("expected an integer, got '" + text + "'");
+  return v;
+}
+
+bool ConfigNode::AsBool() const {
+  const std::string text = Scalar("true or false");
+  bool v = false;
+  if (!YAML::convert<bool>::decode(node_, v)) Fail("expected true or false, got '" + text + "'");
+  return v;
+}
+
+std::string ConfigNode::AsString() const { return Scalar("a string"); }
+
+ConfigNode ConfigNode::At(size_t index) const {
+  if (!node_.IsSequence() || index >= node_.size()) Fail("expected a sequence");
+  return ConfigNode(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+Vec2 ConfigNode::AsVec2() const {
+  if (!node_.IsSequence() || node_.size() != 2) Fail("expected a sequence of 2 numbers");
+  return {At(0).AsDouble(), At(1).AsDouble()};
+}
+
+Mat2 ConfigNode::AsMat2() const {
+  if (!node_.IsSequence() || node_.size() != 2) {
+    Fail("expected [a, b] (diagonal) or [[a, b], [c, d]]");
+  }
+  if (node_[0].IsScalar()) return AsVec2().asDiagonal();
+  Mat2 m;
+  m.row(0) = At(0).AsVec2().transpose();
+  m.row(1) = At(1).AsVec2().transpose();
+  return m;
+}
+
+double ConfigNode::GetDouble(const std::string& key, double fallback) const {
+  return Has(key) ? (*this)[key].AsDouble() : fallback;
+}
+int ConfigNode::GetInt(const std::string& key, int fallback) const {
+  return Has(key) ? (*this)[key].AsInt() : fallback;
+}
+bool ConfigNode::GetBool(const std::string& key, bool fallback) const {
+  return Has(key) ? (*this)[key].AsBool() : fallback;
+}
+std::string ConfigNode::GetString(const std::string& key, const std::string& fallback) const {
+  return Has(key) ? (*this)[key].AsString() : fallback;
+}
+Vec2 ConfigNode::GetVec2(const std::string& key, const Vec2& fallback) const {
+  return Has(key) ? (*this)[key].AsVec2() : fallback;
+}
+Mat2 ConfigNode::GetMat2(const std::string& key, const Mat2& fallback) const {
+  return Has(key) ? (*this)[key].AsMat2() : fallback;
+}
+
+}  // namespace imp

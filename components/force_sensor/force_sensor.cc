@@ -1,0 +1,35 @@
+#include "force_sensor/force_sensor.h"
+
+namespace imp {
+
+ForceSensorConfig LoadForceSensorConfig(const ConfigNode& n) {
+  n.AllowOnly({"bias_samples", "range"});
+  ForceSensorConfig c;
+  c.bias_samples = n.GetInt("bias_samples", c.bias_samples);
+  if (c.bias_samples < 0) n["bias_samples"].Fail("must be >= 0");
+  if (n.Has("range")) {
+    const ConfigNode r = n["range"];
+    if (!r.IsSequence() || r.size() != 6) r.Fail("expected 6 limits (fx, fy, fz, tx, ty, tz)");
+    for (int i = 0; i < 6; ++i) {
+      c.range(i) = r.At(i).AsDouble();
+      if (c.range(i) <= 0) r.At(i).Fail("limits must be positive");
+    }
+  }
+  return c;
+}
+
+ForceSensorProcessor::ForceSensorProcessor(const ForceSensorConfig& config) : config_(config) {}
+
+WrenchSample ForceSensorProcessor::Update(const Vec6& raw) {
+  WrenchSample s;
+  s.in_range = raw.allFinite() && (raw.cwiseAbs().array() <= config_.range.array()).all();
+  if (collected_ < config_.bias_samples && raw.allFinite()) {
+    ++collected_;
+    bias_ += (raw - bias_) / collected_;  // running mean
+  }
+  s.bias_ready = collected_ >= config_.bias_samples;
+  s.wrench = raw - bias_;
+  return s;
+}
+
+}  // namespace imp

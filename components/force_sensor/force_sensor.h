@@ -1,0 +1,40 @@
+#pragma once
+// Force-sensor step: raw F/T reading → bias removed, range checked wrench (Wrench payload).
+//
+// Process (components/force_sensor): runs on the sensor host at its own rate.
+//   publishes Wrench; device: the F/T sensor (ATI Gamma, Table 2) or the plant's sensor model.
+
+#include "imp/config_node.h"
+#include "imp/types.h"
+
+namespace imp {
+
+struct ForceSensorConfig {
+  int bias_samples = 0;  ///< Readings averaged at start-up (arm in free space) as the bias.
+  Vec6 range = (Vec6() << 130, 130, 400, 10, 10, 10).finished();  ///< |limits| (Table 2).
+};
+
+ForceSensorConfig LoadForceSensorConfig(const ConfigNode& section);
+
+/// One processed reading, in the sensor frame (the paper's convention: force of tool on world).
+struct WrenchSample {
+  Vec6 wrench = Vec6::Zero();
+  bool in_range = true;     ///< False if any raw channel exceeded the sensor's range.
+  bool bias_ready = false;  ///< False while the start-up bias is still being averaged.
+  Vec2 planar_force_N() const { return wrench.head<2>(); }
+};
+
+/// Bias estimation and range check; allocation-free.
+class ForceSensorProcessor {
+ public:
+  explicit ForceSensorProcessor(const ForceSensorConfig& config);
+  /// While calibrating, the running mean is removed, so the output is already near zero.
+  WrenchSample Update(const Vec6& raw);
+
+ private:
+  ForceSensorConfig config_;
+  int collected_ = 0;
+  Vec6 bias_ = Vec6::Zero();
+};
+
+}  // namespace imp

@@ -1,0 +1,86 @@
+#include "impedance_controller/impedance_controller.h"
+
+#include <cmath>
+
+#include "imp/design_check.h"
+#include "imp/error.h"
+
+namespace imp {
+
+ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s) {
+  n.AllowOnly({"law", "gains", "singularity", "force_in_sensor_frame"});
+  ControllerConfig c;
+  c.h_s = h_s;
+  try {
+    c.law = ParseLaw(n.GetString("law", "pd"));
+  } catch (const Error& e) {
+    n["law"].Fail(e.what());
+  }
+  if (n.Has("gains")) {
+    const ConfigNode g = n["gains"];
+    g.AllowOnly({"Kp", "Kv", "Kd", "Bd", "Md"});
+    c.gains.Kp = g.GetMat2("Kp", c.gains.Kp);
+    c.gains.Kv = g.GetMat2("Kv", c.gains.Kv);
+    c.gains.Kd = g.GetMat2("Kd", c.gains.Kd);
+    c.gains.Bd = g.GetMat2("Bd", c.gains.Bd);
+    c.gains.Md = g.GetMat2("Md", c.gains.Md);
+    CheckImpedanceDesign(c.law, c.gains, g.Where());
+  } else {
+    CheckImpedanceDesign(c.law, c.gains, n.Where() + ": controller.gains (defaults)");
+  }
+  if (n.Has("singularity")) {
+    const ConfigNode s = n["singularity"];
+    s.AllowOnly({"sigma_threshold_m", "max_damping_m"});
+    c.singularity.sigma_threshold_m = s.GetDouble("sigma_threshold_m", 0.01);
+    c.singularity.max_damping_m = s.GetDouble("max_damping_m", 0.05);
+    if (c.singularity.sigma_threshold_m <= 0) s["sigma_threshold_m"].Fail("must be positive");
+    if (c.singularity.max_damping_m < 0) s["max_damping_m"].Fail("must be >= 0");
+  }
+  c.force_in_sensor_frame = n.GetBool("force_in_sensor_frame", c.force_in_sensor_frame);
+  return c;
+}
+
+ImpedanceController::ImpedanceController(const TwoLinkParameters& nominal,
+                                         const ControllerConfig& config)
+    : model_(nominal),
+      config_(config),
+      filter_(config.gains.Md.diagonal(), config.gains.Bd.diagonal(), config.gains.Kd.diagonal(),
+              config.h_s) {
+  CheckImpedanceDesign(config.law, config.gains, "controller.gains");
+  ValidateParameters(nominal, "controller model");
+}
+
+ControllerOutput ImpedanceController::Update(const ControllerInput& in) {
+  // Read: model terms at the measured state, contact force in the base frame.
+  const Vec2& q = in.joint.q_rad;
+  ComputeArmTerms(model_, q, in.joint.qd_rad_s, &terms_);
+  const Vec2 f_e = config_.force_in_sensor_frame ? Vec2(ToolRotation(q) * in.f_sensor_N)
+                                                 : in.f_sensor_N;
+  const FilterOutput fe = filter_.Output(f_e);
+
+  // Update: impedance error (9), (12) and the law's acceleration.
+  ControllerOutput out;
+  const TaskReference& sp = in.setpoint;
+  out.error.x_tilde = sp.x_d_m - terms_.x;
+  out.error.xd_tilde = sp.xd_d_m_s - terms_.xd;
+  out.error.xi = out.error.x_tilde - fe.x_fe;
+  out.error.xi_dot = out.error.xd_tilde - fe.xd_fe;
+  const Vec2 a = ControlAcceleration(config_.law, config_.gains, out.error, sp.xdd_d_m_s2,
+                                     fe.xdd_fe, f_e);
+
+  // Write: torque (14) and monitoring terms; then advance the filter with f(k) (46).
+  const TorqueResult torque = InverseDynamicsTorque(terms_, a, f_e, config_.singularity);
+  out.tau_Nm = torque.tau_Nm;
+  out.sigma_min = torque.sigma_min;
+  out.near_singular = torque.near_singular;
+  out.x_m = terms_.x;
+  out.x_d_m = sp.x_d_m;
+  out.x_fe_m = fe.x_fe;
+  out.f_e_N = f_e;
+  out.V = Lyapunov(config_.law, config_.gains, out.error.xi, out.error.xi_dot);
+  out.V_dot = LyapunovRate(config_.law, config_.gains, out.error.xi, out.error.xi_dot);
+  filter_.Advance(f_e);
+  return out;
+}
+
+}  // namespace imp

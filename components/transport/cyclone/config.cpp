@@ -1,0 +1,46 @@
+// Cyclone DDS domain XML and endpoint QoS.
+
+#include "config.h"
+
+#include <sstream>
+
+namespace imp::transport::cyclone_backend {
+
+std::string MakeDomainXml(const ParticipantConfig& config) {
+  std::ostringstream xml;
+  xml << "<CycloneDDS><Domain Id=\"any\"><General>";
+  if (config.loopback_only) {
+    xml << "<Interfaces><NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
+        << "<AllowMulticast>false</AllowMulticast>";
+  }
+  xml << "</General><Discovery>"
+      << "<ParticipantIndex>auto</ParticipantIndex>"
+      << "<MaxAutoParticipantIndex>" << config.max_participants_per_host - 1
+      << "</MaxAutoParticipantIndex><Peers>";
+  if (config.loopback_only) xml << "<Peer address=\"127.0.0.1\"/>";
+  for (const std::string& peer : config.unicast_peers) xml << "<Peer address=\"" << peer << "\"/>";
+  xml << "</Peers></Discovery>"
+      << "<SharedMemory><Enable>false</Enable></SharedMemory>"
+      << "</Domain></CycloneDDS>";
+  return xml.str();
+}
+
+QosPtr MakeEndpointQos(const TopicQos& qos) {
+  QosPtr out(dds_create_qos());
+  dds_qset_reliability(out.get(), qos.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
+                       DDS_MSECS(100));
+  dds_qset_durability(out.get(),
+                      qos.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  if (qos.history_depth == 0) {
+    dds_qset_history(out.get(), DDS_HISTORY_KEEP_ALL, 0);
+  } else {
+    dds_qset_history(out.get(), DDS_HISTORY_KEEP_LAST, qos.history_depth);
+  }
+  if (qos.deadline) dds_qset_deadline(out.get(), qos.deadline->count());
+  if (qos.liveliness_lease) {
+    dds_qset_liveliness(out.get(), DDS_LIVELINESS_AUTOMATIC, qos.liveliness_lease->count());
+  }
+  return out;
+}
+
+}  // namespace imp::transport::cyclone_backend

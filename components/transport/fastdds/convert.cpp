@@ -1,0 +1,161 @@
+// Field-by-field copies between value structs and fastddsgen classes. Over-long strings throw
+// instead of being truncated silently.
+
+#include "convert.h"
+
+#include "../src/common.h"
+
+namespace imp::transport::fastdds_backend {
+namespace {
+
+using detail::CheckLength;
+
+void ToDds(const Header& in, ::imp_msgs::Header& out) {
+  CheckLength(in.source, kNameMaxLength, "header.source");
+  out.stamp_ns(in.stamp_ns);
+  out.seq(in.seq);
+  out.source(in.source);
+}
+
+void FromDds(const ::imp_msgs::Header& in, Header& out) {
+  out.stamp_ns = in.stamp_ns();
+  out.seq = in.seq();
+  out.source = in.source().to_string();
+}
+
+}  // namespace
+
+void ToDds(const JointState& in, ::imp_msgs::JointState& out) {
+  ToDds(in.header, out.header());
+  out.q_rad(in.q_rad);
+  out.qd_rad_s(in.qd_rad_s);
+  out.tau_applied_Nm(in.tau_applied_Nm);
+  out.mode(in.mode);
+}
+
+void FromDds(const ::imp_msgs::JointState& in, JointState& out) {
+  FromDds(in.header(), out.header);
+  out.q_rad = in.q_rad();
+  out.qd_rad_s = in.qd_rad_s();
+  out.tau_applied_Nm = in.tau_applied_Nm();
+  out.mode = in.mode();
+}
+
+void ToDds(const JointCommand& in, ::imp_msgs::JointCommand& out) {
+  ToDds(in.header, out.header());
+  out.answered_seq(in.answered_seq);
+  out.answered_stamp_ns(in.answered_stamp_ns);
+  out.tau_Nm(in.tau_Nm);
+}
+
+void FromDds(const ::imp_msgs::JointCommand& in, JointCommand& out) {
+  FromDds(in.header(), out.header);
+  out.answered_seq = in.answered_seq();
+  out.answered_stamp_ns = in.answered_stamp_ns();
+  out.tau_Nm = in.tau_Nm();
+}
+
+void ToDds(const Wrench& in, ::imp_msgs::Wrench& out) {
+  ToDds(in.header, out.header());
+  out.force_N(in.force_N);
+  out.torque_Nm(in.torque_Nm);
+  out.in_range(in.in_range);
+}
+
+void FromDds(const ::imp_msgs::Wrench& in, Wrench& out) {
+  FromDds(in.header(), out.header);
+  out.force_N = in.force_N();
+  out.torque_Nm = in.torque_Nm();
+  out.in_range = in.in_range();
+}
+
+void ToDds(const CartesianSetpoint& in, ::imp_msgs::CartesianSetpoint& out) {
+  ToDds(in.header, out.header());
+  out.t_s(in.t_s);
+  out.x_d_m(in.x_d_m);
+  out.xd_d_m_s(in.xd_d_m_s);
+  out.xdd_d_m_s2(in.xdd_d_m_s2);
+}
+
+void FromDds(const ::imp_msgs::CartesianSetpoint& in, CartesianSetpoint& out) {
+  FromDds(in.header(), out.header);
+  out.t_s = in.t_s();
+  out.x_d_m = in.x_d_m();
+  out.xd_d_m_s = in.xd_d_m_s();
+  out.xdd_d_m_s2 = in.xdd_d_m_s2();
+}
+
+void ToDds(const ControllerState& in, ::imp_msgs::ControllerState& out) {
+  ToDds(in.header, out.header());
+  out.answered_seq(in.answered_seq);
+  out.xi_m(in.xi_m);
+  out.xi_dot_m_s(in.xi_dot_m_s);
+  out.x_m(in.x_m);
+  out.x_d_m(in.x_d_m);
+  out.x_fe_m(in.x_fe_m);
+  out.f_e_N(in.f_e_N);
+  out.V(in.V);
+  out.tau_Nm(in.tau_Nm);
+  out.law(in.law);
+  out.mode(in.mode);
+}
+
+void FromDds(const ::imp_msgs::ControllerState& in, ControllerState& out) {
+  FromDds(in.header(), out.header);
+  out.answered_seq = in.answered_seq();
+  out.xi_m = in.xi_m();
+  out.xi_dot_m_s = in.xi_dot_m_s();
+  out.x_m = in.x_m();
+  out.x_d_m = in.x_d_m();
+  out.x_fe_m = in.x_fe_m();
+  out.f_e_N = in.f_e_N();
+  out.V = in.V();
+  out.tau_Nm = in.tau_Nm();
+  out.law = in.law();
+  out.mode = in.mode();
+}
+
+void ToDds(const ModeCommand& in, ::imp_msgs::ModeCommand& out) {
+  ToDds(in.header, out.header());
+  CheckLength(in.target, kNameMaxLength, "target");
+  out.target(in.target);
+  out.command(in.command);
+}
+
+void FromDds(const ::imp_msgs::ModeCommand& in, ModeCommand& out) {
+  FromDds(in.header(), out.header);
+  out.target = in.target().to_string();
+  out.command = in.command();
+}
+
+void ToDds(const Diagnostics& in, ::imp_msgs::Diagnostics& out) {
+  ToDds(in.header, out.header());
+  CheckLength(in.component, kNameMaxLength, "component");
+  CheckLength(in.reason, kReasonMaxLength, "reason");
+  out.component(in.component);
+  out.mode(in.mode);
+  out.reason(in.reason);
+  out.deadline_missed(in.deadline_missed);
+  out.liveliness_lost(in.liveliness_lost);
+  out.samples_rejected(in.samples_rejected);
+  out.overruns(in.overruns);
+  out.latency_p50_us(in.latency_p50_us);
+  out.latency_p99_us(in.latency_p99_us);
+  out.latency_max_us(in.latency_max_us);
+}
+
+void FromDds(const ::imp_msgs::Diagnostics& in, Diagnostics& out) {
+  FromDds(in.header(), out.header);
+  out.component = in.component().to_string();
+  out.mode = in.mode();
+  out.reason = in.reason().to_string();
+  out.deadline_missed = in.deadline_missed();
+  out.liveliness_lost = in.liveliness_lost();
+  out.samples_rejected = in.samples_rejected();
+  out.overruns = in.overruns();
+  out.latency_p50_us = in.latency_p50_us();
+  out.latency_p99_us = in.latency_p99_us();
+  out.latency_max_us = in.latency_max_us();
+}
+
+}  // namespace imp::transport::fastdds_backend

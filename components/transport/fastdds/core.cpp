@@ -1,0 +1,62 @@
+// Creation and teardown of the Fast DDS participant and its topics.
+
+#include "core.h"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+#include "qos.h"
+
+namespace imp::transport::fastdds_backend {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+
+std::string Where(const ParticipantConfig& config) {
+  return "Fast DDS participant '" + config.name + "' on domain " +
+         std::to_string(config.domain_id);
+}
+
+}  // namespace
+
+FastCore::FastCore(const ParticipantConfig& config) : config_(config) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id),
+                                             MakeParticipantQos(config));
+  if (participant_ == nullptr) throw TransportError("cannot create " + Where(config));
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    Destroy();
+    throw TransportError("cannot create publisher/subscriber of " + Where(config));
+  }
+}
+
+FastCore::~FastCore() { Destroy(); }
+
+void FastCore::Destroy() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  participant_ = nullptr;
+}
+
+dds::Topic* FastCore::GetTopic(const std::string& name, dds::TypeSupport type) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string type_name = type.get_type_name();
+  if (dds::TopicDescription* existing = participant_->lookup_topicdescription(name)) {
+    if (existing->get_type_name() != type_name) {
+      throw TransportError("topic '" + name + "' already exists with type " +
+                           existing->get_type_name() + ", not " + type_name);
+    }
+    return static_cast<dds::Topic*>(existing);
+  }
+  if (participant_->find_type(type_name).empty() &&
+      type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    throw TransportError("cannot register type " + type_name + " with " + Where(config_));
+  }
+  dds::Topic* topic = participant_->create_topic(name, type_name, dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw TransportError("cannot create topic '" + name + "'");
+  return topic;
+}
+
+}  // namespace imp::transport::fastdds_backend

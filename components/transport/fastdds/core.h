@@ -1,0 +1,45 @@
+#pragma once
+
+// FastCore owns one Fast DDS DomainParticipant with its publisher and subscriber. It is shared by
+// the participant object and every endpoint, and deletes all DDS entities when the last owner goes.
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <mutex>
+#include <string>
+
+#include "imp/transport/transport.h"
+
+namespace imp::transport::fastdds_backend {
+
+/// Shared owner of a Fast DDS participant, its single publisher and subscriber, and its topics.
+class FastCore {
+ public:
+  explicit FastCore(const ParticipantConfig& config);
+  ~FastCore();
+  FastCore(const FastCore&) = delete;
+  FastCore& operator=(const FastCore&) = delete;
+
+  /// Returns the topic `name`, creating it (and registering `type`) on first use.
+  eprosima::fastdds::dds::Topic* GetTopic(const std::string& name,
+                                          eprosima::fastdds::dds::TypeSupport type);
+
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  const ParticipantConfig& config() const { return config_; }
+
+ private:
+  void Destroy();
+
+  ParticipantConfig config_;
+  std::mutex mutex_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+};
+
+}  // namespace imp::transport::fastdds_backend

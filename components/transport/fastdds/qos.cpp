@@ -1,0 +1,106 @@
+// Fast DDS QoS: transports and discovery locators of the participant, and endpoint QoS.
+
+#include "qos.h"
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <memory>
+
+#include "../src/common.h"
+
+namespace imp::transport::fastdds_backend {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+
+constexpr const char* kLoopback = "127.0.0.1";
+
+Locator_t UdpLocator(const std::string& address, int port) {
+  Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  IPLocator::setIPv4(locator, address);
+  locator.port = static_cast<std::uint32_t>(port);
+  return locator;
+}
+
+Duration_t ToDuration(std::chrono::nanoseconds ns) {
+  const auto count = ns.count();
+  return Duration_t(static_cast<std::int32_t>(count / 1000000000),
+                    static_cast<std::uint32_t>(count % 1000000000));
+}
+
+template <class EndpointQos>
+void FillCommon(const TopicQos& qos, bool shared_memory, EndpointQos& out) {
+  out.reliability().kind =
+      qos.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  out.durability().kind =
+      qos.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  if (qos.history_depth == 0) {
+    out.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+  } else {
+    out.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+    out.history().depth = qos.history_depth;
+  }
+  if (qos.deadline) out.deadline().period = ToDuration(*qos.deadline);
+  if (qos.liveliness_lease) {
+    out.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+    out.liveliness().lease_duration = ToDuration(*qos.liveliness_lease);
+    out.liveliness().announcement_period = ToDuration(*qos.liveliness_lease / 3);
+  }
+  if (!shared_memory) out.data_sharing().off();
+}
+
+}  // namespace
+
+dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config) {
+  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(config.name);
+  qos.transport().use_builtin_transports = false;
+
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  if (config.loopback_only) udp->interfaceWhiteList.emplace_back(kLoopback);
+  qos.transport().user_transports.push_back(udp);
+  if (config.shared_memory) {
+    qos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  }
+
+  auto& builtin = qos.wire_protocol().builtin;
+  std::vector<std::string> peers = config.unicast_peers;
+  if (config.loopback_only) {
+    // Explicit unicast listening locators (port 0: Fast DDS fills in the well-known port of its
+    // participant id) suppress the default multicast locators.
+    builtin.metatrafficUnicastLocatorList.push_back(UdpLocator(kLoopback, 0));
+    qos.wire_protocol().default_unicast_locator_list.push_back(UdpLocator(kLoopback, 0));
+    peers.insert(peers.begin(), kLoopback);
+  } else if (!peers.empty()) {
+    // Initial peers replace the default multicast peer; keep it next to the unicast ones.
+    builtin.initialPeersList.push_back(UdpLocator("239.255.0.1", 7400 + 250 * config.domain_id));
+  }
+  for (const std::string& peer : peers) {
+    for (int index = 0; index < config.max_participants_per_host; ++index) {
+      builtin.initialPeersList.push_back(
+          UdpLocator(peer, detail::DiscoveryUnicastPort(config.domain_id, index)));
+    }
+  }
+  return qos;
+}
+
+dds::DataWriterQos MakeWriterQos(const TopicQos& qos, bool shared_memory) {
+  dds::DataWriterQos out = dds::DATAWRITER_QOS_DEFAULT;
+  FillCommon(qos, shared_memory, out);
+  return out;
+}
+
+dds::DataReaderQos MakeReaderQos(const TopicQos& qos, bool shared_memory) {
+  dds::DataReaderQos out = dds::DATAREADER_QOS_DEFAULT;
+  FillCommon(qos, shared_memory, out);
+  return out;
+}
+
+}  // namespace imp::transport::fastdds_backend

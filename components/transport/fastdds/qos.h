@@ -1,0 +1,20 @@
+#pragma once
+
+// Translation of ParticipantConfig and TopicQos into Fast DDS 2.9 QoS objects.
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include "imp/transport/transport.h"
+
+namespace imp::transport::fastdds_backend {
+
+/// UDPv4 only (plus SHM if asked); on loopback: 127.0.0.1 whitelist, no multicast, unicast
+/// initial peers at the well-known discovery ports of the first participant indices.
+eprosima::fastdds::dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config);
+
+eprosima::fastdds::dds::DataWriterQos MakeWriterQos(const TopicQos& qos, bool shared_memory);
+eprosima::fastdds::dds::DataReaderQos MakeReaderQos(const TopicQos& qos, bool shared_memory);
+
+}  // namespace imp::transport::fastdds_backend

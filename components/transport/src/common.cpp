@@ -1,0 +1,61 @@
+// Checks and constants shared by the Fast DDS and Cyclone DDS backends.
+
+#include "common.h"
+
+#include <arpa/inet.h>
+
+namespace imp::transport::detail {
+namespace {
+
+constexpr int kPortBase = 7400;        // PB
+constexpr int kDomainGain = 250;       // DG
+constexpr int kParticipantGain = 2;    // PG
+constexpr int kUnicastMetaOffset = 10; // d1
+constexpr int kMaxDomainId = 230;      // keeps every port below 65536
+
+}  // namespace
+
+void CheckLength(const std::string& value, std::size_t max_length, const char* field) {
+  if (value.size() > max_length) {
+    throw TransportError(std::string("field '") + field + "' is " + std::to_string(value.size()) +
+                         " characters long, the IDL bound is " + std::to_string(max_length));
+  }
+}
+
+void ValidateConfig(const ParticipantConfig& config) {
+  if (config.domain_id < 0 || config.domain_id > kMaxDomainId) {
+    throw TransportError("DDS domain id " + std::to_string(config.domain_id) +
+                         " out of range 0.." + std::to_string(kMaxDomainId));
+  }
+  if (config.max_participants_per_host < 1 || config.max_participants_per_host > 100) {
+    throw TransportError("max_participants_per_host must be in 1..100");
+  }
+  for (const std::string& peer : config.unicast_peers) {
+    in_addr addr{};
+    if (inet_pton(AF_INET, peer.c_str(), &addr) != 1) {
+      throw TransportError("unicast peer '" + peer + "' is not an IPv4 address");
+    }
+    if (config.loopback_only && (ntohl(addr.s_addr) >> 24) != 127) {
+      throw TransportError("unicast peer '" + peer + "' is not a loopback address but the " +
+                           "participant is loopback_only");
+    }
+  }
+}
+
+void ValidateQos(const TopicQos& qos, const std::string& topic) {
+  if (qos.history_depth < 0) {
+    throw TransportError("topic '" + topic + "': history_depth must be >= 0");
+  }
+  if (qos.deadline && qos.deadline->count() <= 0) {
+    throw TransportError("topic '" + topic + "': deadline must be positive");
+  }
+  if (qos.liveliness_lease && qos.liveliness_lease->count() <= 0) {
+    throw TransportError("topic '" + topic + "': liveliness lease must be positive");
+  }
+}
+
+int DiscoveryUnicastPort(int domain_id, int index) {
+  return kPortBase + kDomainGain * domain_id + kUnicastMetaOffset + kParticipantGain * index;
+}
+
+}  // namespace imp::transport::detail

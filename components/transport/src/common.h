@@ -1,0 +1,56 @@
+#pragma once
+
+// Helpers shared by both backends: string bounds, RTPS port mapping, configuration checks.
+
+#include <chrono>
+#include <string>
+
+#include "imp/transport/transport.h"
+
+namespace imp::transport::detail {
+
+/// Throws TransportError if `value` is longer than `max_length` characters.
+void CheckLength(const std::string& value, std::size_t max_length, const char* field);
+
+/// Throws TransportError if the configuration cannot be honoured (domain id, peers, ...).
+void ValidateConfig(const ParticipantConfig& config);
+
+/// Throws TransportError if the QoS is meaningless (negative depth, non-positive periods).
+void ValidateQos(const TopicQos& qos, const std::string& topic);
+
+/// RTPS well-known metatraffic unicast port of participant `index` in `domain_id` (spec 9.6.1.1).
+int DiscoveryUnicastPort(int domain_id, int index);
+
+}  // namespace imp::transport::detail
+
+namespace imp::transport::detail {
+
+/// Carries a value type through a generic lambda.
+template <class T>
+struct TypeTag {
+  using type = T;
+};
+
+/// Calls `f(TypeTag<V>{})` with the value type V that `type` names.
+template <class F>
+decltype(auto) VisitMessageType(MessageType type, F&& f) {
+  switch (type) {
+    case MessageType::kJointState:
+      return f(TypeTag<JointState>{});
+    case MessageType::kJointCommand:
+      return f(TypeTag<JointCommand>{});
+    case MessageType::kWrench:
+      return f(TypeTag<Wrench>{});
+    case MessageType::kCartesianSetpoint:
+      return f(TypeTag<CartesianSetpoint>{});
+    case MessageType::kControllerState:
+      return f(TypeTag<ControllerState>{});
+    case MessageType::kModeCommand:
+      return f(TypeTag<ModeCommand>{});
+    case MessageType::kDiagnostics:
+      return f(TypeTag<Diagnostics>{});
+  }
+  throw TransportError("unknown message type");
+}
+
+}  // namespace imp::transport::detail

@@ -1,0 +1,94 @@
+#pragma once
+
+// Helpers for the transport tests: vendor pairs, a thread-safe sample collector, sample factories
+// and exact field comparisons.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "imp/transport/transport.h"
+
+namespace imp::transport::testing {
+
+using namespace std::chrono_literals;
+
+/// Generous bound for discovery and delivery on a loaded machine; never a sleep.
+inline constexpr std::chrono::seconds kWait{15};
+
+/// Writer vendor, reader vendor and the DDS domain offset of one test instance.
+struct VendorPair {
+  Vendor writer;
+  Vendor reader;
+  int domain_offset;
+};
+
+inline std::vector<VendorPair> AllPairs() {
+  return {{Vendor::kFastDds, Vendor::kFastDds, 0},
+          {Vendor::kCyclone, Vendor::kCyclone, 1},
+          {Vendor::kFastDds, Vendor::kCyclone, 2},
+          {Vendor::kCyclone, Vendor::kFastDds, 3}};
+}
+
+inline std::string PairName(const ::testing::TestParamInfo<VendorPair>& info) {
+  return std::string(ToString(info.param.writer)) + "_to_" + std::string(ToString(info.param.reader));
+}
+
+inline ParticipantConfig Config(Vendor vendor, int domain_id, const std::string& name) {
+  ParticipantConfig config;
+  config.vendor = vendor;
+  config.domain_id = domain_id;
+  config.name = name;
+  return config;
+}
+
+/// Collects samples delivered by a reader callback and lets the test wait for a count.
+template <class T>
+class Collector {
+ public:
+  void Add(const T& sample) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      samples_.push_back(sample);
+    }
+    changed_.notify_all();
+  }
+
+  /// Waits until at least `count` samples arrived; returns a copy of all samples so far.
+  std::vector<T> WaitFor(std::size_t count, std::chrono::nanoseconds timeout = kWait) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait_for(lock, timeout, [&] { return samples_.size() >= count; });
+    return samples_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<T> samples_;
+};
+
+/// A string of exactly `length` characters derived from `seed`.
+std::string FilledString(std::size_t length, int seed);
+
+Header MakeHeader(int i);
+JointState MakeJointState(int i);
+JointCommand MakeJointCommand(int i);
+Wrench MakeWrench(int i);
+CartesianSetpoint MakeCartesianSetpoint(int i);
+ControllerState MakeControllerState(int i);
+ModeCommand MakeModeCommand(int i);
+Diagnostics MakeDiagnostics(int i);
+
+void ExpectSame(const JointState& a, const JointState& b);
+void ExpectSame(const JointCommand& a, const JointCommand& b);
+void ExpectSame(const Wrench& a, const Wrench& b);
+void ExpectSame(const CartesianSetpoint& a, const CartesianSetpoint& b);
+void ExpectSame(const ControllerState& a, const ControllerState& b);
+void ExpectSame(const ModeCommand& a, const ModeCommand& b);
+void ExpectSame(const Diagnostics& a, const Diagnostics& b);
+
+}  // namespace imp::transport::testing

@@ -1,0 +1,18 @@
+# The simulated plant (nonlinear arm, wall, sensor models), its disturbance profiles, and the
+# in-process reproduction of the paper's experiment.
+add_library(imp_sim
+  experiment/experiment.cc
+  experiment/run_report.cc
+  experiment/system_config.cc
+  plant/plant.cc
+  plant/profile.cc
+)
+add_library(Imp::sim ALIAS imp_sim)
+target_include_directories(imp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(imp_sim PUBLIC
+  IMP_DEFAULT_PROFILES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/profiles"
+  IMP_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/deploy/config/paper_experiment.yaml")
+target_link_libraries(imp_sim PUBLIC Imp::steps PRIVATE Imp::warnings)
+
+add_executable(imp_reproduce reproduce/reproduce_main.cc)
+target_link_libraries(imp_reproduce PRIVATE Imp::sim Imp::warnings)

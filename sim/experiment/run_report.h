@@ -1,0 +1,34 @@
+#pragma once
+// Presentation of runs: the comparison table beside the paper's values, one JSON object per
+// run, and the CSV time series (with the index J of eq. 31).
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "experiment/experiment.h"
+
+namespace imp {
+
+/// One scored run.
+struct RunSummary {
+  Law law;
+  std::string profile;
+  RunMetrics metrics;
+};
+
+/// The paper's five-run averages (§4.3): ‖ξ‖L2 [m], ‖ξ̇‖L2 [m/s].
+struct PaperValues {
+  double xi_L2_m, xi_dot_L2_m_s;
+};
+PaperValues PaperResult(Law law);
+
+void PrintTable(std::FILE* out, const std::vector<RunSummary>& runs);
+/// {"law", "profile", "xi_L2_m", "xi_dot_L2_m_s", "f_max_N", "tau_peak_Nm", "x_final_m", ...}
+/// with 17 significant digits, so that runs can be compared exactly.
+std::string ToJson(const RunSummary& run);
+/// Writes the series; throws imp::Error if the file cannot be written.
+void WriteSeriesCsv(const std::string& path, const std::vector<CycleRecord>& series,
+                    const RunMetrics& metrics);
+
+}  // namespace imp

@@ -1,0 +1,1 @@
+# Tools (recorder, replay, report) arrive with the DDS layer.
