@@ -1,0 +1,33 @@
+# Unit tests: one file per unit, GoogleTest, registered with ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(imp_add_test name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+endfunction()
+
+imp_add_test(arm_model_test)
+imp_add_test(force_filter_test)
+imp_add_test(trajectory_test)
+imp_add_test(impedance_law_test)
+imp_add_test(inverse_dynamics_test)
+imp_add_test(metrics_test)
+imp_add_test(config_test)
+imp_add_test(plant_test)
+imp_add_test(steps_test)
+imp_add_test(experiment_test)
+imp_add_test(allocation_test)
+
+# The reproduction command itself: exit codes and output shape.
+add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}
+  -DEXE=$<TARGET_FILE:imp_reproduce> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reproduce_cli
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_cli_test.cmake)
+set_tests_properties(reproduce_cli PROPERTIES LABELS unit)
+
+if(IMP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(control_cycle_bench bench/control_cycle_bench.cc)
+  target_link_libraries(control_cycle_bench PRIVATE Imp::sim benchmark::benchmark Imp::warnings)
+endif()

@@ -54,8 +54,8 @@ ControllerOutput ImpedanceController::Update(const ControllerInput& in) {
   // Read: model terms at the measured state, contact force in the base frame.
   const Vec2& q = in.joint.q_rad;
   ComputeArmTerms(model_, q, in.joint.qd_rad_s, &terms_);
-  const Vec2 f_e = config_.force_in_sensor_frame ? Vec2(ToolRotation(q) * in.f_sensor_N)
-                                                 : in.f_sensor_N;
+  const Vec2 f_e =
+      config_.force_in_sensor_frame ? Vec2(ToolRotation(q) * in.f_sensor_N) : in.f_sensor_N;
   const FilterOutput fe = filter_.Output(f_e);
 
   // Update: impedance error (9), (12) and the law's acceleration.
@@ -65,8 +65,8 @@ ControllerOutput ImpedanceController::Update(const ControllerInput& in) {
   out.error.xd_tilde = sp.xd_d_m_s - terms_.xd;
   out.error.xi = out.error.x_tilde - fe.x_fe;
   out.error.xi_dot = out.error.xd_tilde - fe.xd_fe;
-  const Vec2 a = ControlAcceleration(config_.law, config_.gains, out.error, sp.xdd_d_m_s2,
-                                     fe.xdd_fe, f_e);
+  const Vec2 a =
+      ControlAcceleration(config_.law, config_.gains, out.error, sp.xdd_d_m_s2, fe.xdd_fe, f_e);
 
   // Write: torque (14) and monitoring terms; then advance the filter with f(k) (46).
   const TorqueResult torque = InverseDynamicsTorque(terms_, a, f_e, config_.singularity);

@@ -13,7 +13,8 @@ JointIoConfig LoadJointIoConfig(const ConfigNode& n, double h_s) {
   c.tau_limit_Nm = n.GetVec2("tau_limit_Nm", c.tau_limit_Nm);
   c.velocity_cutoff_hz = n.GetDouble("velocity_cutoff_hz", c.velocity_cutoff_hz);
   if (!(c.tau_limit_Nm.array() > 0).all()) n["tau_limit_Nm"].Fail("limits must be positive");
-  if (c.velocity_cutoff_hz < 0) n["velocity_cutoff_hz"].Fail("must be >= 0 (0 disables the filter)");
+  if (c.velocity_cutoff_hz < 0)
+    n["velocity_cutoff_hz"].Fail("must be >= 0 (0 disables the filter)");
   return c;
 }
 

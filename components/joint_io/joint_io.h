@@ -26,9 +26,9 @@ struct JointSample {
 };
 
 struct JointIoConfig {
-  double h_s = 0.0025;               ///< Control period h [s].
-  Vec2 tau_limit_Nm{150.0, 15.0};    ///< Actuator limits (Table 1).
-  double velocity_cutoff_hz = 0.0;   ///< First-order filter on the differentiated velocity; 0: none.
+  double h_s = 0.0025;              ///< Control period h [s].
+  Vec2 tau_limit_Nm{150.0, 15.0};   ///< Actuator limits (Table 1).
+  double velocity_cutoff_hz = 0.0;  ///< First-order filter on the differentiated velocity; 0: none.
 };
 
 /// Reads `joint_io:` (h_s is taken from `timing.h_s` by the caller).

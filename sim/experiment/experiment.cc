@@ -11,7 +11,7 @@ RunMetrics RunExperiment(const SystemConfig& config, Law law,
   const JointReference start = config.trajectory.Evaluate(0.0);
 
   // One step function per future process; the loop body is what the transport will carry.
-  Plant plant(config.plant, start.q_rad, start.qd_rad_s);
+  Plant plant(config.plant, start.q_rad + config.initial_offset_rad, start.qd_rad_s);
   ForceSensorProcessor force_sensor(config.force_sensor);
   JointIo joint_io(config.joint_io);
   TrajectoryGenerator trajectory(config.nominal, config.trajectory);

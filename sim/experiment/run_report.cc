@@ -68,7 +68,8 @@ void WriteSeriesCsv(const std::string& path, const std::vector<CycleRecord>& ser
                  r.x_d_m(0), r.x_d_m(1), r.x_fe_m(0), r.x_fe_m(1), r.xi_m(0), r.xi_m(1),
                  r.xi_dot_m_s(0), r.xi_dot_m_s(1), r.f_e_N(0), r.f_e_N(1), r.f_e_true_N(0),
                  r.f_e_true_N(1), r.x_true_m(0), r.x_true_m(1), r.tau_cmd_Nm(0), r.tau_cmd_Nm(1),
-                 r.tau_applied_Nm(0), r.tau_applied_Nm(1), r.V, r.V_dot, J, r.near_singular ? 1 : 0);
+                 r.tau_applied_Nm(0), r.tau_applied_Nm(1), r.V, r.V_dot, J,
+                 r.near_singular ? 1 : 0);
   }
   if (std::fclose(f) != 0) throw Error(path + ": error while writing CSV");
 }

@@ -1,5 +1,7 @@
 #include "experiment/system_config.h"
 
+#include <cmath>
+
 #include "imp/arm_config.h"
 #include "imp/error.h"
 
@@ -12,7 +14,8 @@ std::string DirectoryOf(const std::string& path) {
 }
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string ResolveProfile(const std::string& value, const std::string& config_path,
@@ -48,8 +51,8 @@ Wall LoadWallGeometry(const ConfigNode& n) {
 SystemConfig LoadSystemConfig(const std::string& path, const std::string& profile_override,
                               const std::string& profiles_dir) {
   const ConfigNode root = ConfigNode::LoadFile(path);
-  root.AllowOnly({"robot", "timing", "trajectory", "controller", "joint_io", "force_sensor",
-                  "plant"});
+  root.AllowOnly(
+      {"robot", "timing", "trajectory", "controller", "joint_io", "force_sensor", "plant"});
   SystemConfig c;
   c.source = path;
   if (root.Has("robot")) c.nominal = LoadTwoLinkParameters(root["robot"]);
@@ -68,7 +71,8 @@ SystemConfig LoadSystemConfig(const std::string& path, const std::string& profil
   if (root.Has("force_sensor")) c.force_sensor = LoadForceSensorConfig(root["force_sensor"]);
 
   const ConfigNode plant = root["plant"];
-  plant.AllowOnly({"profile", "substeps", "wall"});
+  plant.AllowOnly({"profile", "substeps", "wall", "initial_offset_deg"});
+  c.initial_offset_rad = plant.GetVec2("initial_offset_deg", Vec2::Zero()) * (M_PI / 180.0);
   const int substeps = plant.GetInt("substeps", 20);
   if (substeps < 1 || substeps > 10000) plant["substeps"].Fail("must be in [1, 10000]");
   const Wall wall = plant.Has("wall") ? LoadWallGeometry(plant["wall"]) : Wall{};

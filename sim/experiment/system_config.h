@@ -14,16 +14,17 @@
 namespace imp {
 
 struct SystemConfig {
-  std::string source;            ///< The file it was read from.
-  TwoLinkParameters nominal;     ///< `robot:` — what controller and trajectory generator assume.
-  double h_s = 0.0025;           ///< `timing.h_s`
-  double duration_s = 10.0;      ///< `timing.duration_s`, T_e of (29–30).
+  std::string source;         ///< The file it was read from.
+  TwoLinkParameters nominal;  ///< `robot:` — what controller and trajectory generator assume.
+  double h_s = 0.0025;        ///< `timing.h_s`
+  double duration_s = 10.0;   ///< `timing.duration_s`, T_e of (29–30).
   JointTrajectory trajectory{{CubicSegment{}}};
   ControllerConfig controller;
   JointIoConfig joint_io;
   ForceSensorConfig force_sensor;
   PlantProfile profile;
-  PlantConfig plant;             ///< True hardware built from nominal + profile.
+  PlantConfig plant;                       ///< True hardware built from nominal + profile.
+  Vec2 initial_offset_rad = Vec2::Zero();  ///< `plant.initial_offset_deg`: start off the path.
 };
 
 /// Loads and validates every section. `profile_override` (if non-empty) replaces

@@ -1,8 +1,7 @@
 #include "plant/plant.h"
 
-#include <cmath>
-
 #include <Eigen/Dense>
+#include <cmath>
 
 #include "imp/error.h"
 
@@ -20,8 +19,8 @@ void Plant::Derivative(const Vec2& q, const Vec2& qd, const Vec2& tau, Vec2* qdd
   const TwoLinkParameters& p = config_.arm;
   const Mat2 J = Jacobian(p, q);
   const Vec2 f_e = ContactForce(config_.wall, ForwardKinematics(p, q), J * qd);
-  const Vec2 rhs = tau - Coriolis(p, q, qd) * qd - Gravity(p, q) - Friction(p, qd) -
-                   J.transpose() * f_e;  // (5)
+  const Vec2 rhs =
+      tau - Coriolis(p, q, qd) * qd - Gravity(p, q) - Friction(p, qd) - J.transpose() * f_e;  // (5)
   *qdd = Inertia(p, q).ldlt().solve(rhs);
 }
 

@@ -29,7 +29,7 @@ struct FtSensorModel {
 
 /// True physical parameters of the simulated hardware.
 struct PlantConfig {
-  TwoLinkParameters arm;           ///< True arm (may differ from the controller's nominal one).
+  TwoLinkParameters arm;  ///< True arm (may differ from the controller's nominal one).
   Wall wall;
   Vec2 tau_limit_Nm{150.0, 15.0};  ///< The amplifiers cannot exceed Table 1 whatever they get.
   int substeps = 20;               ///< RK4 steps per control period.

@@ -64,7 +64,8 @@ PlantConfig MakePlantConfig(const TwoLinkParameters& nominal, const Wall& wall_g
   c.arm.I2_kgm2 *= profile.inertia_scale(1);
   c.arm.fc_Nm = nominal.fc_Nm.cwiseProduct(profile.coulomb_scale);
   c.arm.fv_Nms_rad = nominal.fv_Nms_rad.cwiseProduct(profile.viscous_scale);
-  if (profile.coulomb_epsilon_rad_s > 0) c.arm.coulomb_epsilon_rad_s = profile.coulomb_epsilon_rad_s;
+  if (profile.coulomb_epsilon_rad_s > 0)
+    c.arm.coulomb_epsilon_rad_s = profile.coulomb_epsilon_rad_s;
   c.arm = WithTipPayload(c.arm, profile.payload_kg);
   c.wall = wall_geometry;
   c.wall.mu = profile.wall_mu;

@@ -12,10 +12,10 @@ namespace imp {
 
 struct PlantProfile {
   std::string name;
-  double payload_kg = 0.0;            ///< Unmodelled mass at the tool tip (sensor + tool).
-  Vec2 inertia_scale{1.0, 1.0};       ///< True I1, I2 over nominal.
-  Vec2 coulomb_scale{1.0, 1.0};       ///< True Coulomb friction over nominal.
-  Vec2 viscous_scale{1.0, 1.0};       ///< True viscous friction over nominal.
+  double payload_kg = 0.0;       ///< Unmodelled mass at the tool tip (sensor + tool).
+  Vec2 inertia_scale{1.0, 1.0};  ///< True I1, I2 over nominal.
+  Vec2 coulomb_scale{1.0, 1.0};  ///< True Coulomb friction over nominal.
+  Vec2 viscous_scale{1.0, 1.0};  ///< True viscous friction over nominal.
   /// Velocity scale of the true Coulomb friction's sign [rad/s]; 0 keeps the nominal one.
   double coulomb_epsilon_rad_s = 0.0;
   EncoderModel encoder;

@@ -56,7 +56,10 @@ int main(int argc, char** argv) {
     } else if (a == "--config" || a == "--profile" || a == "--law" || a == "--csv") {
       const char* v = value(a.c_str());
       if (v == nullptr) return UsageError("option " + a + " needs a value");
-      (a == "--config" ? o.config : a == "--profile" ? o.profile : a == "--law" ? o.law : o.csv_dir) = v;
+      (a == "--config"    ? o.config
+       : a == "--profile" ? o.profile
+       : a == "--law"     ? o.law
+                          : o.csv_dir) = v;
     } else {
       return UsageError("unknown argument '" + a + "'");
     }
@@ -73,8 +76,8 @@ int main(int argc, char** argv) {
     std::vector<imp::RunSummary> runs;
     for (imp::Law law : laws) {
       std::vector<imp::CycleRecord> series;
-      const imp::RunMetrics m = imp::RunExperiment(
-          config, law, [&](const imp::CycleRecord& r) { series.push_back(r); });
+      const imp::RunMetrics m =
+          imp::RunExperiment(config, law, [&](const imp::CycleRecord& r) { series.push_back(r); });
       runs.push_back({law, config.profile.name, m});
       if (!o.csv_dir.empty()) {
         const std::string file =

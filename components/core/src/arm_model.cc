@@ -9,7 +9,7 @@ namespace imp {
 
 Vec2 ForwardKinematics(const TwoLinkParameters& p, const Vec2& q) {
   const double q12 = q(0) + q(1);
-  return {p.l1_m * std::sin(q(0)) + p.l2_m * std::sin(q12),     // (27)
+  return {p.l1_m * std::sin(q(0)) + p.l2_m * std::sin(q12),    // (27)
           -p.l1_m * std::cos(q(0)) - p.l2_m * std::cos(q12)};  // (28)
 }
 

@@ -16,7 +16,6 @@ std::string Location(const std::string& file, const YAML::Mark& mark) {
   return s.str();
 }
 
-
 }  // namespace
 
 ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)

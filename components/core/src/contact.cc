@@ -11,7 +11,8 @@ namespace imp {
 Vec2 ContactForce(const Wall& wall, const Vec2& x_m, const Vec2& xd_m_s) {
   const double penetration = wall.normal.dot(x_m - wall.point_m);
   if (penetration <= 0.0) return Vec2::Zero();
-  const double f_n = std::max(0.0, wall.k_e_N_m * penetration + wall.b_e_Ns_m * wall.normal.dot(xd_m_s));
+  const double f_n =
+      std::max(0.0, wall.k_e_N_m * penetration + wall.b_e_Ns_m * wall.normal.dot(xd_m_s));
   const Vec2 tangent{-wall.normal(1), wall.normal(0)};
   const double v_t = tangent.dot(xd_m_s);
   const double f_t = wall.mu * f_n * std::tanh(v_t / wall.slip_velocity_m_s);

@@ -20,7 +20,8 @@ void RequireDiagonalPositive(const Mat2& m, const char* name, const std::string&
     throw Error(where + "." + name + " = " + Show(m) + ": must be diagonal");
   }
   if (m(0, 0) <= 0.0 || m(1, 1) <= 0.0) {
-    throw Error(where + "." + name + " = " + Show(m) + ": must be positive definite (diagonal > 0)");
+    throw Error(where + "." + name + " = " + Show(m) +
+                ": must be positive definite (diagonal > 0)");
   }
 }
 

@@ -23,7 +23,8 @@ TorqueResult InverseDynamicsTorque(const ArmTerms& t, const Vec2& a, const Vec2&
   TorqueResult r;
   const Mat2 J_inv = DampedInverse(t.J, policy, &r.sigma_min);
   r.near_singular = r.sigma_min < policy.sigma_threshold_m;
-  r.tau_Nm = t.M * (J_inv * (a - t.Jdot_qd)) + t.C_qd + t.g + t.f_r + t.J.transpose() * f_e;  // (14)
+  r.tau_Nm =
+      t.M * (J_inv * (a - t.Jdot_qd)) + t.C_qd + t.g + t.f_r + t.J.transpose() * f_e;  // (14)
   return r;
 }
 

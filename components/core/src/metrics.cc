@@ -18,7 +18,7 @@ RunMetrics MetricsAccumulator::Result() const {
   RunMetrics r = m_;
   r.duration_s = static_cast<double>(m_.samples) * h_s_;
   if (r.duration_s > 0) {
-    r.xi_L2_m = std::sqrt(xi_sq_int_ / r.duration_s);          // (29)
+    r.xi_L2_m = std::sqrt(xi_sq_int_ / r.duration_s);            // (29)
     r.xi_dot_L2_m_s = std::sqrt(xi_dot_sq_int_ / r.duration_s);  // (30)
     r.tau_rms_Nm = (tau_sq_int_ / r.duration_s).cwiseSqrt();
   }

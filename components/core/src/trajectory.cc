@@ -55,8 +55,8 @@ TaskReference ToTaskSpace(const TwoLinkParameters& model, const JointReference& 
   const Mat2 J = Jacobian(model, r.q_rad);
   TaskReference x;
   x.t_s = t_s;
-  x.x_d_m = ForwardKinematics(model, r.q_rad);                                           // (27–28)
-  x.xd_d_m_s = J * r.qd_rad_s;                                                           // (2)
+  x.x_d_m = ForwardKinematics(model, r.q_rad);  // (27–28)
+  x.xd_d_m_s = J * r.qd_rad_s;                  // (2)
   x.xdd_d_m_s2 = J * r.qdd_rad_s2 + JacobianDot(model, r.q_rad, r.qd_rad_s) * r.qd_rad_s;  // (3)
   return x;
 }

@@ -30,7 +30,7 @@ void CopyArray(const std::array<double, N>& in, double (&out)[N]) {
 
 template <std::size_t N>
 std::array<double, N> ReadArray(const double (&in)[N]) {
-  std::array<double, N> out;
+  std::array<double, N> out{};
   std::copy(in, in + N, out.begin());
   return out;
 }

@@ -8,15 +8,15 @@ namespace imp {
 
 /// Constant parameters of the arm (the Pinocchio "model"); SI units throughout.
 struct TwoLinkParameters {
-  double m1_kg = 23.902;   ///< Mass of link 1.
-  double m2_kg = 3.880;    ///< Mass of link 2 (with the F/T sensor and tool as identified).
-  double lc1_m = 0.091;    ///< Shoulder to centre of mass of link 1.
-  double lc2_m = 0.048;    ///< Elbow to centre of mass of link 2.
-  double I1_kgm2 = 1.266;  ///< Inertia of link 1 about its centre of mass.
-  double I2_kgm2 = 0.093;  ///< Inertia of link 2 about its centre of mass.
-  double l1_m = 0.45;      ///< Length of link 1.
-  double l2_m = 0.68;      ///< Elbow to contact point (tool tip).
-  double g_m_s2 = 9.81;    ///< Gravitational acceleration.
+  double m1_kg = 23.902;          ///< Mass of link 1.
+  double m2_kg = 3.880;           ///< Mass of link 2 (with the F/T sensor and tool as identified).
+  double lc1_m = 0.091;           ///< Shoulder to centre of mass of link 1.
+  double lc2_m = 0.048;           ///< Elbow to centre of mass of link 2.
+  double I1_kgm2 = 1.266;         ///< Inertia of link 1 about its centre of mass.
+  double I2_kgm2 = 0.093;         ///< Inertia of link 2 about its centre of mass.
+  double l1_m = 0.45;             ///< Length of link 1.
+  double l2_m = 0.68;             ///< Elbow to contact point (tool tip).
+  double g_m_s2 = 9.81;           ///< Gravitational acceleration.
   Vec2 fv_Nms_rad{2.288, 0.175};  ///< Viscous friction coefficients.
   Vec2 fc_Nm{7.17, 1.734};        ///< Coulomb friction levels.
   /// Velocity scale of the smooth sign tanh(q̇/ε) used for Coulomb friction [rad/s].
@@ -36,13 +36,13 @@ struct ArmTerms {
   Vec2 f_r;      ///< Friction torques f_r(q̇), viscous + smooth Coulomb [N·m].
 };
 
-Vec2 ForwardKinematics(const TwoLinkParameters& p, const Vec2& q);                 // (27–28)
-Mat2 Jacobian(const TwoLinkParameters& p, const Vec2& q);                          // (2)
-Mat2 JacobianDot(const TwoLinkParameters& p, const Vec2& q, const Vec2& qd);       // (3)
-Mat2 Inertia(const TwoLinkParameters& p, const Vec2& q);                           // M(q)
-Mat2 Coriolis(const TwoLinkParameters& p, const Vec2& q, const Vec2& qd);          // C(q, q̇)
-Vec2 Gravity(const TwoLinkParameters& p, const Vec2& q);                           // g(q)
-Vec2 Friction(const TwoLinkParameters& p, const Vec2& qd);                         // f_r(q̇)
+Vec2 ForwardKinematics(const TwoLinkParameters& p, const Vec2& q);            // (27–28)
+Mat2 Jacobian(const TwoLinkParameters& p, const Vec2& q);                     // (2)
+Mat2 JacobianDot(const TwoLinkParameters& p, const Vec2& q, const Vec2& qd);  // (3)
+Mat2 Inertia(const TwoLinkParameters& p, const Vec2& q);                      // M(q)
+Mat2 Coriolis(const TwoLinkParameters& p, const Vec2& q, const Vec2& qd);     // C(q, q̇)
+Vec2 Gravity(const TwoLinkParameters& p, const Vec2& q);                      // g(q)
+Vec2 Friction(const TwoLinkParameters& p, const Vec2& qd);                    // f_r(q̇)
 
 /// Orientation R(φ), φ = q1 + q2, of the tool (and F/T sensor) frame in the base frame.
 Mat2 ToolRotation(const Vec2& q);

@@ -25,10 +25,10 @@ struct ImpedanceGains {
 
 /// Errors that the laws act on at one sample, all in the base frame.
 struct ImpedanceError {
-  Vec2 xi;         ///< ξ = x̃ − x_fe [m] (9).
-  Vec2 xi_dot;     ///< ξ̇ = ẋ̃ − ẋ_fe [m/s] (12).
-  Vec2 x_tilde;    ///< x̃ = x_d − x [m].
-  Vec2 xd_tilde;   ///< ẋ̃ = ẋ_d − ẋ [m/s].
+  Vec2 xi;        ///< ξ = x̃ − x_fe [m] (9).
+  Vec2 xi_dot;    ///< ξ̇ = ẋ̃ − ẋ_fe [m/s] (12).
+  Vec2 x_tilde;   ///< x̃ = x_d − x [m].
+  Vec2 xd_tilde;  ///< ẋ̃ = ẋ_d − ẋ [m/s].
 };
 
 /// ∇U_p(ξ) of the PD potential U_p = ½ ξᵀ Kp ξ (Example 3.1.1).

@@ -28,8 +28,8 @@ struct SingularityPolicy {
 
 /// Result of one torque computation.
 struct TorqueResult {
-  Vec2 tau_Nm;          ///< Joint torques τ (14).
-  double sigma_min = 0;  ///< Smallest singular value of J [m/rad].
+  Vec2 tau_Nm;                 ///< Joint torques τ (14).
+  double sigma_min = 0;        ///< Smallest singular value of J [m/rad].
   bool near_singular = false;  ///< True when the damped inverse was used.
 };
 

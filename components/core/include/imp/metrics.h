@@ -17,9 +17,9 @@ struct MetricSample {
 /// Figures of one run.
 struct RunMetrics {
   double duration_s = 0;
-  double xi_L2_m = 0;         ///< (29)
-  double xi_dot_L2_m_s = 0;   ///< (30)
-  double f_max_N = 0;         ///< max_t ‖f_e‖.
+  double xi_L2_m = 0;        ///< (29)
+  double xi_dot_L2_m_s = 0;  ///< (30)
+  double f_max_N = 0;        ///< max_t ‖f_e‖.
   Vec2 tau_peak_Nm = Vec2::Zero();
   Vec2 tau_rms_Nm = Vec2::Zero();
   Vec2 x_final_m = Vec2::Zero();

@@ -1,0 +1,68 @@
+// Configuration parsing and validation, and rejection of strings longer than their IDL bound.
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace imp::transport::testing {
+namespace {
+
+constexpr int kDomainBase = 120;  // 120..121
+
+TEST(VendorTest, ParsesBothNamesAndRejectsOthers) {
+  EXPECT_EQ(ParseVendor("fastdds"), Vendor::kFastDds);
+  EXPECT_EQ(ParseVendor("cyclone"), Vendor::kCyclone);
+  EXPECT_EQ(ToString(Vendor::kFastDds), "fastdds");
+  EXPECT_EQ(ToString(Vendor::kCyclone), "cyclone");
+  EXPECT_THROW(ParseVendor("opendds"), TransportError);
+  EXPECT_THROW(ParseVendor("FastDDS"), TransportError);
+}
+
+TEST(ConfigTest, RejectsInvalidConfigurations) {
+  ParticipantConfig bad_domain = Config(Vendor::kFastDds, 231, "bad");
+  EXPECT_THROW(CreateParticipant(bad_domain), TransportError);
+  ParticipantConfig bad_peer = Config(Vendor::kCyclone, kDomainBase, "bad");
+  bad_peer.unicast_peers = {"not-an-address"};
+  EXPECT_THROW(CreateParticipant(bad_peer), TransportError);
+  ParticipantConfig remote_peer = Config(Vendor::kFastDds, kDomainBase, "bad");
+  remote_peer.unicast_peers = {"192.0.2.7"};  // loopback_only forbids non-loopback peers
+  EXPECT_THROW(CreateParticipant(remote_peer), TransportError);
+}
+
+class BoundsTest : public ::testing::TestWithParam<Vendor> {};
+
+TEST_P(BoundsTest, OverlongStringsThrowAndBadQosIsRejected) {
+  const int domain = kDomainBase + (GetParam() == Vendor::kFastDds ? 0 : 1);
+  auto participant = CreateParticipant(Config(GetParam(), domain, "bounds"));
+  EXPECT_EQ(participant->vendor(), GetParam());
+  EXPECT_EQ(participant->domain_id(), domain);
+
+  auto states = participant->CreateWriter<JointState>("imp/test/bounds_state", TopicQos{});
+  JointState state = MakeJointState(0);
+  state.header.source = FilledString(kNameMaxLength + 1, 0);
+  EXPECT_THROW(states.Write(state), TransportError);
+  state.header.source = FilledString(kNameMaxLength, 0);
+  EXPECT_NO_THROW(states.Write(state));
+
+  auto diagnostics = participant->CreateWriter<Diagnostics>("imp/test/bounds_diag", TopicQos{});
+  Diagnostics diag = MakeDiagnostics(0);
+  diag.reason = FilledString(kReasonMaxLength + 1, 0);
+  EXPECT_THROW(diagnostics.Write(diag), TransportError);
+
+  TopicQos negative_depth;
+  negative_depth.history_depth = -1;
+  EXPECT_THROW(participant->CreateReader<Wrench>("imp/test/bounds_wrench", negative_depth),
+               TransportError);
+  // The same topic name with another type is refused.
+  EXPECT_THROW(participant->CreateReader<Wrench>("imp/test/bounds_state", TopicQos{}),
+               TransportError);
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, BoundsTest,
+                         ::testing::Values(Vendor::kFastDds, Vendor::kCyclone),
+                         [](const ::testing::TestParamInfo<Vendor>& info) {
+                           return std::string(ToString(info.param));
+                         });
+
+}  // namespace
+}  // namespace imp::transport::testing

@@ -1,0 +1,66 @@
+// A reader with a 10 ms requested deadline whose writer falls silent must report a missed
+// deadline within a bounded wait, for every vendor pair; the writer reports its offered deadline.
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace imp::transport::testing {
+namespace {
+
+constexpr int kDomainBase = 112;  // 112..115
+
+class DeadlineTest : public ::testing::TestWithParam<VendorPair> {};
+
+TEST_P(DeadlineTest, SilentWriterTriggersRequestedDeadlineMissed) {
+  const VendorPair pair = GetParam();
+  const int domain = kDomainBase + pair.domain_offset;
+  auto pub = CreateParticipant(Config(pair.writer, domain, "deadline_pub"));
+  auto sub = CreateParticipant(Config(pair.reader, domain, "deadline_sub"));
+
+  TopicQos qos;
+  qos.reliable = true;
+  qos.deadline = 10ms;  // offered == requested, so the endpoints are compatible
+  Collector<JointState> received;
+  auto reader = sub->CreateReader<JointState>("imp/test/deadline", qos,
+                                              [&](const JointState& s) { received.Add(s); });
+  auto writer = pub->CreateWriter<JointState>("imp/test/deadline", qos);
+  ASSERT_TRUE(writer.WaitForMatch(1, kWait));
+  ASSERT_TRUE(reader.WaitForMatch(1, kWait));
+
+  // Deadlines are monitored per instance once it has data: write, see it arrive, then go silent.
+  writer.Write(MakeJointState(1));
+  ASSERT_EQ(received.WaitFor(1).size(), 1u);
+
+  EXPECT_TRUE(reader.WaitFor([](const ReaderStatus& s) { return s.requested_deadline_missed >= 1; },
+                             kWait))
+      << "no requested-deadline-missed event";
+  EXPECT_TRUE(writer.WaitFor(
+      [](const WriterStatus& s) { return s.offered_deadline_missed >= 1; }, kWait))
+      << "no offered-deadline-missed event";
+  EXPECT_EQ(reader.Status().incompatible_qos, 0u);
+}
+
+TEST_P(DeadlineTest, WriterWithoutDeadlineDoesNotMatchReaderWithDeadline) {
+  const VendorPair pair = GetParam();
+  const int domain = kDomainBase + 4 + pair.domain_offset;  // 116..119
+  auto pub = CreateParticipant(Config(pair.writer, domain, "mismatch_pub"));
+  auto sub = CreateParticipant(Config(pair.reader, domain, "mismatch_sub"));
+
+  TopicQos requested;
+  requested.reliable = true;
+  requested.deadline = 10ms;
+  TopicQos offered;  // best effort, infinite deadline: incompatible on two counts
+  auto reader = sub->CreateReader<JointState>("imp/test/mismatch", requested);
+  auto writer = pub->CreateWriter<JointState>("imp/test/mismatch", offered);
+
+  EXPECT_TRUE(reader.WaitFor([](const ReaderStatus& s) { return s.incompatible_qos >= 1; }, kWait))
+      << "reader never reported the incompatible writer";
+  EXPECT_EQ(reader.MatchedWriters(), 0);
+  EXPECT_EQ(writer.MatchedReaders(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(VendorPairs, DeadlineTest, ::testing::ValuesIn(AllPairs()), PairName);
+
+}  // namespace
+}  // namespace imp::transport::testing

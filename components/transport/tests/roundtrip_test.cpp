@@ -1,0 +1,113 @@
+// Writer and reader on separate participants (same process) for every vendor pair: samples
+// arrive complete, in order, and bit-exact.
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <thread>
+
+#include "test_support.h"
+
+namespace imp::transport::testing {
+namespace {
+
+constexpr int kJointStateDomainBase = 100;  // 100..103
+constexpr int kAllTypesDomainBase = 104;    // 104..107
+constexpr int kSamples = 50;
+
+TopicQos ReliableQos() {
+  TopicQos qos;
+  qos.reliable = true;
+  qos.history_depth = 64;  // deeper than the burst, so no sample is replaced before delivery
+  return qos;
+}
+
+class RoundTripTest : public ::testing::TestWithParam<VendorPair> {};
+
+TEST_P(RoundTripTest, FiftyReliableJointStatesArriveExactly) {
+  const VendorPair pair = GetParam();
+  const int domain = kJointStateDomainBase + pair.domain_offset;
+  auto pub = CreateParticipant(Config(pair.writer, domain, "rt_pub"));
+  auto sub = CreateParticipant(Config(pair.reader, domain, "rt_sub"));
+
+  Collector<JointState> received;
+  auto reader = sub->CreateReader<JointState>(
+      "imp/test/joint_state", ReliableQos(), [&](const JointState& s) { received.Add(s); });
+  auto writer = pub->CreateWriter<JointState>("imp/test/joint_state", ReliableQos());
+  ASSERT_TRUE(writer.WaitForMatch(1, kWait)) << "writer never matched a reader";
+  ASSERT_TRUE(reader.WaitForMatch(1, kWait)) << "reader never matched a writer";
+
+  for (int i = 0; i < kSamples; ++i) writer.Write(MakeJointState(i));
+
+  const std::vector<JointState> got = received.WaitFor(kSamples);
+  ASSERT_EQ(got.size(), static_cast<std::size_t>(kSamples));
+  for (int i = 0; i < kSamples; ++i) {
+    SCOPED_TRACE("sample " + std::to_string(i));
+    ExpectSame(got[static_cast<std::size_t>(i)], MakeJointState(i));
+  }
+  EXPECT_EQ(reader.Status().samples_lost, 0u);
+  EXPECT_EQ(writer.Status().incompatible_qos, 0u);
+}
+
+/// Sends one sample of type T from `pub` to `sub` and checks it field by field.
+template <class T>
+void ExpectOneRoundTrip(Participant& pub, Participant& sub, const T& sample,
+                        const std::string& topic) {
+  SCOPED_TRACE(topic);
+  Collector<T> received;
+  auto reader = sub.CreateReader<T>(topic, ReliableQos(), [&](const T& s) { received.Add(s); });
+  auto writer = pub.CreateWriter<T>(topic, ReliableQos());
+  ASSERT_TRUE(writer.WaitForMatch(1, kWait));
+  ASSERT_TRUE(reader.WaitForMatch(1, kWait));
+  writer.Write(sample);
+  const std::vector<T> got = received.WaitFor(1);
+  ASSERT_EQ(got.size(), 1u);
+  ExpectSame(got[0], sample);
+}
+
+TEST_P(RoundTripTest, EveryMessageTypeArrivesExactly) {
+  const VendorPair pair = GetParam();
+  const int domain = kAllTypesDomainBase + pair.domain_offset;
+  auto pub = CreateParticipant(Config(pair.writer, domain, "types_pub"));
+  auto sub = CreateParticipant(Config(pair.reader, domain, "types_sub"));
+
+  ExpectOneRoundTrip(*pub, *sub, MakeJointState(32), "imp/test/joint_state");
+  ExpectOneRoundTrip(*pub, *sub, MakeJointCommand(7), "imp/test/joint_command");
+  ExpectOneRoundTrip(*pub, *sub, MakeWrench(3), "imp/test/wrench");
+  ExpectOneRoundTrip(*pub, *sub, MakeCartesianSetpoint(4), "imp/test/cartesian_setpoint");
+  ExpectOneRoundTrip(*pub, *sub, MakeControllerState(5), "imp/test/controller_state");
+  ExpectOneRoundTrip(*pub, *sub, MakeModeCommand(6), "imp/test/mode_command");
+  ExpectOneRoundTrip(*pub, *sub, MakeDiagnostics(8), "imp/test/diagnostics");
+}
+
+TEST_P(RoundTripTest, TakeLatestReturnsNewestSample) {
+  const VendorPair pair = GetParam();
+  const int domain = kAllTypesDomainBase + 4 + pair.domain_offset;  // 108..111
+  auto pub = CreateParticipant(Config(pair.writer, domain, "poll_pub"));
+  auto sub = CreateParticipant(Config(pair.reader, domain, "poll_sub"));
+
+  TopicQos qos = ReliableQos();
+  auto reader = sub->CreateReader<Wrench>("imp/test/wrench", qos);
+  auto writer = pub->CreateWriter<Wrench>("imp/test/wrench", qos);
+  ASSERT_TRUE(writer.WaitForMatch(1, kWait));
+  ASSERT_TRUE(reader.WaitForMatch(1, kWait));
+  EXPECT_FALSE(reader.TakeLatest().has_value());
+
+  for (int i = 0; i < 5; ++i) writer.Write(MakeWrench(i));
+  // Poll with a bounded wait: the newest sample is the one with seq of MakeWrench(4).
+  const std::uint64_t last_seq = MakeWrench(4).header.seq;
+  std::optional<Wrench> latest;
+  const auto give_up = std::chrono::steady_clock::now() + kWait;
+  while (std::chrono::steady_clock::now() < give_up) {
+    if (auto s = reader.TakeLatest()) latest = s;
+    if (latest && latest->header.seq == last_seq) break;
+    std::this_thread::yield();
+  }
+  ASSERT_TRUE(latest.has_value());
+  ExpectSame(*latest, MakeWrench(4));
+}
+
+INSTANTIATE_TEST_SUITE_P(VendorPairs, RoundTripTest, ::testing::ValuesIn(AllPairs()), PairName);
+
+}  // namespace
+}  // namespace imp::transport::testing

@@ -1,0 +1,64 @@
+// The control cycle allocates no heap memory: global operator new is counted around it.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "force_sensor/force_sensor.h"
+#include "impedance_controller/impedance_controller.h"
+#include "joint_io/joint_io.h"
+#include "plant/plant.h"
+#include "trajectory_generator/trajectory_generator.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace imp {
+namespace {
+
+TEST(Allocation, CounterSeesAnAllocation) {
+  const long before = g_allocations.load();
+  auto* p = new double(1.0);
+  EXPECT_EQ(g_allocations.load() - before, 1);
+  delete p;
+}
+
+TEST(Allocation, ControlCycleAllocatesNothing) {
+  const TwoLinkParameters arm;
+  const CubicSegment s{0, 10, Vec2(5, -5) * M_PI / 180, Vec2(115, -28) * M_PI / 180};
+  const TrajectoryGenerator trajectory(arm, JointTrajectory({s}));
+  PlantConfig pc;
+  pc.ft.noise_std.setConstant(0.01);
+  Plant plant(pc, s.q0_rad, Vec2::Zero());
+  JointIo joint_io(JointIoConfig{});
+  ForceSensorProcessor sensor(ForceSensorConfig{});
+  for (Law law : {Law::kPd, Law::kTanhD, Law::kHogan}) {
+    ControllerConfig cc;
+    cc.law = law;
+    ImpedanceController controller(arm, cc);
+    const long before = g_allocations.load();
+    for (int k = 0; k < 4000; ++k) {  // the whole task, through contact
+      const double t = k * 0.0025;
+      const WrenchSample w = sensor.Update(plant.ReadForceTorque());
+      const JointSample j = joint_io.Read(t, plant.ReadJoints());
+      const ControllerOutput out = controller.Update({j, w.planar_force_N(), trajectory.Update(t)});
+      plant.Step(joint_io.Write(out.tau_Nm), 0.0025);
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << LawName(law);
+  }
+  EXPECT_GT(plant.time_s(), 29.0);
+}
+
+}  // namespace
+}  // namespace imp
