@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The README's test command: installs dependencies, builds, runs every test, then runs the unit
+# tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and a formatting check.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+bash "$root/tools/install_deps.sh"
+
+echo "== build (RelWithDebInfo) and all tests"
+bash "$root/tools/build.sh" "$root/build"
+ctest --test-dir "$root/build" -j "$(nproc)" --output-on-failure
+
+echo "== unit tests under ASan + UBSan"
+bash "$root/tools/build.sh" "$root/build-asan" -DIMP_SANITIZE=ON -DIMP_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_BUILD_TYPE=Debug
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir "$root/build-asan" -j "$(nproc)" -L unit --output-on-failure
+
+echo "== clang-format check"
+bash "$root/tools/check_format.sh"
