@@ -59,7 +59,11 @@ TEST(Config, SyntaxErrorNamesFileAndLine) {
   const std::string text = Replace(ShippedConfig(), "    Kv: [60, 60]", "    Kv: [60, 60");
   std::string path;
   const std::string m = LoadError(text, &path);
-  EXPECT_NE(m.find(path + ":"), std::string::npos) << m;
+  // yaml-cpp reports where it noticed the unclosed '[': the line of Kv or the next one.
+  const int line = LineOf(text, "Kv: [60, 60");
+  EXPECT_TRUE(m.find(path + ":" + std::to_string(line) + ":") != std::string::npos ||
+              m.find(path + ":" + std::to_string(line + 1) + ":") != std::string::npos)
+      << m;
   EXPECT_NE(m.find("YAML syntax error"), std::string::npos) << m;
 }
 
@@ -86,7 +90,9 @@ TEST(Config, MissingValueNamesFileLineAndKey) {
   const std::string text = Replace(ShippedConfig(), "  duration_s: 10.0", "  duration_s:");
   std::string path;
   const std::string m = LoadError(text, &path);
-  EXPECT_NE(m.find(path + ":"), std::string::npos) << m;
+  EXPECT_NE(m.find(path + ":" + std::to_string(LineOf(text, "duration_s:")) + ":"),
+            std::string::npos)
+      << m;
   EXPECT_NE(m.find("timing.duration_s"), std::string::npos) << m;
   EXPECT_NE(m.find("missing value"), std::string::npos) << m;
 }

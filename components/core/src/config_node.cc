@@ -58,7 +58,15 @@ ConfigNode ConfigNode::operator[](const std::string& key) const {
   if (!node_.IsMap()) Fail("expected a mapping containing '" + key + "'");
   const YAML::Node child = node_[key];
   if (!child) Fail("missing key '" + key + "'");
-  if (child.IsNull()) Child(child, key).Fail("missing value");
+  if (child.IsNull()) {
+    // A null node has no useful position of its own: report the line of its key.
+    for (const auto& kv : node_) {
+      if (kv.first.as<std::string>() == key) {
+        const std::string at = path_.empty() ? key : path_ + "." + key;
+        throw Error(Location(*file_, kv.first.Mark()) + ": " + at + ": missing value");
+      }
+    }
+  }
   return Child(child, key);
 }
 
