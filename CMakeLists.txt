@@ -1,24 +1,26 @@
 cmake_minimum_required(VERSION 3.22)
-project(impedance_dds VERSION 0.1.0 LANGUAGES CXX)
+project(impedance_dds VERSION 0.1.0 LANGUAGES C CXX)
 
 # Impedance control of a 2-DOF direct-drive arm (Mendoza et al., Kybernetika 2012) as a set of
 # DDS processes. The control mathematics lives in components/core and knows nothing of DDS.
 
 option(IMP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(IMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-option(IMP_BUILD_DDS "Build the DDS transport, IDL and the distributed processes" OFF)
+option(IMP_BUILD_DDS "Build the DDS transport, IDL and the distributed processes" ON)
 option(IMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)  # processes find each other here
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Warnings as errors for our own targets only (generated DDS code is compiled without them).
 add_library(imp_warnings INTERFACE)
@@ -34,6 +36,9 @@ if(IMP_BUILD_TESTS)
   enable_testing()
 endif()
 
+if(IMP_BUILD_DDS)
+  add_subdirectory(idl)
+endif()
 add_subdirectory(components)
 add_subdirectory(sim)
 add_subdirectory(tools)

@@ -14,4 +14,25 @@ target_link_libraries(imp_steps PUBLIC Imp::core PRIVATE Imp::warnings)
 
 if(IMP_BUILD_DDS)
   add_subdirectory(transport)
+
+  # The process shell (options, signals, clocks, QoS file, readiness, diagnostics) and the
+  # conversions between step types and messages. Vendor-neutral: only Imp::transport.
+  add_library(imp_runtime
+    runtime/component.cc
+    runtime/latency_stats.cc
+    runtime/periodic_clock.cc
+    runtime/process.cc
+    runtime/qos_profile.cc
+    runtime/stop_signal.cc
+    wire/convert.cc
+    joint_io/plant_device.cc
+  )
+  add_library(Imp::runtime ALIAS imp_runtime)
+  target_include_directories(imp_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(imp_runtime PUBLIC Imp::sim Imp::transport Threads::Threads PRIVATE Imp::warnings)
+
+  foreach(process force_sensor joint_io trajectory_generator impedance_controller)
+    add_executable(imp_${process} ${process}/main.cc)
+    target_link_libraries(imp_${process} PRIVATE Imp::runtime Imp::warnings)
+  endforeach()
 endif()

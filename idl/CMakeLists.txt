@@ -41,6 +41,7 @@ idlc_generate(TARGET imp_idl_cyclone_sources FILES ${IMP_IDL_FILE})
 
 add_library(imp_idl_cyclone STATIC)
 target_link_libraries(imp_idl_cyclone PRIVATE imp_idl_cyclone_sources PUBLIC CycloneDDS::ddsc)
-target_include_directories(imp_idl_cyclone SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>)
+target_include_directories(imp_idl_cyclone SYSTEM PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>)
 set_target_properties(imp_idl_cyclone PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(Imp::idl_cyclone ALIAS imp_idl_cyclone)

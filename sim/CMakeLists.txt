@@ -16,3 +16,8 @@ target_link_libraries(imp_sim PUBLIC Imp::steps PRIVATE Imp::warnings)
 
 add_executable(imp_reproduce reproduce/reproduce_main.cc)
 target_link_libraries(imp_reproduce PRIVATE Imp::sim Imp::warnings)
+
+if(IMP_BUILD_DDS)
+  add_executable(imp_plant plant_main.cc)
+  target_link_libraries(imp_plant PRIVATE Imp::runtime Imp::warnings)
+endif()

@@ -1,1 +1,6 @@
-# Tools (recorder, replay, report) arrive with the DDS layer.
+# The main job of the distributed system: launches the processes, scores the run.
+if(IMP_BUILD_DDS)
+  add_executable(imp_run run/run_main.cc run/child_process.cc)
+  target_include_directories(imp_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(imp_run PRIVATE Imp::runtime Imp::warnings)
+endif()

@@ -2,20 +2,21 @@
 # Needs the targets of idl/ (imp_idl_fastdds, imp_idl_cyclone) and Imp::warnings.
 
 add_library(imp_transport STATIC
-  src/common.cpp
-  src/factory.cpp
-  src/vendor.cpp
-  fastdds/convert.cpp
-  fastdds/core.cpp
-  fastdds/listeners.cpp
-  fastdds/participant.cpp
-  fastdds/qos.cpp
-  cyclone/config.cpp
-  cyclone/convert.cpp
-  cyclone/core.cpp
-  cyclone/domain.cpp
-  cyclone/listeners.cpp
-  cyclone/participant.cpp)
+  src/common.cc
+  src/factory.cc
+  src/vendor.cc
+  fastdds/convert.cc
+  fastdds/core.cc
+  fastdds/listeners.cc
+  fastdds/participant.cc
+  fastdds/participant_id.cc
+  fastdds/qos.cc
+  cyclone/config.cc
+  cyclone/convert.cc
+  cyclone/core.cc
+  cyclone/domain.cc
+  cyclone/listeners.cc
+  cyclone/participant.cc)
 target_include_directories(imp_transport PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(imp_transport
@@ -23,6 +24,6 @@ target_link_libraries(imp_transport
 target_compile_features(imp_transport PUBLIC cxx_std_17)
 add_library(Imp::transport ALIAS imp_transport)
 
-if(IMP_BUILD_TESTS OR BUILD_TESTING)
+if(IMP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

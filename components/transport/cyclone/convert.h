@@ -12,13 +12,13 @@ namespace imp::transport::cyclone_backend {
 template <class V>
 struct CTypes;
 
-#define IMP_CYCLONE_TYPES(Type)                                                       \
-  template <>                                                                         \
-  struct CTypes<Type> {                                                               \
-    using Data = ::imp_msgs_##Type;                                                   \
+#define IMP_CYCLONE_TYPES(Type)                                                             \
+  template <>                                                                               \
+  struct CTypes<Type> {                                                                     \
+    using Data = ::imp_msgs_##Type;                                                         \
     static const dds_topic_descriptor_t* Descriptor() { return &::imp_msgs_##Type##_desc; } \
-  };                                                                                  \
-  void ToC(const Type& in, ::imp_msgs_##Type& out);                                   \
+  };                                                                                        \
+  void ToC(const Type& in, ::imp_msgs_##Type& out);                                         \
   void FromC(const ::imp_msgs_##Type& in, Type& out)
 
 IMP_CYCLONE_TYPES(JointState);
@@ -28,6 +28,10 @@ IMP_CYCLONE_TYPES(CartesianSetpoint);
 IMP_CYCLONE_TYPES(ControllerState);
 IMP_CYCLONE_TYPES(ModeCommand);
 IMP_CYCLONE_TYPES(Diagnostics);
+IMP_CYCLONE_TYPES(PlantJoints);
+IMP_CYCLONE_TYPES(PlantWrench);
+IMP_CYCLONE_TYPES(ActuatorCommand);
+IMP_CYCLONE_TYPES(PlantTruth);
 
 #undef IMP_CYCLONE_TYPES
 

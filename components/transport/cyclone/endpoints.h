@@ -37,7 +37,8 @@ class CycloneWriter final : public detail::WriterImpl {
     typename CTypes<V>::Data data{};
     ToC(*static_cast<const V*>(value), data);
     const dds_return_t rc = dds_write(writer_, &data);
-    if (rc < 0) throw TransportError("Cyclone write failed on " + topic_ + ": " + dds_strretcode(rc));
+    if (rc < 0)
+      throw TransportError("Cyclone write failed on " + topic_ + ": " + dds_strretcode(rc));
   }
 
  private:

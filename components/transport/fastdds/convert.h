@@ -13,12 +13,12 @@ namespace imp::transport::fastdds_backend {
 template <class V>
 struct DdsTypes;
 
-#define IMP_FASTDDS_TYPES(Type)                    \
-  template <>                                      \
-  struct DdsTypes<Type> {                          \
-    using Data = ::imp_msgs::Type;                 \
-    using PubSub = ::imp_msgs::Type##PubSubType;   \
-  };                                               \
+#define IMP_FASTDDS_TYPES(Type)                      \
+  template <>                                        \
+  struct DdsTypes<Type> {                            \
+    using Data = ::imp_msgs::Type;                   \
+    using PubSub = ::imp_msgs::Type##PubSubType;     \
+  };                                                 \
   void ToDds(const Type& in, ::imp_msgs::Type& out); \
   void FromDds(const ::imp_msgs::Type& in, Type& out)
 
@@ -29,6 +29,10 @@ IMP_FASTDDS_TYPES(CartesianSetpoint);
 IMP_FASTDDS_TYPES(ControllerState);
 IMP_FASTDDS_TYPES(ModeCommand);
 IMP_FASTDDS_TYPES(Diagnostics);
+IMP_FASTDDS_TYPES(PlantJoints);
+IMP_FASTDDS_TYPES(PlantWrench);
+IMP_FASTDDS_TYPES(ActuatorCommand);
+IMP_FASTDDS_TYPES(PlantTruth);
 
 #undef IMP_FASTDDS_TYPES
 

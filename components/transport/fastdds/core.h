@@ -8,11 +8,11 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-
 #include <mutex>
 #include <string>
 
 #include "imp/transport/transport.h"
+#include "participant_id.h"
 
 namespace imp::transport::fastdds_backend {
 
@@ -36,6 +36,7 @@ class FastCore {
   void Destroy();
 
   ParticipantConfig config_;
+  ParticipantIdLease id_;
   std::mutex mutex_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

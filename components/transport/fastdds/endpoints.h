@@ -5,7 +5,6 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-
 #include <memory>
 #include <string>
 
@@ -24,9 +23,8 @@ class FastWriter final : public detail::WriterImpl {
   FastWriter(std::shared_ptr<FastCore> core, const std::string& topic, const TopicQos& qos)
       : core_(std::move(core)), topic_(topic), listener_(board_) {
     auto* dds_topic = core_->GetTopic(topic, TypeSupport(new typename DdsTypes<V>::PubSub()));
-    writer_ = core_->publisher()->create_datawriter(
-        dds_topic, MakeWriterQos(qos, core_->config().shared_memory), &listener_,
-        eprosima::fastdds::dds::StatusMask::all());
+    writer_ = core_->publisher()->create_datawriter(dds_topic, MakeWriterQos(qos), &listener_,
+                                                    eprosima::fastdds::dds::StatusMask::all());
     if (writer_ == nullptr) throw TransportError("cannot create Fast DDS writer on " + topic);
   }
 
@@ -60,8 +58,8 @@ class FastReader final : public detail::ReaderImpl {
     auto* dds_topic = core_->GetTopic(topic, dds::TypeSupport(new typename DdsTypes<V>::PubSub()));
     dds::StatusMask mask = dds::StatusMask::all();
     if (!on_data_) mask >> dds::StatusMask::data_available();
-    reader_ = core_->subscriber()->create_datareader(
-        dds_topic, MakeReaderQos(qos, core_->config().shared_memory), &listener_, mask);
+    reader_ =
+        core_->subscriber()->create_datareader(dds_topic, MakeReaderQos(qos), &listener_, mask);
     if (reader_ == nullptr) throw TransportError("cannot create Fast DDS reader on " + topic);
   }
 

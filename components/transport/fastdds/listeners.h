@@ -4,7 +4,6 @@
 
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
-
 #include <functional>
 
 #include "imp/transport/status.h"

@@ -10,11 +10,13 @@
 
 namespace imp::transport::fastdds_backend {
 
-/// UDPv4 only (plus SHM if asked); on loopback: 127.0.0.1 whitelist, no multicast, unicast
-/// initial peers at the well-known discovery ports of the first participant indices.
-eprosima::fastdds::dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config);
+/// UDPv4 only (no shared memory, no data sharing: cross-vendor traffic needs UDP); on loopback:
+/// 127.0.0.1 whitelist, no multicast, unicast initial peers at the well-known discovery ports of
+/// the first participant indices.
+eprosima::fastdds::dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config,
+                                                                int participant_id);
 
-eprosima::fastdds::dds::DataWriterQos MakeWriterQos(const TopicQos& qos, bool shared_memory);
-eprosima::fastdds::dds::DataReaderQos MakeReaderQos(const TopicQos& qos, bool shared_memory);
+eprosima::fastdds::dds::DataWriterQos MakeWriterQos(const TopicQos& qos);
+eprosima::fastdds::dds::DataReaderQos MakeReaderQos(const TopicQos& qos);
 
 }  // namespace imp::transport::fastdds_backend

@@ -49,6 +49,14 @@ decltype(auto) VisitMessageType(MessageType type, F&& f) {
       return f(TypeTag<ModeCommand>{});
     case MessageType::kDiagnostics:
       return f(TypeTag<Diagnostics>{});
+    case MessageType::kPlantJoints:
+      return f(TypeTag<PlantJoints>{});
+    case MessageType::kPlantWrench:
+      return f(TypeTag<PlantWrench>{});
+    case MessageType::kActuatorCommand:
+      return f(TypeTag<ActuatorCommand>{});
+    case MessageType::kPlantTruth:
+      return f(TypeTag<PlantTruth>{});
   }
   throw TransportError("unknown message type");
 }

@@ -4,12 +4,13 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(imp_transport_tests
-  config_test.cpp
-  test_support.cpp
-  deadline_test.cpp
-  roundtrip_test.cpp)
+  config_test.cc
+  test_support.cc
+  deadline_test.cc
+  roundtrip_test.cc)
 target_link_libraries(imp_transport_tests PRIVATE Imp::transport Imp::warnings GTest::gtest_main)
 # Tests talk over UDP on loopback only; distinct domain ids let them run in parallel.
 gtest_discover_tests(imp_transport_tests
+  NO_PRETTY_VALUES
   DISCOVERY_TIMEOUT 30
-  PROPERTIES TIMEOUT 60 LABELS "dds;transport")
+  PROPERTIES TIMEOUT 60 LABELS dds)

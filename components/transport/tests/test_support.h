@@ -35,7 +35,8 @@ inline std::vector<VendorPair> AllPairs() {
 }
 
 inline std::string PairName(const ::testing::TestParamInfo<VendorPair>& info) {
-  return std::string(ToString(info.param.writer)) + "_to_" + std::string(ToString(info.param.reader));
+  return std::string(ToString(info.param.writer)) + "_to_" +
+         std::string(ToString(info.param.reader));
 }
 
 inline ParticipantConfig Config(Vendor vendor, int domain_id, const std::string& name) {
@@ -70,6 +71,24 @@ class Collector {
   std::condition_variable changed_;
   std::vector<T> samples_;
 };
+
+/// header.source of warm-up samples, which the tests filter out.
+inline constexpr const char* kWarmupSource = "warmup";
+
+/// Cyclone starts a volatile reader matched to a non-Cyclone reliable writer at the writer's
+/// most recent sample once it sees the first heartbeat, so samples written right after matching
+/// may be skipped (documented in Cyclone's proxy-writer matching code). Writing warm-up samples
+/// until one arrives proves the reader is in sync; the same is harmless for the other pairs.
+template <class T>
+bool WarmUp(Writer<T>& writer, Collector<T>& warmups, T probe) {
+  probe.header.source = kWarmupSource;
+  const auto give_up = std::chrono::steady_clock::now() + kWait;
+  while (std::chrono::steady_clock::now() < give_up) {
+    writer.Write(probe);
+    if (!warmups.WaitFor(1, 20ms).empty()) return true;
+  }
+  return false;
+}
 
 /// A string of exactly `length` characters derived from `seed`.
 std::string FilledString(std::size_t length, int seed);

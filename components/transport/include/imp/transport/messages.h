@@ -1,7 +1,7 @@
 #pragma once
 
-// Plain C++ value types mirroring idl/impedance.idl. The rest of the code base only ever sees these;
-// each DDS backend converts them to and from its generated types.
+// Plain C++ value types mirroring idl/impedance.idl. The rest of the code base only ever sees
+// these; each DDS backend converts them to and from its generated types.
 
 #include <array>
 #include <cstddef>
@@ -24,6 +24,7 @@ struct Header {
 /// Joint measurements published by joint_io once per control period.
 struct JointState {
   Header header;
+  double t_s = 0.0;
   std::array<double, 2> q_rad{};
   std::array<double, 2> qd_rad_s{};
   std::array<double, 2> tau_applied_Nm{};
@@ -58,6 +59,9 @@ struct CartesianSetpoint {
 /// Everything the controller computed in one cycle, so that a run can be scored from a recording.
 struct ControllerState {
   Header header;
+  double t_s = 0.0;
+  double V_dot = 0.0;
+  bool near_singular = false;
   std::uint64_t answered_seq = 0;
   std::array<double, 2> xi_m{};
   std::array<double, 2> xi_dot_m_s{};
@@ -93,6 +97,40 @@ struct Diagnostics {
   double latency_max_us = 0.0;
 };
 
+/// Raw joint reading of the simulated hardware at sample time t_s (the encoder card).
+struct PlantJoints {
+  Header header;
+  double t_s = 0.0;
+  std::array<double, 2> q_rad{};
+  std::array<double, 2> qd_rad_s{};
+  bool has_velocity = false;
+};
+
+/// Raw F/T reading of the simulated sensor at t_s: fx, fy, fz [N], tx, ty, tz [N·m], sensor frame.
+struct PlantWrench {
+  Header header;
+  double t_s = 0.0;
+  std::array<double, 6> raw{};
+};
+
+/// Torque that joint_io applies to the amplifiers, answering one PlantJoints sample.
+struct ActuatorCommand {
+  Header header;
+  std::uint64_t answered_seq = 0;
+  std::array<double, 2> tau_Nm{};
+};
+
+/// Ground truth of the simulated arm at t_s, for evaluation only.
+struct PlantTruth {
+  Header header;
+  double t_s = 0.0;
+  std::array<double, 2> q_rad{};
+  std::array<double, 2> qd_rad_s{};
+  std::array<double, 2> x_m{};
+  std::array<double, 2> f_e_N{};
+  std::array<double, 2> tau_Nm{};
+};
+
 /// Identifies a message type across the type-erased backend boundary.
 enum class MessageType {
   kJointState,
@@ -102,17 +140,21 @@ enum class MessageType {
   kControllerState,
   kModeCommand,
   kDiagnostics,
+  kPlantJoints,
+  kPlantWrench,
+  kActuatorCommand,
+  kPlantTruth,
 };
 
 /// Maps a value type to its MessageType tag and its IDL type name (identical for both vendors).
 template <class T>
 struct MessageTraits;
 
-#define IMP_TRANSPORT_MESSAGE_TRAITS(Type)                          \
-  template <>                                                       \
-  struct MessageTraits<Type> {                                      \
-    static constexpr MessageType kType = MessageType::k##Type;      \
-    static constexpr const char* kTypeName = "imp_msgs::" #Type;    \
+#define IMP_TRANSPORT_MESSAGE_TRAITS(Type)                       \
+  template <>                                                    \
+  struct MessageTraits<Type> {                                   \
+    static constexpr MessageType kType = MessageType::k##Type;   \
+    static constexpr const char* kTypeName = "imp_msgs::" #Type; \
   }
 
 IMP_TRANSPORT_MESSAGE_TRAITS(JointState);
@@ -122,6 +164,10 @@ IMP_TRANSPORT_MESSAGE_TRAITS(CartesianSetpoint);
 IMP_TRANSPORT_MESSAGE_TRAITS(ControllerState);
 IMP_TRANSPORT_MESSAGE_TRAITS(ModeCommand);
 IMP_TRANSPORT_MESSAGE_TRAITS(Diagnostics);
+IMP_TRANSPORT_MESSAGE_TRAITS(PlantJoints);
+IMP_TRANSPORT_MESSAGE_TRAITS(PlantWrench);
+IMP_TRANSPORT_MESSAGE_TRAITS(ActuatorCommand);
+IMP_TRANSPORT_MESSAGE_TRAITS(PlantTruth);
 
 #undef IMP_TRANSPORT_MESSAGE_TRAITS
 

@@ -45,9 +45,6 @@ struct ParticipantConfig {
   std::string name = "imp";                ///< participant name (informational)
   /// Participant indices probed per peer address for unicast discovery (participants per host).
   int max_participants_per_host = 10;
-  /// Fast DDS shared-memory transport and data sharing. Off by default: cross-vendor traffic
-  /// needs UDP. Ignored by Cyclone (which would need iceoryx).
-  bool shared_memory = false;
 };
 
 /// QoS of one writer or reader; both ends of a topic must be compatible (offered deadline <=

@@ -7,11 +7,11 @@
 namespace imp::transport::detail {
 namespace {
 
-constexpr int kPortBase = 7400;        // PB
-constexpr int kDomainGain = 250;       // DG
-constexpr int kParticipantGain = 2;    // PG
-constexpr int kUnicastMetaOffset = 10; // d1
-constexpr int kMaxDomainId = 230;      // keeps every port below 65536
+constexpr int kPortBase = 7400;         // PB
+constexpr int kDomainGain = 250;        // DG
+constexpr int kParticipantGain = 2;     // PG
+constexpr int kUnicastMetaOffset = 10;  // d1
+constexpr int kMaxDomainId = 230;       // keeps every port below 65536
 
 }  // namespace
 
@@ -24,8 +24,8 @@ void CheckLength(const std::string& value, std::size_t max_length, const char* f
 
 void ValidateConfig(const ParticipantConfig& config) {
   if (config.domain_id < 0 || config.domain_id > kMaxDomainId) {
-    throw TransportError("DDS domain id " + std::to_string(config.domain_id) +
-                         " out of range 0.." + std::to_string(kMaxDomainId));
+    throw TransportError("DDS domain id " + std::to_string(config.domain_id) + " out of range 0.." +
+                         std::to_string(kMaxDomainId));
   }
   if (config.max_participants_per_host < 1 || config.max_participants_per_host > 100) {
     throw TransportError("max_participants_per_host must be in 1..100");

@@ -28,15 +28,17 @@ TEST_P(DeadlineTest, SilentWriterTriggersRequestedDeadlineMissed) {
   ASSERT_TRUE(writer.WaitForMatch(1, kWait));
   ASSERT_TRUE(reader.WaitForMatch(1, kWait));
 
-  // Deadlines are monitored per instance once it has data: write, see it arrive, then go silent.
-  writer.Write(MakeJointState(1));
-  ASSERT_EQ(received.WaitFor(1).size(), 1u);
+  // Deadlines are monitored per instance once it has data: write until a sample arrives (see
+  // WarmUp), then go silent and expect new missed-deadline events on both sides.
+  ASSERT_TRUE(WarmUp(writer, received, MakeJointState(1))) << "no sample arrived";
+  const std::uint64_t reader_before = reader.RequestedDeadlineMissed();
+  const std::uint64_t writer_before = writer.OfferedDeadlineMissed();
 
-  EXPECT_TRUE(reader.WaitFor([](const ReaderStatus& s) { return s.requested_deadline_missed >= 1; },
-                             kWait))
+  EXPECT_TRUE(reader.WaitFor(
+      [&](const ReaderStatus& s) { return s.requested_deadline_missed > reader_before; }, kWait))
       << "no requested-deadline-missed event";
   EXPECT_TRUE(writer.WaitFor(
-      [](const WriterStatus& s) { return s.offered_deadline_missed >= 1; }, kWait))
+      [&](const WriterStatus& s) { return s.offered_deadline_missed > writer_before; }, kWait))
       << "no offered-deadline-missed event";
   EXPECT_EQ(reader.Status().incompatible_qos, 0u);
 }

@@ -58,8 +58,7 @@ TEST_P(BoundsTest, OverlongStringsThrowAndBadQosIsRejected) {
                TransportError);
 }
 
-INSTANTIATE_TEST_SUITE_P(Vendors, BoundsTest,
-                         ::testing::Values(Vendor::kFastDds, Vendor::kCyclone),
+INSTANTIATE_TEST_SUITE_P(Vendors, BoundsTest, ::testing::Values(Vendor::kFastDds, Vendor::kCyclone),
                          [](const ::testing::TestParamInfo<Vendor>& info) {
                            return std::string(ToString(info.param));
                          });

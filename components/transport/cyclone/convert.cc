@@ -51,6 +51,7 @@ void FromC(const ::imp_msgs_Header& in, Header& out) {
 
 void ToC(const JointState& in, ::imp_msgs_JointState& out) {
   ToC(in.header, out.header);
+  out.t_s = in.t_s;
   CopyArray(in.q_rad, out.q_rad);
   CopyArray(in.qd_rad_s, out.qd_rad_s);
   CopyArray(in.tau_applied_Nm, out.tau_applied_Nm);
@@ -59,6 +60,7 @@ void ToC(const JointState& in, ::imp_msgs_JointState& out) {
 
 void FromC(const ::imp_msgs_JointState& in, JointState& out) {
   FromC(in.header, out.header);
+  out.t_s = in.t_s;
   out.q_rad = ReadArray(in.q_rad);
   out.qd_rad_s = ReadArray(in.qd_rad_s);
   out.tau_applied_Nm = ReadArray(in.tau_applied_Nm);
@@ -111,6 +113,9 @@ void FromC(const ::imp_msgs_CartesianSetpoint& in, CartesianSetpoint& out) {
 
 void ToC(const ControllerState& in, ::imp_msgs_ControllerState& out) {
   ToC(in.header, out.header);
+  out.t_s = in.t_s;
+  out.V_dot = in.V_dot;
+  out.near_singular = in.near_singular;
   out.answered_seq = in.answered_seq;
   CopyArray(in.xi_m, out.xi_m);
   CopyArray(in.xi_dot_m_s, out.xi_dot_m_s);
@@ -126,6 +131,9 @@ void ToC(const ControllerState& in, ::imp_msgs_ControllerState& out) {
 
 void FromC(const ::imp_msgs_ControllerState& in, ControllerState& out) {
   FromC(in.header, out.header);
+  out.t_s = in.t_s;
+  out.V_dot = in.V_dot;
+  out.near_singular = in.near_singular;
   out.answered_seq = in.answered_seq;
   out.xi_m = ReadArray(in.xi_m);
   out.xi_dot_m_s = ReadArray(in.xi_dot_m_s);
@@ -177,6 +185,66 @@ void FromC(const ::imp_msgs_Diagnostics& in, Diagnostics& out) {
   out.latency_p50_us = in.latency_p50_us;
   out.latency_p99_us = in.latency_p99_us;
   out.latency_max_us = in.latency_max_us;
+}
+
+void ToC(const PlantJoints& in, ::imp_msgs_PlantJoints& out) {
+  ToC(in.header, out.header);
+  out.t_s = in.t_s;
+  CopyArray(in.q_rad, out.q_rad);
+  CopyArray(in.qd_rad_s, out.qd_rad_s);
+  out.has_velocity = in.has_velocity;
+}
+
+void FromC(const ::imp_msgs_PlantJoints& in, PlantJoints& out) {
+  FromC(in.header, out.header);
+  out.t_s = in.t_s;
+  out.q_rad = ReadArray(in.q_rad);
+  out.qd_rad_s = ReadArray(in.qd_rad_s);
+  out.has_velocity = in.has_velocity;
+}
+
+void ToC(const PlantWrench& in, ::imp_msgs_PlantWrench& out) {
+  ToC(in.header, out.header);
+  out.t_s = in.t_s;
+  CopyArray(in.raw, out.raw);
+}
+
+void FromC(const ::imp_msgs_PlantWrench& in, PlantWrench& out) {
+  FromC(in.header, out.header);
+  out.t_s = in.t_s;
+  out.raw = ReadArray(in.raw);
+}
+
+void ToC(const ActuatorCommand& in, ::imp_msgs_ActuatorCommand& out) {
+  ToC(in.header, out.header);
+  out.answered_seq = in.answered_seq;
+  CopyArray(in.tau_Nm, out.tau_Nm);
+}
+
+void FromC(const ::imp_msgs_ActuatorCommand& in, ActuatorCommand& out) {
+  FromC(in.header, out.header);
+  out.answered_seq = in.answered_seq;
+  out.tau_Nm = ReadArray(in.tau_Nm);
+}
+
+void ToC(const PlantTruth& in, ::imp_msgs_PlantTruth& out) {
+  ToC(in.header, out.header);
+  out.t_s = in.t_s;
+  CopyArray(in.q_rad, out.q_rad);
+  CopyArray(in.qd_rad_s, out.qd_rad_s);
+  CopyArray(in.x_m, out.x_m);
+  CopyArray(in.f_e_N, out.f_e_N);
+  CopyArray(in.tau_Nm, out.tau_Nm);
+}
+
+void FromC(const ::imp_msgs_PlantTruth& in, PlantTruth& out) {
+  FromC(in.header, out.header);
+  out.t_s = in.t_s;
+  out.q_rad = ReadArray(in.q_rad);
+  out.qd_rad_s = ReadArray(in.qd_rad_s);
+  out.x_m = ReadArray(in.x_m);
+  out.f_e_N = ReadArray(in.f_e_N);
+  out.tau_Nm = ReadArray(in.tau_Nm);
 }
 
 }  // namespace imp::transport::cyclone_backend

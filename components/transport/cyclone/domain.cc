@@ -32,7 +32,8 @@ DomainLease::DomainLease(int domain_id, const std::string& xml) : domain_id_(dom
   std::lock_guard<std::mutex> lock(RegistryMutex());
   DomainEntry& entry = Registry()[domain_id];
   if (entry.leases == 0) {
-    const dds_entity_t handle = dds_create_domain(static_cast<dds_domainid_t>(domain_id), xml.c_str());
+    const dds_entity_t handle =
+        dds_create_domain(static_cast<dds_domainid_t>(domain_id), xml.c_str());
     if (handle < 0) {
       Registry().erase(domain_id);
       throw TransportError("cannot create Cyclone domain " + std::to_string(domain_id) + ": " +

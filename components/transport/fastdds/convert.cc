@@ -27,6 +27,7 @@ void FromDds(const ::imp_msgs::Header& in, Header& out) {
 
 void ToDds(const JointState& in, ::imp_msgs::JointState& out) {
   ToDds(in.header, out.header());
+  out.t_s(in.t_s);
   out.q_rad(in.q_rad);
   out.qd_rad_s(in.qd_rad_s);
   out.tau_applied_Nm(in.tau_applied_Nm);
@@ -35,6 +36,7 @@ void ToDds(const JointState& in, ::imp_msgs::JointState& out) {
 
 void FromDds(const ::imp_msgs::JointState& in, JointState& out) {
   FromDds(in.header(), out.header);
+  out.t_s = in.t_s();
   out.q_rad = in.q_rad();
   out.qd_rad_s = in.qd_rad_s();
   out.tau_applied_Nm = in.tau_applied_Nm();
@@ -87,6 +89,9 @@ void FromDds(const ::imp_msgs::CartesianSetpoint& in, CartesianSetpoint& out) {
 
 void ToDds(const ControllerState& in, ::imp_msgs::ControllerState& out) {
   ToDds(in.header, out.header());
+  out.t_s(in.t_s);
+  out.V_dot(in.V_dot);
+  out.near_singular(in.near_singular);
   out.answered_seq(in.answered_seq);
   out.xi_m(in.xi_m);
   out.xi_dot_m_s(in.xi_dot_m_s);
@@ -102,6 +107,9 @@ void ToDds(const ControllerState& in, ::imp_msgs::ControllerState& out) {
 
 void FromDds(const ::imp_msgs::ControllerState& in, ControllerState& out) {
   FromDds(in.header(), out.header);
+  out.t_s = in.t_s();
+  out.V_dot = in.V_dot();
+  out.near_singular = in.near_singular();
   out.answered_seq = in.answered_seq();
   out.xi_m = in.xi_m();
   out.xi_dot_m_s = in.xi_dot_m_s();
@@ -156,6 +164,66 @@ void FromDds(const ::imp_msgs::Diagnostics& in, Diagnostics& out) {
   out.latency_p50_us = in.latency_p50_us();
   out.latency_p99_us = in.latency_p99_us();
   out.latency_max_us = in.latency_max_us();
+}
+
+void ToDds(const PlantJoints& in, ::imp_msgs::PlantJoints& out) {
+  ToDds(in.header, out.header());
+  out.t_s(in.t_s);
+  out.q_rad(in.q_rad);
+  out.qd_rad_s(in.qd_rad_s);
+  out.has_velocity(in.has_velocity);
+}
+
+void FromDds(const ::imp_msgs::PlantJoints& in, PlantJoints& out) {
+  FromDds(in.header(), out.header);
+  out.t_s = in.t_s();
+  out.q_rad = in.q_rad();
+  out.qd_rad_s = in.qd_rad_s();
+  out.has_velocity = in.has_velocity();
+}
+
+void ToDds(const PlantWrench& in, ::imp_msgs::PlantWrench& out) {
+  ToDds(in.header, out.header());
+  out.t_s(in.t_s);
+  out.raw(in.raw);
+}
+
+void FromDds(const ::imp_msgs::PlantWrench& in, PlantWrench& out) {
+  FromDds(in.header(), out.header);
+  out.t_s = in.t_s();
+  out.raw = in.raw();
+}
+
+void ToDds(const ActuatorCommand& in, ::imp_msgs::ActuatorCommand& out) {
+  ToDds(in.header, out.header());
+  out.answered_seq(in.answered_seq);
+  out.tau_Nm(in.tau_Nm);
+}
+
+void FromDds(const ::imp_msgs::ActuatorCommand& in, ActuatorCommand& out) {
+  FromDds(in.header(), out.header);
+  out.answered_seq = in.answered_seq();
+  out.tau_Nm = in.tau_Nm();
+}
+
+void ToDds(const PlantTruth& in, ::imp_msgs::PlantTruth& out) {
+  ToDds(in.header, out.header());
+  out.t_s(in.t_s);
+  out.q_rad(in.q_rad);
+  out.qd_rad_s(in.qd_rad_s);
+  out.x_m(in.x_m);
+  out.f_e_N(in.f_e_N);
+  out.tau_Nm(in.tau_Nm);
+}
+
+void FromDds(const ::imp_msgs::PlantTruth& in, PlantTruth& out) {
+  FromDds(in.header(), out.header);
+  out.t_s = in.t_s();
+  out.q_rad = in.q_rad();
+  out.qd_rad_s = in.qd_rad_s();
+  out.x_m = in.x_m();
+  out.f_e_N = in.f_e_N();
+  out.tau_Nm = in.tau_Nm();
 }
 
 }  // namespace imp::transport::fastdds_backend

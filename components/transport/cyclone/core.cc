@@ -8,8 +8,8 @@ namespace imp::transport::cyclone_backend {
 
 CycloneCore::CycloneCore(const ParticipantConfig& config)
     : config_(config), domain_(config.domain_id, MakeDomainXml(config)) {
-  participant_ = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), nullptr,
-                                        nullptr);
+  participant_ =
+      dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), nullptr, nullptr);
   if (participant_ < 0) {
     throw TransportError("cannot create Cyclone participant '" + config.name + "' on domain " +
                          std::to_string(config.domain_id) + ": " + dds_strretcode(participant_));
@@ -28,8 +28,8 @@ dds_entity_t CycloneCore::GetTopic(const std::string& name,
     }
     return it->second.handle;
   }
-  const dds_entity_t topic = dds_create_topic(participant_, descriptor, name.c_str(), nullptr,
-                                              nullptr);
+  const dds_entity_t topic =
+      dds_create_topic(participant_, descriptor, name.c_str(), nullptr, nullptr);
   if (topic < 0) {
     throw TransportError("cannot create Cyclone topic '" + name + "': " + dds_strretcode(topic));
   }

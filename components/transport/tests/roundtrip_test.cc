@@ -12,7 +12,8 @@ namespace imp::transport::testing {
 namespace {
 
 constexpr int kJointStateDomainBase = 100;  // 100..103
-constexpr int kAllTypesDomainBase = 104;    // 104..107
+constexpr int kAllTypesDomainBase = 104;    // 104..107 (and 108..111 for TakeLatest)
+constexpr int kTransientDomainBase = 122;   // 122..125
 constexpr int kSamples = 50;
 
 TopicQos ReliableQos() {
@@ -31,11 +32,14 @@ TEST_P(RoundTripTest, FiftyReliableJointStatesArriveExactly) {
   auto sub = CreateParticipant(Config(pair.reader, domain, "rt_sub"));
 
   Collector<JointState> received;
+  Collector<JointState> warmups;
   auto reader = sub->CreateReader<JointState>(
-      "imp/test/joint_state", ReliableQos(), [&](const JointState& s) { received.Add(s); });
+      "imp/test/joint_state", ReliableQos(),
+      [&](const JointState& s) { (s.header.source == kWarmupSource ? warmups : received).Add(s); });
   auto writer = pub->CreateWriter<JointState>("imp/test/joint_state", ReliableQos());
   ASSERT_TRUE(writer.WaitForMatch(1, kWait)) << "writer never matched a reader";
   ASSERT_TRUE(reader.WaitForMatch(1, kWait)) << "reader never matched a writer";
+  ASSERT_TRUE(WarmUp(writer, warmups, MakeJointState(0))) << "no warm-up sample arrived";
 
   for (int i = 0; i < kSamples; ++i) writer.Write(MakeJointState(i));
 
@@ -55,10 +59,14 @@ void ExpectOneRoundTrip(Participant& pub, Participant& sub, const T& sample,
                         const std::string& topic) {
   SCOPED_TRACE(topic);
   Collector<T> received;
-  auto reader = sub.CreateReader<T>(topic, ReliableQos(), [&](const T& s) { received.Add(s); });
+  Collector<T> warmups;
+  auto reader = sub.CreateReader<T>(topic, ReliableQos(), [&](const T& s) {
+    (s.header.source == kWarmupSource ? warmups : received).Add(s);
+  });
   auto writer = pub.CreateWriter<T>(topic, ReliableQos());
   ASSERT_TRUE(writer.WaitForMatch(1, kWait));
   ASSERT_TRUE(reader.WaitForMatch(1, kWait));
+  ASSERT_TRUE(WarmUp(writer, warmups, sample));
   writer.Write(sample);
   const std::vector<T> got = received.WaitFor(1);
   ASSERT_EQ(got.size(), 1u);
@@ -93,18 +101,58 @@ TEST_P(RoundTripTest, TakeLatestReturnsNewestSample) {
   ASSERT_TRUE(reader.WaitForMatch(1, kWait));
   EXPECT_FALSE(reader.TakeLatest().has_value());
 
-  for (int i = 0; i < 5; ++i) writer.Write(MakeWrench(i));
-  // Poll with a bounded wait: the newest sample is the one with seq of MakeWrench(4).
-  const std::uint64_t last_seq = MakeWrench(4).header.seq;
-  std::optional<Wrench> latest;
-  const auto give_up = std::chrono::steady_clock::now() + kWait;
-  while (std::chrono::steady_clock::now() < give_up) {
-    if (auto s = reader.TakeLatest()) latest = s;
-    if (latest && latest->header.seq == last_seq) break;
-    std::this_thread::yield();
+  // Polls with a bounded wait until a sample with header.seq == seq is taken, which it returns.
+  auto poll_until_seq = [&](std::uint64_t seq, std::chrono::nanoseconds timeout) {
+    std::optional<Wrench> latest;
+    const auto give_up = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < give_up) {
+      if (auto s = reader.TakeLatest()) latest = s;
+      if (latest && latest->header.seq == seq) break;
+      std::this_thread::yield();
+    }
+    return latest;
+  };
+  // Warm up (see WarmUp in test_support.h), then publish five samples and expect the newest.
+  Wrench probe = MakeWrench(100);
+  probe.header.source = kWarmupSource;
+  bool in_sync = false;
+  for (int attempt = 0; attempt < 500 && !in_sync; ++attempt) {
+    writer.Write(probe);
+    in_sync = poll_until_seq(probe.header.seq, 20ms).has_value();
   }
+  ASSERT_TRUE(in_sync) << "no warm-up sample arrived";
+
+  for (int i = 0; i < 5; ++i) writer.Write(MakeWrench(i));
+  const std::optional<Wrench> latest = poll_until_seq(MakeWrench(4).header.seq, kWait);
   ASSERT_TRUE(latest.has_value());
   ExpectSame(*latest, MakeWrench(4));
+}
+
+TEST_P(RoundTripTest, TransientLocalDeliversEverySampleWithoutWarmUp) {
+  const VendorPair pair = GetParam();
+  const int domain = kTransientDomainBase + pair.domain_offset;
+  auto pub = CreateParticipant(Config(pair.writer, domain, "tl_pub"));
+  auto sub = CreateParticipant(Config(pair.reader, domain, "tl_sub"));
+
+  // A transient-local reader asks for the writer's history, so nothing written after (or even
+  // before) matching is skipped, whatever the vendor pair.
+  TopicQos qos = ReliableQos();
+  qos.transient_local = true;
+  Collector<JointState> received;
+  auto reader = sub->CreateReader<JointState>("imp/test/joint_state_tl", qos,
+                                              [&](const JointState& s) { received.Add(s); });
+  auto writer = pub->CreateWriter<JointState>("imp/test/joint_state_tl", qos);
+  ASSERT_TRUE(writer.WaitForMatch(1, kWait));
+  ASSERT_TRUE(reader.WaitForMatch(1, kWait));
+
+  for (int i = 0; i < kSamples; ++i) writer.Write(MakeJointState(i));
+
+  const std::vector<JointState> got = received.WaitFor(kSamples);
+  ASSERT_EQ(got.size(), static_cast<std::size_t>(kSamples));
+  for (int i = 0; i < kSamples; ++i) {
+    SCOPED_TRACE("sample " + std::to_string(i));
+    ExpectSame(got[static_cast<std::size_t>(i)], MakeJointState(i));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(VendorPairs, RoundTripTest, ::testing::ValuesIn(AllPairs()), PairName);

@@ -27,10 +27,11 @@ std::string MakeDomainXml(const ParticipantConfig& config) {
 
 QosPtr MakeEndpointQos(const TopicQos& qos) {
   QosPtr out(dds_create_qos());
-  dds_qset_reliability(out.get(), qos.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
+  dds_qset_reliability(out.get(),
+                       qos.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
                        DDS_MSECS(100));
-  dds_qset_durability(out.get(),
-                      qos.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  dds_qset_durability(
+      out.get(), qos.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   if (qos.history_depth == 0) {
     dds_qset_history(out.get(), DDS_HISTORY_KEEP_ALL, 0);
   } else {

@@ -12,16 +12,16 @@ namespace {
 namespace dds = eprosima::fastdds::dds;
 
 std::string Where(const ParticipantConfig& config) {
-  return "Fast DDS participant '" + config.name + "' on domain " +
-         std::to_string(config.domain_id);
+  return "Fast DDS participant '" + config.name + "' on domain " + std::to_string(config.domain_id);
 }
 
 }  // namespace
 
-FastCore::FastCore(const ParticipantConfig& config) : config_(config) {
+FastCore::FastCore(const ParticipantConfig& config)
+    : config_(config), id_(config.domain_id, config.max_participants_per_host) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id),
-                                             MakeParticipantQos(config));
+                                             MakeParticipantQos(config, id_.id()));
   if (participant_ == nullptr) throw TransportError("cannot create " + Where(config));
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);

@@ -3,7 +3,6 @@
 #include "qos.h"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
 #include <memory>
@@ -35,7 +34,7 @@ Duration_t ToDuration(std::chrono::nanoseconds ns) {
 }
 
 template <class EndpointQos>
-void FillCommon(const TopicQos& qos, bool shared_memory, EndpointQos& out) {
+void FillCommon(const TopicQos& qos, EndpointQos& out) {
   out.reliability().kind =
       qos.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   out.durability().kind =
@@ -52,23 +51,20 @@ void FillCommon(const TopicQos& qos, bool shared_memory, EndpointQos& out) {
     out.liveliness().lease_duration = ToDuration(*qos.liveliness_lease);
     out.liveliness().announcement_period = ToDuration(*qos.liveliness_lease / 3);
   }
-  if (!shared_memory) out.data_sharing().off();
+  out.data_sharing().off();  // shared memory is Fast DDS only; all traffic goes over UDP
 }
 
 }  // namespace
 
-dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config) {
+dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config, int participant_id) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(config.name);
+  qos.wire_protocol().participant_id = participant_id;
   qos.transport().use_builtin_transports = false;
 
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   if (config.loopback_only) udp->interfaceWhiteList.emplace_back(kLoopback);
   qos.transport().user_transports.push_back(udp);
-  if (config.shared_memory) {
-    qos.transport().user_transports.push_back(
-        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
-  }
 
   auto& builtin = qos.wire_protocol().builtin;
   std::vector<std::string> peers = config.unicast_peers;
@@ -91,15 +87,15 @@ dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config) {
   return qos;
 }
 
-dds::DataWriterQos MakeWriterQos(const TopicQos& qos, bool shared_memory) {
+dds::DataWriterQos MakeWriterQos(const TopicQos& qos) {
   dds::DataWriterQos out = dds::DATAWRITER_QOS_DEFAULT;
-  FillCommon(qos, shared_memory, out);
+  FillCommon(qos, out);
   return out;
 }
 
-dds::DataReaderQos MakeReaderQos(const TopicQos& qos, bool shared_memory) {
+dds::DataReaderQos MakeReaderQos(const TopicQos& qos) {
   dds::DataReaderQos out = dds::DATAREADER_QOS_DEFAULT;
-  FillCommon(qos, shared_memory, out);
+  FillCommon(qos, out);
   return out;
 }
 

@@ -14,7 +14,8 @@ StatusBoard<ReaderStatus>& ReaderBoard(void* arg) {
 }
 
 void OnPublicationMatched(dds_entity_t, const dds_publication_matched_status_t s, void* arg) {
-  WriterBoard(arg).Update([&](WriterStatus& w) { w.matched_readers = static_cast<int>(s.current_count); });
+  WriterBoard(arg).Update(
+      [&](WriterStatus& w) { w.matched_readers = static_cast<int>(s.current_count); });
 }
 
 void OnOfferedDeadlineMissed(dds_entity_t, const dds_offered_deadline_missed_status_t s,
@@ -32,7 +33,8 @@ void OnOfferedIncompatibleQos(dds_entity_t, const dds_offered_incompatible_qos_s
 }
 
 void OnSubscriptionMatched(dds_entity_t, const dds_subscription_matched_status_t s, void* arg) {
-  ReaderBoard(arg).Update([&](ReaderStatus& r) { r.matched_writers = static_cast<int>(s.current_count); });
+  ReaderBoard(arg).Update(
+      [&](ReaderStatus& r) { r.matched_writers = static_cast<int>(s.current_count); });
 }
 
 void OnRequestedDeadlineMissed(dds_entity_t, const dds_requested_deadline_missed_status_t s,

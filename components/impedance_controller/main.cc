@@ -1,0 +1,160 @@
+// imp_impedance_controller: one cycle of the impedance controller per JointState.
+//
+// Subscribes  imp/joint_state (JointState), imp/wrench (Wrench), imp/cartesian_setpoint
+//             (CartesianSetpoint) — periodic QoS, deadline offered and requested.
+// Publishes   imp/joint_command (JointCommand, periodic QoS), imp/controller_state
+//             (ControllerState, state QoS), imp/diagnostics.
+// Lockstep: cycle k runs once JointState, Wrench and CartesianSetpoint of step k are all in.
+// Wall: every new JointState runs a cycle with the newest Wrench and CartesianSetpoint; their
+// age is checked each cycle (Fast DDS rounds deadline timers to whole milliseconds).
+
+#include <functional>
+#include <mutex>
+#include <string>
+
+#include "impedance_controller/impedance_controller.h"
+#include "runtime/component.h"
+#include "runtime/mailbox.h"
+#include "runtime/periodic_clock.h"
+#include "wire/convert.h"
+#include "wire/topics.h"
+
+namespace {
+
+using namespace imp;
+using namespace std::chrono_literals;
+namespace tp = imp::transport;
+
+constexpr const char* kUsage =
+    "imp_impedance_controller: inverse-dynamics impedance control (eq. 14) with the PD (23),\n"
+    "Tanh-D (24) or Hogan (25) acceleration; one cycle per JointState.";
+
+int Run(runtime::ProcessContext& ctx) {
+  const runtime::QosProfile& qos = ctx.qos;
+  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
+  runtime::Notifier notifier;
+  runtime::Mailbox<tp::JointState> joint(&notifier);
+  runtime::Mailbox<tp::Wrench> wrench(&notifier);
+  runtime::Mailbox<tp::CartesianSetpoint> setpoint(&notifier);
+  std::function<void(const tp::JointState&)> on_joint_state;  // set once running (wall)
+  std::mutex on_joint_mutex;
+  auto joint_reader = ctx.participant->CreateReader<tp::JointState>(
+      wire::kJointState, qos.periodic, [&](const tp::JointState& m) {
+        joint.Put(m);
+        std::lock_guard<std::mutex> lock(on_joint_mutex);
+        if (on_joint_state) on_joint_state(m);
+      });
+  auto wrench_reader = ctx.participant->CreateReader<tp::Wrench>(
+      wire::kWrench, qos.periodic, [&](const tp::Wrench& m) { wrench.Put(m); });
+  auto setpoint_reader = ctx.participant->CreateReader<tp::CartesianSetpoint>(
+      wire::kCartesianSetpoint, qos.periodic,
+      [&](const tp::CartesianSetpoint& m) { setpoint.Put(m); });
+  auto command_writer = ctx.participant->CreateWriter<tp::JointCommand>(wire::kJointCommand, qos.periodic);
+  auto state_writer = ctx.participant->CreateWriter<tp::ControllerState>(wire::kControllerState, qos.state);
+
+  std::vector<runtime::PeerRequirement> peers = {
+      {"JointState writer (joint_io)", [&] { return joint_reader.MatchedWriters() >= 1; }},
+      {"Wrench writer (force_sensor)", [&] { return wrench_reader.MatchedWriters() >= 1; }},
+      {"CartesianSetpoint writer (trajectory_generator)",
+       [&] { return setpoint_reader.MatchedWriters() >= 1; }},
+      {"JointCommand reader (joint_io)", [&] { return command_writer.MatchedReaders() >= 1; }}};
+  if (lockstep) {  // simulated runs are always observed: nothing may be written to no one
+    peers.push_back({"ControllerState reader (scorer or recorder)",
+                     [&] { return state_writer.MatchedReaders() >= 1; }});
+  }
+  runtime::Component component(ctx, peers);
+  component.SetStatusPoll([&](runtime::ComponentCounters* c) {
+    c->deadline_missed = joint_reader.RequestedDeadlineMissed() +
+                         wrench_reader.RequestedDeadlineMissed() +
+                         setpoint_reader.RequestedDeadlineMissed() +
+                         command_writer.OfferedDeadlineMissed();
+    c->liveliness_lost = joint_reader.LivelinessLost() + wrench_reader.LivelinessLost() +
+                         setpoint_reader.LivelinessLost();
+  });
+  if (!component.AwaitPeers(30s)) return ctx.stop->requested() ? 0 : 1;
+
+  ImpedanceController controller(ctx.config.nominal, ctx.config.controller);
+  const Law law = ctx.config.controller.law;
+  const std::uint64_t h_ns = static_cast<std::uint64_t>(ctx.config.h_s * 1e9);
+  std::mutex cycle_mutex;  // one cycle at a time; guards controller and component counters
+
+  // Read → update → write for one JointState with the newest Wrench and CartesianSetpoint.
+  const auto cycle = [&](const tp::JointState& js, const tp::Wrench& w, const tp::CartesianSetpoint& sp,
+                         std::uint64_t wrench_arrival_ns) {
+    component.StartCounting();
+    const std::uint64_t now = runtime::MonotonicNs();
+    if (!lockstep && now - wrench_arrival_ns > 2 * h_ns) {
+      ++component.counters().deadline_missed;  // stale force: own check beside DDS deadlines
+    }
+    const ControllerOutput out =
+        controller.Update({wire::FromMessage(js), wire::PlanarForce(w), wire::FromMessage(sp)});
+    tp::JointCommand cmd;
+    cmd.header = wire::MakeHeader(js.header.seq, lockstep ? js.header.stamp_ns : now, ctx.name);
+    cmd.answered_seq = js.header.seq;
+    cmd.answered_stamp_ns = js.header.stamp_ns;
+    cmd.tau_Nm = wire::ToArray(out.tau_Nm);
+    command_writer.Write(cmd);
+    tp::ControllerState state = wire::ToMessage(out, law, js.t_s);
+    state.header = cmd.header;
+    state.answered_seq = js.header.seq;
+    state.mode = static_cast<std::uint8_t>(wire::Mode::kRunning);
+    state_writer.Write(state);
+    ++component.counters().cycles;
+  };
+
+  // Wall: the cycle runs on the middleware thread that delivers the JointState, which saves
+  // two thread wake-ups per loop on the latency path.
+  std::uint64_t cycles_done = 0;  // JointStates consumed
+  if (!lockstep) {
+    std::lock_guard<std::mutex> lock(on_joint_mutex);
+    on_joint_state = [&](const tp::JointState& js) {
+      const auto w = wrench.Latest();
+      const auto sp = setpoint.Latest();
+      if (!w || !sp) return;
+      std::lock_guard<std::mutex> lock(cycle_mutex);
+      cycle(js, *w, *sp, wrench.arrival_ns());
+    };
+  }
+  while (!ctx.stop->requested()) {
+    if (!lockstep) {
+      ctx.stop->WaitFor(100ms);
+      std::lock_guard<std::mutex> lock(cycle_mutex);
+      component.MaybePublish();
+      continue;
+    }
+    tp::JointState js;
+    tp::Wrench w;
+    tp::CartesianSetpoint sp;
+    const bool ready = notifier.WaitFor(
+        [&] {
+          if (ctx.stop->requested() || joint.CountLocked() <= cycles_done) return false;
+          const auto& j = joint.LatestLocked();
+          const auto& f = wrench.LatestLocked();
+          const auto& s = setpoint.LatestLocked();
+          if (!f || !s || f->header.seq != j->header.seq || s->header.seq != j->header.seq) {
+            return false;
+          }
+          js = *j;
+          w = *f;
+          sp = *s;
+          return true;
+        },
+        100ms);
+    component.MaybePublish();
+    if (!ready) continue;
+    cycles_done = joint.count();
+    cycle(js, w, sp, 0);
+  }
+  {
+    std::lock_guard<std::mutex> lock(on_joint_mutex);
+    on_joint_state = nullptr;
+  }
+  component.LogSummary();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return imp::runtime::RunProcess(argc, argv, "impedance_controller", kUsage, Run);
+}

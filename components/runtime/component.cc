@@ -1,0 +1,135 @@
+#include "runtime/component.h"
+
+#include <cstdio>
+
+#include "runtime/periodic_clock.h"
+#include "wire/convert.h"
+
+namespace imp::runtime {
+
+using namespace std::chrono_literals;
+
+Component::Component(ProcessContext& ctx, std::vector<PeerRequirement> peers)
+    : ctx_(ctx),
+      peers_(std::move(peers)),
+      diagnostics_(ctx.participant->CreateWriter<transport::Diagnostics>(wire::kDiagnostics,
+                                                                         ctx.qos.diagnostics)),
+      commands_(ctx.participant->CreateReader<transport::ModeCommand>(wire::kModeCommand,
+                                                                      ctx.qos.command)) {}
+
+bool Component::AwaitPeers(std::chrono::seconds timeout) {
+  const std::uint64_t deadline = MonotonicNs() + static_cast<std::uint64_t>(timeout.count()) * 1000000000ULL;
+  while (!ctx_.stop->requested()) {
+    bool all = true;
+    for (const PeerRequirement& p : peers_) all = all && p.met();
+    if (all) {
+      SetMode(wire::Mode::kReady, "all peers matched");
+      return true;
+    }
+    if (MonotonicNs() > deadline) {
+      for (const PeerRequirement& p : peers_) {
+        if (!p.met()) Log(ctx_.name, "not matched after " + std::to_string(timeout.count()) + " s: " + p.what);
+      }
+      return false;
+    }
+    MaybePublish();
+    ctx_.stop->WaitFor(20ms);  // matching is reported by DDS threads; re-check at 50 Hz
+  }
+  return false;
+}
+
+bool Component::AwaitRun() {
+  while (!ctx_.stop->requested()) {
+    while (auto c = commands_.TakeLatest()) {
+      if ((c->target == ctx_.name || c->target == "*") &&
+          c->command == static_cast<std::uint8_t>(wire::Command::kRun)) {
+        SetMode(wire::Mode::kRunning, "run command received");
+        return true;
+      }
+    }
+    MaybePublish();
+    ctx_.stop->WaitFor(20ms);
+  }
+  return false;
+}
+
+void Component::SetMode(wire::Mode mode, const std::string& reason) {
+  mode_ = mode;
+  reason_ = reason;
+  Publish();
+}
+
+void Component::PollCommands() {
+  if (finished_) return;
+  while (auto c = commands_.TakeLatest()) {
+    if ((c->target == ctx_.name || c->target == "*") &&
+        c->command == static_cast<std::uint8_t>(wire::Command::kStop)) {
+      Publish();  // final counts
+      frozen_ = Reported();
+      finished_ = true;
+      SetMode(wire::Mode::kReady, "task finished");
+    }
+  }
+}
+
+void Component::StartCounting() {
+  if (counting_) return;
+  counting_ = true;
+  if (poll_) poll_(&dds_baseline_);
+}
+
+void Component::MaybePublish() {
+  PollCommands();
+  if (MonotonicNs() - last_publish_ns_ >= 500000000ULL) Publish();
+}
+
+ComponentCounters Component::Reported() const {
+  if (finished_) return frozen_;
+  ComponentCounters r = counters_;
+  if (counting_) {
+    r.deadline_missed += dds_counts_.deadline_missed - dds_baseline_.deadline_missed;
+    r.liveliness_lost += dds_counts_.liveliness_lost - dds_baseline_.liveliness_lost;
+    r.samples_rejected += dds_counts_.samples_rejected - dds_baseline_.samples_rejected;
+  }
+  return r;
+}
+
+void Component::Publish() {
+  last_publish_ns_ = MonotonicNs();
+  if (poll_ && !finished_) {
+    dds_counts_ = ComponentCounters{};
+    poll_(&dds_counts_);
+  }
+  transport::Diagnostics d;
+  d.header = wire::MakeHeader(seq_++, last_publish_ns_, ctx_.name);
+  d.component = ctx_.name;
+  d.mode = static_cast<std::uint8_t>(mode_);
+  d.reason = reason_.substr(0, transport::kReasonMaxLength);
+  const ComponentCounters r = Reported();
+  d.deadline_missed = r.deadline_missed;
+  d.liveliness_lost = r.liveliness_lost;
+  d.samples_rejected = r.samples_rejected;
+  d.overruns = r.overruns;
+  const LatencySummary s = latency_.Summary();
+  d.latency_p50_us = s.p50_us;
+  d.latency_p99_us = s.p99_us;
+  d.latency_max_us = s.max_us;
+  diagnostics_.Write(d);
+}
+
+void Component::LogSummary() const {
+  const LatencySummary s = latency_.Summary();
+  const ComponentCounters r = Reported();
+  char line[512];
+  std::snprintf(line, sizeof(line),
+                "stopped in mode %s: cycles=%llu deadline_missed=%llu liveliness_lost=%llu "
+                "rejected=%llu overruns=%llu latency_us p50=%.1f p99=%.1f max=%.1f",
+                wire::ModeName(mode_), static_cast<unsigned long long>(r.cycles),
+                static_cast<unsigned long long>(r.deadline_missed),
+                static_cast<unsigned long long>(r.liveliness_lost),
+                static_cast<unsigned long long>(r.samples_rejected),
+                static_cast<unsigned long long>(r.overruns), s.p50_us, s.p99_us, s.max_us);
+  Log(ctx_.name, line);
+}
+
+}  // namespace imp::runtime

@@ -1,0 +1,79 @@
+#pragma once
+// What every process does besides its cycle: announce readiness once its DDS endpoints have
+// matched their peers, publish Diagnostics twice a second, wait for the run command, and print a
+// summary when it stops.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "imp/transport/transport.h"
+#include "runtime/latency_stats.h"
+#include "runtime/process.h"
+#include "wire/topics.h"
+
+namespace imp::runtime {
+
+/// A named condition on DDS matching that must hold before the component is ready.
+struct PeerRequirement {
+  std::string what;  ///< e.g. "JointCommand reader (joint_io)"
+  std::function<bool()> met;
+};
+
+/// Counters a component reports; the cycle thread updates them, Publish() reads them.
+struct ComponentCounters {
+  std::uint64_t cycles = 0;
+  std::uint64_t deadline_missed = 0;  ///< DDS deadline events plus own per-cycle checks.
+  std::uint64_t liveliness_lost = 0;
+  std::uint64_t samples_rejected = 0;
+  std::uint64_t overruns = 0;
+};
+
+class Component {
+ public:
+  Component(ProcessContext& ctx, std::vector<PeerRequirement> peers);
+
+  /// Waits until every requirement holds (publishing Diagnostics meanwhile). False if stopped
+  /// or timed out (then the unmet requirements are logged).
+  bool AwaitPeers(std::chrono::seconds timeout);
+  /// Waits for ModeCommand kRun addressed to this component or "*". False if stopped.
+  bool AwaitRun();
+  /// Publishes Diagnostics if half a second has passed since the last one, and handles a
+  /// ModeCommand kStop (the task is over: counters freeze, mode becomes ready again).
+  void MaybePublish();
+  /// Starts counting DDS events (call on the first cycle): deadline timers also fire while a
+  /// component waits for its peers or for the run command, which is not a fault.
+  void StartCounting();
+  /// True once a kStop command has frozen the counters.
+  bool finished() const { return finished_; }
+  void Publish();
+  void SetMode(wire::Mode mode, const std::string& reason);
+
+  ComponentCounters& counters() { return counters_; }
+  LatencyStats& latency() { return latency_; }
+  /// Adds DDS status counts gathered by `poll` (called on every Publish()).
+  void SetStatusPoll(std::function<void(ComponentCounters*)> poll) { poll_ = std::move(poll); }
+  /// Logs the final summary line.
+  void LogSummary() const;
+
+ private:
+  ProcessContext& ctx_;
+  std::vector<PeerRequirement> peers_;
+  transport::Writer<transport::Diagnostics> diagnostics_;
+  transport::Reader<transport::ModeCommand> commands_;
+  wire::Mode mode_ = wire::Mode::kStarting;
+  std::string reason_ = "starting";
+  void PollCommands();
+  ComponentCounters Reported() const;
+
+  ComponentCounters counters_;
+  ComponentCounters dds_counts_, dds_baseline_, frozen_;
+  bool counting_ = false, finished_ = false;
+  std::function<void(ComponentCounters*)> poll_;
+  LatencyStats latency_{1 << 20};
+  std::uint64_t seq_ = 0;
+  std::uint64_t last_publish_ns_ = 0;
+};
+
+}  // namespace imp::runtime

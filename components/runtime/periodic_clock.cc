@@ -1,0 +1,53 @@
+#include "runtime/periodic_clock.h"
+
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <cerrno>
+
+namespace imp::runtime {
+namespace {
+
+timespec ToTimespec(std::uint64_t ns) {
+  timespec t;
+  t.tv_sec = static_cast<time_t>(ns / 1000000000ULL);
+  t.tv_nsec = static_cast<long>(ns % 1000000000ULL);
+  return t;
+}
+
+}  // namespace
+
+std::uint64_t MonotonicNs() {
+  timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return static_cast<std::uint64_t>(t.tv_sec) * 1000000000ULL + static_cast<std::uint64_t>(t.tv_nsec);
+}
+
+PeriodicClock::PeriodicClock(std::uint64_t period_ns)
+    : period_ns_(period_ns), next_ns_(MonotonicNs() + period_ns) {}
+
+bool PeriodicClock::WaitNext() {
+  const std::uint64_t now = MonotonicNs();
+  if (now > next_ns_ + period_ns_ / 2) {  // more than half a period late: skip, re-phase
+    ++overruns_;
+    next_ns_ = now + period_ns_;
+    return false;
+  }
+  const timespec wake = ToTimespec(next_ns_);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr) == EINTR) {
+  }
+  next_ns_ += period_ns_;
+  return true;
+}
+
+const char* TryRealtime(int priority) {
+  sched_param p{};
+  p.sched_priority = priority;
+  const bool fifo = sched_setscheduler(0, SCHED_FIFO, &p) == 0;
+  const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
+  if (fifo && locked) return "";
+  if (!fifo && !locked) return "SCHED_FIFO and mlockall not permitted";
+  return fifo ? "mlockall not permitted" : "SCHED_FIFO not permitted";
+}
+
+}  // namespace imp::runtime

@@ -1,0 +1,34 @@
+#pragma once
+// A fixed-rate tick on CLOCK_MONOTONIC with absolute-time sleeps (clock_nanosleep
+// TIMER_ABSTIME), so that periods do not drift, with overrun counting.
+
+#include <cstdint>
+#include <ctime>
+
+namespace imp::runtime {
+
+/// Nanoseconds on CLOCK_MONOTONIC.
+std::uint64_t MonotonicNs();
+
+class PeriodicClock {
+ public:
+  explicit PeriodicClock(std::uint64_t period_ns);
+  /// Sleeps until the next period boundary. If that boundary has already passed (the cycle
+  /// overran) it is skipped, counted, and the clock re-phases to now; returns false then.
+  bool WaitNext();
+  std::uint64_t overruns() const { return overruns_; }
+  std::uint64_t period_ns() const { return period_ns_; }
+  /// Start of the current period [ns, CLOCK_MONOTONIC].
+  std::uint64_t now_tick_ns() const { return next_ns_ - period_ns_; }
+
+ private:
+  std::uint64_t period_ns_;
+  std::uint64_t next_ns_;
+  std::uint64_t overruns_ = 0;
+};
+
+/// Best effort real-time set-up: SCHED_FIFO at `priority` and mlockall. Returns a description of
+/// what could not be done ("" if all was done); never fails the process.
+const char* TryRealtime(int priority);
+
+}  // namespace imp::runtime

@@ -1,0 +1,130 @@
+#include "runtime/process.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "imp/error.h"
+#include "runtime/periodic_clock.h"
+
+namespace imp::runtime {
+namespace {
+
+constexpr const char* kCommonUsage = R"(common options:
+  --config FILE     system configuration (default: deploy/config/paper_experiment.yaml)
+  --qos FILE        QoS file (default: qos.yaml beside the configuration)
+  --vendor NAME     fastdds or cyclone (default: fastdds)
+  --domain N        DDS domain id, 0..230 (default: 0)
+  --clock MODE      lockstep or wall (default: lockstep)
+  --peer ADDRESS    unicast discovery peer on another host (repeatable); implies not loopback-only
+  --profile NAME    plant profile override (ideal, rig or a path)
+  --law LAW         control law override (pd, tanhd, hogan)
+  --help            this text
+)";
+
+std::string DirectoryOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+// Throws imp::Error with a message naming the offending argument.
+ProcessOptions ParseOptions(int argc, char** argv, bool* help) {
+  ProcessOptions o;
+  *help = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      *help = true;
+      return o;
+    }
+    if (i + 1 >= argc) throw Error("option '" + a + "' needs a value (or is unknown)");
+    const std::string v = argv[++i];
+    if (a == "--config") {
+      o.config_path = v;
+    } else if (a == "--qos") {
+      o.qos_path = v;
+    } else if (a == "--vendor") {
+      try {
+        o.vendor = transport::ParseVendor(v);
+      } catch (const transport::TransportError&) {
+        throw Error("--vendor: unknown vendor '" + v + "' (expected fastdds or cyclone)");
+      }
+    } else if (a == "--domain") {
+      char* end = nullptr;
+      const long d = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || d < 0 || d > 230) {
+        throw Error("--domain: expected an integer in 0..230, got '" + v + "'");
+      }
+      o.domain_id = static_cast<int>(d);
+    } else if (a == "--clock") {
+      o.clock = ParseClockMode(v);
+    } else if (a == "--peer") {
+      o.peers.push_back(v);
+      o.loopback_only = false;
+    } else if (a == "--profile") {
+      o.profile = v;
+    } else if (a == "--law") {
+      ParseLaw(v);
+      o.law = v;
+    } else {
+      throw Error("unknown option '" + a + "'");
+    }
+  }
+  if (o.qos_path.empty()) o.qos_path = DirectoryOf(o.config_path) + "/qos.yaml";
+  return o;
+}
+
+}  // namespace
+
+void Log(const std::string& name, const std::string& message) {
+  std::fprintf(stderr, "%s: %s\n", name.c_str(), message.c_str());
+  std::fflush(stderr);
+}
+
+int RunProcess(int argc, char** argv, const std::string& name, const std::string& usage,
+               const std::function<int(ProcessContext&)>& body) {
+  StopSignal stop;  // first: DDS threads inherit the blocked signal mask
+  ProcessContext ctx;
+  ctx.name = name;
+  ctx.stop = &stop;
+  try {
+    bool help = false;
+    ctx.options = ParseOptions(argc, argv, &help);
+    if (help) {
+      std::printf("%s\n%s", usage.c_str(), kCommonUsage);
+      return 0;
+    }
+    ctx.config = LoadSystemConfig(ctx.options.config_path, ctx.options.profile);
+    if (!ctx.options.law.empty()) ctx.config.controller.law = ParseLaw(ctx.options.law);
+    ctx.qos = LoadQosProfile(ctx.options.qos_path, ctx.options.clock, ctx.config.h_s);
+  } catch (const Error& e) {
+    Log(name, e.what());
+    Log(name, "run with --help for usage");
+    return 2;
+  }
+  if (ctx.options.clock == ClockMode::kWall) {
+    // Real time where permitted (root or CAP_SYS_NICE): SCHED_FIFO and locked memory, so that
+    // page faults and ordinary processes do not stretch the control period.
+    const std::string missing = TryRealtime(50);
+    Log(name, missing.empty() ? "real-time: SCHED_FIFO 50, memory locked" : "real-time: " + missing);
+  }
+  try {
+    transport::ParticipantConfig pc;
+    pc.vendor = ctx.options.vendor;
+    pc.domain_id = ctx.options.domain_id;
+    pc.loopback_only = ctx.options.loopback_only;
+    pc.unicast_peers = ctx.options.peers;
+    pc.name = name;
+    ctx.participant = transport::CreateParticipant(pc);
+    const int status = body(ctx);
+    ctx.participant.reset();
+    return status;
+  } catch (const transport::TransportError& e) {
+    Log(name, std::string("DDS error: ") + e.what());
+    return 1;
+  } catch (const Error& e) {
+    Log(name, e.what());
+    return 1;
+  }
+}
+
+}  // namespace imp::runtime

@@ -1,0 +1,50 @@
+#pragma once
+// The common shell of every process: command line, configuration (checked before any DDS
+// entity exists), participant, stop on SIGINT/SIGTERM, exit status.
+//
+// Exit status: 0 after a requested stop or a finished task, 1 on a runtime failure (DDS,
+// device), 2 on bad command line or configuration.
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "experiment/system_config.h"
+#include "imp/transport/transport.h"
+#include "runtime/qos_profile.h"
+#include "runtime/stop_signal.h"
+
+namespace imp::runtime {
+
+/// What every process is started with.
+struct ProcessOptions {
+  std::string config_path = IMP_DEFAULT_CONFIG;
+  std::string qos_path;  ///< Default: qos.yaml beside the configuration.
+  transport::Vendor vendor = transport::Vendor::kFastDds;
+  int domain_id = 0;
+  ClockMode clock = ClockMode::kLockstep;
+  std::string profile;  ///< Plant profile override (plant and main job only).
+  std::string law;      ///< Law override (controller and main job).
+  std::vector<std::string> peers;  ///< Extra unicast discovery peers (other hosts).
+  bool loopback_only = true;
+};
+
+/// Everything a process body needs, built and validated by RunProcess.
+struct ProcessContext {
+  std::string name;
+  ProcessOptions options;
+  SystemConfig config;
+  QosProfile qos;
+  StopSignal* stop = nullptr;
+  std::unique_ptr<transport::Participant> participant;
+};
+
+/// Parses options, loads and checks configuration, creates the participant and runs `body`,
+/// which returns the exit status. `usage` is printed for --help and on usage errors.
+int RunProcess(int argc, char** argv, const std::string& name, const std::string& usage,
+               const std::function<int(ProcessContext&)>& body);
+
+/// "NAME: message" on stderr, flushed.
+void Log(const std::string& name, const std::string& message);
+
+}  // namespace imp::runtime

@@ -1,0 +1,68 @@
+#include "runtime/qos_profile.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "imp/error.h"
+
+namespace imp::runtime {
+namespace {
+
+std::chrono::nanoseconds Nanoseconds(double s) {
+  return std::chrono::nanoseconds(static_cast<long long>(std::llround(s * 1e9)));
+}
+
+// Reads one stream class: {reliable, history, transient_local, deadline_*, lease_*}.
+transport::TopicQos LoadTopicQos(const ConfigNode& n, double h_s) {
+  n.AllowOnly({"reliable", "history", "transient_local", "deadline_periods", "deadline_s",
+               "lease_periods", "lease_s"});
+  transport::TopicQos q;
+  q.reliable = n.GetBool("reliable", false);
+  q.history_depth = n.GetInt("history", 1);
+  if (q.history_depth < 0) n["history"].Fail("must be >= 0 (0: keep all)");
+  q.transient_local = n.GetBool("transient_local", false);
+  auto duration = [&](const char* periods_key, const char* seconds_key) {
+    std::optional<std::chrono::nanoseconds> d;
+    if (n.Has(periods_key) && n.Has(seconds_key)) {
+      n[seconds_key].Fail(std::string("give either ") + periods_key + " or " + seconds_key);
+    }
+    if (n.Has(periods_key)) {
+      const double p = n[periods_key].AsDouble();
+      if (p <= 0) n[periods_key].Fail("must be positive");
+      d = Nanoseconds(p * h_s);
+    } else if (n.Has(seconds_key)) {
+      const double s = n[seconds_key].AsDouble();
+      if (s <= 0) n[seconds_key].Fail("must be positive");
+      d = Nanoseconds(s);
+    }
+    return d;
+  };
+  q.deadline = duration("deadline_periods", "deadline_s");
+  q.liveliness_lease = duration("lease_periods", "lease_s");
+  return q;
+}
+
+}  // namespace
+
+ClockMode ParseClockMode(const std::string& name) {
+  if (name == "wall") return ClockMode::kWall;
+  if (name == "lockstep") return ClockMode::kLockstep;
+  throw Error("unknown clock '" + name + "' (expected wall or lockstep)");
+}
+
+const char* ClockModeName(ClockMode mode) { return mode == ClockMode::kWall ? "wall" : "lockstep"; }
+
+QosProfile LoadQosProfile(const std::string& path, ClockMode mode, double h_s) {
+  const ConfigNode root = ConfigNode::LoadFile(path);
+  root.AllowOnly({"wall", "lockstep"});
+  const ConfigNode m = root[ClockModeName(mode)];
+  m.AllowOnly({"periodic", "state", "diagnostics", "command"});
+  QosProfile p;
+  p.periodic = LoadTopicQos(m["periodic"], h_s);
+  p.state = LoadTopicQos(m["state"], h_s);
+  p.diagnostics = LoadTopicQos(m["diagnostics"], h_s);
+  p.command = LoadTopicQos(m["command"], h_s);
+  return p;
+}
+
+}  // namespace imp::runtime

@@ -1,0 +1,102 @@
+// imp_plant: the simulated hardware — the nonlinear arm (eq. 5) against the wall (6), with the
+// encoder and F/T sensor models of the chosen profile — as a process, so that joint_io and
+// force_sensor run unchanged against it or against real devices.
+//
+// Subscribes  sim/actuator_command (ActuatorCommand, periodic QoS).
+// Publishes   sim/plant_joints (PlantJoints), sim/plant_wrench (PlantWrench) — periodic QoS —
+//             sim/plant_truth (PlantTruth, state QoS), imp/diagnostics.
+// Starts on ModeCommand kRun; step k → k+1 once the torque answering sample k has arrived. In
+// lockstep that is simulated time, for timing.duration_s; in wall mode joint_io's real-time
+// clock paces it (one amplifier update per period), until stopped.
+
+#include "plant/plant.h"
+#include "runtime/component.h"
+#include "runtime/mailbox.h"
+#include "runtime/periodic_clock.h"
+#include "wire/convert.h"
+#include "wire/topics.h"
+
+namespace {
+
+using namespace imp;
+using namespace std::chrono_literals;
+namespace tp = imp::transport;
+
+constexpr const char* kUsage =
+    "imp_plant: simulated 2-DOF direct-drive arm, wall and sensors (profile from plant.profile).";
+
+int Run(runtime::ProcessContext& ctx) {
+  const runtime::QosProfile& qos = ctx.qos;
+  const SystemConfig& config = ctx.config;
+  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
+  runtime::Notifier notifier;
+  runtime::Mailbox<tp::ActuatorCommand> actuators(&notifier);
+  auto actuator_reader = ctx.participant->CreateReader<tp::ActuatorCommand>(
+      wire::kActuatorCommand, qos.periodic, [&](const tp::ActuatorCommand& m) { actuators.Put(m); });
+  auto joints_writer = ctx.participant->CreateWriter<tp::PlantJoints>(wire::kPlantJoints, qos.periodic);
+  auto wrench_writer = ctx.participant->CreateWriter<tp::PlantWrench>(wire::kPlantWrench, qos.periodic);
+  auto truth_writer = ctx.participant->CreateWriter<tp::PlantTruth>(wire::kPlantTruth, qos.state);
+  runtime::Component component(
+      ctx, {{"encoder reader (joint_io)", [&] { return joints_writer.MatchedReaders() >= 1; }},
+            {"F/T reader (force_sensor)", [&] { return wrench_writer.MatchedReaders() >= 1; }},
+            {"actuator writer (joint_io)", [&] { return actuator_reader.MatchedWriters() >= 1; }}});
+  component.SetStatusPoll([&](runtime::ComponentCounters* c) {
+    c->deadline_missed = actuator_reader.RequestedDeadlineMissed();
+  });
+  if (!component.AwaitPeers(30s) || !component.AwaitRun()) return ctx.stop->requested() ? 0 : 1;
+
+  const JointReference start = config.trajectory.Evaluate(0.0);
+  Plant plant(config.plant, start.q_rad + config.initial_offset_rad, start.qd_rad_s);
+  const double h = config.h_s;
+  const auto steps = static_cast<std::uint64_t>(std::llround(config.duration_s / h));
+  Vec2 tau = Vec2::Zero();
+  for (std::uint64_t k = 0; !ctx.stop->requested(); ++k) {
+    if (lockstep && k >= steps) {  // the task is over: idle until stopped
+      component.SetMode(wire::Mode::kReady, "task finished");
+      while (!ctx.stop->WaitFor(500ms)) component.Publish();
+      break;
+    }
+    // Sensors at t_k, in the in-process reproduction's order.
+    const double t = static_cast<double>(k) * h;
+    const std::uint64_t stamp = wire::SimStampNs(k, h);
+    tp::PlantWrench wrench = wire::ToMessage(plant.ReadForceTorque(), t);
+    tp::PlantJoints joints = wire::ToMessage(plant.ReadJoints(), t);
+    tp::PlantTruth truth;
+    truth.t_s = t;
+    truth.q_rad = wire::ToArray(plant.q());
+    truth.qd_rad_s = wire::ToArray(plant.qd());
+    truth.x_m = wire::ToArray(plant.x());
+    truth.f_e_N = wire::ToArray(plant.ContactForceNow());
+    truth.tau_Nm = wire::ToArray(tau);
+    wrench.header = joints.header = truth.header = wire::MakeHeader(k, stamp, ctx.name);
+    truth_writer.Write(truth);
+    wrench_writer.Write(wrench);
+    joints_writer.Write(joints);
+
+    // The torque answering sample k. Lockstep: however long it takes. Wall: joint_io's clock
+    // paces the plant, one period per amplifier update, as the real arm moves on between
+    // encoder samples; the waiting is bounded only so that a stop is noticed.
+    bool got = false;
+    while (!got && !ctx.stop->requested()) {
+      got = notifier.WaitFor(
+          [&] {
+            const auto& a = actuators.LatestLocked();
+            if (!a || a->answered_seq != k) return false;
+            tau = wire::ToVec2(a->tau_Nm);
+            return true;
+          },
+          100ms);
+      component.MaybePublish();
+    }
+    if (!got) break;
+    component.StartCounting();
+    plant.Step(tau, h);
+    ++component.counters().cycles;
+  }
+  component.LogSummary();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return imp::runtime::RunProcess(argc, argv, "plant", kUsage, Run); }

@@ -1,0 +1,93 @@
+#include "run/child_process.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <deque>
+#include <fstream>
+#include <thread>
+
+#include "imp/error.h"
+
+namespace imp::tools {
+
+ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& argv,
+                           const std::string& log_path)
+    : name_(std::move(name)), log_path_(log_path) {
+  const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (log < 0) throw Error(log_path + ": cannot create log: " + std::strerror(errno));
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_ = fork();
+  if (pid_ < 0) {
+    ::close(log);
+    throw Error("cannot fork for " + name_ + ": " + std::strerror(errno));
+  }
+  if (pid_ == 0) {  // child: unblock the signals the parent's StopSignal blocked
+    sigset_t all;
+    sigfillset(&all);
+    pthread_sigmask(SIG_UNBLOCK, &all, nullptr);
+    dup2(log, STDOUT_FILENO);
+    dup2(log, STDERR_FILENO);
+    execv(args[0], args.data());
+    dprintf(log, "cannot execute %s: %s\n", args[0], std::strerror(errno));
+    _exit(127);
+  }
+  ::close(log);
+  running_ = true;
+}
+
+ChildProcess::~ChildProcess() {
+  if (running_) {
+    kill(pid_, SIGKILL);
+    int ws = 0;
+    waitpid(pid_, &ws, 0);
+  }
+}
+
+void ChildProcess::Record(int ws) {
+  running_ = false;
+  status_ = WIFEXITED(ws) ? WEXITSTATUS(ws) : 128 + WTERMSIG(ws);
+}
+
+std::optional<std::string> ChildProcess::Poll() {
+  if (running_) {
+    int ws = 0;
+    if (waitpid(pid_, &ws, WNOHANG) == pid_) Record(ws);
+  }
+  if (running_) return std::nullopt;
+  return status_ >= 128 ? "killed by signal " + std::to_string(status_ - 128)
+                        : "exit status " + std::to_string(status_);
+}
+
+std::optional<int> ChildProcess::Stop(int signal, std::chrono::milliseconds timeout) {
+  if (!running_) return status_;
+  kill(pid_, signal);
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (running_ && std::chrono::steady_clock::now() < until) {
+    Poll();
+    // waitpid has no timeout; poll the child's state at 100 Hz while it shuts down.
+    if (running_) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (running_) return std::nullopt;
+  return status_;
+}
+
+std::string ChildProcess::LogTail(int lines) const {
+  std::ifstream in(log_path_);
+  std::deque<std::string> tail;
+  for (std::string line; std::getline(in, line);) {
+    tail.push_back(line);
+    if (static_cast<int>(tail.size()) > lines) tail.pop_front();
+  }
+  std::string out;
+  for (const std::string& l : tail) out += "    " + l + "\n";
+  return out;
+}
+
+}  // namespace imp::tools

@@ -1,0 +1,42 @@
+#pragma once
+// A child process started with fork/exec, its stdout and stderr going to a log file.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace imp::tools {
+
+class ChildProcess {
+ public:
+  /// Starts `argv[0]` with `argv`; throws imp::Error if it cannot be started.
+  ChildProcess(std::string name, const std::vector<std::string>& argv, const std::string& log_path);
+  ~ChildProcess();  ///< Kills (SIGKILL) and reaps the child if it is still running.
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  /// Non-blocking: the exit description if the child has ended ("exit 0", "signal 9").
+  std::optional<std::string> Poll();
+  /// Sends `signal`; then waits up to `timeout` for the exit. Returns the exit status (128 +
+  /// signal number if killed by one), or nullopt on timeout.
+  std::optional<int> Stop(int signal, std::chrono::milliseconds timeout);
+  int exit_status() const { return status_; }
+  bool running() const { return running_; }
+  const std::string& name() const { return name_; }
+  const std::string& log_path() const { return log_path_; }
+  /// Last `lines` lines of the log, for error reports.
+  std::string LogTail(int lines) const;
+
+ private:
+  void Record(int wait_status);
+
+  std::string name_, log_path_;
+  pid_t pid_ = -1;
+  bool running_ = false;
+  int status_ = -1;
+};
+
+}  // namespace imp::tools

@@ -1,0 +1,318 @@
+// imp_run: the main job of the distributed system. Starts the five processes (plant,
+// force_sensor, joint_io, trajectory_generator, impedance_controller) for the paper's
+// experiment, waits until every one has matched its peers, sends the run command, scores the
+// ControllerState stream, stops them, and prints the same table and JSON as imp_reproduce.
+//
+// Subscribes  imp/controller_state (ControllerState), imp/diagnostics (Diagnostics).
+// Publishes   imp/mode_command (ModeCommand kRun to "*").
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "experiment/run_report.h"
+#include "imp/error.h"
+#include "imp/transport/transport.h"
+#include "joint_io/joint_io.h"
+#include "run/child_process.h"
+#include "runtime/qos_profile.h"
+#include "runtime/stop_signal.h"
+#include "wire/convert.h"
+#include "wire/topics.h"
+
+namespace {
+
+using namespace imp;
+using namespace std::chrono_literals;
+namespace tp = imp::transport;
+
+constexpr const char* kUsage = R"(usage: imp_run [options]
+  --config FILE        system configuration (default: deploy/config/paper_experiment.yaml)
+  --qos FILE           QoS file (default: qos.yaml beside the configuration)
+  --profile NAME       plant profile (ideal, rig or a path; default: the configuration's)
+  --law LAW            pd, tanhd, hogan or all (default: all)
+  --clock MODE         lockstep (default) or wall
+  --vendor NAME        fastdds or cyclone for every process (default: fastdds)
+  --vendors LIST       per process, e.g. plant=cyclone,force_sensor=cyclone
+  --domain N           DDS domain id (default: 0)
+  --logs DIR           one log per process and law (default: a fresh folder under /tmp)
+  --json               also print one JSON object per run
+  --timeout S          give up on a run after S seconds (default: 600)
+  --help               this text
+)";
+
+const char* const kComponents[] = {"plant", "force_sensor", "joint_io", "trajectory_generator",
+                                   "impedance_controller"};
+
+struct Options {
+  std::string config = IMP_DEFAULT_CONFIG, qos, profile, law = "all", clock = "lockstep", logs;
+  std::map<std::string, std::string> vendors;
+  std::string default_vendor = "fastdds";
+  int domain = 0;
+  bool json = false;
+  double timeout_s = 600;
+};
+
+std::string Directory(const std::string& path) {
+  const auto s = path.find_last_of('/');
+  return s == std::string::npos ? "." : path.substr(0, s);
+}
+
+std::string SelfDirectory() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n <= 0) throw Error("cannot locate imp_run's own directory");
+  buf[n] = '\0';
+  return Directory(buf);
+}
+
+Options Parse(int argc, char** argv, bool* help) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      *help = true;
+      return o;
+    }
+    if (a == "--json") {
+      o.json = true;
+      continue;
+    }
+    if (i + 1 >= argc) throw Error("option '" + a + "' needs a value (or is unknown)");
+    const std::string v = argv[++i];
+    if (a == "--config") o.config = v;
+    else if (a == "--qos") o.qos = v;
+    else if (a == "--profile") o.profile = v;
+    else if (a == "--law") o.law = v;
+    else if (a == "--clock") o.clock = v;
+    else if (a == "--logs") o.logs = v;
+    else if (a == "--vendor") o.default_vendor = v;
+    else if (a == "--domain") o.domain = std::stoi(v);
+    else if (a == "--timeout") o.timeout_s = std::stod(v);
+    else if (a == "--vendors") {
+      size_t start = 0;
+      while (start < v.size()) {
+        const size_t comma = v.find(',', start);
+        const std::string item = v.substr(start, comma - start);
+        const size_t eq = item.find('=');
+        if (eq == std::string::npos) throw Error("--vendors: expected NAME=VENDOR, got '" + item + "'");
+        const std::string name = item.substr(0, eq);
+        bool known = false;
+        for (const char* c : kComponents) known = known || name == c;
+        if (!known) throw Error("--vendors: unknown process '" + name + "'");
+        o.vendors[name] = item.substr(eq + 1);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    } else {
+      throw Error("unknown option '" + a + "'");
+    }
+  }
+  if (o.qos.empty()) o.qos = Directory(o.config) + "/qos.yaml";
+  return o;
+}
+
+/// What the scorer receives during one run.
+struct Observations {
+  std::mutex mutex;
+  std::vector<tp::ControllerState> states;
+  std::map<std::string, tp::Diagnostics> diagnostics;
+};
+
+struct RunResult {
+  RunSummary summary;
+  std::uint64_t received = 0, expected = 0;
+  std::map<std::string, tp::Diagnostics> diagnostics;
+};
+
+// Runs one law; throws imp::Error with the reason (and the failing process's log) on failure.
+RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime::StopSignal& stop) {
+  const runtime::ClockMode clock = runtime::ParseClockMode(o.clock);
+  const runtime::QosProfile qos = runtime::LoadQosProfile(o.qos, clock, config.h_s);
+  const auto steps = static_cast<std::uint64_t>(std::llround(config.duration_s / config.h_s));
+
+  tp::ParticipantConfig pc;
+  pc.vendor = tp::ParseVendor(o.default_vendor);
+  pc.domain_id = o.domain;
+  pc.name = "imp_run";
+  auto participant = tp::CreateParticipant(pc);
+  Observations seen;
+  seen.states.reserve(steps);
+  auto states = participant->CreateReader<tp::ControllerState>(
+      wire::kControllerState, qos.state, [&](const tp::ControllerState& s) {
+        std::lock_guard<std::mutex> lock(seen.mutex);
+        if (seen.states.size() < steps) seen.states.push_back(s);
+      });
+  auto diagnostics = participant->CreateReader<tp::Diagnostics>(
+      wire::kDiagnostics, qos.diagnostics, [&](const tp::Diagnostics& d) {
+        std::lock_guard<std::mutex> lock(seen.mutex);
+        seen.diagnostics[d.component] = d;
+      });
+  auto commands = participant->CreateWriter<tp::ModeCommand>(wire::kModeCommand, qos.command);
+
+  const std::string bin = SelfDirectory();
+  std::string logs = o.logs.empty() ? "/tmp" : o.logs;
+  std::vector<std::unique_ptr<tools::ChildProcess>> children;
+  for (const char* name : kComponents) {
+    const auto v = o.vendors.find(name);
+    std::vector<std::string> argv = {
+        bin + "/imp_" + name, "--config", o.config, "--qos", o.qos, "--clock", o.clock,
+        "--vendor", v == o.vendors.end() ? o.default_vendor : v->second, "--domain",
+        std::to_string(o.domain), "--law", LawName(law)};
+    if (!o.profile.empty()) argv.insert(argv.end(), {"--profile", o.profile});
+    children.push_back(std::make_unique<tools::ChildProcess>(
+        name, argv, logs + "/" + LawName(law) + "_" + name + ".log"));
+  }
+  auto check_children = [&] {
+    for (auto& c : children) {
+      if (auto how = c->Poll()) {
+        throw Error(c->name() + " ended early (" + *how + "); last lines of " + c->log_path() +
+                    ":\n" + c->LogTail(8));
+      }
+    }
+  };
+  auto wait_until = [&](const std::function<bool()>& done, double seconds, const char* what) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!done()) {
+      check_children();
+      if (stop.requested()) throw Error("interrupted");
+      if (std::chrono::steady_clock::now() > until) throw Error(std::string("timed out ") + what);
+      stop.WaitFor(20ms);  // children report through DDS and waitpid; re-check at 50 Hz
+    }
+  };
+
+  // Start-up: every process has matched its peers (Diagnostics mode >= ready).
+  wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(seen.mutex);
+        for (const char* name : kComponents) {
+          const auto d = seen.diagnostics.find(name);
+          if (d == seen.diagnostics.end() || d->second.mode < static_cast<std::uint8_t>(wire::Mode::kReady)) {
+            return false;
+          }
+        }
+        return states.MatchedWriters() >= 1;
+      },
+      60, "waiting for every process to match its peers");
+  tp::ModeCommand run;
+  run.header = wire::MakeHeader(0, 0, "imp_run");
+  run.target = "*";
+  run.command = static_cast<std::uint8_t>(wire::Command::kRun);
+  commands.Write(run);
+
+  wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(seen.mutex);
+        return seen.states.size() >= steps;
+      },
+      o.timeout_s, "waiting for the task to finish");
+
+  // End of task: every process freezes its counters and reports them, then all are stopped;
+  // every process must exit 0 on SIGTERM.
+  tp::ModeCommand finish = run;
+  finish.header.seq = 1;
+  finish.command = static_cast<std::uint8_t>(wire::Command::kStop);
+  commands.Write(finish);
+  wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(seen.mutex);
+        for (const char* name : kComponents) {
+          const auto d = seen.diagnostics.find(name);
+          if (d == seen.diagnostics.end() || d->second.reason != "task finished") return false;
+        }
+        return true;
+      },
+      30, "waiting for the final diagnostics");
+  std::string failures;
+  for (auto& c : children) {
+    const auto status = c->Stop(SIGTERM, 10s);
+    if (!status) {
+      c->Stop(SIGKILL, 5s);
+      failures += c->name() + " did not stop within 10 s of SIGTERM\n";
+    } else if (*status != 0) {
+      failures += c->name() + " exited with status " + std::to_string(*status) + ":\n" + c->LogTail(8);
+    }
+  }
+  if (!failures.empty()) throw Error(failures);
+
+  // Score exactly as the in-process reproduction does (joint_io's saturation on τ).
+  RunResult result;
+  std::lock_guard<std::mutex> lock(seen.mutex);
+  std::sort(seen.states.begin(), seen.states.end(),
+            [](const auto& a, const auto& b) { return a.answered_seq < b.answered_seq; });
+  JointIo saturation(config.joint_io);
+  MetricsAccumulator metrics(config.h_s);
+  for (const tp::ControllerState& s : seen.states) {
+    metrics.Add({wire::ToVec2(s.xi_m), wire::ToVec2(s.xi_dot_m_s), wire::ToVec2(s.x_m),
+                 wire::ToVec2(s.f_e_N), saturation.Write(wire::ToVec2(s.tau_Nm))});
+  }
+  result.summary = {law, config.profile.name, metrics.Result()};
+  result.received = seen.states.size();
+  result.expected = steps;
+  result.diagnostics = seen.diagnostics;
+  return result;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  runtime::StopSignal stop;
+  Options o;
+  std::vector<Law> laws;
+  SystemConfig config;
+  try {
+    bool help = false;
+    o = Parse(argc, argv, &help);
+    if (help) {
+      std::printf("%s", kUsage);
+      return 0;
+    }
+    laws = o.law == "all" ? std::vector<Law>{Law::kPd, Law::kTanhD, Law::kHogan}
+                          : std::vector<Law>{ParseLaw(o.law)};
+    config = LoadSystemConfig(o.config, o.profile);
+    runtime::LoadQosProfile(o.qos, runtime::ParseClockMode(o.clock), config.h_s);
+    tp::ParseVendor(o.default_vendor);
+    for (const auto& [name, vendor] : o.vendors) tp::ParseVendor(vendor);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "imp_run: %s\n", e.what());
+    return 2;
+  }
+  std::vector<RunSummary> runs;
+  std::vector<std::string> json;
+  try {
+    for (Law law : laws) {
+      const RunResult r = RunLaw(o, config, law, stop);
+      runs.push_back(r.summary);
+      std::string line = ToJson(r.summary);
+      const auto jio = r.diagnostics.find("joint_io");
+      char extra[512];
+      std::uint64_t misses = 0;
+      for (const auto& [name, d] : r.diagnostics) misses += d.deadline_missed;
+      std::snprintf(extra, sizeof(extra),
+                    ",\"clock\":\"%s\",\"received\":%llu,\"expected\":%llu,\"deadline_missed\":%llu,"
+                    "\"latency_p50_us\":%.3f,\"latency_p99_us\":%.3f,\"latency_max_us\":%.3f}",
+                    o.clock.c_str(), static_cast<unsigned long long>(r.received),
+                    static_cast<unsigned long long>(r.expected), static_cast<unsigned long long>(misses),
+                    jio == r.diagnostics.end() ? 0.0 : jio->second.latency_p50_us,
+                    jio == r.diagnostics.end() ? 0.0 : jio->second.latency_p99_us,
+                    jio == r.diagnostics.end() ? 0.0 : jio->second.latency_max_us);
+      line.pop_back();
+      json.push_back(line + extra);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "imp_run: %s\n", e.what());
+    return 1;
+  }
+  PrintTable(stdout, runs);
+  if (o.json) {
+    for (const std::string& j : json) std::printf("%s\n", j.c_str());
+  }
+  return 0;
+}
