@@ -32,9 +32,12 @@ int Run(runtime::ProcessContext& ctx) {
   runtime::Notifier notifier;
   runtime::Mailbox<tp::ActuatorCommand> actuators(&notifier);
   auto actuator_reader = ctx.participant->CreateReader<tp::ActuatorCommand>(
-      wire::kActuatorCommand, qos.periodic, [&](const tp::ActuatorCommand& m) { actuators.Put(m); });
-  auto joints_writer = ctx.participant->CreateWriter<tp::PlantJoints>(wire::kPlantJoints, qos.periodic);
-  auto wrench_writer = ctx.participant->CreateWriter<tp::PlantWrench>(wire::kPlantWrench, qos.periodic);
+      wire::kActuatorCommand, qos.periodic,
+      [&](const tp::ActuatorCommand& m) { actuators.Put(m); });
+  auto joints_writer =
+      ctx.participant->CreateWriter<tp::PlantJoints>(wire::kPlantJoints, qos.periodic);
+  auto wrench_writer =
+      ctx.participant->CreateWriter<tp::PlantWrench>(wire::kPlantWrench, qos.periodic);
   auto truth_writer = ctx.participant->CreateWriter<tp::PlantTruth>(wire::kPlantTruth, qos.state);
   runtime::Component component(
       ctx, {{"encoder reader (joint_io)", [&] { return joints_writer.MatchedReaders() >= 1; }},
@@ -99,4 +102,6 @@ int Run(runtime::ProcessContext& ctx) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return imp::runtime::RunProcess(argc, argv, "plant", kUsage, Run); }
+int main(int argc, char** argv) {
+  return imp::runtime::RunProcess(argc, argv, "plant", kUsage, Run);
+}

@@ -31,3 +31,16 @@ if(IMP_BUILD_BENCHMARKS)
   add_executable(control_cycle_bench bench/control_cycle_bench.cc)
   target_link_libraries(control_cycle_bench PRIVATE Imp::sim benchmark::benchmark Imp::warnings)
 endif()
+
+# The distributed system, for real: processes on their own DDS domains (label "system").
+if(IMP_BUILD_DDS)
+  add_executable(system_test system_test.cc)
+  target_link_libraries(system_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
+  target_compile_definitions(system_test PRIVATE
+    IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
+    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
+  add_dependencies(system_test imp_run imp_plant imp_force_sensor imp_joint_io
+                   imp_trajectory_generator imp_impedance_controller)
+  gtest_discover_tests(system_test DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+endif()

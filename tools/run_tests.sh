@@ -10,7 +10,7 @@ bash "$root/tools/build.sh" "$root/build"
 ctest --test-dir "$root/build" -j "$(nproc)" --output-on-failure
 
 echo "== unit tests under ASan + UBSan"
-bash "$root/tools/build.sh" "$root/build-asan" -DIMP_SANITIZE=ON -DIMP_BUILD_BENCHMARKS=OFF \
+bash "$root/tools/build.sh" "$root/build-asan" -DIMP_SANITIZE=ON -DIMP_BUILD_BENCHMARKS=OFF -DIMP_BUILD_DDS=OFF \
   -DCMAKE_BUILD_TYPE=Debug
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-asan" -j "$(nproc)" -L unit --output-on-failure

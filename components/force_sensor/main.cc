@@ -69,7 +69,8 @@ int Run(runtime::ProcessContext& ctx) {
     if (!processed.in_range) ++component.counters().samples_rejected;
     tp::Wrench msg = wire::ToMessage(processed);
     const std::uint64_t seq = lockstep ? sample.header.seq : n++;
-    msg.header = wire::MakeHeader(seq, lockstep ? wire::SimStampNs(seq, h) : runtime::MonotonicNs(), ctx.name);
+    msg.header = wire::MakeHeader(seq, lockstep ? wire::SimStampNs(seq, h) : runtime::MonotonicNs(),
+                                  ctx.name);
     writer.Write(msg);
     ++component.counters().cycles;
   }

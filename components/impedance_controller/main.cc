@@ -49,8 +49,10 @@ int Run(runtime::ProcessContext& ctx) {
   auto setpoint_reader = ctx.participant->CreateReader<tp::CartesianSetpoint>(
       wire::kCartesianSetpoint, qos.periodic,
       [&](const tp::CartesianSetpoint& m) { setpoint.Put(m); });
-  auto command_writer = ctx.participant->CreateWriter<tp::JointCommand>(wire::kJointCommand, qos.periodic);
-  auto state_writer = ctx.participant->CreateWriter<tp::ControllerState>(wire::kControllerState, qos.state);
+  auto command_writer =
+      ctx.participant->CreateWriter<tp::JointCommand>(wire::kJointCommand, qos.periodic);
+  auto state_writer =
+      ctx.participant->CreateWriter<tp::ControllerState>(wire::kControllerState, qos.state);
 
   std::vector<runtime::PeerRequirement> peers = {
       {"JointState writer (joint_io)", [&] { return joint_reader.MatchedWriters() >= 1; }},
@@ -64,10 +66,9 @@ int Run(runtime::ProcessContext& ctx) {
   }
   runtime::Component component(ctx, peers);
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
-    c->deadline_missed = joint_reader.RequestedDeadlineMissed() +
-                         wrench_reader.RequestedDeadlineMissed() +
-                         setpoint_reader.RequestedDeadlineMissed() +
-                         command_writer.OfferedDeadlineMissed();
+    c->deadline_missed =
+        joint_reader.RequestedDeadlineMissed() + wrench_reader.RequestedDeadlineMissed() +
+        setpoint_reader.RequestedDeadlineMissed() + command_writer.OfferedDeadlineMissed();
     c->liveliness_lost = joint_reader.LivelinessLost() + wrench_reader.LivelinessLost() +
                          setpoint_reader.LivelinessLost();
   });
@@ -79,8 +80,8 @@ int Run(runtime::ProcessContext& ctx) {
   std::mutex cycle_mutex;  // one cycle at a time; guards controller and component counters
 
   // Read → update → write for one JointState with the newest Wrench and CartesianSetpoint.
-  const auto cycle = [&](const tp::JointState& js, const tp::Wrench& w, const tp::CartesianSetpoint& sp,
-                         std::uint64_t wrench_arrival_ns) {
+  const auto cycle = [&](const tp::JointState& js, const tp::Wrench& w,
+                         const tp::CartesianSetpoint& sp, std::uint64_t wrench_arrival_ns) {
     component.StartCounting();
     const std::uint64_t now = runtime::MonotonicNs();
     if (!lockstep && now - wrench_arrival_ns > 2 * h_ns) {

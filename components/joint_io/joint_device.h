@@ -23,7 +23,8 @@ class JointDevice {
   /// The newest sample, if any has arrived.
   virtual std::optional<DeviceSample> Latest() = 0;
   /// Waits up to `timeout` for a sample newer than the `seen`-th; returns it if one came.
-  virtual std::optional<DeviceSample> WaitNext(std::uint64_t seen, std::chrono::nanoseconds timeout) = 0;
+  virtual std::optional<DeviceSample> WaitNext(std::uint64_t seen,
+                                               std::chrono::nanoseconds timeout) = 0;
   /// Number of samples received so far.
   virtual std::uint64_t received() = 0;
   /// Sends the (already saturated) torque answering sample `seq` to the amplifiers.

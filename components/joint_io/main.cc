@@ -35,12 +35,14 @@ int Run(runtime::ProcessContext& ctx) {
   runtime::Mailbox<tp::JointCommand> command(&notifier);
   auto command_reader = ctx.participant->CreateReader<tp::JointCommand>(
       wire::kJointCommand, qos.periodic, [&](const tp::JointCommand& m) { command.Put(m); });
-  auto state_writer = ctx.participant->CreateWriter<tp::JointState>(wire::kJointState, qos.periodic);
+  auto state_writer =
+      ctx.participant->CreateWriter<tp::JointState>(wire::kJointState, qos.periodic);
   runtime::Component component(
-      ctx, {{"plant I/O (sim/plant_joints, sim/actuator_command)", [&] { return device.Matched(); }},
-            {"JointState readers (controller, trajectory_generator)",
-             [&] { return state_writer.MatchedReaders() >= 2; }},
-            {"JointCommand writer (controller)", [&] { return command_reader.MatchedWriters() >= 1; }}});
+      ctx,
+      {{"plant I/O (sim/plant_joints, sim/actuator_command)", [&] { return device.Matched(); }},
+       {"JointState readers (controller, trajectory_generator)",
+        [&] { return state_writer.MatchedReaders() >= 2; }},
+       {"JointCommand writer (controller)", [&] { return command_reader.MatchedWriters() >= 1; }}});
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
     c->deadline_missed = command_reader.RequestedDeadlineMissed() +
                          state_writer.OfferedDeadlineMissed() + device.DeadlineMissed();
@@ -110,12 +112,14 @@ int Run(runtime::ProcessContext& ctx) {
     if (got) {
       ++commands_seen;
       if (!lockstep) {  // the command echoes our own stamp: latency on our clock only
-        component.latency().Add(static_cast<double>(runtime::MonotonicNs() - cmd.answered_stamp_ns) / 1e3);
+        component.latency().Add(
+            static_cast<double>(runtime::MonotonicNs() - cmd.answered_stamp_ns) / 1e3);
       }
       tau_applied = joint_io.Write(wire::ToVec2(cmd.tau_Nm));
     } else if (commands_seen > 0) {  // the contract starts with the controller's first answer
       if (++component.counters().deadline_missed <= 20) {
-        runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": no JointCommand within 80% of the period; torque held");
+        runtime::Log(ctx.name, "cycle " + std::to_string(seq) +
+                                   ": no JointCommand within 80% of the period; torque held");
       }
     }
     device.Apply(sample->seq, tau_applied);  // the plant steps once per sample answered

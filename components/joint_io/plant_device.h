@@ -16,7 +16,8 @@ class PlantJointDevice : public JointDevice {
   PlantJointDevice(transport::Participant& participant, const runtime::QosProfile& qos,
                    const std::string& source);
   std::optional<DeviceSample> Latest() override;
-  std::optional<DeviceSample> WaitNext(std::uint64_t seen, std::chrono::nanoseconds timeout) override;
+  std::optional<DeviceSample> WaitNext(std::uint64_t seen,
+                                       std::chrono::nanoseconds timeout) override;
   std::uint64_t received() override { return samples_.count(); }
   void Apply(std::uint64_t seq, const Vec2& tau_Nm) override;
 

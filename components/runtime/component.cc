@@ -18,7 +18,8 @@ Component::Component(ProcessContext& ctx, std::vector<PeerRequirement> peers)
                                                                       ctx.qos.command)) {}
 
 bool Component::AwaitPeers(std::chrono::seconds timeout) {
-  const std::uint64_t deadline = MonotonicNs() + static_cast<std::uint64_t>(timeout.count()) * 1000000000ULL;
+  const std::uint64_t deadline =
+      MonotonicNs() + static_cast<std::uint64_t>(timeout.count()) * 1000000000ULL;
   while (!ctx_.stop->requested()) {
     bool all = true;
     for (const PeerRequirement& p : peers_) all = all && p.met();
@@ -28,7 +29,8 @@ bool Component::AwaitPeers(std::chrono::seconds timeout) {
     }
     if (MonotonicNs() > deadline) {
       for (const PeerRequirement& p : peers_) {
-        if (!p.met()) Log(ctx_.name, "not matched after " + std::to_string(timeout.count()) + " s: " + p.what);
+        if (!p.met())
+          Log(ctx_.name, "not matched after " + std::to_string(timeout.count()) + " s: " + p.what);
       }
       return false;
     }

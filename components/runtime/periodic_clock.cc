@@ -20,7 +20,8 @@ timespec ToTimespec(std::uint64_t ns) {
 std::uint64_t MonotonicNs() {
   timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
-  return static_cast<std::uint64_t>(t.tv_sec) * 1000000000ULL + static_cast<std::uint64_t>(t.tv_nsec);
+  return static_cast<std::uint64_t>(t.tv_sec) * 1000000000ULL +
+         static_cast<std::uint64_t>(t.tv_nsec);
 }
 
 PeriodicClock::PeriodicClock(std::uint64_t period_ns)

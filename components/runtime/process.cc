@@ -105,7 +105,8 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
     // Real time where permitted (root or CAP_SYS_NICE): SCHED_FIFO and locked memory, so that
     // page faults and ordinary processes do not stretch the control period.
     const std::string missing = TryRealtime(50);
-    Log(name, missing.empty() ? "real-time: SCHED_FIFO 50, memory locked" : "real-time: " + missing);
+    Log(name,
+        missing.empty() ? "real-time: SCHED_FIFO 50, memory locked" : "real-time: " + missing);
   }
   try {
     transport::ParticipantConfig pc;

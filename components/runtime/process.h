@@ -23,8 +23,8 @@ struct ProcessOptions {
   transport::Vendor vendor = transport::Vendor::kFastDds;
   int domain_id = 0;
   ClockMode clock = ClockMode::kLockstep;
-  std::string profile;  ///< Plant profile override (plant and main job only).
-  std::string law;      ///< Law override (controller and main job).
+  std::string profile;             ///< Plant profile override (plant and main job only).
+  std::string law;                 ///< Law override (controller and main job).
   std::vector<std::string> peers;  ///< Extra unicast discovery peers (other hosts).
   bool loopback_only = true;
 };

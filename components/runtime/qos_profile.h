@@ -15,10 +15,11 @@ const char* ClockModeName(ClockMode mode);
 
 /// QoS per class of stream for one clock mode.
 struct QosProfile {
-  transport::TopicQos periodic;  ///< JointState, JointCommand, Wrench, CartesianSetpoint, plant I/O.
-  transport::TopicQos state;     ///< ControllerState, plant truth.
+  transport::TopicQos
+      periodic;               ///< JointState, JointCommand, Wrench, CartesianSetpoint, plant I/O.
+  transport::TopicQos state;  ///< ControllerState, plant truth.
   transport::TopicQos diagnostics;
-  transport::TopicQos command;   ///< ModeCommand: reliable, transient local.
+  transport::TopicQos command;  ///< ModeCommand: reliable, transient local.
 };
 
 /// Reads the file's `wall:` or `lockstep:` section. Deadlines and leases are given in periods of

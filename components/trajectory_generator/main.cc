@@ -28,10 +28,12 @@ int Run(runtime::ProcessContext& ctx) {
   runtime::Mailbox<tp::JointState> joint(&notifier);
   auto reader = ctx.participant->CreateReader<tp::JointState>(
       wire::kJointState, qos.periodic, [&](const tp::JointState& m) { joint.Put(m); });
-  auto writer = ctx.participant->CreateWriter<tp::CartesianSetpoint>(wire::kCartesianSetpoint, qos.periodic);
+  auto writer =
+      ctx.participant->CreateWriter<tp::CartesianSetpoint>(wire::kCartesianSetpoint, qos.periodic);
   runtime::Component component(
-      ctx, {{"JointState writer (joint_io)", [&] { return reader.MatchedWriters() >= 1; }},
-            {"CartesianSetpoint reader (controller)", [&] { return writer.MatchedReaders() >= 1; }}});
+      ctx,
+      {{"JointState writer (joint_io)", [&] { return reader.MatchedWriters() >= 1; }},
+       {"CartesianSetpoint reader (controller)", [&] { return writer.MatchedReaders() >= 1; }}});
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
     c->deadline_missed = reader.RequestedDeadlineMissed() + writer.OfferedDeadlineMissed();
   });

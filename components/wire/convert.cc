@@ -1,7 +1,8 @@
 #include "wire/convert.h"
-#include "wire/topics.h"
 
 #include <cmath>
+
+#include "wire/topics.h"
 
 namespace imp::wire {
 

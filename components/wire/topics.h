@@ -17,7 +17,13 @@ inline constexpr const char* kActuatorCommand = "sim/actuator_command";
 inline constexpr const char* kPlantTruth = "sim/plant_truth";
 
 /// Process modes as carried in Diagnostics.mode and JointState.mode.
-enum class Mode : unsigned char { kStarting = 0, kReady = 1, kRunning = 2, kSafeStop = 3, kFault = 4 };
+enum class Mode : unsigned char {
+  kStarting = 0,
+  kReady = 1,
+  kRunning = 2,
+  kSafeStop = 3,
+  kFault = 4
+};
 const char* ModeName(Mode mode);
 
 /// ModeCommand.command values.

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <deque>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "imp/error.h"
@@ -63,6 +64,35 @@ std::optional<std::string> ChildProcess::Poll() {
   if (running_) return std::nullopt;
   return status_ >= 128 ? "killed by signal " + std::to_string(status_ - 128)
                         : "exit status " + std::to_string(status_);
+}
+
+ChildProcess::Usage ChildProcess::ResourceUsage() const {
+  Usage u;
+  if (!running_) return u;
+  const std::string proc = "/proc/" + std::to_string(pid_);
+  std::ifstream stat(proc + "/stat");
+  std::string line;
+  std::getline(stat, line);
+  const size_t paren = line.rfind(')');  // fields after the command name
+  if (paren != std::string::npos) {
+    std::istringstream fields(line.substr(paren + 2));
+    std::string f;
+    unsigned long long utime = 0, stime = 0;
+    for (int i = 3; i <= 15 && fields >> f; ++i) {
+      if (i == 14) utime = std::stoull(f);
+      if (i == 15) stime = std::stoull(f);
+    }
+    u.cpu_s = static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+  }
+  std::ifstream status(proc + "/status");
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) u.peak_rss_mib = std::stod(line.substr(6)) / 1024.0;
+  }
+  return u;
+}
+
+void ChildProcess::Signal(int signal) {
+  if (running_) kill(pid_, signal);
 }
 
 std::optional<int> ChildProcess::Stop(int signal, std::chrono::milliseconds timeout) {

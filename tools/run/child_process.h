@@ -23,6 +23,14 @@ class ChildProcess {
   /// Sends `signal`; then waits up to `timeout` for the exit. Returns the exit status (128 +
   /// signal number if killed by one), or nullopt on timeout.
   std::optional<int> Stop(int signal, std::chrono::milliseconds timeout);
+  /// CPU time [s] (user + system) and peak resident memory [MiB] so far, from /proc; zeros if
+  /// the child has ended.
+  struct Usage {
+    double cpu_s = 0, peak_rss_mib = 0;
+  };
+  Usage ResourceUsage() const;
+  /// Sends `signal` without waiting (e.g. SIGSTOP/SIGCONT for fault injection).
+  void Signal(int signal);
   int exit_status() const { return status_; }
   bool running() const { return running_; }
   const std::string& name() const { return name_; }

@@ -45,6 +45,8 @@ constexpr const char* kUsage = R"(usage: imp_run [options]
   --logs DIR           one log per process and law (default: a fresh folder under /tmp)
   --json               also print one JSON object per run
   --timeout S          give up on a run after S seconds (default: 600)
+  --pause NAME@T:D     fault injection: freeze process NAME (SIGSTOP) T s after the run
+                       command, for D s, then continue it (SIGCONT)
   --help               this text
 )";
 
@@ -57,6 +59,8 @@ struct Options {
   std::string default_vendor = "fastdds";
   int domain = 0;
   bool json = false;
+  std::string pause_name;  ///< --pause: process to freeze, when and for how long
+  double pause_at_s = 0, pause_for_s = 0;
   double timeout_s = 600;
 };
 
@@ -87,22 +91,43 @@ Options Parse(int argc, char** argv, bool* help) {
     }
     if (i + 1 >= argc) throw Error("option '" + a + "' needs a value (or is unknown)");
     const std::string v = argv[++i];
-    if (a == "--config") o.config = v;
-    else if (a == "--qos") o.qos = v;
-    else if (a == "--profile") o.profile = v;
-    else if (a == "--law") o.law = v;
-    else if (a == "--clock") o.clock = v;
-    else if (a == "--logs") o.logs = v;
-    else if (a == "--vendor") o.default_vendor = v;
-    else if (a == "--domain") o.domain = std::stoi(v);
-    else if (a == "--timeout") o.timeout_s = std::stod(v);
-    else if (a == "--vendors") {
+    if (a == "--config")
+      o.config = v;
+    else if (a == "--qos")
+      o.qos = v;
+    else if (a == "--profile")
+      o.profile = v;
+    else if (a == "--law")
+      o.law = v;
+    else if (a == "--clock")
+      o.clock = v;
+    else if (a == "--logs")
+      o.logs = v;
+    else if (a == "--vendor")
+      o.default_vendor = v;
+    else if (a == "--domain")
+      o.domain = std::stoi(v);
+    else if (a == "--timeout")
+      o.timeout_s = std::stod(v);
+    else if (a == "--pause") {
+      const size_t at = v.find('@'), colon = v.find(':');
+      if (at == std::string::npos || colon == std::string::npos || colon < at) {
+        throw Error("--pause: expected NAME@T:D, got '" + v + "'");
+      }
+      o.pause_name = v.substr(0, at);
+      o.pause_at_s = std::stod(v.substr(at + 1, colon - at - 1));
+      o.pause_for_s = std::stod(v.substr(colon + 1));
+      bool known = false;
+      for (const char* c : kComponents) known = known || o.pause_name == c;
+      if (!known) throw Error("--pause: unknown process '" + o.pause_name + "'");
+    } else if (a == "--vendors") {
       size_t start = 0;
       while (start < v.size()) {
         const size_t comma = v.find(',', start);
         const std::string item = v.substr(start, comma - start);
         const size_t eq = item.find('=');
-        if (eq == std::string::npos) throw Error("--vendors: expected NAME=VENDOR, got '" + item + "'");
+        if (eq == std::string::npos)
+          throw Error("--vendors: expected NAME=VENDOR, got '" + item + "'");
         const std::string name = item.substr(0, eq);
         bool known = false;
         for (const char* c : kComponents) known = known || name == c;
@@ -130,6 +155,8 @@ struct RunResult {
   RunSummary summary;
   std::uint64_t received = 0, expected = 0;
   std::map<std::string, tp::Diagnostics> diagnostics;
+  double steps_per_s = 0;
+  std::string usage_json;  ///< ,"<process>_cpu_s":…,"<process>_peak_rss_mib":…
 };
 
 // Runs one law; throws imp::Error with the reason (and the failing process's log) on failure.
@@ -162,10 +189,19 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   std::vector<std::unique_ptr<tools::ChildProcess>> children;
   for (const char* name : kComponents) {
     const auto v = o.vendors.find(name);
-    std::vector<std::string> argv = {
-        bin + "/imp_" + name, "--config", o.config, "--qos", o.qos, "--clock", o.clock,
-        "--vendor", v == o.vendors.end() ? o.default_vendor : v->second, "--domain",
-        std::to_string(o.domain), "--law", LawName(law)};
+    std::vector<std::string> argv = {bin + "/imp_" + name,
+                                     "--config",
+                                     o.config,
+                                     "--qos",
+                                     o.qos,
+                                     "--clock",
+                                     o.clock,
+                                     "--vendor",
+                                     v == o.vendors.end() ? o.default_vendor : v->second,
+                                     "--domain",
+                                     std::to_string(o.domain),
+                                     "--law",
+                                     LawName(law)};
     if (!o.profile.empty()) argv.insert(argv.end(), {"--profile", o.profile});
     children.push_back(std::make_unique<tools::ChildProcess>(
         name, argv, logs + "/" + LawName(law) + "_" + name + ".log"));
@@ -194,7 +230,8 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         std::lock_guard<std::mutex> lock(seen.mutex);
         for (const char* name : kComponents) {
           const auto d = seen.diagnostics.find(name);
-          if (d == seen.diagnostics.end() || d->second.mode < static_cast<std::uint8_t>(wire::Mode::kReady)) {
+          if (d == seen.diagnostics.end() ||
+              d->second.mode < static_cast<std::uint8_t>(wire::Mode::kReady)) {
             return false;
           }
         }
@@ -206,13 +243,45 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   run.target = "*";
   run.command = static_cast<std::uint8_t>(wire::Command::kRun);
   commands.Write(run);
+  const auto started = std::chrono::steady_clock::now();
+  int pause_stage = o.pause_name.empty() ? 2 : 0;  // 0: before SIGSTOP, 1: stopped, 2: done
+  auto pause_child = [&](int signal) {
+    for (auto& c : children) {
+      if (c->name() == o.pause_name) c->Signal(signal);
+    }
+  };
 
   wait_until(
       [&] {
+        const double t =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        if (pause_stage == 0 && t >= o.pause_at_s) {
+          pause_child(SIGSTOP);
+          pause_stage = 1;
+        } else if (pause_stage == 1 && t >= o.pause_at_s + o.pause_for_s) {
+          pause_child(SIGCONT);
+          pause_stage = 2;
+        }
         std::lock_guard<std::mutex> lock(seen.mutex);
-        return seen.states.size() >= steps;
+        return pause_stage == 2 && seen.states.size() >= steps;
       },
       o.timeout_s, "waiting for the task to finish");
+
+  const double run_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::string usage_json;
+  for (auto& c : children) {
+    const tools::ChildProcess::Usage u = c->ResourceUsage();
+    char item[256];
+    std::snprintf(item, sizeof(item), ",\"%s_cpu_s\":%.3f,\"%s_peak_rss_mib\":%.1f",
+                  c->name().c_str(), u.cpu_s, c->name().c_str(), u.peak_rss_mib);
+    usage_json += item;
+    std::fprintf(stderr, "imp_run: %-21s cpu %6.2f s, peak RSS %6.1f MiB\n", c->name().c_str(),
+                 u.cpu_s, u.peak_rss_mib);
+  }
+  std::fprintf(stderr, "imp_run: %s %s: %llu steps in %.2f s (%.0f steps/s)\n", LawName(law),
+               o.clock.c_str(), static_cast<unsigned long long>(steps), run_s,
+               static_cast<double>(steps) / run_s);
 
   // End of task: every process freezes its counters and reports them, then all are stopped;
   // every process must exit 0 on SIGTERM.
@@ -237,7 +306,8 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       c->Stop(SIGKILL, 5s);
       failures += c->name() + " did not stop within 10 s of SIGTERM\n";
     } else if (*status != 0) {
-      failures += c->name() + " exited with status " + std::to_string(*status) + ":\n" + c->LogTail(8);
+      failures +=
+          c->name() + " exited with status " + std::to_string(*status) + ":\n" + c->LogTail(8);
     }
   }
   if (!failures.empty()) throw Error(failures);
@@ -257,6 +327,8 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   result.received = seen.states.size();
   result.expected = steps;
   result.diagnostics = seen.diagnostics;
+  result.steps_per_s = static_cast<double>(steps) / run_s;
+  result.usage_json = usage_json;
   return result;
 }
 
@@ -292,19 +364,28 @@ int main(int argc, char** argv) {
       runs.push_back(r.summary);
       std::string line = ToJson(r.summary);
       const auto jio = r.diagnostics.find("joint_io");
-      char extra[512];
+      char extra[1024];
       std::uint64_t misses = 0;
       for (const auto& [name, d] : r.diagnostics) misses += d.deadline_missed;
-      std::snprintf(extra, sizeof(extra),
-                    ",\"clock\":\"%s\",\"received\":%llu,\"expected\":%llu,\"deadline_missed\":%llu,"
-                    "\"latency_p50_us\":%.3f,\"latency_p99_us\":%.3f,\"latency_max_us\":%.3f}",
-                    o.clock.c_str(), static_cast<unsigned long long>(r.received),
-                    static_cast<unsigned long long>(r.expected), static_cast<unsigned long long>(misses),
-                    jio == r.diagnostics.end() ? 0.0 : jio->second.latency_p50_us,
-                    jio == r.diagnostics.end() ? 0.0 : jio->second.latency_p99_us,
-                    jio == r.diagnostics.end() ? 0.0 : jio->second.latency_max_us);
+      std::snprintf(
+          extra, sizeof(extra),
+          ",\"clock\":\"%s\",\"received\":%llu,\"expected\":%llu,\"deadline_missed\":%llu,"
+          "\"latency_p50_us\":%.3f,\"latency_p99_us\":%.3f,\"latency_max_us\":%.3f}",
+          o.clock.c_str(), static_cast<unsigned long long>(r.received),
+          static_cast<unsigned long long>(r.expected), static_cast<unsigned long long>(misses),
+          jio == r.diagnostics.end() ? 0.0 : jio->second.latency_p50_us,
+          jio == r.diagnostics.end() ? 0.0 : jio->second.latency_p99_us,
+          jio == r.diagnostics.end() ? 0.0 : jio->second.latency_max_us);
       line.pop_back();
-      json.push_back(line + extra);
+      std::string per_process;
+      for (const auto& [name, d] : r.diagnostics) {
+        per_process += ",\"" + name + "_deadline_missed\":" + std::to_string(d.deadline_missed);
+      }
+      char rate[64];
+      std::snprintf(rate, sizeof(rate), ",\"steps_per_s\":%.1f", r.steps_per_s);
+      std::string tail = extra;
+      tail.insert(tail.size() - 1, per_process + rate + r.usage_json);
+      json.push_back(line + tail);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imp_run: %s\n", e.what());

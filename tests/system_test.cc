@@ -1,0 +1,165 @@
+// The distributed system for real: imp_run starts the five processes on their own DDS domain,
+// and the scores it computes from the ControllerState stream are compared with the in-process
+// reproduction.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "experiment/experiment.h"
+
+namespace imp {
+namespace {
+
+struct CommandResult {
+  int status = -1;
+  std::string out;  // stdout and stderr
+};
+
+CommandResult Execute(const std::string& command) {
+  CommandResult r;
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf;
+  while (fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
+  const int ws = pclose(p);
+  r.status = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
+  return r;
+}
+
+CommandResult ImpRun(const std::string& args, int domain) {
+  return Execute(std::string(IMP_RUN_EXE) + " --json --logs " + ::testing::TempDir() +
+                 " --domain " + std::to_string(domain) + " " + args);
+}
+
+// JSON lines of one run each; values by key.
+std::vector<std::string> JsonLines(const std::string& out) {
+  std::vector<std::string> lines;
+  size_t start = 0;
+  while (start < out.size()) {
+    const size_t end = out.find('\n', start);
+    const std::string line = out.substr(start, end - start);
+    if (!line.empty() && line.front() == '{') lines.push_back(line);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return lines;
+}
+
+double Number(const std::string& json, const std::string& key, int index = -1) {
+  const std::string pattern = "\"" + key + "\":" + (index < 0 ? "" : "\\[") + "([-+0-9.eE]+)" +
+                              (index == 1 ? ",([-+0-9.eE]+)" : "");
+  std::smatch m;
+  if (!std::regex_search(json, m, std::regex(pattern))) {
+    ADD_FAILURE() << "no " << key << " in " << json;
+    return NAN;
+  }
+  return std::stod(m[index == 1 ? 2 : 1].str());
+}
+
+std::string Text(const std::string& json, const std::string& key) {
+  std::smatch m;
+  return std::regex_search(json, m, std::regex("\"" + key + "\":\"([^\"]*)\"")) ? m[1].str() : "";
+}
+
+void ExpectRelativelyEqual(double a, double b, const char* what) {
+  EXPECT_LE(std::abs(a - b), 1e-9 * std::max(std::abs(a), std::abs(b)))
+      << what << ": " << a << " vs " << b;
+}
+
+// Runs all three laws distributed and checks each against RunExperiment in this process.
+void ExpectSameAsInProcess(const std::string& vendor_args, int domain) {
+  const CommandResult r = ImpRun(vendor_args + " --law all", domain);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::vector<std::string> runs = JsonLines(r.out);
+  ASSERT_EQ(runs.size(), 3u) << r.out;
+  const SystemConfig config = LoadSystemConfig(IMP_DEFAULT_CONFIG);
+  for (const std::string& json : runs) {
+    const Law law = ParseLaw(Text(json, "law"));
+    const RunMetrics m = RunExperiment(config, law);
+    SCOPED_TRACE(LawName(law));
+    EXPECT_EQ(Number(json, "received"), Number(json, "expected"));
+    ExpectRelativelyEqual(Number(json, "xi_L2_m"), m.xi_L2_m, "xi_L2_m");
+    ExpectRelativelyEqual(Number(json, "xi_dot_L2_m_s"), m.xi_dot_L2_m_s, "xi_dot_L2_m_s");
+    ExpectRelativelyEqual(Number(json, "f_max_N"), m.f_max_N, "f_max_N");
+    ExpectRelativelyEqual(Number(json, "tau_peak_Nm", 0), m.tau_peak_Nm(0), "tau_peak_Nm[0]");
+    ExpectRelativelyEqual(Number(json, "tau_peak_Nm", 1), m.tau_peak_Nm(1), "tau_peak_Nm[1]");
+  }
+}
+
+TEST(Lockstep, FastDdsEverywhereEqualsInProcessAndRepeats) {
+  ExpectSameAsInProcess("--vendor fastdds", 140);
+  const CommandResult a = ImpRun("--vendor fastdds --law tanhd", 141);
+  const CommandResult b = ImpRun("--vendor fastdds --law tanhd", 141);
+  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(b.status, 0) << b.out;
+  ASSERT_EQ(JsonLines(a.out).size(), 1u);
+  EXPECT_EQ(JsonLines(a.out), JsonLines(b.out));  // identical to the last digit
+}
+
+TEST(Lockstep, CycloneEverywhereEqualsInProcess) { ExpectSameAsInProcess("--vendor cyclone", 142); }
+
+TEST(Lockstep, MixedVendorsEqualInProcess) {
+  // The sensor side and the plant on Cyclone, the robot side on Fast DDS.
+  ExpectSameAsInProcess("--vendor fastdds --vendors plant=cyclone,force_sensor=cyclone", 143);
+}
+
+TEST(Wall, PaperRateTaskCompletesAndTracksLikeLockstep) {
+  const CommandResult r = ImpRun("--vendor fastdds --law pd --clock wall", 144);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::vector<std::string> runs = JsonLines(r.out);
+  ASSERT_EQ(runs.size(), 1u) << r.out;
+  const double lockstep = RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), Law::kPd).xi_L2_m;
+  const double wall = Number(runs[0], "xi_L2_m");
+  EXPECT_NEAR(wall, lockstep, 0.25 * lockstep);
+  const double cycles = Number(runs[0], "expected");
+  const double misses = Number(runs[0], "deadline_missed");
+  std::printf(
+      "wall mode, 400 Hz: %g deadline misses over %g cycles, latency p50/p99/max %g/%g/%g us\n",
+      misses, cycles, Number(runs[0], "latency_p50_us"), Number(runs[0], "latency_p99_us"),
+      Number(runs[0], "latency_max_us"));
+  // Not zero on this 2-core VM (see docs/qos.md); a regression shows as a large fraction.
+  EXPECT_LT(misses, 0.10 * cycles);
+  EXPECT_GT(Number(runs[0], "latency_p50_us"), 0.0);
+}
+
+TEST(Wall, ASilentWriterIsSeenAsMissedDeadlinesInDiagnostics) {
+  // The force sensor is frozen for 0.2 s (80 periods) mid-run: the controller's Wrench reader
+  // and own age check must count it.
+  const CommandResult r =
+      ImpRun("--vendor fastdds --law pd --clock wall --pause force_sensor@3:0.2", 145);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::vector<std::string> runs = JsonLines(r.out);
+  ASSERT_EQ(runs.size(), 1u) << r.out;
+  EXPECT_GE(Number(runs[0], "impedance_controller_deadline_missed"), 10.0) << runs[0];
+}
+
+TEST(Processes, BadConfigurationExitsWithFileKeyAndReason) {
+  const std::string bad = ::testing::TempDir() + "/bad_system.yaml";
+  const CommandResult copy =
+      Execute("sed 's/    Kv: \\[60, 60\\]/    Kv: [1, 60]/' " IMP_DEFAULT_CONFIG " > " + bad);
+  ASSERT_EQ(copy.status, 0);
+  for (const char* process : {"imp_impedance_controller", "imp_joint_io", "imp_plant"}) {
+    const CommandResult r = Execute(std::string(IMP_BIN_DIR) + "/" + process +
+                                    " --domain 146 --config " + bad + " --qos " IMP_DEFAULT_QOS);
+    EXPECT_EQ(r.status, 2) << process << ": " << r.out;
+    EXPECT_NE(r.out.find(bad + ":"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("controller.gains.Kv"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("eq. 33"), std::string::npos) << r.out;
+  }
+  const CommandResult flag =
+      Execute(std::string(IMP_BIN_DIR) + "/imp_force_sensor --vendor opensplice");
+  EXPECT_EQ(flag.status, 2);
+  EXPECT_NE(flag.out.find("unknown vendor 'opensplice'"), std::string::npos) << flag.out;
+  const CommandResult help = Execute(std::string(IMP_BIN_DIR) + "/imp_joint_io --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--vendor"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace imp

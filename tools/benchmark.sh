@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Figures, not tests: one control cycle (Google Benchmark), lockstep steps per second of the
+# whole system, wall-mode loop latency JointState → JointCommand (p50/p99/max) per vendor, and
+# CPU and peak RSS per process. Run after tools/build.sh.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+bin="$root/build/bin"
+logs="$(mktemp -d)"
+"$bin/control_cycle_bench" --benchmark_min_time=0.2 2>/dev/null | grep -E '^(BM_|Benchmark)'
+for clock in lockstep wall; do
+  for vendor in fastdds cyclone; do
+    echo "== $clock, $vendor"
+    "$bin/imp_run" --law pd --clock "$clock" --vendor "$vendor" --domain 150 --logs "$logs" --json \
+      2>&1 | grep -E 'imp_run: |^\{' | sed -E 's/^\{.*"deadline_missed":([0-9]+),"latency_p50_us":([0-9.]+),"latency_p99_us":([0-9.]+),"latency_max_us":([0-9.]+).*/deadline misses \1, latency p50 \2 us, p99 \3 us, max \4 us/'
+  done
+done
+rm -rf "$logs"
