@@ -5,7 +5,9 @@ add_subdirectory(core)
 add_library(imp_steps
   force_sensor/force_sensor.cc
   impedance_controller/impedance_controller.cc
+  impedance_controller/input_guard.cc
   joint_io/joint_io.cc
+  joint_io/safety_monitor.cc
   trajectory_generator/trajectory_generator.cc
 )
 add_library(Imp::steps ALIAS imp_steps)

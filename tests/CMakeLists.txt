@@ -19,6 +19,8 @@ imp_add_test(plant_test)
 imp_add_test(steps_test)
 imp_add_test(experiment_test)
 imp_add_test(allocation_test)
+imp_add_test(safety_monitor_test)
+imp_add_test(input_guard_test)
 
 # The reproduction command itself: exit codes and output shape.
 add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}
@@ -39,8 +41,25 @@ if(IMP_BUILD_DDS)
   target_compile_definitions(system_test PRIVATE
     IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
     IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
-  add_dependencies(system_test imp_run imp_plant imp_force_sensor imp_joint_io
+  add_dependencies(system_test imp_run imp_rogue imp_plant imp_force_sensor imp_joint_io
                    imp_trajectory_generator imp_impedance_controller)
   gtest_discover_tests(system_test DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+endif()
+
+# Deployments on emulated hosts (network namespaces; needs root, else skipped), label "deploy".
+# deploy_cleanup runs after them even when they fail and removes any emulated host left behind.
+if(IMP_BUILD_DDS)
+  add_executable(deploy_test deploy_test.cc)
+  target_link_libraries(deploy_test PRIVATE GTest::gtest GTest::gtest_main Imp::warnings)
+  target_compile_definitions(deploy_test PRIVATE
+    IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(deploy_test imp_run imp_plant imp_force_sensor imp_joint_io
+                   imp_trajectory_generator imp_impedance_controller)
+  gtest_discover_tests(deploy_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS deploy RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_REQUIRED deploy_hosts)
+  add_test(NAME deploy_cleanup COMMAND sh -c
+    "[ \"$(id -u)\" -ne 0 ] || ${PROJECT_SOURCE_DIR}/deploy/hosts.sh destroy --all")
+  set_tests_properties(deploy_cleanup PROPERTIES LABELS deploy RUN_SERIAL TRUE
+    FIXTURES_CLEANUP deploy_hosts)
 endif()

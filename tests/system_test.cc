@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <regex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "experiment/experiment.h"
@@ -99,7 +100,9 @@ TEST(Lockstep, FastDdsEverywhereEqualsInProcessAndRepeats) {
   ASSERT_EQ(a.status, 0) << a.out;
   ASSERT_EQ(b.status, 0) << b.out;
   ASSERT_EQ(JsonLines(a.out).size(), 1u);
-  EXPECT_EQ(JsonLines(a.out), JsonLines(b.out));  // identical to the last digit
+  // The scores are identical to the last digit (timing figures after "clock" differ).
+  const std::string sa = JsonLines(a.out)[0], sb = JsonLines(b.out)[0];
+  EXPECT_EQ(sa.substr(0, sa.find(",\"clock\"")), sb.substr(0, sb.find(",\"clock\"")));
 }
 
 TEST(Lockstep, CycloneEverywhereEqualsInProcess) { ExpectSameAsInProcess("--vendor cyclone", 142); }
@@ -159,6 +162,114 @@ TEST(Processes, BadConfigurationExitsWithFileKeyAndReason) {
   const CommandResult help = Execute(std::string(IMP_BIN_DIR) + "/imp_joint_io --help");
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("--vendor"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace imp
+
+namespace imp {
+namespace {
+
+// Fault injection in wall mode, judged by the plant's ground truth: joint_io must enter its safe
+// reaction within (missed_limit + 1) = 5 periods of the last command (the 2 h deadline plus two
+// periods, plus the 80 % answer budget), the tool must not drop by 1 cm, and no torque may exceed
+// Table 1.
+void ExpectSafeStop(const std::string& fault, int domain, const std::string& reason) {
+  const CommandResult r = ImpRun("--vendor fastdds --law pd --clock wall " + fault, domain);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::vector<std::string> runs = JsonLines(r.out);
+  ASSERT_EQ(runs.size(), 1u) << r.out;
+  const std::string& j = runs[0];
+  std::printf("%s: safe stop %.1f ms after the fault, drop %.2f mm, |tau| max %.1f / %.1f N·m\n",
+              fault.c_str(), 1e3 * Number(j, "fault_safe_after_s"), 1e3 * Number(j, "fault_drop_m"),
+              Number(j, "fault_tau_max_Nm", 0), Number(j, "fault_tau_max_Nm", 1));
+  EXPECT_EQ(Number(j, "joint_io_mode"), 3.0) << j;  // safe-stop, and still so: no re-arm was sent
+  EXPECT_NE(Text(j, "joint_io_reason").find(reason), std::string::npos) << j;
+  EXPECT_GE(Number(j, "fault_safe_after_s"), 0.0) << j;
+  EXPECT_LE(Number(j, "fault_safe_after_s"), 5 * 0.0025) << j;
+  EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
+  EXPECT_LE(Number(j, "fault_tau_max_Nm", 0), 150.0);
+  EXPECT_LE(Number(j, "fault_tau_max_Nm", 1), 15.0);
+}
+
+TEST(Faults, ControllerKilledInFreeMotion) {
+  ExpectSafeStop("--kill impedance_controller@3", 147, "commands missed their deadline");
+}
+
+TEST(Faults, ControllerKilledInContact) {
+  ExpectSafeStop("--kill impedance_controller@7", 148, "commands missed their deadline");
+}
+
+TEST(Faults, ControllerFrozenFor50msDoesNotResumeWithoutRearm) {
+  ExpectSafeStop("--pause impedance_controller@4:0.05", 149, "missed their deadline");
+}
+
+}  // namespace
+}  // namespace imp
+
+namespace imp {
+namespace {
+
+// A rogue publisher on imp/joint_command (imp_rogue) during a wall-mode run. Spoofed NaN or huge
+// torques make joint_io refuse them and, sustained, hold the arm; stale or repeated sequence
+// numbers are refused and counted while the real controller's answers are used.
+std::string RogueDuringRun(const std::string& kind, int domain, std::string* run_json) {
+  CommandResult run;
+  std::thread system([&] { run = ImpRun("--vendor fastdds --law pd --clock wall", domain); });
+  const CommandResult rogue = Execute(std::string(IMP_BIN_DIR) + "/imp_rogue --domain " +
+                                      std::to_string(domain) + " --kind " + kind + " --count 40");
+  system.join();
+  EXPECT_EQ(run.status, 0) << run.out;
+  EXPECT_EQ(rogue.status, 0) << rogue.out;
+  const std::vector<std::string> runs = JsonLines(run.out);
+  *run_json = runs.empty() ? "" : runs[0];
+  const std::vector<std::string> report = JsonLines(rogue.out);
+  return report.empty() ? "" : report[0];
+}
+
+TEST(Faults, RogueNaNAndHugeTorquesAreRefusedAndTheArmHeld) {
+  for (const char* kind : {"nan", "huge"}) {
+    std::string run;
+    const std::string r = RogueDuringRun(kind, 151, &run);
+    ASSERT_FALSE(r.empty()) << kind;
+    std::printf("rogue %s: %s\n", kind, r.c_str());
+    EXPECT_GE(Number(r, "joint_io_rejected"), 4.0) << r;
+    EXPECT_EQ(Number(r, "joint_io_mode"), 3.0) << r;
+    EXPECT_NE(
+        Text(r, "joint_io_reason").find(kind == std::string("nan") ? "non-finite" : "out of range"),
+        std::string::npos)
+        << r;
+    EXPECT_LE(Number(r, "tau_max_Nm", 0), 150.0);
+    EXPECT_LE(Number(r, "tau_max_Nm", 1), 15.0);
+  }
+}
+
+TEST(Faults, RogueStaleAndRepeatedCommandsAreRefusedWithoutStoppingTheTask) {
+  const double lockstep = RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), Law::kPd).xi_L2_m;
+  for (const char* kind : {"old", "repeat"}) {
+    std::string run;
+    const std::string r = RogueDuringRun(kind, 152, &run);
+    ASSERT_FALSE(r.empty()) << kind;
+    std::printf("rogue %s: %s\n", kind, r.c_str());
+    // Rogue answers that arrive while joint_io waits are refused and counted; those that arrive
+    // after the real answer are never looked at.
+    EXPECT_GE(Number(r, "joint_io_rejected"), 1.0) << r;
+    EXPECT_LE(Number(r, "tau_max_Nm", 0), 150.0);
+    EXPECT_LE(Number(r, "tau_max_Nm", 1), 15.0);
+    // Never used: the rogue's torque (1, 0.1) N·m would drop the arm and no refusal reason may
+    // stop it. The extra participant's load can still cause real deadline misses on this
+    // 2-vCPU machine, and then a safe stop for that reason (docs/qos.md) is the right outcome.
+    const std::string reason = Text(r, "joint_io_reason");
+    EXPECT_EQ(reason.find("stale"), std::string::npos) << r;
+    EXPECT_EQ(reason.find("sequence"), std::string::npos) << r;
+    EXPECT_EQ(reason.find("source"), std::string::npos) << r;
+    if (reason.find("missed their deadline") == std::string::npos) {
+      EXPECT_EQ(Number(r, "joint_io_mode"), 2.0) << r;  // still running on the real answers
+      EXPECT_NEAR(Number(run, "xi_L2_m"), lockstep, 0.25 * lockstep) << run;
+    }
+    std::printf("run: xi_L2_m %g, joint_io deadline misses %g\n", Number(run, "xi_L2_m"),
+                Number(run, "joint_io_deadline_missed"));
+  }
 }
 
 }  // namespace

@@ -4,3 +4,8 @@ if(IMP_BUILD_DDS)
   target_include_directories(imp_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(imp_run PRIVATE Imp::runtime Imp::warnings)
 endif()
+
+if(IMP_BUILD_DDS)
+  add_executable(imp_rogue rogue/rogue_main.cc)
+  target_link_libraries(imp_rogue PRIVATE Imp::runtime Imp::warnings)
+endif()

@@ -5,6 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang-format
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools
+  python3 python3-yaml iproute2
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi

@@ -8,7 +8,7 @@
 namespace imp {
 
 ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s) {
-  n.AllowOnly({"law", "gains", "singularity", "force_in_sensor_frame"});
+  n.AllowOnly({"law", "gains", "singularity", "force_in_sensor_frame", "safety"});
   ControllerConfig c;
   c.h_s = h_s;
   try {
@@ -37,6 +37,7 @@ ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s) {
     if (c.singularity.max_damping_m < 0) s["max_damping_m"].Fail("must be >= 0");
   }
   c.force_in_sensor_frame = n.GetBool("force_in_sensor_frame", c.force_in_sensor_frame);
+  if (n.Has("safety")) c.guard = LoadInputGuardConfig(n["safety"]);
   return c;
 }
 

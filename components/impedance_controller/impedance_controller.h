@@ -12,6 +12,7 @@
 #include "imp/impedance_law.h"
 #include "imp/inverse_dynamics.h"
 #include "imp/trajectory.h"
+#include "impedance_controller/input_guard.h"
 #include "joint_io/joint_io.h"
 
 namespace imp {
@@ -23,6 +24,7 @@ struct ControllerConfig {
   SingularityPolicy singularity;
   /// The Wrench arrives in the sensor frame, rotated by φ = q1 + q2 from the base frame.
   bool force_in_sensor_frame = true;
+  InputGuardConfig guard;  ///< `controller.safety`: input checks and safe-reaction triggers.
 };
 
 /// Reads `controller:` and refuses designs that break Theorem 3.1 (eq. 33).

@@ -12,7 +12,9 @@
 #include <mutex>
 #include <string>
 
+#include "imp/safe_hold.h"
 #include "impedance_controller/impedance_controller.h"
+#include "impedance_controller/input_guard.h"
 #include "runtime/component.h"
 #include "runtime/mailbox.h"
 #include "runtime/periodic_clock.h"
@@ -80,25 +82,80 @@ int Run(runtime::ProcessContext& ctx) {
   std::mutex cycle_mutex;  // one cycle at a time; guards controller and component counters
 
   // Read → update → write for one JointState with the newest Wrench and CartesianSetpoint.
+  InputGuard guard(ctx.config.controller.guard);
+  const Vec2 hold_damping = ctx.config.joint_io.safety.damping_Nms_rad;
+  const auto report = [&](InputEvent e, std::uint64_t seq) {
+    if (guard.rejected() <= 20) {
+      runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": " + InputEventName(e));
+    }
+  };
+
+  // Read → check → update → check → write for one JointState with the newest Wrench and
+  // CartesianSetpoint. Invalid samples are counted and never used (no command: joint_io holds);
+  // `controller.safety.event_limit` events in a row engage the safe hold until re-armed.
   const auto cycle = [&](const tp::JointState& js, const tp::Wrench& w,
-                         const tp::CartesianSetpoint& sp, std::uint64_t wrench_arrival_ns) {
+                         const tp::CartesianSetpoint& sp, std::uint64_t wrench_arrival_ns,
+                         std::uint64_t setpoint_arrival_ns) {
     component.StartCounting();
     const std::uint64_t now = runtime::MonotonicNs();
-    if (!lockstep && now - wrench_arrival_ns > 2 * h_ns) {
-      ++component.counters().deadline_missed;  // stale force: own check beside DDS deadlines
+    const JointSample joint_sample = wire::FromMessage(js);
+    const TaskReference reference = wire::FromMessage(sp);
+    CycleInputs in;
+    in.joint_seq = js.header.seq;
+    in.q_rad = joint_sample.q_rad;
+    in.qd_rad_s = joint_sample.qd_rad_s;
+    in.f_sensor_N = wire::PlanarForce(w);
+    in.force_in_range = w.in_range;
+    in.x_d_m = reference.x_d_m;
+    in.xd_d_m_s = reference.xd_d_m_s;
+    in.xdd_d_m_s2 = reference.xdd_d_m_s2;
+    if (!lockstep) {
+      in.wrench_age_periods =
+          static_cast<double>(now - wrench_arrival_ns) / static_cast<double>(h_ns);
+      in.setpoint_age_periods =
+          static_cast<double>(now - setpoint_arrival_ns) / static_cast<double>(h_ns);
+      if (in.wrench_age_periods > 2.0) ++component.counters().deadline_missed;  // own check
     }
-    const ControllerOutput out =
-        controller.Update({wire::FromMessage(js), wire::PlanarForce(w), wire::FromMessage(sp)});
+    const InputEvent input_event = guard.CheckInputs(in);
+    if (input_event == InputEvent::kInvalidJointState ||
+        input_event == InputEvent::kInvalidWrench || input_event == InputEvent::kInvalidSetpoint) {
+      guard.Record(input_event);
+      ++component.counters().samples_rejected;
+      report(input_event, js.header.seq);
+      return;
+    }
+    const ControllerOutput out = controller.Update({joint_sample, in.f_sensor_N, reference});
+    const InputEvent outcome = input_event != InputEvent::kNone
+                                   ? input_event
+                                   : guard.CheckOutcome(out.f_e_N, out.error.xi, out.near_singular);
+    const bool was_safe = guard.safe_stopped();
+    if (component.TakeRearm() && was_safe) {
+      guard.Rearm();
+      component.SetMode(wire::Mode::kRunning, "re-armed");
+    }
+    if (outcome != InputEvent::kNone) report(outcome, js.header.seq);
+    const bool safe = guard.Record(outcome);
+    if (safe && !was_safe) {
+      const std::string why = std::string("safe stop at t=") + std::to_string(js.t_s) +
+                              " s: " + InputEventName(guard.reason());
+      component.SetMode(wire::Mode::kSafeStop, why);
+      runtime::Log(ctx.name, why);
+    }
+    const Vec2 tau =
+        safe ? SafeHoldTorque(ctx.config.nominal, hold_damping, ctx.config.joint_io.tau_limit_Nm,
+                              joint_sample.q_rad, joint_sample.qd_rad_s)
+             : out.tau_Nm;
     tp::JointCommand cmd;
     cmd.header = wire::MakeHeader(js.header.seq, lockstep ? js.header.stamp_ns : now, ctx.name);
     cmd.answered_seq = js.header.seq;
     cmd.answered_stamp_ns = js.header.stamp_ns;
-    cmd.tau_Nm = wire::ToArray(out.tau_Nm);
+    cmd.tau_Nm = wire::ToArray(tau);
     command_writer.Write(cmd);
     tp::ControllerState state = wire::ToMessage(out, law, js.t_s);
     state.header = cmd.header;
     state.answered_seq = js.header.seq;
-    state.mode = static_cast<std::uint8_t>(wire::Mode::kRunning);
+    state.tau_Nm = cmd.tau_Nm;
+    state.mode = static_cast<std::uint8_t>(safe ? wire::Mode::kSafeStop : wire::Mode::kRunning);
     state_writer.Write(state);
     ++component.counters().cycles;
   };
@@ -113,7 +170,7 @@ int Run(runtime::ProcessContext& ctx) {
       const auto sp = setpoint.Latest();
       if (!w || !sp) return;
       std::lock_guard<std::mutex> lock(cycle_mutex);
-      cycle(js, *w, *sp, wrench.arrival_ns());
+      cycle(js, *w, *sp, wrench.arrival_ns(), setpoint.arrival_ns());
     };
   }
   while (!ctx.stop->requested()) {
@@ -144,7 +201,7 @@ int Run(runtime::ProcessContext& ctx) {
     component.MaybePublish();
     if (!ready) continue;
     cycles_done = joint.count();
-    cycle(js, w, sp, 0);
+    cycle(js, w, sp, 0, 0);
   }
   {
     std::lock_guard<std::mutex> lock(on_joint_mutex);

@@ -7,7 +7,7 @@
 namespace imp {
 
 JointIoConfig LoadJointIoConfig(const ConfigNode& n, double h_s) {
-  n.AllowOnly({"tau_limit_Nm", "velocity_cutoff_hz"});
+  n.AllowOnly({"tau_limit_Nm", "velocity_cutoff_hz", "safety"});
   JointIoConfig c;
   c.h_s = h_s;
   c.tau_limit_Nm = n.GetVec2("tau_limit_Nm", c.tau_limit_Nm);
@@ -15,6 +15,7 @@ JointIoConfig LoadJointIoConfig(const ConfigNode& n, double h_s) {
   if (!(c.tau_limit_Nm.array() > 0).all()) n["tau_limit_Nm"].Fail("limits must be positive");
   if (c.velocity_cutoff_hz < 0)
     n["velocity_cutoff_hz"].Fail("must be >= 0 (0 disables the filter)");
+  if (n.Has("safety")) c.safety = LoadSafetyConfig(n["safety"]);
   return c;
 }
 

@@ -9,6 +9,7 @@
 
 #include "imp/config_node.h"
 #include "imp/types.h"
+#include "joint_io/safety_monitor.h"
 
 namespace imp {
 
@@ -29,6 +30,7 @@ struct JointIoConfig {
   double h_s = 0.0025;              ///< Control period h [s].
   Vec2 tau_limit_Nm{150.0, 15.0};   ///< Actuator limits (Table 1).
   double velocity_cutoff_hz = 0.0;  ///< First-order filter on the differentiated velocity; 0: none.
+  SafetyConfig safety;              ///< `joint_io.safety`: command checks and safe reaction.
 };
 
 /// Reads `joint_io:` (h_s is taken from `timing.h_s` by the caller).

@@ -8,10 +8,12 @@
 // Device      the simulated plant (sim/plant_joints, sim/actuator_command) — see joint_device.h.
 // Lockstep: one cycle per plant sample. Wall: clock_nanosleep ticks at timing.h_s.
 
+#include <cstdio>
 #include <string>
 
 #include "joint_io/joint_io.h"
 #include "joint_io/plant_device.h"
+#include "joint_io/safety_monitor.h"
 #include "runtime/component.h"
 #include "runtime/mailbox.h"
 #include "runtime/periodic_clock.h"
@@ -52,6 +54,8 @@ int Run(runtime::ProcessContext& ctx) {
   if (!lockstep && !component.AwaitRun()) return 0;
 
   JointIo joint_io(ctx.config.joint_io);
+  SafetyMonitor safety(ctx.config.joint_io.safety, ctx.config.nominal,
+                       ctx.config.joint_io.tau_limit_Nm, ctx.config.h_s);
   const double h = ctx.config.h_s;
   const auto period_ns = static_cast<std::uint64_t>(h * 1e9);
   runtime::PeriodicClock clock(period_ns);
@@ -59,6 +63,7 @@ int Run(runtime::ProcessContext& ctx) {
   std::uint64_t n = 0;     // own cycle counter (wall)
   Vec2 tau_applied = Vec2::Zero();
   std::uint64_t commands_seen = 0;
+  std::uint64_t commands_arrived = 0;  // JointCommands received (wall: each one is checked)
   while (!ctx.stop->requested()) {
     // Read: one device sample per cycle.
     std::optional<DeviceSample> sample;
@@ -82,45 +87,94 @@ int Run(runtime::ProcessContext& ctx) {
     tp::JointState msg = wire::ToMessage(js, tau_applied);
     const std::uint64_t stamp = lockstep ? wire::SimStampNs(seq, h) : runtime::MonotonicNs();
     msg.header = wire::MakeHeader(seq, stamp, ctx.name);
-    msg.mode = static_cast<std::uint32_t>(wire::Mode::kRunning);
+    msg.mode = static_cast<std::uint32_t>(safety.safe_stopped() ? wire::Mode::kSafeStop
+                                                                : wire::Mode::kRunning);
     state_writer.Write(msg);
 
     // Update: the command answering this sample (lockstep: however long it takes; wall: until
-    // 80% of the period, else the last torque is held and the miss counted).
+    // 80% of the period, else the last torque is held and the miss counted). In wall mode every
+    // command that arrives meanwhile is checked: one that does not answer this sample (a stale
+    // or repeated sequence number, a rogue writer) is refused and counted, and waiting goes on.
     tp::JointCommand cmd;
-    const auto answered = [&] {
-      const auto& c = command.LatestLocked();
-      if (!c || c->answered_seq != seq) return ctx.stop->requested();
-      cmd = *c;
-      return true;
-    };
     bool got = false;
     if (lockstep) {
+      const auto answered = [&] {
+        const auto& c = command.LatestLocked();
+        if (!c || c->answered_seq != seq) return ctx.stop->requested();
+        cmd = *c;
+        return true;
+      };
       while (!got && !ctx.stop->requested()) {
         got = notifier.WaitFor(answered, 100ms) && !ctx.stop->requested();
         component.MaybePublish();
       }
     } else {
       const std::uint64_t budget = stamp + period_ns * 8 / 10;
-      const std::uint64_t now = runtime::MonotonicNs();
-      got = now < budget && notifier.WaitFor(answered, std::chrono::nanoseconds(budget - now));
-      got = got && !ctx.stop->requested();
+      while (!got && !ctx.stop->requested()) {
+        const std::uint64_t now = runtime::MonotonicNs();
+        if (now >= budget) break;
+        const bool arrived = notifier.WaitFor(
+            [&] {
+              if (ctx.stop->requested() || command.CountLocked() <= commands_arrived) return false;
+              commands_arrived = command.CountLocked();
+              cmd = *command.LatestLocked();
+              return true;
+            },
+            std::chrono::nanoseconds(budget - now));
+        if (!arrived) break;
+        const std::string source = cmd.header.source;
+        const SafetyEvent e = safety.Check(
+            {cmd.answered_seq, cmd.answered_stamp_ns, wire::ToVec2(cmd.tau_Nm), &source}, seq,
+            stamp, runtime::MonotonicNs());
+        if (e == SafetyEvent::kStale || e == SafetyEvent::kWrongSource ||
+            e == SafetyEvent::kSequenceBackwards) {
+          ++component.counters().samples_rejected;  // refused; a valid answer may still come
+          continue;
+        }
+        got = true;  // a valid answer, or one to refuse below (non-finite, out of range)
+      }
     }
     if (ctx.stop->requested()) break;
 
-    // Write: saturated torque to the amplifiers.
+    // Write: a checked, saturated command; or the safe reaction. One missed or refused command
+    // holds the last torque; `safety.missed_limit` in a row engage gravity compensation with
+    // damping until an explicit re-arm.
+    const std::uint64_t now = runtime::MonotonicNs();
+    SafetyEvent event = SafetyEvent::kMissed;
     if (got) {
-      ++commands_seen;
-      if (!lockstep) {  // the command echoes our own stamp: latency on our clock only
-        component.latency().Add(
-            static_cast<double>(runtime::MonotonicNs() - cmd.answered_stamp_ns) / 1e3);
+      const std::string source = cmd.header.source;
+      event =
+          safety.Check({cmd.answered_seq, cmd.answered_stamp_ns, wire::ToVec2(cmd.tau_Nm), &source},
+                       seq, stamp, lockstep ? 0 : now);
+      if (!lockstep)
+        component.latency().Add(static_cast<double>(now - cmd.answered_stamp_ns) / 1e3);
+    }
+    const bool contract = got || commands_seen > 0;  // it starts with the controller's first answer
+    if (got && event == SafetyEvent::kNone) ++commands_seen;
+    if (event == SafetyEvent::kMissed && contract) ++component.counters().deadline_missed;
+    if (event != SafetyEvent::kNone && event != SafetyEvent::kMissed)
+      ++component.counters().samples_rejected;
+    if (contract && event != SafetyEvent::kNone &&
+        component.counters().samples_rejected + component.counters().deadline_missed <= 20) {
+      runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": " + SafetyEventName(event));
+    }
+    const bool was_safe = safety.safe_stopped();
+    if (component.TakeRearm() && was_safe) {
+      safety.Rearm();
+      component.SetMode(wire::Mode::kRunning, "re-armed");
+      runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": re-armed");
+    }
+    if (contract && safety.Record(event, seq)) {
+      if (!was_safe) {
+        char why[160];  // t: the JointState time base, which ControllerState.t_s shares
+        std::snprintf(why, sizeof(why), "safe stop at t=%.4f s (cycle %llu): %s", t,
+                      static_cast<unsigned long long>(seq), SafetyEventName(safety.reason()));
+        component.SetMode(wire::Mode::kSafeStop, why);
+        runtime::Log(ctx.name, why);
       }
+      tau_applied = joint_io.Write(safety.SafeTorque(js.q_rad, js.qd_rad_s));
+    } else if (event == SafetyEvent::kNone) {
       tau_applied = joint_io.Write(wire::ToVec2(cmd.tau_Nm));
-    } else if (commands_seen > 0) {  // the contract starts with the controller's first answer
-      if (++component.counters().deadline_missed <= 20) {
-        runtime::Log(ctx.name, "cycle " + std::to_string(seq) +
-                                   ": no JointCommand within 80% of the period; torque held");
-      }
     }
     device.Apply(sample->seq, tau_applied);  // the plant steps once per sample answered
     ++component.counters().cycles;

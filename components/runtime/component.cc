@@ -45,6 +45,8 @@ bool Component::AwaitRun() {
     while (auto c = commands_.TakeLatest()) {
       if ((c->target == ctx_.name || c->target == "*") &&
           c->command == static_cast<std::uint8_t>(wire::Command::kRun)) {
+        armed_once_ = true;
+        armed_seq_ = c->header.seq;
         SetMode(wire::Mode::kRunning, "run command received");
         return true;
       }
@@ -64,8 +66,13 @@ void Component::SetMode(wire::Mode mode, const std::string& reason) {
 void Component::PollCommands() {
   if (finished_) return;
   while (auto c = commands_.TakeLatest()) {
-    if ((c->target == ctx_.name || c->target == "*") &&
-        c->command == static_cast<std::uint8_t>(wire::Command::kStop)) {
+    const bool mine = c->target == ctx_.name || c->target == "*";
+    if (mine && c->command == static_cast<std::uint8_t>(wire::Command::kRun)) {
+      if (armed_once_ && c->header.seq != armed_seq_) rearm_ = true;
+      armed_once_ = true;
+      armed_seq_ = c->header.seq;
+    }
+    if (mine && c->command == static_cast<std::uint8_t>(wire::Command::kStop)) {
       Publish();  // final counts
       frozen_ = Reported();
       finished_ = true;
@@ -74,10 +81,17 @@ void Component::PollCommands() {
   }
 }
 
+bool Component::TakeRearm() {
+  const bool r = rearm_;
+  rearm_ = false;
+  return r;
+}
+
 void Component::StartCounting() {
   if (counting_) return;
   counting_ = true;
   if (poll_) poll_(&dds_baseline_);
+  dds_counts_ = dds_baseline_;  // so that Reported() never subtracts a newer baseline
 }
 
 void Component::MaybePublish() {

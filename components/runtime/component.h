@@ -45,6 +45,9 @@ class Component {
   /// Starts counting DDS events (call on the first cycle): deadline timers also fire while a
   /// component waits for its peers or for the run command, which is not a fault.
   void StartCounting();
+  /// True once per kRun command received after the one that started the component: an explicit
+  /// re-arm request.
+  bool TakeRearm();
   /// True once a kStop command has frozen the counters.
   bool finished() const { return finished_; }
   void Publish();
@@ -69,7 +72,9 @@ class Component {
 
   ComponentCounters counters_;
   ComponentCounters dds_counts_, dds_baseline_, frozen_;
-  bool counting_ = false, finished_ = false;
+  bool counting_ = false, finished_ = false, rearm_ = false;
+  bool armed_once_ = false;
+  std::uint64_t armed_seq_ = 0;
   std::function<void(ComponentCounters*)> poll_;
   LatencyStats latency_{1 << 20};
   std::uint64_t seq_ = 0;

@@ -16,6 +16,8 @@ constexpr const char* kCommonUsage = R"(common options:
   --domain N        DDS domain id, 0..230 (default: 0)
   --clock MODE      lockstep or wall (default: lockstep)
   --peer ADDRESS    unicast discovery peer on another host (repeatable); implies not loopback-only
+  --interface ADDR  IPv4 address of the one interface all DDS traffic uses (not loopback-only)
+  --multicast       with --interface: multicast discovery too (default: unicast peers only)
   --profile NAME    plant profile override (ideal, rig or a path)
   --law LAW         control law override (pd, tanhd, hogan)
   --help            this text
@@ -35,6 +37,10 @@ ProcessOptions ParseOptions(int argc, char** argv, bool* help) {
     if (a == "--help" || a == "-h") {
       *help = true;
       return o;
+    }
+    if (a == "--multicast") {
+      o.multicast = true;
+      continue;
     }
     if (i + 1 >= argc) throw Error("option '" + a + "' needs a value (or is unknown)");
     const std::string v = argv[++i];
@@ -60,6 +66,9 @@ ProcessOptions ParseOptions(int argc, char** argv, bool* help) {
     } else if (a == "--peer") {
       o.peers.push_back(v);
       o.loopback_only = false;
+    } else if (a == "--interface") {
+      o.interface_address = v;
+      o.loopback_only = false;
     } else if (a == "--profile") {
       o.profile = v;
     } else if (a == "--law") {
@@ -69,6 +78,7 @@ ProcessOptions ParseOptions(int argc, char** argv, bool* help) {
       throw Error("unknown option '" + a + "'");
     }
   }
+  if (o.multicast && o.interface_address.empty()) throw Error("--multicast needs --interface");
   if (o.qos_path.empty()) o.qos_path = DirectoryOf(o.config_path) + "/qos.yaml";
   return o;
 }
@@ -114,6 +124,8 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
     pc.domain_id = ctx.options.domain_id;
     pc.loopback_only = ctx.options.loopback_only;
     pc.unicast_peers = ctx.options.peers;
+    pc.interface_address = ctx.options.interface_address;
+    pc.allow_multicast = ctx.options.multicast;
     pc.name = name;
     ctx.participant = transport::CreateParticipant(pc);
     const int status = body(ctx);

@@ -26,6 +26,8 @@ struct ProcessOptions {
   std::string profile;             ///< Plant profile override (plant and main job only).
   std::string law;                 ///< Law override (controller and main job).
   std::vector<std::string> peers;  ///< Extra unicast discovery peers (other hosts).
+  std::string interface_address;   ///< --interface: the one IPv4 address DDS binds to.
+  bool multicast = false;          ///< --multicast: SPDP multicast too (with --interface).
   bool loopback_only = true;
 };
 

@@ -35,10 +35,24 @@ controller:
     Md: [2, 2]
   singularity: {sigma_threshold_m: 0.01, max_damping_m: 0.05}
   force_in_sensor_frame: true
+  safety:                       # when impedance control must not go on (docs/safety.md)
+    max_contact_force_N: 80.0   # the paper's peaks are below 40 N
+    max_impedance_error_m: 0.5  # Hogan's law reaches 0.27 m under the rig profile
+    max_age_periods: 2.0        # Wrench and setpoint older than 2 h are stale (wall clock)
+    event_limit: 3              # consecutive events before the safe hold
+    stop_near_singular: true
 
 joint_io:
   tau_limit_Nm: [150.0, 15.0]   # Table 1
   velocity_cutoff_hz: 0         # 0: plain backward difference, as in the paper
+  safety:                       # the last line of defence (docs/safety.md)
+    out_of_range_factor: 10.0   # |tau| beyond 10x the limit is a corrupt command, not saturated
+                                # (Hogan asks for 3.5x at impact: that is saturated)
+    max_age_periods: 2.0        # a command answering a JointState older than 2 h is stale
+    controller_source: impedance_controller
+    missed_limit: 4             # consecutive missed/invalid commands before the safe reaction:
+                                # 4 periods = the 2 h deadline plus two periods
+    damping_Nms_rad: [20.0, 2.0]  # safe reaction: tau = g(q) - D qd
 
 force_sensor:
   bias_samples: 200             # 0.5 s in free space at start-up

@@ -35,8 +35,9 @@ ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& arg
     pthread_sigmask(SIG_UNBLOCK, &all, nullptr);
     dup2(log, STDOUT_FILENO);
     dup2(log, STDERR_FILENO);
+    close_range(3, ~0U, 0);  // not the launcher's DDS sockets: the child is its own participant
     execv(args[0], args.data());
-    dprintf(log, "cannot execute %s: %s\n", args[0], std::strerror(errno));
+    dprintf(STDERR_FILENO, "cannot execute %s: %s\n", args[0], std::strerror(errno));
     _exit(127);
   }
   ::close(log);

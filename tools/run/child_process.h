@@ -32,6 +32,7 @@ class ChildProcess {
   /// Sends `signal` without waiting (e.g. SIGSTOP/SIGCONT for fault injection).
   void Signal(int signal);
   int exit_status() const { return status_; }
+  pid_t pid() const { return pid_; }
   bool running() const { return running_; }
   const std::string& name() const { return name_; }
   const std::string& log_path() const { return log_path_; }

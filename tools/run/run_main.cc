@@ -9,7 +9,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -22,6 +24,8 @@
 #include "imp/transport/transport.h"
 #include "joint_io/joint_io.h"
 #include "run/child_process.h"
+#include "run/launch_plan.h"
+#include "run/status_file.h"
 #include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
 #include "wire/convert.h"
@@ -47,6 +51,14 @@ constexpr const char* kUsage = R"(usage: imp_run [options]
   --timeout S          give up on a run after S seconds (default: 600)
   --pause NAME@T:D     fault injection: freeze process NAME (SIGSTOP) T s after the run
                        command, for D s, then continue it (SIGCONT)
+  --kill NAME@T        fault injection: SIGKILL process NAME T s after the run command; the
+                       run then lasts timing.duration_s of wall time and is judged by the
+                       plant's ground truth (fault_* fields in the JSON)
+  --interface ADDR     own DDS participant on this IPv4 interface only (spread systems)
+  --peer ADDR          own unicast discovery peer on another host (repeatable)
+  --multicast          with --interface: multicast discovery too
+  --launch FILE        how to start each process (wrappers, extra options; see launch_plan.h)
+  --status-file PATH   keep the state of the run (phase, each process's mode) in PATH
   --help               this text
 )";
 
@@ -61,7 +73,13 @@ struct Options {
   bool json = false;
   std::string pause_name;  ///< --pause: process to freeze, when and for how long
   double pause_at_s = 0, pause_for_s = 0;
+  std::string kill_name;  ///< --kill
+  double kill_at_s = 0;
   double timeout_s = 600;
+  std::string interface_address, status_file;  ///< --interface, --status-file
+  std::vector<std::string> peers;              ///< --peer
+  bool multicast = false;
+  tools::LaunchPlan plan;  ///< --launch
 };
 
 std::string Directory(const std::string& path) {
@@ -85,6 +103,10 @@ Options Parse(int argc, char** argv, bool* help) {
       *help = true;
       return o;
     }
+    if (a == "--multicast") {
+      o.multicast = true;
+      continue;
+    }
     if (a == "--json") {
       o.json = true;
       continue;
@@ -107,9 +129,30 @@ Options Parse(int argc, char** argv, bool* help) {
       o.default_vendor = v;
     else if (a == "--domain")
       o.domain = std::stoi(v);
-    else if (a == "--timeout")
+    else if (a == "--interface")
+      o.interface_address = v;
+    else if (a == "--peer")
+      o.peers.push_back(v);
+    else if (a == "--status-file")
+      o.status_file = v;
+    else if (a == "--launch") {
+      o.plan = tools::LoadLaunchPlan(v);
+      for (const auto& [name, pattern] : o.plan) {
+        bool known = false;
+        for (const char* c : kComponents) known = known || name == c;
+        if (!known) throw Error(v + ": unknown process '" + name + "'");
+      }
+    } else if (a == "--timeout")
       o.timeout_s = std::stod(v);
-    else if (a == "--pause") {
+    else if (a == "--kill") {
+      const size_t at = v.find('@');
+      if (at == std::string::npos) throw Error("--kill: expected NAME@T, got '" + v + "'");
+      o.kill_name = v.substr(0, at);
+      o.kill_at_s = std::stod(v.substr(at + 1));
+      bool known = false;
+      for (const char* c : kComponents) known = known || o.kill_name == c;
+      if (!known) throw Error("--kill: unknown process '" + o.kill_name + "'");
+    } else if (a == "--pause") {
       const size_t at = v.find('@'), colon = v.find(':');
       if (at == std::string::npos || colon == std::string::npos || colon < at) {
         throw Error("--pause: expected NAME@T:D, got '" + v + "'");
@@ -169,6 +212,13 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   pc.vendor = tp::ParseVendor(o.default_vendor);
   pc.domain_id = o.domain;
   pc.name = "imp_run";
+  if (!o.interface_address.empty()) {
+    pc.loopback_only = false;
+    pc.interface_address = o.interface_address;
+    pc.allow_multicast = o.multicast;
+  }
+  pc.unicast_peers = o.peers;
+  if (!pc.unicast_peers.empty()) pc.loopback_only = false;
   auto participant = tp::CreateParticipant(pc);
   Observations seen;
   seen.states.reserve(steps);
@@ -183,10 +233,19 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         seen.diagnostics[d.component] = d;
       });
   auto commands = participant->CreateWriter<tp::ModeCommand>(wire::kModeCommand, qos.command);
+  std::vector<tp::PlantTruth> truth;  // ground truth, for judging faults
+  truth.reserve(steps * 2);
+  auto truth_reader = participant->CreateReader<tp::PlantTruth>(
+      wire::kPlantTruth, qos.state, [&](const tp::PlantTruth& t) {
+        std::lock_guard<std::mutex> lock(seen.mutex);
+        if (truth.size() < truth.capacity()) truth.push_back(t);
+      });
+  double fault_plant_t = -1;  // plant time of the last command answered before the fault
 
   const std::string bin = SelfDirectory();
   std::string logs = o.logs.empty() ? "/tmp" : o.logs;
   std::vector<std::unique_ptr<tools::ChildProcess>> children;
+  bool killed = false;  // --kill has been carried out
   for (const char* name : kComponents) {
     const auto v = o.vendors.find(name);
     std::vector<std::string> argv = {bin + "/imp_" + name,
@@ -203,20 +262,30 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
                                      "--law",
                                      LawName(law)};
     if (!o.profile.empty()) argv.insert(argv.end(), {"--profile", o.profile});
+    const auto launch = o.plan.find(name);
+    if (launch != o.plan.end()) argv = tools::ExpandLaunch(launch->second, argv);
     children.push_back(std::make_unique<tools::ChildProcess>(
         name, argv, logs + "/" + LawName(law) + "_" + name + ".log"));
   }
   auto check_children = [&] {
     for (auto& c : children) {
+      if (killed && c->name() == o.kill_name) continue;  // ended by the fault injection
       if (auto how = c->Poll()) {
         throw Error(c->name() + " ended early (" + *how + "); last lines of " + c->log_path() +
                     ":\n" + c->LogTail(8));
       }
     }
   };
+  tools::StatusFile status(o.status_file);
+  std::string phase = "starting";
+  auto report = [&](bool force) {
+    std::lock_guard<std::mutex> lock(seen.mutex);
+    status.Update(phase, LawName(law), children, seen.diagnostics, force);
+  };
   auto wait_until = [&](const std::function<bool()>& done, double seconds, const char* what) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (!done()) {
+      report(false);
       check_children();
       if (stop.requested()) throw Error("interrupted");
       if (std::chrono::steady_clock::now() > until) throw Error(std::string("timed out ") + what);
@@ -243,6 +312,8 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   run.target = "*";
   run.command = static_cast<std::uint8_t>(wire::Command::kRun);
   commands.Write(run);
+  phase = "running";
+  report(true);
   const auto started = std::chrono::steady_clock::now();
   int pause_stage = o.pause_name.empty() ? 2 : 0;  // 0: before SIGSTOP, 1: stopped, 2: done
   auto pause_child = [&](int signal) {
@@ -263,9 +334,22 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
           pause_stage = 2;
         }
         std::lock_guard<std::mutex> lock(seen.mutex);
+        // The fault's instant: the time of the last JointState the controller answered.
+        const double last_answer = seen.states.empty() ? 0.0 : seen.states.back().t_s;
+        if (pause_stage == 1 && fault_plant_t < 0) fault_plant_t = last_answer;
+        if (!o.kill_name.empty()) {
+          if (!killed && t >= o.kill_at_s) {
+            for (auto& c : children) {
+              if (c->name() == o.kill_name) c->Signal(SIGKILL);
+            }
+            killed = true;
+            fault_plant_t = last_answer;
+          }
+          return killed && t >= config.duration_s;  // judged on wall time, not on states
+        }
         return pause_stage == 2 && seen.states.size() >= steps;
       },
-      o.timeout_s, "waiting for the task to finish");
+      o.timeout_s + config.duration_s, "waiting for the task to finish");
 
   const double run_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -283,16 +367,49 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
                o.clock.c_str(), static_cast<unsigned long long>(steps), run_s,
                static_cast<double>(steps) / run_s);
 
+  // Judge the fault by ground truth before the stop command changes any mode.
+  std::string fault_json;
+  {
+    std::lock_guard<std::mutex> lock(seen.mutex);
+    if (fault_plant_t >= 0) {
+      double y_fault = NAN, drop = 0, tau_max[2] = {0, 0};
+      for (const tp::PlantTruth& p : truth) {
+        tau_max[0] = std::max(tau_max[0], std::abs(p.tau_Nm[0]));
+        tau_max[1] = std::max(tau_max[1], std::abs(p.tau_Nm[1]));
+        if (p.t_s < fault_plant_t) continue;
+        if (std::isnan(y_fault)) y_fault = p.x_m[1];
+        drop = std::max(drop, y_fault - p.x_m[1]);
+      }
+      const auto j = seen.diagnostics.find("joint_io");
+      const std::string reason = j == seen.diagnostics.end() ? "" : j->second.reason;
+      const int mode = j == seen.diagnostics.end() ? -1 : j->second.mode;
+      double safe_after_s = -1;
+      const std::string tag = "safe stop at t=";
+      if (reason.rfind(tag, 0) == 0)
+        safe_after_s = std::stod(reason.substr(tag.size())) - fault_plant_t;
+      char buf[768];
+      std::snprintf(buf, sizeof(buf),
+                    ",\"fault_at_s\":%.4f,\"fault_drop_m\":%.6f,\"fault_tau_max_Nm\":[%.3f,%.3f],"
+                    "\"fault_safe_after_s\":%.4f,\"joint_io_mode\":%d,\"joint_io_reason\":\"%s\"",
+                    fault_plant_t, drop, tau_max[0], tau_max[1], safe_after_s, mode,
+                    reason.c_str());
+      fault_json = buf;
+    }
+  }
+
   // End of task: every process freezes its counters and reports them, then all are stopped;
   // every process must exit 0 on SIGTERM.
   tp::ModeCommand finish = run;
   finish.header.seq = 1;
   finish.command = static_cast<std::uint8_t>(wire::Command::kStop);
+  phase = "stopping";
+  report(true);
   commands.Write(finish);
   wait_until(
       [&] {
         std::lock_guard<std::mutex> lock(seen.mutex);
         for (const char* name : kComponents) {
+          if (killed && name == o.kill_name) continue;
           const auto d = seen.diagnostics.find(name);
           if (d == seen.diagnostics.end() || d->second.reason != "task finished") return false;
         }
@@ -301,6 +418,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       30, "waiting for the final diagnostics");
   std::string failures;
   for (auto& c : children) {
+    if (killed && c->name() == o.kill_name) continue;
     const auto status = c->Stop(SIGTERM, 10s);
     if (!status) {
       c->Stop(SIGKILL, 5s);
@@ -310,6 +428,8 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
           c->name() + " exited with status " + std::to_string(*status) + ":\n" + c->LogTail(8);
     }
   }
+  phase = failures.empty() ? "done" : "failed";
+  report(true);
   if (!failures.empty()) throw Error(failures);
 
   // Score exactly as the in-process reproduction does (joint_io's saturation on τ).
@@ -328,7 +448,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   result.expected = steps;
   result.diagnostics = seen.diagnostics;
   result.steps_per_s = static_cast<double>(steps) / run_s;
-  result.usage_json = usage_json;
+  result.usage_json = usage_json + fault_json;
   return result;
 }
 

@@ -9,15 +9,17 @@ namespace imp::transport::cyclone_backend {
 std::string MakeDomainXml(const ParticipantConfig& config) {
   std::ostringstream xml;
   xml << "<CycloneDDS><Domain Id=\"any\"><General>";
-  if (config.loopback_only) {
-    xml << "<Interfaces><NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
-        << "<AllowMulticast>false</AllowMulticast>";
+  const std::string bound = config.loopback_only ? "127.0.0.1" : config.interface_address;
+  if (!bound.empty()) {
+    const bool multicast = !config.loopback_only && config.allow_multicast;
+    xml << "<Interfaces><NetworkInterface address=\"" << bound << "\"/></Interfaces>"
+        << "<AllowMulticast>" << (multicast ? "spdp" : "false") << "</AllowMulticast>";
   }
   xml << "</General><Discovery>"
       << "<ParticipantIndex>auto</ParticipantIndex>"
       << "<MaxAutoParticipantIndex>" << config.max_participants_per_host - 1
       << "</MaxAutoParticipantIndex><Peers>";
-  if (config.loopback_only) xml << "<Peer address=\"127.0.0.1\"/>";
+  if (!bound.empty()) xml << "<Peer address=\"" << bound << "\"/>";
   for (const std::string& peer : config.unicast_peers) xml << "<Peer address=\"" << peer << "\"/>";
   xml << "</Peers></Discovery>"
       << "<SharedMemory><Enable>false</Enable></SharedMemory>"

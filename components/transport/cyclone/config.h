@@ -13,7 +13,9 @@
 namespace imp::transport::cyclone_backend {
 
 /// On loopback: interface 127.0.0.1, no multicast, unicast peers at 127.0.0.1 (all participant
-/// indices up to MaxAutoParticipantIndex), automatic participant index, no shared memory.
+/// indices up to MaxAutoParticipantIndex), automatic participant index, no shared memory. With
+/// an interface address: that interface only, AllowMulticast false (or spdp), the address and
+/// unicast_peers as Peers.
 std::string MakeDomainXml(const ParticipantConfig& config);
 
 /// Owning pointer to a dds_qos_t.

@@ -62,19 +62,28 @@ dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config, in
   qos.wire_protocol().participant_id = participant_id;
   qos.transport().use_builtin_transports = false;
 
+  // One address for every socket: loopback, or the chosen interface.
+  const std::string bound = config.loopback_only ? kLoopback : config.interface_address;
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  if (config.loopback_only) udp->interfaceWhiteList.emplace_back(kLoopback);
+  if (!bound.empty()) udp->interfaceWhiteList.emplace_back(bound);
   qos.transport().user_transports.push_back(udp);
 
   auto& builtin = qos.wire_protocol().builtin;
   std::vector<std::string> peers = config.unicast_peers;
-  if (config.loopback_only) {
+  const bool multicast = bound.empty() || (!config.loopback_only && config.allow_multicast);
+  if (!bound.empty()) {
     // Explicit unicast listening locators (port 0: Fast DDS fills in the well-known port of its
     // participant id) suppress the default multicast locators.
-    builtin.metatrafficUnicastLocatorList.push_back(UdpLocator(kLoopback, 0));
-    qos.wire_protocol().default_unicast_locator_list.push_back(UdpLocator(kLoopback, 0));
-    peers.insert(peers.begin(), kLoopback);
-  } else if (!peers.empty()) {
+    builtin.metatrafficUnicastLocatorList.push_back(UdpLocator(bound, 0));
+    qos.wire_protocol().default_unicast_locator_list.push_back(UdpLocator(bound, 0));
+    peers.insert(peers.begin(), bound);
+  }
+  if (multicast && !bound.empty()) {
+    // Listen for, and send, multicast SPDP too (default group of the domain).
+    builtin.metatrafficMulticastLocatorList.push_back(
+        UdpLocator("239.255.0.1", 7400 + 250 * config.domain_id));
+  }
+  if (multicast && !peers.empty()) {
     // Initial peers replace the default multicast peer; keep it next to the unicast ones.
     builtin.initialPeersList.push_back(UdpLocator("239.255.0.1", 7400 + 250 * config.domain_id));
   }

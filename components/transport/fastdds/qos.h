@@ -12,7 +12,8 @@ namespace imp::transport::fastdds_backend {
 
 /// UDPv4 only (no shared memory, no data sharing: cross-vendor traffic needs UDP); on loopback:
 /// 127.0.0.1 whitelist, no multicast, unicast initial peers at the well-known discovery ports of
-/// the first participant indices.
+/// the first participant indices. With an interface address: the same, on that address (plus
+/// multicast SPDP on 239.255.0.1 if allowed), with unicast_peers as further initial peers.
 eprosima::fastdds::dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config,
                                                                 int participant_id);
 

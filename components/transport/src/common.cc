@@ -30,6 +30,17 @@ void ValidateConfig(const ParticipantConfig& config) {
   if (config.max_participants_per_host < 1 || config.max_participants_per_host > 100) {
     throw TransportError("max_participants_per_host must be in 1..100");
   }
+  if (!config.interface_address.empty()) {
+    in_addr addr{};
+    if (inet_pton(AF_INET, config.interface_address.c_str(), &addr) != 1) {
+      throw TransportError("interface address '" + config.interface_address +
+                           "' is not an IPv4 address");
+    }
+    if (config.loopback_only) {
+      throw TransportError("interface address '" + config.interface_address +
+                           "' given but the participant is loopback_only");
+    }
+  }
   for (const std::string& peer : config.unicast_peers) {
     in_addr addr{};
     if (inet_pton(AF_INET, peer.c_str(), &addr) != 1) {

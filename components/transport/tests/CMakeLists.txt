@@ -7,7 +7,8 @@ add_executable(imp_transport_tests
   config_test.cc
   test_support.cc
   deadline_test.cc
-  roundtrip_test.cc)
+  roundtrip_test.cc
+  interface_test.cc)
 target_link_libraries(imp_transport_tests PRIVATE Imp::transport Imp::warnings GTest::gtest_main)
 # Tests talk over UDP on loopback only; distinct domain ids let them run in parallel.
 gtest_discover_tests(imp_transport_tests

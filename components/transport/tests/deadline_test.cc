@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
 #include "test_support.h"
 
 namespace imp::transport::testing {
@@ -41,6 +45,42 @@ TEST_P(DeadlineTest, SilentWriterTriggersRequestedDeadlineMissed) {
       [&](const WriterStatus& s) { return s.offered_deadline_missed > writer_before; }, kWait))
       << "no offered-deadline-missed event";
   EXPECT_EQ(reader.Status().incompatible_qos, 0u);
+}
+
+// The system's numbers: period h = 2.5 ms, deadline 2 h. A writer that stops is noticed by the
+// reader within 2 periods of its last sample (asserted with one period of scheduling slack on
+// top, and the measured delay printed).
+TEST_P(DeadlineTest, StoppedPeriodicWriterIsNoticedWithinTwoPeriods) {
+  const VendorPair pair = GetParam();
+  const int domain = 126 + pair.domain_offset;  // 126..129
+  auto pub = CreateParticipant(Config(pair.writer, domain, "period_pub"));
+  auto sub = CreateParticipant(Config(pair.reader, domain, "period_sub"));
+  constexpr auto kPeriod = std::chrono::microseconds(2500);
+  TopicQos qos;
+  qos.deadline = 2 * kPeriod;
+  Collector<JointState> received;
+  auto reader = sub->CreateReader<JointState>("imp/test/period", qos,
+                                              [&](const JointState& s) { received.Add(s); });
+  auto writer = pub->CreateWriter<JointState>("imp/test/period", qos);
+  ASSERT_TRUE(writer.WaitForMatch(1, kWait));
+  ASSERT_TRUE(reader.WaitForMatch(1, kWait));
+  ASSERT_TRUE(WarmUp(writer, received, MakeJointState(1))) << "no sample arrived";
+  auto next = std::chrono::steady_clock::now();
+  for (int i = 0; i < 40; ++i) {  // 0.1 s at the control rate (pacing, not synchronisation)
+    writer.Write(MakeJointState(100 + i));
+    next += kPeriod;
+    std::this_thread::sleep_until(next);
+  }
+  const std::uint64_t before = reader.RequestedDeadlineMissed();
+  writer.Write(MakeJointState(200));
+  const auto last_write = std::chrono::steady_clock::now();
+  ASSERT_TRUE(reader.WaitFor(
+      [&](const ReaderStatus& s) { return s.requested_deadline_missed > before; }, kWait));
+  const auto delay = std::chrono::steady_clock::now() - last_write;
+  const double periods = std::chrono::duration<double>(delay) / kPeriod;
+  std::printf("%s: deadline event %.2f periods after the last sample\n",
+              PairName(::testing::TestParamInfo<VendorPair>(pair, 0)).c_str(), periods);
+  EXPECT_LE(periods, 3.0);
 }
 
 TEST_P(DeadlineTest, WriterWithoutDeadlineDoesNotMatchReaderWithDeadline) {

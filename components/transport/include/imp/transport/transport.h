@@ -38,9 +38,15 @@ std::string_view ToString(Vendor vendor);
 struct ParticipantConfig {
   Vendor vendor = Vendor::kFastDds;
   int domain_id = 0;  ///< 0..230 (standard RTPS port mapping must fit below 65536)
-  /// Only 127.0.0.1, no multicast, unicast discovery of the local participants. When false the
-  /// vendor's default interfaces and multicast discovery are used in addition to unicast_peers.
+  /// Only 127.0.0.1, no multicast, unicast discovery of the local participants. When false and
+  /// interface_address is empty, the vendor's default interfaces and multicast discovery are
+  /// used in addition to unicast_peers.
   bool loopback_only = true;
+  /// When not loopback_only: the one IPv4 address (of this host's interface) every DDS socket
+  /// binds to and announces; discovery is unicast to this address and unicast_peers, multicast
+  /// only if allow_multicast. Empty: vendor defaults.
+  std::string interface_address;
+  bool allow_multicast = false;  ///< with interface_address: also multicast SPDP (239.255.0.1)
   std::vector<std::string> unicast_peers;  ///< extra IPv4 addresses to send discovery to
   std::string name = "imp";                ///< participant name (informational)
   /// Participant indices probed per peer address for unicast discovery (participants per host).

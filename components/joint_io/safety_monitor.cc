@@ -1,0 +1,93 @@
+#include "joint_io/safety_monitor.h"
+
+#include <cmath>
+
+#include "imp/safe_hold.h"
+
+namespace imp {
+
+const char* SafetyEventName(SafetyEvent e) {
+  switch (e) {
+    case SafetyEvent::kNone:
+      return "none";
+    case SafetyEvent::kNonFinite:
+      return "non-finite torque command";
+    case SafetyEvent::kOutOfRange:
+      return "torque command out of range";
+    case SafetyEvent::kStale:
+      return "stale command";
+    case SafetyEvent::kSequenceBackwards:
+      return "command sequence went backwards";
+    case SafetyEvent::kWrongSource:
+      return "command from an unexpected source";
+    case SafetyEvent::kMissed:
+      return "commands missed their deadline";
+  }
+  return "?";
+}
+
+SafetyConfig LoadSafetyConfig(const ConfigNode& n) {
+  n.AllowOnly({"out_of_range_factor", "max_age_periods", "controller_source", "missed_limit",
+               "damping_Nms_rad"});
+  SafetyConfig c;
+  c.out_of_range_factor = n.GetDouble("out_of_range_factor", c.out_of_range_factor);
+  if (c.out_of_range_factor < 1.0) n["out_of_range_factor"].Fail("must be >= 1");
+  c.max_age_periods = n.GetDouble("max_age_periods", c.max_age_periods);
+  if (c.max_age_periods <= 0) n["max_age_periods"].Fail("must be positive");
+  c.controller_source = n.GetString("controller_source", c.controller_source);
+  c.missed_limit = n.GetInt("missed_limit", c.missed_limit);
+  if (c.missed_limit < 1) n["missed_limit"].Fail("must be >= 1");
+  c.damping_Nms_rad = n.GetVec2("damping_Nms_rad", c.damping_Nms_rad);
+  if ((c.damping_Nms_rad.array() < 0).any()) n["damping_Nms_rad"].Fail("must be >= 0");
+  return c;
+}
+
+SafetyMonitor::SafetyMonitor(const SafetyConfig& config, const TwoLinkParameters& nominal,
+                             const Vec2& tau_limit_Nm, double h_s)
+    : config_(config),
+      nominal_(nominal),
+      tau_limit_Nm_(tau_limit_Nm),
+      max_age_ns_(static_cast<std::uint64_t>(config.max_age_periods * h_s * 1e9)) {}
+
+SafetyEvent SafetyMonitor::Check(const CommandView& c, std::uint64_t seq, std::uint64_t stamp_ns,
+                                 std::uint64_t now_ns) const {
+  if (c.source != nullptr && *c.source != config_.controller_source)
+    return SafetyEvent::kWrongSource;
+  if (!c.tau_Nm.allFinite()) return SafetyEvent::kNonFinite;
+  if ((c.tau_Nm.cwiseAbs().array() > config_.out_of_range_factor * tau_limit_Nm_.array()).any()) {
+    return SafetyEvent::kOutOfRange;
+  }
+  if (used_any_ && c.answered_seq < last_used_seq_) return SafetyEvent::kSequenceBackwards;
+  if (c.answered_seq != seq || c.answered_stamp_ns != stamp_ns ||
+      (now_ns != 0 && now_ns - c.answered_stamp_ns > max_age_ns_)) {
+    return SafetyEvent::kStale;
+  }
+  return SafetyEvent::kNone;
+}
+
+bool SafetyMonitor::Record(SafetyEvent e, std::uint64_t seq) {
+  if (e == SafetyEvent::kNone) {
+    consecutive_ = 0;
+    last_used_seq_ = seq;
+    used_any_ = true;
+    return safe_stopped_;
+  }
+  (e == SafetyEvent::kMissed ? missed_ : rejected_) += 1;
+  if (++consecutive_ >= config_.missed_limit && !safe_stopped_) {
+    safe_stopped_ = true;
+    reason_ = e;
+  }
+  return safe_stopped_;
+}
+
+Vec2 SafetyMonitor::SafeTorque(const Vec2& q_rad, const Vec2& qd_rad_s) const {
+  return SafeHoldTorque(nominal_, config_.damping_Nms_rad, tau_limit_Nm_, q_rad, qd_rad_s);
+}
+
+void SafetyMonitor::Rearm() {
+  safe_stopped_ = false;
+  reason_ = SafetyEvent::kNone;
+  consecutive_ = 0;
+}
+
+}  // namespace imp

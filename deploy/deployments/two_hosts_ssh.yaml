@@ -1,0 +1,21 @@
+# Two real machines reached over ssh (see docs/deploy.md for the set-up). The binaries and the
+# configuration must exist at the same paths on both machines; addresses are the machines' own.
+name: two_hosts_ssh
+domain: 0
+clock: wall
+discovery: unicast
+config: ../config/paper_experiment.yaml
+launcher: robot
+hosts:
+  robot:
+    reach: local
+    address: 192.168.1.10
+  sensor:
+    reach: ssh imp@192.168.1.11
+    address: 192.168.1.11
+components:
+  force_sensor: {host: sensor}
+  joint_io: {host: robot}
+  impedance_controller: {host: robot}
+  trajectory_generator: {host: robot}
+  plant: {host: robot}

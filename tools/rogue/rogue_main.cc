@@ -1,0 +1,122 @@
+// imp_rogue: fault injection — a rogue publisher on imp/joint_command. Once the system is
+// running it answers JointStates with bad commands (NaN, huge torques, old stamps, a repeated
+// sequence number), then reports what joint_io made of them and the largest torque the plant
+// actually received, as one JSON line.
+//
+// Subscribes  imp/joint_state, imp/diagnostics, sim/plant_truth.
+// Publishes   imp/joint_command (periodic QoS of the wall clock).
+
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <string>
+
+#include "imp/error.h"
+#include "imp/transport/transport.h"
+#include "runtime/qos_profile.h"
+#include "runtime/stop_signal.h"
+#include "wire/convert.h"
+#include "wire/topics.h"
+
+namespace {
+
+using namespace imp;
+using namespace std::chrono_literals;
+namespace tp = imp::transport;
+
+constexpr const char* kUsage = R"(usage: imp_rogue --domain N --kind nan|huge|old|repeat [options]
+  --count N        bad commands to send (default 40)
+  --source NAME    header.source to claim (default impedance_controller: a spoofing rogue)
+  --vendor NAME    fastdds or cyclone (default fastdds)
+  --qos FILE       QoS file (default deploy/config/qos.yaml)
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  runtime::StopSignal stop;
+  std::string kind, source = "impedance_controller", vendor = "fastdds";
+  std::string qos_path =
+      std::string(IMP_DEFAULT_CONFIG).substr(0, std::string(IMP_DEFAULT_CONFIG).rfind('/')) +
+      "/qos.yaml";
+  int domain = -1, count = 40;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i], v = argv[i + 1];
+    if (a == "--kind")
+      kind = v;
+    else if (a == "--domain")
+      domain = std::stoi(v);
+    else if (a == "--count")
+      count = std::stoi(v);
+    else if (a == "--source")
+      source = v;
+    else if (a == "--vendor")
+      vendor = v;
+    else if (a == "--qos")
+      qos_path = v;
+  }
+  if (domain < 0 || (kind != "nan" && kind != "huge" && kind != "old" && kind != "repeat")) {
+    std::fprintf(stderr, "%s", kUsage);
+    return 2;
+  }
+  try {
+    const runtime::QosProfile qos =
+        runtime::LoadQosProfile(qos_path, runtime::ClockMode::kWall, 0.0025);
+    tp::ParticipantConfig pc;
+    pc.vendor = tp::ParseVendor(vendor);
+    pc.domain_id = domain;
+    pc.name = "imp_rogue";
+    auto participant = tp::CreateParticipant(pc);
+    std::mutex mutex;
+    tp::Diagnostics joint_io;
+    double tau_max[2] = {0, 0};
+    std::uint64_t sent = 0, seen = 0, first_seq = 0;
+    auto writer = participant->CreateWriter<tp::JointCommand>(wire::kJointCommand, qos.periodic);
+    auto diagnostics = participant->CreateReader<tp::Diagnostics>(
+        wire::kDiagnostics, qos.diagnostics, [&](const tp::Diagnostics& d) {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (d.component == "joint_io") joint_io = d;
+        });
+    auto truth = participant->CreateReader<tp::PlantTruth>(
+        wire::kPlantTruth, qos.state, [&](const tp::PlantTruth& t) {
+          std::lock_guard<std::mutex> lock(mutex);
+          for (int i = 0; i < 2; ++i) tau_max[i] = std::max(tau_max[i], std::abs(t.tau_Nm[i]));
+        });
+    auto states = participant->CreateReader<tp::JointState>(
+        wire::kJointState, qos.periodic, [&](const tp::JointState& js) {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (++seen < 400 || sent >= static_cast<std::uint64_t>(count)) return;  // let it run 1 s
+          if (first_seq == 0) first_seq = js.header.seq;
+          tp::JointCommand c;
+          c.header = wire::MakeHeader(js.header.seq, js.header.stamp_ns, source);
+          c.answered_seq = js.header.seq;
+          c.answered_stamp_ns = js.header.stamp_ns;
+          c.tau_Nm = {1.0, 0.1};
+          if (kind == "nan") c.tau_Nm = {NAN, 0.0};
+          if (kind == "huge") c.tau_Nm = {1e6, -1e6};
+          if (kind == "old") c.answered_stamp_ns = js.header.stamp_ns - 50'000'000;  // 50 ms old
+          if (kind == "repeat") c.answered_seq = first_seq;                          // and again
+          writer.Write(c);
+          ++sent;
+        });
+    while (!stop.requested()) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (sent >= static_cast<std::uint64_t>(count)) break;
+      }
+      stop.WaitFor(50ms);
+    }
+    stop.WaitFor(1s);  // joint_io publishes Diagnostics at 2 Hz and on every mode change
+    std::lock_guard<std::mutex> lock(mutex);
+    std::printf(
+        "{\"kind\":\"%s\",\"sent\":%llu,\"joint_io_rejected\":%llu,\"joint_io_mode\":%d,"
+        "\"joint_io_reason\":\"%s\",\"tau_max_Nm\":[%.3f,%.3f]}\n",
+        kind.c_str(), static_cast<unsigned long long>(sent),
+        static_cast<unsigned long long>(joint_io.samples_rejected), joint_io.mode,
+        joint_io.reason.c_str(), tau_max[0], tau_max[1]);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "imp_rogue: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
