@@ -34,7 +34,7 @@ TEST(InputGuard, RefusesInvalidAndStaleSamples) {
   in.xdd_d_m_s2(0) = NAN;
   EXPECT_EQ(guard.CheckInputs(in), InputEvent::kInvalidSetpoint);
   in = Good(9);
-  in.wrench_age_periods = 2.5;
+  in.wrench_age_periods = 8.5;
   EXPECT_EQ(guard.CheckInputs(in), InputEvent::kStaleInput);
   in = Good(10);
   in.force_in_range = false;

@@ -28,7 +28,7 @@ const char* InputEventName(InputEvent e);
 struct InputGuardConfig {
   double max_contact_force_N = 80.0;
   double max_impedance_error_m = 0.5;
-  double max_age_periods = 2.0;  ///< Wall clock only.
+  double max_age_periods = 8.0;  ///< Wall clock only; ages over 2 h are counted as misses anyway.
   int event_limit = 3;           ///< Consecutive events before the safe reaction.
   bool stop_near_singular = true;
 };

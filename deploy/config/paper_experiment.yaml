@@ -38,7 +38,8 @@ controller:
   safety:                       # when impedance control must not go on (docs/safety.md)
     max_contact_force_N: 80.0   # the paper's peaks are below 40 N
     max_impedance_error_m: 0.5  # Hogan's law reaches 0.27 m under the rig profile
-    max_age_periods: 2.0        # Wrench and setpoint older than 2 h are stale (wall clock)
+    max_age_periods: 8.0        # Wrench or setpoint older than 8 h (20 ms) is stale: safe hold if
+                                # sustained (over 2 h it is already counted as a deadline miss)
     event_limit: 3              # consecutive events before the safe hold
     stop_near_singular: true
 
