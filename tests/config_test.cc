@@ -22,7 +22,10 @@ std::string ShippedConfig() {
 
 // Writes `text` to a temporary file and returns the error LoadSystemConfig gives ("" if none).
 std::string LoadError(const std::string& text, std::string* path_out = nullptr) {
-  const std::string path = ::testing::TempDir() + "/imp_config_test.yaml";
+  // One file per test: ctest runs these tests in parallel.
+  const std::string path = ::testing::TempDir() + "/imp_config_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                           ".yaml";
   std::ofstream(path) << text;
   if (path_out) *path_out = path;
   try {

@@ -419,10 +419,17 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   std::string failures;
   for (auto& c : children) {
     if (killed && c->name() == o.kill_name) continue;
-    const auto status = c->Stop(SIGTERM, 10s);
+    // DDS teardown can wait for a departed peer's lease (about 10 s): allow 30 s, and say so
+    // when it took long.
+    const auto asked = std::chrono::steady_clock::now();
+    const auto status = c->Stop(SIGTERM, 30s);
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+    if (took > 2.0)
+      std::fprintf(stderr, "imp_run: %s took %.1f s to stop\n", c->name().c_str(), took);
     if (!status) {
       c->Stop(SIGKILL, 5s);
-      failures += c->name() + " did not stop within 10 s of SIGTERM\n";
+      failures += c->name() + " did not stop within 30 s of SIGTERM\n";
     } else if (*status != 0) {
       failures +=
           c->name() + " exited with status " + std::to_string(*status) + ":\n" + c->LogTail(8);
