@@ -5,11 +5,18 @@ packages=(
   build-essential cmake ninja-build pkg-config clang-format
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools
-  python3 python3-yaml iproute2
+  python3 python3-yaml python3-matplotlib iproute2
+  libzstd-dev liblz4-dev fastdds-tools tcpdump openssh-server openssh-client ccache
+  clang libclang-rt-14-dev
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
+# The MCAP interoperability test reads recordings with @mcap/core from npm; keep a Node.js that is
+# already present (e.g. a newer one), otherwise take Debian's.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
+fi
 echo "install_deps: ${#packages[@]} packages present"
