@@ -7,7 +7,6 @@ the key path.
 
 import ipaddress
 import os
-import shlex
 import shutil
 import sys
 
@@ -15,12 +14,17 @@ import yaml
 
 COMPONENTS = ("plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller")
 VENDORS = ("fastdds", "cyclone")
-TOP_KEYS = {"name", "description", "domain", "clock", "discovery", "config", "qos", "vendor",
-            "profile", "launcher", "env", "hosts", "components", "link"}
-HOST_KEYS = {"reach", "address", "env", "vendor"}
+TOP_KEYS = {"name", "description", "domain", "clock", "discovery", "discovery_server", "config",
+            "qos", "qos_override", "vendor", "profile", "launcher", "env", "hosts", "components",
+            "link"}
+HOST_KEYS = {"reach", "address", "env", "vendor", "ssh_config"}
+DISCOVERY = ("unicast", "multicast", "server")
+SERVER_PORT = 11811  # `fastdds discovery`'s default UDP port
+QOS_KEYS = {"reliable", "history", "transient_local", "deadline_periods", "deadline_s",
+            "lease_periods", "lease_s"}  # one stream class (runtime/qos_profile.cc)
 COMPONENT_KEYS = {"host", "vendor", "config", "env", "domain"}
 NETNS_NET = ipaddress.ip_network("10.77.0.0/16")  # deploy/hosts.sh's range
-NETNS_PREFIX = "imp-"
+NETNS_PREFIX = os.environ.get("IMP_NETNS_PREFIX", "imp-")  # as deploy/hosts.sh
 
 
 class DeploymentError(Exception):
@@ -97,7 +101,11 @@ def _host(c, name, spec, base):
         c.fail(key, "missing key 'reach'")
     host = {"name": name, "reach": _parse_reach(c, spec["reach"], key + ".reach"),
             "env": c.env(spec.get("env"), key + ".env"), "address": None,
-            "vendor": spec.get("vendor")}
+            "vendor": spec.get("vendor"), "ssh_config": None}
+    if "ssh_config" in spec:
+        if host["reach"]["kind"] != "ssh":
+            c.fail(key + ".ssh_config", "only for 'reach: ssh' hosts")
+        host["ssh_config"] = c.file(spec["ssh_config"], key + ".ssh_config", base)
     if "address" in spec:
         try:
             address = ipaddress.IPv4Address(c.string(spec["address"], key + ".address"))
@@ -138,8 +146,8 @@ def load(path):
     if clock not in ("lockstep", "wall"):
         c.fail("clock", f"'{clock}': expected lockstep or wall")
     discovery = doc.get("discovery", "unicast")
-    if discovery not in ("unicast", "multicast"):
-        c.fail("discovery", f"'{discovery}': expected unicast or multicast")
+    if discovery not in DISCOVERY:
+        c.fail("discovery", f"'{discovery}': expected unicast, multicast or server")
     vendor = doc.get("vendor", "fastdds")
     if vendor not in VENDORS:
         c.fail("vendor", f"'{vendor}': expected fastdds or cyclone")
@@ -189,10 +197,94 @@ def load(path):
     if hosts[launcher]["reach"]["kind"] == "ssh":
         c.fail("launcher", "the launcher host must be local or netns (imp_run runs there)")
     link = _link(c, doc.get("link"), hosts)
+    server = _discovery_server(c, doc, discovery, hosts, components, vendor, launcher)
+    qos_override = _qos_override(c, doc.get("qos_override"), qos)
     return {"file": os.path.abspath(path), "name": name, "link": link, "domain": domain, "clock": clock,
-            "discovery": discovery, "vendor": vendor, "config": config, "qos": qos,
+            "discovery": discovery, "discovery_server": server, "vendor": vendor,
+            "config": config, "qos": qos, "qos_override": qos_override,
             "profile": doc.get("profile"), "launcher": launcher, "hosts": hosts,
             "components": components}
+
+
+def _discovery_server(c, doc, discovery, hosts, components, vendor, launcher):
+    """discovery_server: {host, port} (discovery: server): where `fastdds discovery` runs.
+
+    Only Fast DDS participants can be its clients, and the server itself drops every
+    participant announcement from another vendor or from simple-discovery participants (Fast DDS
+    2.9 PDPServerListener), so a Cyclone participant can never be discovered in this mode."""
+    spec = doc.get("discovery_server")
+    if discovery != "server":
+        if spec is not None:
+            c.fail("discovery_server", "only with 'discovery: server'")
+        return None
+    spec = c.mapping(spec if spec is not None else {}, "discovery_server", {"host", "port"})
+    host = spec.get("host", launcher)
+    if host not in hosts:
+        c.fail("discovery_server.host", f"host '{host}' is used but not defined under 'hosts'")
+    if hosts[host]["reach"]["kind"] == "ssh":
+        c.fail("discovery_server.host", "the discovery server runs on a local or netns host")
+    port = spec.get("port", SERVER_PORT)
+    if not isinstance(port, int) or not 1024 <= port <= 65535:
+        c.fail("discovery_server.port", f"expected an integer in 1024..65535, got {port!r}")
+    users = [("vendor", vendor)] + [(f"components.{n}.vendor", s["vendor"])
+                                     for n, s in components.items()]
+    for key, v in users:
+        if v != "fastdds":
+            c.fail(key, f"'{v}' cannot take part in 'discovery: server': the Fast DDS discovery "
+                   "server ignores participants of other vendors and of simple discovery, and "
+                   "only Fast DDS has a client; use 'unicast' for mixed vendors")
+    return {"host": host, "address": hosts[host]["address"] or "127.0.0.1", "port": port}
+
+
+def _qos_override(c, spec, qos_path):
+    """qos_override: {wall|lockstep: {STREAM: {KEY: VALUE}}} merged over the QoS file."""
+    if spec is None:
+        return None
+    with open(qos_path, encoding="utf-8") as f:
+        base = yaml.safe_load(f) or {}
+    c.mapping(spec, "qos_override", set(base))
+    for clock, streams in spec.items():
+        c.mapping(streams, f"qos_override.{clock}", set(base[clock]))
+        for stream, values in streams.items():
+            key = f"qos_override.{clock}.{stream}"
+            c.mapping(values, key, QOS_KEYS)
+            for k, v in values.items():
+                if k in ("reliable", "transient_local"):
+                    ok, want = isinstance(v, bool), "true or false"
+                elif k == "history":
+                    ok, want = isinstance(v, int) and not isinstance(v, bool) and v >= 0, "an integer >= 0"
+                else:
+                    ok, want = isinstance(v, (int, float)) and not isinstance(v, bool) and v > 0, \
+                        "a number > 0"
+                if not ok:
+                    c.fail(f"{key}.{k}", f"{v!r}: expected {want}")
+    return spec
+
+
+def resolved_qos(d):
+    """The QoS file's contents with the deployment's qos_override merged in (a dict)."""
+    with open(d["qos"], encoding="utf-8") as f:
+        qos = yaml.safe_load(f)
+    for clock, streams in (d["qos_override"] or {}).items():
+        for stream, values in streams.items():
+            target = qos[clock][stream]
+            for k, v in values.items():
+                for twin in ({"deadline_periods", "deadline_s"}, {"lease_periods", "lease_s"}):
+                    if k in twin:  # periods and seconds exclude each other
+                        for other in twin - {k}:
+                            target.pop(other, None)
+                target[k] = v
+    return qos
+
+
+def server_argv(d):
+    """Command line of the discovery server on its host (server id 0), or None."""
+    s = d["discovery_server"]
+    if s is None:
+        return None
+    return wrapper(d["hosts"][s["host"]]) + [
+        shutil.which("fastdds") or "/usr/bin/fastdds", "discovery", "-i", "0", "-l",
+        s["address"], "-p", str(s["port"])]
 
 
 def _link(c, spec, hosts):
@@ -219,7 +311,7 @@ def relay_argv(d, script):
     link = d["link"]
     if link is None:
         return None
-    return [shutil.which("ip") or "/usr/sbin/ip", "netns", "exec", "imp-sw", sys.executable,
+    return [shutil.which("ip") or "/usr/sbin/ip", "netns", "exec", NETNS_PREFIX + "sw", sys.executable,
             script, "--delay-ms", str(link["delay_ms"]), "--jitter-ms", str(link["jitter_ms"]),
             "--loss", str(link["loss"])]
 
@@ -227,6 +319,10 @@ def relay_argv(d, script):
 def _dds_options(d, host):
     """--interface/--peer/--multicast of a participant on `host` (none on a lone local host)."""
     me = d["hosts"][host]
+    server = d["discovery_server"]
+    if server is not None:
+        opts = ["--interface", me["address"]] if me["address"] else []
+        return opts + ["--discovery-server", f"{server['address']}:{server['port']}"]
     if me["address"] is None:
         return []
     opts = ["--interface", me["address"]]
@@ -244,9 +340,12 @@ def wrapper(host):
     if reach["kind"] == "netns":
         return [shutil.which("ip") or "/usr/sbin/ip", "netns", "exec",
                 NETNS_PREFIX + reach["netns"]]
-    if reach["kind"] == "ssh":
-        return [shutil.which("ssh") or "/usr/bin/ssh", "-tt", "-o", "BatchMode=yes",
-                reach["target"]]
+    if reach["kind"] == "ssh":  # ssh_run.py: a stop becomes SIGTERM on the remote side
+        ssh = [sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                            "ssh_run.py")]
+        if host["ssh_config"]:
+            ssh += ["-F", host["ssh_config"]]
+        return ssh + [reach["target"], "--"]
     return []
 
 
@@ -256,8 +355,6 @@ def launch_plan(d):
     for comp, spec in d["components"].items():
         host = d["hosts"][spec["host"]]
         env = [f"{k}={v}" for k, v in sorted(spec["env"].items())]
-        if host["reach"]["kind"] == "ssh":  # the remote shell splits the command again
-            env = [shlex.quote(e) for e in env]
         tokens = wrapper(host) + ((["/usr/bin/env"] + env) if env else []) + ["{}"]
         tokens += _dds_options(d, spec["host"])
         if spec["config"] != d["config"]:

@@ -12,12 +12,17 @@
 #   hosts.sh link NAME up|down       takes a host's link down or up (fault injection)
 #
 # Namespace of host NAME: imp-NAME. Needs root and iproute2 (`ip netns`).
+# IMP_NETNS_PREFIX (default "imp-") renames every namespace (PREFIXNAME, PREFIXsw) and keeps a
+# marker directory of its own, so that independent test suites can run side by side.
 set -euo pipefail
 
-readonly prefix="imp-"
-readonly switch_ns="imp-sw"
+readonly prefix="${IMP_NETNS_PREFIX:-imp-}"
+[[ "$prefix" =~ ^[a-z][a-z0-9]{0,5}-$ ]] || { echo "hosts.sh: IMP_NETNS_PREFIX '$prefix' must match [a-z][a-z0-9]{0,5}-" >&2; exit 2; }
+readonly switch_ns="${prefix}sw"
 readonly subnet="10.77.0"
-readonly marker_dir="/run/imp_hosts"  # one file per host created by this script
+marker_dir="/run/imp_hosts"  # one file per host created by this script
+[ "$prefix" = "imp-" ] || marker_dir="/run/imp_hosts_${prefix%-}"
+readonly marker_dir
 
 die() { echo "hosts.sh: $*" >&2; exit 2; }
 ns_exists() { ip netns list | awk '{print $1}' | grep -qx "$1"; }

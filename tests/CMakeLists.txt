@@ -50,16 +50,22 @@ endif()
 # Deployments on emulated hosts (network namespaces; needs root, else skipped), label "deploy".
 # deploy_cleanup runs after them even when they fail and removes any emulated host left behind.
 if(IMP_BUILD_DDS)
-  add_executable(deploy_test deploy_test.cc)
-  target_link_libraries(deploy_test PRIVATE GTest::gtest GTest::gtest_main Imp::warnings)
-  target_compile_definitions(deploy_test PRIVATE
-    IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(deploy_test imp_run imp_plant imp_force_sensor imp_joint_io
-                   imp_trajectory_generator imp_impedance_controller)
-  gtest_discover_tests(deploy_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS deploy RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_REQUIRED deploy_hosts)
+  # Namespaces impd-NAME of their own (deploy/hosts.sh IMP_NETNS_PREFIX), so that other suites
+  # using emulated hosts at the same time neither collide with nor remove these.
+  set(IMP_DEPLOY_ENV "IMP_NETNS_PREFIX=impd-")
+  foreach(test deploy_test deploy_network_test)
+    add_executable(${test} ${test}.cc)
+    target_link_libraries(${test} PRIVATE GTest::gtest GTest::gtest_main Imp::warnings)
+    target_compile_definitions(${test} PRIVATE
+      IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_dependencies(${test} imp_run imp_plant imp_force_sensor imp_joint_io
+                     imp_trajectory_generator imp_impedance_controller)
+    gtest_discover_tests(${test} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
+      PROPERTIES LABELS deploy RUN_SERIAL TRUE TIMEOUT 120 FIXTURES_REQUIRED deploy_hosts
+                 ENVIRONMENT "${IMP_DEPLOY_ENV}")
+  endforeach()
   add_test(NAME deploy_cleanup COMMAND sh -c
     "[ \"$(id -u)\" -ne 0 ] || ${PROJECT_SOURCE_DIR}/deploy/hosts.sh destroy --all")
   set_tests_properties(deploy_cleanup PROPERTIES LABELS deploy RUN_SERIAL TRUE
-    FIXTURES_CLEANUP deploy_hosts)
+    FIXTURES_CLEANUP deploy_hosts ENVIRONMENT "${IMP_DEPLOY_ENV}")
 endif()

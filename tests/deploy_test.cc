@@ -3,181 +3,101 @@
 // leaves nothing behind; bad deployment files are refused before anything starts.
 // Needs root and `ip netns` (skipped otherwise, except the validation tests).
 
-#include <gtest/gtest.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <array>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <regex>
-#include <sstream>
-#include <string>
-#include <vector>
+#include "deploy_support.h"
 
 namespace {
 
-struct CommandResult {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
-
-CommandResult Execute(const std::string& command) {
-  CommandResult r;
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf;
-  while (fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
-  const int ws = pclose(p);
-  r.status = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
-  return r;
-}
-
-const std::string kSource = IMP_SOURCE_DIR;
-const std::string kDeployments = kSource + "/deploy/deployments/";
-
-std::string TempDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "deploy_test_" + name;
-  Execute("rm -rf '" + dir + "' && mkdir -p '" + dir + "'");
-  return dir;
-}
-
-std::string ImpDeploy(const std::string& state) {
-  return "IMP_RUN=" IMP_RUN_EXE " IMP_DEPLOY_STATE='" + state + "' " + kSource +
-         "/deploy/imp_deploy";
-}
-
-std::string Namespaces() { return Execute("ip netns list").out; }
-bool NoEmulatedHosts() { return Namespaces().find("imp-") == std::string::npos; }
-
-bool Alive(int pid) {
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
-  const auto close = text.rfind(") ");
-  return close != std::string::npos && text[close + 2] != 'Z';
-}
-
-// Numbers of the value of "key" in a JSON line (a number or an array of numbers).
-std::vector<double> Numbers(const std::string& json, const std::string& key) {
-  std::smatch m;
-  const std::regex re("\"" + key + "\":(\\[[^\\]]*\\]|[-0-9.eE+]+)");
-  std::vector<double> values;
-  if (!std::regex_search(json, m, re)) return values;
-  std::stringstream items(std::regex_replace(m[1].str(), std::regex("[\\[\\],]"), " "));
-  for (double v; items >> v;) values.push_back(v);
-  return values;
-}
-
-std::string JsonLine(const std::string& out) {
-  std::smatch m;
-  return std::regex_search(out, m, std::regex("\\{\"law\":[^\\n]*\\}")) ? m[0].str() : "";
-}
-
-class DeployTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (geteuid() != 0) GTEST_SKIP() << "emulated hosts need root";
-    if (Execute("ip netns list").status != 0) GTEST_SKIP() << "'ip netns' is not available";
-    state_ = TempDir(std::string("state_") +
-                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    Cleanup();  // what a crashed earlier run may have left
-    ASSERT_TRUE(NoEmulatedHosts()) << Namespaces();
-  }
-  void TearDown() override {
-    if (!state_.empty()) Cleanup();
-  }
-  void Cleanup() {
-    Execute(ImpDeploy(state_) + " down");
-    Execute(kSource + "/deploy/hosts.sh destroy robot sensor");
-  }
-  // One foreground run; returns its JSON line (fails the test if the run fails).
-  std::string Up(const std::string& file, const std::string& law, int domain) {
-    const std::string run = TempDir("run_" + std::to_string(domain));
-    const CommandResult r =
-        Execute(ImpDeploy(state_) + " up " + file + " --law " + law + " --run-dir " + run +
-                " -- --domain " + std::to_string(domain) + " --timeout 120");
-    EXPECT_EQ(r.status, 0) << r.out;
-    EXPECT_TRUE(NoEmulatedHosts()) << "after up: " << Namespaces();
-    for (const char* c :
-         {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
-      struct stat st {};
-      EXPECT_EQ(stat((run + "/" + law + "_" + c + ".log").c_str(), &st), 0) << c;
-    }
-    struct stat st {};
-    EXPECT_EQ(stat((run + "/resolved.yaml").c_str(), &st), 0);
-    return JsonLine(r.out);
-  }
-  void ExpectSameNumbers(const std::string& a, const std::string& b) {
-    ASSERT_FALSE(a.empty());
-    ASSERT_FALSE(b.empty());
-    for (const char* key : {"xi_L2_m", "xi_dot_L2_m_s", "f_max_N", "tau_peak_Nm", "tau_rms_Nm",
-                            "x_final_m", "samples", "received"}) {
-      const std::vector<double> x = Numbers(a, key), y = Numbers(b, key);
-      ASSERT_FALSE(x.empty()) << key << " missing in " << a;
-      ASSERT_EQ(x.size(), y.size()) << key;
-      for (size_t i = 0; i < x.size(); ++i) {
-        EXPECT_LE(std::fabs(x[i] - y[i]), 1e-9 * std::fabs(x[i])) << key << "[" << i << "]";
-      }
-    }
-    EXPECT_EQ(Numbers(b, "received"), Numbers(b, "expected"));
-  }
-  std::string state_;
-};
+using namespace imp::deploy_test;
 
 // Fast DDS everywhere, unicast initial peers: the shipped files.
 TEST_F(DeployTest, TwoEmulatedHostsGiveTheSameNumbersAsOneHost) {
-  const std::string one = Up(kDeployments + "one_host.yaml", "pd", 60);
-  const std::string two = Up(kDeployments + "two_hosts_netns.yaml", "pd", 61);
+  const std::string one = Up(kDeployments + "one_host.yaml", "pd", 200);
+  const std::string two = Up(kDeployments + "two_hosts_netns.yaml", "pd", 201);
   ExpectSameNumbers(one, two);
 }
 
 // Cyclone on the sensor host, Fast DDS on the robot host, multicast discovery.
 TEST_F(DeployTest, MixedVendorsWithMulticastDiscoveryGiveTheSameNumbers) {
-  const std::string dir = TempDir("mixed");
-  std::ifstream in(kDeployments + "two_hosts_netns.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text = std::regex_replace(text, std::regex("discovery: unicast"), "discovery: multicast");
-  text =
-      std::regex_replace(text, std::regex("\\{host: sensor\\}"), "{host: sensor, vendor: cyclone}");
-  text = std::regex_replace(text, std::regex("\\.\\./config/"), kSource + "/deploy/config/");
-  std::ofstream(dir + "/mixed.yaml") << text;
-  const std::string one = Up(kDeployments + "one_host.yaml", "tanhd", 62);
-  const std::string two = Up(dir + "/mixed.yaml", "tanhd", 63);
+  const std::string file = DeploymentVariant(
+      "two_hosts_netns.yaml", TempDir("mixed"),
+      {{"discovery: unicast", "discovery: multicast"},
+       {"force_sensor: {host: sensor}", "force_sensor: {host: sensor, vendor: cyclone}"}});
+  const std::string one = Up(kDeployments + "one_host.yaml", "tanhd", 202);
+  const std::string two = Up(file, "tanhd", 203);
   ExpectSameNumbers(one, two);
 }
 
-// Wall clock across routed hosts with 1 ms +- 0.2 ms on the link (deploy/link_relay.py).
-TEST_F(DeployTest, WallModeWithInjectedDelayCompletes) {
-  const std::string run = TempDir("delay");
-  const CommandResult r =
-      Execute(ImpDeploy(state_) + " up " + kDeployments +
-              "two_hosts_delay.yaml --law pd --run-dir " + run + " -- --domain 65 --timeout 120");
-  ASSERT_EQ(r.status, 0) << r.out;
-  const std::string json = JsonLine(r.out);
+// Wall clock across routed hosts with 1 ms +- 0.2 ms on the link (deploy/link_relay.py), with
+// the periodic streams' deadline set by the deployment (qos_override).
+struct DeadlineCase {
+  const char* name;
+  const char* setting;   // the deployment's wall.periodic deadline
+  double deadline_ms;    // what every process must log
+  bool misses_expected;  // tighter than the 2.5 ms period: missed every period
+};
+
+class DelayedLinkTest : public DeployTest, public ::testing::WithParamInterface<DeadlineCase> {};
+
+TEST_P(DelayedLinkTest, TaskCompletesWrenchLatencyShowsTheDelayDeadlineIsHonoured) {
+  const DeadlineCase& c = GetParam();
+  const std::string file =
+      DeploymentVariant("two_hosts_delay.yaml", TempDir(std::string("delay_") + c.name), {},
+                        std::string("qos_override:\n  wall:\n    periodic: {") + c.setting + "}\n");
+  const std::string json = Up(file, "pd", c.misses_expected ? 204 : 205);
+  ASSERT_FALSE(json.empty()) << last_.out;
   EXPECT_EQ(Numbers(json, "received"), Numbers(json, "expected")) << json;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(
-      r.out, m, std::regex("link_relay: ([0-9]+) packets passed, 0 dropped, delay mean ([0-9.]+)")))
-      << r.out;
+      last_.out, m,
+      std::regex("link_relay: ([0-9]+) packets passed, 0 dropped, delay mean ([0-9.]+)")))
+      << last_.out;
   const double mean_ms = std::stod(m[2].str());
+  const double wrench_p50_us = Numbers(json, "wrench_latency_p50_us").at(0);
+  const double sensor_misses = Numbers(json, "force_sensor_deadline_missed").at(0);
   std::printf(
-      "across the delayed link: %s packets, mean delay %.3f ms, joint_io latency p50 %.0f "
-      "us, p99 %.0f us, deadline misses %.0f\n",
-      m[1].str().c_str(), mean_ms, Numbers(json, "latency_p50_us").at(0),
-      Numbers(json, "latency_p99_us").at(0), Numbers(json, "deadline_missed").at(0));
+      "deadline %s, across the delayed link: %s packets, relay hold mean %.3f ms; Wrench "
+      "latency (force_sensor -> controller, crosses the link) p50 %.0f us p99 %.0f us; loop "
+      "latency JointState -> JointCommand (robot host only) p50 %.0f us p99 %.0f us; deadline "
+      "misses: force_sensor %.0f, all %.0f\n",
+      c.setting, m[1].str().c_str(), mean_ms, wrench_p50_us,
+      Numbers(json, "wrench_latency_p99_us").at(0), Numbers(json, "latency_p50_us").at(0),
+      Numbers(json, "latency_p99_us").at(0), sensor_misses, Numbers(json, "deadline_missed").at(0));
   EXPECT_GT(std::stol(m[1].str()), 1000);
   EXPECT_GE(mean_ms, 0.95);  // never early
   EXPECT_LE(mean_ms, 5.0);   // a userspace relay on a loaded 2-vCPU machine adds some
+  // Every Wrench crosses the relay, which holds each packet >= delay - jitter = 0.8 ms.
+  EXPECT_GE(wrench_p50_us, 800.0) << json;
+  // The deployment's deadline reaches every process (logged at start) ...
+  char logged[64];
+  std::snprintf(logged, sizeof(logged), "periodic deadline %.6f ms", c.deadline_ms);
+  for (const char* comp : {"force_sensor", "joint_io", "impedance_controller", "plant"}) {
+    EXPECT_NE(ReadFile(run_ + "/pd_" + comp + ".log").find(logged), std::string::npos)
+        << comp << " does not log '" << logged << "'";
+  }
+  // ... and acts: force_sensor's PlantWrench reader and Wrench writer count DDS deadline
+  // events only (no own check). 10 s at 400 Hz = 4000 periods: a deadline below the period is
+  // missed at least once per period on each; one of 20 periods (50 ms) only on a 50 ms gap.
+  if (c.misses_expected) {
+    EXPECT_GE(sensor_misses, 0.9 * 4000) << json;
+  } else {
+    EXPECT_LE(sensor_misses, 40) << json;  // 1 % of the periods
+  }
   EXPECT_TRUE(NoEmulatedHosts()) << Namespaces();
 }
+
+INSTANTIATE_TEST_SUITE_P(Deadlines, DelayedLinkTest,
+                         ::testing::Values(DeadlineCase{"tight", "deadline_s: 0.001", 1.0, true},
+                                           DeadlineCase{"loose", "deadline_periods: 20", 50.0,
+                                                        false}),
+                         [](const ::testing::TestParamInfo<DeadlineCase>& info) {
+                           return std::string(info.param.name);
+                         });
 
 TEST_F(DeployTest, DownLeavesNoProcessAndNoNamespace) {
   const std::string run = TempDir("detached");
   const CommandResult up = Execute(ImpDeploy(state_) + " up " + kDeployments +
                                    "two_hosts_netns.yaml --detach --law all --run-dir " + run +
-                                   " -- --domain 64 --clock wall");  // 10 s per law
+                                   " -- --domain 206 --clock wall");  // 10 s per law
   ASSERT_EQ(up.status, 0) << up.out;
   const CommandResult status = Execute(ImpDeploy(state_) + " status");
   EXPECT_EQ(status.status, 0) << status.out;
@@ -188,7 +108,7 @@ TEST_F(DeployTest, DownLeavesNoProcessAndNoNamespace) {
   }
   EXPECT_EQ(pids.size(), 5u) << status.out;
   // Unicast discovery: no multicast group joined on the robot host (224.0.0.1 is the kernel's).
-  const std::string igmp = Execute("ip netns exec imp-robot cat /proc/net/igmp").out;
+  const std::string igmp = Execute("ip netns exec " + Netns("robot") + " cat /proc/net/igmp").out;
   EXPECT_EQ(std::regex_search(igmp, std::regex("\\t\\t\\t\\t(?!010000E0)[0-9A-F]{8}")), false)
       << igmp;
 
@@ -204,6 +124,7 @@ TEST_F(DeployTest, DownLeavesNoProcessAndNoNamespace) {
 // Validation needs no root: nothing is started, the error names the key or the file.
 struct BadCase {
   const char* name;
+  const char* base;  // shipped deployment it is made from
   const char* from;
   const char* to;
   const char* message;
@@ -214,37 +135,43 @@ class DeployValidationTest : public ::testing::TestWithParam<BadCase> {};
 TEST_P(DeployValidationTest, FailsBeforeAnythingStarts) {
   const BadCase& c = GetParam();
   const std::string dir = TempDir(std::string("bad_") + c.name);
-  std::ifstream in(kDeployments + "two_hosts_netns.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text = std::regex_replace(text, std::regex("\\.\\./config/"), kSource + "/deploy/config/");
-  ASSERT_NE(text.find(c.from), std::string::npos);
-  text.replace(text.find(c.from), std::string(c.from).size(), c.to);
-  const std::string file = dir + "/bad.yaml";
-  std::ofstream(file) << text;
-  const std::string before = Namespaces();
+  const std::string file = DeploymentVariant(c.base, dir, {{c.from, c.to}});
+  const bool none_before = NoEmulatedHosts();
   const CommandResult r =
       Execute(ImpDeploy(dir + "/state") + " up " + file + " --run-dir " + dir + "/run");
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find(file), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(c.message), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("nothing was started"), std::string::npos) << r.out;
-  EXPECT_EQ(Namespaces(), before);
+  EXPECT_EQ(NoEmulatedHosts(), none_before) << Namespaces();
   struct stat st {};
   EXPECT_NE(stat((dir + "/run").c_str(), &st), 0) << "run folder created";
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Deployments, DeployValidationTest,
-    ::testing::Values(BadCase{"unknown_component", "  trajectory_generator: {host: robot}",
-                              "  trajectory_generatr: {host: robot}",
-                              "components.trajectory_generatr: unknown key"},
-                      BadCase{"undefined_host", "force_sensor: {host: sensor}",
-                              "force_sensor: {host: sensr}",
-                              "components.force_sensor.host: host 'sensr' is used but not defined"},
-                      BadCase{"missing_config", "config/paper_experiment.yaml",
-                              "config/no_such_file.yaml",
-                              "config: file '" IMP_SOURCE_DIR
-                              "/deploy/config/no_such_file.yaml' does not exist"}),
+    ::testing::Values(
+        BadCase{"unknown_component", "two_hosts_netns.yaml",
+                "  trajectory_generator: {host: robot}", "  trajectory_generatr: {host: robot}",
+                "components.trajectory_generatr: unknown key"},
+        BadCase{"undefined_host", "two_hosts_netns.yaml", "force_sensor: {host: sensor}",
+                "force_sensor: {host: sensr}",
+                "components.force_sensor.host: host 'sensr' is used but not defined"},
+        BadCase{"missing_config", "two_hosts_netns.yaml", "config/paper_experiment.yaml",
+                "config/no_such_file.yaml",
+                "config: file '" IMP_SOURCE_DIR "/deploy/config/no_such_file.yaml' does not exist"},
+        BadCase{"unknown_discovery", "two_hosts_netns.yaml", "discovery: unicast",
+                "discovery: gossip", "discovery: 'gossip': expected unicast, multicast or server"},
+        // The Fast DDS discovery server drops other vendors' announcements: refused up front.
+        BadCase{"server_with_cyclone", "two_hosts_server.yaml", "force_sensor: {host: sensor}",
+                "force_sensor: {host: sensor, vendor: cyclone}",
+                "components.force_sensor.vendor: 'cyclone' cannot take part in 'discovery: "
+                "server'"},
+        BadCase{"server_on_undefined_host", "two_hosts_server.yaml", "{host: robot, port",
+                "{host: robut, port", "discovery_server.host: host 'robut' is used but not"},
+        BadCase{"qos_override_unknown_key", "two_hosts_netns.yaml", "launcher: robot",
+                "qos_override: {wall: {periodic: {deadline_ms: 1}}}\nlauncher: robot",
+                "qos_override.wall.periodic.deadline_ms: unknown key"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -6,7 +6,10 @@
 //             (ControllerState, state QoS), imp/diagnostics.
 // Lockstep: cycle k runs once JointState, Wrench and CartesianSetpoint of step k are all in.
 // Wall: every new JointState runs a cycle with the newest Wrench and CartesianSetpoint; their
-// age is checked each cycle (Fast DDS rounds deadline timers to whole milliseconds).
+// age is checked each cycle (Fast DDS rounds deadline timers to whole milliseconds). The
+// latency in its Diagnostics is the Wrench transport latency [us]: arrival here minus the
+// force_sensor's stamp, each sample once (meaningful when both share one clock: one machine or
+// emulated hosts; across real machines only with synchronised clocks).
 
 #include <functional>
 #include <mutex>
@@ -80,6 +83,7 @@ int Run(runtime::ProcessContext& ctx) {
   const Law law = ctx.config.controller.law;
   const std::uint64_t h_ns = static_cast<std::uint64_t>(ctx.config.h_s * 1e9);
   std::mutex cycle_mutex;  // one cycle at a time; guards controller and component counters
+  std::uint64_t last_wrench_seq = ~std::uint64_t{0};  // Wrench whose latency was recorded last
 
   // Read → update → write for one JointState with the newest Wrench and CartesianSetpoint.
   InputGuard guard(ctx.config.controller.guard);
@@ -115,6 +119,12 @@ int Run(runtime::ProcessContext& ctx) {
       in.setpoint_age_periods =
           static_cast<double>(now - setpoint_arrival_ns) / static_cast<double>(h_ns);
       if (in.wrench_age_periods > 2.0) ++component.counters().deadline_missed;  // own check
+      if (w.header.seq != last_wrench_seq) {
+        last_wrench_seq = w.header.seq;
+        component.latency().Add(
+            (static_cast<double>(wrench_arrival_ns) - static_cast<double>(w.header.stamp_ns)) /
+            1e3);
+      }
     }
     const InputEvent input_event = guard.CheckInputs(in);
     if (input_event == InputEvent::kInvalidJointState ||

@@ -18,6 +18,9 @@ constexpr const char* kCommonUsage = R"(common options:
   --peer ADDRESS    unicast discovery peer on another host (repeatable); implies not loopback-only
   --interface ADDR  IPv4 address of the one interface all DDS traffic uses (not loopback-only)
   --multicast       with --interface: multicast discovery too (default: unicast peers only)
+  --discovery-server IPV4:PORT
+                    discover only through this discovery server (repeatable; server ids 0, 1,
+                    ... in order), instead of peers or multicast; not every vendor has it
   --profile NAME    plant profile override (ideal, rig or a path)
   --law LAW         control law override (pd, tanhd, hogan)
   --help            this text
@@ -69,6 +72,8 @@ ProcessOptions ParseOptions(int argc, char** argv, bool* help) {
     } else if (a == "--interface") {
       o.interface_address = v;
       o.loopback_only = false;
+    } else if (a == "--discovery-server") {
+      o.discovery_servers.push_back(v);
     } else if (a == "--profile") {
       o.profile = v;
     } else if (a == "--law") {
@@ -79,6 +84,9 @@ ProcessOptions ParseOptions(int argc, char** argv, bool* help) {
     }
   }
   if (o.multicast && o.interface_address.empty()) throw Error("--multicast needs --interface");
+  if (o.multicast && !o.discovery_servers.empty()) {
+    throw Error("--multicast and --discovery-server exclude each other");
+  }
   if (o.qos_path.empty()) o.qos_path = DirectoryOf(o.config_path) + "/qos.yaml";
   return o;
 }
@@ -111,6 +119,12 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
     Log(name, "run with --help for usage");
     return 2;
   }
+  // Which deadline this process offers/requests on the periodic streams, and from which file:
+  // a deployment's QoS settings must be visible where they take effect.
+  const auto& deadline = ctx.qos.periodic.deadline;
+  Log(name, "QoS " + ctx.options.qos_path + ": periodic deadline " +
+                (deadline ? std::to_string(static_cast<double>(deadline->count()) / 1e6) + " ms"
+                          : std::string("none")));
   if (ctx.options.clock == ClockMode::kWall) {
     // Real time where permitted (root or CAP_SYS_NICE): SCHED_FIFO and locked memory, so that
     // page faults and ordinary processes do not stretch the control period.
@@ -126,6 +140,7 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
     pc.unicast_peers = ctx.options.peers;
     pc.interface_address = ctx.options.interface_address;
     pc.allow_multicast = ctx.options.multicast;
+    pc.discovery_servers = ctx.options.discovery_servers;
     pc.name = name;
     ctx.participant = transport::CreateParticipant(pc);
     const int status = body(ctx);

@@ -28,6 +28,8 @@ struct ProcessOptions {
   std::vector<std::string> peers;  ///< Extra unicast discovery peers (other hosts).
   std::string interface_address;   ///< --interface: the one IPv4 address DDS binds to.
   bool multicast = false;          ///< --multicast: SPDP multicast too (with --interface).
+  /// --discovery-server: discover only through these servers ("IPv4:PORT"), as their client.
+  std::vector<std::string> discovery_servers;
   bool loopback_only = true;
 };
 

@@ -57,6 +57,8 @@ constexpr const char* kUsage = R"(usage: imp_run [options]
   --interface ADDR     own DDS participant on this IPv4 interface only (spread systems)
   --peer ADDR          own unicast discovery peer on another host (repeatable)
   --multicast          with --interface: multicast discovery too
+  --discovery-server IPV4:PORT
+                       own discovery through this server only (repeatable)
   --launch FILE        how to start each process (wrappers, extra options; see launch_plan.h)
   --status-file PATH   keep the state of the run (phase, each process's mode) in PATH
   --help               this text
@@ -79,7 +81,8 @@ struct Options {
   std::string interface_address, status_file;  ///< --interface, --status-file
   std::vector<std::string> peers;              ///< --peer
   bool multicast = false;
-  tools::LaunchPlan plan;  ///< --launch
+  std::vector<std::string> discovery_servers;  ///< --discovery-server
+  tools::LaunchPlan plan;                      ///< --launch
 };
 
 std::string Directory(const std::string& path) {
@@ -133,6 +136,8 @@ Options Parse(int argc, char** argv, bool* help) {
       o.interface_address = v;
     else if (a == "--peer")
       o.peers.push_back(v);
+    else if (a == "--discovery-server")
+      o.discovery_servers.push_back(v);
     else if (a == "--status-file")
       o.status_file = v;
     else if (a == "--launch") {
@@ -219,6 +224,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   }
   pc.unicast_peers = o.peers;
   if (!pc.unicast_peers.empty()) pc.loopback_only = false;
+  pc.discovery_servers = o.discovery_servers;
   auto participant = tp::CreateParticipant(pc);
   Observations seen;
   seen.states.reserve(steps);
@@ -491,18 +497,22 @@ int main(int argc, char** argv) {
       runs.push_back(r.summary);
       std::string line = ToJson(r.summary);
       const auto jio = r.diagnostics.find("joint_io");
+      const auto ctl = r.diagnostics.find("impedance_controller");
       char extra[1024];
       std::uint64_t misses = 0;
       for (const auto& [name, d] : r.diagnostics) misses += d.deadline_missed;
       std::snprintf(
           extra, sizeof(extra),
           ",\"clock\":\"%s\",\"received\":%llu,\"expected\":%llu,\"deadline_missed\":%llu,"
-          "\"latency_p50_us\":%.3f,\"latency_p99_us\":%.3f,\"latency_max_us\":%.3f}",
+          "\"latency_p50_us\":%.3f,\"latency_p99_us\":%.3f,\"latency_max_us\":%.3f,"
+          "\"wrench_latency_p50_us\":%.3f,\"wrench_latency_p99_us\":%.3f}",
           o.clock.c_str(), static_cast<unsigned long long>(r.received),
           static_cast<unsigned long long>(r.expected), static_cast<unsigned long long>(misses),
           jio == r.diagnostics.end() ? 0.0 : jio->second.latency_p50_us,
           jio == r.diagnostics.end() ? 0.0 : jio->second.latency_p99_us,
-          jio == r.diagnostics.end() ? 0.0 : jio->second.latency_max_us);
+          jio == r.diagnostics.end() ? 0.0 : jio->second.latency_max_us,
+          ctl == r.diagnostics.end() ? 0.0 : ctl->second.latency_p50_us,
+          ctl == r.diagnostics.end() ? 0.0 : ctl->second.latency_p99_us);
       line.pop_back();
       std::string per_process;
       for (const auto& [name, d] : r.diagnostics) {

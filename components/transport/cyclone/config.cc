@@ -7,6 +7,10 @@
 namespace imp::transport::cyclone_backend {
 
 std::string MakeDomainXml(const ParticipantConfig& config) {
+  if (!config.discovery_servers.empty()) {
+    throw TransportError("participant '" + config.name +
+                         "': Cyclone DDS has no discovery-server client (use unicast peers)");
+  }
   std::ostringstream xml;
   xml << "<CycloneDDS><Domain Id=\"any\"><General>";
   const std::string bound = config.loopback_only ? "127.0.0.1" : config.interface_address;

@@ -2,6 +2,7 @@
 
 #include "qos.h"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
@@ -54,6 +55,26 @@ void FillCommon(const TopicQos& qos, EndpointQos& out) {
   out.data_sharing().off();  // shared memory is Fast DDS only; all traffic goes over UDP
 }
 
+// A discovery-server client: PDP only with the servers (server i has the default prefix of
+// id i, as `fastdds discovery -i i`), listening on `bound`; no initial peers, no multicast.
+void MakeDiscoveryClient(const ParticipantConfig& config, const std::string& bound,
+                         eprosima::fastrtps::rtps::BuiltinAttributes& builtin) {
+  namespace rtps = eprosima::fastdds::rtps;
+  builtin.discovery_config.discoveryProtocol =
+      eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+  builtin.metatrafficUnicastLocatorList.push_back(UdpLocator(bound, 0));
+  int id = 0;
+  for (const std::string& text : config.discovery_servers) {
+    const detail::UdpEndpoint server = detail::ParseDiscoveryServer(text);
+    rtps::RemoteServerAttributes remote;
+    if (!rtps::get_server_client_default_guidPrefix(id++, remote.guidPrefix)) {
+      throw TransportError("discovery server '" + text + "': too many servers");
+    }
+    remote.metatrafficUnicastLocatorList.push_back(UdpLocator(server.address, server.port));
+    builtin.discovery_config.m_DiscoveryServers.push_back(remote);
+  }
+}
+
 }  // namespace
 
 dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config, int participant_id) {
@@ -69,6 +90,11 @@ dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config, in
   qos.transport().user_transports.push_back(udp);
 
   auto& builtin = qos.wire_protocol().builtin;
+  if (!config.discovery_servers.empty()) {  // bound is never empty here (ValidateConfig)
+    MakeDiscoveryClient(config, bound, builtin);
+    qos.wire_protocol().default_unicast_locator_list.push_back(UdpLocator(bound, 0));
+    return qos;
+  }
   std::vector<std::string> peers = config.unicast_peers;
   const bool multicast = bound.empty() || (!config.loopback_only && config.allow_multicast);
   if (!bound.empty()) {

@@ -4,6 +4,8 @@
 
 #include <arpa/inet.h>
 
+#include <cstdlib>
+
 namespace imp::transport::detail {
 namespace {
 
@@ -51,6 +53,31 @@ void ValidateConfig(const ParticipantConfig& config) {
                            "participant is loopback_only");
     }
   }
+  for (const std::string& server : config.discovery_servers) ParseDiscoveryServer(server);
+  if (!config.discovery_servers.empty() && !config.loopback_only &&
+      config.interface_address.empty()) {
+    throw TransportError("discovery servers need an interface address (or loopback_only)");
+  }
+  if (!config.discovery_servers.empty() && config.allow_multicast) {
+    throw TransportError("discovery servers and multicast discovery exclude each other");
+  }
+}
+
+UdpEndpoint ParseDiscoveryServer(const std::string& text) {
+  const auto colon = text.rfind(':');
+  UdpEndpoint e;
+  in_addr addr{};
+  if (colon == std::string::npos || inet_pton(AF_INET, text.substr(0, colon).c_str(), &addr) != 1) {
+    throw TransportError("discovery server '" + text + "': expected IPv4:PORT");
+  }
+  e.address = text.substr(0, colon);
+  char* end = nullptr;
+  const long port = std::strtol(text.c_str() + colon + 1, &end, 10);
+  if (end == text.c_str() + colon + 1 || *end != '\0' || port < 1 || port > 65535) {
+    throw TransportError("discovery server '" + text + "': port must be 1..65535");
+  }
+  e.port = static_cast<int>(port);
+  return e;
 }
 
 void ValidateQos(const TopicQos& qos, const std::string& topic) {

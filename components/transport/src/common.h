@@ -18,6 +18,15 @@ void ValidateConfig(const ParticipantConfig& config);
 /// Throws TransportError if the QoS is meaningless (negative depth, non-positive periods).
 void ValidateQos(const TopicQos& qos, const std::string& topic);
 
+/// An IPv4 address and UDP port, parsed from "ADDRESS:PORT".
+struct UdpEndpoint {
+  std::string address;
+  int port = 0;
+};
+
+/// Parses a discovery server "IPv4:PORT" (port 1..65535); throws TransportError naming it.
+UdpEndpoint ParseDiscoveryServer(const std::string& text);
+
 /// RTPS well-known metatraffic unicast port of participant `index` in `domain_id` (spec 9.6.1.1).
 int DiscoveryUnicastPort(int domain_id, int index);
 

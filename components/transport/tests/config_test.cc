@@ -29,6 +29,23 @@ TEST(ConfigTest, RejectsInvalidConfigurations) {
   EXPECT_THROW(CreateParticipant(remote_peer), TransportError);
 }
 
+TEST(ConfigTest, DiscoveryServersAreCheckedAndOnlyFastDdsHasAClient) {
+  ParticipantConfig cyclone = Config(Vendor::kCyclone, kDomainBase, "ds");
+  cyclone.discovery_servers = {"127.0.0.1:11811"};
+  try {
+    CreateParticipant(cyclone);
+    ADD_FAILURE() << "a Cyclone participant accepted a discovery server";
+  } catch (const TransportError& e) {
+    EXPECT_NE(std::string(e.what()).find("no discovery-server client"), std::string::npos)
+        << e.what();
+  }
+  for (const char* bad : {"127.0.0.1", "127.0.0.1:0", "127.0.0.1:70000", "host:11811"}) {
+    ParticipantConfig c = Config(Vendor::kFastDds, kDomainBase, "ds");
+    c.discovery_servers = {bad};
+    EXPECT_THROW(CreateParticipant(c), TransportError) << bad;
+  }
+}
+
 class BoundsTest : public ::testing::TestWithParam<Vendor> {};
 
 TEST_P(BoundsTest, OverlongStringsThrowAndBadQosIsRejected) {

@@ -48,7 +48,12 @@ struct ParticipantConfig {
   std::string interface_address;
   bool allow_multicast = false;  ///< with interface_address: also multicast SPDP (239.255.0.1)
   std::vector<std::string> unicast_peers;  ///< extra IPv4 addresses to send discovery to
-  std::string name = "imp";                ///< participant name (informational)
+  /// When not empty: discovery only through these discovery servers ("IPv4:PORT"; the i-th has
+  /// the standard server id i), as their client: no SPDP to unicast_peers or multicast, data
+  /// still flows directly between participants. Needs interface_address (or loopback_only).
+  /// Only the Fast DDS backend has a discovery-server client; the other throws TransportError.
+  std::vector<std::string> discovery_servers;
+  std::string name = "imp";  ///< participant name (informational)
   /// Participant indices probed per peer address for unicast discovery (participants per host).
   int max_participants_per_host = 10;
 };

@@ -1,0 +1,23 @@
+# The two-computer layout on emulated hosts with the Fast DDS discovery server: imp_deploy starts
+# `fastdds discovery` on the robot host, every participant (all Fast DDS: the server ignores
+# other vendors) is its client, and no participant sends SPDP to peers or to multicast.
+name: two_hosts_server
+domain: 0
+clock: lockstep
+discovery: server           # unicast | multicast | server
+discovery_server: {host: robot, port: 11811}
+config: ../config/paper_experiment.yaml
+launcher: robot
+hosts:
+  robot:
+    reach: netns robot
+    address: 10.77.0.2
+  sensor:
+    reach: netns sensor
+    address: 10.77.0.3
+components:
+  force_sensor: {host: sensor}
+  joint_io: {host: robot}
+  impedance_controller: {host: robot}
+  trajectory_generator: {host: robot}
+  plant: {host: robot}

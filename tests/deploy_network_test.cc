@@ -1,0 +1,198 @@
+// Deployments and the network: discovery in its three modes (unicast peers, multicast, the Fast
+// DDS discovery server) gives the one-host numbers across two emulated hosts, and a packet
+// capture on the robot host's link shows multicast DDS traffic exactly when multicast is on;
+// a host reached over ssh (an sshd inside an emulated host, throw-away keys) runs its component
+// like any other. Needs root, `ip netns`, tcpdump and sshd (skipped otherwise).
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <thread>
+
+#include "deploy_support.h"
+
+namespace {
+
+using namespace imp::deploy_test;
+
+// A program running in the background with stdout and stderr in `log`; SIGTERM on Stop.
+class Background {
+ public:
+  Background(const std::vector<std::string>& argv, const std::string& log) : log_(log) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, 1);
+      dup2(fd, 2);
+      std::vector<char*> args;
+      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      _exit(127);
+    }
+  }
+  ~Background() { Stop(); }
+  Background(const Background&) = delete;
+  Background& operator=(const Background&) = delete;
+
+  // Waits until the log contains `text` (or the program ended); true if it does.
+  bool WaitForLog(const std::string& text, std::chrono::seconds timeout) const {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      if (ReadFile(log_).find(text) != std::string::npos) return true;
+      if (waitpid(pid_, nullptr, WNOHANG) != 0) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polls the condition
+    }
+    return false;
+  }
+  void Stop() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGTERM);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+
+ private:
+  std::string log_;
+  pid_t pid_ = -1;
+};
+
+bool Installed(const std::string& program) { return access(program.c_str(), X_OK) == 0; }
+
+// Packets in a capture file that match a tcpdump filter.
+long CountPackets(const std::string& pcap, const std::string& filter) {
+  // One line per packet on stdout ("... IP 10.77.0.2.7411 > ..."); stderr is tcpdump's banner.
+  const CommandResult r =
+      Execute("tcpdump -n -r '" + pcap + "' '" + filter + "' 2>/dev/null | grep -c ' IP'");
+  return std::atol(r.out.c_str());
+}
+
+struct DiscoveryCase {
+  const char* name;
+  const char* base;  // shipped deployment
+  const char* from;  // edit that selects the mode
+  const char* to;
+  bool multicast;  // multicast DDS traffic expected on the link
+  bool server;     // discovery through the server's port 11811
+  int domain;
+};
+
+class DiscoveryModeTest : public DeployTest, public ::testing::WithParamInterface<DiscoveryCase> {};
+
+TEST_P(DiscoveryModeTest, SameNumbersAsOneHostAndMulticastOnlyWhenEnabled) {
+  const DiscoveryCase& c = GetParam();
+  if (!Installed("/usr/bin/tcpdump")) GTEST_SKIP() << "tcpdump is not installed";
+  const std::string dir = TempDir(std::string("discovery_") + c.name);
+  const std::string file = DeploymentVariant(c.base, dir, {{c.from, c.to}});
+  const std::string one = Up(kDeployments + "one_host.yaml", "pd", c.domain);
+  // The hosts exist before `up` (which keeps them) so that the capture sees discovery from the
+  // first packet; the robot host's port on the switch carries all its traffic.
+  ASSERT_EQ(Execute(kSource + "/deploy/hosts.sh create robot=10.77.0.2 sensor=10.77.0.3").status,
+            0);
+  const std::string pcap = dir + "/robot.pcap";
+  Background capture({"/usr/sbin/ip", "netns", "exec", Netns("sw"), "/usr/bin/tcpdump", "-i",
+                      "p-robot", "-n", "-U", "-Z", "root", "-w", pcap, "udp"},
+                     dir + "/tcpdump.log");
+  ASSERT_TRUE(capture.WaitForLog("listening on", std::chrono::seconds(10)))
+      << ReadFile(dir + "/tcpdump.log");
+  const std::string two = Up(file, "pd", c.domain + 1);
+  capture.Stop();
+  ExpectSameNumbers(one, two);
+
+  const long all = CountPackets(pcap, "udp");
+  const long multicast = CountPackets(pcap, "udp and (ip multicast or ip6 multicast)");
+  const long server = CountPackets(pcap, "udp port 11811");
+  std::printf(
+      "discovery %s: %ld UDP packets on the robot host's link, %ld multicast, %ld to or "
+      "from the discovery server port\n",
+      c.name, all, multicast, server);
+  EXPECT_GT(all, 1000) << "the capture missed the run";
+  if (c.multicast) {
+    EXPECT_GT(CountPackets(pcap, "udp and dst host 239.255.0.1"), 0);
+  } else {
+    EXPECT_EQ(multicast, 0);
+  }
+  if (c.server) {
+    EXPECT_GT(server, 0);
+    EXPECT_NE(ReadFile(run_ + "/resolved.yaml").find("--discovery-server"), std::string::npos);
+  } else {
+    EXPECT_EQ(server, 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Modes, DiscoveryModeTest,
+    ::testing::Values(DiscoveryCase{"unicast", "two_hosts_netns.yaml", "discovery: unicast",
+                                    "discovery: unicast", false, false, 207},
+                      DiscoveryCase{"multicast", "two_hosts_netns.yaml", "discovery: unicast",
+                                    "discovery: multicast", true, false, 209},
+                      DiscoveryCase{"server", "two_hosts_server.yaml", "discovery: server",
+                                    "discovery: server", false, true, 211}),
+    [](const ::testing::TestParamInfo<DiscoveryCase>& info) {
+      return std::string(info.param.name);
+    });
+
+// The sensor host reached over ssh: sshd in the emulated host, keys made for this test only.
+TEST_F(DeployTest, SshHostRunsItsComponentAndStopsCleanly) {
+  if (!Installed("/usr/sbin/sshd") || !Installed("/usr/bin/ssh-keygen")) {
+    GTEST_SKIP() << "openssh-server / openssh-client are not installed";
+  }
+  const std::string dir = TempDir("ssh");
+  ASSERT_EQ(Execute("ssh-keygen -q -t ed25519 -N '' -f " + dir + "/client_key && ssh-keygen -q " +
+                    "-t ed25519 -N '' -f " + dir + "/host_key && cp " + dir + "/client_key.pub " +
+                    dir + "/authorized_keys && mkdir -p /run/sshd")
+                .status,
+            0);
+  std::ofstream(dir + "/ssh_config") << "Host sensorbox\n  HostName 10.77.0.3\n  User root\n"
+                                     << "  IdentityFile " << dir << "/client_key\n"
+                                     << "  IdentitiesOnly yes\n  UserKnownHostsFile " << dir
+                                     << "/known_hosts\n  StrictHostKeyChecking no\n";
+  ASSERT_EQ(Execute(kSource + "/deploy/hosts.sh create sensor=10.77.0.3").status, 0);
+  expect_hosts_gone_ = false;  // the ssh host is this test's, not the deployment's
+  Background sshd({"/usr/sbin/ip",
+                   "netns",
+                   "exec",
+                   Netns("sensor"),
+                   "/usr/sbin/sshd",
+                   "-D",
+                   "-e",
+                   "-f",
+                   "/dev/null",
+                   "-o",
+                   "ListenAddress=10.77.0.3",
+                   "-o",
+                   "HostKey=" + dir + "/host_key",
+                   "-o",
+                   "AuthorizedKeysFile=" + dir + "/authorized_keys",
+                   "-o",
+                   "StrictModes=no",
+                   "-o",
+                   "UsePAM=no",
+                   "-o",
+                   "PermitRootLogin=prohibit-password",
+                   "-o",
+                   "PidFile=none"},
+                  dir + "/sshd.log");
+  ASSERT_TRUE(sshd.WaitForLog("Server listening on 10.77.0.3", std::chrono::seconds(10)))
+      << ReadFile(dir + "/sshd.log");
+  const std::string file = DeploymentVariant(
+      "two_hosts_netns.yaml", dir,
+      {{"    reach: netns sensor\n",
+        "    reach: ssh root@sensorbox\n    ssh_config: " + dir + "/ssh_config\n"}});
+
+  const std::string one = Up(kDeployments + "one_host.yaml", "pd", 213);
+  const std::string two = Up(file, "pd", 214);
+  ExpectSameNumbers(one, two);
+  EXPECT_NE(ReadFile(dir + "/sshd.log").find("Accepted publickey for root"), std::string::npos)
+      << ReadFile(dir + "/sshd.log");
+  // Stopped through its SIGTERM path (its summary line), nothing left on the ssh host but sshd.
+  EXPECT_NE(ReadFile(run_ + "/pd_force_sensor.log").find("stopped in mode"), std::string::npos)
+      << ReadFile(run_ + "/pd_force_sensor.log");
+  const CommandResult pids = Execute("ip netns pids " + Netns("sensor"));
+  EXPECT_EQ(std::count(pids.out.begin(), pids.out.end(), '\n'), 1) << pids.out;
+  sshd.Stop();
+}
+
+}  // namespace

@@ -1,0 +1,178 @@
+#pragma once
+
+// Helpers of the deployment tests (deploy_test.cc, deploy_network_test.cc): running commands,
+// imp_deploy with a private state folder, reading imp_run's JSON line, and a fixture that
+// removes every emulated host before and after each test. Emulated hosts are namespaces
+// $IMP_NETNS_PREFIX<name> (ctest sets a prefix of this suite's own, see tests/CMakeLists.txt).
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace imp::deploy_test {
+
+struct CommandResult {
+  int status = -1;
+  std::string out;  // stdout and stderr
+};
+
+inline CommandResult Execute(const std::string& command) {
+  CommandResult r;
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf;
+  while (fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
+  const int ws = pclose(p);
+  r.status = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
+  return r;
+}
+
+inline const std::string kSource = IMP_SOURCE_DIR;
+inline const std::string kDeployments = kSource + "/deploy/deployments/";
+
+inline std::string TempDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "deploy_test_" + name;
+  Execute("rm -rf '" + dir + "' && mkdir -p '" + dir + "'");
+  return dir;
+}
+
+inline std::string ImpDeploy(const std::string& state) {
+  return "IMP_RUN=" IMP_RUN_EXE " IMP_DEPLOY_STATE='" + state + "' " + kSource +
+         "/deploy/imp_deploy";
+}
+
+/// Prefix of the emulated hosts' namespaces (deploy/hosts.sh's IMP_NETNS_PREFIX).
+inline std::string NetnsPrefix() {
+  const char* p = std::getenv("IMP_NETNS_PREFIX");
+  return p != nullptr && *p != '\0' ? p : "imp-";
+}
+/// Namespace of emulated host `host` ("sw": the switch).
+inline std::string Netns(const std::string& host) { return NetnsPrefix() + host; }
+
+inline std::string Namespaces() { return Execute("ip netns list").out; }
+/// True when no namespace of this suite's prefix exists.
+inline bool NoEmulatedHosts() {
+  std::istringstream lines(Namespaces());
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind(NetnsPrefix(), 0) == 0) return false;
+  }
+  return true;
+}
+
+inline bool Alive(int pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const auto close = text.rfind(") ");
+  return close != std::string::npos && text[close + 2] != 'Z';
+}
+
+// Numbers of the value of "key" in a JSON line (a number or an array of numbers).
+inline std::vector<double> Numbers(const std::string& json, const std::string& key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\":(\\[[^\\]]*\\]|[-0-9.eE+]+)");
+  std::vector<double> values;
+  if (!std::regex_search(json, m, re)) return values;
+  std::stringstream items(std::regex_replace(m[1].str(), std::regex("[\\[\\],]"), " "));
+  for (double v; items >> v;) values.push_back(v);
+  return values;
+}
+
+inline std::string JsonLine(const std::string& out) {
+  std::smatch m;
+  return std::regex_search(out, m, std::regex("\\{\"law\":[^\\n]*\\}")) ? m[0].str() : "";
+}
+
+class DeployTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (geteuid() != 0) GTEST_SKIP() << "emulated hosts need root";
+    if (Execute("ip netns list").status != 0) GTEST_SKIP() << "'ip netns' is not available";
+    state_ = TempDir(std::string("state_") +
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    Cleanup();  // what a crashed earlier run may have left
+    ASSERT_TRUE(NoEmulatedHosts()) << Namespaces();
+  }
+  void TearDown() override {
+    if (!state_.empty()) Cleanup();
+  }
+  void Cleanup() {
+    Execute(ImpDeploy(state_) + " down");
+    Execute(kSource + "/deploy/hosts.sh destroy robot sensor");
+  }
+  // One foreground run; returns its JSON line (fails the test if the run fails). `extra`: more
+  // imp_run options. The output is kept in last_, the run folder in run_.
+  std::string Up(const std::string& file, const std::string& law, int domain,
+                 const std::string& extra = "") {
+    const std::string run = TempDir("run_" + std::to_string(domain));
+    run_ = run;
+    last_ = Execute(ImpDeploy(state_) + " up " + file + " --law " + law + " --run-dir " + run +
+                    " -- --domain " + std::to_string(domain) + " --timeout 120 " + extra);
+    const CommandResult& r = last_;
+    EXPECT_EQ(r.status, 0) << r.out;
+    if (expect_hosts_gone_) {
+      EXPECT_TRUE(NoEmulatedHosts()) << "after up: " << Namespaces();
+    }
+    for (const char* c :
+         {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
+      struct stat st {};
+      EXPECT_EQ(stat((run + "/" + law + "_" + c + ".log").c_str(), &st), 0) << c;
+    }
+    struct stat st {};
+    EXPECT_EQ(stat((run + "/resolved.yaml").c_str(), &st), 0);
+    return JsonLine(r.out);
+  }
+  void ExpectSameNumbers(const std::string& a, const std::string& b) {
+    ASSERT_FALSE(a.empty());
+    ASSERT_FALSE(b.empty());
+    for (const char* key : {"xi_L2_m", "xi_dot_L2_m_s", "f_max_N", "tau_peak_Nm", "tau_rms_Nm",
+                            "x_final_m", "samples", "received"}) {
+      const std::vector<double> x = Numbers(a, key), y = Numbers(b, key);
+      ASSERT_FALSE(x.empty()) << key << " missing in " << a;
+      ASSERT_EQ(x.size(), y.size()) << key;
+      for (size_t i = 0; i < x.size(); ++i) {
+        EXPECT_LE(std::fabs(x[i] - y[i]), 1e-9 * std::fabs(x[i])) << key << "[" << i << "]";
+      }
+    }
+    EXPECT_EQ(Numbers(b, "received"), Numbers(b, "expected"));
+  }
+  std::string state_;
+  CommandResult last_;             ///< output of the last Up
+  std::string run_;                ///< run folder of the last Up
+  bool expect_hosts_gone_ = true;  ///< false when the test made hosts of its own
+};
+
+/// Reads a whole file ("" if it cannot be read).
+inline std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// A shipped deployment with replacements applied and its ../config/ paths made absolute,
+/// written to `dir`/NAME.yaml; returns the new file's path.
+inline std::string DeploymentVariant(const std::string& shipped, const std::string& dir,
+                                     const std::vector<std::pair<std::string, std::string>>& edits,
+                                     const std::string& appended = "") {
+  std::string text = ReadFile(kDeployments + shipped);
+  text = std::regex_replace(text, std::regex("\\.\\./config/"), kSource + "/deploy/config/");
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from << " not in " << shipped;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  const std::string path = dir + "/" + shipped;
+  std::ofstream(path) << text << appended;
+  return path;
+}
+
+}  // namespace imp::deploy_test
