@@ -277,14 +277,52 @@ def resolved_qos(d):
     return qos
 
 
-def server_argv(d):
-    """Command line of the discovery server on its host (server id 0), or None."""
+SERVER_XML = """<?xml version="1.0" encoding="UTF-8"?>
+<!-- Discovery server of deployment {name} (written by imp_deploy). Every socket on {address}
+     only: a server without an interface allow-list rewrites same-host locators to 127.0.0.1,
+     where interface-bound clients do not listen. -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>imp_bound_udp</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList><address>{address}</address></interfaceWhiteList>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="imp_discovery_server" is_default_profile="true">
+      <rtps>
+        <name>imp_discovery_server</name>
+        <prefix>44.53.00.5f.45.50.52.4f.53.49.4d.41</prefix>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports><transport_id>imp_bound_udp</transport_id></userTransports>
+        <builtin>
+          <discovery_config><discoveryProtocol>SERVER</discoveryProtocol></discovery_config>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>{address}</address><port>{port}</port></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>
+"""
+
+
+def server_xml(d):
+    """Fast DDS profile of the discovery server: server id 0 (the prefix clients expect for
+    the first server), listening on ADDRESS:PORT, every socket bound to ADDRESS."""
+    s = d["discovery_server"]
+    return SERVER_XML.format(name=d["name"], address=s["address"], port=s["port"])
+
+
+def server_argv(d, xml_path):
+    """Command line of the discovery server on its host (profile in xml_path), or None."""
     s = d["discovery_server"]
     if s is None:
         return None
     return wrapper(d["hosts"][s["host"]]) + [
-        shutil.which("fastdds") or "/usr/bin/fastdds", "discovery", "-i", "0", "-l",
-        s["address"], "-p", str(s["port"])]
+        shutil.which("fastdds") or "/usr/bin/fastdds", "discovery", "-x", xml_path]
 
 
 def _link(c, spec, hosts):
@@ -311,9 +349,9 @@ def relay_argv(d, script):
     link = d["link"]
     if link is None:
         return None
-    return [shutil.which("ip") or "/usr/sbin/ip", "netns", "exec", NETNS_PREFIX + "sw", sys.executable,
-            script, "--delay-ms", str(link["delay_ms"]), "--jitter-ms", str(link["jitter_ms"]),
-            "--loss", str(link["loss"])]
+    return [shutil.which("ip") or "/usr/sbin/ip", "netns", "exec", NETNS_PREFIX + "sw",
+            sys.executable, script, "--delay-ms", str(link["delay_ms"]), "--jitter-ms",
+            str(link["jitter_ms"]), "--loss", str(link["loss"])]
 
 
 def _dds_options(d, host):
