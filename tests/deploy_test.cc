@@ -75,8 +75,9 @@ TEST_P(DelayedLinkTest, TaskCompletesWrenchLatencyShowsTheDelayDeadlineIsHonoure
         << comp << " does not log '" << logged << "'";
   }
   // ... and acts: force_sensor's PlantWrench reader and Wrench writer count DDS deadline
-  // events only (no own check). 10 s at 400 Hz = 4000 periods: a deadline below the period is
-  // missed at least once per period on each; one of 20 periods (50 ms) only on a 50 ms gap.
+  // events only (no own check). 10 s at 400 Hz = 4000 periods: a deadline below the period
+  // (2 ms < 2.5 ms; the least Fast DDS can time) is missed at least once per period on each;
+  // one of 20 periods (50 ms) only on a 50 ms gap.
   if (c.misses_expected) {
     EXPECT_GE(sensor_misses, 0.9 * 4000) << json;
   } else {
@@ -86,7 +87,7 @@ TEST_P(DelayedLinkTest, TaskCompletesWrenchLatencyShowsTheDelayDeadlineIsHonoure
 }
 
 INSTANTIATE_TEST_SUITE_P(Deadlines, DelayedLinkTest,
-                         ::testing::Values(DeadlineCase{"tight", "deadline_s: 0.001", 1.0, true},
+                         ::testing::Values(DeadlineCase{"tight", "deadline_s: 0.002", 2.0, true},
                                            DeadlineCase{"loose", "deadline_periods: 20", 50.0,
                                                         false}),
                          [](const ::testing::TestParamInfo<DeadlineCase>& info) {

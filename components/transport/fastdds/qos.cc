@@ -19,6 +19,7 @@ using eprosima::fastrtps::rtps::IPLocator;
 using eprosima::fastrtps::rtps::Locator_t;
 
 constexpr const char* kLoopback = "127.0.0.1";
+constexpr std::chrono::milliseconds kMinDeadline{2};  // see FillCommon
 
 Locator_t UdpLocator(const std::string& address, int port) {
   Locator_t locator;
@@ -46,7 +47,16 @@ void FillCommon(const TopicQos& qos, EndpointQos& out) {
     out.history().kind = dds::KEEP_LAST_HISTORY_QOS;
     out.history().depth = qos.history_depth;
   }
-  if (qos.deadline) out.deadline().period = ToDuration(*qos.deadline);
+  if (qos.deadline) {
+    // Fast DDS 2.9 re-arms its deadline timer with the time left rounded down to whole
+    // milliseconds; below 2 ms that is 0 ms after every miss, a busy loop (seen: SCHED_FIFO
+    // processes starving the machine). Refuse instead.
+    if (*qos.deadline < kMinDeadline) {
+      throw TransportError("deadline " + std::to_string(qos.deadline->count() / 1000) +
+                           " us is below the 2 ms Fast DDS can time");
+    }
+    out.deadline().period = ToDuration(*qos.deadline);
+  }
   if (qos.liveliness_lease) {
     out.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
     out.liveliness().lease_duration = ToDuration(*qos.liveliness_lease);

@@ -17,6 +17,7 @@ namespace imp::transport::fastdds_backend {
 eprosima::fastdds::dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config,
                                                                 int participant_id);
 
+/// Endpoint QoS; throws TransportError for a deadline below 2 ms (Fast DDS cannot time it).
 eprosima::fastdds::dds::DataWriterQos MakeWriterQos(const TopicQos& qos);
 eprosima::fastdds::dds::DataReaderQos MakeReaderQos(const TopicQos& qos);
 

@@ -46,6 +46,20 @@ TEST(ConfigTest, DiscoveryServersAreCheckedAndOnlyFastDdsHasAClient) {
   }
 }
 
+// Fast DDS re-arms deadline timers in whole milliseconds; below 2 ms it would spin.
+TEST(ConfigTest, FastDdsRefusesDeadlinesItCannotTimeCycloneTakesThem) {
+  TopicQos qos;
+  qos.deadline = std::chrono::microseconds(1500);
+  auto fast = CreateParticipant(Config(Vendor::kFastDds, kDomainBase + 1, "short_deadline"));
+  EXPECT_THROW(fast->CreateWriter<Wrench>("imp/test/short_deadline", qos), TransportError);
+  EXPECT_THROW(fast->CreateReader<Wrench>("imp/test/short_deadline", qos), TransportError);
+  qos.deadline = std::chrono::milliseconds(2);
+  EXPECT_NO_THROW(fast->CreateWriter<Wrench>("imp/test/short_deadline", qos));
+  qos.deadline = std::chrono::microseconds(1500);
+  auto cyclone = CreateParticipant(Config(Vendor::kCyclone, kDomainBase + 1, "short_deadline"));
+  EXPECT_NO_THROW(cyclone->CreateWriter<Wrench>("imp/test/short_deadline", qos));
+}
+
 class BoundsTest : public ::testing::TestWithParam<Vendor> {};
 
 TEST_P(BoundsTest, OverlongStringsThrowAndBadQosIsRejected) {
