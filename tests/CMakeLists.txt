@@ -58,7 +58,7 @@ if(IMP_BUILD_DDS)
     target_link_libraries(${test} PRIVATE GTest::gtest GTest::gtest_main Imp::warnings)
     target_compile_definitions(${test} PRIVATE
       IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_dependencies(${test} imp_run imp_plant imp_force_sensor imp_joint_io
+    add_dependencies(${test} imp_run imp_reproduce imp_plant imp_force_sensor imp_joint_io
                      imp_trajectory_generator imp_impedance_controller)
     gtest_discover_tests(${test} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
       PROPERTIES LABELS deploy RUN_SERIAL TRUE TIMEOUT 120 FIXTURES_REQUIRED deploy_hosts

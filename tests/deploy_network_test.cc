@@ -1,5 +1,5 @@
 // Deployments and the network: discovery in its three modes (unicast peers, multicast, the Fast
-// DDS discovery server) gives the one-host numbers across two emulated hosts, and a packet
+// DDS discovery server) gives the one-host (in-process) numbers on two emulated hosts, and a packet
 // capture on the robot host's link shows multicast DDS traffic exactly when multicast is on;
 // a host reached over ssh (an sshd inside an emulated host, throw-away keys) runs its component
 // like any other. Needs root, `ip netns`, tcpdump and sshd (skipped otherwise).
@@ -86,7 +86,7 @@ TEST_P(DiscoveryModeTest, SameNumbersAsOneHostAndMulticastOnlyWhenEnabled) {
   if (!Installed("/usr/bin/tcpdump")) GTEST_SKIP() << "tcpdump is not installed";
   const std::string dir = TempDir(std::string("discovery_") + c.name);
   const std::string file = DeploymentVariant(c.base, dir, {{c.from, c.to}});
-  const std::string one = Up(kDeployments + "one_host.yaml", "pd", c.domain);
+  const std::string one = InProcess("pd");
   // The hosts exist before `up` (which keeps them) so that the capture sees discovery from the
   // first packet; the robot host's port on the switch carries all its traffic.
   ASSERT_EQ(Execute(kSource + "/deploy/hosts.sh create robot=10.77.0.2 sensor=10.77.0.3").status,
@@ -97,9 +97,12 @@ TEST_P(DiscoveryModeTest, SameNumbersAsOneHostAndMulticastOnlyWhenEnabled) {
                      dir + "/tcpdump.log");
   ASSERT_TRUE(capture.WaitForLog("listening on", std::chrono::seconds(10)))
       << ReadFile(dir + "/tcpdump.log");
+  const std::string shm_before = Execute("ls /dev/shm | grep -i fastrtps").out;
   const std::string two = Up(file, "pd", c.domain + 1);
   capture.Stop();
   ExpectSameNumbers(one, two);
+  // Nothing in shared memory (the server too runs on UDP only; see deployment.SERVER_XML).
+  EXPECT_EQ(Execute("ls /dev/shm | grep -i fastrtps").out, shm_before);
 
   const long all = CountPackets(pcap, "udp");
   const long multicast = CountPackets(pcap, "udp and (ip multicast or ip6 multicast)");
@@ -182,7 +185,7 @@ TEST_F(DeployTest, SshHostRunsItsComponentAndStopsCleanly) {
       {{"    reach: netns sensor\n",
         "    reach: ssh root@sensorbox\n    ssh_config: " + dir + "/ssh_config\n"}});
 
-  const std::string one = Up(kDeployments + "one_host.yaml", "pd", 213);
+  const std::string one = InProcess("pd");
   const std::string two = Up(file, "pd", 214);
   ExpectSameNumbers(one, two);
   EXPECT_NE(ReadFile(dir + "/sshd.log").find("Accepted publickey for root"), std::string::npos)

@@ -138,6 +138,7 @@ class DeployTest : public ::testing::Test {
     for (const char* key : {"xi_L2_m", "xi_dot_L2_m_s", "f_max_N", "tau_peak_Nm", "tau_rms_Nm",
                             "x_final_m", "samples", "received"}) {
       const std::vector<double> x = Numbers(a, key), y = Numbers(b, key);
+      if (x.empty() && std::string(key) == "received") continue;  // in-process: no transport
       ASSERT_FALSE(x.empty()) << key << " missing in " << a;
       ASSERT_EQ(x.size(), y.size()) << key;
       for (size_t i = 0; i < x.size(); ++i) {
@@ -151,6 +152,14 @@ class DeployTest : public ::testing::Test {
   std::string run_;                ///< run folder of the last Up
   bool expect_hosts_gone_ = true;  ///< false when the test made hosts of its own
 };
+
+/// JSON line of the in-process reproduction (imp_reproduce, beside imp_run) of `law`: the
+/// one-host numbers without any transport, which lockstep runs equal to 1e-9.
+inline std::string InProcess(const std::string& law) {
+  std::string exe = IMP_RUN_EXE;
+  exe.replace(exe.rfind("imp_run"), 7, "imp_reproduce");
+  return JsonLine(Execute(exe + " --json --law " + law).out);
+}
 
 /// Reads a whole file ("" if it cannot be read).
 inline std::string ReadFile(const std::string& path) {
