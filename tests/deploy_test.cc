@@ -1,6 +1,7 @@
 // Deployments for real: deploy/imp_deploy brings the five processes up on emulated hosts
-// (network namespaces from deploy/hosts.sh) and the scores must equal the one-host run; down
-// leaves nothing behind; bad deployment files are refused before anything starts.
+// (network namespaces from deploy/hosts.sh) and the scores must equal the one-host run; wall
+// mode across a delayed link (Wrench latency, deadlines set by the deployment); down leaves
+// nothing behind; bad deployment files are refused before anything starts.
 // Needs root and `ip netns` (skipped otherwise, except the validation tests).
 
 #include "deploy_support.h"

@@ -11,8 +11,9 @@ hosts:
     reach: local
     address: 192.168.1.10
   sensor:
-    reach: ssh imp@192.168.1.11
+    reach: ssh imp@192.168.1.11   # started by deploy/ssh_run.py (stop = SIGTERM over there)
     address: 192.168.1.11
+    # ssh_config: ssh_config      # optional: ssh -F FILE (key, port, known hosts) for this host
 components:
   force_sensor: {host: sensor}
   joint_io: {host: robot}
