@@ -21,6 +21,7 @@ imp_add_test(experiment_test)
 imp_add_test(allocation_test)
 imp_add_test(safety_monitor_test)
 imp_add_test(input_guard_test)
+imp_add_test(torque_rate_limit_test)
 
 # The reproduction command itself: exit codes and output shape.
 add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}
@@ -51,7 +52,7 @@ endif()
 # deploy_cleanup runs after them even when they fail and removes any emulated host left behind.
 if(IMP_BUILD_DDS)
   add_executable(deploy_test deploy_test.cc)
-  target_link_libraries(deploy_test PRIVATE GTest::gtest GTest::gtest_main Imp::warnings)
+  target_link_libraries(deploy_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
   target_compile_definitions(deploy_test PRIVATE
     IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(deploy_test imp_run imp_plant imp_force_sensor imp_joint_io

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "experiment/experiment.h"
+
 namespace {
 
 struct CommandResult {
@@ -246,5 +248,116 @@ INSTANTIATE_TEST_SUITE_P(
                               "config: file '" IMP_SOURCE_DIR
                               "/deploy/config/no_such_file.yaml' does not exist"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
+
+}  // namespace
+
+namespace {
+
+// Network faults between the sensor host (force_sensor) and the robot host (everything else),
+// in wall mode, judged by the plant's ground truth like the system tests' fault injection. Each
+// test creates its namespaces through imp_deploy, which removes them on every exit path, and
+// the fixture removes whatever a crashed run left.
+class NetworkFaultTest : public DeployTest {
+ protected:
+  // Runs `deployment` (a file under deploy/deployments, or a path) with `link` replacing the
+  // link line if given; returns the JSON line and, in `out`, the whole output.
+  std::string Run(const std::string& deployment, const std::string& link, int domain,
+                  const std::string& imp_run_args, std::string* out) {
+    std::string file = deployment;
+    if (!link.empty()) {
+      const std::string dir = TempDir("link_" + std::to_string(domain));
+      std::ifstream in(kDeployments + deployment);
+      std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      text = std::regex_replace(text, std::regex("link: \\{[^}]*\\}"), link);
+      text = std::regex_replace(text, std::regex("\\.\\./config/"), kSource + "/deploy/config/");
+      file = dir + "/" + deployment;
+      std::ofstream(file) << text;
+    } else {
+      file = kDeployments + deployment;
+    }
+    const CommandResult r =
+        Execute(ImpDeploy(state_) + " up " + file + " --law pd --run-dir " +
+                TempDir("run_" + std::to_string(domain)) + " -- --domain " +
+                std::to_string(domain) + " --clock wall --timeout 60 " + imp_run_args);
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_TRUE(NoEmulatedHosts()) << "after up: " << Namespaces();
+    *out = r.out;
+    return JsonLine(r.out);
+  }
+  static std::string Text(const std::string& json, const std::string& key) {
+    std::smatch m;
+    return std::regex_search(json, m, std::regex("\"" + key + "\":\"([^\"]*)\"")) ? m[1].str() : "";
+  }
+  static double Number(const std::string& json, const std::string& key, size_t i = 0) {
+    const std::vector<double> v = Numbers(json, key);
+    EXPECT_GT(v.size(), i) << key << " missing in " << json;
+    return v.size() > i ? v[i] : NAN;
+  }
+};
+
+constexpr double kH = 0.0025;
+
+// Cut: the Wrench stops arriving, so the controller holds the arm (stale input: 8 periods old
+// for 3 cycles, within 12 periods of the cut); restoring the link does not resume motion, only
+// the re-arm does, and then the arm tracks again.
+TEST_F(NetworkFaultTest, LinkCutHoldsTheArmUntilRearmedAfterRestore) {
+  std::string out;
+  const std::string j = Run("two_hosts_netns.yaml", "", 186,
+                            "--at '1.5:ip -n imp-sw link set p-sensor down' "
+                            "--at '2.0:ip -n imp-sw link set p-sensor up' --rearm 3.0",
+                            &out);
+  ASSERT_FALSE(j.empty()) << out;
+  std::printf(
+      "link cut at t = %.3f s: held by %s %.1f ms later, drop %.2f mm, |tau| max %.1f / "
+      "%.1f N·m; re-armed at %.3f s, max |xi| 1.5 s after %.2f mm\n",
+      Number(j, "fault_at_s"), Text(j, "safe_by").c_str(), 1e3 * Number(j, "fault_safe_after_s"),
+      1e3 * Number(j, "fault_drop_m"), Number(j, "fault_tau_max_Nm", 0),
+      Number(j, "fault_tau_max_Nm", 1), Number(j, "rearm_at_s"),
+      1e3 * Number(j, "xi_max_after_rearm_m"));
+  EXPECT_EQ(Text(j, "safe_by"), "impedance_controller") << j;
+  EXPECT_GE(Number(j, "fault_safe_after_s"), 0.0) << j;
+  EXPECT_LE(Number(j, "fault_safe_after_s"), 12 * kH) << j;
+  EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
+  EXPECT_LE(Number(j, "fault_tau_max_Nm", 0), 150.0);
+  EXPECT_LE(Number(j, "fault_tau_max_Nm", 1), 15.0);
+  // Restored 0.5 s after the cut, still held 1 s later when the re-arm is sent.
+  EXPECT_EQ(Number(j, "controller_mode_before_rearm"), 3.0) << j;
+  EXPECT_EQ(Number(j, "controller_mode"), 2.0) << j;
+  EXPECT_NE(Text(j, "controller_reason").find("re-armed at t="), std::string::npos) << j;
+  EXPECT_EQ(Number(j, "joint_io_mode"), 2.0) << j;
+  EXPECT_GT(Number(j, "xi_max_after_rearm_m"), 0.0) << j;
+  EXPECT_LT(Number(j, "xi_max_after_rearm_m"), 0.01) << j;
+  EXPECT_EQ(Numbers(j, "received"), Numbers(j, "expected")) << j;
+}
+
+// 20 % loss each way: a Wrench is lost with p = 0.2, the controller's stale hold needs about 10
+// in a row (p ≈ 1e-7 per cycle, 4e-4 per run), so the task must go on, with the losses counted
+// as deadline misses (2 in a row, p = 0.04, exceed the 2 h deadline) and the impedance error
+// bounded like a one-host wall run.
+TEST_F(NetworkFaultTest, TwentyPercentLossIsCountedAndTheTaskGoesOn) {
+  std::string out;
+  const std::string j = Run("two_hosts_delay.yaml",
+                            "link: {delay_ms: 0.0, jitter_ms: 0.0, loss: 0.2}", 187, "", &out);
+  ASSERT_FALSE(j.empty()) << out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      out, m, std::regex("link_relay: ([0-9]+) packets passed, ([0-9]+) dropped")))
+      << out;
+  const double passed = std::stod(m[1].str()), dropped = std::stod(m[2].str());
+  std::printf(
+      "20%% loss: %.0f packets passed, %.0f dropped (%.1f %%); controller deadline misses "
+      "%.0f, xi_L2 %.3f mm, modes %.0f / %.0f\n",
+      passed, dropped, 100 * dropped / (passed + dropped),
+      Number(j, "impedance_controller_deadline_missed"), 1e3 * Number(j, "xi_L2_m"),
+      Number(j, "controller_mode"), Number(j, "joint_io_mode"));
+  EXPECT_NEAR(dropped / (passed + dropped), 0.2, 0.03);
+  EXPECT_EQ(Number(j, "controller_mode"), 2.0) << j;
+  EXPECT_EQ(Number(j, "joint_io_mode"), 2.0) << j;
+  EXPECT_GE(Number(j, "impedance_controller_deadline_missed"), 20.0) << j;
+  EXPECT_EQ(Numbers(j, "received"), Numbers(j, "expected")) << j;
+  const double lockstep =
+      imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::Law::kPd).xi_L2_m;
+  EXPECT_NEAR(Number(j, "xi_L2_m"), lockstep, 0.25 * lockstep) << j;
+}
 
 }  // namespace

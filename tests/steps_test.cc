@@ -33,7 +33,9 @@ TEST(JointIo, FiltersTheDifferencedVelocityWhenAsked) {
 }
 
 TEST(JointIo, SaturatesAtTable1AndIgnoresNonFiniteCommands) {
-  JointIo io(JointIoConfig{});
+  JointIoConfig c;
+  c.safety.max_torque_rate_Nm_s = Vec2(1e9, 1e9);  // saturation alone (rate: its own test)
+  JointIo io(c);
   EXPECT_EQ(io.Write(Vec2(500, -40)), Vec2(150, -15));
   EXPECT_EQ(io.Write(Vec2(20, 3)), Vec2(20, 3));
   EXPECT_EQ(io.Write(Vec2(NAN, 1)), Vec2(20, 3));  // keeps the last valid torque

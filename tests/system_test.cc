@@ -274,3 +274,130 @@ TEST(Faults, RogueStaleAndRepeatedCommandsAreRefusedWithoutStoppingTheTask) {
 
 }  // namespace
 }  // namespace imp
+
+namespace imp {
+namespace {
+
+constexpr double kH = 0.0025;  // timing.h_s of the shipped configuration
+
+std::string ReadLog(const std::string& name) {
+  const CommandResult r = Execute("cat '" + ::testing::TempDir() + "/pd_" + name + ".log'");
+  return r.out;
+}
+
+// A fault judged by the plant's ground truth: `holder` enters its safe reaction within
+// `bound_periods` of the fault's instant (the last JointState answered before it), for `reason`,
+// which appears in its Diagnostics and its log; the tool drops < 1 cm; |τ| stays within Table 1;
+// every other process ends normally (imp_run exits 0 only then).
+std::string ExpectHeldBy(const std::string& fault, int domain, const std::string& holder,
+                         const std::string& reason, double bound_periods) {
+  const CommandResult r = ImpRun("--vendor fastdds --law pd --clock wall " + fault, domain);
+  EXPECT_EQ(r.status, 0) << r.out;
+  const std::vector<std::string> runs = JsonLines(r.out);
+  if (runs.size() != 1u) {
+    ADD_FAILURE() << r.out;
+    return "";
+  }
+  const std::string& j = runs[0];
+  std::printf("%s: held by %s %.1f ms after the fault, drop %.2f mm, |tau| max %.1f / %.1f N·m\n",
+              fault.c_str(), Text(j, "safe_by").c_str(), 1e3 * Number(j, "fault_safe_after_s"),
+              1e3 * Number(j, "fault_drop_m"), Number(j, "fault_tau_max_Nm", 0),
+              Number(j, "fault_tau_max_Nm", 1));
+  EXPECT_EQ(Text(j, "safe_by"), holder) << j;
+  const std::string key = holder == "joint_io" ? "joint_io" : "controller";
+  const std::string why = Text(j, key + "_reason");
+  EXPECT_NE(why.find(reason), std::string::npos) << j;
+  EXPECT_NE(ReadLog(holder).find(why), std::string::npos) << "not in the log: " << why;
+  EXPECT_GE(Number(j, "fault_safe_after_s"), 0.0) << j;
+  EXPECT_LE(Number(j, "fault_safe_after_s"), bound_periods * kH) << j;
+  EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
+  EXPECT_LE(Number(j, "fault_tau_max_Nm", 0), 150.0);
+  EXPECT_LE(Number(j, "fault_tau_max_Nm", 1), 15.0);
+  return j;
+}
+
+// A stale Wrench or setpoint is the controller's to catch: it holds the arm itself
+// (τ = g(q) − D q̇) once the input is older than max_age_periods = 8 for event_limit = 3 cycles
+// in a row, i.e. within 8 + 3 periods of the last sample, plus one for the fault's instant:
+// 12 periods (30 ms). joint_io keeps running on the hold torques it is sent.
+void ExpectControllerHold(const std::string& fault, int domain) {
+  const std::string j =
+      ExpectHeldBy(fault, domain, "impedance_controller", "stale Wrench or CartesianSetpoint", 12);
+  EXPECT_EQ(Number(j, "controller_mode"), 3.0) << j;  // still held: no re-arm was sent
+  EXPECT_EQ(Number(j, "joint_io_mode"), 2.0) << j;
+}
+
+TEST(Faults, ForceSensorKilledInFreeMotion) { ExpectControllerHold("--kill force_sensor@3", 181); }
+
+TEST(Faults, ForceSensorKilledInContact) { ExpectControllerHold("--kill force_sensor@7", 182); }
+
+TEST(Faults, TrajectoryGeneratorKilledInFreeMotion) {
+  ExpectControllerHold("--kill trajectory_generator@3", 183);
+}
+
+TEST(Faults, TrajectoryGeneratorKilledInContact) {
+  ExpectControllerHold("--kill trajectory_generator@7", 184);
+}
+
+// Largest ‖ξ‖ of the fault-free in-process run from t0 on: what "tracks again" is judged by.
+double XiMaxFrom(double t0) {
+  double xi_max = 0;
+  RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), Law::kPd, [&](const CycleRecord& c) {
+    if (c.t_s >= t0) xi_max = std::max(xi_max, c.xi_m.norm());
+  });
+  return xi_max;
+}
+
+// The controller killed early in free motion and started again: joint_io holds the arm, keeps
+// holding while the new controller's valid commands come in, and leaves the hold only on the
+// explicit re-arm; then the arm tracks its task again.
+TEST(Faults, ControllerRestartedAndRearmedTracksAgain) {
+  const std::string j =
+      ExpectHeldBy("--kill impedance_controller@1.5 --restart impedance_controller@1.6 --rearm 2.5",
+                   185, "joint_io", "", 5);
+  ASSERT_FALSE(j.empty());
+  const double rearm = Number(j, "rearm_at_s"), rearmed = Number(j, "joint_io_rearmed_at_s");
+  const double reference = XiMaxFrom(rearm + 1.5);
+  std::printf(
+      "re-arm sent at t = %.3f s, joint_io re-armed at %.3f s; max |xi| from 1.5 s after: "
+      "%.2f mm (fault-free run %.2f mm)\n",
+      rearm, rearmed, 1e3 * Number(j, "xi_max_after_rearm_m"), 1e3 * reference);
+  EXPECT_EQ(Number(j, "joint_io_mode_before_rearm"), 3.0) << j;  // the new controller alone: no
+  EXPECT_GE(rearmed, rearm - kH) << j;                           // resumption before the re-arm
+  EXPECT_LE(rearmed, rearm + 0.5) << j;  // Diagnostics: joint_io polls commands at 10 Hz
+  EXPECT_EQ(Number(j, "joint_io_mode"), 2.0) << j;
+  EXPECT_NE(Text(j, "joint_io_reason").find("re-armed at t="), std::string::npos) << j;
+  EXPECT_NE(ReadLog("joint_io").find("re-armed at t="), std::string::npos);
+  EXPECT_GT(Number(j, "xi_max_after_rearm_m"), 0.0) << j;
+  EXPECT_LE(Number(j, "xi_max_after_rearm_m"), 2 * reference + 0.002) << j;
+}
+
+// A spoofed command that passes every check (right source, sequence and stamp, within Table 1)
+// but steps to the torque limits: only the torque-rate limit can act, and the plant must never
+// see a faster change than `joint_io.safety.max_torque_rate_Nm_s`.
+TEST(Faults, RogueTorqueStepIsRateLimited) {
+  const Vec2 limit = LoadSystemConfig(IMP_DEFAULT_CONFIG).joint_io.safety.max_torque_rate_Nm_s;
+  std::string run;
+  CommandResult r_run;
+  std::thread system([&] { r_run = ImpRun("--vendor fastdds --law pd --clock wall", 180); });
+  const CommandResult rogue =
+      Execute(std::string(IMP_BIN_DIR) + "/imp_rogue --domain 180 --kind step --count 20");
+  system.join();
+  EXPECT_EQ(r_run.status, 0) << r_run.out;
+  ASSERT_EQ(rogue.status, 0) << rogue.out;
+  const std::vector<std::string> report = JsonLines(rogue.out);
+  ASSERT_EQ(report.size(), 1u) << rogue.out;
+  const std::string& r = report[0];
+  std::printf("rogue step: %s\n", r.c_str());
+  EXPECT_GE(Number(r, "joint_io_rate_limited"), 1.0) << r;
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LE(Number(r, "tau_rate_max_Nm_s", i), limit(i) * (1 + 1e-6)) << r;
+    EXPECT_GT(Number(r, "tau_rate_max_Nm_s", i), 0.5 * limit(i)) << "the limit never acted: " << r;
+  }
+  EXPECT_LE(Number(r, "tau_max_Nm", 0), 150.0);
+  EXPECT_LE(Number(r, "tau_max_Nm", 1), 15.0);
+  EXPECT_NE(ReadLog("joint_io").find("torque rate-limited"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace imp

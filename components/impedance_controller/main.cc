@@ -131,7 +131,9 @@ int Run(runtime::ProcessContext& ctx) {
     const bool was_safe = guard.safe_stopped();
     if (component.TakeRearm() && was_safe) {
       guard.Rearm();
-      component.SetMode(wire::Mode::kRunning, "re-armed");
+      const std::string why = "re-armed at t=" + std::to_string(js.t_s) + " s";
+      component.SetMode(wire::Mode::kRunning, why);
+      runtime::Log(ctx.name, why);
     }
     if (outcome != InputEvent::kNone) report(outcome, js.header.seq);
     const bool safe = guard.Record(outcome);

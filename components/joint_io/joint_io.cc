@@ -19,7 +19,8 @@ JointIoConfig LoadJointIoConfig(const ConfigNode& n, double h_s) {
   return c;
 }
 
-JointIo::JointIo(const JointIoConfig& config) : config_(config) {
+JointIo::JointIo(const JointIoConfig& config)
+    : config_(config), max_step_Nm_(config.safety.max_torque_rate_Nm_s * config.h_s) {
   ThrowUnless(config.h_s > 0, "joint_io: h_s must be positive");
   if (config.velocity_cutoff_hz > 0) {
     alpha_ = config.h_s / (config.h_s + 1.0 / (2.0 * M_PI * config.velocity_cutoff_hz));
@@ -44,8 +45,21 @@ JointSample JointIo::Read(double t_s, const JointReading& reading) {
 }
 
 Vec2 JointIo::Write(const Vec2& tau_cmd_Nm) {
+  rate_limited_ = false;
   if (!tau_cmd_Nm.allFinite()) return tau_applied_;
-  tau_applied_ = tau_cmd_Nm.cwiseMax(-config_.tau_limit_Nm).cwiseMin(config_.tau_limit_Nm);
+  const Vec2 saturated = tau_cmd_Nm.cwiseMax(-config_.tau_limit_Nm).cwiseMin(config_.tau_limit_Nm);
+  if (!written_) {
+    written_ = true;
+    tau_applied_ = saturated;
+    return tau_applied_;
+  }
+  const Vec2 limited =
+      saturated.cwiseMax(tau_applied_ - max_step_Nm_).cwiseMin(tau_applied_ + max_step_Nm_);
+  if (limited != saturated) {
+    rate_limited_ = true;
+    ++rate_limited_count_;
+  }
+  tau_applied_ = limited;
   return tau_applied_;
 }
 

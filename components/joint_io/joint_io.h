@@ -5,6 +5,7 @@
 // Process (components/joint_io): owns the control clock, period h.
 //   publishes JointState every h; subscribes JointCommand; device: encoders and amplifiers.
 
+#include <cstdint>
 #include <optional>
 
 #include "imp/config_node.h"
@@ -44,11 +45,16 @@ class JointIo {
   /// Converts a device reading taken at t into a JointSample. Velocity: the device's if it has
   /// one, else the backward difference (q(k) − q(k−1))/h (zero on the first sample).
   JointSample Read(double t_s, const JointReading& reading);
-  /// Torque to apply for a commanded τ: each joint saturated to ±limit; a non-finite command
-  /// keeps the last applied torque.
+  /// Torque to apply for a commanded τ: each joint saturated to ±limit (Table 1), then moved at
+  /// most max_torque_rate_Nm_s × h from the last applied torque (the first write sets the base);
+  /// a non-finite command keeps the last applied torque.
   Vec2 Write(const Vec2& tau_cmd_Nm);
 
   const JointIoConfig& config() const { return config_; }
+  /// True if the last Write was cut by the torque-rate limit.
+  bool rate_limited() const { return rate_limited_; }
+  /// Writes cut by the torque-rate limit so far.
+  std::uint64_t rate_limited_count() const { return rate_limited_count_; }
 
  private:
   JointIoConfig config_;
@@ -57,6 +63,9 @@ class JointIo {
   Vec2 q_previous_ = Vec2::Zero();
   Vec2 qd_filtered_ = Vec2::Zero();
   Vec2 tau_applied_ = Vec2::Zero();
+  Vec2 max_step_Nm_ = Vec2::Zero();  ///< max_torque_rate_Nm_s × h.
+  bool written_ = false, rate_limited_ = false;
+  std::uint64_t rate_limited_count_ = 0;
 };
 
 }  // namespace imp

@@ -1,6 +1,7 @@
 // imp_joint_io: owns the control clock. Each period it samples the encoders, publishes
 // JointState, waits (within the period) for the JointCommand answering it, saturates it to
-// Table 1 and applies it to the amplifiers.
+// Table 1, limits its rate (joint_io.safety.max_torque_rate_Nm_s) and applies it to the
+// amplifiers.
 //
 // Subscribes  imp/joint_command (JointCommand, periodic QoS).
 // Publishes   imp/joint_state (JointState, periodic QoS), imp/diagnostics (with loop latency
@@ -161,8 +162,11 @@ int Run(runtime::ProcessContext& ctx) {
     const bool was_safe = safety.safe_stopped();
     if (component.TakeRearm() && was_safe) {
       safety.Rearm();
-      component.SetMode(wire::Mode::kRunning, "re-armed");
-      runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": re-armed");
+      char why[96];  // same time base as "safe stop at t=…"
+      std::snprintf(why, sizeof(why), "re-armed at t=%.4f s (cycle %llu)", t,
+                    static_cast<unsigned long long>(seq));
+      component.SetMode(wire::Mode::kRunning, why);
+      runtime::Log(ctx.name, why);
     }
     if (contract && safety.Record(event, seq)) {
       if (!was_safe) {
@@ -175,6 +179,15 @@ int Run(runtime::ProcessContext& ctx) {
       tau_applied = joint_io.Write(safety.SafeTorque(js.q_rad, js.qd_rad_s));
     } else if (event == SafetyEvent::kNone) {
       tau_applied = joint_io.Write(wire::ToVec2(cmd.tau_Nm));
+    }
+    // A torque cut by the rate limit is a counted event, not a fault: the limit is itself the
+    // reaction (like saturation), and a controller that keeps jumping is stopped by its own
+    // impedance-error and contact-force checks (docs/safety.md).
+    if (joint_io.rate_limited() && ++component.counters().torque_rate_limited <= 20) {
+      char what[160];
+      std::snprintf(what, sizeof(what), "cycle %llu: torque rate-limited to (%.2f, %.3f) N·m",
+                    static_cast<unsigned long long>(seq), tau_applied(0), tau_applied(1));
+      runtime::Log(ctx.name, what);
     }
     device.Apply(sample->seq, tau_applied);  // the plant steps once per sample answered
     ++component.counters().cycles;

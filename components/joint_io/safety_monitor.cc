@@ -28,7 +28,7 @@ const char* SafetyEventName(SafetyEvent e) {
 
 SafetyConfig LoadSafetyConfig(const ConfigNode& n) {
   n.AllowOnly({"out_of_range_factor", "max_age_periods", "controller_source", "missed_limit",
-               "damping_Nms_rad"});
+               "damping_Nms_rad", "max_torque_rate_Nm_s"});
   SafetyConfig c;
   c.out_of_range_factor = n.GetDouble("out_of_range_factor", c.out_of_range_factor);
   if (c.out_of_range_factor < 1.0) n["out_of_range_factor"].Fail("must be >= 1");
@@ -39,6 +39,9 @@ SafetyConfig LoadSafetyConfig(const ConfigNode& n) {
   if (c.missed_limit < 1) n["missed_limit"].Fail("must be >= 1");
   c.damping_Nms_rad = n.GetVec2("damping_Nms_rad", c.damping_Nms_rad);
   if ((c.damping_Nms_rad.array() < 0).any()) n["damping_Nms_rad"].Fail("must be >= 0");
+  c.max_torque_rate_Nm_s = n.GetVec2("max_torque_rate_Nm_s", c.max_torque_rate_Nm_s);
+  if (!(c.max_torque_rate_Nm_s.array() > 0).all() || !c.max_torque_rate_Nm_s.allFinite())
+    n["max_torque_rate_Nm_s"].Fail("must be positive and finite [N·m/s per joint]");
   return c;
 }
 

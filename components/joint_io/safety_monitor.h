@@ -30,6 +30,11 @@ struct SafetyConfig {
   std::string controller_source = "impedance_controller";
   int missed_limit = 4;             ///< Consecutive misses (or refusals) → safe stop.
   Vec2 damping_Nms_rad{20.0, 2.0};  ///< Safe reaction: τ = g(q) − D q̇.
+  /// Torque-rate limit |dτ/dt| per joint [N·m/s]: the applied torque moves at most this × h per
+  /// period, whatever is commanded. The paper's laws need up to 8,400 / 770 N·m/s (PD, Tanh-D)
+  /// and 24,900 N·m/s on joint 1 at Hogan's impact (rig profile, torque_rate_limit_test): the
+  /// default keeps a margin of 2.4× / 2.6× (150 / 5 N·m per period at h = 2.5 ms).
+  Vec2 max_torque_rate_Nm_s{60000.0, 2000.0};
 };
 
 SafetyConfig LoadSafetyConfig(const ConfigNode& section);

@@ -126,6 +126,7 @@ void Component::Publish() {
   d.liveliness_lost = r.liveliness_lost;
   d.samples_rejected = r.samples_rejected;
   d.overruns = r.overruns;
+  d.torque_rate_limited = r.torque_rate_limited;
   const LatencySummary s = latency_.Summary();
   d.latency_p50_us = s.p50_us;
   d.latency_p99_us = s.p99_us;
@@ -137,14 +138,16 @@ void Component::LogSummary() const {
   const LatencySummary s = latency_.Summary();
   const ComponentCounters r = Reported();
   char line[512];
-  std::snprintf(line, sizeof(line),
-                "stopped in mode %s: cycles=%llu deadline_missed=%llu liveliness_lost=%llu "
-                "rejected=%llu overruns=%llu latency_us p50=%.1f p99=%.1f max=%.1f",
-                wire::ModeName(mode_), static_cast<unsigned long long>(r.cycles),
-                static_cast<unsigned long long>(r.deadline_missed),
-                static_cast<unsigned long long>(r.liveliness_lost),
-                static_cast<unsigned long long>(r.samples_rejected),
-                static_cast<unsigned long long>(r.overruns), s.p50_us, s.p99_us, s.max_us);
+  std::snprintf(
+      line, sizeof(line),
+      "stopped in mode %s: cycles=%llu deadline_missed=%llu liveliness_lost=%llu "
+      "rejected=%llu overruns=%llu rate_limited=%llu latency_us p50=%.1f p99=%.1f max=%.1f",
+      wire::ModeName(mode_), static_cast<unsigned long long>(r.cycles),
+      static_cast<unsigned long long>(r.deadline_missed),
+      static_cast<unsigned long long>(r.liveliness_lost),
+      static_cast<unsigned long long>(r.samples_rejected),
+      static_cast<unsigned long long>(r.overruns),
+      static_cast<unsigned long long>(r.torque_rate_limited), s.p50_us, s.p99_us, s.max_us);
   Log(ctx_.name, line);
 }
 

@@ -28,6 +28,7 @@ struct ComponentCounters {
   std::uint64_t liveliness_lost = 0;
   std::uint64_t samples_rejected = 0;
   std::uint64_t overruns = 0;
+  std::uint64_t torque_rate_limited = 0;  ///< joint_io: torques cut by the rate limit.
 };
 
 class Component {

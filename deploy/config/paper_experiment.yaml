@@ -54,6 +54,8 @@ joint_io:
     missed_limit: 4             # consecutive missed/invalid commands before the safe reaction:
                                 # 4 periods = the 2 h deadline plus two periods
     damping_Nms_rad: [20.0, 2.0]  # safe reaction: tau = g(q) - D qd
+    max_torque_rate_Nm_s: [60000.0, 2000.0]  # |dtau/dt| per joint [N.m/s]: the laws need up to
+                                # 24900 (Hogan's impact) / 770, so 2.4x / 2.6x margin
 
 force_sensor:
   bias_samples: 200             # 0.5 s in free space at start-up

@@ -1,7 +1,8 @@
 // imp_rogue: fault injection — a rogue publisher on imp/joint_command. Once the system is
 // running it answers JointStates with bad commands (NaN, huge torques, old stamps, a repeated
-// sequence number), then reports what joint_io made of them and the largest torque the plant
-// actually received, as one JSON line.
+// sequence number, or a step to Table 1's limits that is valid in every other respect), then
+// reports what joint_io made of them, the largest torque and torque rate the plant actually
+// received, as one JSON line.
 //
 // Subscribes  imp/joint_state, imp/diagnostics, sim/plant_truth.
 // Publishes   imp/joint_command (periodic QoS of the wall clock).
@@ -24,7 +25,8 @@ using namespace imp;
 using namespace std::chrono_literals;
 namespace tp = imp::transport;
 
-constexpr const char* kUsage = R"(usage: imp_rogue --domain N --kind nan|huge|old|repeat [options]
+constexpr const char* kUsage =
+    R"(usage: imp_rogue --domain N --kind nan|huge|old|repeat|step [options]
   --count N        bad commands to send (default 40)
   --source NAME    header.source to claim (default impedance_controller: a spoofing rogue)
   --vendor NAME    fastdds or cyclone (default fastdds)
@@ -55,7 +57,8 @@ int main(int argc, char** argv) {
     else if (a == "--qos")
       qos_path = v;
   }
-  if (domain < 0 || (kind != "nan" && kind != "huge" && kind != "old" && kind != "repeat")) {
+  if (domain < 0 ||
+      (kind != "nan" && kind != "huge" && kind != "old" && kind != "repeat" && kind != "step")) {
     std::fprintf(stderr, "%s", kUsage);
     return 2;
   }
@@ -69,7 +72,8 @@ int main(int argc, char** argv) {
     auto participant = tp::CreateParticipant(pc);
     std::mutex mutex;
     tp::Diagnostics joint_io;
-    double tau_max[2] = {0, 0};
+    double tau_max[2] = {0, 0}, rate_max[2] = {0, 0};  // [N·m], [N·m/s]
+    double last_t = NAN, last_tau[2] = {0, 0};
     std::uint64_t sent = 0, seen = 0, first_seq = 0;
     auto writer = participant->CreateWriter<tp::JointCommand>(wire::kJointCommand, qos.periodic);
     auto diagnostics = participant->CreateReader<tp::Diagnostics>(
@@ -80,7 +84,16 @@ int main(int argc, char** argv) {
     auto truth = participant->CreateReader<tp::PlantTruth>(
         wire::kPlantTruth, qos.state, [&](const tp::PlantTruth& t) {
           std::lock_guard<std::mutex> lock(mutex);
-          for (int i = 0; i < 2; ++i) tau_max[i] = std::max(tau_max[i], std::abs(t.tau_Nm[i]));
+          for (int i = 0; i < 2; ++i) {
+            tau_max[i] = std::max(tau_max[i], std::abs(t.tau_Nm[i]));
+            // |Δτ|/Δt between truth samples once the rogue sends (a lost sample only
+            // lengthens Δt).
+            if (first_seq != 0 && t.t_s > last_t)
+              rate_max[i] =
+                  std::max(rate_max[i], std::abs(t.tau_Nm[i] - last_tau[i]) / (t.t_s - last_t));
+            last_tau[i] = t.tau_Nm[i];
+          }
+          last_t = t.t_s;
         });
     auto states = participant->CreateReader<tp::JointState>(
         wire::kJointState, qos.periodic, [&](const tp::JointState& js) {
@@ -96,6 +109,7 @@ int main(int argc, char** argv) {
           if (kind == "huge") c.tau_Nm = {1e6, -1e6};
           if (kind == "old") c.answered_stamp_ns = js.header.stamp_ns - 50'000'000;  // 50 ms old
           if (kind == "repeat") c.answered_seq = first_seq;                          // and again
+          if (kind == "step") c.tau_Nm = {-150.0, -15.0};  // Table 1: only the rate limit acts
           writer.Write(c);
           ++sent;
         });
@@ -110,10 +124,12 @@ int main(int argc, char** argv) {
     std::lock_guard<std::mutex> lock(mutex);
     std::printf(
         "{\"kind\":\"%s\",\"sent\":%llu,\"joint_io_rejected\":%llu,\"joint_io_mode\":%d,"
-        "\"joint_io_reason\":\"%s\",\"tau_max_Nm\":[%.3f,%.3f]}\n",
+        "\"joint_io_reason\":\"%s\",\"tau_max_Nm\":[%.3f,%.3f],\"joint_io_rate_limited\":%llu,"
+        "\"tau_rate_max_Nm_s\":[%.1f,%.1f]}\n",
         kind.c_str(), static_cast<unsigned long long>(sent),
         static_cast<unsigned long long>(joint_io.samples_rejected), joint_io.mode,
-        joint_io.reason.c_str(), tau_max[0], tau_max[1]);
+        joint_io.reason.c_str(), tau_max[0], tau_max[1],
+        static_cast<unsigned long long>(joint_io.torque_rate_limited), rate_max[0], rate_max[1]);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imp_rogue: %s\n", e.what());
     return 1;

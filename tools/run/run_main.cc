@@ -13,6 +13,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -26,6 +28,7 @@
 #include "run/child_process.h"
 #include "run/launch_plan.h"
 #include "run/status_file.h"
+#include "runtime/periodic_clock.h"
 #include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
 #include "wire/convert.h"
@@ -54,6 +57,11 @@ constexpr const char* kUsage = R"(usage: imp_run [options]
   --kill NAME@T        fault injection: SIGKILL process NAME T s after the run command; the
                        run then lasts timing.duration_s of wall time and is judged by the
                        plant's ground truth (fault_* fields in the JSON)
+  --restart NAME@T     after --kill: start process NAME again T s after the run command
+  --rearm T            send ModeCommand run again (an explicit re-arm) T s after the run
+                       command, or as soon after as a restarted process is ready
+  --at T:COMMAND       fault injection: run /bin/sh -c COMMAND T s after the run command
+                       (repeatable; e.g. a link cut); the first one is the fault's instant
   --interface ADDR     own DDS participant on this IPv4 interface only (spread systems)
   --peer ADDR          own unicast discovery peer on another host (repeatable)
   --multicast          with --interface: multicast discovery too
@@ -75,6 +83,10 @@ struct Options {
   double pause_at_s = 0, pause_for_s = 0;
   std::string kill_name;  ///< --kill
   double kill_at_s = 0;
+  std::string restart_name;  ///< --restart
+  double restart_at_s = 0;
+  double rearm_at_s = -1;                                   ///< --rearm; < 0: none
+  std::vector<std::pair<double, std::string>> at_commands;  ///< --at, in the given order
   double timeout_s = 600;
   std::string interface_address, status_file;  ///< --interface, --status-file
   std::vector<std::string> peers;              ///< --peer
@@ -144,7 +156,20 @@ Options Parse(int argc, char** argv, bool* help) {
       }
     } else if (a == "--timeout")
       o.timeout_s = std::stod(v);
-    else if (a == "--kill") {
+    else if (a == "--restart") {
+      const size_t at = v.find('@');
+      if (at == std::string::npos) throw Error("--restart: expected NAME@T, got '" + v + "'");
+      o.restart_name = v.substr(0, at);
+      o.restart_at_s = std::stod(v.substr(at + 1));
+    } else if (a == "--rearm") {
+      o.rearm_at_s = std::stod(v);
+      if (o.rearm_at_s < 0) throw Error("--rearm: expected a time >= 0, got '" + v + "'");
+    } else if (a == "--at") {
+      const size_t colon = v.find(':');
+      if (colon == std::string::npos || colon + 1 == v.size())
+        throw Error("--at: expected T:COMMAND, got '" + v + "'");
+      o.at_commands.emplace_back(std::stod(v.substr(0, colon)), v.substr(colon + 1));
+    } else if (a == "--kill") {
       const size_t at = v.find('@');
       if (at == std::string::npos) throw Error("--kill: expected NAME@T, got '" + v + "'");
       o.kill_name = v.substr(0, at);
@@ -184,6 +209,10 @@ Options Parse(int argc, char** argv, bool* help) {
     }
   }
   if (o.qos.empty()) o.qos = Directory(o.config) + "/qos.yaml";
+  if (!o.restart_name.empty() && o.restart_name != o.kill_name)
+    throw Error("--restart " + o.restart_name + ": only the process of --kill can be restarted");
+  if (!o.restart_name.empty() && o.restart_at_s <= o.kill_at_s)
+    throw Error("--restart: must come after the --kill time");
   return o;
 }
 
@@ -192,6 +221,7 @@ struct Observations {
   std::mutex mutex;
   std::vector<tp::ControllerState> states;
   std::map<std::string, tp::Diagnostics> diagnostics;
+  std::map<std::string, std::string> first_safe_stop;  ///< first "safe stop at t=…" reason
 };
 
 struct RunResult {
@@ -231,6 +261,8 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       wire::kDiagnostics, qos.diagnostics, [&](const tp::Diagnostics& d) {
         std::lock_guard<std::mutex> lock(seen.mutex);
         seen.diagnostics[d.component] = d;
+        if (d.reason.rfind("safe stop at t=", 0) == 0)
+          seen.first_safe_stop.emplace(d.component, d.reason);  // kept only the first time
       });
   auto commands = participant->CreateWriter<tp::ModeCommand>(wire::kModeCommand, qos.command);
   std::vector<tp::PlantTruth> truth;  // ground truth, for judging faults
@@ -240,12 +272,28 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         std::lock_guard<std::mutex> lock(seen.mutex);
         if (truth.size() < truth.capacity()) truth.push_back(t);
       });
-  double fault_plant_t = -1;  // plant time of the last command answered before the fault
+  double fault_plant_t = -1;  // plant time (JointState t_s) of the fault
+  // Plant time now (caller holds seen.mutex): in wall mode the newest ControllerState's t_s
+  // advanced by the CLOCK_MONOTONIC time since its stamp, so this process's own delivery lag
+  // does not shift the fault's instant; in lockstep the newest t_s.
+  const bool wall = runtime::ParseClockMode(o.clock) == runtime::ClockMode::kWall;
+  const auto plant_now = [&] {
+    if (seen.states.empty()) return 0.0;
+    const tp::ControllerState& last = seen.states.back();
+    if (!wall) return last.t_s;
+    return last.t_s + 1e-9 * static_cast<double>(static_cast<std::int64_t>(runtime::MonotonicNs() -
+                                                                           last.header.stamp_ns));
+  };
 
   const std::string bin = SelfDirectory();
   std::string logs = o.logs.empty() ? "/tmp" : o.logs;
   std::vector<std::unique_ptr<tools::ChildProcess>> children;
-  bool killed = false;  // --kill has been carried out
+  std::map<std::string, std::vector<std::string>> argvs;  // for --restart
+  bool killed = false;                                    // --kill has been carried out
+  bool restarted = false;                                 // --restart has been carried out
+  const auto gone = [&](const std::string& name) {        // killed and not (yet) restarted
+    return killed && !restarted && name == o.kill_name;
+  };
   for (const char* name : kComponents) {
     const auto v = o.vendors.find(name);
     std::vector<std::string> argv = {bin + "/imp_" + name,
@@ -266,10 +314,11 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
     if (launch != o.plan.end()) argv = tools::ExpandLaunch(launch->second, argv);
     children.push_back(std::make_unique<tools::ChildProcess>(
         name, argv, logs + "/" + LawName(law) + "_" + name + ".log"));
+    argvs[name] = argv;
   }
   auto check_children = [&] {
     for (auto& c : children) {
-      if (killed && c->name() == o.kill_name) continue;  // ended by the fault injection
+      if (gone(c->name())) continue;  // ended by the fault injection
       if (auto how = c->Poll()) {
         throw Error(c->name() + " ended early (" + *how + "); last lines of " + c->log_path() +
                     ":\n" + c->LogTail(8));
@@ -316,6 +365,9 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   report(true);
   const auto started = std::chrono::steady_clock::now();
   int pause_stage = o.pause_name.empty() ? 2 : 0;  // 0: before SIGSTOP, 1: stopped, 2: done
+  size_t at_done = 0;                              // --at commands carried out
+  double rearm_plant_t = -1;                       // plant time when the re-arm was sent
+  int joint_io_mode_before_rearm = -1, controller_mode_before_rearm = -1;
   auto pause_child = [&](int signal) {
     for (auto& c : children) {
       if (c->name() == o.pause_name) c->Signal(signal);
@@ -333,10 +385,52 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
           pause_child(SIGCONT);
           pause_stage = 2;
         }
+        if (at_done < o.at_commands.size() && t >= o.at_commands[at_done].first) {
+          const std::string& command = o.at_commands[at_done].second;
+          {
+            std::lock_guard<std::mutex> lock(seen.mutex);
+            if (fault_plant_t < 0) fault_plant_t = plant_now();
+          }
+          const int rc = std::system(command.c_str());
+          std::fprintf(stderr, "imp_run: at %.2f s: '%s' (status %d)\n", t, command.c_str(), rc);
+          if (rc != 0) throw Error("--at command failed: " + command);
+          ++at_done;
+        }
+        if (killed && !restarted && !o.restart_name.empty() && t >= o.restart_at_s) {
+          for (auto& c : children) {
+            if (c->name() != o.restart_name) continue;
+            {
+              std::lock_guard<std::mutex> lock(seen.mutex);
+              seen.diagnostics.erase(o.restart_name);  // ready again only when it says so
+            }
+            c = std::make_unique<tools::ChildProcess>(
+                o.restart_name, argvs[o.restart_name],
+                logs + "/" + LawName(law) + "_" + o.restart_name + "_restarted.log");
+            std::fprintf(stderr, "imp_run: restarted %s at %.2f s\n", o.restart_name.c_str(), t);
+          }
+          restarted = true;
+        }
         std::lock_guard<std::mutex> lock(seen.mutex);
-        // The fault's instant: the time of the last JointState the controller answered.
-        const double last_answer = seen.states.empty() ? 0.0 : seen.states.back().t_s;
+        // The fault's instant in plant time (see plant_now).
+        const double last_answer = plant_now();
         if (pause_stage == 1 && fault_plant_t < 0) fault_plant_t = last_answer;
+        if (o.rearm_at_s >= 0 && rearm_plant_t < 0 && t >= o.rearm_at_s) {
+          const auto r = seen.diagnostics.find(o.restart_name);
+          const bool ready = o.restart_name.empty() ||
+                             (restarted && r != seen.diagnostics.end() &&
+                              r->second.mode >= static_cast<std::uint8_t>(wire::Mode::kReady));
+          if (ready) {
+            const auto j = seen.diagnostics.find("joint_io");
+            joint_io_mode_before_rearm = j == seen.diagnostics.end() ? -1 : j->second.mode;
+            const auto c = seen.diagnostics.find("impedance_controller");
+            controller_mode_before_rearm = c == seen.diagnostics.end() ? -1 : c->second.mode;
+            tp::ModeCommand rearm = run;
+            rearm.header.seq = 2;  // a new run command: re-arm
+            commands.Write(rearm);
+            rearm_plant_t = last_answer;
+            std::fprintf(stderr, "imp_run: re-arm sent at %.2f s (t = %.4f s)\n", t, last_answer);
+          }
+        }
         if (!o.kill_name.empty()) {
           if (!killed && t >= o.kill_at_s) {
             for (auto& c : children) {
@@ -347,7 +441,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
           }
           return killed && t >= config.duration_s;  // judged on wall time, not on states
         }
-        return pause_stage == 2 && seen.states.size() >= steps;
+        return pause_stage == 2 && at_done == o.at_commands.size() && seen.states.size() >= steps;
       },
       o.timeout_s + config.duration_s, "waiting for the task to finish");
 
@@ -371,29 +465,68 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   std::string fault_json;
   {
     std::lock_guard<std::mutex> lock(seen.mutex);
-    if (fault_plant_t >= 0) {
+    {
+      // Drop: from the fault until the re-arm (after it the arm follows its task again).
+      const double until = rearm_plant_t >= 0 ? rearm_plant_t : INFINITY;
       double y_fault = NAN, drop = 0, tau_max[2] = {0, 0};
       for (const tp::PlantTruth& p : truth) {
         tau_max[0] = std::max(tau_max[0], std::abs(p.tau_Nm[0]));
         tau_max[1] = std::max(tau_max[1], std::abs(p.tau_Nm[1]));
-        if (p.t_s < fault_plant_t) continue;
+        if (p.t_s < fault_plant_t || p.t_s > until) continue;
         if (std::isnan(y_fault)) y_fault = p.x_m[1];
         drop = std::max(drop, y_fault - p.x_m[1]);
       }
-      const auto j = seen.diagnostics.find("joint_io");
-      const std::string reason = j == seen.diagnostics.end() ? "" : j->second.reason;
-      const int mode = j == seen.diagnostics.end() ? -1 : j->second.mode;
-      double safe_after_s = -1;
-      const std::string tag = "safe stop at t=";
-      if (reason.rfind(tag, 0) == 0)
-        safe_after_s = std::stod(reason.substr(tag.size())) - fault_plant_t;
-      char buf[768];
-      std::snprintf(buf, sizeof(buf),
-                    ",\"fault_at_s\":%.4f,\"fault_drop_m\":%.6f,\"fault_tau_max_Nm\":[%.3f,%.3f],"
-                    "\"fault_safe_after_s\":%.4f,\"joint_io_mode\":%d,\"joint_io_reason\":\"%s\"",
-                    fault_plant_t, drop, tau_max[0], tau_max[1], safe_after_s, mode,
-                    reason.c_str());
+      // The safe reaction's instant, from "safe stop at t=…" of joint_io or the controller
+      // (whichever held first), relative to the fault.
+      const auto mode_of = [&](const char* name, std::string* reason, double* safe_t) {
+        const auto d = seen.diagnostics.find(name);
+        *reason = d == seen.diagnostics.end() ? "" : d->second.reason;
+        const auto first = seen.first_safe_stop.find(name);
+        *safe_t = first == seen.first_safe_stop.end()
+                      ? NAN
+                      : std::stod(first->second.substr(std::strlen("safe stop at t=")));
+        return d == seen.diagnostics.end() ? -1 : static_cast<int>(d->second.mode);
+      };
+      std::string reason, controller_reason;
+      double joint_io_safe_t = NAN, controller_safe_t = NAN;
+      const int mode = mode_of("joint_io", &reason, &joint_io_safe_t);
+      const int controller_mode =
+          mode_of("impedance_controller", &controller_reason, &controller_safe_t);
+      const bool by_controller =
+          !std::isnan(controller_safe_t) &&
+          (std::isnan(joint_io_safe_t) || controller_safe_t < joint_io_safe_t);
+      const double safe_t = by_controller ? controller_safe_t : joint_io_safe_t;
+      const double safe_after_s = std::isnan(safe_t) ? -1 : safe_t - fault_plant_t;
+      const std::string tag = "re-armed at t=";
+      const double rearmed_t =
+          reason.rfind(tag, 0) == 0 ? std::stod(reason.substr(tag.size())) : -1;
+      // Tracking after the re-arm, once settled (1.5 s): largest ‖ξ‖ of the ControllerStates.
+      double xi_max_after = -1;
+      if (rearm_plant_t >= 0) {
+        for (const tp::ControllerState& c : seen.states) {
+          if (c.t_s >= rearm_plant_t + 1.5)
+            xi_max_after = std::max(xi_max_after, std::hypot(c.xi_m[0], c.xi_m[1]));
+        }
+      }
+      char buf[1200];
+      std::snprintf(
+          buf, sizeof(buf),
+          ",\"joint_io_mode\":%d,\"joint_io_reason\":\"%s\",\"controller_mode\":%d,"
+          "\"controller_reason\":\"%s\",\"safe_by\":\"%s\"",
+          mode, reason.c_str(), controller_mode, controller_reason.c_str(),
+          std::isnan(safe_t) ? "" : (by_controller ? "impedance_controller" : "joint_io"));
       fault_json = buf;
+      if (fault_plant_t >= 0) {
+        std::snprintf(
+            buf, sizeof(buf),
+            ",\"fault_at_s\":%.4f,\"fault_drop_m\":%.6f,\"fault_tau_max_Nm\":[%.3f,%.3f],"
+            "\"fault_safe_after_s\":%.4f,\"rearm_at_s\":%.4f,\"joint_io_mode_before_rearm\":%d,"
+            "\"controller_mode_before_rearm\":%d,\"joint_io_rearmed_at_s\":%.4f,"
+            "\"xi_max_after_rearm_m\":%.6f",
+            fault_plant_t, drop, tau_max[0], tau_max[1], safe_after_s, rearm_plant_t,
+            joint_io_mode_before_rearm, controller_mode_before_rearm, rearmed_t, xi_max_after);
+        fault_json += buf;
+      }
     }
   }
 
@@ -409,7 +542,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       [&] {
         std::lock_guard<std::mutex> lock(seen.mutex);
         for (const char* name : kComponents) {
-          if (killed && name == o.kill_name) continue;
+          if (gone(name)) continue;
           const auto d = seen.diagnostics.find(name);
           if (d == seen.diagnostics.end() || d->second.reason != "task finished") return false;
         }
@@ -418,7 +551,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       30, "waiting for the final diagnostics");
   std::string failures;
   for (auto& c : children) {
-    if (killed && c->name() == o.kill_name) continue;
+    if (gone(c->name())) continue;
     // DDS teardown can wait for a departed peer's lease (about 10 s): allow 30 s, and say so
     // when it took long.
     const auto asked = std::chrono::steady_clock::now();

@@ -171,6 +171,7 @@ void ToC(const Diagnostics& in, ::imp_msgs_Diagnostics& out) {
   out.latency_p50_us = in.latency_p50_us;
   out.latency_p99_us = in.latency_p99_us;
   out.latency_max_us = in.latency_max_us;
+  out.torque_rate_limited = in.torque_rate_limited;
 }
 
 void FromC(const ::imp_msgs_Diagnostics& in, Diagnostics& out) {
@@ -185,6 +186,7 @@ void FromC(const ::imp_msgs_Diagnostics& in, Diagnostics& out) {
   out.latency_p50_us = in.latency_p50_us;
   out.latency_p99_us = in.latency_p99_us;
   out.latency_max_us = in.latency_max_us;
+  out.torque_rate_limited = in.torque_rate_limited;
 }
 
 void ToC(const PlantJoints& in, ::imp_msgs_PlantJoints& out) {

@@ -150,6 +150,7 @@ void ToDds(const Diagnostics& in, ::imp_msgs::Diagnostics& out) {
   out.latency_p50_us(in.latency_p50_us);
   out.latency_p99_us(in.latency_p99_us);
   out.latency_max_us(in.latency_max_us);
+  out.torque_rate_limited(in.torque_rate_limited);
 }
 
 void FromDds(const ::imp_msgs::Diagnostics& in, Diagnostics& out) {
@@ -164,6 +165,7 @@ void FromDds(const ::imp_msgs::Diagnostics& in, Diagnostics& out) {
   out.latency_p50_us = in.latency_p50_us();
   out.latency_p99_us = in.latency_p99_us();
   out.latency_max_us = in.latency_max_us();
+  out.torque_rate_limited = in.torque_rate_limited();
 }
 
 void ToDds(const PlantJoints& in, ::imp_msgs::PlantJoints& out) {

@@ -142,6 +142,7 @@ Diagnostics MakeDiagnostics(int i) {
   s.latency_p50_us = Value(i, 19);
   s.latency_p99_us = Value(i, 20);
   s.latency_max_us = Value(i, 21);
+  s.torque_rate_limited = 7;
   return s;
 }
 
@@ -208,6 +209,7 @@ void ExpectSame(const Diagnostics& a, const Diagnostics& b) {
   ExpectBits(a.latency_p50_us, b.latency_p50_us, "latency_p50_us");
   ExpectBits(a.latency_p99_us, b.latency_p99_us, "latency_p99_us");
   ExpectBits(a.latency_max_us, b.latency_max_us, "latency_max_us");
+  EXPECT_EQ(a.torque_rate_limited, b.torque_rate_limited);
 }
 
 }  // namespace imp::transport::testing

@@ -95,6 +95,7 @@ struct Diagnostics {
   double latency_p50_us = 0.0;
   double latency_p99_us = 0.0;
   double latency_max_us = 0.0;
+  std::uint64_t torque_rate_limited = 0;  ///< Torques cut by joint_io's rate limit.
 };
 
 /// Raw joint reading of the simulated hardware at sample time t_s (the encoder card).
