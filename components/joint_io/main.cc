@@ -65,6 +65,7 @@ int Run(runtime::ProcessContext& ctx) {
   Vec2 tau_applied = Vec2::Zero();
   std::uint64_t commands_seen = 0;
   std::uint64_t commands_arrived = 0;  // JointCommands received (wall: each one is checked)
+  std::optional<std::uint64_t> applied_sample;  // device sample last given a torque
   while (!ctx.stop->requested()) {
     // Read: one device sample per cycle.
     std::optional<DeviceSample> sample;
@@ -137,6 +138,11 @@ int Run(runtime::ProcessContext& ctx) {
     }
     if (ctx.stop->requested()) break;
 
+    // The simulated plant takes one torque per sample: a wall cycle that sees the same sample
+    // again (the plant was late) writes no new torque and repeats the last one (in case that
+    // was lost), so that the plant gets every torque the saturation and rate limit shaped.
+    const bool fresh_sample = !applied_sample || *applied_sample != sample->seq;
+
     // Write: a checked, saturated command; or the safe reaction. One missed or refused command
     // holds the last torque; `safety.missed_limit` in a row engage gravity compensation with
     // damping until an explicit re-arm.
@@ -176,20 +182,22 @@ int Run(runtime::ProcessContext& ctx) {
         component.SetMode(wire::Mode::kSafeStop, why);
         runtime::Log(ctx.name, why);
       }
-      tau_applied = joint_io.Write(safety.SafeTorque(js.q_rad, js.qd_rad_s));
+      if (fresh_sample) tau_applied = joint_io.Write(safety.SafeTorque(js.q_rad, js.qd_rad_s));
     } else if (event == SafetyEvent::kNone) {
-      tau_applied = joint_io.Write(wire::ToVec2(cmd.tau_Nm));
+      if (fresh_sample) tau_applied = joint_io.Write(wire::ToVec2(cmd.tau_Nm));
     }
     // A torque cut by the rate limit is a counted event, not a fault: the limit is itself the
     // reaction (like saturation), and a controller that keeps jumping is stopped by its own
     // impedance-error and contact-force checks (docs/safety.md).
-    if (joint_io.rate_limited() && ++component.counters().torque_rate_limited <= 20) {
+    if (fresh_sample && joint_io.rate_limited() &&
+        ++component.counters().torque_rate_limited <= 20) {
       char what[160];
       std::snprintf(what, sizeof(what), "cycle %llu: torque rate-limited to (%.2f, %.3f) N·m",
                     static_cast<unsigned long long>(seq), tau_applied(0), tau_applied(1));
       runtime::Log(ctx.name, what);
     }
     device.Apply(sample->seq, tau_applied);  // the plant steps once per sample answered
+    applied_sample = sample->seq;
     ++component.counters().cycles;
   }
   component.LogSummary();
