@@ -129,6 +129,9 @@ int Run(runtime::ProcessContext& ctx) {
                                    ? input_event
                                    : guard.CheckOutcome(out.f_e_N, out.error.xi, out.near_singular);
     const bool was_safe = guard.safe_stopped();
+    if (component.mode() == wire::Mode::kReady && !component.finished()) {  // first answer
+      component.SetMode(wire::Mode::kRunning, "answering JointStates");
+    }
     if (component.TakeRearm() && was_safe) {
       guard.Rearm();
       const std::string why = "re-armed at t=" + std::to_string(js.t_s) + " s";

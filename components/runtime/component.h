@@ -51,6 +51,8 @@ class Component {
   bool TakeRearm();
   /// True once a kStop command has frozen the counters.
   bool finished() const { return finished_; }
+  /// The mode last set (published in Diagnostics).
+  wire::Mode mode() const { return mode_; }
   void Publish();
   void SetMode(wire::Mode mode, const std::string& reason);
 

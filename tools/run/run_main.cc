@@ -387,11 +387,12 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         }
         if (at_done < o.at_commands.size() && t >= o.at_commands[at_done].first) {
           const std::string& command = o.at_commands[at_done].second;
-          {
+          const int rc = std::system(command.c_str());
+          {  // the fault's instant: when the command has done its work (starting a command
+            // takes tens of ms on a loaded machine)
             std::lock_guard<std::mutex> lock(seen.mutex);
             if (fault_plant_t < 0) fault_plant_t = plant_now();
           }
-          const int rc = std::system(command.c_str());
           std::fprintf(stderr, "imp_run: at %.2f s: '%s' (status %d)\n", t, command.c_str(), rc);
           if (rc != 0) throw Error("--at command failed: " + command);
           ++at_done;
