@@ -273,6 +273,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         if (truth.size() < truth.capacity()) truth.push_back(t);
       });
   double fault_plant_t = -1;  // plant time (JointState t_s) of the fault
+  double fault_window_s = 0;  // its uncertainty (the --at command's duration)
   // Plant time now (caller holds seen.mutex): in wall mode the newest ControllerState's t_s
   // advanced by the CLOCK_MONOTONIC time since its stamp, so this process's own delivery lag
   // does not shift the fault's instant; in lockstep the newest t_s.
@@ -387,11 +388,20 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         }
         if (at_done < o.at_commands.size() && t >= o.at_commands[at_done].first) {
           const std::string& command = o.at_commands[at_done].second;
-          const int rc = std::system(command.c_str());
-          {  // the fault's instant: when the command has done its work (starting a command
-            // takes tens of ms on a loaded machine)
+          // The fault's instant: somewhere while the command runs (starting one takes tens of
+          // ms on a loaded machine): fault_at_s is its start, fault_window_s its duration.
+          double before = 0;
+          {
             std::lock_guard<std::mutex> lock(seen.mutex);
-            if (fault_plant_t < 0) fault_plant_t = plant_now();
+            before = plant_now();
+          }
+          const int rc = std::system(command.c_str());
+          {
+            std::lock_guard<std::mutex> lock(seen.mutex);
+            if (fault_plant_t < 0) {
+              fault_plant_t = before;
+              fault_window_s = plant_now() - before;
+            }
           }
           std::fprintf(stderr, "imp_run: at %.2f s: '%s' (status %d)\n", t, command.c_str(), rc);
           if (rc != 0) throw Error("--at command failed: " + command);
@@ -467,16 +477,6 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   {
     std::lock_guard<std::mutex> lock(seen.mutex);
     {
-      // Drop: from the fault until the re-arm (after it the arm follows its task again).
-      const double until = rearm_plant_t >= 0 ? rearm_plant_t : INFINITY;
-      double y_fault = NAN, drop = 0, tau_max[2] = {0, 0};
-      for (const tp::PlantTruth& p : truth) {
-        tau_max[0] = std::max(tau_max[0], std::abs(p.tau_Nm[0]));
-        tau_max[1] = std::max(tau_max[1], std::abs(p.tau_Nm[1]));
-        if (p.t_s < fault_plant_t || p.t_s > until) continue;
-        if (std::isnan(y_fault)) y_fault = p.x_m[1];
-        drop = std::max(drop, y_fault - p.x_m[1]);
-      }
       // The safe reaction's instant, from "safe stop at t=…" of joint_io or the controller
       // (whichever held first), relative to the fault.
       const auto mode_of = [&](const char* name, std::string* reason, double* safe_t) {
@@ -497,6 +497,18 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
           !std::isnan(controller_safe_t) &&
           (std::isnan(joint_io_safe_t) || controller_safe_t < joint_io_safe_t);
       const double safe_t = by_controller ? controller_safe_t : joint_io_safe_t;
+      // Drop: from the fault (or, without one, the first safe stop) until the re-arm (after
+      // it the arm follows its task again); |τ| over the whole run.
+      const double from = fault_plant_t >= 0 ? fault_plant_t : safe_t;
+      const double until = rearm_plant_t >= 0 ? rearm_plant_t : INFINITY;
+      double y_fault = NAN, drop = 0, tau_max[2] = {0, 0};
+      for (const tp::PlantTruth& p : truth) {
+        tau_max[0] = std::max(tau_max[0], std::abs(p.tau_Nm[0]));
+        tau_max[1] = std::max(tau_max[1], std::abs(p.tau_Nm[1]));
+        if (!(p.t_s >= from) || p.t_s > until) continue;
+        if (std::isnan(y_fault)) y_fault = p.x_m[1];
+        drop = std::max(drop, y_fault - p.x_m[1]);
+      }
       const double safe_after_s = std::isnan(safe_t) ? -1 : safe_t - fault_plant_t;
       const std::string tag = "re-armed at t=";
       const double rearmed_t =
@@ -510,22 +522,25 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         }
       }
       char buf[1200];
-      std::snprintf(
-          buf, sizeof(buf),
-          ",\"joint_io_mode\":%d,\"joint_io_reason\":\"%s\",\"controller_mode\":%d,"
-          "\"controller_reason\":\"%s\",\"safe_by\":\"%s\"",
-          mode, reason.c_str(), controller_mode, controller_reason.c_str(),
-          std::isnan(safe_t) ? "" : (by_controller ? "impedance_controller" : "joint_io"));
+      std::snprintf(buf, sizeof(buf),
+                    ",\"joint_io_mode\":%d,\"joint_io_reason\":\"%s\",\"controller_mode\":%d,"
+                    "\"controller_reason\":\"%s\",\"safe_by\":\"%s\",\"safe_drop_m\":%.6f,"
+                    "\"truth_tau_max_Nm\":[%.3f,%.3f]",
+                    mode, reason.c_str(), controller_mode, controller_reason.c_str(),
+                    std::isnan(safe_t) ? "" : (by_controller ? "impedance_controller" : "joint_io"),
+                    drop, tau_max[0], tau_max[1]);
       fault_json = buf;
       if (fault_plant_t >= 0) {
         std::snprintf(
             buf, sizeof(buf),
-            ",\"fault_at_s\":%.4f,\"fault_drop_m\":%.6f,\"fault_tau_max_Nm\":[%.3f,%.3f],"
+            ",\"fault_at_s\":%.4f,\"fault_window_s\":%.4f,\"fault_drop_m\":%.6f,\"fault_tau_max_"
+            "Nm\":[%.3f,%.3f],"
             "\"fault_safe_after_s\":%.4f,\"rearm_at_s\":%.4f,\"joint_io_mode_before_rearm\":%d,"
             "\"controller_mode_before_rearm\":%d,\"joint_io_rearmed_at_s\":%.4f,"
             "\"xi_max_after_rearm_m\":%.6f",
-            fault_plant_t, drop, tau_max[0], tau_max[1], safe_after_s, rearm_plant_t,
-            joint_io_mode_before_rearm, controller_mode_before_rearm, rearmed_t, xi_max_after);
+            fault_plant_t, fault_window_s, drop, tau_max[0], tau_max[1], safe_after_s,
+            rearm_plant_t, joint_io_mode_before_rearm, controller_mode_before_rearm, rearmed_t,
+            xi_max_after);
         fault_json += buf;
       }
     }
