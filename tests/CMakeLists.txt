@@ -21,6 +21,7 @@ imp_add_test(experiment_test)
 imp_add_test(allocation_test)
 imp_add_test(safety_monitor_test)
 imp_add_test(input_guard_test)
+imp_add_test(torque_rate_limit_test)
 
 # The reproduction command itself: exit codes and output shape.
 add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}
@@ -55,13 +56,13 @@ if(IMP_BUILD_DDS)
   set(IMP_DEPLOY_ENV "IMP_NETNS_PREFIX=impd-")
   foreach(test deploy_test deploy_network_test)
     add_executable(${test} ${test}.cc)
-    target_link_libraries(${test} PRIVATE GTest::gtest GTest::gtest_main Imp::warnings)
+    target_link_libraries(${test} PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
     target_compile_definitions(${test} PRIVATE
       IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_dependencies(${test} imp_run imp_reproduce imp_plant imp_force_sensor imp_joint_io
                      imp_trajectory_generator imp_impedance_controller)
     gtest_discover_tests(${test} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
-      PROPERTIES LABELS deploy RUN_SERIAL TRUE TIMEOUT 120 FIXTURES_REQUIRED deploy_hosts
+      PROPERTIES LABELS deploy RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_REQUIRED deploy_hosts
                  ENVIRONMENT "${IMP_DEPLOY_ENV}")
   endforeach()
   add_test(NAME deploy_cleanup COMMAND sh -c

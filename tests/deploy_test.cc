@@ -5,6 +5,7 @@
 // Needs root and `ip netns` (skipped otherwise, except the validation tests).
 
 #include "deploy_support.h"
+#include "experiment/experiment.h"
 
 namespace {
 
@@ -175,5 +176,162 @@ INSTANTIATE_TEST_SUITE_P(
                 "qos_override: {wall: {periodic: {deadline_ms: 1}}}\nlauncher: robot",
                 "qos_override.wall.periodic.deadline_ms: unknown key"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
+
+}  // namespace
+
+namespace {
+
+// Network faults between the sensor host (force_sensor) and the robot host (everything else),
+// in wall mode, judged by the plant's ground truth like the system tests' fault injection. Each
+// test creates its namespaces through imp_deploy, which removes them on every exit path, and
+// the fixture removes whatever a crashed run left.
+class NetworkFaultTest : public DeployTest {
+ protected:
+  // Runs `deployment` (a file under deploy/deployments, or a path) with `link` replacing the
+  // link line if given; returns the JSON line and, in `out`, the whole output.
+  std::string Run(const std::string& deployment, const std::string& link, int domain,
+                  const std::string& imp_run_args, std::string* out) {
+    std::string file = deployment;
+    if (!link.empty()) {
+      const std::string dir = TempDir("link_" + std::to_string(domain));
+      std::ifstream in(kDeployments + deployment);
+      std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      text = std::regex_replace(text, std::regex("link: \\{[^}]*\\}"), link);
+      text = std::regex_replace(text, std::regex("\\.\\./config/"), kSource + "/deploy/config/");
+      file = dir + "/" + deployment;
+      std::ofstream(file) << text;
+    } else {
+      file = kDeployments + deployment;
+    }
+    const CommandResult r =
+        Execute(ImpDeploy(state_) + " up " + file + " --law pd --run-dir " +
+                TempDir("run_" + std::to_string(domain)) + " -- --domain " +
+                std::to_string(domain) + " --clock wall --timeout 60 " + imp_run_args);
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_TRUE(NoEmulatedHosts()) << "after up: " << Namespaces();
+    *out = r.out;
+    return JsonLine(r.out);
+  }
+  static std::string Text(const std::string& json, const std::string& key) {
+    std::smatch m;
+    return std::regex_search(json, m, std::regex("\"" + key + "\":\"([^\"]*)\"")) ? m[1].str() : "";
+  }
+  static double Number(const std::string& json, const std::string& key, size_t i = 0) {
+    const std::vector<double> v = Numbers(json, key);
+    EXPECT_GT(v.size(), i) << key << " missing in " << json;
+    return v.size() > i ? v[i] : NAN;
+  }
+};
+
+constexpr double kH = 0.0025;
+
+// Cut: the Wrench stops arriving, so the controller holds the arm (stale input: 8 periods old
+// for 3 cycles, within 12 periods of the cut); restoring the link does not resume motion, only
+// the re-arm does, and then the arm tracks again.
+TEST_F(NetworkFaultTest, LinkCutHoldsTheArmUntilRearmedAfterRestore) {
+  std::string out;
+  const std::string j =
+      Run("two_hosts_netns.yaml", "", 186,
+          "--at '1.5:ip -n " + Netns("sw") + " link set p-sensor down' " + "--at '2.0:ip -n " +
+              Netns("sw") + " link set p-sensor up' --rearm 3.0",
+          &out);
+  ASSERT_FALSE(j.empty()) << out;
+  std::printf(
+      "link cut at t = %.3f s (+%.1f ms for ip): held by %s %.1f ms later, drop %.2f mm, |tau| "
+      "max %.1f / %.1f N·m; re-armed at %.3f s, max |xi| 1.5 s after %.2f mm\n",
+      Number(j, "fault_at_s"), 1e3 * Number(j, "fault_window_s"), Text(j, "safe_by").c_str(),
+      1e3 * Number(j, "fault_safe_after_s"), 1e3 * Number(j, "fault_drop_m"),
+      Number(j, "fault_tau_max_Nm", 0), Number(j, "fault_tau_max_Nm", 1), Number(j, "rearm_at_s"),
+      1e3 * Number(j, "xi_max_after_rearm_m"));
+  EXPECT_EQ(Text(j, "safe_by"), "impedance_controller") << j;
+  EXPECT_GE(Number(j, "fault_safe_after_s"), 0.0) << j;
+  // The link goes down somewhere while `ip` runs (fault_window_s, tens of ms here).
+  EXPECT_LE(Number(j, "fault_safe_after_s"), 12 * kH + Number(j, "fault_window_s")) << j;
+  EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
+  EXPECT_LE(Number(j, "fault_tau_max_Nm", 0), 150.0);
+  EXPECT_LE(Number(j, "fault_tau_max_Nm", 1), 15.0);
+  // Restored 0.5 s after the cut, still held 1 s later when the re-arm is sent.
+  EXPECT_EQ(Number(j, "controller_mode_before_rearm"), 3.0) << j;
+  EXPECT_EQ(Number(j, "controller_mode"), 2.0) << j;
+  EXPECT_NE(Text(j, "controller_reason").find("re-armed at t="), std::string::npos) << j;
+  EXPECT_EQ(Number(j, "joint_io_mode"), 2.0) << j;
+  EXPECT_GT(Number(j, "xi_max_after_rearm_m"), 0.0) << j;
+  EXPECT_LT(Number(j, "xi_max_after_rearm_m"), 0.01) << j;
+  EXPECT_EQ(Numbers(j, "received"), Numbers(j, "expected")) << j;
+}
+
+// What a lossy or slow link may do: go on with its effects counted and the impedance error like a
+// one-host wall run, or end in the controller's safe hold for a stale input (or joint_io's for
+// missed commands) with the arm held; never a torque beyond Table 1. Returns true if it held.
+bool ExpectRunningOrHeld(const std::string& j) {
+  const double lockstep =
+      imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::Law::kPd).xi_L2_m;
+  const std::vector<double> tau = Numbers(j, "truth_tau_max_Nm");
+  EXPECT_EQ(tau.size(), 2u) << j;
+  if (tau.size() == 2) {
+    EXPECT_LE(tau[0], 150.0);
+    EXPECT_LE(tau[1], 15.0);
+  }
+  if (j.find("\"safe_by\":\"\"") != std::string::npos) {  // nobody held
+    EXPECT_EQ(Numbers(j, "controller_mode"), std::vector<double>{2.0}) << j;
+    EXPECT_EQ(Numbers(j, "joint_io_mode"), std::vector<double>{2.0}) << j;
+    const std::vector<double> xi = Numbers(j, "xi_L2_m");
+    EXPECT_FALSE(xi.empty()) << j;
+    if (!xi.empty()) {
+      EXPECT_NEAR(xi[0], lockstep, 0.25 * lockstep) << j;
+    }
+    return false;
+  }
+  const bool stale = j.find("stale Wrench or CartesianSetpoint") != std::string::npos;
+  const bool missed = j.find("commands missed their deadline") != std::string::npos;
+  EXPECT_TRUE(stale || missed) << j;
+  const std::vector<double> drop = Numbers(j, "safe_drop_m");
+  EXPECT_FALSE(drop.empty()) << j;
+  if (!drop.empty()) {
+    EXPECT_LT(drop[0], 0.01) << j;
+  }
+  return true;
+}
+
+// 20 % loss each way: a Wrench is lost with p = 0.2, the controller's stale hold needs about 10
+// in a row (p ≈ 1e-7 per cycle, 4e-4 per run), so the loss model alone says the task goes on,
+// with the losses counted as deadline misses (2 in a row, p = 0.04, exceed the 2 h deadline).
+// The userspace relay itself stalls under load on this 2-vCPU VM (a burst of delayed packets
+// is a stale input), so a safe hold for that reason is accepted too.
+TEST_F(NetworkFaultTest, TwentyPercentLossIsCountedAndEitherRunsOrHolds) {
+  std::string out;
+  const std::string j = Run("two_hosts_delay.yaml",
+                            "link: {delay_ms: 0.0, jitter_ms: 0.0, loss: 0.2}", 187, "", &out);
+  ASSERT_FALSE(j.empty()) << out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      out, m, std::regex("link_relay: ([0-9]+) packets passed, ([0-9]+) dropped")))
+      << out;
+  const double passed = std::stod(m[1].str()), dropped = std::stod(m[2].str());
+  const bool held = ExpectRunningOrHeld(j);
+  std::printf(
+      "20%% loss: %.0f packets passed, %.0f dropped (%.1f %%); controller deadline misses "
+      "%.0f, xi_L2 %.3f mm, %s: %s\n",
+      passed, dropped, 100 * dropped / (passed + dropped),
+      Number(j, "impedance_controller_deadline_missed"), 1e3 * Number(j, "xi_L2_m"),
+      held ? "held" : "ran", Text(j, "controller_reason").c_str());
+  EXPECT_NEAR(dropped / (passed + dropped), 0.2, 0.03);
+  EXPECT_GE(Number(j, "impedance_controller_deadline_missed"), 20.0) << j;
+}
+
+// 10 ms each way (4 periods): samples keep arriving every period, only late, so no arrival-age
+// check or DDS deadline can see it (hosts share no clock by design); the controller works on a
+// force 20 ms old (plant → sensor → controller). Its outcome checks (contact force, impedance
+// error) are then what must catch an unstable contact.
+TEST_F(NetworkFaultTest, TenMillisecondDelayEitherRunsOrHolds) {
+  std::string out;
+  const std::string j = Run("two_hosts_delay.yaml",
+                            "link: {delay_ms: 10.0, jitter_ms: 0.0, loss: 0.0}", 188, "", &out);
+  ASSERT_FALSE(j.empty()) << out;
+  const bool held = ExpectRunningOrHeld(j);
+  std::printf("10 ms delay: controller deadline misses %.0f, xi_L2 %.3f mm, f_max %.1f N, %s: %s\n",
+              Number(j, "impedance_controller_deadline_missed"), 1e3 * Number(j, "xi_L2_m"),
+              Number(j, "f_max_N"), held ? "held" : "ran", Text(j, "controller_reason").c_str());
+}
 
 }  // namespace

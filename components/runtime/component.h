@@ -28,6 +28,7 @@ struct ComponentCounters {
   std::uint64_t liveliness_lost = 0;
   std::uint64_t samples_rejected = 0;
   std::uint64_t overruns = 0;
+  std::uint64_t torque_rate_limited = 0;  ///< joint_io: torques cut by the rate limit.
 };
 
 class Component {
@@ -50,6 +51,8 @@ class Component {
   bool TakeRearm();
   /// True once a kStop command has frozen the counters.
   bool finished() const { return finished_; }
+  /// The mode last set (published in Diagnostics).
+  wire::Mode mode() const { return mode_; }
   void Publish();
   void SetMode(wire::Mode mode, const std::string& reason);
 
