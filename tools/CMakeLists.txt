@@ -1,11 +1,26 @@
 # The main job of the distributed system: launches the processes, scores the run.
 if(IMP_BUILD_DDS)
+  # Scoring from the ControllerState stream, shared by imp_run and imp_report.
+  add_library(imp_score STATIC score/state_score.cc)
+  add_library(Imp::score ALIAS imp_score)
+  target_include_directories(imp_score PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(imp_score PUBLIC Imp::runtime PRIVATE Imp::warnings)
+
   add_executable(imp_run run/run_main.cc run/child_process.cc)
   target_include_directories(imp_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(imp_run PRIVATE Imp::runtime Imp::warnings)
+  target_link_libraries(imp_run PRIVATE Imp::runtime Imp::score Imp::warnings)
 endif()
 
 if(IMP_BUILD_DDS)
   add_executable(imp_rogue rogue/rogue_main.cc)
   target_link_libraries(imp_rogue PRIVATE Imp::runtime Imp::warnings)
+endif()
+
+# Figures and tables from recordings (needs the MCAP reader of tools/mcap).
+if(IMP_BUILD_DDS AND TARGET Imp::mcap)
+  add_executable(imp_report report/report_main.cc report/recorded_runs.cc report/report_writer.cc)
+  target_include_directories(imp_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(imp_report PRIVATE
+    IMP_REPORT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py")
+  target_link_libraries(imp_report PRIVATE Imp::score Imp::mcap Imp::warnings)
 endif()

@@ -22,12 +22,12 @@
 #include "experiment/run_report.h"
 #include "imp/error.h"
 #include "imp/transport/transport.h"
-#include "joint_io/joint_io.h"
 #include "run/child_process.h"
 #include "run/launch_plan.h"
 #include "run/status_file.h"
 #include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
+#include "score/state_score.h"
 #include "wire/convert.h"
 #include "wire/topics.h"
 
@@ -442,15 +442,8 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   // Score exactly as the in-process reproduction does (joint_io's saturation on τ).
   RunResult result;
   std::lock_guard<std::mutex> lock(seen.mutex);
-  std::sort(seen.states.begin(), seen.states.end(),
-            [](const auto& a, const auto& b) { return a.answered_seq < b.answered_seq; });
-  JointIo saturation(config.joint_io);
-  MetricsAccumulator metrics(config.h_s);
-  for (const tp::ControllerState& s : seen.states) {
-    metrics.Add({wire::ToVec2(s.xi_m), wire::ToVec2(s.xi_dot_m_s), wire::ToVec2(s.x_m),
-                 wire::ToVec2(s.f_e_N), saturation.Write(wire::ToVec2(s.tau_Nm))});
-  }
-  result.summary = {law, config.profile.name, metrics.Result()};
+  result.summary = {law, config.profile.name,
+                    tools::ScoreControllerStates(config, seen.states, false).metrics};
   result.received = seen.states.size();
   result.expected = steps;
   result.diagnostics = seen.diagnostics;

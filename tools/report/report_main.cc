@@ -1,0 +1,140 @@
+// imp_report: renders the paper's figures (Figs. 2–6) and its table of ‖ξ‖L2, ‖ξ̇‖L2 (29–30) and
+// J (31) from one or several MCAP recordings of the ControllerState stream. Several runs of one
+// law (the paper averaged five) are combined as the paper does.
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "experiment/system_config.h"
+#include "imp/error.h"
+#include "report/recorded_runs.h"
+#include "report/report_writer.h"
+
+extern char** environ;
+
+namespace {
+
+using namespace imp;
+
+constexpr const char* kUsage = R"(usage: imp_report [options] RECORDING...
+  RECORDING            an MCAP file written by imp_record, or a directory of them
+  --out DIR            where the report goes (default: report/ beside the first recording)
+  --config FILE        the system configuration the runs used, for h, Table 1 limits and the
+                       wall (default: deploy/config/paper_experiment.yaml)
+  --profile NAME       plant profile of the runs (default: the configuration's)
+  --no-figures         write the table and the CSV series only
+  --python EXE         Python with matplotlib for the figures (default: python3)
+Writes DIR/report.md, DIR/report.html, DIR/summary.json, DIR/runs/<law>_<n>.csv and
+DIR/fig2_xy.png ... DIR/fig6_index.png. Exit status 2 on bad arguments, 1 on failure.
+)";
+
+struct Options {
+  std::vector<std::string> recordings;
+  std::string out, config = IMP_DEFAULT_CONFIG, profile, python = "python3";
+  bool figures = true;
+};
+
+Options Parse(int argc, char** argv, bool* help) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw Error("option " + a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      *help = true;
+    } else if (a == "--out") {
+      o.out = value();
+    } else if (a == "--config") {
+      o.config = value();
+    } else if (a == "--profile") {
+      o.profile = value();
+    } else if (a == "--python") {
+      o.python = value();
+    } else if (a == "--no-figures") {
+      o.figures = false;
+    } else if (!a.empty() && a[0] == '-') {
+      throw Error("unknown option '" + a + "'");
+    } else {
+      o.recordings.push_back(a);
+    }
+  }
+  if (!*help && o.recordings.empty()) throw Error("no recording given (see --help)");
+  return o;
+}
+
+// Runs the plotting script on `dir`; throws imp::Error if it fails or a figure is missing.
+void RenderFigures(const std::string& python, const std::string& dir) {
+  std::vector<std::string> args = {python, IMP_REPORT_PLOT_SCRIPT, dir};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
+    throw Error("cannot start " + python + " for the figures");
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw Error(std::string(IMP_REPORT_PLOT_SCRIPT) + " failed (is python3-matplotlib installed?)");
+  }
+  for (const std::string& fig : tools::FigureFiles()) {
+    if (!std::filesystem::is_regular_file(dir + "/" + fig)) {
+      throw Error(dir + "/" + fig + ": figure was not written");
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  SystemConfig config;
+  std::vector<std::string> files;
+  try {
+    bool help = false;
+    o = Parse(argc, argv, &help);
+    if (help) {
+      std::printf("%s", kUsage);
+      return 0;
+    }
+    config = LoadSystemConfig(o.config, o.profile);
+    files = tools::ExpandRecordings(o.recordings);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "imp_report: %s\n", e.what());
+    return 2;
+  }
+  try {
+    if (o.out.empty()) {
+      o.out = (std::filesystem::path(files.front()).parent_path() / "report").string();
+    }
+    std::vector<tools::ReportRun> runs;
+    for (const std::string& file : files) {
+      for (tools::RecordedRun& r : tools::ReadRecordedRuns(file)) {
+        tools::ReportRun run{r.source, r.law,
+                             tools::ScoreControllerStates(config, std::move(r.states), true), 0};
+        double J_sum = 0;
+        for (const tools::ScoredSample& s : run.scored.series) J_sum += s.J;
+        run.J_mean = J_sum / static_cast<double>(run.scored.series.size());
+        runs.push_back(std::move(run));
+      }
+    }
+    tools::WriteReport(o.out, config, runs);
+    if (o.figures) RenderFigures(o.python, o.out);
+    for (const tools::LawSummary& l : tools::SummariseByLaw(runs)) {
+      std::printf("%-6s runs %d  |xi|L2 %.6f m  |xi'|L2 %.6f m/s  mean J %.4g\n", LawName(l.law),
+                  l.runs, l.xi_L2_m, l.xi_dot_L2_m_s, l.J_mean);
+    }
+    std::printf("report: %s/report.md (and report.html, %s)\n", o.out.c_str(),
+                o.figures ? "5 figures" : "no figures");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "imp_report: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,44 @@
+#pragma once
+// The report of one or several recorded runs: the time series each figure plots (CSV), a
+// summary for the plotting script (JSON), and the table of ‖ξ‖L2, ‖ξ̇‖L2 (29–30) and J (31) per
+// law next to the paper's values (Markdown and HTML).
+
+#include <string>
+#include <vector>
+
+#include "experiment/system_config.h"
+#include "imp/impedance_law.h"
+#include "score/state_score.h"
+
+namespace imp::tools {
+
+/// A scored run with where it came from.
+struct ReportRun {
+  std::string source;
+  Law law = Law::kPd;
+  ScoredRun scored;
+  double J_mean = 0;  ///< Time mean of J (31) over the run.
+};
+
+/// The five-run figures of one law (§4.3: "the RMS average of the impedance errors of five runs").
+struct LawSummary {
+  Law law = Law::kPd;
+  int runs = 0;
+  double xi_L2_m = 0, xi_dot_L2_m_s = 0;  ///< RMS average over the runs of (29), (30).
+  double J_mean = 0;                      ///< Mean over the runs of the time mean of (31).
+  double f_max_N = 0;                     ///< Largest contact force over the runs.
+  Vec2 tau_peak_Nm = Vec2::Zero();        ///< Largest applied torque over the runs.
+};
+
+/// Groups runs by law, in the order pd, tanhd, hogan.
+std::vector<LawSummary> SummariseByLaw(const std::vector<ReportRun>& runs);
+
+/// Writes `dir`/runs/<law>_<n>.csv, summary.json, report.md and report.html (figures referenced
+/// as fig2_xy.png … fig6_index.png). Throws imp::Error naming the file that cannot be written.
+void WriteReport(const std::string& dir, const SystemConfig& config,
+                 const std::vector<ReportRun>& runs);
+
+/// File names of the figures the plotting script renders, in the paper's order (Figs. 2–6).
+const std::vector<std::string>& FigureFiles();
+
+}  // namespace imp::tools
