@@ -24,3 +24,10 @@ if(IMP_BUILD_DDS AND TARGET Imp::mcap)
     IMP_REPORT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py")
   target_link_libraries(imp_report PRIVATE Imp::score Imp::mcap Imp::warnings)
 endif()
+
+# imp_replay: recordings back onto DDS (reuses the recorder's topic selection).
+if(IMP_BUILD_DDS AND TARGET Imp::mcap)
+  add_executable(imp_replay replay/replay_main.cc replay/replayer.cc)
+  target_include_directories(imp_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(imp_replay PRIVATE imp_record_lib Imp::warnings)
+endif()
