@@ -63,3 +63,18 @@ if(IMP_BUILD_DDS)
   set_tests_properties(deploy_cleanup PROPERTIES LABELS deploy RUN_SERIAL TRUE
     FIXTURES_CLEANUP deploy_hosts)
 endif()
+
+# Recordings replayed into a fresh controller and turned into the report (label "system").
+if(IMP_BUILD_DDS AND TARGET Imp::mcap)
+  add_executable(replay_report_test replay_report_test.cc
+                 ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
+  target_include_directories(replay_report_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                             ${PROJECT_SOURCE_DIR}/tools)
+  target_link_libraries(replay_report_test PRIVATE Imp::core GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  target_compile_definitions(replay_report_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>")
+  add_dependencies(replay_report_test imp_run imp_record imp_replay imp_report imp_plant
+                   imp_force_sensor imp_joint_io imp_trajectory_generator imp_impedance_controller)
+  gtest_discover_tests(replay_report_test DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+endif()
