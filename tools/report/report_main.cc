@@ -28,7 +28,8 @@ constexpr const char* kUsage = R"(usage: imp_report [options] RECORDING...
                        wall (default: deploy/config/paper_experiment.yaml)
   --profile NAME       plant profile of the runs (default: the configuration's)
   --no-figures         write the table and the CSV series only
-  --python EXE         Python with matplotlib for the figures (default: python3)
+  --python EXE         Python with matplotlib for the figures (default: /usr/bin/python3,
+                       Debian's, where python3-matplotlib lives)
 Writes DIR/report.md, DIR/report.html, DIR/summary.json, DIR/runs/<law>_<n>.csv and
 DIR/fig2_xy.png ... DIR/fig6_index.png. Exit status 2 on bad arguments, 1 on failure.
 )";
