@@ -36,7 +36,7 @@ DIR/fig2_xy.png ... DIR/fig6_index.png. Exit status 2 on bad arguments, 1 on fai
 
 struct Options {
   std::vector<std::string> recordings;
-  std::string out, config = IMP_DEFAULT_CONFIG, profile, python = "python3";
+  std::string out, config = IMP_DEFAULT_CONFIG, profile, python = "/usr/bin/python3";
   bool figures = true;
 };
 
