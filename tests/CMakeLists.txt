@@ -22,6 +22,11 @@ imp_add_test(allocation_test)
 imp_add_test(safety_monitor_test)
 imp_add_test(input_guard_test)
 
+# The MCAP library (no DDS).
+add_executable(mcap_test mcap_test.cc)
+target_link_libraries(mcap_test PRIVATE Imp::mcap GTest::gtest GTest::gtest_main Imp::warnings)
+gtest_discover_tests(mcap_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+
 # The reproduction command itself: exit codes and output shape.
 add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:imp_reproduce> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reproduce_cli

@@ -9,3 +9,6 @@ if(IMP_BUILD_DDS)
   add_executable(imp_rogue rogue/rogue_main.cc)
   target_link_libraries(imp_rogue PRIVATE Imp::runtime Imp::warnings)
 endif()
+
+# MCAP recording library (no DDS) and its command-line tool.
+add_subdirectory(mcap)

@@ -6,7 +6,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools
   python3 python3-yaml python3-matplotlib iproute2
-  libzstd-dev liblz4-dev fastdds-tools tcpdump openssh-server openssh-client ccache
+  libzstd-dev liblz4-dev zlib1g-dev fastdds-tools tcpdump openssh-server openssh-client ccache
   clang libclang-rt-14-dev
 )
 sudo_cmd=()

@@ -3,8 +3,10 @@
 
 add_library(imp_transport STATIC
   src/common.cc
+  src/type_names.cc
   src/factory.cc
   src/vendor.cc
+  fastdds/cdr.cc
   fastdds/convert.cc
   fastdds/core.cc
   fastdds/listeners.cc
@@ -19,6 +21,11 @@ add_library(imp_transport STATIC
   cyclone/participant.cc)
 target_include_directories(imp_transport PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# The IDL text, embedded for MCAP schemas (ImpedanceIdl() in cdr.h); re-read when it changes.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/idl/impedance.idl)
+file(READ ${PROJECT_SOURCE_DIR}/idl/impedance.idl IMP_IDL_TEXT)
+configure_file(src/impedance_idl_text.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/impedance_idl_text.h @ONLY)
+target_include_directories(imp_transport PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(imp_transport
   PRIVATE imp_idl_fastdds imp_idl_cyclone Imp::warnings)
 target_compile_features(imp_transport PUBLIC cxx_std_17)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "imp/transport/transport.h"
+#include "imp/transport/visit.h"
 
 namespace imp::transport::detail {
 
@@ -25,40 +26,7 @@ int DiscoveryUnicastPort(int domain_id, int index);
 
 namespace imp::transport::detail {
 
-/// Carries a value type through a generic lambda.
-template <class T>
-struct TypeTag {
-  using type = T;
-};
-
-/// Calls `f(TypeTag<V>{})` with the value type V that `type` names.
-template <class F>
-decltype(auto) VisitMessageType(MessageType type, F&& f) {
-  switch (type) {
-    case MessageType::kJointState:
-      return f(TypeTag<JointState>{});
-    case MessageType::kJointCommand:
-      return f(TypeTag<JointCommand>{});
-    case MessageType::kWrench:
-      return f(TypeTag<Wrench>{});
-    case MessageType::kCartesianSetpoint:
-      return f(TypeTag<CartesianSetpoint>{});
-    case MessageType::kControllerState:
-      return f(TypeTag<ControllerState>{});
-    case MessageType::kModeCommand:
-      return f(TypeTag<ModeCommand>{});
-    case MessageType::kDiagnostics:
-      return f(TypeTag<Diagnostics>{});
-    case MessageType::kPlantJoints:
-      return f(TypeTag<PlantJoints>{});
-    case MessageType::kPlantWrench:
-      return f(TypeTag<PlantWrench>{});
-    case MessageType::kActuatorCommand:
-      return f(TypeTag<ActuatorCommand>{});
-    case MessageType::kPlantTruth:
-      return f(TypeTag<PlantTruth>{});
-  }
-  throw TransportError("unknown message type");
-}
+using transport::TypeTag;
+using transport::VisitMessageType;
 
 }  // namespace imp::transport::detail

@@ -8,8 +8,12 @@ add_executable(imp_transport_tests
   test_support.cc
   deadline_test.cc
   roundtrip_test.cc
-  interface_test.cc)
-target_link_libraries(imp_transport_tests PRIVATE Imp::transport Imp::warnings GTest::gtest_main)
+  interface_test.cc
+  cdr_test.cc)
+target_link_libraries(imp_transport_tests PRIVATE Imp::transport Imp::warnings GTest::gtest_main
+  imp_idl_cyclone)
+# cdr_test compares with Cyclone's own serialisation through the backend's conversions.
+target_include_directories(imp_transport_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # Tests talk over UDP on loopback only; distinct domain ids let them run in parallel.
 gtest_discover_tests(imp_transport_tests
   NO_PRETTY_VALUES
