@@ -16,6 +16,9 @@ if(IMP_BUILD_DDS)
   target_link_libraries(imp_rogue PRIVATE Imp::runtime Imp::warnings)
 endif()
 
+# MCAP recording library (no DDS) and its command-line tool.
+add_subdirectory(mcap)
+
 # Figures and tables from recordings (needs the MCAP reader of tools/mcap).
 if(IMP_BUILD_DDS AND TARGET Imp::mcap)
   add_executable(imp_report report/report_main.cc report/recorded_runs.cc report/report_writer.cc)
@@ -26,7 +29,7 @@ if(IMP_BUILD_DDS AND TARGET Imp::mcap)
 endif()
 
 # imp_replay: recordings back onto DDS (reuses the recorder's topic selection).
-if(IMP_BUILD_DDS AND TARGET Imp::mcap)
+if(IMP_BUILD_DDS AND TARGET imp_record_lib)
   add_executable(imp_replay replay/replay_main.cc replay/replayer.cc)
   target_include_directories(imp_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(imp_replay PRIVATE imp_record_lib Imp::warnings)
