@@ -70,7 +70,7 @@ if(IMP_BUILD_DDS)
 endif()
 
 # Recordings replayed into a fresh controller and turned into the report (label "system").
-if(IMP_BUILD_DDS AND TARGET Imp::mcap)
+if(IMP_BUILD_DDS AND TARGET imp_replay)
   add_executable(replay_report_test replay_report_test.cc
                  ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
   target_include_directories(replay_report_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}

@@ -17,6 +17,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 LAW_LABEL = {"pd": "PD (23)", "tanhd": "Tanh-D (24)", "hogan": "Hogan (25)"}
 LAW_STYLE = {"pd": "-", "tanhd": "--", "hogan": ":"}
+LAW_COLOR = {"pd": "tab:blue", "tanhd": "tab:orange", "hogan": "tab:green"}
+LAW_ORDER = ["pd", "tanhd", "hogan"]
 
 
 def read_series(path):
@@ -32,7 +34,7 @@ def first_run_per_law(summary, folder):
     for run in summary["runs"]:
         if run["law"] not in seen:
             seen[run["law"]] = read_series(os.path.join(folder, run["csv"]))
-    return seen
+    return {law: seen[law] for law in LAW_ORDER if law in seen}
 
 
 def fig_xy(series, wall_x, out):
@@ -40,7 +42,7 @@ def fig_xy(series, wall_x, out):
     desired = next(iter(series.values()))
     ax.plot(desired["x_d_m"], desired["y_d_m"], color="0.6", lw=3, label="desired $x_d$")
     for law, s in series.items():
-        ax.plot(s["x_m"], s["y_m"], LAW_STYLE[law], label=LAW_LABEL[law])
+        ax.plot(s["x_m"], s["y_m"], LAW_STYLE[law], color=LAW_COLOR[law], label=LAW_LABEL[law])
     ax.axvline(wall_x, color="k", lw=2, label=f"wall $x_e$ = {wall_x:g} m")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
@@ -56,7 +58,7 @@ def fig_pairs(series, keys, ylabels, title, out, limits=None):
     fig, axes = plt.subplots(len(keys), 1, figsize=(7, 2.6 * len(keys)), sharex=True)
     for i, (ax, key) in enumerate(zip(axes, keys)):
         for law, s in series.items():
-            ax.plot(s["t_s"], s[key], LAW_STYLE[law], label=LAW_LABEL[law])
+            ax.plot(s["t_s"], s[key], LAW_STYLE[law], color=LAW_COLOR[law], label=LAW_LABEL[law])
         if limits is not None:
             for sign in (-1, 1):
                 ax.axhline(sign * limits[i], color="r", lw=1, ls="-.",
@@ -78,7 +80,7 @@ def fig_index(summary, folder, out):
         curves = [read_series(os.path.join(folder, r["csv"])) for r in runs]
         n = min(len(c["J"]) for c in curves)
         mean_j = [sum(c["J"][k] for c in curves) / len(curves) for k in range(n)]
-        ax_t.plot(curves[0]["t_s"][:n], mean_j, LAW_STYLE[law["law"]],
+        ax_t.plot(curves[0]["t_s"][:n], mean_j, LAW_STYLE[law["law"]], color=LAW_COLOR[law["law"]],
                   label=f"{LAW_LABEL[law['law']]} ({len(curves)} run(s))")
     ax_t.set_xlabel("t [s]")
     ax_t.set_ylabel("J (31)")
@@ -86,7 +88,8 @@ def fig_index(summary, folder, out):
     ax_t.legend(loc="best", fontsize="small")
     ax_t.grid(True, alpha=0.3)
     names = [LAW_LABEL[law["law"]].split(" ")[0] for law in summary["laws"]]
-    ax_bar.bar(names, [law["J_mean"] for law in summary["laws"]], color="0.5")
+    ax_bar.bar(names, [law["J_mean"] for law in summary["laws"]],
+               color=[LAW_COLOR[law["law"]] for law in summary["laws"]])
     ax_bar.set_ylabel("time mean of J")
     ax_bar.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()
