@@ -27,6 +27,7 @@ if(IMP_BUILD_DDS)
     runtime/qos_profile.cc
     runtime/stop_signal.cc
     wire/convert.cc
+    wire/topic_table.cc
     joint_io/plant_device.cc
   )
   add_library(Imp::runtime ALIAS imp_runtime)

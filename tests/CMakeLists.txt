@@ -52,6 +52,33 @@ if(IMP_BUILD_DDS)
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
 endif()
 
+# The recorder for real: imp_run --record, signals, recovery; read back by @mcap/core (Node.js,
+# packages installed by tools/install_deps.sh with npm ci into tests/mcap_interop).
+if(IMP_BUILD_DDS)
+  add_executable(recorder_parts_test recorder_parts_test.cc)
+  target_link_libraries(recorder_parts_test PRIVATE imp_record_lib GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  gtest_discover_tests(recorder_parts_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+
+  find_program(IMP_NODE node REQUIRED)
+  add_executable(record_test record_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
+  target_include_directories(record_test PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+  target_link_libraries(record_test PRIVATE Imp::mcap GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  target_compile_definitions(record_test PRIVATE
+    IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>" IMP_NODE="${IMP_NODE}"
+    IMP_INTEROP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mcap_interop")
+  add_dependencies(record_test imp_run imp_record imp_mcap imp_plant imp_force_sensor
+                   imp_joint_io imp_trajectory_generator imp_impedance_controller)
+  gtest_discover_tests(record_test DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)
+  if(IMP_BUILD_BENCHMARKS)  # figures for tools/benchmark.sh, not a test
+    add_executable(record_bench bench/record_bench.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
+    target_include_directories(record_bench PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+    target_link_libraries(record_bench PRIVATE Imp::mcap Imp::transport Imp::warnings)
+  endif()
+endif()
+
 # Deployments on emulated hosts (network namespaces; needs root, else skipped), label "deploy".
 # deploy_cleanup runs after them even when they fail and removes any emulated host left behind.
 if(IMP_BUILD_DDS)

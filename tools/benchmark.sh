@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Figures, not tests: one control cycle (Google Benchmark), lockstep steps per second of the
 # whole system, wall-mode loop latency JointState → JointCommand (p50/p99/max) per vendor, and
-# CPU and peak RSS per process. Run after tools/build.sh.
+# CPU and peak RSS per process, recorder throughput and recording size. Run after tools/build.sh.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/build/bin"
@@ -13,5 +13,16 @@ for clock in lockstep wall; do
     "$bin/imp_run" --law pd --clock "$clock" --vendor "$vendor" --domain 150 --logs "$logs" --json \
       2>&1 | grep -E 'imp_run: |^\{' | sed -E 's/^\{.*"deadline_missed":([0-9]+),"latency_p50_us":([0-9.]+),"latency_p99_us":([0-9.]+),"latency_max_us":([0-9.]+).*/deadline misses \1, latency p50 \2 us, p99 \3 us, max \4 us/'
   done
+done
+echo "== recorder: messages/s without loss (record_bench), file size of the paper's experiment"
+"$bin/record_bench" "$bin"
+duration=$(grep -E '^\s*duration_s:' "$root/deploy/config/paper_experiment.yaml" | awk '{print $2}')
+for compression in none zstd lz4; do
+  file="$logs/paper_$compression.mcap"
+  "$bin/imp_run" --law tanhd --domain 151 --logs "$logs" --record "$file" \
+    --record-compression "$compression" >/dev/null 2>&1
+  size=$(stat -c %s "$file")
+  awk -v c="$compression" -v s="$size" -v d="$duration" 'BEGIN {
+    printf "paper experiment (%s s, lockstep, 11 topics), %-4s: %8d bytes, %7.0f B per second of experiment\n", d, c, s, s / d }'
 done
 rm -rf "$logs"

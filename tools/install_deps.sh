@@ -19,4 +19,7 @@ export DEBIAN_FRONTEND=noninteractive
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
 fi
-echo "install_deps: ${#packages[@]} packages present"
+# The npm packages of that test, exactly as pinned in its package-lock.json.
+root="$(cd "$(dirname "$0")/.." && pwd)"
+(cd "$root/tests/mcap_interop" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+echo "install_deps: ${#packages[@]} packages present, npm packages of tests/mcap_interop installed"

@@ -1,5 +1,6 @@
 #include "runtime/process.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -29,7 +30,7 @@ std::string DirectoryOf(const std::string& path) {
 }
 
 // Throws imp::Error with a message naming the offending argument.
-ProcessOptions ParseOptions(int argc, char** argv, bool* help) {
+ProcessOptions ParseOptions(int argc, char** argv, bool* help, const ExtraOptions& extra) {
   ProcessOptions o;
   *help = false;
   for (int i = 1; i < argc; ++i) {
@@ -40,6 +41,10 @@ ProcessOptions ParseOptions(int argc, char** argv, bool* help) {
     }
     if (a == "--multicast") {
       o.multicast = true;
+      continue;
+    }
+    if (std::find(extra.flags.begin(), extra.flags.end(), a) != extra.flags.end()) {
+      extra.handle(a, "");
       continue;
     }
     if (i + 1 >= argc) throw Error("option '" + a + "' needs a value (or is unknown)");
@@ -74,7 +79,7 @@ ProcessOptions ParseOptions(int argc, char** argv, bool* help) {
     } else if (a == "--law") {
       ParseLaw(v);
       o.law = v;
-    } else {
+    } else if (!extra.handle || !extra.handle(a, v)) {
       throw Error("unknown option '" + a + "'");
     }
   }
@@ -91,14 +96,14 @@ void Log(const std::string& name, const std::string& message) {
 }
 
 int RunProcess(int argc, char** argv, const std::string& name, const std::string& usage,
-               const std::function<int(ProcessContext&)>& body) {
+               const std::function<int(ProcessContext&)>& body, const ExtraOptions& extra) {
   StopSignal stop;  // first: DDS threads inherit the blocked signal mask
   ProcessContext ctx;
   ctx.name = name;
   ctx.stop = &stop;
   try {
     bool help = false;
-    ctx.options = ParseOptions(argc, argv, &help);
+    ctx.options = ParseOptions(argc, argv, &help, extra);
     if (help) {
       std::printf("%s\n%s", usage.c_str(), kCommonUsage);
       return 0;
@@ -111,7 +116,7 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
     Log(name, "run with --help for usage");
     return 2;
   }
-  if (ctx.options.clock == ClockMode::kWall) {
+  if (ctx.options.clock == ClockMode::kWall && extra.realtime) {
     // Real time where permitted (root or CAP_SYS_NICE): SCHED_FIFO and locked memory, so that
     // page faults and ordinary processes do not stretch the control period.
     const std::string missing = TryRealtime(50);
@@ -127,6 +132,7 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
     pc.interface_address = ctx.options.interface_address;
     pc.allow_multicast = ctx.options.multicast;
     pc.name = name;
+    pc.socket_receive_buffer_bytes = extra.socket_receive_buffer_bytes;
     ctx.participant = transport::CreateParticipant(pc);
     const int status = body(ctx);
     ctx.participant.reset();

@@ -41,10 +41,20 @@ struct ProcessContext {
   std::unique_ptr<transport::Participant> participant;
 };
 
+/// Options of one process beyond the common ones, and whether it asks for real-time scheduling.
+struct ExtraOptions {
+  std::vector<std::string> flags;  ///< options without a value (e.g. "--best-effort")
+  /// Called with an option that is not common (value empty for a flag); returns false if it is
+  /// unknown, throws imp::Error for a bad value.
+  std::function<bool(const std::string& option, const std::string& value)> handle;
+  bool realtime = true;                 ///< --clock wall: try SCHED_FIFO and locked memory
+  int socket_receive_buffer_bytes = 0;  ///< ParticipantConfig::socket_receive_buffer_bytes
+};
+
 /// Parses options, loads and checks configuration, creates the participant and runs `body`,
 /// which returns the exit status. `usage` is printed for --help and on usage errors.
 int RunProcess(int argc, char** argv, const std::string& name, const std::string& usage,
-               const std::function<int(ProcessContext&)>& body);
+               const std::function<int(ProcessContext&)>& body, const ExtraOptions& extra = {});
 
 /// "NAME: message" on stderr, flushed.
 void Log(const std::string& name, const std::string& message);

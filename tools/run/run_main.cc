@@ -25,6 +25,7 @@
 #include "joint_io/joint_io.h"
 #include "run/child_process.h"
 #include "run/launch_plan.h"
+#include "run/recorder_child.h"
 #include "run/status_file.h"
 #include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
@@ -59,6 +60,9 @@ constexpr const char* kUsage = R"(usage: imp_run [options]
   --multicast          with --interface: multicast discovery too
   --launch FILE        how to start each process (wrappers, extra options; see launch_plan.h)
   --status-file PATH   keep the state of the run (phase, each process's mode) in PATH
+  --record FILE        record every topic with imp_record into FILE (MCAP; with several laws
+                       FILE_<law>.mcap); the run starts once the recorder is ready
+  --record-compression NAME  none, zstd (default) or lz4
   --help               this text
 )";
 
@@ -79,7 +83,8 @@ struct Options {
   std::string interface_address, status_file;  ///< --interface, --status-file
   std::vector<std::string> peers;              ///< --peer
   bool multicast = false;
-  tools::LaunchPlan plan;  ///< --launch
+  tools::LaunchPlan plan;                           ///< --launch
+  std::string record, record_compression = "zstd";  ///< --record, --record-compression
 };
 
 std::string Directory(const std::string& path) {
@@ -135,6 +140,10 @@ Options Parse(int argc, char** argv, bool* help) {
       o.peers.push_back(v);
     else if (a == "--status-file")
       o.status_file = v;
+    else if (a == "--record")
+      o.record = v;
+    else if (a == "--record-compression")
+      o.record_compression = v;
     else if (a == "--launch") {
       o.plan = tools::LoadLaunchPlan(v);
       for (const auto& [name, pattern] : o.plan) {
@@ -244,6 +253,25 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
 
   const std::string bin = SelfDirectory();
   std::string logs = o.logs.empty() ? "/tmp" : o.logs;
+  std::unique_ptr<tools::RecorderChild> recorder;  // --record: started first, stopped last
+  if (!o.record.empty()) {
+    std::string file = o.record;
+    if (o.law == "all") {
+      const size_t dot = file.find_last_of('.');
+      const size_t cut =
+          dot == std::string::npos || dot < file.find_last_of('/') + 1 ? file.size() : dot;
+      file = file.substr(0, cut) + "_" + LawName(law) + file.substr(cut);
+    }
+    std::vector<std::string> common = {
+        "--config", o.config,   "--qos",          o.qos,      "--clock",
+        o.clock,    "--vendor", o.default_vendor, "--domain", std::to_string(o.domain)};
+    if (!o.interface_address.empty())
+      common.insert(common.end(), {"--interface", o.interface_address});
+    for (const std::string& peer : o.peers) common.insert(common.end(), {"--peer", peer});
+    recorder = std::make_unique<tools::RecorderChild>(bin + "/imp_record", common, file,
+                                                      o.record_compression,
+                                                      logs + "/" + LawName(law) + "_recorder.log");
+  }
   std::vector<std::unique_ptr<tools::ChildProcess>> children;
   bool killed = false;  // --kill has been carried out
   for (const char* name : kComponents) {
@@ -268,6 +296,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         name, argv, logs + "/" + LawName(law) + "_" + name + ".log"));
   }
   auto check_children = [&] {
+    if (recorder) recorder->Check();
     for (auto& c : children) {
       if (killed && c->name() == o.kill_name) continue;  // ended by the fault injection
       if (auto how = c->Poll()) {
@@ -304,7 +333,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
             return false;
           }
         }
-        return states.MatchedWriters() >= 1;
+        return states.MatchedWriters() >= 1 && (!recorder || recorder->Ready());
       },
       60, "waiting for every process to match its peers");
   tp::ModeCommand run;
@@ -435,6 +464,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
           c->name() + " exited with status " + std::to_string(*status) + ":\n" + c->LogTail(8);
     }
   }
+  if (recorder) failures += recorder->Stop();  // after the processes: the whole run is recorded
   phase = failures.empty() ? "done" : "failed";
   report(true);
   if (!failures.empty()) throw Error(failures);

@@ -22,8 +22,12 @@ std::string MakeDomainXml(const ParticipantConfig& config) {
   if (!bound.empty()) xml << "<Peer address=\"" << bound << "\"/>";
   for (const std::string& peer : config.unicast_peers) xml << "<Peer address=\"" << peer << "\"/>";
   xml << "</Peers></Discovery>"
-      << "<SharedMemory><Enable>false</Enable></SharedMemory>"
-      << "</Domain></CycloneDDS>";
+      << "<SharedMemory><Enable>false</Enable></SharedMemory>";
+  if (config.socket_receive_buffer_bytes > 0) {
+    xml << "<Internal><SocketReceiveBufferSize max=\"" << config.socket_receive_buffer_bytes
+        << "B\"/></Internal>";
+  }
+  xml << "</Domain></CycloneDDS>";
   return xml.str();
 }
 

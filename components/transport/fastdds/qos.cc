@@ -66,6 +66,9 @@ dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config, in
   const std::string bound = config.loopback_only ? kLoopback : config.interface_address;
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   if (!bound.empty()) udp->interfaceWhiteList.emplace_back(bound);
+  if (config.socket_receive_buffer_bytes > 0) {
+    udp->receiveBufferSize = static_cast<std::uint32_t>(config.socket_receive_buffer_bytes);
+  }
   qos.transport().user_transports.push_back(udp);
 
   auto& builtin = qos.wire_protocol().builtin;

@@ -51,6 +51,9 @@ struct ParticipantConfig {
   std::string name = "imp";                ///< participant name (informational)
   /// Participant indices probed per peer address for unicast discovery (participants per host).
   int max_participants_per_host = 10;
+  /// UDP receive buffer [bytes] to ask the kernel for (capped by net.core.rmem_max); 0: the
+  /// vendor's default. A participant that receives every topic (the recorder) needs more.
+  int socket_receive_buffer_bytes = 0;
 };
 
 /// QoS of one writer or reader; both ends of a topic must be compatible (offered deadline <=

@@ -1,0 +1,250 @@
+// imp_record for real (label "system"): recordings of the paper's experiment made through
+// imp_run --record are read back by an independent MCAP implementation (@mcap/core, Node.js,
+// tests/mcap_interop) and by imp::mcap; the recorder is interrupted (SIGINT) and killed (SIGKILL)
+// mid-run; a wall-clock run reports its lost-sample count. DDS domains 160..179.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "imp/error.h"
+#include "imp/mcap/reader.h"
+#include "run/child_process.h"
+
+namespace imp {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct CommandResult {
+  int status = -1;
+  std::string out;  // stdout and stderr
+};
+
+CommandResult Execute(const std::string& command) {
+  CommandResult r;
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf;
+  while (fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
+  const int ws = pclose(p);
+  r.status = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
+  return r;
+}
+
+std::string Bin(const std::string& exe) { return std::string(IMP_BIN_DIR) + "/" + exe; }
+
+std::string Tmp(const std::string& name) { return ::testing::TempDir() + "imp_record_" + name; }
+
+/// The independent reader: @mcap/core + OMG IDL decoding (tests/mcap_interop/check_recording.js).
+CommandResult NodeCheck(const std::string& file, const std::string& args) {
+  return Execute(std::string(IMP_NODE) + " " + IMP_INTEROP_DIR + "/check_recording.js " + file +
+                 " " + args);
+}
+
+/// A number after "key": in a JSON line.
+long long JsonNumber(const std::string& json, const std::string& key) {
+  std::smatch m;
+  if (!std::regex_search(json, m, std::regex("\"" + key + "\":\"?([0-9]+)"))) return -1;
+  return std::stoll(m[1].str());
+}
+
+std::uint64_t FileSize(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 ? static_cast<std::uint64_t>(st.st_size) : 0;
+}
+
+/// Polls `done` every 10 ms for at most `timeout` (a bounded wait on a condition).
+bool WaitUntil(const std::function<bool()>& done, std::chrono::seconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(10ms);
+  }
+  return true;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Messages in the complete, uncompressed chunks of a (possibly cut) MCAP file, counted by a
+/// walk over the raw records independent of imp::mcap.
+std::size_t MessagesInCompleteChunks(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<unsigned char> b{std::istreambuf_iterator<char>(in),
+                                     std::istreambuf_iterator<char>()};
+  auto u64 = [&](std::size_t at) {
+    std::uint64_t v = 0;
+    for (int i = 7; i >= 0; --i) v = v << 8 | b[at + static_cast<std::size_t>(i)];
+    return v;
+  };
+  std::size_t count = 0;
+  std::size_t pos = 8;
+  while (pos + 9 <= b.size()) {
+    const unsigned char op = b[pos];
+    const std::uint64_t len = u64(pos + 1);
+    if (pos + 9 + len > b.size()) break;  // cut here
+    if (op == 0x06) {                     // chunk: start, end, size, crc, compression "", records
+      const std::size_t records = pos + 9 + 8 + 8 + 8 + 4 + 4 + 8;
+      const std::size_t end = pos + 9 + len;
+      for (std::size_t r = records; r + 9 <= end; r += 9 + u64(r + 1)) count += b[r] == 0x05;
+    }
+    pos += 9 + len;
+  }
+  return count;
+}
+
+// --- the paper's experiment, recorded in lockstep, read by @mcap/core ---------------------------
+
+struct InteropCase {
+  const char* compression;
+  const char* vendor;
+  int domain;
+};
+
+class RecordInteropTest : public ::testing::TestWithParam<InteropCase> {};
+
+TEST_P(RecordInteropTest, LockstepRecordingReadsBackCompletelyWithMcapCore) {
+  const InteropCase c = GetParam();
+  const std::string file = Tmp(std::string("interop_") + c.compression + "_" + c.vendor + ".mcap");
+  std::remove(file.c_str());
+  const CommandResult run =
+      Execute(Bin("imp_run") + " --law tanhd --json --logs " + ::testing::TempDir() + " --vendor " +
+              c.vendor + " --domain " + std::to_string(c.domain) + " --record " + file +
+              " --record-compression " + c.compression);
+  ASSERT_EQ(run.status, 0) << run.out;
+  // 4000 steps of 2.5 ms; 11 topics, each with messages.
+  const CommandResult check = NodeCheck(file, "--no-gaps --min-messages 36000 --topics 11");
+  ASSERT_EQ(check.status, 0) << check.out;
+  std::printf("%s", check.out.c_str());
+  EXPECT_GE(JsonNumber(check.out, "controller_states"), 4000);
+  EXPECT_EQ(JsonNumber(check.out, "total"), 0) << "lost samples in lockstep: " << check.out;
+
+  mcap::Reader ours(file);  // and our own reader agrees
+  EXPECT_TRUE(ours.finalised());
+  EXPECT_EQ(static_cast<long long>(ours.message_count()), JsonNumber(check.out, "messages"));
+  EXPECT_EQ(ours.channels().size(), 11u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Recorder, RecordInteropTest,
+    ::testing::Values(InteropCase{"none", "fastdds", 160}, InteropCase{"zstd", "fastdds", 161},
+                      InteropCase{"lz4", "fastdds", 162}, InteropCase{"zstd", "cyclone", 163}),
+    [](const auto& info) { return std::string(info.param.compression) + "_" + info.param.vendor; });
+
+// --- signals mid-run
+// ------------------------------------------------------------------------------
+
+/// imp_run (lockstep, one law) and, beside it, imp_record writing uncompressed 16 kB chunks.
+struct RunWithRecorder {
+  RunWithRecorder(const std::string& tag, int domain)
+      : file(Tmp(tag + ".mcap")), ready(Tmp(tag + ".ready")) {
+    std::remove(file.c_str());
+    std::remove(ready.c_str());
+    const std::string d = std::to_string(domain);
+    recorder = std::make_unique<tools::ChildProcess>(
+        "imp_record",
+        std::vector<std::string>{Bin("imp_record"), "--domain", d, "--output", file,
+                                 "--compression", "none", "--chunk-size", "16k", "--ready-file",
+                                 ready},
+        Tmp(tag + "_recorder.log"));
+    run = std::make_unique<tools::ChildProcess>(
+        "imp_run",
+        std::vector<std::string>{Bin("imp_run"), "--law", "pd", "--domain", d, "--logs",
+                                 ::testing::TempDir()},
+        Tmp(tag + "_run.log"));
+  }
+  /// Waits until the recorder is ready and has written at least `bytes` (the run is under way).
+  bool WaitMidRun(std::uint64_t bytes) {
+    return WaitUntil([&] { return FileSize(ready) > 0 && FileSize(file) >= bytes; }, 60s);
+  }
+  ~RunWithRecorder() {
+    if (run->running()) run->Stop(SIGTERM, 30s);
+  }
+  std::string file, ready;
+  std::unique_ptr<tools::ChildProcess> recorder, run;
+};
+
+TEST(RecorderSignals, SigintMidRunLeavesAValidCompleteFile) {
+  RunWithRecorder r("sigint", 164);
+  ASSERT_TRUE(r.WaitMidRun(200'000)) << ReadText(r.recorder->log_path());
+  EXPECT_FALSE(r.run->Poll().has_value()) << "the run was over before the signal";
+  const auto status = r.recorder->Stop(SIGINT, 30s);
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 0) << ReadText(r.recorder->log_path());
+  mcap::Reader reader(r.file);  // valid and finalised: throws otherwise
+  EXPECT_TRUE(reader.finalised());
+  EXPECT_GT(reader.message_count(), 1000u);
+  const CommandResult check = NodeCheck(r.file, "--no-gaps");
+  EXPECT_EQ(check.status, 0) << check.out;
+  std::printf("%s", check.out.c_str());
+  const std::string log = ReadText(r.recorder->log_path());
+  EXPECT_NE(log.find("lost"), std::string::npos) << log;
+}
+
+TEST(RecorderSignals, SigkillMidRunIsRecoveredUpToTheLastCompleteChunk) {
+  RunWithRecorder r("sigkill", 165);
+  ASSERT_TRUE(r.WaitMidRun(200'000)) << ReadText(r.recorder->log_path());
+  r.recorder->Stop(SIGKILL, 10s);
+  EXPECT_THROW(mcap::Reader{r.file}, Error) << "a killed recording should need recovery";
+  const std::size_t in_chunks = MessagesInCompleteChunks(r.file);
+  EXPECT_GT(in_chunks, 1000u);
+  const std::string fixed = Tmp("sigkill_recovered.mcap");
+  const CommandResult recover = Execute(Bin("imp_mcap") + " recover " + r.file + " " + fixed);
+  ASSERT_EQ(recover.status, 0) << recover.out;
+  mcap::Reader reader(fixed);
+  EXPECT_TRUE(reader.finalised());
+  EXPECT_GE(reader.message_count(), in_chunks);
+  const CommandResult check = NodeCheck(fixed, "--no-gaps");  // no gap before the cut
+  ASSERT_EQ(check.status, 0) << check.out;
+  EXPECT_GE(JsonNumber(check.out, "messages"), static_cast<long long>(in_chunks));
+  std::printf("recovered %zu messages (%zu in complete chunks): %s", reader.message_count(),
+              in_chunks, check.out.c_str());
+  const CommandResult info = Execute(Bin("imp_mcap") + " info " + fixed);
+  EXPECT_EQ(info.status, 0) << info.out;
+  EXPECT_NE(info.out.find("imp/controller_state"), std::string::npos) << info.out;
+}
+
+// --- wall clock: the recorder beside the real-time loop
+// -------------------------------------------
+
+TEST(RecorderWall, LostSamplesAreReportedAndDeadlineMissesPrinted) {
+  const std::string file = Tmp("wall.mcap");
+  std::remove(file.c_str());
+  const std::string common =
+      " --law pd --clock wall --json --logs " + ::testing::TempDir() + " --domain ";
+  const CommandResult plain = Execute(Bin("imp_run") + common + "166");
+  ASSERT_EQ(plain.status, 0) << plain.out;
+  const CommandResult recorded = Execute(Bin("imp_run") + common + "167 --record " + file);
+  ASSERT_EQ(recorded.status, 0) << recorded.out;
+  // The figure (not an assertion: wall-clock misses depend on the machine's load).
+  std::printf("wall mode deadline misses: without recorder %lld, with recorder %lld\n",
+              JsonNumber(plain.out, "deadline_missed"),
+              JsonNumber(recorded.out, "deadline_missed"));
+  EXPECT_NE(recorded.out.find("imp_run: recorder: imp_record: total"), std::string::npos)
+      << recorded.out;
+  mcap::Reader reader(file);
+  bool reported = false;
+  for (const auto& [name, values] : reader.metadata()) {
+    if (name != "lost_samples") continue;
+    reported = values.count("total") == 1 && values.count("imp/joint_state") == 1;
+    std::printf("recorder lost samples in wall mode: %s\n", values.at("total").c_str());
+  }
+  EXPECT_TRUE(reported) << "no lost_samples metadata with a total";
+}
+
+}  // namespace
+}  // namespace imp

@@ -1,0 +1,200 @@
+// imp_record: records the system's DDS topics into an MCAP file (docs/recording.md).
+//
+// Subscribes  every topic of components/wire/topics.h (or the --allow/--block selection), with
+//             the QoS class of qos.yaml that its writers use (see RecorderQos).
+// Publishes   nothing.
+// Stops on SIGINT/SIGTERM (or after --duration): the file is finalised and the exit status is 0.
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "imp/error.h"
+#include "imp/mcap/mcap.h"
+#include "record/recorder.h"
+#include "record/topic_filter.h"
+#include "runtime/process.h"
+
+namespace {
+
+using namespace imp;
+using namespace std::chrono_literals;
+
+constexpr const char* kUsage = R"(usage: imp_record --output FILE [options]
+  --output FILE         MCAP file to write (with splitting: FILE_000.mcap, FILE_001.mcap, ...)
+  --allow LIST          only topics matching one of these patterns (comma-separated, '*'
+                        matches anything; repeatable; default: every topic of the system)
+  --block LIST          never topics matching these patterns (repeatable)
+  --compression NAME    none, zstd or lz4 chunk compression (default: zstd)
+  --chunk-size BYTES    uncompressed bytes per chunk (default: 262144)
+  --split-size BYTES    start a new file beyond this size (suffix k, M or G; default: never)
+  --split-duration S    start a new file after S seconds of recording (default: never)
+  --best-effort         best-effort readers even where the writers are reliable
+  --ready-file PATH     create PATH once every topic has matched the system's writers
+  --duration S          stop by itself after S seconds (default: at SIGINT/SIGTERM)
+Prints progress on stderr once a second and, at exit, the messages and lost samples per topic.)";
+
+/// Parses a positive number of seconds; throws imp::Error naming `option`.
+double ParseSeconds(const std::string& option, const std::string& v) {
+  char* end = nullptr;
+  const double s = std::strtod(v.c_str(), &end);
+  if (end == v.c_str() || *end != '\0' || !(s > 0)) {
+    throw Error(option + ": expected a positive number of seconds, got '" + v + "'");
+  }
+  return s;
+}
+
+/// Parses BYTES with an optional k/M/G suffix; throws imp::Error naming `option`.
+std::uint64_t ParseBytes(const std::string& option, const std::string& v) {
+  char* end = nullptr;
+  const double n = std::strtod(v.c_str(), &end);
+  double scale = 1;
+  if (end != v.c_str() && *end != '\0' && end[1] == '\0') {
+    scale = *end == 'k' ? 1e3 : *end == 'M' ? 1e6 : *end == 'G' ? 1e9 : 0;
+    if (scale > 0) ++end;
+  }
+  if (end == v.c_str() || *end != '\0' || !(n * scale >= 1)) {
+    throw Error(option + ": expected a positive byte count (suffix k, M or G), got '" + v + "'");
+  }
+  return static_cast<std::uint64_t>(n * scale);
+}
+
+/// Creates `path` atomically (write + rename) with one line of text.
+void WriteReadyFile(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  FILE* f = std::fopen(tmp.c_str(), "w");
+  if (f == nullptr) throw Error(path + ": cannot write the ready file");
+  std::fprintf(f, "%s\n", text.c_str());
+  std::fclose(f);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path + ": cannot rename");
+}
+
+std::string Mib(std::uint64_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f MiB", static_cast<double>(bytes) / (1 << 20));
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  record::RecorderOptions options;
+  options.writer.compression = mcap::Compression::kZstd;
+  std::vector<std::string> allow, block;
+  std::string ready_file;
+  double duration_s = 0;
+  runtime::ExtraOptions extra;
+  extra.realtime = false;  // the recorder must never compete with the control loop
+  // It receives every topic on one socket: a large buffer rides out a moment without CPU.
+  extra.socket_receive_buffer_bytes = 4 << 20;
+  extra.flags = {"--best-effort"};
+  extra.handle = [&](const std::string& a, const std::string& v) {
+    if (a == "--best-effort") {
+      options.best_effort = true;
+    } else if (a == "--output") {
+      options.output = v;
+    } else if (a == "--allow") {
+      for (auto& p : record::SplitPatterns(v, a)) allow.push_back(p);
+    } else if (a == "--block") {
+      for (auto& p : record::SplitPatterns(v, a)) block.push_back(p);
+    } else if (a == "--compression") {
+      options.writer.compression = mcap::ParseCompression(v);
+    } else if (a == "--chunk-size") {
+      options.writer.chunk_size = ParseBytes(a, v);
+    } else if (a == "--split-size") {
+      options.writer.split_size_bytes = ParseBytes(a, v);
+    } else if (a == "--split-duration") {
+      options.writer.split_duration_ns = static_cast<std::uint64_t>(ParseSeconds(a, v) * 1e9);
+    } else if (a == "--ready-file") {
+      ready_file = v;
+    } else if (a == "--duration") {
+      duration_s = ParseSeconds(a, v);
+    } else {
+      return false;
+    }
+    return true;
+  };
+  return runtime::RunProcess(
+      argc, argv, "imp_record", kUsage,
+      [&](runtime::ProcessContext& ctx) -> int {
+        if (options.output.empty()) {
+          runtime::Log(ctx.name, "--output FILE is required (run with --help for usage)");
+          return 2;
+        }
+        try {
+          options.topics = record::SelectTopics(allow, block);
+        } catch (const Error& e) {
+          runtime::Log(ctx.name, e.what());
+          return 2;
+        }
+        options.writer.profile = "";
+        options.info = {{"vendor", std::string(transport::ToString(ctx.options.vendor))},
+                        {"domain", std::to_string(ctx.options.domain_id)},
+                        {"clock", runtime::ClockModeName(ctx.options.clock)},
+                        {"config", ctx.options.config_path},
+                        {"qos_file", ctx.options.qos_path},
+                        {"compression", std::string(mcap::ToString(options.writer.compression))},
+                        {"best_effort", options.best_effort ? "true" : "false"}};
+        record::Recorder recorder(*ctx.participant, ctx.qos, options);
+        runtime::Log(ctx.name, "recording " + std::to_string(options.topics.size()) +
+                                   " topics to " + options.output);
+        const auto start = std::chrono::steady_clock::now();
+        auto last_report = start;
+        std::uint64_t last_messages = 0;
+        bool ready = false;
+        while (!ctx.stop->requested()) {
+          recorder.Pump(100ms);
+          const auto now = std::chrono::steady_clock::now();
+          if (!ready && recorder.AllMatched()) {
+            ready = true;
+            runtime::Log(ctx.name, "ready: every topic has matched the system's writers");
+            if (!ready_file.empty()) WriteReadyFile(ready_file, "ready");
+          }
+          if (now - last_report >= 1s) {
+            const double dt = std::chrono::duration<double>(now - last_report).count();
+            int matched = 0;
+            for (const auto& s : recorder.Stats()) matched += s.matched_writers > 0 ? 1 : 0;
+            char line[256];
+            std::snprintf(line, sizeof line,
+                          "%zu topics (%d with writers), %llu msgs, %s, %.0f msg/s, %llu lost",
+                          options.topics.size(), matched,
+                          static_cast<unsigned long long>(recorder.messages()),
+                          Mib(recorder.bytes()).c_str(),
+                          static_cast<double>(recorder.messages() - last_messages) / dt,
+                          static_cast<unsigned long long>(recorder.lost()));
+            runtime::Log(ctx.name, line);
+            last_report = now;
+            last_messages = recorder.messages();
+          }
+          if (duration_s > 0 && std::chrono::duration<double>(now - start).count() >= duration_s) {
+            break;
+          }
+        }
+        recorder.Finish();
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "imp_record: %-26s %10s %8s %s\n", "topic", "messages", "lost",
+                     "lost per source");
+        for (const record::TopicStats& s : recorder.Stats()) {
+          std::string by_source;
+          for (const auto& [source, n] : s.loss.lost_by_source()) {
+            if (n > 0) by_source += source + "=" + std::to_string(n) + " ";
+          }
+          std::fprintf(stderr, "imp_record: %-26s %10llu %8llu %s\n", s.topic.c_str(),
+                       static_cast<unsigned long long>(s.messages),
+                       static_cast<unsigned long long>(s.loss.lost()), by_source.c_str());
+        }
+        std::fprintf(stderr,
+                     "imp_record: total %llu messages, %s in %.1f s, lost %llu, dropped by the "
+                     "recorder %llu; wrote",
+                     static_cast<unsigned long long>(recorder.messages()),
+                     Mib(recorder.bytes()).c_str(), elapsed,
+                     static_cast<unsigned long long>(recorder.lost()),
+                     static_cast<unsigned long long>(recorder.dropped()));
+        for (const std::string& p : recorder.paths()) std::fprintf(stderr, " %s", p.c_str());
+        std::fprintf(stderr, "\n");
+        return 0;
+      },
+      extra);
+}

@@ -1,0 +1,77 @@
+#pragma once
+// imp_run --record FILE: imp_record as one more child process. It is started before the
+// system's processes, is ready once its readers have matched every writer of the system (it
+// creates a ready file), and is stopped with SIGINT after them, so the recording holds the whole
+// run. Header-only: imp_run is one target.
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "imp/error.h"
+#include "run/child_process.h"
+
+namespace imp::tools {
+
+class RecorderChild {
+ public:
+  /// Starts `imp_record` with the system's `common` options (config, qos, clock, vendor, domain,
+  /// network) writing `output`; its log goes to `log_path`. Throws imp::Error.
+  RecorderChild(const std::string& exe, std::vector<std::string> common, const std::string& output,
+                const std::string& compression, const std::string& log_path)
+      : ready_file_(log_path + ".ready") {
+    ::unlink(ready_file_.c_str());
+    std::vector<std::string> argv = {exe};
+    argv.insert(argv.end(), common.begin(), common.end());
+    argv.insert(argv.end(),
+                {"--output", output, "--compression", compression, "--ready-file", ready_file_});
+    child_ = std::make_unique<ChildProcess>("recorder", argv, log_path);
+  }
+
+  /// A recorder still running (imp_run failed) is asked to finalise its file too.
+  ~RecorderChild() {
+    if (child_ && child_->running()) child_->Stop(SIGINT, std::chrono::seconds(10));
+  }
+  RecorderChild(const RecorderChild&) = delete;
+  RecorderChild& operator=(const RecorderChild&) = delete;
+
+  /// Whether the recorder has matched every writer of the system.
+  bool Ready() const {
+    struct stat st;
+    return ::stat(ready_file_.c_str(), &st) == 0;
+  }
+
+  /// Throws imp::Error (with the end of its log) if the recorder has ended.
+  void Check() {
+    if (auto how = child_->Poll()) {
+      throw Error("recorder ended early (" + *how + "); last lines of " + child_->log_path() +
+                  ":\n" + child_->LogTail(8));
+    }
+  }
+
+  /// SIGINT, then waits for the finalised file; returns a failure description or "".
+  std::string Stop() {
+    const auto status = child_->Stop(SIGINT, std::chrono::seconds(30));
+    if (!status) {
+      child_->Stop(SIGKILL, std::chrono::seconds(5));
+      return "recorder did not stop within 30 s of SIGINT\n";
+    }
+    if (*status != 0) {
+      return "recorder exited with status " + std::to_string(*status) + ":\n" + child_->LogTail(8);
+    }
+    std::fprintf(stderr, "imp_run: recorder: %s\n", child_->LogTail(1).c_str());
+    return "";
+  }
+
+ private:
+  std::string ready_file_;
+  std::unique_ptr<ChildProcess> child_;
+};
+
+}  // namespace imp::tools
