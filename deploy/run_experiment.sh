@@ -11,7 +11,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/tools/install_deps.sh"
 bash "$root/tools/build.sh" "$root/build" >/dev/null
 out="$root/out/$(date +%Y%m%d-%H%M%S)"
-mkdir -p "$out"
+mkdir -p "$out/recording"
 "$root/build/bin/imp_run" --json --logs "$out" --record "$out/recording/paper.mcap" "$@"
 "$root/build/bin/imp_report" --out "$out/report" "$out/recording"
 echo "process logs in $out"

@@ -19,8 +19,18 @@ endif()
 # MCAP recording library (no DDS) and its command-line tool.
 add_subdirectory(mcap)
 
+# imp_record: the DDS recorder (needs the transport and the process shell).
+if(IMP_BUILD_DDS)
+  add_library(imp_record_lib STATIC record/recorder.cc record/loss_counter.cc
+                                    record/topic_filter.cc)
+  target_include_directories(imp_record_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(imp_record_lib PUBLIC Imp::runtime Imp::mcap PRIVATE Imp::warnings)
+  add_executable(imp_record record/record_main.cc)
+  target_link_libraries(imp_record PRIVATE imp_record_lib Imp::warnings)
+endif()
+
 # Figures and tables from recordings (needs the MCAP reader of tools/mcap).
-if(IMP_BUILD_DDS AND TARGET Imp::mcap)
+if(IMP_BUILD_DDS)
   add_executable(imp_report report/report_main.cc report/recorded_runs.cc report/report_writer.cc)
   target_include_directories(imp_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(imp_report PRIVATE
@@ -29,7 +39,7 @@ if(IMP_BUILD_DDS AND TARGET Imp::mcap)
 endif()
 
 # imp_replay: recordings back onto DDS (reuses the recorder's topic selection).
-if(IMP_BUILD_DDS AND TARGET imp_record_lib)
+if(IMP_BUILD_DDS)
   add_executable(imp_replay replay/replay_main.cc replay/replayer.cc)
   target_include_directories(imp_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(imp_replay PRIVATE imp_record_lib Imp::warnings)
