@@ -107,6 +107,7 @@ if(IMP_BUILD_DDS)
   target_compile_definitions(replay_report_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>")
   add_dependencies(replay_report_test imp_run imp_record imp_replay imp_report imp_plant
                    imp_force_sensor imp_joint_io imp_trajectory_generator imp_impedance_controller)
-  gtest_discover_tests(replay_report_test DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+  # One ctest test for the whole binary: its tests share one recording (SetUpTestSuite).
+  add_test(NAME replay_report COMMAND replay_report_test)
+  set_tests_properties(replay_report PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
 endif()

@@ -211,7 +211,8 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
   ReplayResult result;
   const Clock::time_point start = Clock::now();
   const std::uint64_t t0 = items.empty() ? 0 : items.front().log_time_ns;
-  const auto answer_timeout = std::chrono::duration<double>(o.answer_timeout_s);
+  const auto answer_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(o.answer_timeout_s));
   bool step_has_joint_state = false;
   std::optional<std::uint64_t> last_joint_state;
   for (std::size_t i = 0; i < items.size() && !stop.requested(); ++i) {
