@@ -24,13 +24,14 @@
 #include "experiment/run_report.h"
 #include "imp/error.h"
 #include "imp/transport/transport.h"
-#include "joint_io/joint_io.h"
 #include "run/child_process.h"
 #include "run/launch_plan.h"
+#include "run/recorder_child.h"
 #include "run/status_file.h"
 #include "runtime/periodic_clock.h"
 #include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
+#include "score/state_score.h"
 #include "wire/convert.h"
 #include "wire/topics.h"
 
@@ -69,6 +70,9 @@ constexpr const char* kUsage = R"(usage: imp_run [options]
                        own discovery through this server only (repeatable)
   --launch FILE        how to start each process (wrappers, extra options; see launch_plan.h)
   --status-file PATH   keep the state of the run (phase, each process's mode) in PATH
+  --record FILE        record every topic with imp_record into FILE (MCAP; with several laws
+                       FILE_<law>.mcap); the run starts once the recorder is ready
+  --record-compression NAME  none, zstd (default) or lz4
   --help               this text
 )";
 
@@ -93,8 +97,9 @@ struct Options {
   std::string interface_address, status_file;  ///< --interface, --status-file
   std::vector<std::string> peers;              ///< --peer
   bool multicast = false;
-  std::vector<std::string> discovery_servers;  ///< --discovery-server
-  tools::LaunchPlan plan;                      ///< --launch
+  std::vector<std::string> discovery_servers;       ///< --discovery-server
+  tools::LaunchPlan plan;                           ///< --launch
+  std::string record, record_compression = "zstd";  ///< --record, --record-compression
 };
 
 std::string Directory(const std::string& path) {
@@ -152,6 +157,10 @@ Options Parse(int argc, char** argv, bool* help) {
       o.discovery_servers.push_back(v);
     else if (a == "--status-file")
       o.status_file = v;
+    else if (a == "--record")
+      o.record = v;
+    else if (a == "--record-compression")
+      o.record_compression = v;
     else if (a == "--launch") {
       o.plan = tools::LoadLaunchPlan(v);
       for (const auto& [name, pattern] : o.plan) {
@@ -294,6 +303,28 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
 
   const std::string bin = SelfDirectory();
   std::string logs = o.logs.empty() ? "/tmp" : o.logs;
+  std::unique_ptr<tools::RecorderChild> recorder;  // --record: started first, stopped last
+  if (!o.record.empty()) {
+    std::string file = o.record;
+    if (o.law == "all") {
+      const size_t dot = file.find_last_of('.');
+      const size_t cut =
+          dot == std::string::npos || dot < file.find_last_of('/') + 1 ? file.size() : dot;
+      file = file.substr(0, cut) + "_" + LawName(law) + file.substr(cut);
+    }
+    std::vector<std::string> common = {
+        "--config", o.config,   "--qos",          o.qos,      "--clock",
+        o.clock,    "--vendor", o.default_vendor, "--domain", std::to_string(o.domain)};
+    if (!o.interface_address.empty())
+      common.insert(common.end(), {"--interface", o.interface_address});
+    for (const std::string& peer : o.peers) common.insert(common.end(), {"--peer", peer});
+    for (const std::string& server : o.discovery_servers) {
+      common.insert(common.end(), {"--discovery-server", server});
+    }
+    recorder = std::make_unique<tools::RecorderChild>(bin + "/imp_record", common, file,
+                                                      o.record_compression,
+                                                      logs + "/" + LawName(law) + "_recorder.log");
+  }
   std::vector<std::unique_ptr<tools::ChildProcess>> children;
   std::map<std::string, std::vector<std::string>> argvs;  // for --restart
   bool killed = false;                                    // --kill has been carried out
@@ -324,6 +355,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
     argvs[name] = argv;
   }
   auto check_children = [&] {
+    if (recorder) recorder->Check();
     for (auto& c : children) {
       if (gone(c->name())) continue;  // ended by the fault injection
       if (auto how = c->Poll()) {
@@ -360,7 +392,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
             return false;
           }
         }
-        return states.MatchedWriters() >= 1;
+        return states.MatchedWriters() >= 1 && (!recorder || recorder->Ready());
       },
       60, "waiting for every process to match its peers");
   tp::ModeCommand run;
@@ -590,6 +622,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
           c->name() + " exited with status " + std::to_string(*status) + ":\n" + c->LogTail(8);
     }
   }
+  if (recorder) failures += recorder->Stop();  // after the processes: the whole run is recorded
   phase = failures.empty() ? "done" : "failed";
   report(true);
   if (!failures.empty()) throw Error(failures);
@@ -597,15 +630,8 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   // Score exactly as the in-process reproduction does (joint_io's saturation on τ).
   RunResult result;
   std::lock_guard<std::mutex> lock(seen.mutex);
-  std::sort(seen.states.begin(), seen.states.end(),
-            [](const auto& a, const auto& b) { return a.answered_seq < b.answered_seq; });
-  JointIo saturation(config.joint_io);
-  MetricsAccumulator metrics(config.h_s);
-  for (const tp::ControllerState& s : seen.states) {
-    metrics.Add({wire::ToVec2(s.xi_m), wire::ToVec2(s.xi_dot_m_s), wire::ToVec2(s.x_m),
-                 wire::ToVec2(s.f_e_N), saturation.Write(wire::ToVec2(s.tau_Nm))});
-  }
-  result.summary = {law, config.profile.name, metrics.Result()};
+  result.summary = {law, config.profile.name,
+                    tools::ScoreControllerStates(config, seen.states, false).metrics};
   result.received = seen.states.size();
   result.expected = steps;
   result.diagnostics = seen.diagnostics;
