@@ -70,7 +70,7 @@ if(IMP_BUILD_DDS)
     IMP_INTEROP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mcap_interop")
   add_dependencies(record_test imp_run imp_record imp_mcap imp_plant imp_force_sensor
                    imp_joint_io imp_trajectory_generator imp_impedance_controller)
-  gtest_discover_tests(record_test DISCOVERY_TIMEOUT 30
+  gtest_discover_tests(record_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)
   if(IMP_BUILD_BENCHMARKS)  # figures for tools/benchmark.sh, not a test
     add_executable(record_bench bench/record_bench.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)

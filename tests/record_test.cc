@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iterator>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -46,6 +47,13 @@ CommandResult Execute(const std::string& command) {
 std::string Bin(const std::string& exe) { return std::string(IMP_BIN_DIR) + "/" + exe; }
 
 std::string Tmp(const std::string& name) { return ::testing::TempDir() + "imp_record_" + name; }
+
+/// A fresh log directory per test (other suites also log into the temporary directory).
+std::string LogDir(const std::string& tag) {
+  const std::string dir = Tmp("logs_" + tag);
+  Execute("rm -rf " + dir + " && mkdir -p " + dir);
+  return dir;
+}
 
 /// The independent reader: @mcap/core + OMG IDL decoding (tests/mcap_interop/check_recording.js).
 CommandResult NodeCheck(const std::string& file, const std::string& args) {
@@ -122,7 +130,8 @@ TEST_P(RecordInteropTest, LockstepRecordingReadsBackCompletelyWithMcapCore) {
   const std::string file = Tmp(std::string("interop_") + c.compression + "_" + c.vendor + ".mcap");
   std::remove(file.c_str());
   const CommandResult run =
-      Execute(Bin("imp_run") + " --law tanhd --json --logs " + ::testing::TempDir() + " --vendor " +
+      Execute(Bin("imp_run") + " --law tanhd --json --logs " +
+              LogDir(std::string("interop_") + c.compression + "_" + c.vendor) + " --vendor " +
               c.vendor + " --domain " + std::to_string(c.domain) + " --record " + file +
               " --record-compression " + c.compression);
   ASSERT_EQ(run.status, 0) << run.out;
@@ -148,67 +157,79 @@ INSTANTIATE_TEST_SUITE_P(
 // --- signals mid-run
 // ------------------------------------------------------------------------------
 
-/// imp_run (lockstep, one law) and, beside it, imp_record writing uncompressed 16 kB chunks.
+/// imp_run --record (lockstep, one law, uncompressed chunks) as a child of the test, and the pid
+/// of its imp_record child, found among imp_run's own children.
 struct RunWithRecorder {
   RunWithRecorder(const std::string& tag, int domain)
-      : file(Tmp(tag + ".mcap")), ready(Tmp(tag + ".ready")) {
+      : file(Tmp(tag + ".mcap")), logs(LogDir(tag)) {
     std::remove(file.c_str());
-    std::remove(ready.c_str());
-    const std::string d = std::to_string(domain);
-    recorder = std::make_unique<tools::ChildProcess>(
-        "imp_record",
-        std::vector<std::string>{Bin("imp_record"), "--domain", d, "--output", file,
-                                 "--compression", "none", "--chunk-size", "16k", "--ready-file",
-                                 ready},
-        Tmp(tag + "_recorder.log"));
     run = std::make_unique<tools::ChildProcess>(
         "imp_run",
-        std::vector<std::string>{Bin("imp_run"), "--law", "pd", "--domain", d, "--logs",
-                                 ::testing::TempDir()},
-        Tmp(tag + "_run.log"));
+        std::vector<std::string>{Bin("imp_run"), "--law", "pd", "--domain", std::to_string(domain),
+                                 "--logs", logs, "--record", file, "--record-compression", "none"},
+        logs + "/imp_run.log");
   }
-  /// Waits until the recorder is ready and has written at least `bytes` (the run is under way).
+  /// The recorder's pid (0 if imp_run has none running).
+  pid_t RecorderPid() const {
+    const std::string self = std::to_string(run->pid());
+    std::istringstream children(ReadText("/proc/" + self + "/task/" + self + "/children"));
+    for (pid_t pid; children >> pid;) {
+      if (ReadText("/proc/" + std::to_string(pid) + "/cmdline").find("imp_record") !=
+          std::string::npos) {
+        return pid;
+      }
+    }
+    return 0;
+  }
+  /// Waits until the recorder has flushed at least `bytes` (the run is under way).
   bool WaitMidRun(std::uint64_t bytes) {
-    return WaitUntil([&] { return FileSize(ready) > 0 && FileSize(file) >= bytes; }, 60s);
+    return WaitUntil([&] { return FileSize(file) >= bytes; }, 90s);
   }
-  ~RunWithRecorder() {
-    if (run->running()) run->Stop(SIGTERM, 30s);
+  /// Waits for imp_run to end (it does when its recorder ends early); its log.
+  std::string WaitRunEnd() {
+    WaitUntil([&] { return run->Poll().has_value(); }, 90s);
+    return ReadText(logs + "/imp_run.log");
   }
-  std::string file, ready;
-  std::unique_ptr<tools::ChildProcess> recorder, run;
+  std::string file, logs;
+  std::unique_ptr<tools::ChildProcess> run;
 };
 
 TEST(RecorderSignals, SigintMidRunLeavesAValidCompleteFile) {
   RunWithRecorder r("sigint", 164);
-  ASSERT_TRUE(r.WaitMidRun(200'000)) << ReadText(r.recorder->log_path());
-  EXPECT_FALSE(r.run->Poll().has_value()) << "the run was over before the signal";
-  const auto status = r.recorder->Stop(SIGINT, 30s);
-  ASSERT_TRUE(status.has_value());
-  EXPECT_EQ(*status, 0) << ReadText(r.recorder->log_path());
+  ASSERT_TRUE(r.WaitMidRun(600'000)) << ReadText(r.logs + "/pd_recorder.log");
+  const pid_t recorder = r.RecorderPid();
+  ASSERT_GT(recorder, 0);
+  ASSERT_EQ(::kill(recorder, SIGINT), 0);
+  const std::string run_log = r.WaitRunEnd();
+  // imp_run notices its recorder ended during the run, and says how.
+  EXPECT_NE(run_log.find("recorder ended early (exit status 0)"), std::string::npos) << run_log;
   mcap::Reader reader(r.file);  // valid and finalised: throws otherwise
   EXPECT_TRUE(reader.finalised());
-  EXPECT_GT(reader.message_count(), 1000u);
-  const CommandResult check = NodeCheck(r.file, "--no-gaps");
+  EXPECT_GT(reader.message_count(), 3000u);
+  const CommandResult check = NodeCheck(r.file, "--no-gaps --topics 11");
   EXPECT_EQ(check.status, 0) << check.out;
   std::printf("%s", check.out.c_str());
-  const std::string log = ReadText(r.recorder->log_path());
-  EXPECT_NE(log.find("lost"), std::string::npos) << log;
+  const std::string log = ReadText(r.logs + "/pd_recorder.log");
+  EXPECT_NE(log.find("imp_record: total"), std::string::npos) << log;
 }
 
 TEST(RecorderSignals, SigkillMidRunIsRecoveredUpToTheLastCompleteChunk) {
   RunWithRecorder r("sigkill", 165);
-  ASSERT_TRUE(r.WaitMidRun(200'000)) << ReadText(r.recorder->log_path());
-  r.recorder->Stop(SIGKILL, 10s);
+  ASSERT_TRUE(r.WaitMidRun(600'000)) << ReadText(r.logs + "/pd_recorder.log");
+  const pid_t recorder = r.RecorderPid();
+  ASSERT_GT(recorder, 0);
+  ASSERT_EQ(::kill(recorder, SIGKILL), 0);
+  r.WaitRunEnd();
   EXPECT_THROW(mcap::Reader{r.file}, Error) << "a killed recording should need recovery";
   const std::size_t in_chunks = MessagesInCompleteChunks(r.file);
-  EXPECT_GT(in_chunks, 1000u);
+  EXPECT_GT(in_chunks, 3000u);
   const std::string fixed = Tmp("sigkill_recovered.mcap");
   const CommandResult recover = Execute(Bin("imp_mcap") + " recover " + r.file + " " + fixed);
   ASSERT_EQ(recover.status, 0) << recover.out;
   mcap::Reader reader(fixed);
   EXPECT_TRUE(reader.finalised());
   EXPECT_GE(reader.message_count(), in_chunks);
-  const CommandResult check = NodeCheck(fixed, "--no-gaps");  // no gap before the cut
+  const CommandResult check = NodeCheck(fixed, "--no-gaps --topics 11");  // no gap before the cut
   ASSERT_EQ(check.status, 0) << check.out;
   EXPECT_GE(JsonNumber(check.out, "messages"), static_cast<long long>(in_chunks));
   std::printf("recovered %zu messages (%zu in complete chunks): %s", reader.message_count(),
@@ -225,7 +246,7 @@ TEST(RecorderWall, LostSamplesAreReportedAndDeadlineMissesPrinted) {
   const std::string file = Tmp("wall.mcap");
   std::remove(file.c_str());
   const std::string common =
-      " --law pd --clock wall --json --logs " + ::testing::TempDir() + " --domain ";
+      " --law pd --clock wall --json --logs " + LogDir("wall") + " --domain ";
   const CommandResult plain = Execute(Bin("imp_run") + common + "166");
   ASSERT_EQ(plain.status, 0) << plain.out;
   const CommandResult recorded = Execute(Bin("imp_run") + common + "167 --record " + file);

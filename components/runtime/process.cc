@@ -116,12 +116,13 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
     Log(name, "run with --help for usage");
     return 2;
   }
-  if (ctx.options.clock == ClockMode::kWall && extra.realtime) {
+  if (ctx.options.clock == ClockMode::kWall && extra.realtime_priority > 0) {
     // Real time where permitted (root or CAP_SYS_NICE): SCHED_FIFO and locked memory, so that
     // page faults and ordinary processes do not stretch the control period.
-    const std::string missing = TryRealtime(50);
-    Log(name,
-        missing.empty() ? "real-time: SCHED_FIFO 50, memory locked" : "real-time: " + missing);
+    const std::string missing = TryRealtime(extra.realtime_priority);
+    Log(name, missing.empty() ? "real-time: SCHED_FIFO " + std::to_string(extra.realtime_priority) +
+                                    ", memory locked"
+                              : "real-time: " + missing);
   }
   try {
     transport::ParticipantConfig pc;

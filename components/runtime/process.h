@@ -47,7 +47,8 @@ struct ExtraOptions {
   /// Called with an option that is not common (value empty for a flag); returns false if it is
   /// unknown, throws imp::Error for a bad value.
   std::function<bool(const std::string& option, const std::string& value)> handle;
-  bool realtime = true;                 ///< --clock wall: try SCHED_FIFO and locked memory
+  /// --clock wall: SCHED_FIFO priority to try (with locked memory); 0: stay SCHED_OTHER.
+  int realtime_priority = 50;
   int socket_receive_buffer_bytes = 0;  ///< ParticipantConfig::socket_receive_buffer_bytes
 };
 

@@ -85,7 +85,9 @@ int main(int argc, char** argv) {
   std::string ready_file;
   double duration_s = 0;
   runtime::ExtraOptions extra;
-  extra.realtime = false;  // the recorder must never compete with the control loop
+  // Wall clock: SCHED_FIFO 10, below the control loop's 50 (which always preempts it) but above
+  // ordinary load, which would otherwise starve the best-effort readers into losing samples.
+  extra.realtime_priority = 10;
   // It receives every topic on one socket: a large buffer rides out a moment without CPU.
   extra.socket_receive_buffer_bytes = 4 << 20;
   extra.flags = {"--best-effort"};

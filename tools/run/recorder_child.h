@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "imp/error.h"
@@ -32,6 +33,18 @@ class RecorderChild {
     argv.insert(argv.end(),
                 {"--output", output, "--compression", compression, "--ready-file", ready_file_});
     child_ = std::make_unique<ChildProcess>("recorder", argv, log_path);
+    // Its DDS participant must exist before the system's processes start theirs: Fast DDS
+    // participant indices are picked by probing free UDP ports, which two processes starting
+    // at the same instant can both find free (then one receives the other's unicast traffic).
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (child_->LogTail(50).find("imp_record: recording") == std::string::npos) {
+      Check();
+      if (std::chrono::steady_clock::now() > until) {
+        throw Error("recorder did not start within 30 s; last lines of " + log_path + ":\n" +
+                    child_->LogTail(8));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));  // re-check its log at 100 Hz
+    }
   }
 
   /// A recorder still running (imp_run failed) is asked to finalise its file too.
@@ -65,7 +78,10 @@ class RecorderChild {
     if (*status != 0) {
       return "recorder exited with status " + std::to_string(*status) + ":\n" + child_->LogTail(8);
     }
-    std::fprintf(stderr, "imp_run: recorder: %s\n", child_->LogTail(1).c_str());
+    std::string last = child_->LogTail(1);  // "imp_record: total ... lost N ...; wrote FILE"
+    last.erase(0, last.find_first_not_of(" \t\n"));
+    while (!last.empty() && (last.back() == '\n' || last.back() == ' ')) last.pop_back();
+    std::fprintf(stderr, "imp_run: recorder: %s\n", last.c_str());
     return "";
   }
 
