@@ -9,6 +9,7 @@
 #include <signal.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -78,10 +79,11 @@ bool Exists(const std::string& path) {
 }
 
 /// Publishes `rate` JointStates per second for 2 s to a fresh imp_record; returns the messages
-/// it recorded and sets `*lost` to the sequence numbers missing from the file.
+/// it recorded and sets `*lost` to the sequence numbers missing from the file, `*achieved` to
+/// the rate the writer actually reached [msg/s].
 std::uint64_t RecordAtRate(const std::string& bin, const std::string& dir, tp::Vendor vendor,
                            const char* compression, double rate, std::uint64_t* lost,
-                           std::uint64_t* sent) {
+                           std::uint64_t* sent, double* achieved) {
   const std::string file = dir + "/rate.mcap", ready = dir + "/rate.ready";
   std::remove(file.c_str());
   std::remove(ready.c_str());
@@ -110,6 +112,7 @@ std::uint64_t RecordAtRate(const std::string& bin, const std::string& dir, tp::V
     writer.Write(Sample(i));
   }
   *sent = n;
+  *achieved = static_cast<double>(n) / std::chrono::duration<double>(Clock::now() - start).count();
   recorder.Stop(SIGINT, 30s);
   imp::mcap::Reader reader(file);
   std::vector<bool> seen(n, false);
@@ -143,17 +146,26 @@ int main(int argc, char** argv) {
               std::string(tp::ToString(vendor)).c_str());
   for (const char* compression : {"none", "zstd", "lz4"}) {
     double best = 0;
-    for (double rate : {2000.0, 5000.0, 10000.0, 20000.0, 40000.0, 80000.0}) {
+    bool lost_some = false;
+    for (double rate : {5000.0, 20000.0, 80000.0, 160000.0, 320000.0}) {
       std::uint64_t lost = 0, sent = 0;
-      const std::uint64_t got = RecordAtRate(bin, dir, vendor, compression, rate, &lost, &sent);
-      std::printf("  %-5s %7.0f msg/s offered: %7llu sent, %7llu recorded, %6llu missing\n",
-                  compression, rate, static_cast<unsigned long long>(sent),
-                  static_cast<unsigned long long>(got), static_cast<unsigned long long>(lost));
+      double achieved = 0;
+      const std::uint64_t got =
+          RecordAtRate(bin, dir, vendor, compression, rate, &lost, &sent, &achieved);
+      std::printf(
+          "  %-5s %7.0f msg/s asked, %7.0f reached: %7llu sent, %7llu recorded, %6llu missing\n",
+          compression, rate, achieved, static_cast<unsigned long long>(sent),
+          static_cast<unsigned long long>(got), static_cast<unsigned long long>(lost));
       std::fflush(stdout);
-      if (lost > 0) break;
-      best = rate;
+      if (lost > 0) {
+        lost_some = true;
+        break;
+      }
+      best = std::max(best, achieved);
     }
-    std::printf("  %-5s sustained without loss: %.0f msg/s\n", compression, best);
+    std::printf("  %-5s sustained without loss: %s%.0f msg/s%s\n", compression,
+                lost_some ? "" : "at least ", best,
+                lost_some ? "" : " (every rate the writer reached; the writer is the limit)");
   }
   std::string cleanup = "rm -rf " + dir;
   return std::system(cleanup.c_str()) == 0 ? 0 : 1;
