@@ -50,7 +50,7 @@ double ParseRate(const std::string& v) {
 int main(int argc, char** argv) {
   replay::ReplayOptions options;
   runtime::ExtraOptions extra;
-  extra.realtime = false;
+  extra.realtime_priority = 0;  // a replay is not part of the control loop
   extra.flags = {"--fast", "--lockstep", "--arm", "--compare"};
   extra.handle = [&](const std::string& a, const std::string& v) {
     if (a == "--input") {
