@@ -14,24 +14,37 @@ add_library(Imp::steps ALIAS imp_steps)
 target_include_directories(imp_steps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imp_steps PUBLIC Imp::core PRIVATE Imp::warnings)
 
+# The DDS-free half of the process shell and the wire: the QoS file, command-line values, the
+# conversions between step types and message values (plain structs of messages.h) and the
+# checks on incoming messages. Built without DDS too, for the fuzzers (tests/fuzz).
+add_library(imp_wire
+  runtime/cli.cc
+  runtime/qos_profile.cc
+  wire/convert.cc
+  wire/inbound.cc
+)
+add_library(Imp::wire ALIAS imp_wire)
+target_include_directories(imp_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                           ${CMAKE_CURRENT_SOURCE_DIR}/transport/include)
+target_link_libraries(imp_wire PUBLIC Imp::steps PRIVATE Imp::warnings)
+
 if(IMP_BUILD_DDS)
   add_subdirectory(transport)
 
-  # The process shell (options, signals, clocks, QoS file, readiness, diagnostics) and the
-  # conversions between step types and messages. Vendor-neutral: only Imp::transport.
+  # The process shell (options, signals, clocks, readiness, diagnostics) over the transport.
+  # Vendor-neutral: only Imp::transport.
   add_library(imp_runtime
     runtime/component.cc
     runtime/latency_stats.cc
     runtime/periodic_clock.cc
     runtime/process.cc
-    runtime/qos_profile.cc
     runtime/stop_signal.cc
-    wire/convert.cc
     joint_io/plant_device.cc
   )
   add_library(Imp::runtime ALIAS imp_runtime)
   target_include_directories(imp_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(imp_runtime PUBLIC Imp::sim Imp::transport Threads::Threads PRIVATE Imp::warnings)
+  target_link_libraries(imp_runtime PUBLIC Imp::wire Imp::sim Imp::transport Threads::Threads
+                        PRIVATE Imp::warnings)
 
   foreach(process force_sensor joint_io trajectory_generator impedance_controller)
     add_executable(imp_${process} ${process}/main.cc)

@@ -5,7 +5,8 @@
 // Subscribes  sim/actuator_command (ActuatorCommand, periodic QoS).
 // Publishes   sim/plant_joints (PlantJoints), sim/plant_wrench (PlantWrench) — periodic QoS —
 //             sim/plant_truth (PlantTruth, state QoS), imp/diagnostics.
-// Starts on ModeCommand kRun; step k → k+1 once the torque answering sample k has arrived. In
+// Starts on ModeCommand kRun; step k → k+1 once the torque answering sample k has arrived (a
+// non-finite one is refused: the previous torque is held). In
 // lockstep that is simulated time, for timing.duration_s; in wall mode joint_io's real-time
 // clock paces it (one amplifier update per period), until stopped.
 
@@ -14,6 +15,7 @@
 #include "runtime/mailbox.h"
 #include "runtime/periodic_clock.h"
 #include "wire/convert.h"
+#include "wire/inbound.h"
 #include "wire/topics.h"
 
 namespace {
@@ -79,13 +81,18 @@ int Run(runtime::ProcessContext& ctx) {
     // The torque answering sample k. Lockstep: however long it takes. Wall: joint_io's clock
     // paces the plant, one period per amplifier update, as the real arm moves on between
     // encoder samples; the waiting is bounded only so that a stop is noticed.
+    // A non-finite torque is refused and counted: the amplifiers hold the previous one.
     bool got = false;
     while (!got && !ctx.stop->requested()) {
       got = notifier.WaitFor(
           [&] {
             const auto& a = actuators.LatestLocked();
             if (!a || a->answered_seq != k) return false;
-            tau = wire::ToVec2(a->tau_Nm);
+            if (wire::ValidActuatorCommand(*a)) {
+              tau = wire::ToVec2(a->tau_Nm);
+            } else {
+              ++component.counters().samples_rejected;
+            }
             return true;
           },
           100ms);

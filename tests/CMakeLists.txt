@@ -4,7 +4,8 @@ include(GoogleTest)
 
 function(imp_add_test name)
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
+  target_link_libraries(${name} PRIVATE Imp::sim Imp::wire GTest::gtest GTest::gtest_main
+                        Imp::warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 endfunction()
 
@@ -21,6 +22,8 @@ imp_add_test(experiment_test)
 imp_add_test(allocation_test)
 imp_add_test(safety_monitor_test)
 imp_add_test(input_guard_test)
+imp_add_test(inbound_test)
+imp_add_test(qos_config_test)
 
 # The reproduction command itself: exit codes and output shape.
 add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}
@@ -45,6 +48,19 @@ if(IMP_BUILD_DDS)
                    imp_trajectory_generator imp_impedance_controller)
   gtest_discover_tests(system_test DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+endif()
+
+# The configuration error contract of every process binary: exit 2 with file:line and key,
+# before any DDS socket exists (observed with strace). Label "dds": it runs the DDS binaries.
+if(IMP_BUILD_DDS)
+  add_executable(config_errors_test config_errors_test.cc)
+  target_link_libraries(config_errors_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  target_compile_definitions(config_errors_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
+    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
+  add_dependencies(config_errors_test imp_run imp_rogue imp_plant imp_force_sensor imp_joint_io
+                   imp_trajectory_generator imp_impedance_controller imp_reproduce)
+  gtest_discover_tests(config_errors_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS dds TIMEOUT 120)
 endif()
 
 # Deployments on emulated hosts (network namespaces; needs root, else skipped), label "deploy".

@@ -140,5 +140,93 @@ TEST(Config, MissingFileIsNamed) {
   }
 }
 
+// Regressions found by tests/fuzz/fuzz_system_config (and its neighbours): each of these once
+// escaped as another exception, lacked its line, or was accepted and failed after DDS start-up.
+
+TEST(Config, EmptyDocumentIsRefusedAtItsFirstLine) {
+  std::string path;
+  const std::string m = LoadError("", &path);
+  EXPECT_NE(m.find(path + ":1:1: the document must be a mapping"), std::string::npos) << m;
+}
+
+TEST(Config, NonScalarKeyIsAConfigurationError) {
+  const std::string text = Replace(ShippedConfig(), "timing:", "? [timing, x]\n: 1\ntiming:");
+  std::string path;
+  const std::string m = LoadError(text, &path);  // was a YAML::TypedBadConversion escaping
+  EXPECT_NE(m.find(path + ":" + std::to_string(LineOf(text, "? [timing")) + ":"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("keys must be plain names"), std::string::npos) << m;
+}
+
+TEST(Config, KeyGivenTwiceIsRefused) {
+  const std::string text = Replace(ShippedConfig(), "  h_s: 0.0025", "  h_s: 0.0025\n  h_s: 0.01");
+  std::string path;
+  const std::string m = LoadError(text, &path);
+  EXPECT_NE(m.find(path + ":" + std::to_string(LineOf(text, "h_s: 0.01")) + ":"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("timing: key 'h_s' given twice"), std::string::npos) << m;
+}
+
+TEST(Config, ProfileThatIsNoRegularFileIsRefusedWithoutReadingIt) {
+  // /dev/zero would have been read for ever.
+  const std::string m =
+      LoadError(Replace(ShippedConfig(), "  profile: rig", "  profile: /dev/zero"));
+  EXPECT_NE(m.find("/dev/zero: not a regular file"), std::string::npos) << m;
+}
+
+TEST(Config, LawOverrideIsCheckedAgainstTheGains) {
+  // Hogan's law does not need eq. 33; the same gains under --law pd break it. Before, --law
+  // replaced the law after the check and the controller failed only once DDS had started.
+  std::string text = Replace(ShippedConfig(), "  law: pd", "  law: hogan");
+  text = Replace(text, "    Kv: [60, 60]", "    Kv: [1, 1]");
+  const std::string path = ::testing::TempDir() + "/imp_config_law_override.yaml";
+  std::ofstream(path) << text;
+  EXPECT_EQ(LoadSystemConfig(path).controller.law, Law::kHogan);
+  try {
+    LoadSystemConfig(path, "", "pd");
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path + ":"), std::string::npos) << m;
+    EXPECT_NE(m.find("controller.gains.Kv"), std::string::npos) << m;
+    EXPECT_NE(m.find("eq. 33"), std::string::npos) << m;
+    EXPECT_NE(m.find("with --law pd"), std::string::npos) << m;
+  }
+  EXPECT_EQ(LoadSystemConfig(path, "", "hogan").controller.law, Law::kHogan);
+}
+
+TEST(Config, OutOfRangeValuesNameTheirKey) {
+  const struct {
+    const char* from;
+    const char* to;
+    const char* key;
+  } cases[] = {
+      {"  m1_kg: 23.902", "  m1_kg: -1", "robot.m1_kg: link masses must be positive"},
+      {"  duration_s: 10.0", "  duration_s: 1e300", "timing.duration_s: must be in (0, 3600]"},
+      {"  h_s: 0.0025", "  h_s: 1e-300", "timing.h_s: must be in [1e-5, 0.1]"},
+      {"    max_age_periods: 2.0", "    max_age_periods: 1e300",
+       "joint_io.safety.max_age_periods: must be in (0, 1e6]"},
+  };
+  for (const auto& c : cases) {
+    const std::string text = Replace(ShippedConfig(), c.from, c.to);
+    std::string path;
+    const std::string m = LoadError(text, &path);
+    EXPECT_NE(m.find(path + ":" + std::to_string(LineOf(text, c.to + 2)) + ":"), std::string::npos)
+        << m;
+    EXPECT_NE(m.find(c.key), std::string::npos) << m;
+  }
+}
+
+TEST(Config, HugeWallNormalIsNormalisedNotOverflowed) {
+  // norm() of (1e300, 0) overflows to inf: the wall was accepted, then refused by the plant.
+  const std::string text =
+      Replace(ShippedConfig(), "    normal: [1.0, 0.0]", "    normal: [1e300, 0]");
+  const std::string path = ::testing::TempDir() + "/imp_config_huge_normal.yaml";
+  std::ofstream(path) << text;
+  const SystemConfig c = LoadSystemConfig(path);
+  EXPECT_NEAR(c.plant.wall.normal(0), 1.0, 1e-15);
+  EXPECT_EQ(c.plant.wall.normal(1), 0.0);
+}
+
 }  // namespace
 }  // namespace imp

@@ -7,7 +7,7 @@ packages=(
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools
   python3 python3-yaml python3-matplotlib iproute2
   libzstd-dev liblz4-dev fastdds-tools tcpdump openssh-server openssh-client ccache
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev strace
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi

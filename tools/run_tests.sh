@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: installs dependencies, builds, runs every test, then runs the unit
-# tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and a formatting check.
+# tests again under AddressSanitizer + UndefinedBehaviorSanitizer, the libFuzzer harnesses for a
+# fixed budget (tools/run_fuzzers.sh), and a formatting check.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/tools/install_deps.sh"
@@ -14,6 +15,9 @@ bash "$root/tools/build.sh" "$root/build-asan" -DIMP_SANITIZE=ON -DIMP_BUILD_BEN
   -DCMAKE_BUILD_TYPE=Debug
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-asan" -j "$(nproc)" -L unit --output-on-failure
+
+echo "== libFuzzer harnesses (clang, ASan + UBSan), ${FUZZ_SECONDS:-15} s each on the committed corpus"
+bash "$root/tools/run_fuzzers.sh" "$root/build-fuzz"
 
 echo "== clang-format check"
 bash "$root/tools/check_format.sh"

@@ -22,13 +22,20 @@ ForceSensorProcessor::ForceSensorProcessor(const ForceSensorConfig& config) : co
 
 WrenchSample ForceSensorProcessor::Update(const Vec6& raw) {
   WrenchSample s;
-  s.in_range = raw.allFinite() && (raw.cwiseAbs().array() <= config_.range.array()).all();
-  if (collected_ < config_.bias_samples && raw.allFinite()) {
+  if (!raw.allFinite()) {
+    s.in_range = false;
+    s.bias_ready = collected_ >= config_.bias_samples;
+    s.wrench = last_;
+    return s;
+  }
+  s.in_range = (raw.cwiseAbs().array() <= config_.range.array()).all();
+  if (collected_ < config_.bias_samples && s.in_range) {  // a free-space reading in range
     ++collected_;
     bias_ += (raw - bias_) / collected_;  // running mean
   }
   s.bias_ready = collected_ >= config_.bias_samples;
   s.wrench = raw - bias_;
+  last_ = s.wrench;
   return s;
 }
 

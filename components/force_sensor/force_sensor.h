@@ -28,13 +28,15 @@ struct WrenchSample {
 class ForceSensorProcessor {
  public:
   explicit ForceSensorProcessor(const ForceSensorConfig& config);
-  /// While calibrating, the running mean is removed, so the output is already near zero.
+  /// While calibrating, the running mean is removed, so the output is already near zero. A
+  /// non-finite reading is never used: it is flagged out of range and the last wrench is held.
   WrenchSample Update(const Vec6& raw);
 
  private:
   ForceSensorConfig config_;
   int collected_ = 0;
   Vec6 bias_ = Vec6::Zero();
+  Vec6 last_ = Vec6::Zero();  ///< Last wrench published from a finite reading.
 };
 
 }  // namespace imp

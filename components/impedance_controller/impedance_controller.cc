@@ -7,7 +7,8 @@
 
 namespace imp {
 
-ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s) {
+ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s,
+                                      const std::string& law_override) {
   n.AllowOnly({"law", "gains", "singularity", "force_in_sensor_frame", "safety"});
   ControllerConfig c;
   c.h_s = h_s;
@@ -16,6 +17,25 @@ ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s) {
   } catch (const Error& e) {
     n["law"].Fail(e.what());
   }
+  if (!law_override.empty()) {
+    try {
+      c.law = ParseLaw(law_override);
+    } catch (const Error& e) {
+      throw Error(std::string("--law: ") + e.what());
+    }
+  }
+  // With an override the gains are checked for the law that will actually run; the error is
+  // reported at the offending gain's line when it is written out.
+  const auto check = [&](const ConfigNode& at, const std::string& where) {
+    const DesignViolation v = FindDesignViolation(c.law, c.gains);
+    if (v.gain == nullptr) return;
+    const std::string with = law_override.empty() ? "" : " (with --law " + law_override + ")";
+    if (at.Has(v.gain)) {
+      const bool named = v.problem.rfind(": ", 0) == 0;  // ": lambda_min(Kv) = ..."
+      at[v.gain].Fail((named ? v.problem.substr(2) : "value" + v.problem) + with);
+    }
+    throw Error(where + "." + v.gain + v.problem + with);
+  };
   if (n.Has("gains")) {
     const ConfigNode g = n["gains"];
     g.AllowOnly({"Kp", "Kv", "Kd", "Bd", "Md"});
@@ -24,9 +44,9 @@ ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s) {
     c.gains.Kd = g.GetMat2("Kd", c.gains.Kd);
     c.gains.Bd = g.GetMat2("Bd", c.gains.Bd);
     c.gains.Md = g.GetMat2("Md", c.gains.Md);
-    CheckImpedanceDesign(c.law, c.gains, g.Where());
+    check(g, g.Where());
   } else {
-    CheckImpedanceDesign(c.law, c.gains, n.Where() + ": controller.gains (defaults)");
+    check(n, n.Where() + ": controller.gains (defaults)");
   }
   if (n.Has("singularity")) {
     const ConfigNode s = n["singularity"];

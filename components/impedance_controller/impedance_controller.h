@@ -27,8 +27,10 @@ struct ControllerConfig {
   InputGuardConfig guard;  ///< `controller.safety`: input checks and safe-reaction triggers.
 };
 
-/// Reads `controller:` and refuses designs that break Theorem 3.1 (eq. 33).
-ControllerConfig LoadControllerConfig(const ConfigNode& section, double h_s);
+/// Reads `controller:` and refuses designs that break Theorem 3.1 (eq. 33). A non-empty
+/// `law_override` (the --law option) replaces `law` and is checked against the gains alike.
+ControllerConfig LoadControllerConfig(const ConfigNode& section, double h_s,
+                                      const std::string& law_override = "");
 
 /// Everything one cycle reads.
 struct ControllerInput {

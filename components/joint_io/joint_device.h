@@ -15,6 +15,7 @@ struct DeviceSample {
   std::uint64_t seq = 0;
   double t_s = 0.0;
   JointReading reading;
+  bool valid = true;  ///< False: a corrupt (non-finite, absurd) reading that must not be used.
 };
 
 class JointDevice {

@@ -5,7 +5,8 @@
 // Subscribes  imp/joint_command (JointCommand, periodic QoS).
 // Publishes   imp/joint_state (JointState, periodic QoS), imp/diagnostics (with loop latency
 //             JointState → JointCommand measured on this process's own clock).
-// Device      the simulated plant (sim/plant_joints, sim/actuator_command) — see joint_device.h.
+// Device      the simulated plant (sim/plant_joints, sim/actuator_command) — see joint_device.h;
+//             a non-finite or absurd encoder sample is refused (counted, last torque held).
 // Lockstep: one cycle per plant sample. Wall: clock_nanosleep ticks at timing.h_s.
 
 #include <cstdio>
@@ -80,8 +81,14 @@ int Run(runtime::ProcessContext& ctx) {
       sample = device.Latest();
       if (!sample) continue;
     }
-    const std::uint64_t seq = lockstep ? sample->seq : n++;
     component.StartCounting();
+    if (!sample->valid) {  // a corrupt encoder sample: never used, the last torque is held
+      if (++component.counters().samples_rejected <= 20)
+        runtime::Log(ctx.name, "device sample " + std::to_string(sample->seq) + ": invalid");
+      device.Apply(sample->seq, tau_applied);
+      continue;
+    }
+    const std::uint64_t seq = lockstep ? sample->seq : n++;
     const double t = lockstep ? sample->t_s : static_cast<double>(seq) * h;
     const JointSample js = joint_io.Read(t, sample->reading);
     tp::JointState msg = wire::ToMessage(js, tau_applied);

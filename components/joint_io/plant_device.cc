@@ -1,13 +1,14 @@
 #include "joint_io/plant_device.h"
 
 #include "wire/convert.h"
+#include "wire/inbound.h"
 #include "wire/topics.h"
 
 namespace imp {
 namespace {
 
 DeviceSample ToSample(const transport::PlantJoints& m) {
-  return {m.header.seq, m.t_s, wire::FromMessage(m)};
+  return {m.header.seq, m.t_s, wire::FromMessage(m), wire::ValidPlantJoints(m)};
 }
 
 }  // namespace

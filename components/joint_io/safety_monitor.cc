@@ -33,7 +33,9 @@ SafetyConfig LoadSafetyConfig(const ConfigNode& n) {
   c.out_of_range_factor = n.GetDouble("out_of_range_factor", c.out_of_range_factor);
   if (c.out_of_range_factor < 1.0) n["out_of_range_factor"].Fail("must be >= 1");
   c.max_age_periods = n.GetDouble("max_age_periods", c.max_age_periods);
-  if (c.max_age_periods <= 0) n["max_age_periods"].Fail("must be positive");
+  if (!(c.max_age_periods > 0 && c.max_age_periods <= 1e6)) {
+    n["max_age_periods"].Fail("must be in (0, 1e6] periods");
+  }
   c.controller_source = n.GetString("controller_source", c.controller_source);
   c.missed_limit = n.GetInt("missed_limit", c.missed_limit);
   if (c.missed_limit < 1) n["missed_limit"].Fail("must be >= 1");

@@ -4,6 +4,7 @@
 
 #include "runtime/periodic_clock.h"
 #include "wire/convert.h"
+#include "wire/inbound.h"
 
 namespace imp::runtime {
 
@@ -43,8 +44,7 @@ bool Component::AwaitPeers(std::chrono::seconds timeout) {
 bool Component::AwaitRun() {
   while (!ctx_.stop->requested()) {
     while (auto c = commands_.TakeLatest()) {
-      if ((c->target == ctx_.name || c->target == "*") &&
-          c->command == static_cast<std::uint8_t>(wire::Command::kRun)) {
+      if (wire::ClassifyModeCommand(*c, ctx_.name) == wire::ModeRequest::kRun) {
         armed_once_ = true;
         armed_seq_ = c->header.seq;
         SetMode(wire::Mode::kRunning, "run command received");
@@ -66,13 +66,13 @@ void Component::SetMode(wire::Mode mode, const std::string& reason) {
 void Component::PollCommands() {
   if (finished_) return;
   while (auto c = commands_.TakeLatest()) {
-    const bool mine = c->target == ctx_.name || c->target == "*";
-    if (mine && c->command == static_cast<std::uint8_t>(wire::Command::kRun)) {
+    const wire::ModeRequest request = wire::ClassifyModeCommand(*c, ctx_.name);
+    if (request == wire::ModeRequest::kRun) {
       if (armed_once_ && c->header.seq != armed_seq_) rearm_ = true;
       armed_once_ = true;
       armed_seq_ = c->header.seq;
     }
-    if (mine && c->command == static_cast<std::uint8_t>(wire::Command::kStop)) {
+    if (request == wire::ModeRequest::kStop) {
       Publish();  // final counts
       frozen_ = Reported();
       finished_ = true;

@@ -1,9 +1,9 @@
 #include "runtime/process.h"
 
 #include <cstdio>
-#include <cstdlib>
 
 #include "imp/error.h"
+#include "runtime/cli.h"
 #include "runtime/periodic_clock.h"
 
 namespace imp::runtime {
@@ -55,14 +55,13 @@ ProcessOptions ParseOptions(int argc, char** argv, bool* help) {
         throw Error("--vendor: unknown vendor '" + v + "' (expected fastdds or cyclone)");
       }
     } else if (a == "--domain") {
-      char* end = nullptr;
-      const long d = std::strtol(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0' || d < 0 || d > 230) {
-        throw Error("--domain: expected an integer in 0..230, got '" + v + "'");
-      }
-      o.domain_id = static_cast<int>(d);
+      o.domain_id = static_cast<int>(ParseIntOption("--domain", v, 0, 230));
     } else if (a == "--clock") {
-      o.clock = ParseClockMode(v);
+      try {
+        o.clock = ParseClockMode(v);
+      } catch (const Error& e) {
+        throw Error(std::string("--clock: ") + e.what());
+      }
     } else if (a == "--peer") {
       o.peers.push_back(v);
       o.loopback_only = false;
@@ -72,7 +71,11 @@ ProcessOptions ParseOptions(int argc, char** argv, bool* help) {
     } else if (a == "--profile") {
       o.profile = v;
     } else if (a == "--law") {
-      ParseLaw(v);
+      try {
+        ParseLaw(v);
+      } catch (const Error& e) {
+        throw Error(std::string("--law: ") + e.what());
+      }
       o.law = v;
     } else {
       throw Error("unknown option '" + a + "'");
@@ -103,8 +106,8 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
       std::printf("%s\n%s", usage.c_str(), kCommonUsage);
       return 0;
     }
-    ctx.config = LoadSystemConfig(ctx.options.config_path, ctx.options.profile);
-    if (!ctx.options.law.empty()) ctx.config.controller.law = ParseLaw(ctx.options.law);
+    // The law override is part of the configuration: its design check (eq. 33) runs here too.
+    ctx.config = LoadSystemConfig(ctx.options.config_path, ctx.options.profile, ctx.options.law);
     ctx.qos = LoadQosProfile(ctx.options.qos_path, ctx.options.clock, ctx.config.h_s);
   } catch (const Error& e) {
     Log(name, e.what());

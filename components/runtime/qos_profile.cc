@@ -8,6 +8,9 @@
 namespace imp::runtime {
 namespace {
 
+constexpr double kMaxDuration_s = 86400.0;  ///< Longest deadline or lease (fits in ns).
+constexpr int kMaxHistory = 10000;          ///< Deepest keep-last history.
+
 std::chrono::nanoseconds Nanoseconds(double s) {
   return std::chrono::nanoseconds(static_cast<long long>(std::llround(s * 1e9)));
 }
@@ -19,7 +22,9 @@ transport::TopicQos LoadTopicQos(const ConfigNode& n, double h_s) {
   transport::TopicQos q;
   q.reliable = n.GetBool("reliable", false);
   q.history_depth = n.GetInt("history", 1);
-  if (q.history_depth < 0) n["history"].Fail("must be >= 0 (0: keep all)");
+  if (q.history_depth < 0 || q.history_depth > kMaxHistory) {
+    n["history"].Fail("must be in [0, 10000] (0: keep all)");
+  }
   q.transient_local = n.GetBool("transient_local", false);
   auto duration = [&](const char* periods_key, const char* seconds_key) {
     std::optional<std::chrono::nanoseconds> d;
@@ -28,11 +33,13 @@ transport::TopicQos LoadTopicQos(const ConfigNode& n, double h_s) {
     }
     if (n.Has(periods_key)) {
       const double p = n[periods_key].AsDouble();
-      if (p <= 0) n[periods_key].Fail("must be positive");
+      if (!(p > 0 && p * h_s <= kMaxDuration_s)) {
+        n[periods_key].Fail("must be positive and at most one day (86400 s)");
+      }
       d = Nanoseconds(p * h_s);
     } else if (n.Has(seconds_key)) {
       const double s = n[seconds_key].AsDouble();
-      if (s <= 0) n[seconds_key].Fail("must be positive");
+      if (!(s > 0 && s <= kMaxDuration_s)) n[seconds_key].Fail("must be in (0, 86400] s");
       d = Nanoseconds(s);
     }
     return d;
@@ -55,14 +62,19 @@ const char* ClockModeName(ClockMode mode) { return mode == ClockMode::kWall ? "w
 QosProfile LoadQosProfile(const std::string& path, ClockMode mode, double h_s) {
   const ConfigNode root = ConfigNode::LoadFile(path);
   root.AllowOnly({"wall", "lockstep"});
-  const ConfigNode m = root[ClockModeName(mode)];
-  m.AllowOnly({"periodic", "state", "diagnostics", "command"});
-  QosProfile p;
-  p.periodic = LoadTopicQos(m["periodic"], h_s);
-  p.state = LoadTopicQos(m["state"], h_s);
-  p.diagnostics = LoadTopicQos(m["diagnostics"], h_s);
-  p.command = LoadTopicQos(m["command"], h_s);
-  return p;
+  // Both sections are checked whichever clock runs: an error in the file is an error.
+  QosProfile chosen;
+  for (ClockMode m : {ClockMode::kWall, ClockMode::kLockstep}) {
+    const ConfigNode section = root[ClockModeName(m)];
+    section.AllowOnly({"periodic", "state", "diagnostics", "command"});
+    QosProfile p;
+    p.periodic = LoadTopicQos(section["periodic"], h_s);
+    p.state = LoadTopicQos(section["state"], h_s);
+    p.diagnostics = LoadTopicQos(section["diagnostics"], h_s);
+    p.command = LoadTopicQos(section["command"], h_s);
+    if (m == mode) chosen = p;
+  }
+  return chosen;
 }
 
 }  // namespace imp::runtime

@@ -22,8 +22,9 @@ struct QosProfile {
   transport::TopicQos command;  ///< ModeCommand: reliable, transient local.
 };
 
-/// Reads the file's `wall:` or `lockstep:` section. Deadlines and leases are given in periods of
-/// h (`deadline_periods`) or in seconds (`deadline_s`).
+/// Reads the file's `wall:` or `lockstep:` section (both are checked). Deadlines and leases are
+/// given in periods of h (`deadline_periods`) or in seconds (`deadline_s`), at most one day;
+/// errors are imp::Error "file:line:col: key: reason".
 QosProfile LoadQosProfile(const std::string& path, ClockMode mode, double h_s);
 
 }  // namespace imp::runtime

@@ -8,6 +8,9 @@
 namespace imp {
 namespace {
 
+// Longest task: the scorer keeps every ControllerState of a run (1.44 million at h = 2.5 ms).
+constexpr double kMaxDuration_s = 3600.0;
+
 std::string DirectoryOf(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? "." : path.substr(0, slash);
@@ -39,8 +42,10 @@ Wall LoadWallGeometry(const ConfigNode& n) {
   w.normal = n.GetVec2("normal", w.normal);
   w.k_e_N_m = n.GetDouble("k_e_N_m", w.k_e_N_m);
   w.slip_velocity_m_s = n.GetDouble("slip_velocity_m_s", w.slip_velocity_m_s);
-  if (w.normal.norm() < 1e-9) n["normal"].Fail("must be a non-zero vector");
-  w.normal.normalize();
+  w.normal.stableNormalize();  // no overflow for huge components
+  if (!w.normal.allFinite() || std::abs(w.normal.norm() - 1.0) > 1e-12) {
+    n["normal"].Fail("must be a non-zero vector");
+  }
   if (w.k_e_N_m <= 0) n["k_e_N_m"].Fail("must be positive");
   if (w.slip_velocity_m_s <= 0) n["slip_velocity_m_s"].Fail("must be positive");
   return w;
@@ -49,7 +54,7 @@ Wall LoadWallGeometry(const ConfigNode& n) {
 }  // namespace
 
 SystemConfig LoadSystemConfig(const std::string& path, const std::string& profile_override,
-                              const std::string& profiles_dir) {
+                              const std::string& law_override, const std::string& profiles_dir) {
   const ConfigNode root = ConfigNode::LoadFile(path);
   root.AllowOnly(
       {"robot", "timing", "trajectory", "controller", "joint_io", "force_sensor", "plant"});
@@ -60,12 +65,14 @@ SystemConfig LoadSystemConfig(const std::string& path, const std::string& profil
   const ConfigNode timing = root["timing"];
   timing.AllowOnly({"h_s", "duration_s"});
   c.h_s = timing["h_s"].AsDouble();
-  if (c.h_s <= 0 || c.h_s > 0.1) timing["h_s"].Fail("must be in (0, 0.1] s");
+  if (c.h_s < 1e-5 || c.h_s > 0.1) timing["h_s"].Fail("must be in [1e-5, 0.1] s");
   c.duration_s = timing["duration_s"].AsDouble();
-  if (c.duration_s <= 0) timing["duration_s"].Fail("must be positive");
+  if (c.duration_s <= 0 || c.duration_s > kMaxDuration_s) {
+    timing["duration_s"].Fail("must be in (0, 3600] s");
+  }
 
   c.trajectory = LoadTrajectory(root["trajectory"]);
-  c.controller = LoadControllerConfig(root["controller"], c.h_s);
+  c.controller = LoadControllerConfig(root["controller"], c.h_s, law_override);
   c.joint_io = root.Has("joint_io") ? LoadJointIoConfig(root["joint_io"], c.h_s) : JointIoConfig{};
   c.joint_io.h_s = c.h_s;
   if (root.Has("force_sensor")) c.force_sensor = LoadForceSensorConfig(root["force_sensor"]);

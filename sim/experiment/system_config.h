@@ -27,10 +27,13 @@ struct SystemConfig {
   Vec2 initial_offset_rad = Vec2::Zero();  ///< `plant.initial_offset_deg`: start off the path.
 };
 
-/// Loads and validates every section. `profile_override` (if non-empty) replaces
-/// `plant.profile`. A profile name is looked up as `<profiles_dir>/<name>.yaml`; a value with a
-/// '/' or ending in .yaml is a path relative to the configuration file.
+/// Loads and validates every section; any error is an imp::Error "file:line:col: key: reason".
+/// `profile_override` (if non-empty) replaces `plant.profile`, `law_override` (--law) replaces
+/// `controller.law` and is checked against the gains like it (eq. 33). A profile name is looked
+/// up as `<profiles_dir>/<name>.yaml`; a value with a '/' or ending in .yaml is a path relative
+/// to the configuration file.
 SystemConfig LoadSystemConfig(const std::string& path, const std::string& profile_override = "",
+                              const std::string& law_override = "",
                               const std::string& profiles_dir = IMP_DEFAULT_PROFILES_DIR);
 
 }  // namespace imp

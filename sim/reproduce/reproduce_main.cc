@@ -70,11 +70,20 @@ int main(int argc, char** argv) {
     if (o.law == "all") {
       laws = {imp::Law::kPd, imp::Law::kTanhD, imp::Law::kHogan};
     } else {
-      laws = {imp::ParseLaw(o.law)};
+      try {
+        laws = {imp::ParseLaw(o.law)};
+      } catch (const imp::Error& e) {
+        throw imp::Error(std::string("--law: ") + e.what());
+      }
     }
-    const imp::SystemConfig config = imp::LoadSystemConfig(o.config, o.profile);
+    // Every law that will run is checked against the gains (eq. 33) before the first run.
+    std::vector<imp::SystemConfig> configs;
+    for (imp::Law law : laws)
+      configs.push_back(imp::LoadSystemConfig(o.config, o.profile, imp::LawName(law)));
     std::vector<imp::RunSummary> runs;
-    for (imp::Law law : laws) {
+    for (size_t i = 0; i < laws.size(); ++i) {
+      const imp::Law law = laws[i];
+      const imp::SystemConfig& config = configs[i];
       std::vector<imp::CycleRecord> series;
       const imp::RunMetrics m =
           imp::RunExperiment(config, law, [&](const imp::CycleRecord& r) { series.push_back(r); });

@@ -13,9 +13,11 @@
 
 #include "imp/error.h"
 #include "imp/transport/transport.h"
+#include "runtime/cli.h"
 #include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
 #include "wire/convert.h"
+#include "wire/inbound.h"
 #include "wire/topics.h"
 
 namespace {
@@ -40,28 +42,47 @@ int main(int argc, char** argv) {
       std::string(IMP_DEFAULT_CONFIG).substr(0, std::string(IMP_DEFAULT_CONFIG).rfind('/')) +
       "/qos.yaml";
   int domain = -1, count = 40;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--kind")
-      kind = v;
-    else if (a == "--domain")
-      domain = std::stoi(v);
-    else if (a == "--count")
-      count = std::stoi(v);
-    else if (a == "--source")
-      source = v;
-    else if (a == "--vendor")
-      vendor = v;
-    else if (a == "--qos")
-      qos_path = v;
-  }
-  if (domain < 0 || (kind != "nan" && kind != "huge" && kind != "old" && kind != "repeat")) {
-    std::fprintf(stderr, "%s", kUsage);
+  runtime::QosProfile qos;
+  // Command line and QoS file are checked before any DDS entity exists: errors exit with 2.
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--help" || a == "-h") {
+        std::printf("%s", kUsage);
+        return 0;
+      }
+      if (i + 1 >= argc) throw Error("option '" + a + "' needs a value (or is unknown)");
+      const std::string v = argv[++i];
+      if (a == "--kind")
+        kind = v;
+      else if (a == "--domain")
+        domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));
+      else if (a == "--count")
+        count = static_cast<int>(runtime::ParseIntOption("--count", v, 1, 1000000));
+      else if (a == "--source")
+        source = v;
+      else if (a == "--vendor")
+        vendor = v;
+      else if (a == "--qos")
+        qos_path = v;
+      else
+        throw Error("unknown option '" + a + "'");
+    }
+    if (domain < 0) throw Error("--domain is required");
+    if (kind != "nan" && kind != "huge" && kind != "old" && kind != "repeat") {
+      throw Error("--kind: expected nan, huge, old or repeat, got '" + kind + "'");
+    }
+    try {
+      tp::ParseVendor(vendor);
+    } catch (const tp::TransportError&) {
+      throw Error("--vendor: unknown vendor '" + vendor + "' (expected fastdds or cyclone)");
+    }
+    qos = runtime::LoadQosProfile(qos_path, runtime::ClockMode::kWall, 0.0025);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "imp_rogue: %s\n%s", e.what(), kUsage);
     return 2;
   }
   try {
-    const runtime::QosProfile qos =
-        runtime::LoadQosProfile(qos_path, runtime::ClockMode::kWall, 0.0025);
     tp::ParticipantConfig pc;
     pc.vendor = tp::ParseVendor(vendor);
     pc.domain_id = domain;
@@ -74,6 +95,7 @@ int main(int argc, char** argv) {
     auto writer = participant->CreateWriter<tp::JointCommand>(wire::kJointCommand, qos.periodic);
     auto diagnostics = participant->CreateReader<tp::Diagnostics>(
         wire::kDiagnostics, qos.diagnostics, [&](const tp::Diagnostics& d) {
+          if (!wire::ValidDiagnostics(d)) return;  // its reason goes into JSON
           std::lock_guard<std::mutex> lock(mutex);
           if (d.component == "joint_io") joint_io = d;
         });

@@ -26,9 +26,11 @@
 #include "run/child_process.h"
 #include "run/launch_plan.h"
 #include "run/status_file.h"
+#include "runtime/cli.h"
 #include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
 #include "wire/convert.h"
+#include "wire/inbound.h"
 #include "wire/topics.h"
 
 namespace {
@@ -128,7 +130,7 @@ Options Parse(int argc, char** argv, bool* help) {
     else if (a == "--vendor")
       o.default_vendor = v;
     else if (a == "--domain")
-      o.domain = std::stoi(v);
+      o.domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));
     else if (a == "--interface")
       o.interface_address = v;
     else if (a == "--peer")
@@ -143,12 +145,12 @@ Options Parse(int argc, char** argv, bool* help) {
         if (!known) throw Error(v + ": unknown process '" + name + "'");
       }
     } else if (a == "--timeout")
-      o.timeout_s = std::stod(v);
+      o.timeout_s = runtime::ParseDoubleOption("--timeout", v, 0.0, 1e6);
     else if (a == "--kill") {
       const size_t at = v.find('@');
       if (at == std::string::npos) throw Error("--kill: expected NAME@T, got '" + v + "'");
       o.kill_name = v.substr(0, at);
-      o.kill_at_s = std::stod(v.substr(at + 1));
+      o.kill_at_s = runtime::ParseDoubleOption("--kill", v.substr(at + 1), 0.0, 1e6);
       bool known = false;
       for (const char* c : kComponents) known = known || o.kill_name == c;
       if (!known) throw Error("--kill: unknown process '" + o.kill_name + "'");
@@ -158,8 +160,9 @@ Options Parse(int argc, char** argv, bool* help) {
         throw Error("--pause: expected NAME@T:D, got '" + v + "'");
       }
       o.pause_name = v.substr(0, at);
-      o.pause_at_s = std::stod(v.substr(at + 1, colon - at - 1));
-      o.pause_for_s = std::stod(v.substr(colon + 1));
+      o.pause_at_s =
+          runtime::ParseDoubleOption("--pause", v.substr(at + 1, colon - at - 1), 0.0, 1e6);
+      o.pause_for_s = runtime::ParseDoubleOption("--pause", v.substr(colon + 1), 0.0, 1e6);
       bool known = false;
       for (const char* c : kComponents) known = known || o.pause_name == c;
       if (!known) throw Error("--pause: unknown process '" + o.pause_name + "'");
@@ -229,6 +232,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       });
   auto diagnostics = participant->CreateReader<tp::Diagnostics>(
       wire::kDiagnostics, qos.diagnostics, [&](const tp::Diagnostics& d) {
+        if (!wire::ValidDiagnostics(d)) return;  // malformed (a rogue writer): never used
         std::lock_guard<std::mutex> lock(seen.mutex);
         seen.diagnostics[d.component] = d;
       });
@@ -384,9 +388,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       const std::string reason = j == seen.diagnostics.end() ? "" : j->second.reason;
       const int mode = j == seen.diagnostics.end() ? -1 : j->second.mode;
       double safe_after_s = -1;
-      const std::string tag = "safe stop at t=";
-      if (reason.rfind(tag, 0) == 0)
-        safe_after_s = std::stod(reason.substr(tag.size())) - fault_plant_t;
+      if (const auto t = wire::SafeStopTime(reason)) safe_after_s = *t - fault_plant_t;
       char buf[768];
       std::snprintf(buf, sizeof(buf),
                     ",\"fault_at_s\":%.4f,\"fault_drop_m\":%.6f,\"fault_tau_max_Nm\":[%.3f,%.3f],"
@@ -473,12 +475,30 @@ int main(int argc, char** argv) {
       std::printf("%s", kUsage);
       return 0;
     }
-    laws = o.law == "all" ? std::vector<Law>{Law::kPd, Law::kTanhD, Law::kHogan}
-                          : std::vector<Law>{ParseLaw(o.law)};
-    config = LoadSystemConfig(o.config, o.profile);
-    runtime::LoadQosProfile(o.qos, runtime::ParseClockMode(o.clock), config.h_s);
-    tp::ParseVendor(o.default_vendor);
-    for (const auto& [name, vendor] : o.vendors) tp::ParseVendor(vendor);
+    try {
+      laws = o.law == "all" ? std::vector<Law>{Law::kPd, Law::kTanhD, Law::kHogan}
+                            : std::vector<Law>{ParseLaw(o.law)};
+    } catch (const Error& e) {
+      throw Error(std::string("--law: ") + e.what());
+    }
+    // Every law that will run is checked against the gains (eq. 33), as each process will.
+    for (Law law : laws) config = LoadSystemConfig(o.config, o.profile, LawName(law));
+    runtime::ClockMode clock = runtime::ClockMode::kLockstep;
+    try {
+      clock = runtime::ParseClockMode(o.clock);
+    } catch (const Error& e) {
+      throw Error(std::string("--clock: ") + e.what());
+    }
+    runtime::LoadQosProfile(o.qos, clock, config.h_s);
+    const auto vendor = [](const std::string& option, const std::string& name) {
+      try {
+        tp::ParseVendor(name);
+      } catch (const tp::TransportError&) {
+        throw Error(option + ": unknown vendor '" + name + "' (expected fastdds or cyclone)");
+      }
+    };
+    vendor("--vendor", o.default_vendor);
+    for (const auto& [name, v] : o.vendors) vendor("--vendors " + name, v);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imp_run: %s\n", e.what());
     return 2;

@@ -18,7 +18,12 @@ TwoLinkParameters LoadTwoLinkParameters(const ConfigNode& n) {
   p.fv_Nms_rad = n.GetVec2("fv_Nms_rad", p.fv_Nms_rad);
   p.fc_Nm = n.GetVec2("fc_Nm", p.fc_Nm);
   p.coulomb_epsilon_rad_s = n.GetDouble("coulomb_epsilon_rad_s", p.coulomb_epsilon_rad_s);
-  ValidateParameters(p, n.Where().c_str());
+  // Reported at the offending key's own line ("file:line:col: robot.m1_kg: reason").
+  const InvalidParameter bad = FindInvalidParameter(p);
+  if (bad.field != nullptr) {
+    if (n.Has(bad.field)) n[bad.field].Fail(bad.reason);
+    n.Fail(std::string(bad.field) + ": " + bad.reason);
+  }
   return p;
 }
 

@@ -102,16 +102,36 @@ TwoLinkParameters WithTipPayload(const TwoLinkParameters& p, double payload_kg) 
   return out;
 }
 
+InvalidParameter FindInvalidParameter(const TwoLinkParameters& p) {
+  const struct {
+    const char* field;
+    bool ok;
+    const char* reason;
+  } checks[] = {
+      {"m1_kg", p.m1_kg > 0, "link masses must be positive"},
+      {"m2_kg", p.m2_kg > 0, "link masses must be positive"},
+      {"l1_m", p.l1_m > 0, "link lengths must be positive"},
+      {"l2_m", p.l2_m > 0, "link lengths must be positive"},
+      {"lc1_m", p.lc1_m >= 0, "centre-of-mass distances must be >= 0"},
+      {"lc2_m", p.lc2_m >= 0, "centre-of-mass distances must be >= 0"},
+      {"I1_kgm2", p.I1_kgm2 > 0, "link inertias must be positive"},
+      {"I2_kgm2", p.I2_kgm2 > 0, "link inertias must be positive"},
+      {"g_m_s2", p.g_m_s2 >= 0, "gravity must be >= 0"},
+      {"fv_Nms_rad", (p.fv_Nms_rad.array() >= 0).all(), "friction coefficients must be >= 0"},
+      {"fc_Nm", (p.fc_Nm.array() >= 0).all(), "friction coefficients must be >= 0"},
+      {"coulomb_epsilon_rad_s", p.coulomb_epsilon_rad_s > 0, "must be positive"},
+  };
+  for (const auto& c : checks) {
+    if (!c.ok) return {c.field, c.reason};
+  }
+  return {};
+}
+
 void ValidateParameters(const TwoLinkParameters& p, const char* where) {
-  const std::string at = std::string(where) + ": ";
-  ThrowUnless(p.m1_kg > 0 && p.m2_kg > 0, at + "link masses must be positive");
-  ThrowUnless(p.l1_m > 0 && p.l2_m > 0, at + "link lengths must be positive");
-  ThrowUnless(p.lc1_m >= 0 && p.lc2_m >= 0, at + "centre-of-mass distances must be >= 0");
-  ThrowUnless(p.I1_kgm2 > 0 && p.I2_kgm2 > 0, at + "link inertias must be positive");
-  ThrowUnless(p.g_m_s2 >= 0, at + "gravity must be >= 0");
-  ThrowUnless((p.fv_Nms_rad.array() >= 0).all() && (p.fc_Nm.array() >= 0).all(),
-              at + "friction coefficients must be >= 0");
-  ThrowUnless(p.coulomb_epsilon_rad_s > 0, at + "coulomb_epsilon_rad_s must be positive");
+  const InvalidParameter bad = FindInvalidParameter(p);
+  if (bad.field != nullptr) {
+    throw Error(std::string(where) + ": " + bad.field + ": " + bad.reason);
+  }
 }
 
 }  // namespace imp

@@ -1,13 +1,19 @@
 #include "imp/config_node.h"
 
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "imp/error.h"
 
 namespace imp {
 namespace {
+
+constexpr off_t kMaxFileBytes = 1 << 20;  ///< A configuration file is a few kB.
 
 std::string Location(const std::string& file, const YAML::Mark& mark) {
   std::ostringstream s;
@@ -16,12 +22,27 @@ std::string Location(const std::string& file, const YAML::Mark& mark) {
   return s.str();
 }
 
+// The text of a mapping key; a key that is itself a sequence or mapping ("? [a, b]: 1") is
+// refused rather than letting yaml-cpp throw its own exception type.
+std::string KeyText(const std::string& file, const std::string& path, const YAML::Node& key) {
+  if (!key.IsScalar()) {
+    throw Error(Location(file, key.Mark()) + ": " + (path.empty() ? "" : path + ": ") +
+                "keys must be plain names");
+  }
+  return key.Scalar();
+}
+
 }  // namespace
 
 ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 ConfigNode ConfigNode::LoadFile(const std::string& path) {
+  // Only regular files of sane size: a path such as /dev/zero must not hang the process.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw Error(path + ": cannot open configuration file");
+  if (!S_ISREG(st.st_mode)) throw Error(path + ": not a regular file");
+  if (st.st_size > kMaxFileBytes) throw Error(path + ": larger than 1 MiB");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open configuration file");
   std::stringstream text;
@@ -33,11 +54,16 @@ ConfigNode ConfigNode::LoadString(const std::string& text, const std::string& na
   YAML::Node root;
   try {
     root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
+  } catch (const YAML::Exception& e) {  // ParserException and the rarer others alike
     throw Error(Location(name, e.mark) + ": YAML syntax error: " + e.msg);
   }
   ConfigNode n(root, std::make_shared<const std::string>(name), "");
-  if (!root.IsMap()) n.Fail("the document must be a mapping of sections");
+  if (!root.IsMap()) {
+    // An empty document has no position of its own: it is wrong from its first line.
+    if (root.Mark().line < 0)
+      throw Error(name + ":1:1: the document must be a mapping of sections");
+    n.Fail("the document must be a mapping of sections");
+  }
   return n;
 }
 
@@ -61,7 +87,7 @@ ConfigNode ConfigNode::operator[](const std::string& key) const {
   if (child.IsNull()) {
     // A null node has no useful position of its own: report the line of its key.
     for (const auto& kv : node_) {
-      if (kv.first.as<std::string>() == key) {
+      if (KeyText(*file_, path_, kv.first) == key) {
         const std::string at = path_.empty() ? key : path_ + "." + key;
         throw Error(Location(*file_, kv.first.Mark()) + ": " + at + ": missing value");
       }
@@ -77,8 +103,14 @@ std::optional<ConfigNode> ConfigNode::Find(const std::string& key) const {
 
 void ConfigNode::AllowOnly(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) Fail("expected a mapping");
+  std::vector<std::string> seen;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = KeyText(*file_, path_, kv.first);
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+      throw Error(Location(*file_, kv.first.Mark()) + ": " + (path_.empty() ? "" : path_ + ": ") +
+                  "key '" + key + "' given twice");
+    }
+    seen.push_back(key);
     bool known = false;
     for (const char* a : allowed) known = known || key == a;
     if (known) continue;

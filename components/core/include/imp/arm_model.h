@@ -57,7 +57,15 @@ double MechanicalEnergy(const TwoLinkParameters& p, const Vec2& q, const Vec2& q
 /// keeping m2, lc2 and I2 physically consistent.
 TwoLinkParameters WithTipPayload(const TwoLinkParameters& p, double payload_kg);
 
-/// Throws imp::Error unless masses, lengths and inertias are positive and frictions non-negative.
+/// A parameter that breaks its physical bound: the field's name ("m1_kg", …) and why.
+struct InvalidParameter {
+  const char* field = nullptr;  ///< nullptr: every parameter is valid.
+  const char* reason = "";
+};
+/// The first field that is not physical (masses, lengths, inertias, ε positive; lc, g and
+/// frictions non-negative), or {nullptr} if none.
+InvalidParameter FindInvalidParameter(const TwoLinkParameters& p);
+/// Throws imp::Error "<where>: <field>: <reason>" if FindInvalidParameter finds one.
 void ValidateParameters(const TwoLinkParameters& p, const char* where);
 
 }  // namespace imp

@@ -16,7 +16,8 @@ namespace imp {
 /// A node of a loaded YAML document together with where it came from ("file", "a.b[2].c").
 class ConfigNode {
  public:
-  /// Parses a file; a syntax error or unreadable file throws imp::Error "file:line:col: ...".
+  /// Parses a regular file of at most 1 MiB; a syntax error or unreadable file throws
+  /// imp::Error "file:line:col: ..." (or "file: reason").
   static ConfigNode LoadFile(const std::string& path);
   /// Parses text, reported under `name` in messages.
   static ConfigNode LoadString(const std::string& text, const std::string& name);

@@ -11,4 +11,11 @@ namespace imp {
 /// message (e.g. "config.yaml: controller.gains").
 void CheckImpedanceDesign(Law law, const ImpedanceGains& gains, const std::string& where);
 
+/// The first gain that breaks those conditions and why (" = [[..]]: reason"), or {nullptr}.
+struct DesignViolation {
+  const char* gain = nullptr;  ///< "Md", "Bd", "Kd", "Kp" or "Kv"
+  std::string problem;
+};
+DesignViolation FindDesignViolation(Law law, const ImpedanceGains& gains);
+
 }  // namespace imp

@@ -1,0 +1,24 @@
+# QoS of every stream, one file for Fast DDS and Cyclone DDS alike (DESIGN §3). Deadlines are
+# offered by writers and requested by readers with the same value, so that both sides notice.
+# `*_periods` are multiples of timing.h_s; `*_s` are seconds.
+wall:
+  periodic:     # JointState, JointCommand, Wrench, CartesianSetpoint, plant I/O
+    {reliable: maybe, history: 1, deadline_periods: 2, lease_periods: 10}
+  state:        # ControllerState, plant truth
+    {reliable: false, history: 1}
+  diagnostics:
+    {reliable: false, history: 1}
+  command:      # ModeCommand (arming), configuration
+    {reliable: true, history: 1, transient_local: true}
+lockstep:
+  # Simulated time: nothing may be lost, and wall-clock gaps (a slow machine) are not faults,
+  # so deadlines are generous. Transient local: a Cyclone reader of a Fast DDS writer may
+  # otherwise skip the first samples written right after matching.
+  periodic:
+    {reliable: true, history: 1, transient_local: true, deadline_s: 2.0, lease_s: 10.0}
+  state:        # keep all: the scorer must see every ControllerState
+    {reliable: true, history: 0, transient_local: true}
+  diagnostics:
+    {reliable: false, history: 1}
+  command:
+    {reliable: true, history: 1, transient_local: true}

@@ -1,0 +1,56 @@
+// libFuzzer harness: ModeCommand as every component classifies it, and Diagnostics as imp_run
+// takes them (the reason's safe-stop time, the JSON it is copied into), with arbitrary strings
+// and byte values. Input: text, one field per line — target, command, own name; component,
+// mode, reason, three latencies (make_seeds.py writes the commands and reports of a real run).
+//
+// Invariants: only a command addressed to the component (or "*") with a known command value
+// runs or stops it; accepted Diagnostics carry a known mode and names and reasons that cannot
+// break imp_run's JSON line; the safe-stop time is parsed without exceptions and is finite.
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+
+#include "fuzz_support.h"
+#include "wire/inbound.h"
+#include "wire/topics.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace imp;
+  std::istringstream text(std::string(reinterpret_cast<const char*>(data), size));
+  std::string f[9];
+  for (std::string& field : f) std::getline(text, field);
+  transport::ModeCommand m;
+  m.target = f[0];
+  m.command = static_cast<std::uint8_t>(std::strtol(f[1].c_str(), nullptr, 10));
+  const std::string& self = f[2];
+  const wire::ModeRequest r = wire::ClassifyModeCommand(m, self);
+  const bool mine = m.target == self || m.target == "*";
+  fuzz::Check(r != wire::ModeRequest::kRun || (mine && m.command == 1), "ran on a foreign command");
+  fuzz::Check(r != wire::ModeRequest::kStop || (mine && m.command == 2),
+              "stopped on a foreign one");
+  fuzz::Check(!mine || (m.command != 1 && m.command != 2) || r != wire::ModeRequest::kNone,
+              "ignored a command addressed to it");
+
+  transport::Diagnostics d;
+  d.component = f[3];
+  d.mode = static_cast<std::uint8_t>(std::strtol(f[4].c_str(), nullptr, 10));
+  d.reason = f[5];
+  d.latency_p50_us = std::strtod(f[6].c_str(), nullptr);
+  d.latency_p99_us = std::strtod(f[7].c_str(), nullptr);
+  d.latency_max_us = std::strtod(f[8].c_str(), nullptr);
+  if (wire::ValidDiagnostics(d)) {
+    fuzz::Check(d.mode <= static_cast<std::uint8_t>(wire::Mode::kFault), "unknown mode accepted");
+    for (const std::string* s : {&d.component, &d.reason}) {
+      for (char ch : *s) {
+        fuzz::Check(ch >= 0x20 && ch <= 0x7e && ch != '"' && ch != '\\', "JSON-unsafe text");
+      }
+    }
+    fuzz::Check(std::isfinite(d.latency_max_us), "non-finite latency accepted");
+  }
+  if (const auto t = wire::SafeStopTime(d.reason))
+    fuzz::Check(std::isfinite(*t), "time not finite");
+  return 0;
+}

@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""Writes the seed corpus of every harness into tests/fuzz/corpus/<harness>/ (committed; run
+again after changing a record layout). YAML seeds are the shipped files and one broken variant
+per error class; message seeds are short, meaningful streams in the harnesses' record layouts."""
+import math
+import os
+import pathlib
+import struct
+
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+CORPUS = HERE / "corpus"
+NAN, INF = math.nan, math.inf
+
+
+def write(harness, name, data):
+    d = CORPUS / harness
+    d.mkdir(parents=True, exist_ok=True)
+    (d / name).write_bytes(data if isinstance(data, bytes) else data.encode())
+
+
+def yaml_seeds():
+    config = (ROOT / "deploy/config/paper_experiment.yaml").read_text()
+    variants = {
+        "shipped.yaml": config,
+        "hogan.yaml": config.replace("law: pd", "law: hogan"),
+        "ideal.yaml": config.replace("profile: rig", "profile: ideal"),
+        "syntax.yaml": config.replace("  h_s: 0.0025", "  h_s: [0.0025"),
+        "unknown_key.yaml": config.replace("    Kp: [600, 600]", "    Kpp: [600, 600]"),
+        "wrong_type.yaml": config.replace("  h_s: 0.0025", "  h_s: fast"),
+        "out_of_range.yaml": config.replace("  substeps: 20", "  substeps: 0"),
+        "eq33.yaml": config.replace("    Kv: [60, 60]", "    Kv: [1, 1]"),
+    }
+    for name, text in variants.items():
+        write("fuzz_system_config", name, text)
+    qos = (ROOT / "deploy/config/qos.yaml").read_text()
+    for name, text in {
+        "shipped.yaml": qos,
+        "syntax.yaml": qos.replace("{reliable: false, history: 1}", "{reliable: false, history: 1", 1),
+        "unknown_key.yaml": qos.replace("history: 1,", "histroy: 1,", 1),
+        "wrong_type.yaml": qos.replace("reliable: false", "reliable: maybe", 1),
+        "out_of_range.yaml": qos.replace("deadline_periods: 2", "deadline_periods: -2"),
+    }.items():
+        write("fuzz_qos_config", name, text)
+    for p in ("ideal", "rig"):
+        write("fuzz_plant_profile", p + ".yaml", (ROOT / f"sim/profiles/{p}.yaml").read_text())
+    rig = (ROOT / "sim/profiles/rig.yaml").read_text()
+    write("fuzz_plant_profile", "negative_scale.yaml",
+          rig.replace("inertia_scale: [1.04, 1.04]", "inertia_scale: [-1.04, 1.04]"))
+    write("fuzz_plant_profile", "short_noise.yaml",
+          rig.replace("noise_std: [0.025, 0.025, 0.05,", "noise_std: [0.025,"))
+
+
+# fuzz_joint_command: Cycle = 6 doubles, 2 int64, uint32, 4 uint8
+def cycle_jc(tau, seq_off=0, stamp_off=0, delay=300_000, got=1, source=0, rearm=0, step=0,
+             q=(0.1, -0.1), qd=(0.0, 0.0)):
+    return struct.pack("<6dqqI4B", *q, *qd, *tau, seq_off, stamp_off, delay, got, source, rearm,
+                       step)
+
+
+def joint_command_seeds():
+    ok = [cycle_jc((10.0 * math.sin(k / 10), 1.0)) for k in range(20)]
+    write("fuzz_joint_command", "valid", b"".join(ok))
+    write("fuzz_joint_command", "nan", b"".join(ok[:4] + [cycle_jc((NAN, 0.0))] * 6 + ok[:4]))
+    write("fuzz_joint_command", "huge", b"".join(ok[:4] + [cycle_jc((1e6, -1e6))] * 6))
+    write("fuzz_joint_command", "inf", b"".join(ok[:2] + [cycle_jc((INF, -INF))] * 5))
+    write("fuzz_joint_command", "stale", b"".join(ok[:4] + [cycle_jc((1.0, 0.1), delay=50_000_000)] * 6))
+    write("fuzz_joint_command", "repeat", b"".join(ok[:4] + [cycle_jc((1.0, 0.1), seq_off=-3)] * 6))
+    write("fuzz_joint_command", "rogue", b"".join(ok[:4] + [cycle_jc((1.0, 0.1), source=1)] * 6))
+    write("fuzz_joint_command", "missed_rearm",
+          b"".join(ok[:4] + [cycle_jc((0, 0), got=0)] * 6 + [cycle_jc((1.0, 0.1), rearm=1)] + ok[:4]))
+
+
+# fuzz_controller_inputs: law byte, then Cycle = 12 doubles, 2 floats, int8, 3 uint8
+def cycle_ci(q, qd, f, x, xd, xdd, ages=(0.0, 0.0), step=1, in_range=1, rearm=0):
+    return struct.pack("<12d2fb3B", *q, *qd, *f, *x, *xd, *xdd, *ages, step, in_range, rearm, 0)
+
+
+def controller_seeds():
+    # Free motion near the start of eq. (26): q = (5°, −5°), setpoint at the end effector.
+    q = (math.radians(5), math.radians(-5))
+    l1, l2 = 0.45, 0.68
+    x = (l1 * math.cos(q[0]) + l2 * math.cos(q[0] + q[1]), l1 * math.sin(q[0]) + l2 * math.sin(q[0] + q[1]))
+    free = [cycle_ci(q, (0.01 * k, 0), (0, 0), x, (0, 0.01), (0, 0)) for k in range(20)]
+    contact = [cycle_ci(q, (0, 0), (15.0, 0.5), (x[0] + 0.01, x[1]), (0, 0), (0, 0)) for _ in range(20)]
+    for law in range(3):
+        write("fuzz_controller_inputs", f"free_law{law}", bytes([law]) + b"".join(free))
+    write("fuzz_controller_inputs", "contact", bytes([0]) + b"".join(contact))
+    write("fuzz_controller_inputs", "nan_joint", bytes([1]) + b"".join(
+        free[:3] + [cycle_ci((NAN, 0), (0, 0), (0, 0), x, (0, 0), (0, 0))] * 4 + free[:3]))
+    write("fuzz_controller_inputs", "inf_wrench", bytes([0]) + b"".join(
+        free[:3] + [cycle_ci(q, (0, 0), (INF, 0), x, (0, 0), (0, 0))] * 4))
+    write("fuzz_controller_inputs", "nan_setpoint", bytes([2]) + b"".join(
+        free[:3] + [cycle_ci(q, (0, 0), (0, 0), x, (0, 0), (NAN, 0))] * 4))
+    write("fuzz_controller_inputs", "backwards", bytes([0]) + b"".join(
+        free[:3] + [cycle_ci(q, (0, 0), (0, 0), x, (0, 0), (0, 0), step=-2)] * 4))
+    write("fuzz_controller_inputs", "stale_out_of_range", bytes([0]) + b"".join(
+        free[:3] + [cycle_ci(q, (0, 0), (200, 0), x, (0, 0), (0, 0), ages=(12.0, 0), in_range=0)] * 4
+        + [cycle_ci(q, (0, 0), (0, 0), x, (0, 0), (0, 0), rearm=1)] + free[:3]))
+
+
+# fuzz_plant_io: option byte, then Sample = kind, has_velocity, 6 pad, 6 doubles
+def sample(kind, values, has_velocity=0):
+    v = list(values) + [0.0] * (6 - len(values))
+    return struct.pack("<2B6x6d", kind, has_velocity, *v)
+
+
+def plant_io_seeds():
+    cycle = [sample(2, (1.5, -0.8, 3.0, 0.05, -0.03, 0.02)),
+             sample(1, (0.0873, -0.0873, 0.0, 0.0), 0),
+             sample(0, (20.0, 1.0))]
+    write("fuzz_plant_io", "valid", bytes([0]) + b"".join(cycle * 8))
+    write("fuzz_plant_io", "filtered_nan_encoder", bytes([1 | (2 << 1)]) + b"".join(
+        cycle * 2 + [sample(1, (NAN, 0.0))] + cycle * 2))
+    write("fuzz_plant_io", "nan_torque", bytes([0]) + b"".join(cycle + [sample(0, (NAN, INF))] * 3))
+    write("fuzz_plant_io", "huge_torque", bytes([0]) + b"".join(cycle + [sample(0, (1e300, -1e300))] * 3))
+    write("fuzz_plant_io", "bad_wrench", bytes([3 << 1]) + b"".join(
+        [sample(2, (NAN, 0, 0, 0, 0, 0)), sample(2, (1e308, -1e308, 0, 0, 0, 0))] + cycle * 2))
+    write("fuzz_plant_io", "encoder_velocity", bytes([0]) + b"".join(
+        [sample(1, (0.1, 0.2, 1.0, -1.0), 1), sample(1, (0.1, 0.2, INF, 0.0), 1)] + cycle))
+
+
+def mode_seeds():
+    for name, text in {
+        "run_all": "*\n1\njoint_io\njoint_io\n2\nrun command received\n310.5\n920.1\n1800\n",
+        "stop_self": "joint_io\n2\njoint_io\nplant\n1\ntask finished\n0\n0\n0\n",
+        "foreign": "plant\n1\njoint_io\nimpedance_controller\n3\n"
+                   "safe stop at t=3.0000 s: stale Wrench or CartesianSetpoint\n1\n2\n3\n",
+        "safe_stop": "*\n7\njoint_io\njoint_io\n3\n"
+                     "safe stop at t=3.0025 s (cycle 1201): commands missed their deadline\n1\n2\n3\n",
+        "rogue": "*\n1\njoint_io\nquote\"name\n9\nsafe stop at t=nan s\nnan\n-1\ninf\n",
+    }.items():
+        write("fuzz_mode_diagnostics", name, text)
+
+
+if __name__ == "__main__":
+    yaml_seeds()
+    joint_command_seeds()
+    controller_seeds()
+    plant_io_seeds()
+    mode_seeds()
+    print("seeds in", os.path.relpath(CORPUS, ROOT))

@@ -1,0 +1,82 @@
+// The QoS file loader (runtime/qos_profile.h): the shipped file loads; errors name file, line,
+// key and reason; values DDS cannot take are refused (regressions of tests/fuzz/fuzz_qos_config).
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "imp/error.h"
+#include "runtime/qos_profile.h"
+
+namespace imp::runtime {
+namespace {
+
+std::string ShippedQos() {
+  std::ifstream in(
+      std::string(IMP_DEFAULT_CONFIG).substr(0, std::string(IMP_DEFAULT_CONFIG).rfind('/')) +
+      "/qos.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The error LoadQosProfile gives for `text` in `mode` ("" if none); the file's path in *path.
+std::string QosError(const std::string& text, std::string* path,
+                     ClockMode mode = ClockMode::kWall) {
+  *path = ::testing::TempDir() + "/imp_qos_" +
+          ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
+  std::ofstream(*path) << text;
+  try {
+    LoadQosProfile(*path, mode, 0.0025);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(QosConfig, ShippedFileLoadsInBothModes) {
+  std::string path;
+  EXPECT_EQ(QosError(ShippedQos(), &path, ClockMode::kWall), "");
+  EXPECT_EQ(QosError(ShippedQos(), &path, ClockMode::kLockstep), "");
+  const QosProfile p = LoadQosProfile(path, ClockMode::kWall, 0.0025);
+  EXPECT_EQ(p.periodic.deadline, std::chrono::nanoseconds(5'000'000));  // 2 periods
+}
+
+TEST(QosConfig, ErrorsNameFileLineAndKey) {
+  const struct {
+    const char* from;
+    const char* to;
+    const char* expect;
+  } cases[] = {
+      {"deadline_periods: 2", "deadline_periods: two",
+       "wall.periodic.deadline_periods: expected a number"},
+      {"history: 1, deadline", "histroy: 1, deadline", "unknown key 'histroy'"},
+      // Regressions: 1e300 s overflowed the nanosecond conversion (undefined behaviour).
+      {"deadline_periods: 2", "deadline_periods: 1e300", "must be positive and at most one day"},
+      {"history: 1, deadline", "history: 100000, deadline", "must be in [0, 10000]"},
+  };
+  for (const auto& c : cases) {
+    std::string path;
+    const std::string m = QosError(Replace(ShippedQos(), c.from, c.to), &path);
+    EXPECT_NE(m.find(path + ":6:"), std::string::npos) << m;  // the periodic line
+    EXPECT_NE(m.find(c.expect), std::string::npos) << m;
+  }
+}
+
+TEST(QosConfig, LockstepLeaseInSecondsIsBounded) {
+  std::string path;
+  const std::string m = QosError(Replace(ShippedQos(), "lease_s: 10.0", "lease_s: 1e12"), &path,
+                                 ClockMode::kLockstep);
+  EXPECT_NE(m.find("lockstep.periodic.lease_s: must be in (0, 86400] s"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace imp::runtime
