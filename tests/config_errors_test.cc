@@ -35,7 +35,10 @@ std::string Read(const std::string& path) {
   return s.str();
 }
 
-std::string Dir() { return ::testing::TempDir() + "/imp_config_errors"; }
+// Per test process: ctest runs these tests in parallel, other checkouts may run them too.
+std::string Dir() {
+  return ::testing::TempDir() + "/imp_config_errors_" + std::to_string(getpid());
+}
 
 std::string Write(const std::string& name, const std::string& text) {
   const std::string path = Dir() + "/" + name;
