@@ -4,7 +4,8 @@ include(GoogleTest)
 
 function(imp_add_test name)
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
+  target_link_libraries(${name} PRIVATE Imp::sim Imp::wire GTest::gtest GTest::gtest_main
+                        Imp::warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 endfunction()
 
@@ -27,6 +28,8 @@ imp_add_test(torque_rate_limit_test)
 add_executable(mcap_test mcap_test.cc)
 target_link_libraries(mcap_test PRIVATE Imp::mcap GTest::gtest GTest::gtest_main Imp::warnings)
 gtest_discover_tests(mcap_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+imp_add_test(inbound_test)
+imp_add_test(qos_config_test)
 
 # The reproduction command itself: exit codes and output shape.
 add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}
@@ -78,6 +81,17 @@ if(IMP_BUILD_DDS)
     target_include_directories(record_bench PRIVATE ${PROJECT_SOURCE_DIR}/tools)
     target_link_libraries(record_bench PRIVATE Imp::mcap Imp::transport Imp::warnings)
   endif()
+# The configuration error contract of every process binary: exit 2 with file:line and key,
+# before any DDS socket exists (observed with strace). Label "dds": it runs the DDS binaries.
+if(IMP_BUILD_DDS)
+  add_executable(config_errors_test config_errors_test.cc)
+  target_link_libraries(config_errors_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  target_compile_definitions(config_errors_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
+    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
+  add_dependencies(config_errors_test imp_run imp_rogue imp_plant imp_force_sensor imp_joint_io
+                   imp_trajectory_generator imp_impedance_controller imp_reproduce)
+  gtest_discover_tests(config_errors_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS dds TIMEOUT 120)
 endif()
 
 # Deployments on emulated hosts (network namespaces; needs root, else skipped), label "deploy".

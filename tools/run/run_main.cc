@@ -28,11 +28,13 @@
 #include "run/launch_plan.h"
 #include "run/recorder_child.h"
 #include "run/status_file.h"
+#include "runtime/cli.h"
 #include "runtime/periodic_clock.h"
 #include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
 #include "score/state_score.h"
 #include "wire/convert.h"
+#include "wire/inbound.h"
 #include "wire/topics.h"
 
 namespace {
@@ -148,7 +150,7 @@ Options Parse(int argc, char** argv, bool* help) {
     else if (a == "--vendor")
       o.default_vendor = v;
     else if (a == "--domain")
-      o.domain = std::stoi(v);
+      o.domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));
     else if (a == "--interface")
       o.interface_address = v;
     else if (a == "--peer")
@@ -169,25 +171,25 @@ Options Parse(int argc, char** argv, bool* help) {
         if (!known) throw Error(v + ": unknown process '" + name + "'");
       }
     } else if (a == "--timeout")
-      o.timeout_s = std::stod(v);
+      o.timeout_s = runtime::ParseDoubleOption("--timeout", v, 0.0, 1e6);
     else if (a == "--restart") {
       const size_t at = v.find('@');
       if (at == std::string::npos) throw Error("--restart: expected NAME@T, got '" + v + "'");
       o.restart_name = v.substr(0, at);
-      o.restart_at_s = std::stod(v.substr(at + 1));
+      o.restart_at_s = runtime::ParseDoubleOption("--restart", v.substr(at + 1), 0.0, 1e6);
     } else if (a == "--rearm") {
-      o.rearm_at_s = std::stod(v);
-      if (o.rearm_at_s < 0) throw Error("--rearm: expected a time >= 0, got '" + v + "'");
+      o.rearm_at_s = runtime::ParseDoubleOption("--rearm", v, 0.0, 1e6);
     } else if (a == "--at") {
       const size_t colon = v.find(':');
       if (colon == std::string::npos || colon + 1 == v.size())
         throw Error("--at: expected T:COMMAND, got '" + v + "'");
-      o.at_commands.emplace_back(std::stod(v.substr(0, colon)), v.substr(colon + 1));
+      o.at_commands.emplace_back(runtime::ParseDoubleOption("--at", v.substr(0, colon), 0.0, 1e6),
+                                 v.substr(colon + 1));
     } else if (a == "--kill") {
       const size_t at = v.find('@');
       if (at == std::string::npos) throw Error("--kill: expected NAME@T, got '" + v + "'");
       o.kill_name = v.substr(0, at);
-      o.kill_at_s = std::stod(v.substr(at + 1));
+      o.kill_at_s = runtime::ParseDoubleOption("--kill", v.substr(at + 1), 0.0, 1e6);
       bool known = false;
       for (const char* c : kComponents) known = known || o.kill_name == c;
       if (!known) throw Error("--kill: unknown process '" + o.kill_name + "'");
@@ -197,8 +199,9 @@ Options Parse(int argc, char** argv, bool* help) {
         throw Error("--pause: expected NAME@T:D, got '" + v + "'");
       }
       o.pause_name = v.substr(0, at);
-      o.pause_at_s = std::stod(v.substr(at + 1, colon - at - 1));
-      o.pause_for_s = std::stod(v.substr(colon + 1));
+      o.pause_at_s =
+          runtime::ParseDoubleOption("--pause", v.substr(at + 1, colon - at - 1), 0.0, 1e6);
+      o.pause_for_s = runtime::ParseDoubleOption("--pause", v.substr(colon + 1), 0.0, 1e6);
       bool known = false;
       for (const char* c : kComponents) known = known || o.pause_name == c;
       if (!known) throw Error("--pause: unknown process '" + o.pause_name + "'");
@@ -274,6 +277,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       });
   auto diagnostics = participant->CreateReader<tp::Diagnostics>(
       wire::kDiagnostics, qos.diagnostics, [&](const tp::Diagnostics& d) {
+        if (!wire::ValidDiagnostics(d)) return;  // malformed (a rogue writer): never used
         std::lock_guard<std::mutex> lock(seen.mutex);
         seen.diagnostics[d.component] = d;
         if (d.reason.rfind("safe stop at t=", 0) == 0)
@@ -523,7 +527,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         const auto first = seen.first_safe_stop.find(name);
         *safe_t = first == seen.first_safe_stop.end()
                       ? NAN
-                      : std::stod(first->second.substr(std::strlen("safe stop at t=")));
+                      : wire::SafeStopTime(first->second).value_or(NAN);
         return d == seen.diagnostics.end() ? -1 : static_cast<int>(d->second.mode);
       };
       std::string reason, controller_reason;
@@ -549,8 +553,9 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       }
       const double safe_after_s = std::isnan(safe_t) ? -1 : safe_t - fault_plant_t;
       const std::string tag = "re-armed at t=";
+      // strtod: a malformed reason (any Diagnostics may arrive) yields 0, never an exception.
       const double rearmed_t =
-          reason.rfind(tag, 0) == 0 ? std::stod(reason.substr(tag.size())) : -1;
+          reason.rfind(tag, 0) == 0 ? std::strtod(reason.c_str() + tag.size(), nullptr) : -1;
       // Tracking after the re-arm, once settled (1.5 s): largest ‖ξ‖ of the ControllerStates.
       double xi_max_after = -1;
       if (rearm_plant_t >= 0) {
@@ -654,12 +659,30 @@ int main(int argc, char** argv) {
       std::printf("%s", kUsage);
       return 0;
     }
-    laws = o.law == "all" ? std::vector<Law>{Law::kPd, Law::kTanhD, Law::kHogan}
-                          : std::vector<Law>{ParseLaw(o.law)};
-    config = LoadSystemConfig(o.config, o.profile);
-    runtime::LoadQosProfile(o.qos, runtime::ParseClockMode(o.clock), config.h_s);
-    tp::ParseVendor(o.default_vendor);
-    for (const auto& [name, vendor] : o.vendors) tp::ParseVendor(vendor);
+    try {
+      laws = o.law == "all" ? std::vector<Law>{Law::kPd, Law::kTanhD, Law::kHogan}
+                            : std::vector<Law>{ParseLaw(o.law)};
+    } catch (const Error& e) {
+      throw Error(std::string("--law: ") + e.what());
+    }
+    // Every law that will run is checked against the gains (eq. 33), as each process will.
+    for (Law law : laws) config = LoadSystemConfig(o.config, o.profile, LawName(law));
+    runtime::ClockMode clock = runtime::ClockMode::kLockstep;
+    try {
+      clock = runtime::ParseClockMode(o.clock);
+    } catch (const Error& e) {
+      throw Error(std::string("--clock: ") + e.what());
+    }
+    runtime::LoadQosProfile(o.qos, clock, config.h_s);
+    const auto vendor = [](const std::string& option, const std::string& name) {
+      try {
+        tp::ParseVendor(name);
+      } catch (const tp::TransportError&) {
+        throw Error(option + ": unknown vendor '" + name + "' (expected fastdds or cyclone)");
+      }
+    };
+    vendor("--vendor", o.default_vendor);
+    for (const auto& [name, v] : o.vendors) vendor("--vendors " + name, v);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imp_run: %s\n", e.what());
     return 2;
