@@ -81,6 +81,8 @@ if(IMP_BUILD_DDS)
     target_include_directories(record_bench PRIVATE ${PROJECT_SOURCE_DIR}/tools)
     target_link_libraries(record_bench PRIVATE Imp::mcap Imp::transport Imp::warnings)
   endif()
+endif()
+
 # The configuration error contract of every process binary: exit 2 with file:line and key,
 # before any DDS socket exists (observed with strace). Label "dds": it runs the DDS binaries.
 if(IMP_BUILD_DDS)
