@@ -71,9 +71,13 @@ std::string ShippedConfig() {
   return s.str();
 }
 
-// Loads the shipped configuration with `line` added to joint_io.safety; returns the error.
+// Loads the shipped configuration with `line` in place of its joint_io.safety rate limit;
+// returns the error.
 std::string LoadWithSafetyLine(const std::string& line, std::string* path) {
   std::string text = ShippedConfig();
+  const std::string shipped = "    max_torque_rate_Nm_s:";
+  const std::size_t at = text.find(shipped);
+  if (at != std::string::npos) text.erase(at, text.find('\n', at) + 1 - at);
   const std::string anchor = "    missed_limit:";
   text.insert(text.find(anchor), line + "\n");
   *path = ::testing::TempDir() + "/imp_rate_" +
