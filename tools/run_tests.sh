@@ -8,7 +8,10 @@ bash "$root/tools/install_deps.sh"
 
 echo "== build (RelWithDebInfo) and all tests"
 bash "$root/tools/build.sh" "$root/build"
-ctest --test-dir "$root/build" -j "$(nproc)" --output-on-failure
+# Unit tests in parallel; the rest (DDS timing, real processes) one at a time, so that no test's
+# deadlines are judged on a machine that other tests are loading.
+ctest --test-dir "$root/build" -j "$(nproc)" -L unit --output-on-failure
+ctest --test-dir "$root/build" -LE unit --output-on-failure
 
 echo "== unit tests under ASan + UBSan"
 bash "$root/tools/build.sh" "$root/build-asan" -DIMP_SANITIZE=ON -DIMP_BUILD_BENCHMARKS=OFF -DIMP_BUILD_DDS=OFF \
