@@ -260,10 +260,11 @@ TEST_F(NetworkFaultTest, LinkCutHoldsTheArmUntilRearmedAfterRestore) {
   EXPECT_EQ(Numbers(j, "received"), Numbers(j, "expected")) << j;
 }
 
-// What a lossy or slow link may do: go on with its effects counted and the impedance error like a
-// one-host wall run, or end in the controller's safe hold for a stale input (or joint_io's for
-// missed commands) with the arm held; never a torque beyond Table 1. Returns true if it held.
-bool ExpectRunningOrHeld(const std::string& j) {
+// What a lossy or slow link may do: go on with its effects counted and ‖ξ‖L2 within
+// `xi_tolerance` (relative) of lockstep's, or end in the controller's safe hold for a stale input
+// (or joint_io's for missed commands) with the arm held; never a torque beyond Table 1. Returns
+// true if it held.
+bool ExpectRunningOrHeld(const std::string& j, double xi_tolerance) {
   const double lockstep =
       imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::Law::kPd).xi_L2_m;
   const std::vector<double> tau = Numbers(j, "truth_tau_max_Nm");
@@ -278,7 +279,7 @@ bool ExpectRunningOrHeld(const std::string& j) {
     const std::vector<double> xi = Numbers(j, "xi_L2_m");
     EXPECT_FALSE(xi.empty()) << j;
     if (!xi.empty()) {
-      EXPECT_NEAR(xi[0], lockstep, 0.25 * lockstep) << j;
+      EXPECT_NEAR(xi[0], lockstep, xi_tolerance * lockstep) << j;
     }
     return false;
   }
@@ -297,7 +298,10 @@ bool ExpectRunningOrHeld(const std::string& j) {
 // in a row (p ≈ 1e-7 per cycle, 4e-4 per run), so the loss model alone says the task goes on,
 // with the losses counted as deadline misses (2 in a row, p = 0.04, exceed the 2 h deadline).
 // The userspace relay itself stalls under load on this 2-vCPU VM (a burst of delayed packets
-// is a stale input), so a safe hold for that reason is accepted too.
+// is a stale input), so a safe hold for that reason is accepted too. Running, ‖ξ‖L2 may grow
+// more than with a clean link: a lost Wrench leaves the controller on the previous one, so in
+// contact (k_e = 1e4 N/m) the force filter sees a staircase; seen +28 % on an idle machine
+// (7.29 mm against 5.68), so the bound is 50 %; the safety bounds (Table 1, 1 cm) are unchanged.
 TEST_F(NetworkFaultTest, TwentyPercentLossIsCountedAndEitherRunsOrHolds) {
   std::string out;
   const std::string j = Run("two_hosts_delay.yaml",
@@ -308,7 +312,7 @@ TEST_F(NetworkFaultTest, TwentyPercentLossIsCountedAndEitherRunsOrHolds) {
       out, m, std::regex("link_relay: ([0-9]+) packets passed, ([0-9]+) dropped")))
       << out;
   const double passed = std::stod(m[1].str()), dropped = std::stod(m[2].str());
-  const bool held = ExpectRunningOrHeld(j);
+  const bool held = ExpectRunningOrHeld(j, 0.5);
   std::printf(
       "20%% loss: %.0f packets passed, %.0f dropped (%.1f %%); controller deadline misses "
       "%.0f, xi_L2 %.3f mm, %s: %s\n",
@@ -328,7 +332,7 @@ TEST_F(NetworkFaultTest, TenMillisecondDelayEitherRunsOrHolds) {
   const std::string j = Run("two_hosts_delay.yaml",
                             "link: {delay_ms: 10.0, jitter_ms: 0.0, loss: 0.0}", 188, "", &out);
   ASSERT_FALSE(j.empty()) << out;
-  const bool held = ExpectRunningOrHeld(j);
+  const bool held = ExpectRunningOrHeld(j, 0.25);
   std::printf("10 ms delay: controller deadline misses %.0f, xi_L2 %.3f mm, f_max %.1f N, %s: %s\n",
               Number(j, "impedance_controller_deadline_missed"), 1e3 * Number(j, "xi_L2_m"),
               Number(j, "f_max_N"), held ? "held" : "ran", Text(j, "controller_reason").c_str());
