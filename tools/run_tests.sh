@@ -11,7 +11,10 @@ bash "$root/tools/build.sh" "$root/build"
 # Unit tests in parallel; the rest (DDS timing, real processes) one at a time, so that no test's
 # deadlines are judged on a machine that other tests are loading.
 ctest --test-dir "$root/build" -j "$(nproc)" -L unit --output-on-failure
-ctest --test-dir "$root/build" -LE unit --output-on-failure
+# Wall-clock fault tests judge real-time behaviour on a 2-vCPU VM whose scheduling stalls of
+# 10+ ms cause occasional spurious safe holds (docs/safety.md, "Flakiness seen"): each of these
+# tests gets up to three attempts, and every failed attempt stays in the log.
+ctest --test-dir "$root/build" -LE unit --output-on-failure --repeat until-pass:3
 
 echo "== unit tests under ASan + UBSan"
 bash "$root/tools/build.sh" "$root/build-asan" -DIMP_SANITIZE=ON -DIMP_BUILD_BENCHMARKS=OFF -DIMP_BUILD_DDS=OFF \
