@@ -53,6 +53,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string controller = c.joint_io.safety.controller_source;
   const std::string sources[] = {controller, "rogue", "", controller + "x"};
   Vec2 tau_applied = Vec2::Zero();
+  bool written = false;  // the first torque sets the rate limit's base (joint_io.h)
+  const Vec2 max_step = c.joint_io.safety.max_torque_rate_Nm_s * c.h_s;
   std::uint64_t seq = 1000, stamp = 1'000'000'000ULL;
   std::uint64_t last_used_seq = 0;
   bool used_any = false;
@@ -89,18 +91,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Vec2 before = tau_applied;
     const bool safe = safety.Record(e, seq);
     if (was_safe && !rearm) fuzz::Check(safe, "resumed after a safe stop without re-arm");
+    const bool had_written = written;
     if (safe) {
-      tau_applied = joint_io.Write(safety.SafeTorque(q, qd));
+      const Vec2 hold = safety.SafeTorque(q, qd);
+      tau_applied = joint_io.Write(hold);
+      written = written || hold.allFinite();
     } else if (e == SafetyEvent::kNone) {
       tau_applied = joint_io.Write(cmd.tau_Nm);
-      fuzz::Check(tau_applied == cmd.tau_Nm.cwiseMax(-limit).cwiseMin(limit),
-                  "an accepted command was not applied saturated");
+      written = true;
+      const Vec2 saturated = cmd.tau_Nm.cwiseMax(-limit).cwiseMin(limit);
+      const Vec2 expected =
+          had_written ? Vec2(saturated.cwiseMax(before - max_step).cwiseMin(before + max_step))
+                      : saturated;
+      fuzz::Check(tau_applied == expected,
+                  "an accepted command was not applied saturated and rate limited");
       last_used_seq = seq;
       used_any = true;
     } else {
       fuzz::Check(tau_applied == before, "a refused command changed the torque");
     }
     fuzz::Check(tau_applied.allFinite(), "applied torque not finite");
+    // (before ± step) − before may round one ulp beyond step: allow a relative 1e-9.
+    fuzz::Check(
+        !had_written ||
+            ((tau_applied - before).cwiseAbs().array() <= max_step.array() * (1 + 1e-9)).all(),
+        "applied torque changed faster than the rate limit");
     fuzz::Check((tau_applied.cwiseAbs().array() <= limit.array()).all(),
                 "applied torque beyond Table 1");
     seq += 1 + r.seq_step % 2;
