@@ -20,23 +20,12 @@
 #include <string>
 #include <vector>
 
+#include "support/command.h"
+
 namespace imp::deploy_test {
 
-struct CommandResult {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
-
-inline CommandResult Execute(const std::string& command) {
-  CommandResult r;
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf;
-  while (fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
-  const int ws = pclose(p);
-  r.status = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
-  return r;
-}
+using test::CommandResult;
+using test::Execute;
 
 inline const std::string kSource = IMP_SOURCE_DIR;
 inline const std::string kDeployments = kSource + "/deploy/deployments/";

@@ -22,27 +22,15 @@
 #include "imp/error.h"
 #include "imp/mcap/reader.h"
 #include "run/child_process.h"
+#include "support/command.h"
 
 namespace imp {
 namespace {
 
 using namespace std::chrono_literals;
 
-struct CommandResult {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
-
-CommandResult Execute(const std::string& command) {
-  CommandResult r;
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf;
-  while (fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
-  const int ws = pclose(p);
-  r.status = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
-  return r;
-}
+using test::CommandResult;
+using test::Execute;
 
 std::string Bin(const std::string& exe) { return std::string(IMP_BIN_DIR) + "/" + exe; }
 

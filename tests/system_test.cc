@@ -13,25 +13,13 @@
 #include <vector>
 
 #include "experiment/experiment.h"
+#include "support/command.h"
 
 namespace imp {
 namespace {
 
-struct CommandResult {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
-
-CommandResult Execute(const std::string& command) {
-  CommandResult r;
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf;
-  while (fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
-  const int ws = pclose(p);
-  r.status = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
-  return r;
-}
+using test::CommandResult;
+using test::Execute;
 
 CommandResult ImpRun(const std::string& args, int domain) {
   return Execute(std::string(IMP_RUN_EXE) + " --json --logs " + ::testing::TempDir() +
