@@ -35,6 +35,7 @@ if(IMP_BUILD_DDS)
   # Vendor-neutral: only Imp::transport.
   add_library(imp_runtime
     runtime/component.cc
+    runtime/cpu_idle_poll.cc
     runtime/latency_stats.cc
     runtime/periodic_clock.cc
     runtime/process.cc

@@ -45,6 +45,11 @@ endif()
 
 # The distributed system, for real: processes on their own DDS domains (label "system").
 if(IMP_BUILD_DDS)
+  add_executable(cpu_idle_poll_test cpu_idle_poll_test.cc)
+  target_link_libraries(cpu_idle_poll_test PRIVATE Imp::runtime GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  gtest_discover_tests(cpu_idle_poll_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+
   add_executable(system_test system_test.cc)
   target_link_libraries(system_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
   target_compile_definitions(system_test PRIVATE

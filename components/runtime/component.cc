@@ -15,8 +15,16 @@ Component::Component(ProcessContext& ctx, std::vector<PeerRequirement> peers)
       peers_(std::move(peers)),
       diagnostics_(ctx.participant->CreateWriter<transport::Diagnostics>(wire::kDiagnostics,
                                                                          ctx.qos.diagnostics)),
-      commands_(ctx.participant->CreateReader<transport::ModeCommand>(wire::kModeCommand,
-                                                                      ctx.qos.command)) {}
+      commands_(ctx.participant->CreateReader<transport::ModeCommand>(
+          wire::kModeCommand, ctx.qos.command,
+          [this](const transport::ModeCommand& c) { command_box_.Put(c); })) {}
+
+std::optional<transport::ModeCommand> Component::TakeCommand() {
+  std::lock_guard<std::mutex> lock(command_notifier_.mutex());
+  if (command_box_.CountLocked() == commands_taken_) return std::nullopt;
+  commands_taken_ = command_box_.CountLocked();
+  return command_box_.LatestLocked();
+}
 
 bool Component::AwaitPeers(std::chrono::seconds timeout) {
   const std::uint64_t deadline =
@@ -43,16 +51,13 @@ bool Component::AwaitPeers(std::chrono::seconds timeout) {
 
 bool Component::AwaitRun() {
   while (!ctx_.stop->requested()) {
-    while (auto c = commands_.TakeLatest()) {
-      if (wire::ClassifyModeCommand(*c, ctx_.name) == wire::ModeRequest::kRun) {
-        armed_once_ = true;
-        armed_seq_ = c->header.seq;
-        SetMode(wire::Mode::kRunning, "run command received");
-        return true;
-      }
+    MaybePublish();  // PollCommands takes a kRun addressed to this component: armed_once_
+    if (armed_once_) {
+      SetMode(wire::Mode::kRunning, "run command received");
+      return true;
     }
-    MaybePublish();
-    ctx_.stop->WaitFor(20ms);
+    // Wakes on a command's arrival; the timeout only bounds how late a stop is noticed.
+    command_notifier_.WaitFor([&] { return command_box_.CountLocked() != commands_taken_; }, 20ms);
   }
   return false;
 }
@@ -65,7 +70,7 @@ void Component::SetMode(wire::Mode mode, const std::string& reason) {
 
 void Component::PollCommands() {
   if (finished_) return;
-  while (auto c = commands_.TakeLatest()) {
+  while (auto c = TakeCommand()) {
     const wire::ModeRequest request = wire::ClassifyModeCommand(*c, ctx_.name);
     if (request == wire::ModeRequest::kRun) {
       if (armed_once_ && c->header.seq != armed_seq_) rearm_ = true;

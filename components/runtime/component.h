@@ -5,11 +5,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "imp/transport/transport.h"
 #include "runtime/latency_stats.h"
+#include "runtime/mailbox.h"
 #include "runtime/process.h"
 #include "wire/topics.h"
 
@@ -67,10 +69,17 @@ class Component {
   ProcessContext& ctx_;
   std::vector<PeerRequirement> peers_;
   transport::Writer<transport::Diagnostics> diagnostics_;
+  // Mode commands are pushed by the middleware so that AwaitRun wakes on arrival: in wall mode
+  // every process starts its loop within a scheduling latency of the others, and the streams'
+  // first deadlines do not see a start-up gap.
+  Notifier command_notifier_;
+  Mailbox<transport::ModeCommand> command_box_{&command_notifier_};
+  std::uint64_t commands_taken_ = 0;
   transport::Reader<transport::ModeCommand> commands_;
   wire::Mode mode_ = wire::Mode::kStarting;
   std::string reason_ = "starting";
   void PollCommands();
+  std::optional<transport::ModeCommand> TakeCommand();
   ComponentCounters Reported() const;
 
   ComponentCounters counters_;

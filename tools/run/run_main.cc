@@ -29,6 +29,7 @@
 #include "run/recorder_child.h"
 #include "run/status_file.h"
 #include "runtime/cli.h"
+#include "runtime/cpu_idle_poll.h"
 #include "runtime/periodic_clock.h"
 #include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
@@ -75,6 +76,9 @@ constexpr const char* kUsage = R"(usage: imp_run [options]
   --record FILE        record every topic with imp_record into FILE (MCAP; with several laws
                        FILE_<law>.mcap); the run starts once the recorder is ready
   --record-compression NAME  none, zstd (default) or lz4
+  --idle-poll on|off   wall mode: keep every CPU out of its idle halt during the run with one
+                       SCHED_IDLE spinning thread per CPU, like the kernel's idle=poll (default:
+                       on with --clock wall; see docs/qos.md)
   --help               this text
 )";
 
@@ -102,6 +106,7 @@ struct Options {
   std::vector<std::string> discovery_servers;       ///< --discovery-server
   tools::LaunchPlan plan;                           ///< --launch
   std::string record, record_compression = "zstd";  ///< --record, --record-compression
+  bool idle_poll = true;                            ///< --idle-poll (wall mode only)
 };
 
 std::string Directory(const std::string& path) {
@@ -163,7 +168,10 @@ Options Parse(int argc, char** argv, bool* help) {
       o.record = v;
     else if (a == "--record-compression")
       o.record_compression = v;
-    else if (a == "--launch") {
+    else if (a == "--idle-poll") {
+      if (v != "on" && v != "off") throw Error("--idle-poll: expected on or off, got '" + v + "'");
+      o.idle_poll = v == "on";
+    } else if (a == "--launch") {
       o.plan = tools::LoadLaunchPlan(v);
       for (const auto& [name, pattern] : o.plan) {
         bool known = false;
@@ -689,6 +697,13 @@ int main(int argc, char** argv) {
   }
   std::vector<RunSummary> runs;
   std::vector<std::string> json;
+  std::unique_ptr<runtime::CpuIdlePoller> idle_poll;
+  if (o.idle_poll && runtime::ParseClockMode(o.clock) == runtime::ClockMode::kWall) {
+    idle_poll = std::make_unique<runtime::CpuIdlePoller>();
+    std::fprintf(stderr, "imp_run: idle poll on %d CPUs (--idle-poll off to disable)\n",
+                 idle_poll->cpus());
+  }
+  const int idle_poll_cpus = idle_poll ? idle_poll->cpus() : 0;
   try {
     for (Law law : laws) {
       const RunResult r = RunLaw(o, config, law, stop);
@@ -717,7 +732,8 @@ int main(int argc, char** argv) {
         per_process += ",\"" + name + "_deadline_missed\":" + std::to_string(d.deadline_missed);
       }
       char rate[64];
-      std::snprintf(rate, sizeof(rate), ",\"steps_per_s\":%.1f", r.steps_per_s);
+      std::snprintf(rate, sizeof(rate), ",\"steps_per_s\":%.1f,\"idle_poll_cpus\":%d",
+                    r.steps_per_s, idle_poll_cpus);
       std::string tail = extra;
       tail.insert(tail.size() - 1, per_process + rate + r.usage_json);
       json.push_back(line + tail);

@@ -35,6 +35,19 @@ Duration_t ToDuration(std::chrono::nanoseconds ns) {
                     static_cast<std::uint32_t>(count % 1000000000));
 }
 
+}  // namespace
+
+std::chrono::nanoseconds ReaderTimerPeriod(std::chrono::nanoseconds deadline) {
+  // The timer fires after floor(period - ε) ms: ask for the next whole millisecond above the
+  // deadline, less 1 µs, so that it fires no earlier than the deadline and at most 1 ms later.
+  // A longer requested period stays compatible with any writer offering the deadline itself.
+  using std::chrono::milliseconds;
+  const auto whole = std::chrono::ceil<milliseconds>(deadline);
+  return whole + milliseconds(1) - std::chrono::microseconds(1);
+}
+
+namespace {
+
 template <class EndpointQos>
 void FillCommon(const TopicQos& qos, EndpointQos& out) {
   out.reliability().kind =
@@ -144,6 +157,7 @@ dds::DataWriterQos MakeWriterQos(const TopicQos& qos) {
 dds::DataReaderQos MakeReaderQos(const TopicQos& qos) {
   dds::DataReaderQos out = dds::DATAREADER_QOS_DEFAULT;
   FillCommon(qos, out);
+  if (qos.deadline) out.deadline().period = ToDuration(ReaderTimerPeriod(*qos.deadline));
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 // Translation of ParticipantConfig and TopicQos into Fast DDS 2.9 QoS objects.
 
+#include <chrono>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
@@ -20,5 +21,9 @@ eprosima::fastdds::dds::DomainParticipantQos MakeParticipantQos(const Participan
 /// Endpoint QoS; throws TransportError for a deadline below 2 ms (Fast DDS cannot time it).
 eprosima::fastdds::dds::DataWriterQos MakeWriterQos(const TopicQos& qos);
 eprosima::fastdds::dds::DataReaderQos MakeReaderQos(const TopicQos& qos);
+
+/// The period a Fast DDS reader requests for a deadline, so that its timer, which Fast DDS 2.9
+/// rounds down to whole milliseconds, fires no earlier than `deadline` (5 ms -> 5.999 ms).
+std::chrono::nanoseconds ReaderTimerPeriod(std::chrono::nanoseconds deadline);
 
 }  // namespace imp::transport::fastdds_backend

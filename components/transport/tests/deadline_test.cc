@@ -49,7 +49,8 @@ TEST_P(DeadlineTest, SilentWriterTriggersRequestedDeadlineMissed) {
 
 // The system's numbers: period h = 2.5 ms, deadline 2 h. A writer that stops is noticed by the
 // reader within 2 periods of its last sample (asserted with one period of scheduling slack on
-// top, and the measured delay printed).
+// top, and the measured delay printed), and not before: Fast DDS 2.9 alone would fire after
+// 4 ms (it floors its timer to whole milliseconds; the backend compensates).
 TEST_P(DeadlineTest, StoppedPeriodicWriterIsNoticedWithinTwoPeriods) {
   const VendorPair pair = GetParam();
   const int domain = 126 + pair.domain_offset;  // 126..129
@@ -81,6 +82,7 @@ TEST_P(DeadlineTest, StoppedPeriodicWriterIsNoticedWithinTwoPeriods) {
   std::printf("%s: deadline event %.2f periods after the last sample\n",
               PairName(::testing::TestParamInfo<VendorPair>(pair, 0)).c_str(), periods);
   EXPECT_LE(periods, 3.0);
+  EXPECT_GE(periods, 1.9);  // 0.25 ms for the sample's own delivery after Write returned
 }
 
 TEST_P(DeadlineTest, WriterWithoutDeadlineDoesNotMatchReaderWithDeadline) {
