@@ -212,10 +212,6 @@ class NetworkFaultTest : public DeployTest {
     *out = r.out;
     return JsonLine(r.out);
   }
-  static std::string Text(const std::string& json, const std::string& key) {
-    std::smatch m;
-    return std::regex_search(json, m, std::regex("\"" + key + "\":\"([^\"]*)\"")) ? m[1].str() : "";
-  }
   static double Number(const std::string& json, const std::string& key, size_t i = 0) {
     const std::vector<double> v = Numbers(json, key);
     EXPECT_GT(v.size(), i) << key << " missing in " << json;
@@ -233,17 +229,19 @@ TEST_F(NetworkFaultTest, LinkCutHoldsTheArmUntilRearmedAfterRestore) {
   const std::string j =
       Run("two_hosts_netns.yaml", "", 186,
           "--at '1.5:ip -n " + Netns("sw") + " link set p-sensor down' " + "--at '2.0:ip -n " +
-              Netns("sw") + " link set p-sensor up' --rearm 3.0",
+              Netns("sw") + " link set p-sensor up' --rearm 3.0 --record " + TempDir("linkcut") +
+              "/run.mcap --record-compression lz4",
           &out);
   ASSERT_FALSE(j.empty()) << out;
   std::printf(
       "link cut at t = %.3f s (+%.1f ms for ip): held by %s %.1f ms later, drop %.2f mm, |tau| "
       "max %.1f / %.1f N·m; re-armed at %.3f s, max |xi| 1.5 s after %.2f mm\n",
-      Number(j, "fault_at_s"), 1e3 * Number(j, "fault_window_s"), Text(j, "safe_by").c_str(),
-      1e3 * Number(j, "fault_safe_after_s"), 1e3 * Number(j, "fault_drop_m"),
-      Number(j, "fault_tau_max_Nm", 0), Number(j, "fault_tau_max_Nm", 1), Number(j, "rearm_at_s"),
+      Number(j, "fault_at_s"), 1e3 * Number(j, "fault_window_s"),
+      imp::test::JsonText(j, "safe_by").c_str(), 1e3 * Number(j, "fault_safe_after_s"),
+      1e3 * Number(j, "fault_drop_m"), Number(j, "fault_tau_max_Nm", 0),
+      Number(j, "fault_tau_max_Nm", 1), Number(j, "rearm_at_s"),
       1e3 * Number(j, "xi_max_after_rearm_m"));
-  EXPECT_EQ(Text(j, "safe_by"), "impedance_controller") << j;
+  EXPECT_EQ(imp::test::JsonText(j, "safe_by"), "impedance_controller") << j;
   EXPECT_GE(Number(j, "fault_safe_after_s"), 0.0) << j;
   // The link goes down somewhere while `ip` runs (fault_window_s, tens of ms here).
   EXPECT_LE(Number(j, "fault_safe_after_s"), 12 * kH + Number(j, "fault_window_s")) << j;
@@ -253,11 +251,15 @@ TEST_F(NetworkFaultTest, LinkCutHoldsTheArmUntilRearmedAfterRestore) {
   // Restored 0.5 s after the cut, still held 1 s later when the re-arm is sent.
   EXPECT_EQ(Number(j, "controller_mode_before_rearm"), 3.0) << j;
   EXPECT_EQ(Number(j, "controller_mode"), 2.0) << j;
-  EXPECT_NE(Text(j, "controller_reason").find("re-armed at t="), std::string::npos) << j;
+  EXPECT_NE(imp::test::JsonText(j, "controller_reason").find("re-armed at t="), std::string::npos)
+      << j;
   EXPECT_EQ(Number(j, "joint_io_mode"), 2.0) << j;
   EXPECT_GT(Number(j, "xi_max_after_rearm_m"), 0.0) << j;
   EXPECT_LT(Number(j, "xi_max_after_rearm_m"), 0.01) << j;
   EXPECT_EQ(Numbers(j, "received"), Numbers(j, "expected")) << j;
+  // The recorder runs beside imp_run on the robot host: everything up to the cut reached it.
+  EXPECT_GE(Number(j, "recording_streams_before_fault"), 9.0) << j;
+  EXPECT_EQ(Number(j, "recording_gaps_before_fault"), 0.0) << j;
 }
 
 // What a lossy or slow link may do: go on with its effects counted and ‖ξ‖L2 within
@@ -318,7 +320,7 @@ TEST_F(NetworkFaultTest, TwentyPercentLossIsCountedAndEitherRunsOrHolds) {
       "%.0f, xi_L2 %.3f mm, %s: %s\n",
       passed, dropped, 100 * dropped / (passed + dropped),
       Number(j, "impedance_controller_deadline_missed"), 1e3 * Number(j, "xi_L2_m"),
-      held ? "held" : "ran", Text(j, "controller_reason").c_str());
+      held ? "held" : "ran", imp::test::JsonText(j, "controller_reason").c_str());
   EXPECT_NEAR(dropped / (passed + dropped), 0.2, 0.03);
   EXPECT_GE(Number(j, "impedance_controller_deadline_missed"), 20.0) << j;
 }
@@ -335,7 +337,8 @@ TEST_F(NetworkFaultTest, TenMillisecondDelayEitherRunsOrHolds) {
   const bool held = ExpectRunningOrHeld(j, 0.25);
   std::printf("10 ms delay: controller deadline misses %.0f, xi_L2 %.3f mm, f_max %.1f N, %s: %s\n",
               Number(j, "impedance_controller_deadline_missed"), 1e3 * Number(j, "xi_L2_m"),
-              Number(j, "f_max_N"), held ? "held" : "ran", Text(j, "controller_reason").c_str());
+              Number(j, "f_max_N"), held ? "held" : "ran",
+              imp::test::JsonText(j, "controller_reason").c_str());
 }
 
 }  // namespace

@@ -26,34 +26,31 @@ CommandResult ImpRun(const std::string& args, int domain) {
                  " --domain " + std::to_string(domain) + " " + args);
 }
 
-// JSON lines of one run each; values by key.
-std::vector<std::string> JsonLines(const std::string& out) {
-  std::vector<std::string> lines;
-  size_t start = 0;
-  while (start < out.size()) {
-    const size_t end = out.find('\n', start);
-    const std::string line = out.substr(start, end - start);
-    if (!line.empty() && line.front() == '{') lines.push_back(line);
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return lines;
-}
+using test::JsonLines;
+using test::JsonText;
 
+// The number after "key": in a JSON line; a missing key fails the test (NaN then fails every
+// comparison too).
 double Number(const std::string& json, const std::string& key, int index = -1) {
-  const std::string pattern = "\"" + key + "\":" + (index < 0 ? "" : "\\[") + "([-+0-9.eE]+)" +
-                              (index == 1 ? ",([-+0-9.eE]+)" : "");
-  std::smatch m;
-  if (!std::regex_search(json, m, std::regex(pattern))) {
-    ADD_FAILURE() << "no " << key << " in " << json;
-    return NAN;
-  }
-  return std::stod(m[index == 1 ? 2 : 1].str());
+  const double v = test::JsonNumber(json, key, index);
+  if (std::isnan(v)) ADD_FAILURE() << "no " << key << " in " << json;
+  return v;
 }
 
-std::string Text(const std::string& json, const std::string& key) {
-  std::smatch m;
-  return std::regex_search(json, m, std::regex("\"" + key + "\":\"([^\"]*)\"")) ? m[1].str() : "";
+// A fault run with imp_record taking every topic, so that the recording up to the fault can be
+// judged too (imp_run reads it back: recording_gaps_before_fault).
+CommandResult RecordedFaultRun(const std::string& fault, int domain) {
+  const std::string file = ::testing::TempDir() + "/fault_" + std::to_string(domain) + ".mcap";
+  return ImpRun("--vendor fastdds --law pd --clock wall --record " + file +
+                    " --record-compression lz4 " + fault,
+                domain);
+}
+
+// Every judged stream (the 9 periodic and state topics of a wall run) was recorded up to the
+// fault without a missing sample.
+void ExpectRecordingCompleteBeforeFault(const std::string& j) {
+  EXPECT_GE(Number(j, "recording_streams_before_fault"), 9.0) << j;
+  EXPECT_EQ(Number(j, "recording_gaps_before_fault"), 0.0) << j;
 }
 
 void ExpectRelativelyEqual(double a, double b, const char* what) {
@@ -69,7 +66,7 @@ void ExpectSameAsInProcess(const std::string& vendor_args, int domain) {
   ASSERT_EQ(runs.size(), 3u) << r.out;
   const SystemConfig config = LoadSystemConfig(IMP_DEFAULT_CONFIG);
   for (const std::string& json : runs) {
-    const Law law = ParseLaw(Text(json, "law"));
+    const Law law = ParseLaw(JsonText(json, "law"));
     const RunMetrics m = RunExperiment(config, law);
     SCOPED_TRACE(LawName(law));
     EXPECT_EQ(Number(json, "received"), Number(json, "expected"));
@@ -163,7 +160,7 @@ namespace {
 // periods, plus the 80 % answer budget), the tool must not drop by 1 cm, and no torque may exceed
 // Table 1.
 void ExpectSafeStop(const std::string& fault, int domain, const std::string& reason) {
-  const CommandResult r = ImpRun("--vendor fastdds --law pd --clock wall " + fault, domain);
+  const CommandResult r = RecordedFaultRun(fault, domain);
   ASSERT_EQ(r.status, 0) << r.out;
   const std::vector<std::string> runs = JsonLines(r.out);
   ASSERT_EQ(runs.size(), 1u) << r.out;
@@ -172,12 +169,13 @@ void ExpectSafeStop(const std::string& fault, int domain, const std::string& rea
               fault.c_str(), 1e3 * Number(j, "fault_safe_after_s"), 1e3 * Number(j, "fault_drop_m"),
               Number(j, "fault_tau_max_Nm", 0), Number(j, "fault_tau_max_Nm", 1));
   EXPECT_EQ(Number(j, "joint_io_mode"), 3.0) << j;  // safe-stop, and still so: no re-arm was sent
-  EXPECT_NE(Text(j, "joint_io_reason").find(reason), std::string::npos) << j;
+  EXPECT_NE(JsonText(j, "joint_io_reason").find(reason), std::string::npos) << j;
   EXPECT_GE(Number(j, "fault_safe_after_s"), 0.0) << j;
   EXPECT_LE(Number(j, "fault_safe_after_s"), 5 * 0.0025) << j;
   EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
   EXPECT_LE(Number(j, "fault_tau_max_Nm", 0), 150.0);
   EXPECT_LE(Number(j, "fault_tau_max_Nm", 1), 15.0);
+  ExpectRecordingCompleteBeforeFault(j);
 }
 
 TEST(Faults, ControllerKilledInFreeMotion) {
@@ -223,9 +221,9 @@ TEST(Faults, RogueNaNAndHugeTorquesAreRefusedAndTheArmHeld) {
     std::printf("rogue %s: %s\n", kind, r.c_str());
     EXPECT_GE(Number(r, "joint_io_rejected"), 4.0) << r;
     EXPECT_EQ(Number(r, "joint_io_mode"), 3.0) << r;
-    EXPECT_NE(
-        Text(r, "joint_io_reason").find(kind == std::string("nan") ? "non-finite" : "out of range"),
-        std::string::npos)
+    EXPECT_NE(JsonText(r, "joint_io_reason")
+                  .find(kind == std::string("nan") ? "non-finite" : "out of range"),
+              std::string::npos)
         << r;
     EXPECT_LE(Number(r, "tau_max_Nm", 0), 150.0);
     EXPECT_LE(Number(r, "tau_max_Nm", 1), 15.0);
@@ -247,7 +245,7 @@ TEST(Faults, RogueStaleAndRepeatedCommandsAreRefusedWithoutStoppingTheTask) {
     // Never used: the rogue's torque (1, 0.1) N·m would drop the arm and no refusal reason may
     // stop it. The extra participant's load can still cause real deadline misses on this
     // 2-vCPU machine, and then a safe stop for that reason (docs/qos.md) is the right outcome.
-    const std::string reason = Text(r, "joint_io_reason");
+    const std::string reason = JsonText(r, "joint_io_reason");
     EXPECT_EQ(reason.find("stale"), std::string::npos) << r;
     EXPECT_EQ(reason.find("sequence"), std::string::npos) << r;
     EXPECT_EQ(reason.find("source"), std::string::npos) << r;
@@ -279,7 +277,7 @@ std::string ReadLog(const std::string& name) {
 // every other process ends normally (imp_run exits 0 only then).
 std::string ExpectHeldBy(const std::string& fault, int domain, const std::string& holder,
                          const std::string& reason, double bound_periods) {
-  const CommandResult r = ImpRun("--vendor fastdds --law pd --clock wall " + fault, domain);
+  const CommandResult r = RecordedFaultRun(fault, domain);
   EXPECT_EQ(r.status, 0) << r.out;
   const std::vector<std::string> runs = JsonLines(r.out);
   if (runs.size() != 1u) {
@@ -288,12 +286,12 @@ std::string ExpectHeldBy(const std::string& fault, int domain, const std::string
   }
   const std::string& j = runs[0];
   std::printf("%s: held by %s %.1f ms after the fault, drop %.2f mm, |tau| max %.1f / %.1f N·m\n",
-              fault.c_str(), Text(j, "safe_by").c_str(), 1e3 * Number(j, "fault_safe_after_s"),
+              fault.c_str(), JsonText(j, "safe_by").c_str(), 1e3 * Number(j, "fault_safe_after_s"),
               1e3 * Number(j, "fault_drop_m"), Number(j, "fault_tau_max_Nm", 0),
               Number(j, "fault_tau_max_Nm", 1));
-  EXPECT_EQ(Text(j, "safe_by"), holder) << j;
+  EXPECT_EQ(JsonText(j, "safe_by"), holder) << j;
   const std::string key = holder == "joint_io" ? "joint_io" : "controller";
-  const std::string why = Text(j, key + "_reason");
+  const std::string why = JsonText(j, key + "_reason");
   EXPECT_NE(why.find(reason), std::string::npos) << j;
   EXPECT_NE(ReadLog(holder).find(why), std::string::npos) << "not in the log: " << why;
   EXPECT_GE(Number(j, "fault_safe_after_s"), 0.0) << j;
@@ -301,6 +299,7 @@ std::string ExpectHeldBy(const std::string& fault, int domain, const std::string
   EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
   EXPECT_LE(Number(j, "fault_tau_max_Nm", 0), 150.0);
   EXPECT_LE(Number(j, "fault_tau_max_Nm", 1), 15.0);
+  ExpectRecordingCompleteBeforeFault(j);
   return j;
 }
 
@@ -317,9 +316,10 @@ void ExpectControllerHold(const std::string& fault, int domain) {
   // reaction that the test accepts only for that reason and only after the controller's.
   if (Number(j, "joint_io_mode") != 2.0) {
     EXPECT_EQ(Number(j, "joint_io_mode"), 3.0) << j;
-    EXPECT_NE(Text(j, "joint_io_reason").find("commands missed their deadline"), std::string::npos)
+    EXPECT_NE(JsonText(j, "joint_io_reason").find("commands missed their deadline"),
+              std::string::npos)
         << j;
-    std::printf("note: joint_io held later too: %s\n", Text(j, "joint_io_reason").c_str());
+    std::printf("note: joint_io held later too: %s\n", JsonText(j, "joint_io_reason").c_str());
   }
 }
 
@@ -362,7 +362,7 @@ TEST(Faults, ControllerRestartedAndRearmedTracksAgain) {
   EXPECT_GE(rearmed, rearm - kH) << j;                           // resumption before the re-arm
   EXPECT_LE(rearmed, rearm + 0.5) << j;  // Diagnostics: joint_io polls commands at 10 Hz
   EXPECT_EQ(Number(j, "joint_io_mode"), 2.0) << j;
-  EXPECT_NE(Text(j, "joint_io_reason").find("re-armed at t="), std::string::npos) << j;
+  EXPECT_NE(JsonText(j, "joint_io_reason").find("re-armed at t="), std::string::npos) << j;
   EXPECT_NE(ReadLog("joint_io").find("re-armed at t="), std::string::npos);
   EXPECT_GT(Number(j, "xi_max_after_rearm_m"), 0.0) << j;
   EXPECT_LE(Number(j, "xi_max_after_rearm_m"), 2 * reference + 0.002) << j;

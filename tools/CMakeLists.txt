@@ -1,14 +1,9 @@
-# The main job of the distributed system: launches the processes, scores the run.
 if(IMP_BUILD_DDS)
   # Scoring from the ControllerState stream, shared by imp_run and imp_report.
   add_library(imp_score STATIC score/state_score.cc)
   add_library(Imp::score ALIAS imp_score)
   target_include_directories(imp_score PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(imp_score PUBLIC Imp::runtime PRIVATE Imp::warnings)
-
-  add_executable(imp_run run/run_main.cc run/child_process.cc)
-  target_include_directories(imp_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(imp_run PRIVATE Imp::runtime Imp::score Imp::warnings)
 endif()
 
 if(IMP_BUILD_DDS)
@@ -22,11 +17,16 @@ add_subdirectory(mcap)
 # imp_record: the DDS recorder (needs the transport and the process shell).
 if(IMP_BUILD_DDS)
   add_library(imp_record_lib STATIC record/recorder.cc record/loss_counter.cc
-                                    record/topic_filter.cc)
+                                    record/topic_filter.cc record/recording_gaps.cc)
   target_include_directories(imp_record_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(imp_record_lib PUBLIC Imp::runtime Imp::mcap PRIVATE Imp::warnings)
   add_executable(imp_record record/record_main.cc)
   target_link_libraries(imp_record PRIVATE imp_record_lib Imp::warnings)
+
+  # The main job: launches the processes, scores the run (and checks its recording).
+  add_executable(imp_run run/run_main.cc run/child_process.cc)
+  target_include_directories(imp_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(imp_run PRIVATE Imp::runtime Imp::score imp_record_lib Imp::warnings)
 endif()
 
 # Figures and tables from recordings (needs the MCAP reader of tools/mcap).

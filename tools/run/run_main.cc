@@ -24,6 +24,7 @@
 #include "experiment/run_report.h"
 #include "imp/error.h"
 #include "imp/transport/transport.h"
+#include "record/recording_gaps.h"
 #include "run/child_process.h"
 #include "run/launch_plan.h"
 #include "run/recorder_child.h"
@@ -299,7 +300,13 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         std::lock_guard<std::mutex> lock(seen.mutex);
         if (truth.size() < truth.capacity()) truth.push_back(t);
       });
-  double fault_plant_t = -1;  // plant time (JointState t_s) of the fault
+  double fault_plant_t = -1;       // plant time (JointState t_s) of the fault
+  std::uint64_t fault_log_ns = 0;  // CLOCK_REALTIME of the fault (the recorder's log time)
+  const auto realtime_ns = [] {
+    return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                          std::chrono::system_clock::now().time_since_epoch())
+                                          .count());
+  };
   double fault_window_s = 0;  // its uncertainty (the --at command's duration)
   // Plant time now (caller holds seen.mutex): in wall mode the newest ControllerState's t_s
   // advanced by the CLOCK_MONOTONIC time since its stamp, so this process's own delivery lag
@@ -316,8 +323,10 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   const std::string bin = SelfDirectory();
   std::string logs = o.logs.empty() ? "/tmp" : o.logs;
   std::unique_ptr<tools::RecorderChild> recorder;  // --record: started first, stopped last
+  std::string record_file;
   if (!o.record.empty()) {
-    std::string file = o.record;
+    std::string& file = record_file;
+    file = o.record;
     if (o.law == "all") {
       const size_t dot = file.find_last_of('.');
       const size_t cut =
@@ -441,6 +450,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
           // The fault's instant: somewhere while the command runs (starting one takes tens of
           // ms on a loaded machine): fault_at_s is its start, fault_window_s its duration.
           double before = 0;
+          const std::uint64_t before_log_ns = realtime_ns();
           {
             std::lock_guard<std::mutex> lock(seen.mutex);
             before = plant_now();
@@ -450,6 +460,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
             std::lock_guard<std::mutex> lock(seen.mutex);
             if (fault_plant_t < 0) {
               fault_plant_t = before;
+              fault_log_ns = before_log_ns;
               fault_window_s = plant_now() - before;
             }
           }
@@ -474,7 +485,10 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         std::lock_guard<std::mutex> lock(seen.mutex);
         // The fault's instant in plant time (see plant_now).
         const double last_answer = plant_now();
-        if (pause_stage == 1 && fault_plant_t < 0) fault_plant_t = last_answer;
+        if (pause_stage == 1 && fault_plant_t < 0) {
+          fault_plant_t = last_answer;
+          fault_log_ns = realtime_ns();
+        }
         if (o.rearm_at_s >= 0 && rearm_plant_t < 0 && t >= o.rearm_at_s) {
           const auto r = seen.diagnostics.find(o.restart_name);
           const bool ready = o.restart_name.empty() ||
@@ -499,6 +513,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
             }
             killed = true;
             fault_plant_t = last_answer;
+            fault_log_ns = realtime_ns();
           }
           return killed && t >= config.duration_s;  // judged on wall time, not on states
         }
@@ -636,6 +651,29 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
     }
   }
   if (recorder) failures += recorder->Stop();  // after the processes: the whole run is recorded
+  if (recorder && fault_log_ns > 0 && failures.empty()) {
+    // The recording up to the fault: every sample of every judged stream logged before it, with
+    // no sample of the same writer missing in between.
+    std::uint64_t missing = 0, streams = 0;
+    for (const record::StreamGaps& g : record::RecordingGapsBefore(record_file, fault_log_ns)) {
+      ++streams;
+      missing += g.missing;
+      if (g.missing > 0) {
+        std::fprintf(stderr,
+                     "imp_run: recording gap before the fault: %s from %s: %llu of seq %llu..%llu "
+                     "missing\n",
+                     g.topic.c_str(), g.source.c_str(), static_cast<unsigned long long>(g.missing),
+                     static_cast<unsigned long long>(g.first_seq),
+                     static_cast<unsigned long long>(g.last_seq));
+      }
+    }
+    char gaps[128];
+    std::snprintf(gaps, sizeof(gaps),
+                  ",\"recording_streams_before_fault\":%llu,\"recording_gaps_before_fault\":%llu",
+                  static_cast<unsigned long long>(streams),
+                  static_cast<unsigned long long>(missing));
+    fault_json += gaps;
+  }
   phase = failures.empty() ? "done" : "failed";
   report(true);
   if (!failures.empty()) throw Error(failures);
