@@ -104,15 +104,7 @@ int Run(runtime::ProcessContext& ctx) {
     const std::uint64_t now = runtime::MonotonicNs();
     const JointSample joint_sample = wire::FromMessage(js);
     const TaskReference reference = wire::FromMessage(sp);
-    CycleInputs in;
-    in.joint_seq = js.header.seq;
-    in.q_rad = joint_sample.q_rad;
-    in.qd_rad_s = joint_sample.qd_rad_s;
-    in.f_sensor_N = wire::PlanarForce(w);
-    in.force_in_range = w.in_range;
-    in.x_d_m = reference.x_d_m;
-    in.xd_d_m_s = reference.xd_d_m_s;
-    in.xdd_d_m_s2 = reference.xdd_d_m_s2;
+    CycleInputs in = wire::ToCycleInputs(js, w, sp);
     if (!lockstep) {
       in.wrench_age_periods =
           static_cast<double>(now - wrench_arrival_ns) / static_cast<double>(h_ns);

@@ -65,6 +65,22 @@ TaskReference FromMessage(const transport::CartesianSetpoint& m) {
   return r;
 }
 
+CycleInputs ToCycleInputs(const transport::JointState& js, const transport::Wrench& w,
+                          const transport::CartesianSetpoint& sp) {
+  const JointSample joint = FromMessage(js);
+  const TaskReference reference = FromMessage(sp);
+  CycleInputs in;
+  in.joint_seq = js.header.seq;
+  in.q_rad = joint.q_rad;
+  in.qd_rad_s = joint.qd_rad_s;
+  in.f_sensor_N = PlanarForce(w);
+  in.force_in_range = w.in_range;
+  in.x_d_m = reference.x_d_m;
+  in.xd_d_m_s = reference.xd_d_m_s;
+  in.xdd_d_m_s2 = reference.xdd_d_m_s2;
+  return in;
+}
+
 transport::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s) {
   transport::ControllerState m;
   m.t_s = t_s;

@@ -9,6 +9,7 @@
 #include "force_sensor/force_sensor.h"
 #include "imp/transport/messages.h"
 #include "impedance_controller/impedance_controller.h"
+#include "impedance_controller/input_guard.h"
 #include "joint_io/joint_io.h"
 
 namespace imp::wire {
@@ -32,6 +33,11 @@ transport::CartesianSetpoint ToMessage(const TaskReference& r);
 TaskReference FromMessage(const transport::CartesianSetpoint& m);
 
 transport::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s);
+
+/// What the controller's input checks judge for one JointState with the newest Wrench and
+/// CartesianSetpoint; the arrival ages are left at 0 (lockstep) for the caller to set in wall mode.
+CycleInputs ToCycleInputs(const transport::JointState& js, const transport::Wrench& w,
+                          const transport::CartesianSetpoint& sp);
 
 transport::PlantJoints ToMessage(const JointReading& r, double t_s);
 JointReading FromMessage(const transport::PlantJoints& m);

@@ -87,15 +87,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // As the controller's cycle builds them (components/impedance_controller/main.cc).
     const JointSample joint = wire::FromMessage(js);
     const TaskReference reference = wire::FromMessage(sp);
-    CycleInputs ci;
-    ci.joint_seq = js.header.seq;
-    ci.q_rad = joint.q_rad;
-    ci.qd_rad_s = joint.qd_rad_s;
-    ci.f_sensor_N = wire::PlanarForce(w);
-    ci.force_in_range = w.in_range;
-    ci.x_d_m = reference.x_d_m;
-    ci.xd_d_m_s = reference.xd_d_m_s;
-    ci.xdd_d_m_s2 = reference.xdd_d_m_s2;
+    CycleInputs ci = wire::ToCycleInputs(js, w, sp);
     ci.wrench_age_periods = r.wrench_age_periods;
     ci.setpoint_age_periods = r.setpoint_age_periods;
     const InputEvent e = guard.CheckInputs(ci);
