@@ -300,10 +300,10 @@ bool ExpectRunningOrHeld(const std::string& j, double xi_tolerance) {
 // in a row (p ≈ 1e-7 per cycle, 4e-4 per run), so the loss model alone says the task goes on,
 // with the losses counted as deadline misses (2 in a row, p = 0.04, exceed the 2 h deadline).
 // The userspace relay itself stalls under load on this 2-vCPU VM (a burst of delayed packets
-// is a stale input), so a safe hold for that reason is accepted too. Running, ‖ξ‖L2 may grow
-// more than with a clean link: a lost Wrench leaves the controller on the previous one, so in
-// contact (k_e = 1e4 N/m) the force filter sees a staircase; seen +28 % on an idle machine
-// (7.29 mm against 5.68), so the bound is 50 %; the safety bounds (Table 1, 1 cm) are unchanged.
+// is a stale input), so a safe hold for that reason is accepted too. Running, ‖ξ‖L2 stays within
+// 25 % of lockstep's: seen 5.64–5.73 mm (lockstep 5.685). It was up to 3× and 1.6 m before the
+// force sensor stopped waiting for the run command (lost on this link and repaired by Fast DDS's
+// 3 s heartbeat, the controller had no force for 3 s while the task went on).
 TEST_F(NetworkFaultTest, TwentyPercentLossIsCountedAndEitherRunsOrHolds) {
   std::string out;
   const std::string j = Run("two_hosts_delay.yaml",
@@ -314,7 +314,7 @@ TEST_F(NetworkFaultTest, TwentyPercentLossIsCountedAndEitherRunsOrHolds) {
       out, m, std::regex("link_relay: ([0-9]+) packets passed, ([0-9]+) dropped")))
       << out;
   const double passed = std::stod(m[1].str()), dropped = std::stod(m[2].str());
-  const bool held = ExpectRunningOrHeld(j, 0.5);
+  const bool held = ExpectRunningOrHeld(j, 0.25);
   std::printf(
       "20%% loss: %.0f packets passed, %.0f dropped (%.1f %%); controller deadline misses "
       "%.0f, xi_L2 %.3f mm, %s: %s\n",

@@ -37,7 +37,16 @@ int Run(runtime::ProcessContext& ctx) {
     c->deadline_missed = device.RequestedDeadlineMissed() + writer.OfferedDeadlineMissed();
   });
   if (!component.AwaitPeers(30s)) return ctx.stop->requested() ? 0 : 1;
-  if (!lockstep && !component.AwaitRun()) return 0;
+  if (!lockstep) {
+    // The sensor streams once its device does (the plant starts on the run command), not on
+    // the run command itself: that crosses the link to the sensor host and, lost there, would
+    // leave the controller without force feedback while the arm moves (seen: 3 s over 20 % loss).
+    while (!notifier.WaitFor([&] { return raw.CountLocked() > 0; }, 20ms)) {
+      if (ctx.stop->requested()) return 0;
+      component.MaybePublish();
+    }
+    component.SetMode(wire::Mode::kRunning, "F/T device streaming");
+  }
 
   ForceSensorProcessor sensor(ctx.config.force_sensor);
   const double h = ctx.config.h_s;

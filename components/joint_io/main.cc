@@ -192,6 +192,10 @@ int Run(runtime::ProcessContext& ctx) {
       if (fresh_sample) tau_applied = joint_io.Write(safety.SafeTorque(js.q_rad, js.qd_rad_s));
     } else if (event == SafetyEvent::kNone) {
       if (fresh_sample) tau_applied = joint_io.Write(wire::ToVec2(cmd.tau_Nm));
+    } else if (!contract) {
+      // Before the controller's first answer (wall mode: its first cycles, or a start-up slowed
+      // by a lossy link) the arm is held as in the safe reaction, never left at zero torque.
+      if (fresh_sample) tau_applied = joint_io.Write(safety.SafeTorque(js.q_rad, js.qd_rad_s));
     }
     // A torque cut by the rate limit is a counted event, not a fault: the limit is itself the
     // reaction (like saturation), and a controller that keeps jumping is stopped by its own

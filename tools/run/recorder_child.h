@@ -33,9 +33,9 @@ class RecorderChild {
     argv.insert(argv.end(),
                 {"--output", output, "--compression", compression, "--ready-file", ready_file_});
     child_ = std::make_unique<ChildProcess>("recorder", argv, log_path);
-    // Its DDS participant must exist before the system's processes start theirs: Fast DDS
-    // participant indices are picked by probing free UDP ports, which two processes starting
-    // at the same instant can both find free (then one receives the other's unicast traffic).
+    // Returns once its DDS participant exists: Fast DDS participant indices are picked by
+    // probing free UDP ports, which two processes starting at the same instant can both find
+    // free (then one receives the other's unicast traffic); imp_run starts nothing meanwhile.
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (child_->LogTail(50).find("imp_record: recording") == std::string::npos) {
       Check();

@@ -322,30 +322,8 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
 
   const std::string bin = SelfDirectory();
   std::string logs = o.logs.empty() ? "/tmp" : o.logs;
-  std::unique_ptr<tools::RecorderChild> recorder;  // --record: started first, stopped last
+  std::unique_ptr<tools::RecorderChild> recorder;  // --record: started once all are ready
   std::string record_file;
-  if (!o.record.empty()) {
-    std::string& file = record_file;
-    file = o.record;
-    if (o.law == "all") {
-      const size_t dot = file.find_last_of('.');
-      const size_t cut =
-          dot == std::string::npos || dot < file.find_last_of('/') + 1 ? file.size() : dot;
-      file = file.substr(0, cut) + "_" + LawName(law) + file.substr(cut);
-    }
-    std::vector<std::string> common = {
-        "--config", o.config,   "--qos",          o.qos,      "--clock",
-        o.clock,    "--vendor", o.default_vendor, "--domain", std::to_string(o.domain)};
-    if (!o.interface_address.empty())
-      common.insert(common.end(), {"--interface", o.interface_address});
-    for (const std::string& peer : o.peers) common.insert(common.end(), {"--peer", peer});
-    for (const std::string& server : o.discovery_servers) {
-      common.insert(common.end(), {"--discovery-server", server});
-    }
-    recorder = std::make_unique<tools::RecorderChild>(bin + "/imp_record", common, file,
-                                                      o.record_compression,
-                                                      logs + "/" + LawName(law) + "_recorder.log");
-  }
   std::vector<std::unique_ptr<tools::ChildProcess>> children;
   std::map<std::string, std::vector<std::string>> argvs;  // for --restart
   bool killed = false;                                    // --kill has been carried out
@@ -413,9 +391,38 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
             return false;
           }
         }
-        return states.MatchedWriters() >= 1 && (!recorder || recorder->Ready());
+        return states.MatchedWriters() >= 1;
       },
       60, "waiting for every process to match its peers");
+  // The recorder joins once the processes are ready, not before: its readers would otherwise
+  // count as the peers a process waits for (the plant's "F/T reader" matched by the recorder
+  // while the force sensor's is still being discovered, seen over a lossy link), and the run
+  // starts only when it has matched every writer, so nothing of the run is missed.
+  if (!o.record.empty()) {
+    std::string& file = record_file;
+    file = o.record;
+    if (o.law == "all") {
+      const size_t dot = file.find_last_of('.');
+      const size_t cut =
+          dot == std::string::npos || dot < file.find_last_of('/') + 1 ? file.size() : dot;
+      file = file.substr(0, cut) + "_" + LawName(law) + file.substr(cut);
+    }
+    std::vector<std::string> common = {
+        "--config", o.config,   "--qos",          o.qos,      "--clock",
+        o.clock,    "--vendor", o.default_vendor, "--domain", std::to_string(o.domain)};
+    if (!o.interface_address.empty())
+      common.insert(common.end(), {"--interface", o.interface_address});
+    for (const std::string& peer : o.peers) common.insert(common.end(), {"--peer", peer});
+    for (const std::string& server : o.discovery_servers) {
+      common.insert(common.end(), {"--discovery-server", server});
+    }
+    recorder = std::make_unique<tools::RecorderChild>(bin + "/imp_record", common, file,
+                                                      o.record_compression,
+                                                      logs + "/" + LawName(law) + "_recorder.log");
+  }
+  if (recorder) {
+    wait_until([&] { return recorder->Ready(); }, 60, "waiting for the recorder to match");
+  }
   tp::ModeCommand run;
   run.header = wire::MakeHeader(0, 0, "imp_run");
   run.target = "*";

@@ -151,6 +151,10 @@ dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config, in
 dds::DataWriterQos MakeWriterQos(const TopicQos& qos) {
   dds::DataWriterQos out = dds::DATAWRITER_QOS_DEFAULT;
   FillCommon(qos, out);
+  // Fast DDS heartbeats every 3 s by default, so a lost reliable sample (the run command over a
+  // lossy link, seen: the force sensor starting 3 or 6 s late) is repaired seconds later;
+  // Cyclone heartbeats at about 100 ms. 50 ms costs a few packets per second per writer.
+  out.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 50000000);
   return out;
 }
 
