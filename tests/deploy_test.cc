@@ -258,8 +258,9 @@ TEST_F(NetworkFaultTest, LinkCutHoldsTheArmUntilRearmedAfterRestore) {
   EXPECT_LT(Number(j, "xi_max_after_rearm_m"), 0.01) << j;
   EXPECT_EQ(Numbers(j, "received"), Numbers(j, "expected")) << j;
   // The recorder runs beside imp_run on the robot host: everything up to the cut reached it.
-  EXPECT_GE(Number(j, "recording_streams_before_fault"), 9.0) << j;
-  EXPECT_EQ(Number(j, "recording_gaps_before_fault"), 0.0) << j;
+  EXPECT_GE(Number(j, "recording_streams_before_fault"), 5.0) << j;
+  EXPECT_GT(Number(j, "recording_states_before_fault"), 0.0) << j;
+  EXPECT_EQ(Number(j, "recording_gaps_before_fault"), 0.0) << out;
 }
 
 // What a lossy or slow link may do: go on with its effects counted and ‖ξ‖L2 within

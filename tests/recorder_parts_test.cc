@@ -75,57 +75,57 @@ TEST(RecorderQosTest, MatchesTheWritersClassWithoutDeadlineOrLease) {
 }
 
 // A recording with known holes: joint_io's JointState 0..9 without 4 and 7 (7 is not seen: no
-// later sample of that writer comes before the cut-off), a repeated ActuatorCommand, a second
-// writer on JointCommand, and a topic that is not judged (diagnostics) with a hole.
-TEST(RecordingGapsTest, CountsMissingSamplesPerWriterBeforeTheCutOff) {
+// later sample of that writer comes before the cut-off), a second JointState writer with its own
+// count, a re-sent sample, and an echo stream (JointCommand) with a hole, which is not judged by
+// its sequence numbers but against what another reader received.
+TEST(RecordingGapsTest, CountsMissingSamplesOfCountedStreamsBeforeTheCutOff) {
   const std::string path = "/tmp/imp_recording_gaps_" + std::to_string(getpid()) + ".mcap";
   {
     mcap::Writer w(path, {});
     const auto channel = [&](const char* topic) { return w.AddChannel(0, topic, "cdr", {}); };
     const std::uint16_t js = channel("imp/joint_state"), cmd = channel("imp/joint_command"),
-                        act = channel("sim/actuator_command"), diag = channel("imp/diagnostics");
+                        wrench = channel("imp/wrench");
     const auto put = [&](std::uint16_t ch, const auto& v, std::uint64_t log_ns) {
       const auto bytes = transport::SerializeCdr(v);
       w.Write(ch, static_cast<std::uint32_t>(v.header.seq), log_ns, 0, bytes.data(), bytes.size());
     };
     for (std::uint64_t k = 0; k < 10; ++k) {
       const std::uint64_t t = 1000 + 10 * k;  // log time; the cut-off is 1075 (before k = 8)
+      transport::JointState s;
       if (k != 4 && k != 7) {
-        transport::JointState s;
         s.header = {0, k, "joint_io"};
         put(js, s, t);
       }
-      transport::JointCommand c;
-      c.header = {0, k, "impedance_controller"};
-      put(cmd, c, t);
       if (k % 3 == 0) {
-        c.header = {0, 100 + k / 3, "imp_rogue"};  // a second writer: its own sequence
-        put(cmd, c, t);
+        s.header = {0, 100 + k / 3, "joint_io_2"};  // a second writer: its own count
+        put(js, s, t);
       }
-      transport::ActuatorCommand a;
-      a.header = {0, k, "joint_io"};
-      put(act, a, t);
-      put(act, a, t + 1);  // re-sent: counts once
+      transport::Wrench f;
+      f.header = {0, k, "force_sensor"};
+      put(wrench, f, t);
+      put(wrench, f, t + 1);  // re-sent: counts once
       if (k != 5) {
-        transport::Diagnostics d;
-        d.header = {0, k, "plant"};
-        put(diag, d, t);
+        transport::JointCommand c;
+        c.header = {0, k, "impedance_controller"};
+        put(cmd, c, t);
       }
     }
     w.Close();
   }
-  const std::vector<StreamGaps> gaps = RecordingGapsBefore(path, 1075);
   std::map<std::string, StreamGaps> by;
-  for (const StreamGaps& g : gaps) by[g.topic + "@" + g.source] = g;
-  ASSERT_EQ(by.size(), 4u);                               // diagnostics are not judged
+  for (const StreamGaps& g : RecordingGapsBefore(path, 1075)) by[g.topic + "@" + g.source] = g;
+  ASSERT_EQ(by.size(), 3u);  // JointCommand echoes JointStates: not judged by its numbers
   EXPECT_EQ(by["imp/joint_state@joint_io"].missing, 1u);  // 4
   EXPECT_EQ(by["imp/joint_state@joint_io"].last_seq, 6u);
-  EXPECT_EQ(by["imp/joint_command@impedance_controller"].missing, 0u);
-  EXPECT_EQ(by["imp/joint_command@impedance_controller"].messages, 8u);
-  EXPECT_EQ(by["imp/joint_command@imp_rogue"].missing, 0u);
-  EXPECT_EQ(by["imp/joint_command@imp_rogue"].messages, 3u);  // 100, 101, 102
-  EXPECT_EQ(by["sim/actuator_command@joint_io"].missing, 0u);
-  EXPECT_EQ(by["sim/actuator_command@joint_io"].messages, 8u);
+  EXPECT_EQ(by["imp/joint_state@joint_io_2"].missing, 0u);
+  EXPECT_EQ(by["imp/joint_state@joint_io_2"].messages, 3u);  // 100, 101, 102
+  EXPECT_EQ(by["imp/wrench@force_sensor"].missing, 0u);
+  EXPECT_EQ(by["imp/wrench@force_sensor"].messages, 8u);
+  // What another reader received from the echo stream: 5 was never in the file, 42 neither.
+  EXPECT_EQ(MissingFromRecording(path, "imp/joint_command", "impedance_controller", {1, 2, 3}), 0u);
+  EXPECT_EQ(MissingFromRecording(path, "imp/joint_command", "impedance_controller", {4, 5, 42}),
+            2u);
+  EXPECT_EQ(MissingFromRecording(path, "imp/joint_command", "somebody_else", {1}), 1u);
   EXPECT_THROW(RecordingGapsBefore(path + ".absent", 1075), Error);
   std::remove(path.c_str());
 }

@@ -46,11 +46,13 @@ CommandResult RecordedFaultRun(const std::string& fault, int domain) {
                 domain);
 }
 
-// Every judged stream (the 9 periodic and state topics of a wall run) was recorded up to the
-// fault without a missing sample.
-void ExpectRecordingCompleteBeforeFault(const std::string& j) {
-  EXPECT_GE(Number(j, "recording_streams_before_fault"), 9.0) << j;
-  EXPECT_EQ(Number(j, "recording_gaps_before_fault"), 0.0) << j;
+// The recording up to the fault: the 5 counted streams (JointState, Wrench, the plant's 3) without
+// a hole, and every ControllerState imp_run received before the fault in the file. `out`: the
+// run's whole output, which names the streams with a hole.
+void ExpectRecordingCompleteBeforeFault(const std::string& j, const std::string& out) {
+  EXPECT_GE(Number(j, "recording_streams_before_fault"), 5.0) << j;
+  EXPECT_GT(Number(j, "recording_states_before_fault"), 0.0) << j;
+  EXPECT_EQ(Number(j, "recording_gaps_before_fault"), 0.0) << out;
 }
 
 void ExpectRelativelyEqual(double a, double b, const char* what) {
@@ -175,7 +177,7 @@ void ExpectSafeStop(const std::string& fault, int domain, const std::string& rea
   EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
   EXPECT_LE(Number(j, "fault_tau_max_Nm", 0), 150.0);
   EXPECT_LE(Number(j, "fault_tau_max_Nm", 1), 15.0);
-  ExpectRecordingCompleteBeforeFault(j);
+  ExpectRecordingCompleteBeforeFault(j, r.out);
 }
 
 TEST(Faults, ControllerKilledInFreeMotion) {
@@ -299,7 +301,7 @@ std::string ExpectHeldBy(const std::string& fault, int domain, const std::string
   EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
   EXPECT_LE(Number(j, "fault_tau_max_Nm", 0), 150.0);
   EXPECT_LE(Number(j, "fault_tau_max_Nm", 1), 15.0);
-  ExpectRecordingCompleteBeforeFault(j);
+  ExpectRecordingCompleteBeforeFault(j, r.out);
   return j;
 }
 

@@ -7,6 +7,10 @@ if(IMP_BUILD_DDS)
 endif()
 
 if(IMP_BUILD_DDS)
+  # The platform's wake-up latency (the floor under any deadline; docs/qos.md).
+  add_executable(imp_wake_probe probe/wake_probe_main.cc)
+  target_link_libraries(imp_wake_probe PRIVATE Imp::runtime Imp::warnings)
+
   add_executable(imp_rogue rogue/rogue_main.cc)
   target_link_libraries(imp_rogue PRIVATE Imp::runtime Imp::warnings)
 endif()

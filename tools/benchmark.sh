@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Figures, not tests: one control cycle (Google Benchmark), lockstep steps per second of the
 # whole system, wall-mode loop latency JointState → JointCommand (p50/p99/max) per vendor, and
-# CPU and peak RSS per process, recorder throughput and recording size. Run after tools/build.sh.
+# CPU and peak RSS per process, recorder throughput and recording size, and this machine's own
+# wake-up latency (imp_wake_probe), the floor under every deadline. Run after tools/build.sh.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$root/build/bin"
 logs="$(mktemp -d)"
 "$bin/control_cycle_bench" --benchmark_min_time=0.2 2>/dev/null | grep -E '^(BM_|Benchmark)'
+echo "== the platform: wake-up lateness of a SCHED_FIFO 99 thread, 10 s, idle poll off / on"
+"$bin/imp_wake_probe" --seconds 10 --idle-poll off
+"$bin/imp_wake_probe" --seconds 10 --idle-poll on
 for clock in lockstep wall; do
   for vendor in fastdds cyclone; do
     echo "== $clock, $vendor"

@@ -1,6 +1,9 @@
 #include "record/recording_gaps.h"
 
+#include <algorithm>
+#include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -9,37 +12,34 @@
 #include "imp/transport/cdr.h"
 #include "imp/transport/visit.h"
 #include "wire/topic_table.h"
+#include "wire/topics.h"
 
 namespace imp::record {
 namespace {
 
 namespace tp = imp::transport;
 
-// The topics judged for gaps, with their message type.
-std::map<std::string, tp::MessageType> JudgedTopics() {
-  std::map<std::string, tp::MessageType> topics;
+std::optional<tp::MessageType> TypeOf(const std::string& topic) {
   for (const wire::TopicInfo& t : wire::AllTopics()) {
-    if (t.qos_class == wire::QosClass::kPeriodic || t.qos_class == wire::QosClass::kState) {
-      topics.emplace(t.name, t.type);
-    }
+    if (topic == t.name) return t.type;
   }
-  return topics;
+  return std::nullopt;
 }
 
-}  // namespace
-
-std::vector<StreamGaps> RecordingGapsBefore(const std::string& path, std::uint64_t before_log_ns) {
+// Calls `f(topic, header, log_time_ns)` for every message of `topics` in the file.
+void ForEachHeader(
+    const std::string& path, const std::vector<std::string>& topics,
+    const std::function<void(const std::string&, const tp::Header&, std::uint64_t)>& f) {
   mcap::Reader reader(path);
-  const std::map<std::string, tp::MessageType> judged = JudgedTopics();
   std::map<std::uint16_t, std::pair<std::string, tp::MessageType>> channels;
   for (const auto& [id, channel] : reader.channels()) {
-    const auto t = judged.find(channel.topic);
-    if (t != judged.end()) channels.emplace(id, *t);
+    const auto type = TypeOf(channel.topic);
+    if (type && std::find(topics.begin(), topics.end(), channel.topic) != topics.end()) {
+      channels.emplace(id, std::make_pair(channel.topic, *type));
+    }
   }
-  std::map<std::pair<std::string, std::string>, std::set<std::uint64_t>> seen;
   mcap::Message m;
   while (reader.Next(&m)) {
-    if (m.log_time_ns >= before_log_ns) continue;
     const auto c = channels.find(m.channel_id);
     if (c == channels.end()) continue;
     const auto& [topic, type] = c->second;
@@ -53,8 +53,24 @@ std::vector<StreamGaps> RecordingGapsBefore(const std::string& path, std::uint64
       throw Error(path + ": " + topic + " message at log time " + std::to_string(m.log_time_ns) +
                   " ns does not decode: " + e.what());
     }
-    seen[{topic, header.source}].insert(header.seq);
+    f(topic, header, m.log_time_ns);
   }
+}
+
+}  // namespace
+
+const std::vector<std::string>& CountedStreams() {
+  static const std::vector<std::string> topics = {
+      wire::kJointState, wire::kWrench, wire::kPlantJoints, wire::kPlantWrench, wire::kPlantTruth};
+  return topics;
+}
+
+std::vector<StreamGaps> RecordingGapsBefore(const std::string& path, std::uint64_t before_log_ns) {
+  std::map<std::pair<std::string, std::string>, std::set<std::uint64_t>> seen;
+  ForEachHeader(path, CountedStreams(),
+                [&](const std::string& topic, const tp::Header& h, std::uint64_t log_ns) {
+                  if (log_ns < before_log_ns) seen[{topic, h.source}].insert(h.seq);
+                });
   std::vector<StreamGaps> out;
   for (const auto& [key, seqs] : seen) {
     StreamGaps g;
@@ -67,6 +83,17 @@ std::vector<StreamGaps> RecordingGapsBefore(const std::string& path, std::uint64
     out.push_back(g);
   }
   return out;
+}
+
+std::uint64_t MissingFromRecording(const std::string& path, const std::string& topic,
+                                   const std::string& source,
+                                   const std::vector<std::uint64_t>& seqs) {
+  std::set<std::uint64_t> recorded;
+  ForEachHeader(path, {topic}, [&](const std::string&, const tp::Header& h, std::uint64_t) {
+    if (h.source == source) recorded.insert(h.seq);
+  });
+  return static_cast<std::uint64_t>(std::count_if(
+      seqs.begin(), seqs.end(), [&](std::uint64_t s) { return recorded.count(s) == 0; }));
 }
 
 }  // namespace imp::record

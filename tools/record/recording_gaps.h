@@ -1,6 +1,6 @@
 #pragma once
-// Gaps in a recording: samples of a periodic stream that never reached the file although later
-// samples of the same writer did. Used to show that a recording is complete up to a fault.
+// Completeness of a recording up to a fault: samples that were published (or seen by another
+// reader) but never reached the file.
 
 #include <cstdint>
 #include <string>
@@ -17,12 +17,23 @@ struct StreamGaps {
   std::uint64_t missing = 0;  ///< sequence numbers in [first_seq, last_seq] not in the file
 };
 
-/// For every periodic and state topic (DESIGN §3: the streams a run is judged by) and every
-/// writer on it, the samples missing among those the recorder logged before `before_log_ns`
-/// (MCAP log time: CLOCK_REALTIME at reception, ns). Repeated sequence numbers (joint_io
-/// re-sends a torque) count once. Samples lost after a writer's last logged one before the
-/// cut-off are not seen (nothing tells that they were published before it). Throws imp::Error
-/// naming the file if it cannot be read or a payload does not decode.
+/// The streams whose header.seq is the writer's own count of samples, one per cycle (JointState,
+/// Wrench and the plant's three outputs): every number was published, so a hole is a sample the
+/// recorder lost. (JointCommand, ControllerState, CartesianSetpoint and ActuatorCommand echo the
+/// JointState they answer: a writer that skips one, say after a stall, leaves a hole by itself.)
+const std::vector<std::string>& CountedStreams();
+
+/// For every counted stream and every writer on it, the samples missing among those the recorder
+/// logged before `before_log_ns` (MCAP log time: CLOCK_REALTIME at reception, ns). Repeated
+/// sequence numbers count once. Samples lost after a writer's last logged one before the cut-off
+/// are not seen (nothing tells that they were published before it). Throws imp::Error naming the
+/// file if it cannot be read or a payload does not decode.
 std::vector<StreamGaps> RecordingGapsBefore(const std::string& path, std::uint64_t before_log_ns);
+
+/// How many of `seqs` (header.seq of samples another reader received from `source` on `topic`)
+/// are not in the recording at all. Throws like RecordingGapsBefore.
+std::uint64_t MissingFromRecording(const std::string& path, const std::string& topic,
+                                   const std::string& source,
+                                   const std::vector<std::uint64_t>& seqs);
 
 }  // namespace imp::record

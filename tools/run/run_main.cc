@@ -659,8 +659,8 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   }
   if (recorder) failures += recorder->Stop();  // after the processes: the whole run is recorded
   if (recorder && fault_log_ns > 0 && failures.empty()) {
-    // The recording up to the fault: every sample of every judged stream logged before it, with
-    // no sample of the same writer missing in between.
+    // The recording up to the fault: no sample of a counted stream missing before it, and every
+    // ControllerState this scorer received from before the fault also in the file.
     std::uint64_t missing = 0, streams = 0;
     for (const record::StreamGaps& g : record::RecordingGapsBefore(record_file, fault_log_ns)) {
       ++streams;
@@ -674,11 +674,28 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
                      static_cast<unsigned long long>(g.last_seq));
       }
     }
-    char gaps[128];
+    std::vector<std::uint64_t> state_seqs;
+    {
+      std::lock_guard<std::mutex> lock(seen.mutex);
+      for (const tp::ControllerState& st : seen.states) {
+        if (st.t_s < fault_plant_t && st.header.source == "impedance_controller")
+          state_seqs.push_back(st.header.seq);
+      }
+    }
+    const std::uint64_t states_missing = record::MissingFromRecording(
+        record_file, wire::kControllerState, "impedance_controller", state_seqs);
+    if (states_missing > 0) {
+      std::fprintf(stderr,
+                   "imp_run: recording gap before the fault: %llu of the %zu ControllerStates "
+                   "received before it are not in the recording\n",
+                   static_cast<unsigned long long>(states_missing), state_seqs.size());
+    }
+    char gaps[192];
     std::snprintf(gaps, sizeof(gaps),
-                  ",\"recording_streams_before_fault\":%llu,\"recording_gaps_before_fault\":%llu",
-                  static_cast<unsigned long long>(streams),
-                  static_cast<unsigned long long>(missing));
+                  ",\"recording_streams_before_fault\":%llu,\"recording_states_before_fault\":%zu,"
+                  "\"recording_gaps_before_fault\":%llu",
+                  static_cast<unsigned long long>(streams), state_seqs.size(),
+                  static_cast<unsigned long long>(missing + states_missing));
     fault_json += gaps;
   }
   phase = failures.empty() ? "done" : "failed";
