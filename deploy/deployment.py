@@ -21,7 +21,7 @@ HOST_KEYS = {"reach", "address", "env", "vendor", "ssh_config"}
 DISCOVERY = ("unicast", "multicast", "server")
 SERVER_PORT = 11811  # `fastdds discovery`'s default UDP port
 QOS_KEYS = {"reliable", "history", "transient_local", "deadline_periods", "deadline_s",
-            "lease_periods", "lease_s"}  # one stream class (runtime/qos_profile.cc)
+            "lease_periods", "lease_s", "liveliness"}  # one stream class (runtime/qos_profile.cc)
 COMPONENT_KEYS = {"host", "vendor", "config", "env", "domain"}
 NETNS_NET = ipaddress.ip_network("10.77.0.0/16")  # deploy/hosts.sh's range
 NETNS_PREFIX = os.environ.get("IMP_NETNS_PREFIX", "imp-")  # as deploy/hosts.sh

@@ -45,6 +45,19 @@ TEST_F(SafetyMonitorTest, RefusesEachKindOfBadCommand) {
             SafetyEvent::kSequenceBackwards);
 }
 
+TEST_F(SafetyMonitorTest, LostLivelinessTripsAtOnceAndOnlyReArmLeaves) {
+  EXPECT_FALSE(monitor.Record(SafetyEvent::kNone, 1));
+  monitor.Trip(SafetyEvent::kLivelinessLost);
+  EXPECT_TRUE(monitor.safe_stopped());
+  EXPECT_EQ(monitor.reason(), SafetyEvent::kLivelinessLost);
+  EXPECT_STREQ(SafetyEventName(monitor.reason()), "controller liveliness lost");
+  monitor.Trip(SafetyEvent::kMissed);  // already held: the first reason stays
+  EXPECT_EQ(monitor.reason(), SafetyEvent::kLivelinessLost);
+  EXPECT_TRUE(monitor.Record(SafetyEvent::kNone, 2));  // valid commands do not resume
+  monitor.Rearm();
+  EXPECT_FALSE(monitor.Record(SafetyEvent::kNone, 3));
+}
+
 TEST_F(SafetyMonitorTest, OneMissIsAnEventAStreamOfThemASafeStop) {
   EXPECT_FALSE(monitor.Record(SafetyEvent::kMissed, 1));
   EXPECT_FALSE(monitor.Record(SafetyEvent::kNone, 2));  // the count restarts

@@ -188,6 +188,29 @@ TEST(Faults, ControllerKilledInContact) {
   ExpectSafeStop("--kill impedance_controller@7", 148, "commands missed their deadline");
 }
 
+// Lockstep waits for the controller however long it takes (a slow machine is not a fault), so a
+// killed controller is caught by its lost liveliness alone: the JointCommand writer's lease,
+// shortened here to 0.5 s, expires and joint_io holds the arm. (With automatic liveliness Fast
+// DDS 2.9 would never see it: the plant's writers kept it alive; the streams use manual_by_topic.)
+TEST(Faults, ControllerKilledInLockstepIsCaughtByItsLiveliness) {
+  const std::string qos = ::testing::TempDir() + "/qos_short_lease.yaml";
+  ASSERT_EQ(Execute("sed 's/lease_s: 10.0/lease_s: 0.5/' " IMP_DEFAULT_QOS " > " + qos).status, 0);
+  const CommandResult r =
+      ImpRun("--vendor fastdds --law pd --qos " + qos + " --kill impedance_controller@2", 189);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::vector<std::string> runs = JsonLines(r.out);
+  ASSERT_EQ(runs.size(), 1u) << r.out;
+  const std::string& j = runs[0];
+  std::printf("lockstep kill: %s, drop %.2f mm\n", JsonText(j, "joint_io_reason").c_str(),
+              1e3 * Number(j, "fault_drop_m"));
+  EXPECT_EQ(Number(j, "joint_io_mode"), 3.0) << j;
+  EXPECT_NE(JsonText(j, "joint_io_reason").find("controller liveliness lost"), std::string::npos)
+      << j;
+  EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
+  EXPECT_LE(Number(j, "fault_tau_max_Nm", 0), 150.0);
+  EXPECT_LE(Number(j, "fault_tau_max_Nm", 1), 15.0);
+}
+
 TEST(Faults, ControllerFrozenFor50msDoesNotResumeWithoutRearm) {
   ExpectSafeStop("--pause impedance_controller@4:0.05", 149, "missed their deadline");
 }

@@ -67,6 +67,13 @@ int Run(runtime::ProcessContext& ctx) {
   std::uint64_t commands_seen = 0;
   std::uint64_t commands_arrived = 0;  // JointCommands received (wall: each one is checked)
   std::optional<std::uint64_t> applied_sample;  // device sample last given a torque
+  // The controller's liveliness (JointCommand writer): a loss is a definitive sign that it is
+  // gone (lockstep: the only one, as its deadlines are generous; wall: a backstop behind the
+  // 4-miss rule). Losses counted before this process's contract started are not faults.
+  std::uint64_t liveliness_lost_seen = command_reader.LivelinessLost();
+  const auto controller_gone = [&] {
+    return command_reader.LivelinessLost() > liveliness_lost_seen;
+  };
   while (!ctx.stop->requested()) {
     // Read: one device sample per cycle.
     std::optional<DeviceSample> sample;
@@ -113,7 +120,10 @@ int Run(runtime::ProcessContext& ctx) {
         cmd = *c;
         return true;
       };
+      // Lockstep waits however long the controller takes, unless it is gone (liveliness lost)
+      // or the arm is already held for that reason.
       while (!got && !ctx.stop->requested()) {
+        if (controller_gone() || safety.reason() == SafetyEvent::kLivelinessLost) break;
         got = notifier.WaitFor(answered, 100ms) && !ctx.stop->requested();
         component.MaybePublish();
       }
@@ -180,6 +190,10 @@ int Run(runtime::ProcessContext& ctx) {
                     static_cast<unsigned long long>(seq));
       component.SetMode(wire::Mode::kRunning, why);
       runtime::Log(ctx.name, why);
+    }
+    if (contract && controller_gone()) {
+      liveliness_lost_seen = command_reader.LivelinessLost();
+      safety.Trip(SafetyEvent::kLivelinessLost);
     }
     if (contract && safety.Record(event, seq)) {
       if (!was_safe) {

@@ -22,6 +22,8 @@ const char* SafetyEventName(SafetyEvent e) {
       return "command from an unexpected source";
     case SafetyEvent::kMissed:
       return "commands missed their deadline";
+    case SafetyEvent::kLivelinessLost:
+      return "controller liveliness lost";
   }
   return "?";
 }
@@ -87,6 +89,12 @@ bool SafetyMonitor::Record(SafetyEvent e, std::uint64_t seq) {
 
 Vec2 SafetyMonitor::SafeTorque(const Vec2& q_rad, const Vec2& qd_rad_s) const {
   return SafeHoldTorque(nominal_, config_.damping_Nms_rad, tau_limit_Nm_, q_rad, qd_rad_s);
+}
+
+void SafetyMonitor::Trip(SafetyEvent reason) {
+  if (safe_stopped_) return;
+  safe_stopped_ = true;
+  reason_ = reason;
 }
 
 void SafetyMonitor::Rearm() {

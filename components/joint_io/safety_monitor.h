@@ -21,6 +21,7 @@ enum class SafetyEvent {
   kSequenceBackwards,  ///< answered_seq lower than one already used.
   kWrongSource,        ///< Not from the configured controller.
   kMissed,             ///< No command within the period.
+  kLivelinessLost,     ///< The controller's JointCommand writer lost its liveliness.
 };
 const char* SafetyEventName(SafetyEvent e);
 
@@ -60,6 +61,9 @@ class SafetyMonitor {
   /// Records this cycle's outcome (kNone: a valid command was used). Returns true if the arm
   /// must now be (or stay) in the safe reaction.
   bool Record(SafetyEvent e, std::uint64_t seq);
+  /// Enters the safe reaction at once for `reason` (a signal that needs no confirmation, such
+  /// as the controller's liveliness lost); no effect if already in it.
+  void Trip(SafetyEvent reason);
   /// The safe reaction's torque: gravity compensation with damping.
   Vec2 SafeTorque(const Vec2& q_rad, const Vec2& qd_rad_s) const;
   /// Leaves the safe reaction (an explicit arming command).

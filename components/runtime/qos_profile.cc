@@ -15,10 +15,10 @@ std::chrono::nanoseconds Nanoseconds(double s) {
   return std::chrono::nanoseconds(static_cast<long long>(std::llround(s * 1e9)));
 }
 
-// Reads one stream class: {reliable, history, transient_local, deadline_*, lease_*}.
+// Reads one stream class: {reliable, history, transient_local, deadline_*, lease_*, liveliness}.
 transport::TopicQos LoadTopicQos(const ConfigNode& n, double h_s) {
   n.AllowOnly({"reliable", "history", "transient_local", "deadline_periods", "deadline_s",
-               "lease_periods", "lease_s"});
+               "lease_periods", "lease_s", "liveliness"});
   transport::TopicQos q;
   q.reliable = n.GetBool("reliable", false);
   q.history_depth = n.GetInt("history", 1);
@@ -46,6 +46,12 @@ transport::TopicQos LoadTopicQos(const ConfigNode& n, double h_s) {
   };
   q.deadline = duration("deadline_periods", "deadline_s");
   q.liveliness_lease = duration("lease_periods", "lease_s");
+  const std::string kind = n.GetString("liveliness", "automatic");
+  if (kind == "manual_by_topic") {
+    q.liveliness_kind = transport::LivelinessKind::kManualByTopic;
+  } else if (kind != "automatic") {
+    n["liveliness"].Fail("'" + kind + "': expected automatic or manual_by_topic");
+  }
   return q;
 }
 

@@ -1,9 +1,11 @@
 # QoS of every stream, one file for Fast DDS and Cyclone DDS alike (DESIGN §3). Deadlines are
 # offered by writers and requested by readers with the same value, so that both sides notice.
-# `*_periods` are multiples of timing.h_s; `*_s` are seconds.
+# `*_periods` are multiples of timing.h_s; `*_s` are seconds. Periodic writers assert their
+# liveliness by writing (manual_by_topic): with automatic liveliness Fast DDS 2.9 keeps a killed
+# process's writers alive as long as any other automatic writer is (Fast-DDS issue #4373).
 wall:
   periodic:     # JointState, JointCommand, Wrench, CartesianSetpoint, plant I/O
-    {reliable: false, history: 1, deadline_periods: 2, lease_periods: 10}
+    {reliable: false, history: 1, deadline_periods: 2, lease_periods: 10, liveliness: manual_by_topic}
   state:        # ControllerState, plant truth
     {reliable: false, history: 1}
   diagnostics:
@@ -15,7 +17,8 @@ lockstep:
   # so deadlines are generous. Transient local: a Cyclone reader of a Fast DDS writer may
   # otherwise skip the first samples written right after matching.
   periodic:
-    {reliable: true, history: 1, transient_local: true, deadline_s: 2.0, lease_s: 10.0}
+    {reliable: true, history: 1, transient_local: true, deadline_s: 2.0, lease_s: 10.0,
+     liveliness: manual_by_topic}
   state:        # keep all: the scorer must see every ControllerState
     {reliable: true, history: 0, transient_local: true}
   diagnostics:

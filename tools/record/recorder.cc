@@ -34,6 +34,7 @@ std::string DescribeQos(const tp::TopicQos& qos) {
     std::snprintf(buf, sizeof buf, ",lease=%gs",
                   static_cast<double>(qos.liveliness_lease->count()) * 1e-9);
     s += buf;
+    if (qos.liveliness_kind == tp::LivelinessKind::kManualByTopic) s += ",manual_by_topic";
   }
   return s;
 }

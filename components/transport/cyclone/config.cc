@@ -49,7 +49,11 @@ QosPtr MakeEndpointQos(const TopicQos& qos) {
   }
   if (qos.deadline) dds_qset_deadline(out.get(), qos.deadline->count());
   if (qos.liveliness_lease) {
-    dds_qset_liveliness(out.get(), DDS_LIVELINESS_AUTOMATIC, qos.liveliness_lease->count());
+    dds_qset_liveliness(out.get(),
+                        qos.liveliness_kind == LivelinessKind::kManualByTopic
+                            ? DDS_LIVELINESS_MANUAL_BY_TOPIC
+                            : DDS_LIVELINESS_AUTOMATIC,
+                        qos.liveliness_lease->count());
   }
   return out;
 }

@@ -71,7 +71,9 @@ void FillCommon(const TopicQos& qos, EndpointQos& out) {
     out.deadline().period = ToDuration(*qos.deadline);
   }
   if (qos.liveliness_lease) {
-    out.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+    out.liveliness().kind = qos.liveliness_kind == LivelinessKind::kManualByTopic
+                                ? dds::MANUAL_BY_TOPIC_LIVELINESS_QOS
+                                : dds::AUTOMATIC_LIVELINESS_QOS;
     out.liveliness().lease_duration = ToDuration(*qos.liveliness_lease);
     out.liveliness().announcement_period = ToDuration(*qos.liveliness_lease / 3);
   }

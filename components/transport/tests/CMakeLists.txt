@@ -9,9 +9,16 @@ add_executable(imp_transport_tests
   deadline_test.cc
   roundtrip_test.cc
   interface_test.cc
-  cdr_test.cc)
+  cdr_test.cc
+  liveliness_test.cc)
 target_link_libraries(imp_transport_tests PRIVATE Imp::transport Imp::warnings GTest::gtest_main
   imp_idl_cyclone)
+# liveliness_test kills writers in processes of their own.
+add_executable(lively_writer lively_writer.cc)
+target_link_libraries(lively_writer PRIVATE Imp::transport Imp::warnings)
+add_dependencies(imp_transport_tests lively_writer)
+target_compile_definitions(imp_transport_tests PRIVATE
+  IMP_LIVELY_WRITER="$<TARGET_FILE:lively_writer>")
 # cdr_test compares with Cyclone's own serialisation through the backend's conversions.
 target_include_directories(imp_transport_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # Tests talk over UDP on loopback only; distinct domain ids let them run in parallel.
