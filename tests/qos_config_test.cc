@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -63,10 +64,16 @@ TEST(QosConfig, ErrorsNameFileLineAndKey) {
       {"deadline_periods: 2", "deadline_periods: 1e300", "must be positive and at most one day"},
       {"history: 1, deadline", "history: 100000, deadline", "must be in [0, 10000]"},
   };
+  // The wall periodic line of the shipped file, 1-based.
+  const std::string shipped = ShippedQos();
+  const auto at = shipped.find("deadline_periods: 2");
+  ASSERT_NE(at, std::string::npos);
+  const std::string line =
+      ":" + std::to_string(1 + std::count(shipped.begin(), shipped.begin() + at, '\n')) + ":";
   for (const auto& c : cases) {
     std::string path;
-    const std::string m = QosError(Replace(ShippedQos(), c.from, c.to), &path);
-    EXPECT_NE(m.find(path + ":6:"), std::string::npos) << m;  // the periodic line
+    const std::string m = QosError(Replace(shipped, c.from, c.to), &path);
+    EXPECT_NE(m.find(path + line), std::string::npos) << m;  // the periodic line
     EXPECT_NE(m.find(c.expect), std::string::npos) << m;
   }
 }
