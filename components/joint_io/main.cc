@@ -67,12 +67,15 @@ int Run(runtime::ProcessContext& ctx) {
   std::uint64_t commands_seen = 0;
   std::uint64_t commands_arrived = 0;  // JointCommands received (wall: each one is checked)
   std::optional<std::uint64_t> applied_sample;  // device sample last given a torque
-  // The controller's liveliness (JointCommand writer): a loss is a definitive sign that it is
-  // gone (lockstep: the only one, as its deadlines are generous; wall: a backstop behind the
-  // 4-miss rule). Losses counted before this process's contract started are not faults.
+  // The controller's liveliness (JointCommand writers): a loss with no JointCommand writer left
+  // alive is a definitive sign that the controller is gone (lockstep: the only one, as its
+  // deadlines are generous; wall: a backstop behind the 4-miss rule). A rogue writer that falls
+  // silent while the controller lives is not (seen: imp_rogue's last command). Losses before
+  // this process's contract started are not faults.
   std::uint64_t liveliness_lost_seen = command_reader.LivelinessLost();
   const auto controller_gone = [&] {
-    return command_reader.LivelinessLost() > liveliness_lost_seen;
+    const tp::ReaderStatus st = command_reader.Status();
+    return st.liveliness_lost > liveliness_lost_seen && st.alive_writers == 0;
   };
   while (!ctx.stop->requested()) {
     // Read: one device sample per cycle.
@@ -194,6 +197,8 @@ int Run(runtime::ProcessContext& ctx) {
     if (contract && controller_gone()) {
       liveliness_lost_seen = command_reader.LivelinessLost();
       safety.Trip(SafetyEvent::kLivelinessLost);
+    } else if (command_reader.Status().alive_writers > 0) {
+      liveliness_lost_seen = command_reader.LivelinessLost();  // lost ones, others still alive
     }
     if (contract && safety.Record(event, seq)) {
       if (!was_safe) {
