@@ -35,14 +35,8 @@ TEST(CpuIdlePoller, OneIdleThreadPerAllowedCpuWhileAlive) {
   {
     CpuIdlePoller poller;
     EXPECT_EQ(poller.cpus(), cpus);
-    // The threads lower themselves right after starting: wait for it, bounded.
-    int idle = 0;
-    for (int i = 0; i < 2000 && idle < cpus; ++i) {
-      idle = ThreadsWithPolicy(SCHED_IDLE);
-      sched_yield();
-    }
-    EXPECT_EQ(idle, cpus);
-    EXPECT_EQ(ThreadsWithPolicy(SCHED_FIFO), 0);  // never above normal threads
+    EXPECT_EQ(ThreadsWithPolicy(SCHED_IDLE), cpus);  // the constructor waited for them
+    EXPECT_EQ(ThreadsWithPolicy(SCHED_FIFO), 0);     // never above normal threads
   }
   EXPECT_EQ(ThreadsWithPolicy(SCHED_IDLE), 0);  // joined
 }

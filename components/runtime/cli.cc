@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -31,6 +32,27 @@ double ParseDoubleOption(const std::string& option, const std::string& text, dou
     throw Error(s.str());
   }
   return v;
+}
+
+bool ParseOnOffOption(const std::string& option, const std::string& text) {
+  if (text != "on" && text != "off") {
+    throw Error(option + ": expected on or off, got '" + text + "'");
+  }
+  return text == "on";
+}
+
+bool ForEachOption(int argc, char** argv, const char* usage,
+                   const std::function<void(const std::string&, const std::string&)>& on_option) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::printf("%s", usage);
+      return false;
+    }
+    if (i + 1 >= argc) throw Error("option '" + a + "' needs a value (or is unknown)");
+    on_option(a, argv[++i]);
+  }
+  return true;
 }
 
 }  // namespace imp::runtime

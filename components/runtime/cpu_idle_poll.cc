@@ -3,6 +3,8 @@
 #include <pthread.h>
 #include <sched.h>
 
+#include <mutex>
+
 namespace imp::runtime {
 namespace {
 
@@ -20,19 +22,30 @@ CpuIdlePoller::CpuIdlePoller() {
   cpu_set_t allowed;
   CPU_ZERO(&allowed);
   if (sched_getaffinity(0, sizeof(allowed), &allowed) != 0) return;
+  int started = 0;
   for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
     if (!CPU_ISSET(cpu, &allowed)) continue;
+    ++started;
     threads_.emplace_back([this, cpu] {
       cpu_set_t one;
       CPU_ZERO(&one);
       CPU_SET(cpu, &one);
       pthread_setaffinity_np(pthread_self(), sizeof(one), &one);
       sched_param p{};  // SCHED_IDLE: below every normal and real-time thread
-      if (pthread_setschedparam(pthread_self(), SCHED_IDLE, &p) != 0)
-        return;  // never spin above it
+      const bool idle = pthread_setschedparam(pthread_self(), SCHED_IDLE, &p) == 0;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++reported_;
+        if (idle) ++spinning_;
+      }
+      ready_.notify_all();
+      if (!idle) return;  // never spin above it
       while (!stop_.load(std::memory_order_relaxed)) CpuRelax();
     });
   }
+  // Returns once every thread runs at SCHED_IDLE (or has given up), so cpus() is exact.
+  std::unique_lock<std::mutex> lock(mutex_);
+  ready_.wait(lock, [&] { return reported_ == started; });
 }
 
 CpuIdlePoller::~CpuIdlePoller() {

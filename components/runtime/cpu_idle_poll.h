@@ -2,6 +2,8 @@
 // Keeps every CPU out of its idle halt while a wall-clock run is under way.
 
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -19,11 +21,14 @@ class CpuIdlePoller {
   CpuIdlePoller(const CpuIdlePoller&) = delete;
   CpuIdlePoller& operator=(const CpuIdlePoller&) = delete;
 
-  /// Number of CPUs being kept awake (0 if the threads could not be started).
-  int cpus() const { return static_cast<int>(threads_.size()); }
+  /// Number of CPUs being kept awake (threads running at SCHED_IDLE; 0 if none could).
+  int cpus() const { return spinning_; }
 
  private:
   std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  int reported_ = 0, spinning_ = 0;  // guarded by mutex_ until the constructor returns
   std::vector<std::thread> threads_;
 };
 

@@ -24,6 +24,13 @@ std::uint64_t MonotonicNs() {
          static_cast<std::uint64_t>(t.tv_nsec);
 }
 
+std::uint64_t RealtimeNs() {
+  timespec t;
+  clock_gettime(CLOCK_REALTIME, &t);
+  return static_cast<std::uint64_t>(t.tv_sec) * 1000000000ULL +
+         static_cast<std::uint64_t>(t.tv_nsec);
+}
+
 PeriodicClock::PeriodicClock(std::uint64_t period_ns)
     : period_ns_(period_ns), next_ns_(MonotonicNs() + period_ns) {}
 

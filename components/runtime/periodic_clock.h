@@ -9,6 +9,8 @@ namespace imp::runtime {
 
 /// Nanoseconds on CLOCK_MONOTONIC.
 std::uint64_t MonotonicNs();
+/// Nanoseconds on CLOCK_REALTIME (since the epoch): the log time of recordings.
+std::uint64_t RealtimeNs();
 
 class PeriodicClock {
  public:

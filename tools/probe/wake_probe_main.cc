@@ -73,26 +73,19 @@ int main(int argc, char** argv) {
   int priority = 99;
   bool idle_poll = false;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (a == "--help" || a == "-h") {
-        std::printf("%s", kUsage);
-        return 0;
-      }
-      if (i + 1 >= argc) throw imp::Error("option '" + a + "' needs a value (or is unknown)");
-      const std::string v = argv[++i];
-      if (a == "--seconds") {
-        seconds = imp::runtime::ParseDoubleOption("--seconds", v, 0.1, 3600);
-      } else if (a == "--priority") {
-        priority = static_cast<int>(imp::runtime::ParseIntOption("--priority", v, 1, 99));
-      } else if (a == "--idle-poll") {
-        if (v != "on" && v != "off")
-          throw imp::Error("--idle-poll: expected on or off, got '" + v + "'");
-        idle_poll = v == "on";
-      } else {
-        throw imp::Error("unknown option '" + a + "'");
-      }
-    }
+    const bool run = imp::runtime::ForEachOption(
+        argc, argv, kUsage, [&](const std::string& a, const std::string& v) {
+          if (a == "--seconds") {
+            seconds = imp::runtime::ParseDoubleOption("--seconds", v, 0.1, 3600);
+          } else if (a == "--priority") {
+            priority = static_cast<int>(imp::runtime::ParseIntOption("--priority", v, 1, 99));
+          } else if (a == "--idle-poll") {
+            idle_poll = imp::runtime::ParseOnOffOption("--idle-poll", v);
+          } else {
+            throw imp::Error("unknown option '" + a + "'");
+          }
+        });
+    if (!run) return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imp_wake_probe: %s\n%s", e.what(), kUsage);
     return 2;

@@ -5,6 +5,7 @@
 #include "imp/error.h"
 #include "imp/transport/cdr.h"
 #include "imp/transport/visit.h"
+#include "runtime/periodic_clock.h"
 
 namespace imp::record {
 
@@ -52,16 +53,6 @@ struct Recorder::TypedReader final : Recorder::TopicReader {
   tp::Reader<T> reader;
 };
 
-namespace {
-
-std::uint64_t NowNs() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
-
-}  // namespace
-
 Recorder::Recorder(tp::Participant& participant, const runtime::QosProfile& qos,
                    RecorderOptions options)
     : options_(std::move(options)), writer_(options_.output, options_.writer) {
@@ -98,7 +89,7 @@ Recorder::Recorder(tp::Participant& participant, const runtime::QosProfile& qos,
     tp::VisitMessageType(topic.type, [&](auto tag) {
       using T = typename decltype(tag)::type;
       auto reader = participant.CreateReader<T>(topic.name, mine, [this, channel](const T& v) {
-        Sample s{channel,           v.header.seq,    NowNs(),
+        Sample s{channel,           v.header.seq,    runtime::RealtimeNs(),
                  v.header.stamp_ns, v.header.source, tp::SerializeCdr(v)};
         Enqueue(std::move(s));
       });

@@ -47,29 +47,24 @@ int main(int argc, char** argv) {
   runtime::QosProfile qos;
   // Command line and QoS file are checked before any DDS entity exists: errors exit with 2.
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (a == "--help" || a == "-h") {
-        std::printf("%s", kUsage);
-        return 0;
-      }
-      if (i + 1 >= argc) throw Error("option '" + a + "' needs a value (or is unknown)");
-      const std::string v = argv[++i];
-      if (a == "--kind")
-        kind = v;
-      else if (a == "--domain")
-        domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));
-      else if (a == "--count")
-        count = static_cast<int>(runtime::ParseIntOption("--count", v, 1, 1000000));
-      else if (a == "--source")
-        source = v;
-      else if (a == "--vendor")
-        vendor = v;
-      else if (a == "--qos")
-        qos_path = v;
-      else
-        throw Error("unknown option '" + a + "'");
-    }
+    const bool run =
+        runtime::ForEachOption(argc, argv, kUsage, [&](const std::string& a, const std::string& v) {
+          if (a == "--kind")
+            kind = v;
+          else if (a == "--domain")
+            domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));
+          else if (a == "--count")
+            count = static_cast<int>(runtime::ParseIntOption("--count", v, 1, 1000000));
+          else if (a == "--source")
+            source = v;
+          else if (a == "--vendor")
+            vendor = v;
+          else if (a == "--qos")
+            qos_path = v;
+          else
+            throw Error("unknown option '" + a + "'");
+        });
+    if (!run) return 0;
     if (domain < 0) throw Error("--domain is required");
     if (kind != "nan" && kind != "huge" && kind != "old" && kind != "repeat" && kind != "step") {
       throw Error("--kind: expected nan, huge, old, repeat or step, got '" + kind + "'");

@@ -169,10 +169,9 @@ Options Parse(int argc, char** argv, bool* help) {
       o.record = v;
     else if (a == "--record-compression")
       o.record_compression = v;
-    else if (a == "--idle-poll") {
-      if (v != "on" && v != "off") throw Error("--idle-poll: expected on or off, got '" + v + "'");
-      o.idle_poll = v == "on";
-    } else if (a == "--launch") {
+    else if (a == "--idle-poll")
+      o.idle_poll = runtime::ParseOnOffOption("--idle-poll", v);
+    else if (a == "--launch") {
       o.plan = tools::LoadLaunchPlan(v);
       for (const auto& [name, pattern] : o.plan) {
         bool known = false;
@@ -302,12 +301,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       });
   double fault_plant_t = -1;       // plant time (JointState t_s) of the fault
   std::uint64_t fault_log_ns = 0;  // CLOCK_REALTIME of the fault (the recorder's log time)
-  const auto realtime_ns = [] {
-    return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                          std::chrono::system_clock::now().time_since_epoch())
-                                          .count());
-  };
-  double fault_window_s = 0;  // its uncertainty (the --at command's duration)
+  double fault_window_s = 0;       // its uncertainty (the --at command's duration)
   // Plant time now (caller holds seen.mutex): in wall mode the newest ControllerState's t_s
   // advanced by the CLOCK_MONOTONIC time since its stamp, so this process's own delivery lag
   // does not shift the fault's instant; in lockstep the newest t_s.
@@ -457,7 +451,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
           // The fault's instant: somewhere while the command runs (starting one takes tens of
           // ms on a loaded machine): fault_at_s is its start, fault_window_s its duration.
           double before = 0;
-          const std::uint64_t before_log_ns = realtime_ns();
+          const std::uint64_t before_log_ns = runtime::RealtimeNs();
           {
             std::lock_guard<std::mutex> lock(seen.mutex);
             before = plant_now();
@@ -494,7 +488,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         const double last_answer = plant_now();
         if (pause_stage == 1 && fault_plant_t < 0) {
           fault_plant_t = last_answer;
-          fault_log_ns = realtime_ns();
+          fault_log_ns = runtime::RealtimeNs();
         }
         if (o.rearm_at_s >= 0 && rearm_plant_t < 0 && t >= o.rearm_at_s) {
           const auto r = seen.diagnostics.find(o.restart_name);
@@ -520,7 +514,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
             }
             killed = true;
             fault_plant_t = last_answer;
-            fault_log_ns = realtime_ns();
+            fault_log_ns = runtime::RealtimeNs();
           }
           return killed && t >= config.duration_s;  // judged on wall time, not on states
         }
