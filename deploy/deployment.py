@@ -211,7 +211,8 @@ def _discovery_server(c, doc, discovery, hosts, components, vendor, launcher):
 
     Only Fast DDS participants can be its clients, and the server itself drops every
     participant announcement from another vendor or from simple-discovery participants (Fast DDS
-    2.9 PDPServerListener), so a Cyclone participant can never be discovered in this mode."""
+    2.9 PDPServerListener). Cyclone components therefore discover by unicast peers and reach the
+    clients through imp_bridge, which runs beside the server (`bridge_sources`: their names)."""
     spec = doc.get("discovery_server")
     if discovery != "server":
         if spec is not None:
@@ -226,14 +227,13 @@ def _discovery_server(c, doc, discovery, hosts, components, vendor, launcher):
     port = spec.get("port", SERVER_PORT)
     if not isinstance(port, int) or not 1024 <= port <= 65535:
         c.fail("discovery_server.port", f"expected an integer in 1024..65535, got {port!r}")
-    users = [("vendor", vendor)] + [(f"components.{n}.vendor", s["vendor"])
-                                     for n, s in components.items()]
-    for key, v in users:
-        if v != "fastdds":
-            c.fail(key, f"'{v}' cannot take part in 'discovery: server': the Fast DDS discovery "
-                   "server ignores participants of other vendors and of simple discovery, and "
-                   "only Fast DDS has a client; use 'unicast' for mixed vendors")
-    return {"host": host, "address": hosts[host]["address"] or "127.0.0.1", "port": port}
+    if vendor != "fastdds":
+        c.fail("vendor", f"'{vendor}' cannot be imp_run's vendor in 'discovery: server': the "
+               "launcher joins as a discovery-server client, which only Fast DDS has (components "
+               "may still be 'cyclone': imp_bridge connects them)")
+    bridged = sorted(n for n, s in components.items() if s["vendor"] != "fastdds")
+    return {"host": host, "address": hosts[host]["address"] or "127.0.0.1", "port": port,
+            "bridge_sources": bridged}
 
 
 def _qos_override(c, spec, qos_path):
@@ -354,22 +354,57 @@ def relay_argv(d, script):
             str(link["jitter_ms"]), "--loss", str(link["loss"])]
 
 
-def _dds_options(d, host):
-    """--interface/--peer/--multicast of a participant on `host` (none on a lone local host)."""
+def _peer_options(d, host, flag="--peer"):
+    """FLAG ADDRESS for every other host of the deployment."""
+    me = d["hosts"][host]["address"]
+    opts = []
+    for other in d["hosts"].values():
+        if other["address"] and other["address"] != me:
+            opts += [flag, other["address"]]
+    return opts
+
+
+def _dds_options(d, host, vendor="fastdds"):
+    """--interface/--peer/--multicast/--discovery-server of a `vendor` participant on `host`
+    (none on a lone local host). With the discovery server, Fast DDS participants are its
+    clients and others use unicast peers (they meet the clients through imp_bridge)."""
     me = d["hosts"][host]
     server = d["discovery_server"]
-    if server is not None:
-        opts = ["--interface", me["address"]] if me["address"] else []
+    opts = ["--interface", me["address"]] if me["address"] else []
+    if server is not None and vendor == "fastdds":
         return opts + ["--discovery-server", f"{server['address']}:{server['port']}"]
     if me["address"] is None:
         return []
-    opts = ["--interface", me["address"]]
-    for other in d["hosts"].values():
-        if other["address"] and other["address"] != me["address"]:
-            opts += ["--peer", other["address"]]
+    opts += _peer_options(d, host)
     if d["discovery"] == "multicast":
         opts.append("--multicast")
     return opts
+
+
+def with_run_options(d, imp_run_args):
+    """`d` with the --domain, --clock, --config and --qos that extra imp_run options override
+    (they come after the deployment's on imp_run's command line, so they win there too)."""
+    keys = {"--domain": "domain", "--clock": "clock", "--config": "config", "--qos": "qos"}
+    out = dict(d)
+    for flag, value in zip(imp_run_args, imp_run_args[1:]):
+        if flag in keys:
+            out[keys[flag]] = value
+    return out
+
+
+def bridge_argv(d, bridge):
+    """Command line of imp_bridge beside the discovery server (`bridge`: its binary), or None
+    when every component is a Fast DDS client. Side A: a client like the others; side B:
+    Cyclone, unicast to every host, forwarding what the Cyclone components publish."""
+    server = d["discovery_server"]
+    if server is None or not server["bridge_sources"]:
+        return None
+    host = server["host"]
+    return wrapper(d["hosts"][host]) + [
+        bridge, "--config", d["config"], "--qos", d["qos"], "--clock", d["clock"],
+        "--domain", str(d["domain"]), "--vendor", "fastdds", "--b-vendor", "cyclone",
+        "--b-sources", ",".join(server["bridge_sources"])] + _dds_options(
+        d, host) + _peer_options(d, host, "--b-peer")
 
 
 def wrapper(host):
@@ -394,7 +429,7 @@ def launch_plan(d):
         host = d["hosts"][spec["host"]]
         env = [f"{k}={v}" for k, v in sorted(spec["env"].items())]
         tokens = wrapper(host) + ((["/usr/bin/env"] + env) if env else []) + ["{}"]
-        tokens += _dds_options(d, spec["host"])
+        tokens += _dds_options(d, spec["host"], spec["vendor"])
         if spec["config"] != d["config"]:
             tokens += ["--config", spec["config"]]
         lines.append("\t".join([comp] + tokens))

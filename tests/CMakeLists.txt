@@ -139,3 +139,13 @@ if(IMP_BUILD_DDS)
   add_test(NAME replay_report COMMAND replay_report_test)
   set_tests_properties(replay_report PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
 endif()
+
+# imp_bridge's forwarding between vendors (two DDS domains per test, 140..143), label "dds".
+if(IMP_BUILD_DDS)
+  add_executable(bridge_test bridge_test.cc
+                 ${PROJECT_SOURCE_DIR}/components/transport/tests/test_support.cc)
+  target_include_directories(bridge_test PRIVATE ${PROJECT_SOURCE_DIR}/components/transport/tests)
+  target_link_libraries(bridge_test PRIVATE imp_bridge_lib GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  gtest_discover_tests(bridge_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS dds TIMEOUT 60)
+endif()

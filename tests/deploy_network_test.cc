@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <regex>
 #include <thread>
 
 #include "deploy_support.h"
@@ -77,6 +78,9 @@ struct DiscoveryCase {
   bool multicast;  // multicast DDS traffic expected on the link
   bool server;     // discovery through the server's port 11811
   int domain;
+  const char* from2 = nullptr;  // a second edit (e.g. a component's vendor)
+  const char* to2 = nullptr;
+  bool bridged = false;  // Cyclone components reach the server's clients through imp_bridge
 };
 
 class DiscoveryModeTest : public DeployTest, public ::testing::WithParamInterface<DiscoveryCase> {};
@@ -85,7 +89,9 @@ TEST_P(DiscoveryModeTest, SameNumbersAsOneHostAndMulticastOnlyWhenEnabled) {
   const DiscoveryCase& c = GetParam();
   if (!Installed("/usr/bin/tcpdump")) GTEST_SKIP() << "tcpdump is not installed";
   const std::string dir = TempDir(std::string("discovery_") + c.name);
-  const std::string file = DeploymentVariant(c.base, dir, {{c.from, c.to}});
+  std::vector<std::pair<std::string, std::string>> edits = {{c.from, c.to}};
+  if (c.from2 != nullptr) edits.emplace_back(c.from2, c.to2);
+  const std::string file = DeploymentVariant(c.base, dir, edits);
   const std::string one = InProcess("pd");
   // The hosts exist before `up` (which keeps them) so that the capture sees discovery from the
   // first packet; the robot host's port on the switch carries all its traffic.
@@ -123,6 +129,25 @@ TEST_P(DiscoveryModeTest, SameNumbersAsOneHostAndMulticastOnlyWhenEnabled) {
   } else {
     EXPECT_EQ(server, 0);
   }
+  if (c.bridged) {
+    // The robot host's components are the server's clients (on that host, so off this link);
+    // the Cyclone force sensor, alone on the sensor host, discovers by unicast peers, and its
+    // Wrench crossed from Cyclone to the Fast DDS clients through imp_bridge.
+    const std::string plan = ReadFile(run_ + "/launch.tsv");
+    EXPECT_TRUE(std::regex_search(plan, std::regex("joint_io\t[^\n]*--discovery-server"))) << plan;
+    EXPECT_TRUE(std::regex_search(plan, std::regex("force_sensor\t[^\n]*--peer\t10.77.0.2")))
+        << plan;
+    EXPECT_FALSE(std::regex_search(plan, std::regex("force_sensor\t[^\n]*--discovery-server")))
+        << plan;
+    const std::string log = ReadFile(run_ + "/imp_bridge.log");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, std::regex("imp/wrench +([0-9]+) +([0-9]+) +([0-9]+)")))
+        << log;
+    std::printf("imp_bridge: imp/wrench %s A->B, %s B->A, %s refused\n", m[1].str().c_str(),
+                m[2].str().c_str(), m[3].str().c_str());
+    EXPECT_GT(std::stol(m[2].str()), 1000);  // every lockstep step's Wrench
+    EXPECT_EQ(m[3].str(), "0");
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -132,7 +157,14 @@ INSTANTIATE_TEST_SUITE_P(
                       DiscoveryCase{"multicast", "two_hosts_netns.yaml", "discovery: unicast",
                                     "discovery: multicast", true, false, 209},
                       DiscoveryCase{"server", "two_hosts_server.yaml", "discovery: server",
-                                    "discovery: server", false, true, 211}),
+                                    "discovery: server", false, true, 211},
+                      // Force sensor (on its own host) and plant on Cyclone: the server admits
+                      // only Fast DDS clients, so imp_bridge joins the two vendors.
+                      DiscoveryCase{"server_mixed_vendors", "two_hosts_server.yaml",
+                                    "force_sensor: {host: sensor}",
+                                    "force_sensor: {host: sensor, vendor: cyclone}", false, false,
+                                    213, "plant: {host: robot}",
+                                    "plant: {host: robot, vendor: cyclone}", true}),
     [](const ::testing::TestParamInfo<DiscoveryCase>& info) {
       return std::string(info.param.name);
     });

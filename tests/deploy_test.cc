@@ -165,11 +165,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "config: file '" IMP_SOURCE_DIR "/deploy/config/no_such_file.yaml' does not exist"},
         BadCase{"unknown_discovery", "two_hosts_netns.yaml", "discovery: unicast",
                 "discovery: gossip", "discovery: 'gossip': expected unicast, multicast or server"},
-        // The Fast DDS discovery server drops other vendors' announcements: refused up front.
-        BadCase{"server_with_cyclone", "two_hosts_server.yaml", "force_sensor: {host: sensor}",
-                "force_sensor: {host: sensor, vendor: cyclone}",
-                "components.force_sensor.vendor: 'cyclone' cannot take part in 'discovery: "
-                "server'"},
+        // imp_run joins as a discovery-server client, which only Fast DDS has (Cyclone
+        // components are bridged; see DiscoveryModeTest).
+        BadCase{"server_with_cyclone_launcher", "two_hosts_server.yaml", "discovery: server",
+                "discovery: server\nvendor: cyclone",
+                "vendor: 'cyclone' cannot be imp_run's vendor in 'discovery: server'"},
         BadCase{"server_on_undefined_host", "two_hosts_server.yaml", "{host: robot, port",
                 "{host: robut, port", "discovery_server.host: host 'robut' is used but not"},
         BadCase{"qos_override_unknown_key", "two_hosts_netns.yaml", "launcher: robot",

@@ -48,3 +48,13 @@ if(IMP_BUILD_DDS)
   target_include_directories(imp_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(imp_replay PRIVATE imp_record_lib Imp::warnings)
 endif()
+
+# imp_bridge: every topic between two participants (Cyclone processes in a discovery-server
+# deployment; docs/deploy.md).
+if(IMP_BUILD_DDS)
+  add_library(imp_bridge_lib STATIC bridge/vendor_bridge.cc)
+  target_include_directories(imp_bridge_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(imp_bridge_lib PUBLIC imp_record_lib PRIVATE Imp::warnings)
+  add_executable(imp_bridge bridge/bridge_main.cc)
+  target_link_libraries(imp_bridge PRIVATE imp_bridge_lib Imp::warnings)
+endif()

@@ -1,6 +1,8 @@
 # The two-computer layout on emulated hosts with the Fast DDS discovery server: imp_deploy starts
-# `fastdds discovery` on the robot host, every participant (all Fast DDS: the server ignores
-# other vendors) is its client, and no participant sends SPDP to peers or to multicast.
+# `fastdds discovery` on the robot host, every Fast DDS participant is its client, and none sends
+# SPDP to peers or to multicast. A component given `vendor: cyclone` discovers by unicast peers
+# instead (the server ignores other vendors) and imp_deploy starts imp_bridge beside the server
+# to join it to the clients (docs/deploy.md).
 name: two_hosts_server
 domain: 0
 clock: lockstep

@@ -14,6 +14,7 @@
 #include "imp/mcap/mcap.h"
 #include "record/recorder.h"
 #include "record/topic_filter.h"
+#include "runtime/cli.h"
 #include "runtime/process.h"
 
 namespace {
@@ -33,6 +34,8 @@ constexpr const char* kUsage = R"(usage: imp_record --output FILE [options]
   --best-effort         best-effort readers even where the writers are reliable
   --ready-file PATH     create PATH once every topic has matched the system's writers
   --duration S          stop by itself after S seconds (default: at SIGINT/SIGTERM)
+  --bridged N           N of the system's processes publish through imp_bridge (its one
+                        writer per topic stands for them in the ready check; default 0)
 Prints progress on stderr once a second and, at exit, the messages and lost samples per topic.)";
 
 /// Parses a positive number of seconds; throws imp::Error naming `option`.
@@ -110,6 +113,8 @@ int main(int argc, char** argv) {
       options.writer.split_duration_ns = static_cast<std::uint64_t>(ParseSeconds(a, v) * 1e9);
     } else if (a == "--ready-file") {
       ready_file = v;
+    } else if (a == "--bridged") {
+      options.bridged_processes = static_cast<int>(runtime::ParseIntOption(a, v, 0, 5));
     } else if (a == "--duration") {
       duration_s = ParseSeconds(a, v);
     } else {

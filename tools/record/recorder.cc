@@ -1,5 +1,6 @@
 #include "record/recorder.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "imp/error.h"
@@ -40,6 +41,13 @@ std::string DescribeQos(const tp::TopicQos& qos) {
   return s;
 }
 
+/// Writers a reader of a topic with `system_writers` sees when `bridged` of the processes
+/// publish through imp_bridge, which has one writer per topic for all of them (at least 1).
+int ExpectedWriters(int system_writers, int bridged) {
+  if (bridged <= 0) return system_writers;
+  return std::max(1, system_writers - bridged + 1);
+}
+
 /// A reader of any type, kept alive while recording.
 struct Recorder::TopicReader {
   virtual ~TopicReader() = default;
@@ -76,7 +84,7 @@ Recorder::Recorder(tp::Participant& participant, const runtime::QosProfile& qos,
         writer_.AddChannel(schemas.at(topic.type), topic.name, "cdr", metadata);
     TopicStats stats;
     stats.topic = topic.name;
-    stats.expected_writers = topic.system_writers;
+    stats.expected_writers = ExpectedWriters(topic.system_writers, options_.bridged_processes);
     stats_.push_back(stats);
     (void)channel;  // channel ids are 0, 1, ... in this order: stats_[channel]
   }

@@ -29,6 +29,9 @@ struct RecorderOptions {
   bool best_effort = false;                    ///< best-effort readers even for reliable writers
   std::uint64_t max_queue_bytes = 256u << 20;  ///< beyond this, samples are dropped and counted
   std::map<std::string, std::string> info;     ///< written as the "recording" metadata record
+  /// How many of the system's processes reach this participant through imp_bridge: the
+  /// bridge's one writer per topic stands for all of them (ready sooner, see AllMatched).
+  int bridged_processes = 0;
 };
 
 /// The reader QoS the recorder uses for a topic whose writers use `writer_qos`: same

@@ -410,6 +410,12 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
     for (const std::string& server : o.discovery_servers) {
       common.insert(common.end(), {"--discovery-server", server});
     }
+    // With a discovery server, the processes of another vendor publish through imp_bridge.
+    int bridged = 0;
+    for (const auto& [name, vendor] : o.vendors) {
+      bridged += !o.discovery_servers.empty() && vendor != o.default_vendor ? 1 : 0;
+    }
+    if (bridged > 0) common.insert(common.end(), {"--bridged", std::to_string(bridged)});
     recorder = std::make_unique<tools::RecorderChild>(bin + "/imp_record", common, file,
                                                       o.record_compression,
                                                       logs + "/" + LawName(law) + "_recorder.log");

@@ -1,0 +1,174 @@
+// imp_bridge's forwarding (tools/bridge/vendor_bridge.h) between a Fast DDS participant on one
+// domain and a Cyclone participant on another, so that the two sides meet only through the
+// bridge: every sample crosses each way unchanged, none comes back where it came from, and a
+// reader behind the bridge still sees its writer's deadline and liveliness lapse.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "bridge/vendor_bridge.h"
+#include "test_support.h"
+#include "wire/topics.h"
+
+namespace imp::bridge {
+namespace {
+
+namespace tp = imp::transport;
+using namespace std::chrono_literals;
+using tp::testing::Collector;
+using tp::testing::kWait;
+
+constexpr int kDomainA = 140;  // 140..143: two per test, each side on its own
+constexpr const char* kTopic = wire::kJointState;
+
+runtime::QosProfile Profile(const tp::TopicQos& periodic) {
+  runtime::QosProfile p;
+  p.periodic = p.state = p.diagnostics = p.command = periodic;
+  return p;
+}
+
+BridgeOptions JointStateOnly() {
+  BridgeOptions o;
+  o.topics.clear();
+  for (const wire::TopicInfo& t : wire::AllTopics()) {
+    if (std::string(t.name) == kTopic) o.topics.push_back(t);
+  }
+  o.b_sources = {"plant"};
+  return o;
+}
+
+tp::JointState Sample(const char* source, int i) {
+  tp::JointState s = tp::testing::MakeJointState(i);
+  s.header.source = source;
+  s.header.seq = static_cast<std::uint64_t>(i);
+  return s;
+}
+
+std::size_t CountFrom(const std::vector<tp::JointState>& v, const std::string& source) {
+  return static_cast<std::size_t>(std::count_if(
+      v.begin(), v.end(), [&](const tp::JointState& s) { return s.header.source == source; }));
+}
+
+// Writes samples of `source` until `to` has one of them: the path through the bridge is up.
+void WarmUp(tp::Writer<tp::JointState>& w, Collector<tp::JointState>& to, const char* source) {
+  const auto give_up = std::chrono::steady_clock::now() + kWait;
+  while (std::chrono::steady_clock::now() < give_up) {
+    w.Write(Sample(source, 0));
+    if (CountFrom(to.WaitFor(1, 20ms), source) > 0) return;
+  }
+  FAIL() << "no sample of " << source << " crossed the bridge";
+}
+
+TEST(VendorBridgeTest, ForwardsEveryTopicSampleEachWayAndNeverBack) {
+  tp::TopicQos qos;
+  qos.reliable = true;
+  qos.history_depth = 0;  // keep all: this test is about the bridge, not about history depth
+  auto a = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA, "a"));
+  auto b = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 1, "b"));
+  auto bridge_a =
+      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA, "bridge_a"));
+  auto bridge_b =
+      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 1, "bridge_b"));
+  Collector<tp::JointState> on_a, on_b;
+  auto reader_a = a->CreateReader<tp::JointState>(kTopic, qos, [&](auto& s) { on_a.Add(s); });
+  auto reader_b = b->CreateReader<tp::JointState>(kTopic, qos, [&](auto& s) { on_b.Add(s); });
+  auto writer_a = a->CreateWriter<tp::JointState>(kTopic, qos);  // "joint_io", side A
+  auto writer_b = b->CreateWriter<tp::JointState>(kTopic, qos);  // "plant", side B
+  VendorBridge bridge(*bridge_a, *bridge_b, Profile(qos), JointStateOnly());
+  WarmUp(writer_a, on_b, "joint_io");  // warm-up samples have seq 0; the run's 1..kSamples
+  WarmUp(writer_b, on_a, "plant");
+
+  constexpr std::uint64_t kSamples = 300;
+  std::vector<tp::JointState> sent_a, sent_b;
+  for (std::uint64_t i = 1; i <= kSamples; ++i) {
+    sent_a.push_back(Sample("joint_io", static_cast<int>(i)));
+    sent_b.push_back(Sample("plant", static_cast<int>(i)));
+    writer_a.Write(sent_a.back());
+    writer_b.Write(sent_b.back());
+  }
+  // An impostor of an A source on side B must not be forwarded: the same guard keeps the bridge
+  // from echoing its own writes back. Then a sentinel that is forwarded, after everything else.
+  writer_b.Write(Sample("joint_io", kSamples + 1));
+  writer_b.Write(Sample("plant", kSamples + 2));
+  writer_a.Write(Sample("joint_io", kSamples + 3));
+  auto run_of = [&](Collector<tp::JointState>& c, const std::string& source) {
+    std::vector<tp::JointState> out;
+    for (const auto& s : c.WaitFor(0)) {
+      if (s.header.source == source && s.header.seq >= 1) out.push_back(s);
+    }
+    return out;
+  };
+  auto arrived = [&](Collector<tp::JointState>& c, const char* source, std::uint64_t seq) {
+    const auto give_up = std::chrono::steady_clock::now() + kWait;
+    while (std::chrono::steady_clock::now() < give_up) {
+      for (const auto& s : run_of(c, source)) {
+        if (s.header.seq == seq) return true;
+      }
+      c.WaitFor(c.WaitFor(0).size() + 1, 50ms);  // wakes on the next sample
+    }
+    return false;
+  };
+  ASSERT_TRUE(arrived(on_a, "plant", kSamples + 2)) << "B's sentinel did not reach A";
+  ASSERT_TRUE(arrived(on_b, "joint_io", kSamples + 3)) << "A's sentinel did not reach B";
+
+  // Each side received the other's samples unchanged, in order, each once; and its own only
+  // once (directly, never again through the bridge); the impostor stayed on B.
+  std::vector<tp::JointState> a_at_b;  // without the impostor, which B's reader sees directly
+  for (const auto& s : run_of(on_b, "joint_io")) {
+    if (s.header.seq != kSamples + 1) a_at_b.push_back(s);
+  }
+  const auto b_at_a = run_of(on_a, "plant");
+  ASSERT_EQ(a_at_b.size(), kSamples + 1);
+  ASSERT_EQ(b_at_a.size(), kSamples + 1);
+  for (std::size_t i = 0; i < kSamples; ++i) {
+    tp::testing::ExpectSame(sent_a[i], a_at_b[i]);
+    tp::testing::ExpectSame(sent_b[i], b_at_a[i]);
+  }
+  const auto own_at_a = run_of(on_a, "joint_io");
+  EXPECT_EQ(own_at_a.size(), kSamples + 1) << "A's samples came back, or the impostor crossed";
+  for (const auto& s : own_at_a) EXPECT_NE(s.header.seq, kSamples + 1) << "the impostor crossed";
+
+  const BridgeTopicStats stats = bridge.Stats().at(0);
+  EXPECT_EQ(stats.topic, kTopic);
+  EXPECT_GE(stats.a_to_b, kSamples + 1);
+  EXPECT_GE(stats.b_to_a, kSamples + 1);
+  EXPECT_EQ(stats.write_errors, 0u);
+}
+
+// The bridge's writer offers the topic's deadline and asserts manual liveliness only by
+// forwarding: when the real writer stops, the reader behind the bridge is told both.
+TEST(VendorBridgeTest, ReaderBehindTheBridgeSeesItsWriterFallSilent) {
+  tp::TopicQos qos;
+  qos.deadline = 20ms;
+  qos.liveliness_lease = 100ms;
+  qos.liveliness_kind = tp::LivelinessKind::kManualByTopic;
+  auto a = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA + 2, "a"));
+  auto b = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 3, "b"));
+  auto bridge_a =
+      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA + 2, "bridge_a"));
+  auto bridge_b =
+      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 3, "bridge_b"));
+  Collector<tp::JointState> on_b;
+  auto reader_b = b->CreateReader<tp::JointState>(kTopic, qos, [&](auto& s) { on_b.Add(s); });
+  auto writer_a = a->CreateWriter<tp::JointState>(kTopic, qos);
+  VendorBridge bridge(*bridge_a, *bridge_b, Profile(qos), JointStateOnly());
+  WarmUp(writer_a, on_b, "joint_io");
+  ASSERT_TRUE(
+      reader_b.WaitFor([](const tp::ReaderStatus& s) { return s.alive_writers == 1; }, kWait));
+  const tp::ReaderStatus before = reader_b.Status();
+  EXPECT_EQ(before.incompatible_qos, 0u);
+  // Silence from here on.
+  EXPECT_TRUE(reader_b.WaitFor(
+      [&](const tp::ReaderStatus& s) {
+        return s.requested_deadline_missed > before.requested_deadline_missed;
+      },
+      kWait))
+      << "no deadline event behind the bridge";
+  EXPECT_TRUE(reader_b.WaitFor(
+      [&](const tp::ReaderStatus& s) { return s.liveliness_lost > before.liveliness_lost; }, kWait))
+      << "no liveliness event behind the bridge";
+}
+
+}  // namespace
+}  // namespace imp::bridge

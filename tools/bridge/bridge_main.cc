@@ -1,0 +1,121 @@
+// imp_bridge: joins two DDS participants by forwarding every topic of the system between them
+// (docs/deploy.md, "Mixed vendors with the discovery server").
+//
+// Side A is the process's common options (--vendor, --domain, --interface, --discovery-server);
+// side B is a participant of --b-vendor on --b-domain that discovers --b-peer by unicast, on the
+// same interface. Subscribes and publishes every topic of components/wire/topics.h on both sides.
+// Prints "ready" on stdout once every entity exists. Stops on SIGINT/SIGTERM with exit status 0.
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "bridge/vendor_bridge.h"
+#include "imp/error.h"
+#include "record/topic_filter.h"
+#include "runtime/cli.h"
+#include "runtime/process.h"
+
+namespace {
+
+using namespace imp;
+using namespace std::chrono_literals;
+namespace tp = imp::transport;
+
+constexpr const char* kUsage = R"(usage: imp_bridge --b-sources LIST [options]
+  --b-sources LIST      header.source of every writer on side B, comma-separated (e.g.
+                        plant,force_sensor): what B sends to A; everything else goes A to B
+  --b-vendor NAME       side B's vendor (default: the other one of --vendor)
+  --b-domain N          side B's DDS domain (default: --domain)
+  --b-peer ADDRESS      side B's unicast discovery peer (repeatable); side B never uses a
+                        discovery server or multicast
+Side A is the participant the common options describe. Prints "ready" on stdout once both
+sides' writers and readers exist, a line a second on stderr, and per topic at exit the samples
+forwarded each way.)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bridge::BridgeOptions options;
+  std::optional<tp::Vendor> b_vendor;
+  std::optional<int> b_domain;
+  std::vector<std::string> b_peers;
+  runtime::ExtraOptions extra;  // in the control path: the components' real-time priority
+  extra.socket_receive_buffer_bytes = 4 << 20;  // every topic on one socket, as the recorder
+  extra.handle = [&](const std::string& a, const std::string& v) {
+    if (a == "--b-sources") {
+      for (const std::string& s : record::SplitPatterns(v, a)) options.b_sources.insert(s);
+    } else if (a == "--b-vendor") {
+      try {
+        b_vendor = tp::ParseVendor(v);
+      } catch (const tp::TransportError&) {
+        throw Error("--b-vendor: unknown vendor '" + v + "' (expected fastdds or cyclone)");
+      }
+    } else if (a == "--b-domain") {
+      b_domain = static_cast<int>(runtime::ParseIntOption(a, v, 0, 230));
+    } else if (a == "--b-peer") {
+      b_peers.push_back(v);
+    } else {
+      return false;
+    }
+    return true;
+  };
+  return runtime::RunProcess(
+      argc, argv, "imp_bridge", kUsage,
+      [&](runtime::ProcessContext& ctx) -> int {
+        if (options.b_sources.empty()) {
+          runtime::Log(ctx.name, "--b-sources LIST is required (run with --help for usage)");
+          return 2;
+        }
+        tp::ParticipantConfig b;
+        b.vendor =
+            b_vendor.value_or(ctx.options.vendor == tp::Vendor::kFastDds ? tp::Vendor::kCyclone
+                                                                         : tp::Vendor::kFastDds);
+        b.domain_id = b_domain.value_or(ctx.options.domain_id);
+        if (b.vendor == ctx.options.vendor && b.domain_id == ctx.options.domain_id) {
+          runtime::Log(ctx.name,
+                       "side B is side A (same vendor and domain): give --b-vendor or "
+                       "--b-domain");
+          return 2;
+        }
+        b.loopback_only = ctx.options.loopback_only && b_peers.empty();
+        b.interface_address = ctx.options.interface_address;
+        b.unicast_peers = b_peers;
+        b.name = "imp_bridge_b";
+        b.socket_receive_buffer_bytes = extra.socket_receive_buffer_bytes;
+        const auto side_b = tp::CreateParticipant(b);
+        std::string sources;
+        for (const std::string& s : options.b_sources) sources += (sources.empty() ? "" : ",") + s;
+        bridge::VendorBridge bridge(*ctx.participant, *side_b, ctx.qos, options);
+        runtime::Log(ctx.name, "forwarding " + std::to_string(options.topics.size()) +
+                                   " topics: A " + std::string(tp::ToString(ctx.options.vendor)) +
+                                   " domain " + std::to_string(ctx.options.domain_id) + " <-> B " +
+                                   std::string(tp::ToString(b.vendor)) + " domain " +
+                                   std::to_string(b.domain_id) + " (B sources " + sources + ")");
+        std::printf("ready\n");
+        std::fflush(stdout);
+        auto total = [&bridge] {
+          std::uint64_t n = 0;
+          for (const auto& s : bridge.Stats()) n += s.a_to_b + s.b_to_a;
+          return n;
+        };
+        std::uint64_t last = 0;
+        while (!ctx.stop->WaitFor(1s)) {
+          const std::uint64_t now = total();
+          if (now != last) runtime::Log(ctx.name, std::to_string(now) + " samples forwarded");
+          last = now;
+        }
+        std::fprintf(stderr, "imp_bridge: %-26s %10s %10s %8s\n", "topic", "A->B", "B->A",
+                     "refused");
+        for (const bridge::BridgeTopicStats& s : bridge.Stats()) {
+          std::fprintf(stderr, "imp_bridge: %-26s %10llu %10llu %8llu\n", s.topic.c_str(),
+                       static_cast<unsigned long long>(s.a_to_b),
+                       static_cast<unsigned long long>(s.b_to_a),
+                       static_cast<unsigned long long>(s.write_errors));
+        }
+        return 0;
+      },
+      extra);
+}
