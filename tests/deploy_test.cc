@@ -124,6 +124,33 @@ TEST_F(DeployTest, DownLeavesNoProcessAndNoNamespace) {
   EXPECT_EQ(Execute("ls /dev/shm | grep -ci fastrtps").out, "0\n");
 }
 
+// The same with the discovery server and Cyclone components: the server and imp_bridge go too.
+TEST_F(DeployTest, DownAlsoStopsTheDiscoveryServerAndTheBridge) {
+  const std::string run = TempDir("detached_server");
+  const std::string file = DeploymentVariant(
+      "two_hosts_server.yaml", run,
+      {{"force_sensor: {host: sensor}", "force_sensor: {host: sensor, vendor: cyclone}"}});
+  const CommandResult up =
+      Execute(ImpDeploy(state_) + " up " + file + " --detach --law all --run-dir " + run +
+              " -- --domain 215 --clock wall");  // 10 s per law
+  ASSERT_EQ(up.status, 0) << up.out;
+  const CommandResult status = Execute(ImpDeploy(state_) + " status");
+  EXPECT_EQ(status.status, 0) << status.out;
+  std::vector<int> pids;
+  const std::regex line("(\\w+) +pid +([0-9]+) alive");
+  for (std::sregex_iterator it(status.out.begin(), status.out.end(), line), end; it != end; ++it) {
+    pids.push_back(std::stoi((*it)[2].str()));
+  }
+  EXPECT_EQ(pids.size(), 8u) << status.out;  // supervisor, five components, server, bridge
+  EXPECT_NE(status.out.find("imp_bridge"), std::string::npos) << status.out;
+
+  const CommandResult down = Execute(ImpDeploy(state_) + " down");
+  EXPECT_EQ(down.status, 0) << down.out;
+  for (int pid : pids) EXPECT_FALSE(Alive(pid)) << "pid " << pid;
+  EXPECT_TRUE(NoEmulatedHosts()) << Namespaces();
+  EXPECT_EQ(Execute("ls /dev/shm | grep -ci fastrtps").out, "0\n");
+}
+
 // Validation needs no root: nothing is started, the error names the key or the file.
 struct BadCase {
   const char* name;
