@@ -140,7 +140,7 @@ if(IMP_BUILD_DDS)
   set_tests_properties(replay_report PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
 endif()
 
-# imp_bridge's forwarding between vendors (two DDS domains per test, 140..143), label "dds".
+# imp_bridge's forwarding between vendors (two DDS domains per test, 153..156), label "dds".
 if(IMP_BUILD_DDS)
   add_executable(bridge_test bridge_test.cc
                  ${PROJECT_SOURCE_DIR}/components/transport/tests/test_support.cc)

@@ -19,7 +19,7 @@ using namespace std::chrono_literals;
 using tp::testing::Collector;
 using tp::testing::kWait;
 
-constexpr int kDomainA = 140;  // 140..143: two per test, each side on its own
+constexpr int kDomainA = 153;  // 153..156: two per test, each side on its own
 constexpr const char* kTopic = wire::kJointState;
 
 runtime::QosProfile Profile(const tp::TopicQos& periodic) {

@@ -1,4 +1,6 @@
-// CpuIdlePoller: one SCHED_IDLE thread per CPU this process may run on, gone when destroyed.
+// The platform helpers of wall-clock runs: CpuIdlePoller (one SCHED_IDLE thread per CPU this
+// process may run on, gone when destroyed) and StallProbe (one SCHED_FIFO thread per CPU that
+// counts its own late wake-ups).
 
 #include "runtime/cpu_idle_poll.h"
 
@@ -7,8 +9,13 @@
 #include <sched.h>
 #include <sys/types.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <string>
+#include <thread>
+
+#include "imp/error.h"
+#include "runtime/stall_probe.h"
 
 namespace imp::runtime {
 namespace {
@@ -39,6 +46,34 @@ TEST(CpuIdlePoller, OneIdleThreadPerAllowedCpuWhileAlive) {
     EXPECT_EQ(ThreadsWithPolicy(SCHED_FIFO), 0);     // never above normal threads
   }
   EXPECT_EQ(ThreadsWithPolicy(SCHED_IDLE), 0);  // joined
+}
+
+TEST(StallProbe, OneRealtimeThreadPerCpuCountsItsWakeups) {
+  cpu_set_t allowed;
+  ASSERT_EQ(sched_getaffinity(0, sizeof(allowed), &allowed), 0);
+  const int cpus = CPU_COUNT(&allowed);
+  StallProbe probe(std::chrono::milliseconds(1), 1);
+  const int fifo = ThreadsWithPolicy(SCHED_FIFO);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the time being measured
+  const StallSummary s = probe.Stop();
+  EXPECT_EQ(s.cpus, cpus);
+  EXPECT_EQ(fifo, s.realtime_cpus);  // SCHED_FIFO where permitted (root here), from the start
+  // About 200 wake-ups per CPU; a loaded machine may lose some of them to lateness.
+  EXPECT_GE(s.wakeups, static_cast<std::uint64_t>(cpus) * 100);
+  EXPECT_LE(s.wakeups, static_cast<std::uint64_t>(cpus) * 230);  // no catch-up bursts
+  EXPECT_LE(s.late_over_5ms, s.late_over_1ms);
+  EXPECT_LE(s.late_over_1ms, s.late_over_100us);
+  EXPECT_GT(s.late_p50_us, 0.0);  // upper bucket edge: at least 10 us
+  EXPECT_LE(s.late_p50_us, s.late_p99_us);
+  EXPECT_LE(s.late_p99_us, s.late_max_us + 10.0);
+  EXPECT_EQ(ThreadsWithPolicy(SCHED_FIFO), 0);  // joined
+  EXPECT_EQ(probe.Stop().wakeups, s.wakeups);   // once
+}
+
+TEST(StallProbe, RejectsABadPeriodOrPriority) {
+  EXPECT_THROW(StallProbe(std::chrono::nanoseconds(0), 50), Error);
+  EXPECT_THROW(StallProbe(std::chrono::milliseconds(1), 0), Error);
+  EXPECT_THROW(StallProbe(std::chrono::milliseconds(1), 100), Error);
 }
 
 }  // namespace

@@ -99,8 +99,9 @@ TEST(Lockstep, MixedVendorsEqualInProcess) {
   ExpectSameAsInProcess("--vendor fastdds --vendors plant=cyclone,force_sensor=cyclone", 143);
 }
 
-TEST(Wall, PaperRateTaskCompletesAndTracksLikeLockstep) {
-  const CommandResult r = ImpRun("--vendor fastdds --law pd --clock wall", 144);
+// The 10 s task at 400 Hz in wall time with `vendor_flags`, on DDS domain `domain`.
+void ExpectWallRunTracksLockstepWithoutMisses(const std::string& vendor_flags, int domain) {
+  const CommandResult r = ImpRun(vendor_flags + " --law pd --clock wall", domain);
   ASSERT_EQ(r.status, 0) << r.out;
   const std::vector<std::string> runs = JsonLines(r.out);
   ASSERT_EQ(runs.size(), 1u) << r.out;
@@ -110,12 +111,32 @@ TEST(Wall, PaperRateTaskCompletesAndTracksLikeLockstep) {
   const double cycles = Number(runs[0], "expected");
   const double misses = Number(runs[0], "deadline_missed");
   std::printf(
-      "wall mode, 400 Hz: %g deadline misses over %g cycles, latency p50/p99/max %g/%g/%g us\n",
-      misses, cycles, Number(runs[0], "latency_p50_us"), Number(runs[0], "latency_p99_us"),
-      Number(runs[0], "latency_max_us"));
-  // Not zero on this 2-core VM (see docs/qos.md); a regression shows as a large fraction.
-  EXPECT_LT(misses, 0.10 * cycles);
+      "wall mode, 400 Hz, %s: %g deadline misses over %g cycles, latency p50/p99/max %g/%g/%g "
+      "us\n",
+      vendor_flags.c_str(), misses, cycles, Number(runs[0], "latency_p50_us"),
+      Number(runs[0], "latency_p99_us"), Number(runs[0], "latency_max_us"));
+  EXPECT_LT(misses, 0.10 * cycles);  // whatever the machine did
   EXPECT_GT(Number(runs[0], "latency_p50_us"), 0.0);
+  // Zero misses unless the machine itself paused. A miss of the 2 h deadline needs a pause of
+  // more than one period (2.5 ms) in which no process of the loop runs; imp_run's stall probe (a
+  // SCHED_FIFO 99 thread on each CPU waking every 0.5 ms) sees such a pause as a wake-up at
+  // least 2 ms late. This 2-vCPU VM pauses so in about half the runs (docs/qos.md).
+  const double host_late_us = Number(runs[0], "host_late_max_us");
+  ASSERT_EQ(runs[0].find("\"host_probe_realtime\":true") != std::string::npos, true) << runs[0];
+  if (host_late_us < 2000) {
+    EXPECT_EQ(misses, 0) << "deadline misses on a machine that never paused 2 ms: " << runs[0];
+  } else {
+    std::printf("zero misses not judged: the machine paused (a real-time wake-up %.2f ms late)\n",
+                host_late_us / 1e3);
+  }
+}
+
+TEST(Wall, PaperRateTaskCompletesAndTracksLikeLockstep) {
+  ExpectWallRunTracksLockstepWithoutMisses("--vendor fastdds", 144);
+}
+
+TEST(Wall, PaperRateTaskOnCycloneCompletesAndTracksLikeLockstep) {
+  ExpectWallRunTracksLockstepWithoutMisses("--vendor cyclone", 168);
 }
 
 TEST(Wall, ASilentWriterIsSeenAsMissedDeadlinesInDiagnostics) {

@@ -33,6 +33,7 @@
 #include "runtime/cpu_idle_poll.h"
 #include "runtime/periodic_clock.h"
 #include "runtime/qos_profile.h"
+#include "runtime/stall_probe.h"
 #include "runtime/stop_signal.h"
 #include "score/state_score.h"
 #include "wire/convert.h"
@@ -80,6 +81,9 @@ constexpr const char* kUsage = R"(usage: imp_run [options]
   --idle-poll on|off   wall mode: keep every CPU out of its idle halt during the run with one
                        SCHED_IDLE spinning thread per CPU, like the kernel's idle=poll (default:
                        on with --clock wall; see docs/qos.md)
+  --stall-probe on|off wall mode: measure during the run how late this machine wakes a
+                       SCHED_FIFO 99 thread on each CPU (every 0.5 ms), reported as host_late_*
+                       in the JSON: the platform's share of any deadline miss (default: on)
   --help               this text
 )";
 
@@ -108,6 +112,7 @@ struct Options {
   tools::LaunchPlan plan;                           ///< --launch
   std::string record, record_compression = "zstd";  ///< --record, --record-compression
   bool idle_poll = true;                            ///< --idle-poll (wall mode only)
+  bool stall_probe = true;                          ///< --stall-probe (wall mode only)
 };
 
 std::string Directory(const std::string& path) {
@@ -171,6 +176,8 @@ Options Parse(int argc, char** argv, bool* help) {
       o.record_compression = v;
     else if (a == "--idle-poll")
       o.idle_poll = runtime::ParseOnOffOption("--idle-poll", v);
+    else if (a == "--stall-probe")
+      o.stall_probe = runtime::ParseOnOffOption("--stall-probe", v);
     else if (a == "--launch") {
       o.plan = tools::LoadLaunchPlan(v);
       for (const auto& [name, pattern] : o.plan) {
@@ -254,7 +261,8 @@ struct RunResult {
   std::uint64_t received = 0, expected = 0;
   std::map<std::string, tp::Diagnostics> diagnostics;
   double steps_per_s = 0;
-  std::string usage_json;  ///< ,"<process>_cpu_s":…,"<process>_peak_rss_mib":…
+  std::string usage_json;     ///< ,"<process>_cpu_s":…,"<process>_peak_rss_mib":…
+  std::string platform_json;  ///< ,"host_late_…": the stall probe's figures (wall mode)
 };
 
 // Runs one law; throws imp::Error with the reason (and the failing process's log) on failure.
@@ -423,6 +431,12 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   if (recorder) {
     wait_until([&] { return recorder->Ready(); }, 60, "waiting for the recorder to match");
   }
+  // Covers the run from its command to its end: a deadline missed while the machine itself
+  // paused shows here as a late wake-up of a real-time thread.
+  std::unique_ptr<runtime::StallProbe> stall_probe;
+  if (o.stall_probe && clock == runtime::ClockMode::kWall) {
+    stall_probe = std::make_unique<runtime::StallProbe>(std::chrono::microseconds(500), 99);
+  }
   tp::ModeCommand run;
   run.header = wire::MakeHeader(0, 0, "imp_run");
   run.target = "*";
@@ -530,6 +544,24 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
 
   const double run_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::string platform_json;
+  if (stall_probe) {
+    const runtime::StallSummary p = stall_probe->Stop();
+    char item[256];
+    std::snprintf(item, sizeof(item),
+                  ",\"host_late_over_1ms\":%llu,\"host_late_over_5ms\":%llu,"
+                  "\"host_late_max_us\":%.1f,\"host_probe_realtime\":%s",
+                  static_cast<unsigned long long>(p.late_over_1ms),
+                  static_cast<unsigned long long>(p.late_over_5ms), p.late_max_us,
+                  p.realtime_cpus == p.cpus && p.cpus > 0 ? "true" : "false");
+    platform_json = item;
+    std::fprintf(stderr,
+                 "imp_run: platform: %llu of %llu wake-ups of a SCHED_FIFO thread on %d CPUs "
+                 "late by > 1 ms, the latest by %.2f ms%s\n",
+                 static_cast<unsigned long long>(p.late_over_1ms),
+                 static_cast<unsigned long long>(p.wakeups), p.cpus, p.late_max_us / 1e3,
+                 p.realtime_cpus == p.cpus ? "" : " (probe not real-time: no permission)");
+  }
   std::string usage_json;
   for (auto& c : children) {
     const tools::ChildProcess::Usage u = c->ResourceUsage();
@@ -712,6 +744,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   result.diagnostics = seen.diagnostics;
   result.steps_per_s = static_cast<double>(steps) / run_s;
   result.usage_json = usage_json + fault_json;
+  result.platform_json = platform_json;
   return result;
 }
 
@@ -797,7 +830,7 @@ int main(int argc, char** argv) {
       std::snprintf(rate, sizeof(rate), ",\"steps_per_s\":%.1f,\"idle_poll_cpus\":%d",
                     r.steps_per_s, idle_poll_cpus);
       std::string tail = extra;
-      tail.insert(tail.size() - 1, per_process + rate + r.usage_json);
+      tail.insert(tail.size() - 1, per_process + rate + r.platform_json + r.usage_json);
       json.push_back(line + tail);
     }
   } catch (const std::exception& e) {

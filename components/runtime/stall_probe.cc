@@ -1,0 +1,103 @@
+#include "runtime/stall_probe.h"
+
+#include <pthread.h>
+#include <sched.h>
+
+#include <algorithm>
+#include <ctime>
+
+#include "imp/error.h"
+#include "runtime/periodic_clock.h"
+
+namespace imp::runtime {
+
+StallProbe::StallProbe(std::chrono::nanoseconds period, int priority)
+    : period_ns_(period.count()), priority_(priority) {
+  if (period_ns_ <= 0) throw Error("StallProbe: the period must be > 0");
+  if (priority < 1 || priority > 99) throw Error("StallProbe: priority must be in 1..99");
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof(allowed), &allowed) != 0) return;
+  std::vector<int> cpus;
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+    if (CPU_ISSET(cpu, &allowed)) cpus.push_back(cpu);
+  }
+  per_cpu_.resize(cpus.size());  // before any thread: they keep pointers into it
+  for (std::size_t i = 0; i < cpus.size(); ++i) {
+    threads_.emplace_back([this, i, cpu = cpus[i]] { Probe(&per_cpu_[i], cpu); });
+  }
+  // Returns once every thread has its CPU and priority: the probe covers what follows.
+  std::unique_lock<std::mutex> lock(mutex_);
+  ready_.wait(lock, [&] { return reported_ == static_cast<int>(cpus.size()); });
+}
+
+StallProbe::~StallProbe() { Stop(); }
+
+void StallProbe::Probe(PerCpu* mine, int cpu) {
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(cpu, &one);
+  pthread_setaffinity_np(pthread_self(), sizeof(one), &one);
+  sched_param p{};
+  p.sched_priority = priority_;
+  mine->realtime = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++reported_;
+  }
+  ready_.notify_all();
+  std::uint64_t next = MonotonicNs() + static_cast<std::uint64_t>(period_ns_);
+  while (!stop_.load(std::memory_order_relaxed)) {
+    const timespec t{static_cast<time_t>(next / 1000000000ULL),
+                     static_cast<long>(next % 1000000000ULL)};
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &t, nullptr) != 0) {
+    }
+    const std::uint64_t now = MonotonicNs();
+    const std::uint64_t late = now - next;
+    ++mine->wakeups;
+    ++mine->buckets[std::min<std::uint64_t>(late / kBucketNs, kBuckets)];
+    mine->over_100us += late > 100000 ? 1 : 0;
+    mine->over_1ms += late > 1000000 ? 1 : 0;
+    mine->over_5ms += late > 5000000 ? 1 : 0;
+    mine->max_ns = std::max(mine->max_ns, late);
+    next = std::max(next + static_cast<std::uint64_t>(period_ns_), now + 1);  // no catch-up burst
+  }
+}
+
+StallSummary StallProbe::Stop() {
+  if (stopped_) return summary_;
+  stopped_ = true;
+  stop_.store(true, std::memory_order_relaxed);
+  for (std::thread& t : threads_) t.join();
+  StallSummary s;
+  std::vector<std::uint64_t> buckets(kBuckets + 1, 0);
+  std::uint64_t max_ns = 0;
+  for (const PerCpu& c : per_cpu_) {
+    ++s.cpus;
+    s.realtime_cpus += c.realtime ? 1 : 0;
+    s.wakeups += c.wakeups;
+    s.late_over_100us += c.over_100us;
+    s.late_over_1ms += c.over_1ms;
+    s.late_over_5ms += c.over_5ms;
+    max_ns = std::max(max_ns, c.max_ns);
+    for (int b = 0; b <= kBuckets; ++b) buckets[b] += c.buckets[b];
+  }
+  const auto quantile_us = [&](double q) {  // upper edge of the bucket holding quantile q
+    const auto rank = static_cast<std::uint64_t>(q * static_cast<double>(s.wakeups));
+    std::uint64_t seen = 0;
+    for (int b = 0; b <= kBuckets; ++b) {
+      seen += buckets[b];
+      if (seen > rank) return (b + 1) * kBucketNs / 1e3;
+    }
+    return kBuckets * kBucketNs / 1e3;
+  };
+  if (s.wakeups > 0) {
+    s.late_p50_us = quantile_us(0.5);
+    s.late_p99_us = quantile_us(0.99);
+  }
+  s.late_max_us = static_cast<double>(max_ns) / 1e3;
+  summary_ = s;
+  return s;
+}
+
+}  // namespace imp::runtime
