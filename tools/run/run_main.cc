@@ -89,6 +89,10 @@ constexpr const char* kUsage = R"(usage: imp_run [options]
 
 const char* const kComponents[] = {"plant", "force_sensor", "joint_io", "trajectory_generator",
                                    "impedance_controller"};
+// The loop's clock first, so that no cycle runs on the inputs of a process already gone (the
+// controller would rightly hold the arm on a stale Wrench), and the hardware last.
+const char* const kStopOrder[] = {"joint_io", "impedance_controller", "trajectory_generator",
+                                  "force_sensor", "plant"};
 
 struct Options {
   std::string config = IMP_DEFAULT_CONFIG, qos, profile, law = "all", clock = "lockstep", logs;
@@ -671,8 +675,11 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       },
       30, "waiting for the final diagnostics");
   std::string failures;
-  for (auto& c : children) {
-    if (gone(c->name())) continue;
+  for (const char* name : kStopOrder) {
+    const auto it = std::find_if(children.begin(), children.end(),
+                                 [&](const auto& c) { return c->name() == name; });
+    if (it == children.end() || gone(name)) continue;
+    auto& c = *it;
     // DDS teardown can wait for a departed peer's lease (about 10 s): allow 30 s, and say so
     // when it took long.
     const auto asked = std::chrono::steady_clock::now();
