@@ -117,17 +117,24 @@ void ExpectWallRunTracksLockstepWithoutMisses(const std::string& vendor_flags, i
       Number(runs[0], "latency_p99_us"), Number(runs[0], "latency_max_us"));
   EXPECT_LT(misses, 0.10 * cycles);  // whatever the machine did
   EXPECT_GT(Number(runs[0], "latency_p50_us"), 0.0);
-  // Zero misses unless the machine itself paused. A miss of the 2 h deadline needs a pause of
-  // more than one period (2.5 ms) in which no process of the loop runs; imp_run's stall probe (a
-  // SCHED_FIFO 99 thread on each CPU waking every 0.5 ms) sees such a pause as a wake-up at
-  // least 2 ms late. This 2-vCPU VM pauses so in about half the runs (docs/qos.md).
+  // Zero misses unless the machine itself paused long enough to cause one. The tightest slack
+  // is joint_io's own: the answer to a JointState must arrive within 80 % of the period, i.e.
+  // 0.8 h minus the loop latency (p50) after the JointState left. imp_run's stall probe (a
+  // SCHED_FIFO 99 thread on each CPU, waking every 0.5 ms) sees a pause P as a wake-up at
+  // least P - 0.5 ms late. So below that lateness no pause can explain a miss, and any miss is
+  // the software's. On this 2-vCPU VM most runs see a longer pause (docs/qos.md).
+  const double h_us = LoadSystemConfig(IMP_DEFAULT_CONFIG).h_s * 1e6;
+  const double quiet_us = 0.8 * h_us - 500.0 - Number(runs[0], "latency_p50_us");
   const double host_late_us = Number(runs[0], "host_late_max_us");
   ASSERT_EQ(runs[0].find("\"host_probe_realtime\":true") != std::string::npos, true) << runs[0];
-  if (host_late_us < 2000) {
-    EXPECT_EQ(misses, 0) << "deadline misses on a machine that never paused 2 ms: " << runs[0];
+  if (host_late_us < quiet_us) {
+    EXPECT_EQ(misses, 0) << "deadline misses though the machine never paused " << quiet_us
+                         << " us: " << runs[0];
   } else {
-    std::printf("zero misses not judged: the machine paused (a real-time wake-up %.2f ms late)\n",
-                host_late_us / 1e3);
+    std::printf(
+        "zero misses not judged: the machine paused (a real-time wake-up %.2f ms late, over the "
+        "%.2f ms that no miss could come from)\n",
+        host_late_us / 1e3, quiet_us / 1e3);
   }
 }
 
