@@ -206,6 +206,12 @@ TEST_F(ConfigErrors, EveryProcessRefusesEveryKindOfConfigurationError) {
                     f.expect, "config_" + f.tag);
     }
   }
+  for (const BadFile& f : BadConfigs(config_)) {
+    ExpectRefused(
+        "imp_bridge",
+        {"--config", f.path, "--qos", IMP_DEFAULT_QOS, "--domain", "216", "--b-sources", "plant"},
+        f.expect, "bridge_config_" + f.tag);
+  }
   for (const BadFile& f : BadConfigs(config_)) {  // no DDS at all, same contract
     ExpectRefused("imp_reproduce", {"--config", f.path, "--law", "pd"}, f.expect,
                   "config_" + f.tag);
@@ -220,6 +226,8 @@ TEST_F(ConfigErrors, EveryProcessRefusesEveryKindOfQosError) {
     }
     ExpectRefused("imp_rogue", {"--domain", "216", "--kind", "nan", "--qos", f.path}, f.expect,
                   "qos_" + f.tag);
+    ExpectRefused("imp_bridge", {"--domain", "216", "--b-sources", "plant", "--qos", f.path},
+                  f.expect, "bridge_qos_" + f.tag);
   }
 }
 
@@ -273,6 +281,23 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
   int n = 0;
   for (const auto& c : rogue)
     ExpectRefused("imp_rogue", c.args, {c.expect}, "cli" + std::to_string(n++));
+  const struct {
+    std::vector<std::string> args;
+    std::string expect;
+  } bridge[] = {
+      {{"--domain", "216"}, "--b-sources LIST is required"},
+      {{"--domain", "216", "--b-sources", "plant", "--b-vendor", "rti"},
+       "--b-vendor: unknown vendor 'rti'"},
+      {{"--domain", "216", "--b-sources", "plant", "--b-domain", "999"},
+       "--b-domain: expected an integer in 0..230"},
+      {{"--domain", "216", "--b-sources", "plant", "--b-vendor", "fastdds"},
+       "side B is side A (same vendor and domain)"},
+      {{"--domain", "216", "--b-sources", "plant,,joint_io"}, "--b-sources"},
+  };
+  n = 0;
+  for (const auto& c : bridge)
+    ExpectRefused("imp_bridge", c.args, {c.expect}, "bridge_cli" + std::to_string(n++));
+  ExpectRefused("imp_record", {"--domain", "216"}, {"--output FILE is required"}, "record_cli");
 }
 
 TEST_F(ConfigErrors, StraceSeesTheParticipantOfAValidStart) {

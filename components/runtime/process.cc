@@ -119,6 +119,7 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
       std::printf("%s\n%s", usage.c_str(), kCommonUsage);
       return 0;
     }
+    if (extra.check) extra.check(ctx.options);
     // The law override is part of the configuration: its design check (eq. 33) runs here too.
     ctx.config = LoadSystemConfig(ctx.options.config_path, ctx.options.profile, ctx.options.law);
     ctx.qos = LoadQosProfile(ctx.options.qos_path, ctx.options.clock, ctx.config.h_s);

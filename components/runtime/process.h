@@ -49,6 +49,9 @@ struct ExtraOptions {
   /// Called with an option that is not common (value empty for a flag); returns false if it is
   /// unknown, throws imp::Error for a bad value.
   std::function<bool(const std::string& option, const std::string& value)> handle;
+  /// Called once every option is parsed, before any DDS entity exists: throws imp::Error for a
+  /// missing or contradictory option (exit status 2, like any other usage error).
+  std::function<void(const ProcessOptions& common)> check;
   /// --clock wall: SCHED_FIFO priority to try (with locked memory); 0: stay SCHED_OTHER.
   int realtime_priority = 50;
   int socket_receive_buffer_bytes = 0;  ///< ParticipantConfig::socket_receive_buffer_bytes

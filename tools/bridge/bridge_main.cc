@@ -62,24 +62,19 @@ int main(int argc, char** argv) {
     }
     return true;
   };
+  tp::ParticipantConfig b;
+  extra.check = [&](const runtime::ProcessOptions& a) {
+    if (options.b_sources.empty()) throw Error("--b-sources LIST is required");
+    b.vendor = b_vendor.value_or(a.vendor == tp::Vendor::kFastDds ? tp::Vendor::kCyclone
+                                                                  : tp::Vendor::kFastDds);
+    b.domain_id = b_domain.value_or(a.domain_id);
+    if (b.vendor == a.vendor && b.domain_id == a.domain_id) {
+      throw Error("side B is side A (same vendor and domain): give --b-vendor or --b-domain");
+    }
+  };
   return runtime::RunProcess(
       argc, argv, "imp_bridge", kUsage,
       [&](runtime::ProcessContext& ctx) -> int {
-        if (options.b_sources.empty()) {
-          runtime::Log(ctx.name, "--b-sources LIST is required (run with --help for usage)");
-          return 2;
-        }
-        tp::ParticipantConfig b;
-        b.vendor =
-            b_vendor.value_or(ctx.options.vendor == tp::Vendor::kFastDds ? tp::Vendor::kCyclone
-                                                                         : tp::Vendor::kFastDds);
-        b.domain_id = b_domain.value_or(ctx.options.domain_id);
-        if (b.vendor == ctx.options.vendor && b.domain_id == ctx.options.domain_id) {
-          runtime::Log(ctx.name,
-                       "side B is side A (same vendor and domain): give --b-vendor or "
-                       "--b-domain");
-          return 2;
-        }
         b.loopback_only = ctx.options.loopback_only && b_peers.empty();
         b.interface_address = ctx.options.interface_address;
         b.unicast_peers = b_peers;

@@ -122,19 +122,13 @@ int main(int argc, char** argv) {
     }
     return true;
   };
+  extra.check = [&](const runtime::ProcessOptions&) {
+    if (options.output.empty()) throw Error("--output FILE is required");
+    options.topics = record::SelectTopics(allow, block);
+  };
   return runtime::RunProcess(
       argc, argv, "imp_record", kUsage,
       [&](runtime::ProcessContext& ctx) -> int {
-        if (options.output.empty()) {
-          runtime::Log(ctx.name, "--output FILE is required (run with --help for usage)");
-          return 2;
-        }
-        try {
-          options.topics = record::SelectTopics(allow, block);
-        } catch (const Error& e) {
-          runtime::Log(ctx.name, e.what());
-          return 2;
-        }
         options.writer.profile = "";
         options.info = {{"vendor", std::string(transport::ToString(ctx.options.vendor))},
                         {"domain", std::to_string(ctx.options.domain_id)},
