@@ -73,8 +73,7 @@ int Run(runtime::ProcessContext& ctx) {
   // silent while the controller lives is not (seen: imp_rogue's last command). Losses before
   // this process's contract started are not faults.
   std::uint64_t liveliness_lost_seen = command_reader.LivelinessLost();
-  const auto controller_gone = [&] {
-    const tp::ReaderStatus st = command_reader.Status();
+  const auto controller_gone = [&](const tp::ReaderStatus& st) {
     return st.liveliness_lost > liveliness_lost_seen && st.alive_writers == 0;
   };
   while (!ctx.stop->requested()) {
@@ -126,7 +125,9 @@ int Run(runtime::ProcessContext& ctx) {
       // Lockstep waits however long the controller takes, unless it is gone (liveliness lost)
       // or the arm is already held for that reason.
       while (!got && !ctx.stop->requested()) {
-        if (controller_gone() || safety.reason() == SafetyEvent::kLivelinessLost) break;
+        if (controller_gone(command_reader.Status()) ||
+            safety.reason() == SafetyEvent::kLivelinessLost)
+          break;
         got = notifier.WaitFor(answered, 100ms) && !ctx.stop->requested();
         component.MaybePublish();
       }
@@ -194,11 +195,12 @@ int Run(runtime::ProcessContext& ctx) {
       component.SetMode(wire::Mode::kRunning, why);
       runtime::Log(ctx.name, why);
     }
-    if (contract && controller_gone()) {
-      liveliness_lost_seen = command_reader.LivelinessLost();
+    const tp::ReaderStatus commands = command_reader.Status();  // one snapshot per cycle
+    if (contract && controller_gone(commands)) {
+      liveliness_lost_seen = commands.liveliness_lost;
       safety.Trip(SafetyEvent::kLivelinessLost);
-    } else if (command_reader.Status().alive_writers > 0) {
-      liveliness_lost_seen = command_reader.LivelinessLost();  // lost ones, others still alive
+    } else if (commands.alive_writers > 0) {
+      liveliness_lost_seen = commands.liveliness_lost;  // lost ones, others still alive
     }
     if (contract && safety.Record(event, seq)) {
       if (!was_safe) {
