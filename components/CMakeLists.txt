@@ -36,6 +36,7 @@ if(IMP_BUILD_DDS)
   add_library(imp_runtime
     runtime/component.cc
     runtime/cpu_idle_poll.cc
+    runtime/cpus.cc
     runtime/stall_probe.cc
     runtime/latency_stats.cc
     runtime/periodic_clock.cc

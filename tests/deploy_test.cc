@@ -96,6 +96,16 @@ INSTANTIATE_TEST_SUITE_P(Deadlines, DelayedLinkTest,
                            return std::string(info.param.name);
                          });
 
+// The pids (second group of `pattern`) of the lines of `imp_deploy status` output it matches.
+std::vector<int> AlivePids(const std::string& status, const std::string& pattern) {
+  std::vector<int> pids;
+  const std::regex line(pattern);
+  for (std::sregex_iterator it(status.begin(), status.end(), line), end; it != end; ++it) {
+    pids.push_back(std::stoi((*it)[2].str()));
+  }
+  return pids;
+}
+
 TEST_F(DeployTest, DownLeavesNoProcessAndNoNamespace) {
   const std::string run = TempDir("detached");
   const CommandResult up = Execute(ImpDeploy(state_) + " up " + kDeployments +
@@ -104,11 +114,8 @@ TEST_F(DeployTest, DownLeavesNoProcessAndNoNamespace) {
   ASSERT_EQ(up.status, 0) << up.out;
   const CommandResult status = Execute(ImpDeploy(state_) + " status");
   EXPECT_EQ(status.status, 0) << status.out;
-  std::vector<int> pids;
-  const std::regex line("(\\w+) +pid +([0-9]+) alive mode (ready|running)");
-  for (std::sregex_iterator it(status.out.begin(), status.out.end(), line), end; it != end; ++it) {
-    pids.push_back(std::stoi((*it)[2].str()));
-  }
+  const std::vector<int> pids =
+      AlivePids(status.out, "(\\w+) +pid +([0-9]+) alive mode (ready|running)");
   EXPECT_EQ(pids.size(), 5u) << status.out;
   // Unicast discovery: no multicast group joined on the robot host (224.0.0.1 is the kernel's).
   const std::string igmp = Execute("ip netns exec " + Netns("robot") + " cat /proc/net/igmp").out;
@@ -136,11 +143,7 @@ TEST_F(DeployTest, DownAlsoStopsTheDiscoveryServerAndTheBridge) {
   ASSERT_EQ(up.status, 0) << up.out;
   const CommandResult status = Execute(ImpDeploy(state_) + " status");
   EXPECT_EQ(status.status, 0) << status.out;
-  std::vector<int> pids;
-  const std::regex line("(\\w+) +pid +([0-9]+) alive");
-  for (std::sregex_iterator it(status.out.begin(), status.out.end(), line), end; it != end; ++it) {
-    pids.push_back(std::stoi((*it)[2].str()));
-  }
+  const std::vector<int> pids = AlivePids(status.out, "(\\w+) +pid +([0-9]+) alive");
   EXPECT_EQ(pids.size(), 8u) << status.out;  // supervisor, five components, server, bridge
   EXPECT_NE(status.out.find("imp_bridge"), std::string::npos) << status.out;
 

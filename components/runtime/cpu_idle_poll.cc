@@ -5,6 +5,8 @@
 
 #include <mutex>
 
+#include "runtime/cpus.h"
+
 namespace imp::runtime {
 namespace {
 
@@ -19,18 +21,11 @@ inline void CpuRelax() {
 }  // namespace
 
 CpuIdlePoller::CpuIdlePoller() {
-  cpu_set_t allowed;
-  CPU_ZERO(&allowed);
-  if (sched_getaffinity(0, sizeof(allowed), &allowed) != 0) return;
   int started = 0;
-  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
-    if (!CPU_ISSET(cpu, &allowed)) continue;
+  for (const int cpu : AllowedCpus()) {
     ++started;
     threads_.emplace_back([this, cpu] {
-      cpu_set_t one;
-      CPU_ZERO(&one);
-      CPU_SET(cpu, &one);
-      pthread_setaffinity_np(pthread_self(), sizeof(one), &one);
+      PinThisThreadTo(cpu);
       sched_param p{};  // SCHED_IDLE: below every normal and real-time thread
       const bool idle = pthread_setschedparam(pthread_self(), SCHED_IDLE, &p) == 0;
       {

@@ -7,6 +7,7 @@
 #include <ctime>
 
 #include "imp/error.h"
+#include "runtime/cpus.h"
 #include "runtime/periodic_clock.h"
 
 namespace imp::runtime {
@@ -15,13 +16,7 @@ StallProbe::StallProbe(std::chrono::nanoseconds period, int priority)
     : period_ns_(period.count()), priority_(priority) {
   if (period_ns_ <= 0) throw Error("StallProbe: the period must be > 0");
   if (priority < 1 || priority > 99) throw Error("StallProbe: priority must be in 1..99");
-  cpu_set_t allowed;
-  CPU_ZERO(&allowed);
-  if (sched_getaffinity(0, sizeof(allowed), &allowed) != 0) return;
-  std::vector<int> cpus;
-  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
-    if (CPU_ISSET(cpu, &allowed)) cpus.push_back(cpu);
-  }
+  const std::vector<int> cpus = AllowedCpus();
   per_cpu_.resize(cpus.size());  // before any thread: they keep pointers into it
   for (std::size_t i = 0; i < cpus.size(); ++i) {
     threads_.emplace_back([this, i, cpu = cpus[i]] { Probe(&per_cpu_[i], cpu); });
@@ -34,10 +29,7 @@ StallProbe::StallProbe(std::chrono::nanoseconds period, int priority)
 StallProbe::~StallProbe() { Stop(); }
 
 void StallProbe::Probe(PerCpu* mine, int cpu) {
-  cpu_set_t one;
-  CPU_ZERO(&one);
-  CPU_SET(cpu, &one);
-  pthread_setaffinity_np(pthread_self(), sizeof(one), &one);
+  PinThisThreadTo(cpu);
   sched_param p{};
   p.sched_priority = priority_;
   mine->realtime = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
