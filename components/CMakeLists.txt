@@ -1,6 +1,7 @@
 # Libraries first: the control core and one step library per process. Each process's main
 # (added with the DDS layer) is a thin shell over its step library.
 add_subdirectory(core)
+add_subdirectory(cli)
 
 add_library(imp_steps
   force_sensor/force_sensor.cc

@@ -8,6 +8,7 @@ packages=(
   python3 python3-yaml python3-matplotlib iproute2
   libzstd-dev liblz4-dev zlib1g-dev fastdds-tools tcpdump openssh-server openssh-client ccache
   clang libclang-rt-14-dev strace
+  libcli11-dev nlohmann-json3-dev libspdlog-dev
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
