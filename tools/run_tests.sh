@@ -14,7 +14,9 @@ ctest --test-dir "$root/build" -j "$(nproc)" -L unit --output-on-failure
 # Wall-clock fault tests judge real-time behaviour on a 2-vCPU VM whose scheduling stalls of
 # 10+ ms cause occasional spurious safe holds (docs/safety.md, "Flakiness seen"): each of these
 # tests gets up to three attempts, and every failed attempt stays in the log.
-ctest --test-dir "$root/build" -LE unit --output-on-failure --repeat until-pass:3
+# Every attempt is logged; the tests that needed more than one are listed at the end of the run.
+system_log="$root/build/system_tests.log"
+ctest --test-dir "$root/build" -LE unit --output-on-failure --repeat until-pass:3 2>&1 | tee "$system_log"
 
 echo "== unit tests under ASan + UBSan"
 bash "$root/tools/build.sh" "$root/build-asan" -DIMP_SANITIZE=ON -DIMP_BUILD_BENCHMARKS=OFF -DIMP_BUILD_DDS=OFF \
@@ -27,3 +29,13 @@ bash "$root/tools/run_fuzzers.sh" "$root/build-fuzz"
 
 echo "== clang-format check"
 bash "$root/tools/check_format.sh"
+
+# A test that passed only on a later attempt is a finding, not a pass: name each one.
+retried=$(grep -E 'Test +#[0-9]+: .*\*\*\*(Failed|Timeout|Exception)' "$system_log" \
+  | sed -E 's/.*Test +#[0-9]+: ([^ ]+) .*/\1/' | sort -u || true)
+if [ -n "$retried" ]; then
+  echo "== RETRIED (failed at least one attempt, passed a later one; see $system_log):"
+  echo "$retried" | sed 's/^/  /'
+else
+  echo "== no test needed a retry"
+fi
