@@ -3,8 +3,9 @@ the link relay, the discovery server, imp_bridge and imp_run. Each registers its
 the caller's contextlib.ExitStack as soon as it exists, so that leaving the stack — the run's
 end, a failure at any step, an interrupt — undoes exactly what was made, in reverse order.
 
-IMP_DEPLOY_FAIL_AFTER=STEP (hosts, relay, server, bridge, imp_run) makes `up` fail right after
-that step; the deploy tests use it to check that a failure anywhere leaves nothing behind.
+IMP_DEPLOY_FAIL_AFTER=STEP (hosts, relay, server, bridge, imp_run; ready: once every process
+is ready) makes `up` fail right after that step; the deploy tests use it to check that a
+failure anywhere leaves nothing behind.
 """
 
 import json
@@ -19,16 +20,21 @@ import commands
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 HOSTS_SH = os.path.join(HERE, "hosts.sh")
-STEPS = ("hosts", "relay", "server", "bridge", "imp_run")
+STEPS = ("hosts", "relay", "server", "bridge", "imp_run", "ready")
 
 
 class StartError(Exception):
     """A deployment that failed while coming up or running (not a bad file): exit status 1."""
 
 
+def failing_after(step):
+    """True if IMP_DEPLOY_FAIL_AFTER names `step` (one of STEPS)."""
+    return os.environ.get("IMP_DEPLOY_FAIL_AFTER") == step
+
+
 def fail_point(step):
-    """Raises StartError if IMP_DEPLOY_FAIL_AFTER names `step` (one of STEPS)."""
-    if os.environ.get("IMP_DEPLOY_FAIL_AFTER") == step:
+    """Raises StartError if IMP_DEPLOY_FAIL_AFTER names `step`."""
+    if failing_after(step):
         raise StartError(f"failure injected after step '{step}' (IMP_DEPLOY_FAIL_AFTER)")
 
 
@@ -94,6 +100,8 @@ def create_hosts(stack, d):
         stack.callback(hosts_sh, "destroy", *sorted(hosts))
         if hosts_sh("create", *[f"{n}={a}" for n, a in hosts.items()]) != 0:
             raise StartError("cannot create the emulated hosts")
+        print("imp_deploy: emulated hosts " + ", ".join(f"{n} ({a})" for n, a in hosts.items()),
+              file=sys.stderr)
     fail_point("hosts")
 
 
@@ -201,10 +209,27 @@ def _end_imp_run(proc, run_dir):
     proc.stdout.close()
 
 
+def wait_ready(run_dir, proc, timeout):
+    """Waits until imp_run's status file shows a phase past "starting" (every process ready);
+    False if `proc` ended first or `timeout` [s] passed."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        s = read_json(os.path.join(run_dir, "status.json"))
+        if s and s["phase"] != "starting":
+            return True
+        if proc.poll() is not None:
+            return False
+        time.sleep(0.05)  # status.json is rewritten twice a second; poll it
+    return False
+
+
 def start_imp_run(stack, argv, run_dir):
     """Starts imp_run (its output piped to the caller); stopped in order when the stack unwinds
     while it still runs."""
     proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     stack.callback(_end_imp_run, proc, run_dir)
     fail_point("imp_run")
+    if failing_after("ready"):
+        wait_ready(run_dir, proc, 90)
+        fail_point("ready")
     return proc

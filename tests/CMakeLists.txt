@@ -101,6 +101,16 @@ if(IMP_BUILD_DDS)
   gtest_discover_tests(config_errors_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS dds TIMEOUT 120)
 endif()
 
+# deploy/'s typed model (Python unittest, no root, label "unit"): every validation rule on a small
+# bad file, the constants from idl/contract.yaml, and the resolved plans of the shipped
+# deployments unchanged (deploy_model/plans).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(test model plan)
+  add_test(NAME deploy_${test}_test
+           COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/deploy_model/${test}_test.py)
+  set_tests_properties(deploy_${test}_test PROPERTIES LABELS unit TIMEOUT 60)
+endforeach()
+
 # Deployments on emulated hosts (network namespaces; needs root, else skipped), label "deploy".
 # deploy_cleanup runs after them even when they fail and removes any emulated host left behind.
 if(IMP_BUILD_DDS)

@@ -5,6 +5,7 @@
 // removes every emulated host before and after each test. Emulated hosts are namespaces
 // $IMP_NETNS_PREFIX<name> (ctest sets a prefix of this suite's own, see tests/CMakeLists.txt).
 
+#include <dirent.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -64,6 +65,40 @@ inline bool Alive(int pid) {
   std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
   const auto close = text.rfind(") ");
   return close != std::string::npos && text[close + 2] != 'Z';
+}
+
+/// Pids of the processes whose environment has the entry `entry` ("NAME=VALUE"): what
+/// imp_deploy started with IMP_DEPLOY_STATE of one test (every process it starts inherits it,
+/// on emulated hosts too), so that leftovers of that test can be told from other suites'.
+inline std::vector<int> ProcessesWithEnv(const std::string& entry) {
+  std::vector<int> pids;
+  DIR* proc = opendir("/proc");
+  if (proc == nullptr) return pids;
+  for (const dirent* e = readdir(proc); e != nullptr; e = readdir(proc)) {
+    const int pid = std::atoi(e->d_name);
+    if (pid <= 0 || !Alive(pid)) continue;
+    std::ifstream in("/proc/" + std::string(e->d_name) + "/environ");
+    for (std::string item; std::getline(in, item, '\0');) {
+      if (item == entry) {
+        pids.push_back(pid);
+        break;
+      }
+    }
+  }
+  closedir(proc);
+  return pids;
+}
+
+/// Command lines of `pids`, one a line (for failure messages).
+inline std::string CommandLines(const std::vector<int>& pids) {
+  std::string out;
+  for (int pid : pids) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline");
+    std::string line((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::replace(line.begin(), line.end(), '\0', ' ');
+    out += std::to_string(pid) + ": " + line + "\n";
+  }
+  return out;
 }
 
 // Numbers of the value of "key" in a JSON line (a number or an array of numbers).
@@ -136,6 +171,8 @@ class DeployTest : public ::testing::Test {
     }
     EXPECT_EQ(Numbers(b, "received"), Numbers(b, "expected"));
   }
+  /// imp_deploy's processes of this test still alive (see ProcessesWithEnv).
+  std::vector<int> OwnProcesses() const { return ProcessesWithEnv("IMP_DEPLOY_STATE=" + state_); }
   std::string state_;
   CommandResult last_;             ///< output of the last Up
   std::string run_;                ///< run folder of the last Up

@@ -117,6 +117,9 @@ TEST_F(DeployTest, DownLeavesNoProcessAndNoNamespace) {
   const std::vector<int> pids =
       AlivePids(status.out, "(\\w+) +pid +([0-9]+) alive mode (ready|running)");
   EXPECT_EQ(pids.size(), 5u) << status.out;
+  // What UpFailureTest's leftover check finds while a run is up: supervisor, imp_run, five
+  // components (and the `ip netns exec` and /usr/bin/env wrappers until they exec).
+  EXPECT_GE(OwnProcesses().size(), 7u) << CommandLines(OwnProcesses());
   // Unicast discovery: no multicast group joined on the robot host (224.0.0.1 is the kernel's).
   const std::string igmp = Execute("ip netns exec " + Netns("robot") + " cat /proc/net/igmp").out;
   EXPECT_EQ(std::regex_search(igmp, std::regex("\\t\\t\\t\\t(?!010000E0)[0-9A-F]{8}")), false)
@@ -127,6 +130,7 @@ TEST_F(DeployTest, DownLeavesNoProcessAndNoNamespace) {
   EXPECT_NE(down.out.find("processes left: 0"), std::string::npos) << down.out;
   for (int pid : pids) EXPECT_FALSE(Alive(pid)) << "pid " << pid;
   EXPECT_TRUE(NoEmulatedHosts()) << Namespaces();
+  EXPECT_EQ(OwnProcesses(), std::vector<int>{}) << CommandLines(OwnProcesses());
   EXPECT_EQ(Execute(ImpDeploy(state_) + " status").status, 3);
   EXPECT_EQ(Execute("ls /dev/shm | grep -ci fastrtps").out, "0\n");
 }
@@ -153,6 +157,58 @@ TEST_F(DeployTest, DownAlsoStopsTheDiscoveryServerAndTheBridge) {
   EXPECT_TRUE(NoEmulatedHosts()) << Namespaces();
   EXPECT_EQ(Execute("ls /dev/shm | grep -ci fastrtps").out, "0\n");
 }
+
+// A failure at any step of `up` (IMP_DEPLOY_FAIL_AFTER=STEP, deploy/resources.py) undoes exactly
+// what was made: exit 1, and no process of this test, emulated host, Fast DDS shared-memory file
+// or state record is left. `made` is what the output shows the step had made before it failed.
+struct FailureCase {
+  const char* step;
+  const char* shipped;  // deployment; with the discovery server a Cyclone force sensor (imp_bridge)
+  const char* made;
+  int domain;
+};
+
+class UpFailureTest : public DeployTest, public ::testing::WithParamInterface<FailureCase> {};
+
+TEST_P(UpFailureTest, UndoesEverythingItMade) {
+  const FailureCase& c = GetParam();
+  const std::string dir = TempDir(std::string("failure_") + c.step);
+  std::vector<std::pair<std::string, std::string>> edits;
+  if (std::string(c.shipped) == "two_hosts_server.yaml") {
+    edits = {{"force_sensor: {host: sensor}", "force_sensor: {host: sensor, vendor: cyclone}"}};
+  }
+  const std::string file = DeploymentVariant(c.shipped, dir, edits);
+  const CommandResult r = Execute("IMP_DEPLOY_FAIL_AFTER=" + std::string(c.step) + " " +
+                                  ImpDeploy(state_) + " up " + file + " --law pd --run-dir " + dir +
+                                  "/run -- --domain " + std::to_string(c.domain) + " --timeout 60");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("failure injected after step '" + std::string(c.step) + "'"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find(c.made), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("everything it had started is stopped and removed again"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(OwnProcesses(), std::vector<int>{}) << CommandLines(OwnProcesses());
+  EXPECT_TRUE(NoEmulatedHosts()) << Namespaces();
+  EXPECT_EQ(Execute("ls /dev/shm | grep -ci fastrtps").out, "0\n");
+  EXPECT_EQ(Execute(ImpDeploy(state_) + " status").status, 3);  // no state record
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Steps, UpFailureTest,
+    ::testing::Values(
+        FailureCase{"hosts", "two_hosts_netns.yaml", "imp_deploy: emulated hosts robot", 220},
+        // The relay's final line is written when it is stopped.
+        FailureCase{"relay", "two_hosts_delay.yaml", "packets passed", 221},
+        FailureCase{"server", "two_hosts_server.yaml", "imp_deploy: discovery server on", 222},
+        FailureCase{"bridge", "two_hosts_server.yaml", "imp_deploy: imp_bridge up for", 223},
+        FailureCase{"imp_run", "two_hosts_server.yaml", "imp_deploy: imp_bridge up for", 224},
+        // Everything up: relay, both hosts, imp_run and its five components ready.
+        FailureCase{"ready", "two_hosts_delay.yaml", "packets passed", 225},
+        FailureCase{"ready", "two_hosts_server.yaml", "imp_deploy: imp_bridge up for", 226}),
+    [](const ::testing::TestParamInfo<FailureCase>& info) {
+      return std::string(info.param.step) + "_" + std::to_string(info.param.domain);
+    });
 
 // Validation needs no root: nothing is started, the error names the key or the file.
 struct BadCase {
