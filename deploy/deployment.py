@@ -13,7 +13,7 @@ import yaml
 
 import schema
 from contract import VENDORS
-from model import Component, Deployment, DiscoveryServer, Host, Link, QosOverride, Reach
+from model import Component, Deployment, DiscoveryServer, Host, Link, QosOverride, Reach, frozen
 
 NETNS_NET = ipaddress.ip_network("10.77.0.0/16")  # deploy/hosts.sh's range
 
@@ -100,7 +100,7 @@ def _host(c, name, spec):
     if reach.kind == "netns" and not _emulated_address(address):
         c.fail(key + ".address", f"{address} is neither 10.77.0.1..254 (bridged) nor "
                "10.77.N.2 (routed) (emulated hosts, deploy/hosts.sh)")
-    return Host(name=name, reach=reach, env=_env(spec.get("env")), address=address,
+    return Host(name=name, reach=reach, env=frozen(_env(spec.get("env"))), address=address,
                 vendor=spec.get("vendor"), ssh_config=ssh_config)
 
 
@@ -127,7 +127,7 @@ def _components(c, doc, hosts, config):
         components[name] = Component(
             host=host, vendor=spec.get("vendor", hosts[host].vendor or doc["vendor"]),
             config=c.file(spec["config"], key + ".config") if "config" in spec else config,
-            env=env)
+            env=frozen(env))
     return components
 
 
@@ -154,7 +154,7 @@ def load(path):
         discovery_server=_discovery_server(c, doc, hosts, components, launcher),
         vendor=doc["vendor"], config=config, qos=qos,
         qos_override=_qos_override(c, doc["qos_override"], qos), profile=doc["profile"],
-        launcher=launcher, hosts=hosts, components=components)
+        launcher=launcher, hosts=frozen(hosts), components=frozen(components))
 
 
 def _discovery_server(c, doc, hosts, components, launcher):

@@ -1,13 +1,19 @@
 """The resolved deployment as typed, immutable values (built and validated by deployment.load).
 
 Every path is absolute, every default filled in, every environment merged (deployment, then
-host, then component). `plan()` gives each value as plain data, the form `imp_deploy check`
+host, then component). The values are frozen, their mappings read-only (`frozen()`). `plan()` gives each value as plain data, the form `imp_deploy check`
 prints and `resolved.yaml` keeps.
 """
 
 import dataclasses
 from dataclasses import dataclass
-from typing import Dict, Optional, Tuple
+from types import MappingProxyType
+from typing import Dict, Mapping, Optional, Tuple
+
+
+def frozen(mapping):
+    """A read-only view of a copy of `mapping`."""
+    return MappingProxyType(dict(mapping))
 
 
 @dataclass(frozen=True)
@@ -33,7 +39,7 @@ class Host:
     loopback-only host), its environment, its components' default vendor, its ssh_config."""
     name: str
     reach: Reach
-    env: Dict[str, str]
+    env: Mapping[str, str]
     address: Optional[str]
     vendor: Optional[str]
     ssh_config: Optional[str]
@@ -50,7 +56,7 @@ class Component:
     host: str
     vendor: str
     config: str
-    env: Dict[str, str]
+    env: Mapping[str, str]
 
     def plan(self):
         return {"host": self.host, "vendor": self.vendor, "config": self.config,
@@ -124,8 +130,8 @@ class Deployment:
     qos_override: Optional[QosOverride]
     profile: Optional[str]
     launcher: str
-    hosts: Dict[str, Host]
-    components: Dict[str, Component]
+    hosts: Mapping[str, Host]
+    components: Mapping[str, Component]
 
     def plan(self):
         """The deployment as plain data (mappings, lists, scalars), in the order printed."""

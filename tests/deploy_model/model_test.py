@@ -247,6 +247,10 @@ class ModelTest(unittest.TestCase):
             self.d.domain = 3
         with self.assertRaises(dataclasses.FrozenInstanceError):
             self.d.hosts["robot"].address = "10.77.3.2"
+        with self.assertRaises(TypeError):  # read-only mappings
+            self.d.hosts["third"] = self.d.hosts["robot"]
+        with self.assertRaises(TypeError):
+            self.d.components["plant"].env["A"] = "1"
 
     def test_defaults_and_merged_environment(self):
         self.assertEqual(self.d.link, deployment.Link(delay_ms=1.0, jitter_ms=0.2, loss=0.0))
