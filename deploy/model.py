@@ -1,8 +1,8 @@
 """The resolved deployment as typed, immutable values (built and validated by deployment.load).
 
 Every path is absolute, every default filled in, every environment merged (deployment, then
-host, then component). The values are frozen, their mappings read-only (`frozen()`). `plan()` gives each value as plain data, the form `imp_deploy check`
-prints and `resolved.yaml` keeps.
+host, then component). The values are frozen, their mappings read-only (`frozen()`). `plan()`
+gives each value as plain data, the form `imp_deploy check` prints and `resolved.yaml` keeps.
 """
 
 import dataclasses
