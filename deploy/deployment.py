@@ -187,9 +187,10 @@ def _qos_override(c, spec, qos_path):
     """qos_override: {wall|lockstep: {STREAM: {KEY: VALUE}}} merged over the QoS file."""
     if spec is None:
         return None
+    base = _read(qos_path)
     try:
-        return QosOverride(schema.validate(spec, schema.qos_override(_read(qos_path) or {}),
-                                           "qos_override"))
+        return QosOverride(schema.validate(spec, schema.qos_override(
+            base if isinstance(base, dict) else {}), "qos_override"))
     except schema.SchemaError as e:
         c.fail(e.key, e.reason)
     return None
