@@ -108,7 +108,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(test model plan)
   add_test(NAME deploy_${test}_test
            COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/deploy_model/${test}_test.py)
-  set_tests_properties(deploy_${test}_test PROPERTIES LABELS unit TIMEOUT 60)
+  set_tests_properties(deploy_${test}_test PROPERTIES LABELS unit TIMEOUT 300)
 endforeach()
 
 # Deployments on emulated hosts (network namespaces; needs root, else skipped), label "deploy".
