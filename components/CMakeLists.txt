@@ -1,6 +1,7 @@
 # Libraries first: the control core and one step library per process. Each process's main
 # (added with the DDS layer) is a thin shell over its step library.
 add_subdirectory(core)
+add_subdirectory(contract)
 add_subdirectory(cli)
 
 add_library(imp_steps
@@ -15,19 +16,17 @@ add_library(Imp::steps ALIAS imp_steps)
 target_include_directories(imp_steps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imp_steps PUBLIC Imp::core PRIVATE Imp::warnings)
 
-# The DDS-free half of the process shell and the wire: the QoS file, command-line values, the
-# conversions between step types and message values (plain structs of messages.h) and the
+# The DDS-free half of the process shell and the wire: command-line values, the conversions
+# between step types and message values (plain structs of imp/contract/messages.h) and the
 # checks on incoming messages. Built without DDS too, for the fuzzers (tests/fuzz).
 add_library(imp_wire
   runtime/cli.cc
-  runtime/qos_profile.cc
   wire/convert.cc
   wire/inbound.cc
 )
 add_library(Imp::wire ALIAS imp_wire)
-target_include_directories(imp_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                                           ${CMAKE_CURRENT_SOURCE_DIR}/transport/include)
-target_link_libraries(imp_wire PUBLIC Imp::steps PRIVATE Imp::warnings)
+target_include_directories(imp_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imp_wire PUBLIC Imp::steps Imp::contract PRIVATE Imp::warnings)
 
 if(IMP_BUILD_DDS)
   add_subdirectory(transport)
@@ -43,7 +42,6 @@ if(IMP_BUILD_DDS)
     runtime/periodic_clock.cc
     runtime/process.cc
     runtime/stop_signal.cc
-    wire/topic_table.cc
     joint_io/plant_device.cc
   )
   add_library(Imp::runtime ALIAS imp_runtime)

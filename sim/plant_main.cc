@@ -10,13 +10,13 @@
 // lockstep that is simulated time, for timing.duration_s; in wall mode joint_io's real-time
 // clock paces it (one amplifier update per period), until stopped.
 
+#include "imp/contract/topics.h"
 #include "plant/plant.h"
 #include "runtime/component.h"
 #include "runtime/mailbox.h"
 #include "runtime/periodic_clock.h"
 #include "wire/convert.h"
 #include "wire/inbound.h"
-#include "wire/topics.h"
 
 namespace {
 
@@ -28,19 +28,20 @@ constexpr const char* kUsage =
     "imp_plant: simulated 2-DOF direct-drive arm, wall and sensors (profile from plant.profile).";
 
 int Run(runtime::ProcessContext& ctx) {
-  const runtime::QosProfile& qos = ctx.qos;
+  const contract::QosProfile& qos = ctx.qos;
   const SystemConfig& config = ctx.config;
-  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
+  const bool lockstep = ctx.options.clock == contract::ClockMode::kLockstep;
   runtime::Notifier notifier;
-  runtime::Mailbox<tp::ActuatorCommand> actuators(&notifier);
-  auto actuator_reader = ctx.participant->CreateReader<tp::ActuatorCommand>(
-      wire::kActuatorCommand, qos.periodic,
-      [&](const tp::ActuatorCommand& m) { actuators.Put(m); });
+  runtime::Mailbox<msg::ActuatorCommand> actuators(&notifier);
+  auto actuator_reader = ctx.participant->CreateReader<msg::ActuatorCommand>(
+      contract::kActuatorCommand, qos.periodic,
+      [&](const msg::ActuatorCommand& m) { actuators.Put(m); });
   auto joints_writer =
-      ctx.participant->CreateWriter<tp::PlantJoints>(wire::kPlantJoints, qos.periodic);
+      ctx.participant->CreateWriter<msg::PlantJoints>(contract::kPlantJoints, qos.periodic);
   auto wrench_writer =
-      ctx.participant->CreateWriter<tp::PlantWrench>(wire::kPlantWrench, qos.periodic);
-  auto truth_writer = ctx.participant->CreateWriter<tp::PlantTruth>(wire::kPlantTruth, qos.state);
+      ctx.participant->CreateWriter<msg::PlantWrench>(contract::kPlantWrench, qos.periodic);
+  auto truth_writer =
+      ctx.participant->CreateWriter<msg::PlantTruth>(contract::kPlantTruth, qos.state);
   runtime::Component component(
       ctx, {{"encoder reader (joint_io)", [&] { return joints_writer.MatchedReaders() >= 1; }},
             {"F/T reader (force_sensor)", [&] { return wrench_writer.MatchedReaders() >= 1; }},
@@ -57,16 +58,16 @@ int Run(runtime::ProcessContext& ctx) {
   Vec2 tau = Vec2::Zero();
   for (std::uint64_t k = 0; !ctx.stop->requested(); ++k) {
     if (lockstep && k >= steps) {  // the task is over: idle until stopped
-      component.SetMode(wire::Mode::kReady, "task finished");
+      component.SetMode(contract::Mode::kReady, "task finished");
       while (!ctx.stop->WaitFor(500ms)) component.Publish();
       break;
     }
     // Sensors at t_k, in the in-process reproduction's order.
     const double t = static_cast<double>(k) * h;
     const std::uint64_t stamp = wire::SimStampNs(k, h);
-    tp::PlantWrench wrench = wire::ToMessage(plant.ReadForceTorque(), t);
-    tp::PlantJoints joints = wire::ToMessage(plant.ReadJoints(), t);
-    tp::PlantTruth truth;
+    msg::PlantWrench wrench = wire::ToMessage(plant.ReadForceTorque(), t);
+    msg::PlantJoints joints = wire::ToMessage(plant.ReadJoints(), t);
+    msg::PlantTruth truth;
     truth.t_s = t;
     truth.q_rad = wire::ToArray(plant.q());
     truth.qd_rad_s = wire::ToArray(plant.qd());

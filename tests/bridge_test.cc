@@ -8,8 +8,8 @@
 #include <algorithm>
 
 #include "bridge/vendor_bridge.h"
+#include "imp/contract/topics.h"
 #include "test_support.h"
-#include "wire/topics.h"
 
 namespace imp::bridge {
 namespace {
@@ -20,10 +20,10 @@ using tp::testing::Collector;
 using tp::testing::kWait;
 
 constexpr int kDomainA = 153;  // 153..156: two per test, each side on its own
-constexpr const char* kTopic = wire::kJointState;
+constexpr const char* kTopic = contract::kJointState;
 
-runtime::QosProfile Profile(const tp::TopicQos& periodic) {
-  runtime::QosProfile p;
+contract::QosProfile Profile(const contract::TopicQos& periodic) {
+  contract::QosProfile p;
   p.periodic = p.state = p.diagnostics = p.command = periodic;
   return p;
 }
@@ -31,27 +31,27 @@ runtime::QosProfile Profile(const tp::TopicQos& periodic) {
 BridgeOptions JointStateOnly() {
   BridgeOptions o;
   o.topics.clear();
-  for (const wire::TopicInfo& t : wire::AllTopics()) {
+  for (const contract::TopicInfo& t : contract::AllTopics()) {
     if (std::string(t.name) == kTopic) o.topics.push_back(t);
   }
   o.b_sources = {"plant"};
   return o;
 }
 
-tp::JointState Sample(const char* source, int i) {
-  tp::JointState s = tp::testing::MakeJointState(i);
+msg::JointState Sample(const char* source, int i) {
+  msg::JointState s = tp::testing::MakeJointState(i);
   s.header.source = source;
   s.header.seq = static_cast<std::uint64_t>(i);
   return s;
 }
 
-std::size_t CountFrom(const std::vector<tp::JointState>& v, const std::string& source) {
+std::size_t CountFrom(const std::vector<msg::JointState>& v, const std::string& source) {
   return static_cast<std::size_t>(std::count_if(
-      v.begin(), v.end(), [&](const tp::JointState& s) { return s.header.source == source; }));
+      v.begin(), v.end(), [&](const msg::JointState& s) { return s.header.source == source; }));
 }
 
 // Writes samples of `source` until `to` has one of them: the path through the bridge is up.
-void WarmUp(tp::Writer<tp::JointState>& w, Collector<tp::JointState>& to, const char* source) {
+void WarmUp(tp::Writer<msg::JointState>& w, Collector<msg::JointState>& to, const char* source) {
   const auto give_up = std::chrono::steady_clock::now() + kWait;
   while (std::chrono::steady_clock::now() < give_up) {
     w.Write(Sample(source, 0));
@@ -61,7 +61,7 @@ void WarmUp(tp::Writer<tp::JointState>& w, Collector<tp::JointState>& to, const 
 }
 
 TEST(VendorBridgeTest, ForwardsEveryTopicSampleEachWayAndNeverBack) {
-  tp::TopicQos qos;
+  contract::TopicQos qos;
   qos.reliable = true;
   qos.history_depth = 0;  // keep all: this test is about the bridge, not about history depth
   auto a = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA, "a"));
@@ -70,17 +70,17 @@ TEST(VendorBridgeTest, ForwardsEveryTopicSampleEachWayAndNeverBack) {
       tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA, "bridge_a"));
   auto bridge_b =
       tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 1, "bridge_b"));
-  Collector<tp::JointState> on_a, on_b;
-  auto reader_a = a->CreateReader<tp::JointState>(kTopic, qos, [&](auto& s) { on_a.Add(s); });
-  auto reader_b = b->CreateReader<tp::JointState>(kTopic, qos, [&](auto& s) { on_b.Add(s); });
-  auto writer_a = a->CreateWriter<tp::JointState>(kTopic, qos);  // "joint_io", side A
-  auto writer_b = b->CreateWriter<tp::JointState>(kTopic, qos);  // "plant", side B
+  Collector<msg::JointState> on_a, on_b;
+  auto reader_a = a->CreateReader<msg::JointState>(kTopic, qos, [&](auto& s) { on_a.Add(s); });
+  auto reader_b = b->CreateReader<msg::JointState>(kTopic, qos, [&](auto& s) { on_b.Add(s); });
+  auto writer_a = a->CreateWriter<msg::JointState>(kTopic, qos);  // "joint_io", side A
+  auto writer_b = b->CreateWriter<msg::JointState>(kTopic, qos);  // "plant", side B
   VendorBridge bridge(*bridge_a, *bridge_b, Profile(qos), JointStateOnly());
   WarmUp(writer_a, on_b, "joint_io");  // warm-up samples have seq 0; the run's 1..kSamples
   WarmUp(writer_b, on_a, "plant");
 
   constexpr std::uint64_t kSamples = 300;
-  std::vector<tp::JointState> sent_a, sent_b;
+  std::vector<msg::JointState> sent_a, sent_b;
   for (std::uint64_t i = 1; i <= kSamples; ++i) {
     sent_a.push_back(Sample("joint_io", static_cast<int>(i)));
     sent_b.push_back(Sample("plant", static_cast<int>(i)));
@@ -92,14 +92,14 @@ TEST(VendorBridgeTest, ForwardsEveryTopicSampleEachWayAndNeverBack) {
   writer_b.Write(Sample("joint_io", kSamples + 1));
   writer_b.Write(Sample("plant", kSamples + 2));
   writer_a.Write(Sample("joint_io", kSamples + 3));
-  auto run_of = [&](Collector<tp::JointState>& c, const std::string& source) {
-    std::vector<tp::JointState> out;
+  auto run_of = [&](Collector<msg::JointState>& c, const std::string& source) {
+    std::vector<msg::JointState> out;
     for (const auto& s : c.WaitFor(0)) {
       if (s.header.source == source && s.header.seq >= 1) out.push_back(s);
     }
     return out;
   };
-  auto arrived = [&](Collector<tp::JointState>& c, const char* source, std::uint64_t seq) {
+  auto arrived = [&](Collector<msg::JointState>& c, const char* source, std::uint64_t seq) {
     const auto give_up = std::chrono::steady_clock::now() + kWait;
     while (std::chrono::steady_clock::now() < give_up) {
       for (const auto& s : run_of(c, source)) {
@@ -114,7 +114,7 @@ TEST(VendorBridgeTest, ForwardsEveryTopicSampleEachWayAndNeverBack) {
 
   // Each side received the other's samples unchanged, in order, each once; and its own only
   // once (directly, never again through the bridge); the impostor stayed on B.
-  std::vector<tp::JointState> a_at_b;  // without the impostor, which B's reader sees directly
+  std::vector<msg::JointState> a_at_b;  // without the impostor, which B's reader sees directly
   for (const auto& s : run_of(on_b, "joint_io")) {
     if (s.header.seq != kSamples + 1) a_at_b.push_back(s);
   }
@@ -139,19 +139,19 @@ TEST(VendorBridgeTest, ForwardsEveryTopicSampleEachWayAndNeverBack) {
 // The bridge's writer offers the topic's deadline and asserts manual liveliness only by
 // forwarding: when the real writer stops, the reader behind the bridge is told both.
 TEST(VendorBridgeTest, ReaderBehindTheBridgeSeesItsWriterFallSilent) {
-  tp::TopicQos qos;
+  contract::TopicQos qos;
   qos.deadline = 20ms;
   qos.liveliness_lease = 100ms;
-  qos.liveliness_kind = tp::LivelinessKind::kManualByTopic;
+  qos.liveliness_kind = contract::LivelinessKind::kManualByTopic;
   auto a = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA + 2, "a"));
   auto b = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 3, "b"));
   auto bridge_a =
       tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA + 2, "bridge_a"));
   auto bridge_b =
       tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 3, "bridge_b"));
-  Collector<tp::JointState> on_b;
-  auto reader_b = b->CreateReader<tp::JointState>(kTopic, qos, [&](auto& s) { on_b.Add(s); });
-  auto writer_a = a->CreateWriter<tp::JointState>(kTopic, qos);
+  Collector<msg::JointState> on_b;
+  auto reader_b = b->CreateReader<msg::JointState>(kTopic, qos, [&](auto& s) { on_b.Add(s); });
+  auto writer_a = a->CreateWriter<msg::JointState>(kTopic, qos);
   VendorBridge bridge(*bridge_a, *bridge_b, Profile(qos), JointStateOnly());
   WarmUp(writer_a, on_b, "joint_io");
   ASSERT_TRUE(

@@ -9,15 +9,15 @@
 #include <cmath>
 
 #include "force_sensor/force_sensor.h"
+#include "imp/contract/topics.h"
 #include "joint_io/joint_io.h"
 #include "wire/convert.h"
-#include "wire/topics.h"
 
 namespace imp::wire {
 namespace {
 
 TEST(Inbound, PlantJointsMustBeFiniteAndPlausible) {
-  transport::PlantJoints m;
+  msg::PlantJoints m;
   m.q_rad = {0.1, -0.1};
   EXPECT_TRUE(ValidPlantJoints(m));
   m.qd_rad_s = {NAN, 0};  // no velocity sensor: the field is not used
@@ -38,7 +38,7 @@ TEST(Inbound, OneCorruptEncoderSampleWouldPoisonTheVelocityFilterForEver) {
   c.velocity_cutoff_hz = 50;
   JointIo io(c);
   io.Read(0.0, {Vec2(0, 0), std::nullopt});
-  transport::PlantJoints bad;
+  msg::PlantJoints bad;
   bad.q_rad = {NAN, 0};
   ASSERT_FALSE(ValidPlantJoints(bad));
   io.Read(0.0025, FromMessage(bad));
@@ -47,7 +47,7 @@ TEST(Inbound, OneCorruptEncoderSampleWouldPoisonTheVelocityFilterForEver) {
 }
 
 TEST(Inbound, ActuatorCommandMustBeFinite) {
-  transport::ActuatorCommand a;
+  msg::ActuatorCommand a;
   a.tau_Nm = {1e6, -1e6};  // the amplifiers saturate it
   EXPECT_TRUE(ValidActuatorCommand(a));
   a.tau_Nm[0] = NAN;
@@ -57,9 +57,9 @@ TEST(Inbound, ActuatorCommandMustBeFinite) {
 }
 
 TEST(Inbound, DiagnosticsThatWouldBreakTheJsonLineAreRefused) {
-  transport::Diagnostics d;
+  msg::Diagnostics d;
   d.component = "joint_io";
-  d.mode = static_cast<std::uint8_t>(Mode::kSafeStop);
+  d.mode = static_cast<std::uint8_t>(contract::Mode::kSafeStop);
   d.reason = "safe stop at t=3.0000 s (cycle 1200): commands missed their deadline";
   EXPECT_TRUE(ValidDiagnostics(d));
   auto bad = d;
@@ -87,12 +87,12 @@ TEST(Inbound, SafeStopTimeIsParsedWithoutExceptions) {
 }
 
 TEST(Inbound, ModeCommandRunsOrStopsOnlyItsTarget) {
-  transport::ModeCommand c;
+  msg::ModeCommand c;
   c.target = "*";
-  c.command = static_cast<std::uint8_t>(Command::kRun);
+  c.command = static_cast<std::uint8_t>(contract::Command::kRun);
   EXPECT_EQ(ClassifyModeCommand(c, "joint_io"), ModeRequest::kRun);
   c.target = "joint_io";
-  c.command = static_cast<std::uint8_t>(Command::kStop);
+  c.command = static_cast<std::uint8_t>(contract::Command::kStop);
   EXPECT_EQ(ClassifyModeCommand(c, "joint_io"), ModeRequest::kStop);
   EXPECT_EQ(ClassifyModeCommand(c, "plant"), ModeRequest::kNone);
   c.command = 7;

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "imp/contract/qos_profile.h"
 #include "imp/error.h"
-#include "runtime/qos_profile.h"
 
 namespace imp::runtime {
 namespace {
@@ -25,12 +25,12 @@ std::string ShippedQos() {
 
 // The error LoadQosProfile gives for `text` in `mode` ("" if none); the file's path in *path.
 std::string QosError(const std::string& text, std::string* path,
-                     ClockMode mode = ClockMode::kWall) {
+                     contract::ClockMode mode = contract::ClockMode::kWall) {
   *path = ::testing::TempDir() + "/imp_qos_" +
           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
   std::ofstream(*path) << text;
   try {
-    LoadQosProfile(*path, mode, 0.0025);
+    contract::LoadQosProfile(*path, mode, 0.0025);
   } catch (const Error& e) {
     return e.what();
   }
@@ -45,9 +45,9 @@ std::string Replace(std::string text, const std::string& from, const std::string
 
 TEST(QosConfig, ShippedFileLoadsInBothModes) {
   std::string path;
-  EXPECT_EQ(QosError(ShippedQos(), &path, ClockMode::kWall), "");
-  EXPECT_EQ(QosError(ShippedQos(), &path, ClockMode::kLockstep), "");
-  const QosProfile p = LoadQosProfile(path, ClockMode::kWall, 0.0025);
+  EXPECT_EQ(QosError(ShippedQos(), &path, contract::ClockMode::kWall), "");
+  EXPECT_EQ(QosError(ShippedQos(), &path, contract::ClockMode::kLockstep), "");
+  const contract::QosProfile p = contract::LoadQosProfile(path, contract::ClockMode::kWall, 0.0025);
   EXPECT_EQ(p.periodic.deadline, std::chrono::nanoseconds(5'000'000));  // 2 periods
 }
 
@@ -81,7 +81,7 @@ TEST(QosConfig, ErrorsNameFileLineAndKey) {
 TEST(QosConfig, LockstepLeaseInSecondsIsBounded) {
   std::string path;
   const std::string m = QosError(Replace(ShippedQos(), "lease_s: 10.0", "lease_s: 1e12"), &path,
-                                 ClockMode::kLockstep);
+                                 contract::ClockMode::kLockstep);
   EXPECT_NE(m.find("lockstep.periodic.lease_s: must be in (0, 86400] s"), std::string::npos) << m;
 }
 

@@ -30,12 +30,12 @@ TEST(TopicFilterTest, WildcardsMatchAnyRunIncludingSlashes) {
 }
 
 TEST(TopicFilterTest, AllowAndBlockSelectTopics) {
-  EXPECT_EQ(SelectTopics({}, {}).size(), wire::AllTopics().size());
+  EXPECT_EQ(SelectTopics({}, {}).size(), contract::AllTopics().size());
   const auto sim = SelectTopics({"sim/*"}, {});
   ASSERT_EQ(sim.size(), 4u);
   for (const auto& t : sim) EXPECT_EQ(std::string(t.name).rfind("sim/", 0), 0u);
   const auto no_diag = SelectTopics({}, {"imp/diagnostics", "sim/*"});
-  EXPECT_EQ(no_diag.size(), wire::AllTopics().size() - 5);
+  EXPECT_EQ(no_diag.size(), contract::AllTopics().size() - 5);
   EXPECT_THROW(SelectTopics({"nope/*"}, {}), Error);    // matches nothing: a typo
   EXPECT_THROW(SelectTopics({"sim/*"}, {"*"}), Error);  // nothing left
   EXPECT_THROW(SplitPatterns("a,,b", "--allow"), Error);
@@ -58,13 +58,13 @@ TEST(LossCounterTest, GapsPerSourceAndRepeats) {
 }
 
 TEST(RecorderQosTest, MatchesTheWritersClassWithoutDeadlineOrLease) {
-  transport::TopicQos writer;
+  contract::TopicQos writer;
   writer.reliable = true;
   writer.history_depth = 0;
   writer.transient_local = true;
   writer.deadline = std::chrono::milliseconds(5);
   writer.liveliness_lease = std::chrono::milliseconds(25);
-  const transport::TopicQos r = RecorderQos(writer, false);
+  const contract::TopicQos r = RecorderQos(writer, false);
   EXPECT_TRUE(r.reliable);
   EXPECT_TRUE(r.transient_local);
   EXPECT_GT(r.history_depth, 0);  // keep-last: never refuses a sample
@@ -91,7 +91,7 @@ TEST(RecordingGapsTest, CountsMissingSamplesOfCountedStreamsBeforeTheCutOff) {
     };
     for (std::uint64_t k = 0; k < 10; ++k) {
       const std::uint64_t t = 1000 + 10 * k;  // log time; the cut-off is 1075 (before k = 8)
-      transport::JointState s;
+      msg::JointState s;
       if (k != 4 && k != 7) {
         s.header = {0, k, "joint_io"};
         put(js, s, t);
@@ -100,12 +100,12 @@ TEST(RecordingGapsTest, CountsMissingSamplesOfCountedStreamsBeforeTheCutOff) {
         s.header = {0, 100 + k / 3, "joint_io_2"};  // a second writer: its own count
         put(js, s, t);
       }
-      transport::Wrench f;
+      msg::Wrench f;
       f.header = {0, k, "force_sensor"};
       put(wrench, f, t);
       put(wrench, f, t + 1);  // re-sent: counts once
       if (k != 5) {
-        transport::JointCommand c;
+        msg::JointCommand c;
         c.header = {0, k, "impedance_controller"};
         put(cmd, c, t);
       }

@@ -7,11 +7,11 @@
 // Lockstep: one Wrench per device sample, with its sequence number. Wall: at timing.h_s.
 
 #include "force_sensor/force_sensor.h"
+#include "imp/contract/topics.h"
 #include "runtime/component.h"
 #include "runtime/mailbox.h"
 #include "runtime/periodic_clock.h"
 #include "wire/convert.h"
-#include "wire/topics.h"
 
 namespace {
 
@@ -23,13 +23,13 @@ constexpr const char* kUsage =
     "imp_force_sensor: F/T acquisition with bias removal and range check (Table 2).";
 
 int Run(runtime::ProcessContext& ctx) {
-  const runtime::QosProfile& qos = ctx.qos;
-  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
+  const contract::QosProfile& qos = ctx.qos;
+  const bool lockstep = ctx.options.clock == contract::ClockMode::kLockstep;
   runtime::Notifier notifier;
-  runtime::Mailbox<tp::PlantWrench> raw(&notifier);
-  auto device = ctx.participant->CreateReader<tp::PlantWrench>(
-      wire::kPlantWrench, qos.periodic, [&](const tp::PlantWrench& m) { raw.Put(m); });
-  auto writer = ctx.participant->CreateWriter<tp::Wrench>(wire::kWrench, qos.periodic);
+  runtime::Mailbox<msg::PlantWrench> raw(&notifier);
+  auto device = ctx.participant->CreateReader<msg::PlantWrench>(
+      contract::kPlantWrench, qos.periodic, [&](const msg::PlantWrench& m) { raw.Put(m); });
+  auto writer = ctx.participant->CreateWriter<msg::Wrench>(contract::kWrench, qos.periodic);
   runtime::Component component(
       ctx, {{"F/T device (sim/plant_wrench)", [&] { return device.MatchedWriters() >= 1; }},
             {"Wrench reader (controller)", [&] { return writer.MatchedReaders() >= 1; }}});
@@ -45,7 +45,7 @@ int Run(runtime::ProcessContext& ctx) {
       if (ctx.stop->requested()) return 0;
       component.MaybePublish();
     }
-    component.SetMode(wire::Mode::kRunning, "F/T device streaming");
+    component.SetMode(contract::Mode::kRunning, "F/T device streaming");
   }
 
   ForceSensorProcessor sensor(ctx.config.force_sensor);
@@ -53,7 +53,7 @@ int Run(runtime::ProcessContext& ctx) {
   runtime::PeriodicClock clock(static_cast<std::uint64_t>(h * 1e9));
   std::uint64_t seen = 0, n = 0;
   while (!ctx.stop->requested()) {
-    tp::PlantWrench sample;
+    msg::PlantWrench sample;
     bool have = false;
     if (lockstep) {
       have = notifier.WaitFor(
@@ -76,7 +76,7 @@ int Run(runtime::ProcessContext& ctx) {
     component.StartCounting();
     const WrenchSample processed = sensor.Update(wire::FromMessage(sample));
     if (!processed.in_range) ++component.counters().samples_rejected;
-    tp::Wrench msg = wire::ToMessage(processed);
+    msg::Wrench msg = wire::ToMessage(processed);
     const std::uint64_t seq = lockstep ? sample.header.seq : n++;
     msg.header = wire::MakeHeader(seq, lockstep ? wire::SimStampNs(seq, h) : runtime::MonotonicNs(),
                                   ctx.name);

@@ -15,6 +15,7 @@
 #include <mutex>
 #include <string>
 
+#include "imp/contract/topics.h"
 #include "imp/safe_hold.h"
 #include "impedance_controller/impedance_controller.h"
 #include "impedance_controller/input_guard.h"
@@ -22,7 +23,6 @@
 #include "runtime/mailbox.h"
 #include "runtime/periodic_clock.h"
 #include "wire/convert.h"
-#include "wire/topics.h"
 
 namespace {
 
@@ -35,29 +35,29 @@ constexpr const char* kUsage =
     "Tanh-D (24) or Hogan (25) acceleration; one cycle per JointState.";
 
 int Run(runtime::ProcessContext& ctx) {
-  const runtime::QosProfile& qos = ctx.qos;
-  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
+  const contract::QosProfile& qos = ctx.qos;
+  const bool lockstep = ctx.options.clock == contract::ClockMode::kLockstep;
   runtime::Notifier notifier;
-  runtime::Mailbox<tp::JointState> joint(&notifier);
-  runtime::Mailbox<tp::Wrench> wrench(&notifier);
-  runtime::Mailbox<tp::CartesianSetpoint> setpoint(&notifier);
-  std::function<void(const tp::JointState&)> on_joint_state;  // set once running (wall)
+  runtime::Mailbox<msg::JointState> joint(&notifier);
+  runtime::Mailbox<msg::Wrench> wrench(&notifier);
+  runtime::Mailbox<msg::CartesianSetpoint> setpoint(&notifier);
+  std::function<void(const msg::JointState&)> on_joint_state;  // set once running (wall)
   std::mutex on_joint_mutex;
-  auto joint_reader = ctx.participant->CreateReader<tp::JointState>(
-      wire::kJointState, qos.periodic, [&](const tp::JointState& m) {
+  auto joint_reader = ctx.participant->CreateReader<msg::JointState>(
+      contract::kJointState, qos.periodic, [&](const msg::JointState& m) {
         joint.Put(m);
         std::lock_guard<std::mutex> lock(on_joint_mutex);
         if (on_joint_state) on_joint_state(m);
       });
-  auto wrench_reader = ctx.participant->CreateReader<tp::Wrench>(
-      wire::kWrench, qos.periodic, [&](const tp::Wrench& m) { wrench.Put(m); });
-  auto setpoint_reader = ctx.participant->CreateReader<tp::CartesianSetpoint>(
-      wire::kCartesianSetpoint, qos.periodic,
-      [&](const tp::CartesianSetpoint& m) { setpoint.Put(m); });
+  auto wrench_reader = ctx.participant->CreateReader<msg::Wrench>(
+      contract::kWrench, qos.periodic, [&](const msg::Wrench& m) { wrench.Put(m); });
+  auto setpoint_reader = ctx.participant->CreateReader<msg::CartesianSetpoint>(
+      contract::kCartesianSetpoint, qos.periodic,
+      [&](const msg::CartesianSetpoint& m) { setpoint.Put(m); });
   auto command_writer =
-      ctx.participant->CreateWriter<tp::JointCommand>(wire::kJointCommand, qos.periodic);
+      ctx.participant->CreateWriter<msg::JointCommand>(contract::kJointCommand, qos.periodic);
   auto state_writer =
-      ctx.participant->CreateWriter<tp::ControllerState>(wire::kControllerState, qos.state);
+      ctx.participant->CreateWriter<msg::ControllerState>(contract::kControllerState, qos.state);
 
   std::vector<runtime::PeerRequirement> peers = {
       {"JointState writer (joint_io)", [&] { return joint_reader.MatchedWriters() >= 1; }},
@@ -97,8 +97,8 @@ int Run(runtime::ProcessContext& ctx) {
   // Read → check → update → check → write for one JointState with the newest Wrench and
   // CartesianSetpoint. Invalid samples are counted and never used (no command: joint_io holds);
   // `controller.safety.event_limit` events in a row engage the safe hold until re-armed.
-  const auto cycle = [&](const tp::JointState& js, const tp::Wrench& w,
-                         const tp::CartesianSetpoint& sp, std::uint64_t wrench_arrival_ns,
+  const auto cycle = [&](const msg::JointState& js, const msg::Wrench& w,
+                         const msg::CartesianSetpoint& sp, std::uint64_t wrench_arrival_ns,
                          std::uint64_t setpoint_arrival_ns) {
     component.StartCounting();
     const std::uint64_t now = runtime::MonotonicNs();
@@ -131,13 +131,13 @@ int Run(runtime::ProcessContext& ctx) {
                                    ? input_event
                                    : guard.CheckOutcome(out.f_e_N, out.error.xi, out.near_singular);
     const bool was_safe = guard.safe_stopped();
-    if (component.mode() == wire::Mode::kReady && !component.finished()) {  // first answer
-      component.SetMode(wire::Mode::kRunning, "answering JointStates");
+    if (component.mode() == contract::Mode::kReady && !component.finished()) {  // first answer
+      component.SetMode(contract::Mode::kRunning, "answering JointStates");
     }
     if (component.TakeRearm() && was_safe) {
       guard.Rearm();
       const std::string why = "re-armed at t=" + std::to_string(js.t_s) + " s";
-      component.SetMode(wire::Mode::kRunning, why);
+      component.SetMode(contract::Mode::kRunning, why);
       runtime::Log(ctx.name, why);
     }
     if (outcome != InputEvent::kNone) report(outcome, js.header.seq);
@@ -145,24 +145,25 @@ int Run(runtime::ProcessContext& ctx) {
     if (safe && !was_safe) {
       const std::string why = std::string("safe stop at t=") + std::to_string(js.t_s) +
                               " s: " + InputEventName(guard.reason());
-      component.SetMode(wire::Mode::kSafeStop, why);
+      component.SetMode(contract::Mode::kSafeStop, why);
       runtime::Log(ctx.name, why);
     }
     const Vec2 tau =
         safe ? SafeHoldTorque(ctx.config.nominal, hold_damping, ctx.config.joint_io.tau_limit_Nm,
                               joint_sample.q_rad, joint_sample.qd_rad_s)
              : out.tau_Nm;
-    tp::JointCommand cmd;
+    msg::JointCommand cmd;
     cmd.header = wire::MakeHeader(js.header.seq, lockstep ? js.header.stamp_ns : now, ctx.name);
     cmd.answered_seq = js.header.seq;
     cmd.answered_stamp_ns = js.header.stamp_ns;
     cmd.tau_Nm = wire::ToArray(tau);
     command_writer.Write(cmd);
-    tp::ControllerState state = wire::ToMessage(out, law, js.t_s);
+    msg::ControllerState state = wire::ToMessage(out, law, js.t_s);
     state.header = cmd.header;
     state.answered_seq = js.header.seq;
     state.tau_Nm = cmd.tau_Nm;
-    state.mode = static_cast<std::uint8_t>(safe ? wire::Mode::kSafeStop : wire::Mode::kRunning);
+    state.mode =
+        static_cast<std::uint8_t>(safe ? contract::Mode::kSafeStop : contract::Mode::kRunning);
     state_writer.Write(state);
     ++component.counters().cycles;
   };
@@ -172,7 +173,7 @@ int Run(runtime::ProcessContext& ctx) {
   std::uint64_t cycles_done = 0;  // JointStates consumed
   if (!lockstep) {
     std::lock_guard<std::mutex> lock(on_joint_mutex);
-    on_joint_state = [&](const tp::JointState& js) {
+    on_joint_state = [&](const msg::JointState& js) {
       const auto w = wrench.Latest();
       const auto sp = setpoint.Latest();
       if (!w || !sp) return;
@@ -187,9 +188,9 @@ int Run(runtime::ProcessContext& ctx) {
       component.MaybePublish();
       continue;
     }
-    tp::JointState js;
-    tp::Wrench w;
-    tp::CartesianSetpoint sp;
+    msg::JointState js;
+    msg::Wrench w;
+    msg::CartesianSetpoint sp;
     const bool ready = notifier.WaitFor(
         [&] {
           if (ctx.stop->requested() || joint.CountLocked() <= cycles_done) return false;

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <string>
 
+#include "imp/contract/topics.h"
 #include "joint_io/joint_io.h"
 #include "joint_io/plant_device.h"
 #include "joint_io/safety_monitor.h"
@@ -20,7 +21,6 @@
 #include "runtime/mailbox.h"
 #include "runtime/periodic_clock.h"
 #include "wire/convert.h"
-#include "wire/topics.h"
 
 namespace {
 
@@ -32,15 +32,15 @@ constexpr const char* kUsage =
     "imp_joint_io: encoder sampling, velocity by differentiation, torque saturation (Table 1).";
 
 int Run(runtime::ProcessContext& ctx) {
-  const runtime::QosProfile& qos = ctx.qos;
-  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
+  const contract::QosProfile& qos = ctx.qos;
+  const bool lockstep = ctx.options.clock == contract::ClockMode::kLockstep;
   PlantJointDevice device(*ctx.participant, qos, ctx.name);
   runtime::Notifier notifier;
-  runtime::Mailbox<tp::JointCommand> command(&notifier);
-  auto command_reader = ctx.participant->CreateReader<tp::JointCommand>(
-      wire::kJointCommand, qos.periodic, [&](const tp::JointCommand& m) { command.Put(m); });
+  runtime::Mailbox<msg::JointCommand> command(&notifier);
+  auto command_reader = ctx.participant->CreateReader<msg::JointCommand>(
+      contract::kJointCommand, qos.periodic, [&](const msg::JointCommand& m) { command.Put(m); });
   auto state_writer =
-      ctx.participant->CreateWriter<tp::JointState>(wire::kJointState, qos.periodic);
+      ctx.participant->CreateWriter<msg::JointState>(contract::kJointState, qos.periodic);
   runtime::Component component(
       ctx,
       {{"plant I/O (sim/plant_joints, sim/actuator_command)", [&] { return device.Matched(); }},
@@ -102,18 +102,18 @@ int Run(runtime::ProcessContext& ctx) {
     const std::uint64_t seq = lockstep ? sample->seq : n++;
     const double t = lockstep ? sample->t_s : static_cast<double>(seq) * h;
     const JointSample js = joint_io.Read(t, sample->reading);
-    tp::JointState msg = wire::ToMessage(js, tau_applied);
+    msg::JointState msg = wire::ToMessage(js, tau_applied);
     const std::uint64_t stamp = lockstep ? wire::SimStampNs(seq, h) : runtime::MonotonicNs();
     msg.header = wire::MakeHeader(seq, stamp, ctx.name);
-    msg.mode = static_cast<std::uint32_t>(safety.safe_stopped() ? wire::Mode::kSafeStop
-                                                                : wire::Mode::kRunning);
+    msg.mode = static_cast<std::uint32_t>(safety.safe_stopped() ? contract::Mode::kSafeStop
+                                                                : contract::Mode::kRunning);
     state_writer.Write(msg);
 
     // Update: the command answering this sample (lockstep: however long it takes; wall: until
     // 80% of the period, else the last torque is held and the miss counted). In wall mode every
     // command that arrives meanwhile is checked: one that does not answer this sample (a stale
     // or repeated sequence number, a rogue writer) is refused and counted, and waiting goes on.
-    tp::JointCommand cmd;
+    msg::JointCommand cmd;
     bool got = false;
     if (lockstep) {
       const auto answered = [&] {
@@ -192,7 +192,7 @@ int Run(runtime::ProcessContext& ctx) {
       char why[96];  // same time base as "safe stop at t=…"
       std::snprintf(why, sizeof(why), "re-armed at t=%.4f s (cycle %llu)", t,
                     static_cast<unsigned long long>(seq));
-      component.SetMode(wire::Mode::kRunning, why);
+      component.SetMode(contract::Mode::kRunning, why);
       runtime::Log(ctx.name, why);
     }
     const tp::ReaderStatus commands = command_reader.Status();  // one snapshot per cycle
@@ -207,7 +207,7 @@ int Run(runtime::ProcessContext& ctx) {
         char why[160];  // t: the JointState time base, which ControllerState.t_s shares
         std::snprintf(why, sizeof(why), "safe stop at t=%.4f s (cycle %llu): %s", t,
                       static_cast<unsigned long long>(seq), SafetyEventName(safety.reason()));
-        component.SetMode(wire::Mode::kSafeStop, why);
+        component.SetMode(contract::Mode::kSafeStop, why);
         runtime::Log(ctx.name, why);
       }
       if (fresh_sample) tau_applied = joint_io.Write(safety.SafeTorque(js.q_rad, js.qd_rad_s));

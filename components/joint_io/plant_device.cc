@@ -1,25 +1,25 @@
 #include "joint_io/plant_device.h"
 
+#include "imp/contract/topics.h"
 #include "wire/convert.h"
 #include "wire/inbound.h"
-#include "wire/topics.h"
 
 namespace imp {
 namespace {
 
-DeviceSample ToSample(const transport::PlantJoints& m) {
+DeviceSample ToSample(const msg::PlantJoints& m) {
   return {m.header.seq, m.t_s, wire::FromMessage(m), wire::ValidPlantJoints(m)};
 }
 
 }  // namespace
 
 PlantJointDevice::PlantJointDevice(transport::Participant& participant,
-                                   const runtime::QosProfile& qos, const std::string& source)
-    : reader_(participant.CreateReader<transport::PlantJoints>(
-          wire::kPlantJoints, qos.periodic,
-          [this](const transport::PlantJoints& m) { samples_.Put(m); })),
-      writer_(participant.CreateWriter<transport::ActuatorCommand>(wire::kActuatorCommand,
-                                                                   qos.periodic)),
+                                   const contract::QosProfile& qos, const std::string& source)
+    : reader_(participant.CreateReader<msg::PlantJoints>(
+          contract::kPlantJoints, qos.periodic,
+          [this](const msg::PlantJoints& m) { samples_.Put(m); })),
+      writer_(
+          participant.CreateWriter<msg::ActuatorCommand>(contract::kActuatorCommand, qos.periodic)),
       source_(source) {}
 
 std::optional<DeviceSample> PlantJointDevice::Latest() {
@@ -42,7 +42,7 @@ std::optional<DeviceSample> PlantJointDevice::WaitNext(std::uint64_t seen,
 }
 
 void PlantJointDevice::Apply(std::uint64_t seq, const Vec2& tau_Nm) {
-  transport::ActuatorCommand c;
+  msg::ActuatorCommand c;
   c.header = wire::MakeHeader(seq, 0, source_);
   c.answered_seq = seq;
   c.tau_Nm = wire::ToArray(tau_Nm);

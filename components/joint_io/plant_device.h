@@ -4,16 +4,16 @@
 
 #include <string>
 
+#include "imp/contract/qos_profile.h"
 #include "imp/transport/transport.h"
 #include "joint_io/joint_device.h"
 #include "runtime/mailbox.h"
-#include "runtime/qos_profile.h"
 
 namespace imp {
 
 class PlantJointDevice : public JointDevice {
  public:
-  PlantJointDevice(transport::Participant& participant, const runtime::QosProfile& qos,
+  PlantJointDevice(transport::Participant& participant, const contract::QosProfile& qos,
                    const std::string& source);
   std::optional<DeviceSample> Latest() override;
   std::optional<DeviceSample> WaitNext(std::uint64_t seen,
@@ -26,9 +26,9 @@ class PlantJointDevice : public JointDevice {
 
  private:
   runtime::Notifier notifier_;
-  runtime::Mailbox<transport::PlantJoints> samples_{&notifier_};
-  transport::Reader<transport::PlantJoints> reader_;
-  transport::Writer<transport::ActuatorCommand> writer_;
+  runtime::Mailbox<msg::PlantJoints> samples_{&notifier_};
+  transport::Reader<msg::PlantJoints> reader_;
+  transport::Writer<msg::ActuatorCommand> writer_;
   std::string source_;
 };
 

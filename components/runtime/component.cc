@@ -13,13 +13,13 @@ using namespace std::chrono_literals;
 Component::Component(ProcessContext& ctx, std::vector<PeerRequirement> peers)
     : ctx_(ctx),
       peers_(std::move(peers)),
-      diagnostics_(ctx.participant->CreateWriter<transport::Diagnostics>(wire::kDiagnostics,
-                                                                         ctx.qos.diagnostics)),
-      commands_(ctx.participant->CreateReader<transport::ModeCommand>(
-          wire::kModeCommand, ctx.qos.command,
-          [this](const transport::ModeCommand& c) { command_box_.Put(c); })) {}
+      diagnostics_(ctx.participant->CreateWriter<msg::Diagnostics>(contract::kDiagnostics,
+                                                                   ctx.qos.diagnostics)),
+      commands_(ctx.participant->CreateReader<msg::ModeCommand>(
+          contract::kModeCommand, ctx.qos.command,
+          [this](const msg::ModeCommand& c) { command_box_.Put(c); })) {}
 
-std::optional<transport::ModeCommand> Component::TakeCommand() {
+std::optional<msg::ModeCommand> Component::TakeCommand() {
   std::lock_guard<std::mutex> lock(command_notifier_.mutex());
   if (command_box_.CountLocked() == commands_taken_) return std::nullopt;
   commands_taken_ = command_box_.CountLocked();
@@ -33,7 +33,7 @@ bool Component::AwaitPeers(std::chrono::seconds timeout) {
     bool all = true;
     for (const PeerRequirement& p : peers_) all = all && p.met();
     if (all) {
-      SetMode(wire::Mode::kReady, "all peers matched");
+      SetMode(contract::Mode::kReady, "all peers matched");
       return true;
     }
     if (MonotonicNs() > deadline) {
@@ -53,7 +53,7 @@ bool Component::AwaitRun() {
   while (!ctx_.stop->requested()) {
     MaybePublish();  // PollCommands takes a kRun addressed to this component: armed_once_
     if (armed_once_) {
-      SetMode(wire::Mode::kRunning, "run command received");
+      SetMode(contract::Mode::kRunning, "run command received");
       return true;
     }
     // Wakes on a command's arrival; the timeout only bounds how late a stop is noticed.
@@ -62,7 +62,7 @@ bool Component::AwaitRun() {
   return false;
 }
 
-void Component::SetMode(wire::Mode mode, const std::string& reason) {
+void Component::SetMode(contract::Mode mode, const std::string& reason) {
   mode_ = mode;
   reason_ = reason;
   Publish();
@@ -81,7 +81,7 @@ void Component::PollCommands() {
       Publish();  // final counts
       frozen_ = Reported();
       finished_ = true;
-      SetMode(wire::Mode::kReady, "task finished");
+      SetMode(contract::Mode::kReady, "task finished");
     }
   }
 }
@@ -121,11 +121,11 @@ void Component::Publish() {
     dds_counts_ = ComponentCounters{};
     poll_(&dds_counts_);
   }
-  transport::Diagnostics d;
+  msg::Diagnostics d;
   d.header = wire::MakeHeader(seq_++, last_publish_ns_, ctx_.name);
   d.component = ctx_.name;
   d.mode = static_cast<std::uint8_t>(mode_);
-  d.reason = reason_.substr(0, transport::kReasonMaxLength);
+  d.reason = reason_.substr(0, msg::kReasonMaxLength);
   const ComponentCounters r = Reported();
   d.deadline_missed = r.deadline_missed;
   d.liveliness_lost = r.liveliness_lost;
@@ -147,7 +147,7 @@ void Component::LogSummary() const {
       line, sizeof(line),
       "stopped in mode %s: cycles=%llu deadline_missed=%llu liveliness_lost=%llu "
       "rejected=%llu overruns=%llu rate_limited=%llu latency_us p50=%.1f p99=%.1f max=%.1f",
-      wire::ModeName(mode_), static_cast<unsigned long long>(r.cycles),
+      contract::ModeName(mode_), static_cast<unsigned long long>(r.cycles),
       static_cast<unsigned long long>(r.deadline_missed),
       static_cast<unsigned long long>(r.liveliness_lost),
       static_cast<unsigned long long>(r.samples_rejected),

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "imp/contract/topics.h"
 #include "imp/transport/transport.h"
 #include "runtime/latency_stats.h"
 #include "runtime/mailbox.h"
 #include "runtime/process.h"
-#include "wire/topics.h"
 
 namespace imp::runtime {
 
@@ -54,9 +54,9 @@ class Component {
   /// True once a kStop command has frozen the counters.
   bool finished() const { return finished_; }
   /// The mode last set (published in Diagnostics).
-  wire::Mode mode() const { return mode_; }
+  contract::Mode mode() const { return mode_; }
   void Publish();
-  void SetMode(wire::Mode mode, const std::string& reason);
+  void SetMode(contract::Mode mode, const std::string& reason);
 
   ComponentCounters& counters() { return counters_; }
   LatencyStats& latency() { return latency_; }
@@ -68,18 +68,18 @@ class Component {
  private:
   ProcessContext& ctx_;
   std::vector<PeerRequirement> peers_;
-  transport::Writer<transport::Diagnostics> diagnostics_;
+  transport::Writer<msg::Diagnostics> diagnostics_;
   // Mode commands are pushed by the middleware so that AwaitRun wakes on arrival: in wall mode
   // every process starts its loop within a scheduling latency of the others, and the streams'
   // first deadlines do not see a start-up gap.
   Notifier command_notifier_;
-  Mailbox<transport::ModeCommand> command_box_{&command_notifier_};
+  Mailbox<msg::ModeCommand> command_box_{&command_notifier_};
   std::uint64_t commands_taken_ = 0;
-  transport::Reader<transport::ModeCommand> commands_;
-  wire::Mode mode_ = wire::Mode::kStarting;
+  transport::Reader<msg::ModeCommand> commands_;
+  contract::Mode mode_ = contract::Mode::kStarting;
   std::string reason_ = "starting";
   void PollCommands();
-  std::optional<transport::ModeCommand> TakeCommand();
+  std::optional<msg::ModeCommand> TakeCommand();
   ComponentCounters Reported() const;
 
   ComponentCounters counters_;

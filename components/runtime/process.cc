@@ -66,7 +66,7 @@ ProcessOptions ParseOptions(int argc, char** argv, bool* help, const ExtraOption
       o.domain_id = static_cast<int>(ParseIntOption("--domain", v, 0, 230));
     } else if (a == "--clock") {
       try {
-        o.clock = ParseClockMode(v);
+        o.clock = contract::ParseClockMode(v);
       } catch (const Error& e) {
         throw Error(std::string("--clock: ") + e.what());
       }
@@ -122,7 +122,7 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
     if (extra.check) extra.check(ctx.options);
     // The law override is part of the configuration: its design check (eq. 33) runs here too.
     ctx.config = LoadSystemConfig(ctx.options.config_path, ctx.options.profile, ctx.options.law);
-    ctx.qos = LoadQosProfile(ctx.options.qos_path, ctx.options.clock, ctx.config.h_s);
+    ctx.qos = contract::LoadQosProfile(ctx.options.qos_path, ctx.options.clock, ctx.config.h_s);
   } catch (const Error& e) {
     Log(name, e.what());
     Log(name, "run with --help for usage");
@@ -134,7 +134,7 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
   Log(name, "QoS " + ctx.options.qos_path + ": periodic deadline " +
                 (deadline ? std::to_string(static_cast<double>(deadline->count()) / 1e6) + " ms"
                           : std::string("none")));
-  if (ctx.options.clock == ClockMode::kWall && extra.realtime_priority > 0) {
+  if (ctx.options.clock == contract::ClockMode::kWall && extra.realtime_priority > 0) {
     // Real time where permitted (root or CAP_SYS_NICE): SCHED_FIFO and locked memory, so that
     // page faults and ordinary processes do not stretch the control period.
     const std::string missing = TryRealtime(extra.realtime_priority);

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "experiment/system_config.h"
+#include "imp/contract/qos_profile.h"
 #include "imp/transport/transport.h"
-#include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
 
 namespace imp::runtime {
@@ -22,7 +22,7 @@ struct ProcessOptions {
   std::string qos_path;  ///< Default: qos.yaml beside the configuration.
   transport::Vendor vendor = transport::Vendor::kFastDds;
   int domain_id = 0;
-  ClockMode clock = ClockMode::kLockstep;
+  contract::ClockMode clock = contract::ClockMode::kLockstep;
   std::string profile;             ///< Plant profile override (plant and main job only).
   std::string law;                 ///< Law override (controller and main job).
   std::vector<std::string> peers;  ///< Extra unicast discovery peers (other hosts).
@@ -38,7 +38,7 @@ struct ProcessContext {
   std::string name;
   ProcessOptions options;
   SystemConfig config;
-  QosProfile qos;
+  contract::QosProfile qos;
   StopSignal* stop = nullptr;
   std::unique_ptr<transport::Participant> participant;
 };

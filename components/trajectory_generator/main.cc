@@ -5,12 +5,12 @@
 // Subscribes  imp/joint_state (JointState, periodic QoS) — its t_s is the time base.
 // Publishes   imp/cartesian_setpoint (CartesianSetpoint, periodic QoS), imp/diagnostics.
 
+#include "imp/contract/topics.h"
 #include "runtime/component.h"
 #include "runtime/mailbox.h"
 #include "runtime/periodic_clock.h"
 #include "trajectory_generator/trajectory_generator.h"
 #include "wire/convert.h"
-#include "wire/topics.h"
 
 namespace {
 
@@ -22,14 +22,14 @@ constexpr const char* kUsage =
     "imp_trajectory_generator: cubic joint segments (eq. 26) as Cartesian setpoints (27-28).";
 
 int Run(runtime::ProcessContext& ctx) {
-  const runtime::QosProfile& qos = ctx.qos;
-  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
+  const contract::QosProfile& qos = ctx.qos;
+  const bool lockstep = ctx.options.clock == contract::ClockMode::kLockstep;
   runtime::Notifier notifier;
-  runtime::Mailbox<tp::JointState> joint(&notifier);
-  auto reader = ctx.participant->CreateReader<tp::JointState>(
-      wire::kJointState, qos.periodic, [&](const tp::JointState& m) { joint.Put(m); });
-  auto writer =
-      ctx.participant->CreateWriter<tp::CartesianSetpoint>(wire::kCartesianSetpoint, qos.periodic);
+  runtime::Mailbox<msg::JointState> joint(&notifier);
+  auto reader = ctx.participant->CreateReader<msg::JointState>(
+      contract::kJointState, qos.periodic, [&](const msg::JointState& m) { joint.Put(m); });
+  auto writer = ctx.participant->CreateWriter<msg::CartesianSetpoint>(contract::kCartesianSetpoint,
+                                                                      qos.periodic);
   runtime::Component component(
       ctx,
       {{"JointState writer (joint_io)", [&] { return reader.MatchedWriters() >= 1; }},
@@ -42,13 +42,13 @@ int Run(runtime::ProcessContext& ctx) {
   const TrajectoryGenerator generator(ctx.config.nominal, ctx.config.trajectory);
   const double lead_s = lockstep ? 0.0 : ctx.config.h_s;
   if (!lockstep) {  // the controller needs a setpoint already for the first JointState
-    tp::CartesianSetpoint first = wire::ToMessage(generator.Update(0.0));
+    msg::CartesianSetpoint first = wire::ToMessage(generator.Update(0.0));
     first.header = wire::MakeHeader(0, runtime::MonotonicNs(), ctx.name);
     writer.Write(first);
   }
   std::uint64_t seen = 0;
   while (!ctx.stop->requested()) {
-    tp::JointState js;
+    msg::JointState js;
     const bool have = notifier.WaitFor(
         [&] {
           if (joint.CountLocked() <= seen) return false;
@@ -60,7 +60,7 @@ int Run(runtime::ProcessContext& ctx) {
     if (!have) continue;
     seen = joint.count();
     component.StartCounting();
-    tp::CartesianSetpoint msg = wire::ToMessage(generator.Update(js.t_s + lead_s));
+    msg::CartesianSetpoint msg = wire::ToMessage(generator.Update(js.t_s + lead_s));
     msg.header = wire::MakeHeader(js.header.seq + (lockstep ? 0 : 1),
                                   lockstep ? js.header.stamp_ns : runtime::MonotonicNs(), ctx.name);
     writer.Write(msg);

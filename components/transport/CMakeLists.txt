@@ -1,5 +1,5 @@
 # Vendor-neutral DDS transport (Imp::transport) with Fast DDS 2.9 and Cyclone DDS 0.10 backends.
-# Needs the targets of idl/ (imp_idl_fastdds, imp_idl_cyclone) and Imp::warnings.
+# Needs the targets of idl/ (imp_idl_fastdds, imp_idl_cyclone), Imp::contract and Imp::warnings.
 
 add_library(imp_transport STATIC
   src/common.cc
@@ -27,7 +27,7 @@ file(READ ${PROJECT_SOURCE_DIR}/idl/impedance.idl IMP_IDL_TEXT)
 configure_file(src/impedance_idl_text.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/impedance_idl_text.h @ONLY)
 target_include_directories(imp_transport PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(imp_transport
-  PRIVATE imp_idl_fastdds imp_idl_cyclone Imp::warnings)
+  PUBLIC Imp::contract PRIVATE imp_idl_fastdds imp_idl_cyclone Imp::warnings)
 target_compile_features(imp_transport PUBLIC cxx_std_17)
 add_library(Imp::transport ALIAS imp_transport)
 

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "wire/topics.h"
+#include "imp/contract/topics.h"
 
 namespace imp::wire {
 
-transport::Header MakeHeader(std::uint64_t seq, std::uint64_t stamp_ns, const std::string& source) {
-  transport::Header h;
+msg::Header MakeHeader(std::uint64_t seq, std::uint64_t stamp_ns, const std::string& source) {
+  msg::Header h;
   h.seq = seq;
   h.stamp_ns = stamp_ns;
   h.source = source;
@@ -18,8 +18,8 @@ std::uint64_t SimStampNs(std::uint64_t k, double h_s) {
   return static_cast<std::uint64_t>(std::llround(static_cast<double>(k) * h_s * 1e9));
 }
 
-transport::JointState ToMessage(const JointSample& s, const Vec2& tau_applied_Nm) {
-  transport::JointState m;
+msg::JointState ToMessage(const JointSample& s, const Vec2& tau_applied_Nm) {
+  msg::JointState m;
   m.t_s = s.t_s;
   m.q_rad = ToArray(s.q_rad);
   m.qd_rad_s = ToArray(s.qd_rad_s);
@@ -27,7 +27,7 @@ transport::JointState ToMessage(const JointSample& s, const Vec2& tau_applied_Nm
   return m;
 }
 
-JointSample FromMessage(const transport::JointState& m) {
+JointSample FromMessage(const msg::JointState& m) {
   JointSample s;
   s.t_s = m.t_s;
   s.q_rad = ToVec2(m.q_rad);
@@ -35,8 +35,8 @@ JointSample FromMessage(const transport::JointState& m) {
   return s;
 }
 
-transport::Wrench ToMessage(const WrenchSample& s) {
-  transport::Wrench m;
+msg::Wrench ToMessage(const WrenchSample& s) {
+  msg::Wrench m;
   for (int i = 0; i < 3; ++i) {
     m.force_N[i] = s.wrench(i);
     m.torque_Nm[i] = s.wrench(3 + i);
@@ -45,10 +45,10 @@ transport::Wrench ToMessage(const WrenchSample& s) {
   return m;
 }
 
-Vec2 PlanarForce(const transport::Wrench& m) { return {m.force_N[0], m.force_N[1]}; }
+Vec2 PlanarForce(const msg::Wrench& m) { return {m.force_N[0], m.force_N[1]}; }
 
-transport::CartesianSetpoint ToMessage(const TaskReference& r) {
-  transport::CartesianSetpoint m;
+msg::CartesianSetpoint ToMessage(const TaskReference& r) {
+  msg::CartesianSetpoint m;
   m.t_s = r.t_s;
   m.x_d_m = ToArray(r.x_d_m);
   m.xd_d_m_s = ToArray(r.xd_d_m_s);
@@ -56,7 +56,7 @@ transport::CartesianSetpoint ToMessage(const TaskReference& r) {
   return m;
 }
 
-TaskReference FromMessage(const transport::CartesianSetpoint& m) {
+TaskReference FromMessage(const msg::CartesianSetpoint& m) {
   TaskReference r;
   r.t_s = m.t_s;
   r.x_d_m = ToVec2(m.x_d_m);
@@ -65,8 +65,8 @@ TaskReference FromMessage(const transport::CartesianSetpoint& m) {
   return r;
 }
 
-CycleInputs ToCycleInputs(const transport::JointState& js, const transport::Wrench& w,
-                          const transport::CartesianSetpoint& sp) {
+CycleInputs ToCycleInputs(const msg::JointState& js, const msg::Wrench& w,
+                          const msg::CartesianSetpoint& sp) {
   const JointSample joint = FromMessage(js);
   const TaskReference reference = FromMessage(sp);
   CycleInputs in;
@@ -81,8 +81,8 @@ CycleInputs ToCycleInputs(const transport::JointState& js, const transport::Wren
   return in;
 }
 
-transport::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s) {
-  transport::ControllerState m;
+msg::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s) {
+  msg::ControllerState m;
   m.t_s = t_s;
   m.xi_m = ToArray(out.error.xi);
   m.xi_dot_m_s = ToArray(out.error.xi_dot);
@@ -98,8 +98,8 @@ transport::ControllerState ToMessage(const ControllerOutput& out, Law law, doubl
   return m;
 }
 
-transport::PlantJoints ToMessage(const JointReading& r, double t_s) {
-  transport::PlantJoints m;
+msg::PlantJoints ToMessage(const JointReading& r, double t_s) {
+  msg::PlantJoints m;
   m.t_s = t_s;
   m.q_rad = ToArray(r.q_rad);
   m.has_velocity = r.qd_rad_s.has_value();
@@ -107,44 +107,24 @@ transport::PlantJoints ToMessage(const JointReading& r, double t_s) {
   return m;
 }
 
-JointReading FromMessage(const transport::PlantJoints& m) {
+JointReading FromMessage(const msg::PlantJoints& m) {
   JointReading r;
   r.q_rad = ToVec2(m.q_rad);
   if (m.has_velocity) r.qd_rad_s = ToVec2(m.qd_rad_s);
   return r;
 }
 
-transport::PlantWrench ToMessage(const Vec6& raw, double t_s) {
-  transport::PlantWrench m;
+msg::PlantWrench ToMessage(const Vec6& raw, double t_s) {
+  msg::PlantWrench m;
   m.t_s = t_s;
   for (int i = 0; i < 6; ++i) m.raw[i] = raw(i);
   return m;
 }
 
-Vec6 FromMessage(const transport::PlantWrench& m) {
+Vec6 FromMessage(const msg::PlantWrench& m) {
   Vec6 v;
   for (int i = 0; i < 6; ++i) v(i) = m.raw[i];
   return v;
-}
-
-}  // namespace imp::wire
-
-namespace imp::wire {
-
-const char* ModeName(Mode mode) {
-  switch (mode) {
-    case Mode::kStarting:
-      return "starting";
-    case Mode::kReady:
-      return "ready";
-    case Mode::kRunning:
-      return "running";
-    case Mode::kSafeStop:
-      return "safe-stop";
-    case Mode::kFault:
-      return "fault";
-  }
-  return "?";
 }
 
 }  // namespace imp::wire

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "wire/topics.h"
+#include "imp/contract/topics.h"
 
 namespace imp::wire {
 namespace {
@@ -37,30 +37,30 @@ bool JsonSafe(const std::string& s) {
 
 }  // namespace
 
-bool ValidPlantJoints(const transport::PlantJoints& m) {
+bool ValidPlantJoints(const msg::PlantJoints& m) {
   return std::isfinite(m.t_s) && Bounded(m.q_rad, kMaxJointValue) &&
          (!m.has_velocity || Bounded(m.qd_rad_s, kMaxJointValue));
 }
 
-bool ValidActuatorCommand(const transport::ActuatorCommand& m) { return Finite(m.tau_Nm); }
+bool ValidActuatorCommand(const msg::ActuatorCommand& m) { return Finite(m.tau_Nm); }
 
-bool ValidDiagnostics(const transport::Diagnostics& d) {
+bool ValidDiagnostics(const msg::Diagnostics& d) {
   if (d.component.empty() || d.component.size() > 32) return false;
   for (char ch : d.component) {
     if (!((ch >= 'a' && ch <= 'z') || ch == '_')) return false;
   }
-  if (d.mode > static_cast<std::uint8_t>(Mode::kFault)) return false;
-  if (d.reason.size() > transport::kReasonMaxLength || !JsonSafe(d.reason)) return false;
+  if (d.mode > static_cast<std::uint8_t>(contract::Mode::kFault)) return false;
+  if (d.reason.size() > msg::kReasonMaxLength || !JsonSafe(d.reason)) return false;
   for (double v : {d.latency_p50_us, d.latency_p99_us, d.latency_max_us}) {
     if (!std::isfinite(v) || v < 0) return false;
   }
   return true;
 }
 
-ModeRequest ClassifyModeCommand(const transport::ModeCommand& c, const std::string& self) {
+ModeRequest ClassifyModeCommand(const msg::ModeCommand& c, const std::string& self) {
   if (c.target != self && c.target != "*") return ModeRequest::kNone;
-  if (c.command == static_cast<std::uint8_t>(Command::kRun)) return ModeRequest::kRun;
-  if (c.command == static_cast<std::uint8_t>(Command::kStop)) return ModeRequest::kStop;
+  if (c.command == static_cast<std::uint8_t>(contract::Command::kRun)) return ModeRequest::kRun;
+  if (c.command == static_cast<std::uint8_t>(contract::Command::kStop)) return ModeRequest::kStop;
   return ModeRequest::kNone;
 }
 

@@ -8,26 +8,26 @@
 #include <optional>
 #include <string>
 
-#include "imp/transport/messages.h"
+#include "imp/contract/messages.h"
 
 namespace imp::wire {
 
 /// PlantJoints as joint_io's encoder device takes it: finite t; q, and q̇ if the device has one,
 /// within ±10^6 rad (rad/s) — beyond that a reading is corrupt.
-bool ValidPlantJoints(const transport::PlantJoints& m);
+bool ValidPlantJoints(const msg::PlantJoints& m);
 
 /// ActuatorCommand as the plant's amplifiers take it: finite torques (saturation is theirs).
-bool ValidActuatorCommand(const transport::ActuatorCommand& m);
+bool ValidActuatorCommand(const msg::ActuatorCommand& m);
 
 /// Diagnostics as imp_run and imp_rogue take them: a component name of [a-z_] (1..32), a mode
-/// of wire::Mode, a reason of printable ASCII without '"' or '\' (it goes into JSON), finite
+/// of contract::Mode, a reason of printable ASCII without '"' or '\' (it goes into JSON), finite
 /// non-negative latencies.
-bool ValidDiagnostics(const transport::Diagnostics& d);
+bool ValidDiagnostics(const msg::Diagnostics& d);
 
 /// What a ModeCommand asks of the component named `self`.
 enum class ModeRequest { kNone, kRun, kStop };
 /// kRun/kStop only for a command addressed to `self` or "*" with a known command value.
-ModeRequest ClassifyModeCommand(const transport::ModeCommand& c, const std::string& self);
+ModeRequest ClassifyModeCommand(const msg::ModeCommand& c, const std::string& self);
 
 /// The t [s] of a reason "safe stop at t=<t> s ...", if the reason is one and t is finite.
 std::optional<double> SafeStopTime(const std::string& reason);

@@ -26,12 +26,14 @@ namespace {
 
 using namespace std::chrono_literals;
 namespace tp = imp::transport;
+namespace msg = imp::msg;
+namespace contract = imp::contract;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kDomain = 178;
 
-tp::JointState Sample(std::uint64_t i) {
-  tp::JointState s;
+msg::JointState Sample(std::uint64_t i) {
+  msg::JointState s;
   s.header.seq = i;
   s.header.stamp_ns = 1'000'000 * i;
   s.header.source = "record_bench";
@@ -92,8 +94,9 @@ std::uint64_t RecordAtRate(const std::string& bin, const std::string& dir, tp::V
   pc.domain_id = kDomain;
   pc.name = "record_bench";
   auto participant = tp::CreateParticipant(pc);
-  tp::TopicQos qos;  // the wall-clock periodic class without deadline: best effort, keep last 1
-  auto writer = participant->CreateWriter<tp::JointState>("imp/joint_state", qos);
+  contract::TopicQos
+      qos;  // the wall-clock periodic class without deadline: best effort, keep last 1
+  auto writer = participant->CreateWriter<msg::JointState>("imp/joint_state", qos);
   imp::tools::ChildProcess recorder(
       "imp_record",
       {bin + "/imp_record", "--domain", std::to_string(kDomain), "--clock", "wall", "--vendor",
@@ -119,7 +122,7 @@ std::uint64_t RecordAtRate(const std::string& bin, const std::string& dir, tp::V
   imp::mcap::Message m;
   std::uint64_t count = 0;
   while (reader.Next(&m)) {
-    const auto s = tp::DeserializeCdr<tp::JointState>(m.data.data(), m.data.size());
+    const auto s = tp::DeserializeCdr<msg::JointState>(m.data.data(), m.data.size());
     if (s.header.seq < n) seen[s.header.seq] = true;
     ++count;
   }

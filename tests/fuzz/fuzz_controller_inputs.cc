@@ -49,7 +49,7 @@ bool Plausible(const Cycle& r) {
          within(r.x_d_m, 2) && within(r.xd_d_m_s, 5) && within(r.xdd_d_m_s2, 50);
 }
 
-bool AllFinite(const tp::JointState& m) {
+bool AllFinite(const msg::JointState& m) {
   return Vec2(m.q_rad[0], m.q_rad[1]).allFinite() && Vec2(m.qd_rad_s[0], m.qd_rad_s[1]).allFinite();
 }
 
@@ -70,14 +70,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Cycle r;
   while (fuzz::NextRecord(&p, data + size, &r)) {
     seq += static_cast<std::uint64_t>(static_cast<std::int64_t>(r.seq_step));
-    tp::JointState js;
+    msg::JointState js;
     js.header.seq = seq;
     js.q_rad = {r.q_rad[0], r.q_rad[1]};
     js.qd_rad_s = {r.qd_rad_s[0], r.qd_rad_s[1]};
-    tp::Wrench w;
+    msg::Wrench w;
     w.force_N = {r.force_N[0], r.force_N[1], 0.0};
     w.in_range = r.in_range != 0;
-    tp::CartesianSetpoint sp;
+    msg::CartesianSetpoint sp;
     sp.x_d_m = {r.x_d_m[0], r.x_d_m[1]};
     sp.xd_d_m_s = {r.xd_d_m_s[0], r.xd_d_m_s[1]};
     sp.xdd_d_m_s2 = {r.xdd_d_m_s2[0], r.xdd_d_m_s2[1]};

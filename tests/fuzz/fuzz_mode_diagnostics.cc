@@ -14,15 +14,15 @@
 #include <string>
 
 #include "fuzz_support.h"
+#include "imp/contract/topics.h"
 #include "wire/inbound.h"
-#include "wire/topics.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace imp;
   std::istringstream text(std::string(reinterpret_cast<const char*>(data), size));
   std::string f[9];
   for (std::string& field : f) std::getline(text, field);
-  transport::ModeCommand m;
+  msg::ModeCommand m;
   m.target = f[0];
   m.command = static_cast<std::uint8_t>(std::strtol(f[1].c_str(), nullptr, 10));
   const std::string& self = f[2];
@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::Check(!mine || (m.command != 1 && m.command != 2) || r != wire::ModeRequest::kNone,
               "ignored a command addressed to it");
 
-  transport::Diagnostics d;
+  msg::Diagnostics d;
   d.component = f[3];
   d.mode = static_cast<std::uint8_t>(std::strtol(f[4].c_str(), nullptr, 10));
   d.reason = f[5];
@@ -42,7 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   d.latency_p99_us = std::strtod(f[7].c_str(), nullptr);
   d.latency_max_us = std::strtod(f[8].c_str(), nullptr);
   if (wire::ValidDiagnostics(d)) {
-    fuzz::Check(d.mode <= static_cast<std::uint8_t>(wire::Mode::kFault), "unknown mode accepted");
+    fuzz::Check(d.mode <= static_cast<std::uint8_t>(contract::Mode::kFault),
+                "unknown mode accepted");
     for (const std::string* s : {&d.component, &d.reason}) {
       for (char ch : *s) {
         fuzz::Check(ch >= 0x20 && ch <= 0x7e && ch != '"' && ch != '\\', "JSON-unsafe text");

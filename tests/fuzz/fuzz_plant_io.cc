@@ -60,7 +60,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   while (fuzz::NextRecord(&p, data + size, &r)) {
     switch (r.kind % 3) {
       case 0: {  // ActuatorCommand → the plant (sim/plant_main.cc)
-        tp::ActuatorCommand a;
+        msg::ActuatorCommand a;
         a.tau_Nm = {r.v[0], r.v[1]};
         const bool finite = std::isfinite(a.tau_Nm[0]) && std::isfinite(a.tau_Nm[1]);
         fuzz::Check(wire::ValidActuatorCommand(a) == finite, "ActuatorCommand check is wrong");
@@ -70,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       }
       case 1: {  // PlantJoints → joint_io's device (joint_io/plant_device.cc, main.cc)
-        tp::PlantJoints m;
+        msg::PlantJoints m;
         m.t_s = t;
         m.q_rad = {r.v[0], r.v[1]};
         m.has_velocity = r.has_velocity != 0;
@@ -88,7 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       }
       default: {  // PlantWrench → force_sensor (force_sensor/main.cc)
-        tp::PlantWrench m;
+        msg::PlantWrench m;
         for (int i = 0; i < 6; ++i) m.raw[i] = r.v[i];
         const Vec6 raw = wire::FromMessage(m);
         const WrenchSample s = sensor.Update(raw);

@@ -9,14 +9,14 @@
 #include <string>
 
 #include "fuzz_support.h"
+#include "imp/contract/qos_profile.h"
 #include "imp/error.h"
-#include "runtime/qos_profile.h"
 
 namespace {
 
 using namespace imp;
 
-void CheckTopic(const transport::TopicQos& q, const char* which) {
+void CheckTopic(const contract::TopicQos& q, const char* which) {
   const auto in_range = [](const std::optional<std::chrono::nanoseconds>& d) {
     return !d || (d->count() > 0 && *d <= std::chrono::hours(24));
   };
@@ -31,12 +31,12 @@ void CheckTopic(const transport::TopicQos& q, const char* which) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = fuzz::WriteTempFile(data, size, "_qos.yaml");
   // One clock and one h per input (chosen by its length): h at both ends of its range.
-  const runtime::ClockMode mode =
-      size % 2 ? runtime::ClockMode::kWall : runtime::ClockMode::kLockstep;
+  const contract::ClockMode mode =
+      size % 2 ? contract::ClockMode::kWall : contract::ClockMode::kLockstep;
   const double h_values[] = {1e-5, 0.0025, 0.1};
   const double h_s = h_values[(size / 2) % 3];
   try {
-    const runtime::QosProfile p = runtime::LoadQosProfile(path, mode, h_s);
+    const contract::QosProfile p = contract::LoadQosProfile(path, mode, h_s);
     CheckTopic(p.periodic, "periodic");
     CheckTopic(p.state, "state");
     CheckTopic(p.diagnostics, "diagnostics");

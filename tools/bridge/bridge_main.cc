@@ -3,8 +3,9 @@
 //
 // Side A is the process's common options (--vendor, --domain, --interface, --discovery-server);
 // side B is a participant of --b-vendor on --b-domain that discovers --b-peer by unicast, on the
-// same interface. Subscribes and publishes every topic of components/wire/topics.h on both sides.
-// Prints "ready" on stdout once every entity exists. Stops on SIGINT/SIGTERM with exit status 0.
+// same interface. Subscribes and publishes every topic of
+// components/contract/include/imp/contract/topics.h on both sides. Prints "ready" on stdout once
+// every entity exists. Stops on SIGINT/SIGTERM with exit status 0.
 
 #include <chrono>
 #include <cstdio>

@@ -18,11 +18,11 @@ struct VendorBridge::Link {
 
 template <class T>
 struct VendorBridge::TypedLink final : VendorBridge::Link {
-  TypedLink(tp::Participant& a, tp::Participant& b, const wire::TopicInfo& topic,
-            const runtime::QosProfile& qos, const std::set<std::string>& b_sources)
+  TypedLink(tp::Participant& a, tp::Participant& b, const contract::TopicInfo& topic,
+            const contract::QosProfile& qos, const std::set<std::string>& b_sources)
       : name(topic.name), b_sources(b_sources) {
-    const tp::TopicQos& offered = wire::QosOf(qos, topic.qos_class);
-    const tp::TopicQos reader_qos = record::RecorderQos(offered, /*best_effort=*/false);
+    const contract::TopicQos& offered = contract::QosOf(qos, topic.qos_class);
+    const contract::TopicQos reader_qos = record::RecorderQos(offered, /*best_effort=*/false);
     to_a.emplace(a.CreateWriter<T>(name, offered));
     to_b.emplace(b.CreateWriter<T>(name, offered));
     // A sample whose source lives on the far side is one this bridge wrote there itself (or a
@@ -58,9 +58,9 @@ struct VendorBridge::TypedLink final : VendorBridge::Link {
   std::optional<tp::Reader<T>> from_a, from_b;  // and so destroyed after them
 };
 
-VendorBridge::VendorBridge(tp::Participant& a, tp::Participant& b, const runtime::QosProfile& qos,
+VendorBridge::VendorBridge(tp::Participant& a, tp::Participant& b, const contract::QosProfile& qos,
                            BridgeOptions options) {
-  for (const wire::TopicInfo& topic : options.topics) {
+  for (const contract::TopicInfo& topic : options.topics) {
     tp::VisitMessageType(topic.type, [&](auto tag) {
       using T = typename decltype(tag)::type;
       links_.push_back(std::make_unique<TypedLink<T>>(a, b, topic, qos, options.b_sources));

@@ -15,15 +15,15 @@
 #include <string>
 #include <vector>
 
+#include "imp/contract/qos_profile.h"
+#include "imp/contract/topic_table.h"
 #include "imp/transport/transport.h"
-#include "runtime/qos_profile.h"
-#include "wire/topic_table.h"
 
 namespace imp::bridge {
 
 /// What to forward.
 struct BridgeOptions {
-  std::vector<wire::TopicInfo> topics = wire::AllTopics();
+  std::vector<contract::TopicInfo> topics = contract::AllTopics();
   /// header.source of every writer on side B (e.g. "plant", "force_sensor"); every other source
   /// is taken to be on side A.
   std::set<std::string> b_sources;
@@ -45,8 +45,8 @@ struct BridgeTopicStats {
 class VendorBridge {
  public:
   /// Creates every writer, then every reader; throws transport::TransportError.
-  VendorBridge(transport::Participant& a, transport::Participant& b, const runtime::QosProfile& qos,
-               BridgeOptions options);
+  VendorBridge(transport::Participant& a, transport::Participant& b,
+               const contract::QosProfile& qos, BridgeOptions options);
   ~VendorBridge();
   VendorBridge(const VendorBridge&) = delete;
   VendorBridge& operator=(const VendorBridge&) = delete;

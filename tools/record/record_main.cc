@@ -1,6 +1,7 @@
 // imp_record: records the system's DDS topics into an MCAP file (docs/recording.md).
 //
-// Subscribes  every topic of components/wire/topics.h (or the --allow/--block selection), with
+// Subscribes  every topic of components/contract/include/imp/contract/topics.h (or the
+// --allow/--block selection), with
 //             the QoS class of qos.yaml that its writers use (see RecorderQos).
 // Publishes   nothing.
 // Stops on SIGINT/SIGTERM (or after --duration): the file is finalised and the exit status is 0.
@@ -132,7 +133,7 @@ int main(int argc, char** argv) {
         options.writer.profile = "";
         options.info = {{"vendor", std::string(transport::ToString(ctx.options.vendor))},
                         {"domain", std::to_string(ctx.options.domain_id)},
-                        {"clock", runtime::ClockModeName(ctx.options.clock)},
+                        {"clock", contract::ClockModeName(ctx.options.clock)},
                         {"config", ctx.options.config_path},
                         {"qos_file", ctx.options.qos_path},
                         {"compression", std::string(mcap::ToString(options.writer.compression))},

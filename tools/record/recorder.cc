@@ -12,8 +12,8 @@ namespace imp::record {
 
 namespace tp = imp::transport;
 
-tp::TopicQos RecorderQos(const tp::TopicQos& writer_qos, bool best_effort) {
-  tp::TopicQos qos;
+contract::TopicQos RecorderQos(const contract::TopicQos& writer_qos, bool best_effort) {
+  contract::TopicQos qos;
   qos.reliable = writer_qos.reliable && !best_effort;
   qos.transient_local = writer_qos.transient_local;
   // Keep-last, deep: the callback drains the reader at once, and a keep-last reader never
@@ -22,7 +22,7 @@ tp::TopicQos RecorderQos(const tp::TopicQos& writer_qos, bool best_effort) {
   return qos;  // no deadline, no liveliness lease: compatible with any offer, no QoS events
 }
 
-std::string DescribeQos(const tp::TopicQos& qos) {
+std::string DescribeQos(const contract::TopicQos& qos) {
   std::string s = qos.reliable ? "reliable" : "best_effort";
   s += qos.history_depth == 0 ? ",keep_all" : ",keep_last=" + std::to_string(qos.history_depth);
   s += qos.transient_local ? ",transient_local" : ",volatile";
@@ -36,7 +36,7 @@ std::string DescribeQos(const tp::TopicQos& qos) {
     std::snprintf(buf, sizeof buf, ",lease=%gs",
                   static_cast<double>(qos.liveliness_lease->count()) * 1e-9);
     s += buf;
-    if (qos.liveliness_kind == tp::LivelinessKind::kManualByTopic) s += ",manual_by_topic";
+    if (qos.liveliness_kind == contract::LivelinessKind::kManualByTopic) s += ",manual_by_topic";
   }
   return s;
 }
@@ -61,22 +61,22 @@ struct Recorder::TypedReader final : Recorder::TopicReader {
   tp::Reader<T> reader;
 };
 
-Recorder::Recorder(tp::Participant& participant, const runtime::QosProfile& qos,
+Recorder::Recorder(tp::Participant& participant, const contract::QosProfile& qos,
                    RecorderOptions options)
     : options_(std::move(options)), writer_(options_.output, options_.writer) {
-  std::map<tp::MessageType, std::uint16_t> schemas;
-  for (const wire::TopicInfo& topic : options_.topics) {
+  std::map<msg::MessageType, std::uint16_t> schemas;
+  for (const contract::TopicInfo& topic : options_.topics) {
     if (schemas.count(topic.type) == 0) {
       schemas[topic.type] = writer_.AddSchema(std::string(tp::TypeName(topic.type)), "omgidl",
                                               std::string(tp::ImpedanceIdl()));
     }
   }
-  for (const wire::TopicInfo& topic : options_.topics) {
-    const tp::TopicQos& offered = wire::QosOf(qos, topic.qos_class);
-    const tp::TopicQos mine = RecorderQos(offered, options_.best_effort);
+  for (const contract::TopicInfo& topic : options_.topics) {
+    const contract::TopicQos& offered = contract::QosOf(qos, topic.qos_class);
+    const contract::TopicQos mine = RecorderQos(offered, options_.best_effort);
     const std::map<std::string, std::string> metadata = {
         {"type", std::string(tp::TypeName(topic.type))},
-        {"qos_class", wire::QosClassName(topic.qos_class)},
+        {"qos_class", contract::QosClassName(topic.qos_class)},
         {"qos", DescribeQos(offered)},
         {"recorder_qos", DescribeQos(mine)},
     };
@@ -91,9 +91,10 @@ Recorder::Recorder(tp::Participant& participant, const runtime::QosProfile& qos,
   if (!options_.info.empty()) writer_.AddMetadata("recording", options_.info);
   // Readers last: from here on callbacks arrive on middleware threads.
   for (std::size_t i = 0; i < options_.topics.size(); ++i) {
-    const wire::TopicInfo& topic = options_.topics[i];
+    const contract::TopicInfo& topic = options_.topics[i];
     const auto channel = static_cast<std::uint16_t>(i);
-    const tp::TopicQos mine = RecorderQos(wire::QosOf(qos, topic.qos_class), options_.best_effort);
+    const contract::TopicQos mine =
+        RecorderQos(contract::QosOf(qos, topic.qos_class), options_.best_effort);
     tp::VisitMessageType(topic.type, [&](auto tag) {
       using T = typename decltype(tag)::type;
       auto reader = participant.CreateReader<T>(topic.name, mine, [this, channel](const T& v) {

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "imp/contract/qos_profile.h"
+#include "imp/contract/topic_table.h"
 #include "imp/mcap/writer.h"
 #include "imp/transport/transport.h"
 #include "record/loss_counter.h"
-#include "runtime/qos_profile.h"
-#include "wire/topic_table.h"
 
 namespace imp::record {
 
@@ -25,7 +25,7 @@ namespace imp::record {
 struct RecorderOptions {
   std::string output;                          ///< MCAP path (numbered when splitting)
   mcap::WriterOptions writer;                  ///< compression, chunk size, splitting
-  std::vector<wire::TopicInfo> topics;         ///< from SelectTopics
+  std::vector<contract::TopicInfo> topics;     ///< from SelectTopics
   bool best_effort = false;                    ///< best-effort readers even for reliable writers
   std::uint64_t max_queue_bytes = 256u << 20;  ///< beyond this, samples are dropped and counted
   std::map<std::string, std::string> info;     ///< written as the "recording" metadata record
@@ -37,10 +37,10 @@ struct RecorderOptions {
 /// The reader QoS the recorder uses for a topic whose writers use `writer_qos`: same
 /// reliability (unless best_effort) and durability, deep keep-last history, no deadline or
 /// liveliness lease requested (always compatible, never a QoS event).
-transport::TopicQos RecorderQos(const transport::TopicQos& writer_qos, bool best_effort);
+contract::TopicQos RecorderQos(const contract::TopicQos& writer_qos, bool best_effort);
 
 /// "reliable,keep_last=1,transient_local,deadline=0.005s,lease=0.025s" and the like.
-std::string DescribeQos(const transport::TopicQos& qos);
+std::string DescribeQos(const contract::TopicQos& qos);
 
 /// Counters of one recorded topic.
 struct TopicStats {
@@ -56,7 +56,7 @@ struct TopicStats {
 class Recorder {
  public:
   /// Opens the output and creates the readers; throws imp::Error or TransportError.
-  Recorder(transport::Participant& participant, const runtime::QosProfile& qos,
+  Recorder(transport::Participant& participant, const contract::QosProfile& qos,
            RecorderOptions options);
   ~Recorder();
   Recorder(const Recorder&) = delete;

@@ -7,20 +7,20 @@
 #include <set>
 #include <utility>
 
+#include "imp/contract/topic_table.h"
+#include "imp/contract/topics.h"
 #include "imp/error.h"
 #include "imp/mcap/reader.h"
 #include "imp/transport/cdr.h"
 #include "imp/transport/visit.h"
-#include "wire/topic_table.h"
-#include "wire/topics.h"
 
 namespace imp::record {
 namespace {
 
 namespace tp = imp::transport;
 
-std::optional<tp::MessageType> TypeOf(const std::string& topic) {
-  for (const wire::TopicInfo& t : wire::AllTopics()) {
+std::optional<msg::MessageType> TypeOf(const std::string& topic) {
+  for (const contract::TopicInfo& t : contract::AllTopics()) {
     if (topic == t.name) return t.type;
   }
   return std::nullopt;
@@ -29,9 +29,9 @@ std::optional<tp::MessageType> TypeOf(const std::string& topic) {
 // Calls `f(topic, header, log_time_ns)` for every message of `topics` in the file.
 void ForEachHeader(
     const std::string& path, const std::vector<std::string>& topics,
-    const std::function<void(const std::string&, const tp::Header&, std::uint64_t)>& f) {
+    const std::function<void(const std::string&, const msg::Header&, std::uint64_t)>& f) {
   mcap::Reader reader(path);
-  std::map<std::uint16_t, std::pair<std::string, tp::MessageType>> channels;
+  std::map<std::uint16_t, std::pair<std::string, msg::MessageType>> channels;
   for (const auto& [id, channel] : reader.channels()) {
     const auto type = TypeOf(channel.topic);
     if (type && std::find(topics.begin(), topics.end(), channel.topic) != topics.end()) {
@@ -43,7 +43,7 @@ void ForEachHeader(
     const auto c = channels.find(m.channel_id);
     if (c == channels.end()) continue;
     const auto& [topic, type] = c->second;
-    tp::Header header;
+    msg::Header header;
     try {
       header = tp::VisitMessageType(type, [&](auto tag) {
         using T = typename decltype(tag)::type;
@@ -60,15 +60,16 @@ void ForEachHeader(
 }  // namespace
 
 const std::vector<std::string>& CountedStreams() {
-  static const std::vector<std::string> topics = {
-      wire::kJointState, wire::kWrench, wire::kPlantJoints, wire::kPlantWrench, wire::kPlantTruth};
+  static const std::vector<std::string> topics = {contract::kJointState, contract::kWrench,
+                                                  contract::kPlantJoints, contract::kPlantWrench,
+                                                  contract::kPlantTruth};
   return topics;
 }
 
 std::vector<StreamGaps> RecordingGapsBefore(const std::string& path, std::uint64_t before_log_ns) {
   std::map<std::pair<std::string, std::string>, std::set<std::uint64_t>> seen;
   ForEachHeader(path, CountedStreams(),
-                [&](const std::string& topic, const tp::Header& h, std::uint64_t log_ns) {
+                [&](const std::string& topic, const msg::Header& h, std::uint64_t log_ns) {
                   if (log_ns < before_log_ns) seen[{topic, h.source}].insert(h.seq);
                 });
   std::vector<StreamGaps> out;
@@ -89,7 +90,7 @@ std::uint64_t MissingFromRecording(const std::string& path, const std::string& t
                                    const std::string& source,
                                    const std::vector<std::uint64_t>& seqs) {
   std::set<std::uint64_t> recorded;
-  ForEachHeader(path, {topic}, [&](const std::string&, const tp::Header& h, std::uint64_t) {
+  ForEachHeader(path, {topic}, [&](const std::string&, const msg::Header& h, std::uint64_t) {
     if (h.source == source) recorded.insert(h.seq);
   });
   return static_cast<std::uint64_t>(std::count_if(

@@ -38,15 +38,16 @@ std::vector<std::string> SplitPatterns(const std::string& list, const std::strin
   }
 }
 
-std::vector<wire::TopicInfo> SelectTopics(const std::vector<std::string>& allow,
-                                          const std::vector<std::string>& block) {
+std::vector<contract::TopicInfo> SelectTopics(const std::vector<std::string>& allow,
+                                              const std::vector<std::string>& block) {
   for (const std::string& pattern : allow) {
     bool any = false;
-    for (const wire::TopicInfo& t : wire::AllTopics()) any = any || WildcardMatch(pattern, t.name);
+    for (const contract::TopicInfo& t : contract::AllTopics())
+      any = any || WildcardMatch(pattern, t.name);
     if (!any) throw Error("--allow: pattern '" + pattern + "' matches no topic of the system");
   }
-  std::vector<wire::TopicInfo> out;
-  for (const wire::TopicInfo& t : wire::AllTopics()) {
+  std::vector<contract::TopicInfo> out;
+  for (const contract::TopicInfo& t : contract::AllTopics()) {
     bool allowed = allow.empty();
     for (const std::string& pattern : allow) allowed = allowed || WildcardMatch(pattern, t.name);
     bool blocked = false;

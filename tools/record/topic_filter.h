@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "wire/topic_table.h"
+#include "imp/contract/topic_table.h"
 
 namespace imp::record {
 
@@ -15,9 +15,9 @@ bool WildcardMatch(const std::string& pattern, const std::string& text);
 /// Splits "a,b,c" into patterns; empty items are an error (imp::Error naming `option`).
 std::vector<std::string> SplitPatterns(const std::string& list, const std::string& option);
 
-/// The topics of wire::AllTopics() that match an allow pattern (all if `allow` is empty) and no
+/// The topics of contract::AllTopics() that match an allow pattern (all if `allow` is empty) and no
 /// block pattern. Throws imp::Error if an allow pattern matches no topic, or nothing is left.
-std::vector<wire::TopicInfo> SelectTopics(const std::vector<std::string>& allow,
-                                          const std::vector<std::string>& block);
+std::vector<contract::TopicInfo> SelectTopics(const std::vector<std::string>& allow,
+                                              const std::vector<std::string>& block);
 
 }  // namespace imp::record

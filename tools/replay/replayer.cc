@@ -9,13 +9,13 @@
 #include <mutex>
 #include <optional>
 
+#include "imp/contract/topic_table.h"
+#include "imp/contract/topics.h"
 #include "imp/error.h"
 #include "imp/mcap/reader.h"
 #include "imp/transport/cdr.h"
 #include "imp/transport/visit.h"
 #include "record/topic_filter.h"
-#include "wire/topic_table.h"
-#include "wire/topics.h"
 
 namespace imp::replay {
 namespace {
@@ -37,7 +37,7 @@ class CdrWriter {
 template <class T>
 class TypedCdrWriter final : public CdrWriter {
  public:
-  TypedCdrWriter(tp::Participant& p, const std::string& topic, const tp::TopicQos& qos)
+  TypedCdrWriter(tp::Participant& p, const std::string& topic, const contract::TopicQos& qos)
       : writer_(p.CreateWriter<T>(topic, qos)) {}
   void Write(const std::vector<std::uint8_t>& cdr) override {
     writer_.Write(tp::DeserializeCdr<T>(cdr.data(), cdr.size()));
@@ -63,7 +63,7 @@ struct Item {
 /// The JointCommands a fresh controller sends back, by answered_seq.
 class Answers {
  public:
-  void Put(const tp::JointCommand& c) {
+  void Put(const msg::JointCommand& c) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       by_seq_[c.answered_seq] = c.tau_Nm;
@@ -109,10 +109,10 @@ void Compare(const std::map<std::uint64_t, std::array<double, 2>>& recorded,
 }  // namespace
 
 ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
-                    const runtime::QosProfile& qos, runtime::StopSignal& stop) {
+                    const contract::QosProfile& qos, runtime::StopSignal& stop) {
   if (!(o.rate > 0)) throw Error("--rate: expected a factor > 0");
   mcap::Reader reader(o.recording);
-  const std::vector<wire::TopicInfo> selected = record::SelectTopics(o.allow, o.block);
+  const std::vector<contract::TopicInfo> selected = record::SelectTopics(o.allow, o.block);
 
   // One writer per selected topic that the recording has; channel id → writer.
   std::map<std::string, std::unique_ptr<CdrWriter>> writers;
@@ -120,13 +120,13 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
   std::uint16_t command_channel = 0;
   bool has_command_channel = false;
   for (const auto& [id, channel] : reader.channels()) {
-    if (channel.topic == wire::kJointCommand) {
+    if (channel.topic == contract::kJointCommand) {
       command_channel = id;
       has_command_channel = true;
     }
-    const auto info = std::find_if(selected.begin(), selected.end(), [&](const wire::TopicInfo& t) {
-      return channel.topic == t.name;
-    });
+    const auto info =
+        std::find_if(selected.begin(), selected.end(),
+                     [&](const contract::TopicInfo& t) { return channel.topic == t.name; });
     if (info == selected.end()) continue;
     if (channel.schema_name != tp::TypeName(info->type)) {
       throw Error(At(o, channel.topic) + "recorded type " + channel.schema_name + ", expected " +
@@ -137,13 +137,13 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
       w = tp::VisitMessageType(info->type, [&](auto tag) -> std::unique_ptr<CdrWriter> {
         using T = typename decltype(tag)::type;
         return std::make_unique<TypedCdrWriter<T>>(participant, channel.topic,
-                                                   wire::QosOf(qos, info->qos_class));
+                                                   contract::QosOf(qos, info->qos_class));
       });
     }
     by_channel[id] = w.get();
   }
   if (writers.empty()) throw Error(o.recording + ": no recorded topic is selected for replay");
-  if ((o.compare || o.pace == Pace::kLockstep) && writers.count(wire::kJointCommand)) {
+  if ((o.compare || o.pace == Pace::kLockstep) && writers.count(contract::kJointCommand)) {
     throw Error("cannot wait for or compare imp/joint_command while replaying it (--block it)");
   }
   if (o.compare && !has_command_channel) {
@@ -158,12 +158,12 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
     const std::string& topic = reader.channels().at(m.channel_id).topic;
     try {
       if (has_command_channel && m.channel_id == command_channel && o.compare) {
-        const auto c = tp::DeserializeCdr<tp::JointCommand>(m.data.data(), m.data.size());
+        const auto c = tp::DeserializeCdr<msg::JointCommand>(m.data.data(), m.data.size());
         recorded_commands[c.answered_seq] = c.tau_Nm;
       }
       const auto w = by_channel.find(m.channel_id);
       if (w == by_channel.end()) continue;
-      Item item{m.log_time_ns, w->second->Seq(m.data), w->second, topic == wire::kJointState,
+      Item item{m.log_time_ns, w->second->Seq(m.data), w->second, topic == contract::kJointState,
                 std::move(m.data)};
       items.push_back(std::move(item));
     } catch (const tp::TransportError& e) {
@@ -179,14 +179,15 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
   // Observers: the controller's answers (lockstep, compare) and its state stream (a lockstep
   // controller waits until someone reads its ControllerState).
   Answers answers;
-  std::optional<tp::Reader<tp::JointCommand>> command_reader;
-  std::optional<tp::Reader<tp::ControllerState>> state_reader;
+  std::optional<tp::Reader<msg::JointCommand>> command_reader;
+  std::optional<tp::Reader<msg::ControllerState>> state_reader;
   if (o.compare || o.pace == Pace::kLockstep) {
-    command_reader.emplace(participant.CreateReader<tp::JointCommand>(
-        wire::kJointCommand, qos.periodic, [&](const tp::JointCommand& c) { answers.Put(c); }));
-    if (!writers.count(wire::kControllerState)) {
+    command_reader.emplace(participant.CreateReader<msg::JointCommand>(
+        contract::kJointCommand, qos.periodic,
+        [&](const msg::JointCommand& c) { answers.Put(c); }));
+    if (!writers.count(contract::kControllerState)) {
       state_reader.emplace(
-          participant.CreateReader<tp::ControllerState>(wire::kControllerState, qos.state));
+          participant.CreateReader<msg::ControllerState>(contract::kControllerState, qos.state));
     }
   }
   const auto deadline = Clock::now() + std::chrono::duration<double>(o.match_timeout_s);
@@ -197,14 +198,15 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
       stop.WaitFor(std::chrono::milliseconds(10));  // poll: matching has no event here
     }
   }
-  std::optional<tp::Writer<tp::ModeCommand>> mode_writer;
+  std::optional<tp::Writer<msg::ModeCommand>> mode_writer;
   if (o.arm) {
-    mode_writer.emplace(participant.CreateWriter<tp::ModeCommand>(wire::kModeCommand, qos.command));
-    tp::ModeCommand run;
+    mode_writer.emplace(
+        participant.CreateWriter<msg::ModeCommand>(contract::kModeCommand, qos.command));
+    msg::ModeCommand run;
     run.header.source = "replay";
     run.header.seq = 1;
     run.target = "*";
-    run.command = static_cast<std::uint8_t>(wire::Command::kRun);
+    run.command = static_cast<std::uint8_t>(contract::Command::kRun);
     mode_writer->Write(run);
   }
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "imp/contract/qos_profile.h"
 #include "imp/transport/transport.h"
-#include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
 
 namespace imp::replay {
@@ -47,6 +47,6 @@ struct ReplayResult {
 /// naming the file, topic or step on failure (unreadable file, undecodable payload, no reader
 /// matched, a step never answered). Returns early, with what was done, once `stop` is requested.
 ReplayResult Replay(const ReplayOptions& options, transport::Participant& participant,
-                    const runtime::QosProfile& qos, runtime::StopSignal& stop);
+                    const contract::QosProfile& qos, runtime::StopSignal& stop);
 
 }  // namespace imp::replay

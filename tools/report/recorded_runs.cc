@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "imp/contract/topics.h"
 #include "imp/error.h"
 #include "imp/mcap/reader.h"
 #include "imp/transport/cdr.h"
-#include "wire/topics.h"
 
 namespace imp::tools {
 namespace {
@@ -30,10 +30,10 @@ std::vector<RecordedRun> ReadRecordedRuns(const std::string& path) {
   mcap::Reader reader(path);
   std::vector<std::uint16_t> state_channels;
   for (const auto& [id, channel] : reader.channels()) {
-    if (channel.topic == wire::kControllerState) state_channels.push_back(id);
+    if (channel.topic == contract::kControllerState) state_channels.push_back(id);
   }
   if (state_channels.empty()) {
-    throw Error(path + ": no " + std::string(wire::kControllerState) +
+    throw Error(path + ": no " + std::string(contract::kControllerState) +
                 " channel (record that topic to score a run)");
   }
   std::vector<RecordedRun> runs;
@@ -43,10 +43,9 @@ std::vector<RecordedRun> ReadRecordedRuns(const std::string& path) {
         state_channels.end()) {
       continue;
     }
-    transport::ControllerState s;
+    msg::ControllerState s;
     try {
-      s = transport::DeserializeCdr<transport::ControllerState>(message.data.data(),
-                                                                message.data.size());
+      s = transport::DeserializeCdr<msg::ControllerState>(message.data.data(), message.data.size());
     } catch (const std::exception& e) {
       throw Error(path + ": ControllerState at log time " + std::to_string(message.log_time_ns) +
                   " ns does not decode: " + e.what());

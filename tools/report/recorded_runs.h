@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "imp/contract/messages.h"
 #include "imp/impedance_law.h"
-#include "imp/transport/messages.h"
 
 namespace imp::tools {
 
@@ -15,7 +15,7 @@ namespace imp::tools {
 struct RecordedRun {
   std::string source;  ///< Recording it came from.
   Law law = Law::kPd;
-  std::vector<transport::ControllerState> states;  ///< In recording order.
+  std::vector<msg::ControllerState> states;  ///< In recording order.
 };
 
 /// Reads every imp/controller_state message of the MCAP file at `path` and splits the stream into

@@ -12,14 +12,14 @@
 #include <mutex>
 #include <string>
 
+#include "imp/contract/qos_profile.h"
+#include "imp/contract/topics.h"
 #include "imp/error.h"
 #include "imp/transport/transport.h"
 #include "runtime/cli.h"
-#include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
 #include "wire/convert.h"
 #include "wire/inbound.h"
-#include "wire/topics.h"
 
 namespace {
 
@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
       std::string(IMP_DEFAULT_CONFIG).substr(0, std::string(IMP_DEFAULT_CONFIG).rfind('/')) +
       "/qos.yaml";
   int domain = -1, count = 40;
-  runtime::QosProfile qos;
+  contract::QosProfile qos;
   // Command line and QoS file are checked before any DDS entity exists: errors exit with 2.
   try {
     const bool run =
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     } catch (const tp::TransportError&) {
       throw Error("--vendor: unknown vendor '" + vendor + "' (expected fastdds or cyclone)");
     }
-    qos = runtime::LoadQosProfile(qos_path, runtime::ClockMode::kWall, 0.0025);
+    qos = contract::LoadQosProfile(qos_path, contract::ClockMode::kWall, 0.0025);
   } catch (const Error& e) {
     std::fprintf(stderr, "imp_rogue: %s\n%s", e.what(), kUsage);
     return 2;
@@ -86,19 +86,20 @@ int main(int argc, char** argv) {
     pc.name = "imp_rogue";
     auto participant = tp::CreateParticipant(pc);
     std::mutex mutex;
-    tp::Diagnostics joint_io;
+    msg::Diagnostics joint_io;
     double tau_max[2] = {0, 0}, rate_max[2] = {0, 0};  // [N·m], [N·m/s]
     double last_t = NAN, last_tau[2] = {0, 0};
     std::uint64_t sent = 0, seen = 0, first_seq = 0;
-    auto writer = participant->CreateWriter<tp::JointCommand>(wire::kJointCommand, qos.periodic);
-    auto diagnostics = participant->CreateReader<tp::Diagnostics>(
-        wire::kDiagnostics, qos.diagnostics, [&](const tp::Diagnostics& d) {
+    auto writer =
+        participant->CreateWriter<msg::JointCommand>(contract::kJointCommand, qos.periodic);
+    auto diagnostics = participant->CreateReader<msg::Diagnostics>(
+        contract::kDiagnostics, qos.diagnostics, [&](const msg::Diagnostics& d) {
           if (!wire::ValidDiagnostics(d)) return;  // its reason goes into JSON
           std::lock_guard<std::mutex> lock(mutex);
           if (d.component == "joint_io") joint_io = d;
         });
-    auto truth = participant->CreateReader<tp::PlantTruth>(
-        wire::kPlantTruth, qos.state, [&](const tp::PlantTruth& t) {
+    auto truth = participant->CreateReader<msg::PlantTruth>(
+        contract::kPlantTruth, qos.state, [&](const msg::PlantTruth& t) {
           std::lock_guard<std::mutex> lock(mutex);
           for (int i = 0; i < 2; ++i) {
             tau_max[i] = std::max(tau_max[i], std::abs(t.tau_Nm[i]));
@@ -111,12 +112,12 @@ int main(int argc, char** argv) {
           }
           last_t = t.t_s;
         });
-    auto states = participant->CreateReader<tp::JointState>(
-        wire::kJointState, qos.periodic, [&](const tp::JointState& js) {
+    auto states = participant->CreateReader<msg::JointState>(
+        contract::kJointState, qos.periodic, [&](const msg::JointState& js) {
           std::lock_guard<std::mutex> lock(mutex);
           if (++seen < 400 || sent >= static_cast<std::uint64_t>(count)) return;  // let it run 1 s
           if (first_seq == 0) first_seq = js.header.seq;
-          tp::JointCommand c;
+          msg::JointCommand c;
           c.header = wire::MakeHeader(js.header.seq, js.header.stamp_ns, source);
           c.answered_seq = js.header.seq;
           c.answered_stamp_ns = js.header.stamp_ns;

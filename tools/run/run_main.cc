@@ -22,6 +22,8 @@
 #include <vector>
 
 #include "experiment/run_report.h"
+#include "imp/contract/qos_profile.h"
+#include "imp/contract/topics.h"
 #include "imp/error.h"
 #include "imp/transport/transport.h"
 #include "record/recording_gaps.h"
@@ -32,13 +34,11 @@
 #include "runtime/cli.h"
 #include "runtime/cpu_idle_poll.h"
 #include "runtime/periodic_clock.h"
-#include "runtime/qos_profile.h"
 #include "runtime/stall_probe.h"
 #include "runtime/stop_signal.h"
 #include "score/state_score.h"
 #include "wire/convert.h"
 #include "wire/inbound.h"
-#include "wire/topics.h"
 
 namespace {
 
@@ -255,15 +255,15 @@ Options Parse(int argc, char** argv, bool* help) {
 /// What the scorer receives during one run.
 struct Observations {
   std::mutex mutex;
-  std::vector<tp::ControllerState> states;
-  std::map<std::string, tp::Diagnostics> diagnostics;
+  std::vector<msg::ControllerState> states;
+  std::map<std::string, msg::Diagnostics> diagnostics;
   std::map<std::string, std::string> first_safe_stop;  ///< first "safe stop at t=…" reason
 };
 
 struct RunResult {
   RunSummary summary;
   std::uint64_t received = 0, expected = 0;
-  std::map<std::string, tp::Diagnostics> diagnostics;
+  std::map<std::string, msg::Diagnostics> diagnostics;
   double steps_per_s = 0;
   std::string usage_json;     ///< ,"<process>_cpu_s":…,"<process>_peak_rss_mib":…
   std::string platform_json;  ///< ,"host_late_…": the stall probe's figures (wall mode)
@@ -271,8 +271,8 @@ struct RunResult {
 
 // Runs one law; throws imp::Error with the reason (and the failing process's log) on failure.
 RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime::StopSignal& stop) {
-  const runtime::ClockMode clock = runtime::ParseClockMode(o.clock);
-  const runtime::QosProfile qos = runtime::LoadQosProfile(o.qos, clock, config.h_s);
+  const contract::ClockMode clock = contract::ParseClockMode(o.clock);
+  const contract::QosProfile qos = contract::LoadQosProfile(o.qos, clock, config.h_s);
   const auto steps = static_cast<std::uint64_t>(std::llround(config.duration_s / config.h_s));
 
   tp::ParticipantConfig pc;
@@ -290,24 +290,24 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   auto participant = tp::CreateParticipant(pc);
   Observations seen;
   seen.states.reserve(steps);
-  auto states = participant->CreateReader<tp::ControllerState>(
-      wire::kControllerState, qos.state, [&](const tp::ControllerState& s) {
+  auto states = participant->CreateReader<msg::ControllerState>(
+      contract::kControllerState, qos.state, [&](const msg::ControllerState& s) {
         std::lock_guard<std::mutex> lock(seen.mutex);
         if (seen.states.size() < steps) seen.states.push_back(s);
       });
-  auto diagnostics = participant->CreateReader<tp::Diagnostics>(
-      wire::kDiagnostics, qos.diagnostics, [&](const tp::Diagnostics& d) {
+  auto diagnostics = participant->CreateReader<msg::Diagnostics>(
+      contract::kDiagnostics, qos.diagnostics, [&](const msg::Diagnostics& d) {
         if (!wire::ValidDiagnostics(d)) return;  // malformed (a rogue writer): never used
         std::lock_guard<std::mutex> lock(seen.mutex);
         seen.diagnostics[d.component] = d;
         if (d.reason.rfind("safe stop at t=", 0) == 0)
           seen.first_safe_stop.emplace(d.component, d.reason);  // kept only the first time
       });
-  auto commands = participant->CreateWriter<tp::ModeCommand>(wire::kModeCommand, qos.command);
-  std::vector<tp::PlantTruth> truth;  // ground truth, for judging faults
+  auto commands = participant->CreateWriter<msg::ModeCommand>(contract::kModeCommand, qos.command);
+  std::vector<msg::PlantTruth> truth;  // ground truth, for judging faults
   truth.reserve(steps * 2);
-  auto truth_reader = participant->CreateReader<tp::PlantTruth>(
-      wire::kPlantTruth, qos.state, [&](const tp::PlantTruth& t) {
+  auto truth_reader = participant->CreateReader<msg::PlantTruth>(
+      contract::kPlantTruth, qos.state, [&](const msg::PlantTruth& t) {
         std::lock_guard<std::mutex> lock(seen.mutex);
         if (truth.size() < truth.capacity()) truth.push_back(t);
       });
@@ -317,10 +317,10 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   // Plant time now (caller holds seen.mutex): in wall mode the newest ControllerState's t_s
   // advanced by the CLOCK_MONOTONIC time since its stamp, so this process's own delivery lag
   // does not shift the fault's instant; in lockstep the newest t_s.
-  const bool wall = runtime::ParseClockMode(o.clock) == runtime::ClockMode::kWall;
+  const bool wall = contract::ParseClockMode(o.clock) == contract::ClockMode::kWall;
   const auto plant_now = [&] {
     if (seen.states.empty()) return 0.0;
-    const tp::ControllerState& last = seen.states.back();
+    const msg::ControllerState& last = seen.states.back();
     if (!wall) return last.t_s;
     return last.t_s + 1e-9 * static_cast<double>(static_cast<std::int64_t>(runtime::MonotonicNs() -
                                                                            last.header.stamp_ns));
@@ -393,7 +393,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
         for (const char* name : kComponents) {
           const auto d = seen.diagnostics.find(name);
           if (d == seen.diagnostics.end() ||
-              d->second.mode < static_cast<std::uint8_t>(wire::Mode::kReady)) {
+              d->second.mode < static_cast<std::uint8_t>(contract::Mode::kReady)) {
             return false;
           }
         }
@@ -438,13 +438,13 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
   // Covers the run from its command to its end: a deadline missed while the machine itself
   // paused shows here as a late wake-up of a real-time thread.
   std::unique_ptr<runtime::StallProbe> stall_probe;
-  if (o.stall_probe && clock == runtime::ClockMode::kWall) {
+  if (o.stall_probe && clock == contract::ClockMode::kWall) {
     stall_probe = std::make_unique<runtime::StallProbe>(std::chrono::microseconds(500), 99);
   }
-  tp::ModeCommand run;
+  msg::ModeCommand run;
   run.header = wire::MakeHeader(0, 0, "imp_run");
   run.target = "*";
-  run.command = static_cast<std::uint8_t>(wire::Command::kRun);
+  run.command = static_cast<std::uint8_t>(contract::Command::kRun);
   commands.Write(run);
   phase = "running";
   report(true);
@@ -518,13 +518,13 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
           const auto r = seen.diagnostics.find(o.restart_name);
           const bool ready = o.restart_name.empty() ||
                              (restarted && r != seen.diagnostics.end() &&
-                              r->second.mode >= static_cast<std::uint8_t>(wire::Mode::kReady));
+                              r->second.mode >= static_cast<std::uint8_t>(contract::Mode::kReady));
           if (ready) {
             const auto j = seen.diagnostics.find("joint_io");
             joint_io_mode_before_rearm = j == seen.diagnostics.end() ? -1 : j->second.mode;
             const auto c = seen.diagnostics.find("impedance_controller");
             controller_mode_before_rearm = c == seen.diagnostics.end() ? -1 : c->second.mode;
-            tp::ModeCommand rearm = run;
+            msg::ModeCommand rearm = run;
             rearm.header.seq = 2;  // a new run command: re-arm
             commands.Write(rearm);
             rearm_plant_t = last_answer;
@@ -610,7 +610,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       const double from = fault_plant_t >= 0 ? fault_plant_t : safe_t;
       const double until = rearm_plant_t >= 0 ? rearm_plant_t : INFINITY;
       double y_fault = NAN, drop = 0, tau_max[2] = {0, 0};
-      for (const tp::PlantTruth& p : truth) {
+      for (const msg::PlantTruth& p : truth) {
         tau_max[0] = std::max(tau_max[0], std::abs(p.tau_Nm[0]));
         tau_max[1] = std::max(tau_max[1], std::abs(p.tau_Nm[1]));
         if (!(p.t_s >= from) || p.t_s > until) continue;
@@ -625,7 +625,7 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
       // Tracking after the re-arm, once settled (1.5 s): largest ‖ξ‖ of the ControllerStates.
       double xi_max_after = -1;
       if (rearm_plant_t >= 0) {
-        for (const tp::ControllerState& c : seen.states) {
+        for (const msg::ControllerState& c : seen.states) {
           if (c.t_s >= rearm_plant_t + 1.5)
             xi_max_after = std::max(xi_max_after, std::hypot(c.xi_m[0], c.xi_m[1]));
         }
@@ -657,9 +657,9 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
 
   // End of task: every process freezes its counters and reports them, then all are stopped;
   // every process must exit 0 on SIGTERM.
-  tp::ModeCommand finish = run;
+  msg::ModeCommand finish = run;
   finish.header.seq = 1;
-  finish.command = static_cast<std::uint8_t>(wire::Command::kStop);
+  finish.command = static_cast<std::uint8_t>(contract::Command::kStop);
   phase = "stopping";
   report(true);
   commands.Write(finish);
@@ -716,13 +716,13 @@ RunResult RunLaw(const Options& o, const SystemConfig& config, Law law, runtime:
     std::vector<std::uint64_t> state_seqs;
     {
       std::lock_guard<std::mutex> lock(seen.mutex);
-      for (const tp::ControllerState& st : seen.states) {
+      for (const msg::ControllerState& st : seen.states) {
         if (st.t_s < fault_plant_t && st.header.source == "impedance_controller")
           state_seqs.push_back(st.header.seq);
       }
     }
     const std::uint64_t states_missing = record::MissingFromRecording(
-        record_file, wire::kControllerState, "impedance_controller", state_seqs);
+        record_file, contract::kControllerState, "impedance_controller", state_seqs);
     if (states_missing > 0) {
       std::fprintf(stderr,
                    "imp_run: recording gap before the fault: %llu of the %zu ControllerStates "
@@ -777,13 +777,13 @@ int main(int argc, char** argv) {
     }
     // Every law that will run is checked against the gains (eq. 33), as each process will.
     for (Law law : laws) config = LoadSystemConfig(o.config, o.profile, LawName(law));
-    runtime::ClockMode clock = runtime::ClockMode::kLockstep;
+    contract::ClockMode clock = contract::ClockMode::kLockstep;
     try {
-      clock = runtime::ParseClockMode(o.clock);
+      clock = contract::ParseClockMode(o.clock);
     } catch (const Error& e) {
       throw Error(std::string("--clock: ") + e.what());
     }
-    runtime::LoadQosProfile(o.qos, clock, config.h_s);
+    contract::LoadQosProfile(o.qos, clock, config.h_s);
     const auto vendor = [](const std::string& option, const std::string& name) {
       try {
         tp::ParseVendor(name);
@@ -800,7 +800,7 @@ int main(int argc, char** argv) {
   std::vector<RunSummary> runs;
   std::vector<std::string> json;
   std::unique_ptr<runtime::CpuIdlePoller> idle_poll;
-  if (o.idle_poll && runtime::ParseClockMode(o.clock) == runtime::ClockMode::kWall) {
+  if (o.idle_poll && contract::ParseClockMode(o.clock) == contract::ClockMode::kWall) {
     idle_poll = std::make_unique<runtime::CpuIdlePoller>();
     std::fprintf(stderr, "imp_run: idle poll on %d CPUs (--idle-poll off to disable)\n",
                  idle_poll->cpus());

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "imp/contract/topics.h"
 #include "imp/transport/transport.h"
 #include "run/child_process.h"
-#include "wire/topics.h"
 
 namespace imp::tools {
 
@@ -27,7 +27,7 @@ class StatusFile {
   /// Writes the file unless it was written less than 0.5 s ago (`force`: always).
   void Update(const std::string& phase, const std::string& law,
               const std::vector<std::unique_ptr<ChildProcess>>& children,
-              const std::map<std::string, transport::Diagnostics>& diagnostics, bool force) {
+              const std::map<std::string, msg::Diagnostics>& diagnostics, bool force) {
     if (path_.empty()) return;
     const auto now = std::chrono::steady_clock::now();
     if (!force && now - last_ < std::chrono::milliseconds(500)) return;
@@ -44,7 +44,7 @@ class StatusFile {
       const auto d = diagnostics.find(c->name());
       if (d != diagnostics.end()) {
         json += std::string(",\"mode\":\"") +
-                wire::ModeName(static_cast<wire::Mode>(d->second.mode)) +
+                contract::ModeName(static_cast<contract::Mode>(d->second.mode)) +
                 "\",\"deadline_missed\":" + std::to_string(d->second.deadline_missed) +
                 ",\"liveliness_lost\":" + std::to_string(d->second.liveliness_lost);
       }

@@ -8,14 +8,14 @@
 namespace imp::tools {
 
 ScoredRun ScoreControllerStates(const SystemConfig& config,
-                                std::vector<transport::ControllerState> states, bool keep_series) {
+                                std::vector<msg::ControllerState> states, bool keep_series) {
   std::stable_sort(states.begin(), states.end(),
                    [](const auto& a, const auto& b) { return a.answered_seq < b.answered_seq; });
   ScoredRun run;
   JointIo saturation(config.joint_io);
   MetricsAccumulator metrics(config.h_s);
   if (keep_series) run.series.reserve(states.size());
-  for (const transport::ControllerState& s : states) {
+  for (const msg::ControllerState& s : states) {
     ScoredSample p;
     p.t_s = s.t_s;
     p.x_m = wire::ToVec2(s.x_m);

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "experiment/system_config.h"
+#include "imp/contract/messages.h"
 #include "imp/metrics.h"
-#include "imp/transport/messages.h"
 
 namespace imp::tools {
 
@@ -29,6 +29,6 @@ struct ScoredRun {
 /// Sorts `states` by answered_seq and scores them with the period `config.h_s` and the torque
 /// limits of `config.joint_io`. With `keep_series` the per-period samples are returned too.
 ScoredRun ScoreControllerStates(const SystemConfig& config,
-                                std::vector<transport::ControllerState> states, bool keep_series);
+                                std::vector<msg::ControllerState> states, bool keep_series);
 
 }  // namespace imp::tools

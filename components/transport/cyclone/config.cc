@@ -35,7 +35,7 @@ std::string MakeDomainXml(const ParticipantConfig& config) {
   return xml.str();
 }
 
-QosPtr MakeEndpointQos(const TopicQos& qos) {
+QosPtr MakeEndpointQos(const contract::TopicQos& qos) {
   QosPtr out(dds_create_qos());
   dds_qset_reliability(out.get(),
                        qos.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
@@ -50,7 +50,7 @@ QosPtr MakeEndpointQos(const TopicQos& qos) {
   if (qos.deadline) dds_qset_deadline(out.get(), qos.deadline->count());
   if (qos.liveliness_lease) {
     dds_qset_liveliness(out.get(),
-                        qos.liveliness_kind == LivelinessKind::kManualByTopic
+                        qos.liveliness_kind == contract::LivelinessKind::kManualByTopic
                             ? DDS_LIVELINESS_MANUAL_BY_TOPIC
                             : DDS_LIVELINESS_AUTOMATIC,
                         qos.liveliness_lease->count());

@@ -25,6 +25,6 @@ struct QosDeleter {
 using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
 
 /// Same QoS for writers and readers (Cyclone uses one QoS type for both).
-QosPtr MakeEndpointQos(const TopicQos& qos);
+QosPtr MakeEndpointQos(const contract::TopicQos& qos);
 
 }  // namespace imp::transport::cyclone_backend

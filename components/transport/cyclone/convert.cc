@@ -35,13 +35,13 @@ std::array<double, N> ReadArray(const double (&in)[N]) {
   return out;
 }
 
-void ToC(const Header& in, ::imp_msgs_Header& out) {
+void ToC(const msg::Header& in, ::imp_msgs_Header& out) {
   out.stamp_ns = in.stamp_ns;
   out.seq = in.seq;
   CopyString(in.source, out.source, "header.source");
 }
 
-void FromC(const ::imp_msgs_Header& in, Header& out) {
+void FromC(const ::imp_msgs_Header& in, msg::Header& out) {
   out.stamp_ns = in.stamp_ns;
   out.seq = in.seq;
   out.source = ReadString(in.source);
@@ -49,7 +49,7 @@ void FromC(const ::imp_msgs_Header& in, Header& out) {
 
 }  // namespace
 
-void ToC(const JointState& in, ::imp_msgs_JointState& out) {
+void ToC(const msg::JointState& in, ::imp_msgs_JointState& out) {
   ToC(in.header, out.header);
   out.t_s = in.t_s;
   CopyArray(in.q_rad, out.q_rad);
@@ -58,7 +58,7 @@ void ToC(const JointState& in, ::imp_msgs_JointState& out) {
   out.mode = in.mode;
 }
 
-void FromC(const ::imp_msgs_JointState& in, JointState& out) {
+void FromC(const ::imp_msgs_JointState& in, msg::JointState& out) {
   FromC(in.header, out.header);
   out.t_s = in.t_s;
   out.q_rad = ReadArray(in.q_rad);
@@ -67,35 +67,35 @@ void FromC(const ::imp_msgs_JointState& in, JointState& out) {
   out.mode = in.mode;
 }
 
-void ToC(const JointCommand& in, ::imp_msgs_JointCommand& out) {
+void ToC(const msg::JointCommand& in, ::imp_msgs_JointCommand& out) {
   ToC(in.header, out.header);
   out.answered_seq = in.answered_seq;
   out.answered_stamp_ns = in.answered_stamp_ns;
   CopyArray(in.tau_Nm, out.tau_Nm);
 }
 
-void FromC(const ::imp_msgs_JointCommand& in, JointCommand& out) {
+void FromC(const ::imp_msgs_JointCommand& in, msg::JointCommand& out) {
   FromC(in.header, out.header);
   out.answered_seq = in.answered_seq;
   out.answered_stamp_ns = in.answered_stamp_ns;
   out.tau_Nm = ReadArray(in.tau_Nm);
 }
 
-void ToC(const Wrench& in, ::imp_msgs_Wrench& out) {
+void ToC(const msg::Wrench& in, ::imp_msgs_Wrench& out) {
   ToC(in.header, out.header);
   CopyArray(in.force_N, out.force_N);
   CopyArray(in.torque_Nm, out.torque_Nm);
   out.in_range = in.in_range;
 }
 
-void FromC(const ::imp_msgs_Wrench& in, Wrench& out) {
+void FromC(const ::imp_msgs_Wrench& in, msg::Wrench& out) {
   FromC(in.header, out.header);
   out.force_N = ReadArray(in.force_N);
   out.torque_Nm = ReadArray(in.torque_Nm);
   out.in_range = in.in_range;
 }
 
-void ToC(const CartesianSetpoint& in, ::imp_msgs_CartesianSetpoint& out) {
+void ToC(const msg::CartesianSetpoint& in, ::imp_msgs_CartesianSetpoint& out) {
   ToC(in.header, out.header);
   out.t_s = in.t_s;
   CopyArray(in.x_d_m, out.x_d_m);
@@ -103,7 +103,7 @@ void ToC(const CartesianSetpoint& in, ::imp_msgs_CartesianSetpoint& out) {
   CopyArray(in.xdd_d_m_s2, out.xdd_d_m_s2);
 }
 
-void FromC(const ::imp_msgs_CartesianSetpoint& in, CartesianSetpoint& out) {
+void FromC(const ::imp_msgs_CartesianSetpoint& in, msg::CartesianSetpoint& out) {
   FromC(in.header, out.header);
   out.t_s = in.t_s;
   out.x_d_m = ReadArray(in.x_d_m);
@@ -111,7 +111,7 @@ void FromC(const ::imp_msgs_CartesianSetpoint& in, CartesianSetpoint& out) {
   out.xdd_d_m_s2 = ReadArray(in.xdd_d_m_s2);
 }
 
-void ToC(const ControllerState& in, ::imp_msgs_ControllerState& out) {
+void ToC(const msg::ControllerState& in, ::imp_msgs_ControllerState& out) {
   ToC(in.header, out.header);
   out.t_s = in.t_s;
   out.V_dot = in.V_dot;
@@ -129,7 +129,7 @@ void ToC(const ControllerState& in, ::imp_msgs_ControllerState& out) {
   out.mode = in.mode;
 }
 
-void FromC(const ::imp_msgs_ControllerState& in, ControllerState& out) {
+void FromC(const ::imp_msgs_ControllerState& in, msg::ControllerState& out) {
   FromC(in.header, out.header);
   out.t_s = in.t_s;
   out.V_dot = in.V_dot;
@@ -147,19 +147,19 @@ void FromC(const ::imp_msgs_ControllerState& in, ControllerState& out) {
   out.mode = in.mode;
 }
 
-void ToC(const ModeCommand& in, ::imp_msgs_ModeCommand& out) {
+void ToC(const msg::ModeCommand& in, ::imp_msgs_ModeCommand& out) {
   ToC(in.header, out.header);
   CopyString(in.target, out.target, "target");
   out.command = in.command;
 }
 
-void FromC(const ::imp_msgs_ModeCommand& in, ModeCommand& out) {
+void FromC(const ::imp_msgs_ModeCommand& in, msg::ModeCommand& out) {
   FromC(in.header, out.header);
   out.target = ReadString(in.target);
   out.command = in.command;
 }
 
-void ToC(const Diagnostics& in, ::imp_msgs_Diagnostics& out) {
+void ToC(const msg::Diagnostics& in, ::imp_msgs_Diagnostics& out) {
   ToC(in.header, out.header);
   CopyString(in.component, out.component, "component");
   out.mode = in.mode;
@@ -174,7 +174,7 @@ void ToC(const Diagnostics& in, ::imp_msgs_Diagnostics& out) {
   out.torque_rate_limited = in.torque_rate_limited;
 }
 
-void FromC(const ::imp_msgs_Diagnostics& in, Diagnostics& out) {
+void FromC(const ::imp_msgs_Diagnostics& in, msg::Diagnostics& out) {
   FromC(in.header, out.header);
   out.component = ReadString(in.component);
   out.mode = in.mode;
@@ -189,7 +189,7 @@ void FromC(const ::imp_msgs_Diagnostics& in, Diagnostics& out) {
   out.torque_rate_limited = in.torque_rate_limited;
 }
 
-void ToC(const PlantJoints& in, ::imp_msgs_PlantJoints& out) {
+void ToC(const msg::PlantJoints& in, ::imp_msgs_PlantJoints& out) {
   ToC(in.header, out.header);
   out.t_s = in.t_s;
   CopyArray(in.q_rad, out.q_rad);
@@ -197,7 +197,7 @@ void ToC(const PlantJoints& in, ::imp_msgs_PlantJoints& out) {
   out.has_velocity = in.has_velocity;
 }
 
-void FromC(const ::imp_msgs_PlantJoints& in, PlantJoints& out) {
+void FromC(const ::imp_msgs_PlantJoints& in, msg::PlantJoints& out) {
   FromC(in.header, out.header);
   out.t_s = in.t_s;
   out.q_rad = ReadArray(in.q_rad);
@@ -205,31 +205,31 @@ void FromC(const ::imp_msgs_PlantJoints& in, PlantJoints& out) {
   out.has_velocity = in.has_velocity;
 }
 
-void ToC(const PlantWrench& in, ::imp_msgs_PlantWrench& out) {
+void ToC(const msg::PlantWrench& in, ::imp_msgs_PlantWrench& out) {
   ToC(in.header, out.header);
   out.t_s = in.t_s;
   CopyArray(in.raw, out.raw);
 }
 
-void FromC(const ::imp_msgs_PlantWrench& in, PlantWrench& out) {
+void FromC(const ::imp_msgs_PlantWrench& in, msg::PlantWrench& out) {
   FromC(in.header, out.header);
   out.t_s = in.t_s;
   out.raw = ReadArray(in.raw);
 }
 
-void ToC(const ActuatorCommand& in, ::imp_msgs_ActuatorCommand& out) {
+void ToC(const msg::ActuatorCommand& in, ::imp_msgs_ActuatorCommand& out) {
   ToC(in.header, out.header);
   out.answered_seq = in.answered_seq;
   CopyArray(in.tau_Nm, out.tau_Nm);
 }
 
-void FromC(const ::imp_msgs_ActuatorCommand& in, ActuatorCommand& out) {
+void FromC(const ::imp_msgs_ActuatorCommand& in, msg::ActuatorCommand& out) {
   FromC(in.header, out.header);
   out.answered_seq = in.answered_seq;
   out.tau_Nm = ReadArray(in.tau_Nm);
 }
 
-void ToC(const PlantTruth& in, ::imp_msgs_PlantTruth& out) {
+void ToC(const msg::PlantTruth& in, ::imp_msgs_PlantTruth& out) {
   ToC(in.header, out.header);
   out.t_s = in.t_s;
   CopyArray(in.q_rad, out.q_rad);
@@ -239,7 +239,7 @@ void ToC(const PlantTruth& in, ::imp_msgs_PlantTruth& out) {
   CopyArray(in.tau_Nm, out.tau_Nm);
 }
 
-void FromC(const ::imp_msgs_PlantTruth& in, PlantTruth& out) {
+void FromC(const ::imp_msgs_PlantTruth& in, msg::PlantTruth& out) {
   FromC(in.header, out.header);
   out.t_s = in.t_s;
   out.q_rad = ReadArray(in.q_rad);

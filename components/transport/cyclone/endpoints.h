@@ -19,7 +19,8 @@ namespace imp::transport::cyclone_backend {
 template <class V>
 class CycloneWriter final : public detail::WriterImpl {
  public:
-  CycloneWriter(std::shared_ptr<CycloneCore> core, const std::string& topic, const TopicQos& qos)
+  CycloneWriter(std::shared_ptr<CycloneCore> core, const std::string& topic,
+                const contract::TopicQos& qos)
       : core_(std::move(core)), topic_(topic) {
     const dds_entity_t dds_topic = core_->GetTopic(topic, CTypes<V>::Descriptor());
     ListenerPtr listener = MakeWriterListener(&board_);
@@ -51,8 +52,8 @@ class CycloneWriter final : public detail::WriterImpl {
 template <class V>
 class CycloneReader final : public detail::ReaderImpl {
  public:
-  CycloneReader(std::shared_ptr<CycloneCore> core, const std::string& topic, const TopicQos& qos,
-                detail::UntypedCallback on_data)
+  CycloneReader(std::shared_ptr<CycloneCore> core, const std::string& topic,
+                const contract::TopicQos& qos, detail::UntypedCallback on_data)
       : core_(std::move(core)), on_data_(std::move(on_data)) {
     const dds_entity_t dds_topic = core_->GetTopic(topic, CTypes<V>::Descriptor());
     ListenerPtr listener = MakeReaderListener(&board_, on_data_ ? &OnData : nullptr, this);

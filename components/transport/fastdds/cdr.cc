@@ -33,11 +33,11 @@ std::vector<std::uint8_t> SerializeCdr(const T& value) {
     ser.serialize_encapsulation();
     dds.serialize(ser);
   } catch (const eprosima::fastcdr::exception::Exception& e) {
-    throw TransportError(std::string("CDR serialisation of ") + MessageTraits<T>::kTypeName +
+    throw TransportError(std::string("CDR serialisation of ") + msg::MessageTraits<T>::kTypeName +
                          " failed: " + e.what());
   }
   if (ser.getSerializedDataLength() != kEncapsulationSize + body) {
-    throw TransportError(std::string("CDR serialisation of ") + MessageTraits<T>::kTypeName +
+    throw TransportError(std::string("CDR serialisation of ") + msg::MessageTraits<T>::kTypeName +
                          " produced an unexpected length");
   }
   out[3] = static_cast<std::uint8_t>(padding);  // XTypes 1.3, 7.6.3.1.2: options = padding
@@ -46,7 +46,7 @@ std::vector<std::uint8_t> SerializeCdr(const T& value) {
 
 template <class T>
 T DeserializeCdr(const std::uint8_t* data, std::size_t size) {
-  const std::string type = MessageTraits<T>::kTypeName;
+  const std::string type = msg::MessageTraits<T>::kTypeName;
   if (data == nullptr || size < kEncapsulationSize) {
     throw TransportError("CDR payload of " + type + " too short: " + std::to_string(size) +
                          " bytes");
@@ -93,17 +93,17 @@ T DeserializeCdr(const std::uint8_t* data, std::size_t size) {
   template std::vector<std::uint8_t> SerializeCdr<Type>(const Type& value); \
   template Type DeserializeCdr<Type>(const std::uint8_t* data, std::size_t size)
 
-IMP_CDR_INSTANTIATE(JointState);
-IMP_CDR_INSTANTIATE(JointCommand);
-IMP_CDR_INSTANTIATE(Wrench);
-IMP_CDR_INSTANTIATE(CartesianSetpoint);
-IMP_CDR_INSTANTIATE(ControllerState);
-IMP_CDR_INSTANTIATE(ModeCommand);
-IMP_CDR_INSTANTIATE(Diagnostics);
-IMP_CDR_INSTANTIATE(PlantJoints);
-IMP_CDR_INSTANTIATE(PlantWrench);
-IMP_CDR_INSTANTIATE(ActuatorCommand);
-IMP_CDR_INSTANTIATE(PlantTruth);
+IMP_CDR_INSTANTIATE(msg::JointState);
+IMP_CDR_INSTANTIATE(msg::JointCommand);
+IMP_CDR_INSTANTIATE(msg::Wrench);
+IMP_CDR_INSTANTIATE(msg::CartesianSetpoint);
+IMP_CDR_INSTANTIATE(msg::ControllerState);
+IMP_CDR_INSTANTIATE(msg::ModeCommand);
+IMP_CDR_INSTANTIATE(msg::Diagnostics);
+IMP_CDR_INSTANTIATE(msg::PlantJoints);
+IMP_CDR_INSTANTIATE(msg::PlantWrench);
+IMP_CDR_INSTANTIATE(msg::ActuatorCommand);
+IMP_CDR_INSTANTIATE(msg::PlantTruth);
 
 #undef IMP_CDR_INSTANTIATE
 

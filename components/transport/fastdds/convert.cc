@@ -10,14 +10,14 @@ namespace {
 
 using detail::CheckLength;
 
-void ToDds(const Header& in, ::imp_msgs::Header& out) {
-  CheckLength(in.source, kNameMaxLength, "header.source");
+void ToDds(const msg::Header& in, ::imp_msgs::Header& out) {
+  CheckLength(in.source, msg::kNameMaxLength, "header.source");
   out.stamp_ns(in.stamp_ns);
   out.seq(in.seq);
   out.source(in.source);
 }
 
-void FromDds(const ::imp_msgs::Header& in, Header& out) {
+void FromDds(const ::imp_msgs::Header& in, msg::Header& out) {
   out.stamp_ns = in.stamp_ns();
   out.seq = in.seq();
   out.source = in.source().to_string();
@@ -25,7 +25,7 @@ void FromDds(const ::imp_msgs::Header& in, Header& out) {
 
 }  // namespace
 
-void ToDds(const JointState& in, ::imp_msgs::JointState& out) {
+void ToDds(const msg::JointState& in, ::imp_msgs::JointState& out) {
   ToDds(in.header, out.header());
   out.t_s(in.t_s);
   out.q_rad(in.q_rad);
@@ -34,7 +34,7 @@ void ToDds(const JointState& in, ::imp_msgs::JointState& out) {
   out.mode(in.mode);
 }
 
-void FromDds(const ::imp_msgs::JointState& in, JointState& out) {
+void FromDds(const ::imp_msgs::JointState& in, msg::JointState& out) {
   FromDds(in.header(), out.header);
   out.t_s = in.t_s();
   out.q_rad = in.q_rad();
@@ -43,35 +43,35 @@ void FromDds(const ::imp_msgs::JointState& in, JointState& out) {
   out.mode = in.mode();
 }
 
-void ToDds(const JointCommand& in, ::imp_msgs::JointCommand& out) {
+void ToDds(const msg::JointCommand& in, ::imp_msgs::JointCommand& out) {
   ToDds(in.header, out.header());
   out.answered_seq(in.answered_seq);
   out.answered_stamp_ns(in.answered_stamp_ns);
   out.tau_Nm(in.tau_Nm);
 }
 
-void FromDds(const ::imp_msgs::JointCommand& in, JointCommand& out) {
+void FromDds(const ::imp_msgs::JointCommand& in, msg::JointCommand& out) {
   FromDds(in.header(), out.header);
   out.answered_seq = in.answered_seq();
   out.answered_stamp_ns = in.answered_stamp_ns();
   out.tau_Nm = in.tau_Nm();
 }
 
-void ToDds(const Wrench& in, ::imp_msgs::Wrench& out) {
+void ToDds(const msg::Wrench& in, ::imp_msgs::Wrench& out) {
   ToDds(in.header, out.header());
   out.force_N(in.force_N);
   out.torque_Nm(in.torque_Nm);
   out.in_range(in.in_range);
 }
 
-void FromDds(const ::imp_msgs::Wrench& in, Wrench& out) {
+void FromDds(const ::imp_msgs::Wrench& in, msg::Wrench& out) {
   FromDds(in.header(), out.header);
   out.force_N = in.force_N();
   out.torque_Nm = in.torque_Nm();
   out.in_range = in.in_range();
 }
 
-void ToDds(const CartesianSetpoint& in, ::imp_msgs::CartesianSetpoint& out) {
+void ToDds(const msg::CartesianSetpoint& in, ::imp_msgs::CartesianSetpoint& out) {
   ToDds(in.header, out.header());
   out.t_s(in.t_s);
   out.x_d_m(in.x_d_m);
@@ -79,7 +79,7 @@ void ToDds(const CartesianSetpoint& in, ::imp_msgs::CartesianSetpoint& out) {
   out.xdd_d_m_s2(in.xdd_d_m_s2);
 }
 
-void FromDds(const ::imp_msgs::CartesianSetpoint& in, CartesianSetpoint& out) {
+void FromDds(const ::imp_msgs::CartesianSetpoint& in, msg::CartesianSetpoint& out) {
   FromDds(in.header(), out.header);
   out.t_s = in.t_s();
   out.x_d_m = in.x_d_m();
@@ -87,7 +87,7 @@ void FromDds(const ::imp_msgs::CartesianSetpoint& in, CartesianSetpoint& out) {
   out.xdd_d_m_s2 = in.xdd_d_m_s2();
 }
 
-void ToDds(const ControllerState& in, ::imp_msgs::ControllerState& out) {
+void ToDds(const msg::ControllerState& in, ::imp_msgs::ControllerState& out) {
   ToDds(in.header, out.header());
   out.t_s(in.t_s);
   out.V_dot(in.V_dot);
@@ -105,7 +105,7 @@ void ToDds(const ControllerState& in, ::imp_msgs::ControllerState& out) {
   out.mode(in.mode);
 }
 
-void FromDds(const ::imp_msgs::ControllerState& in, ControllerState& out) {
+void FromDds(const ::imp_msgs::ControllerState& in, msg::ControllerState& out) {
   FromDds(in.header(), out.header);
   out.t_s = in.t_s();
   out.V_dot = in.V_dot();
@@ -123,23 +123,23 @@ void FromDds(const ::imp_msgs::ControllerState& in, ControllerState& out) {
   out.mode = in.mode();
 }
 
-void ToDds(const ModeCommand& in, ::imp_msgs::ModeCommand& out) {
+void ToDds(const msg::ModeCommand& in, ::imp_msgs::ModeCommand& out) {
   ToDds(in.header, out.header());
-  CheckLength(in.target, kNameMaxLength, "target");
+  CheckLength(in.target, msg::kNameMaxLength, "target");
   out.target(in.target);
   out.command(in.command);
 }
 
-void FromDds(const ::imp_msgs::ModeCommand& in, ModeCommand& out) {
+void FromDds(const ::imp_msgs::ModeCommand& in, msg::ModeCommand& out) {
   FromDds(in.header(), out.header);
   out.target = in.target().to_string();
   out.command = in.command();
 }
 
-void ToDds(const Diagnostics& in, ::imp_msgs::Diagnostics& out) {
+void ToDds(const msg::Diagnostics& in, ::imp_msgs::Diagnostics& out) {
   ToDds(in.header, out.header());
-  CheckLength(in.component, kNameMaxLength, "component");
-  CheckLength(in.reason, kReasonMaxLength, "reason");
+  CheckLength(in.component, msg::kNameMaxLength, "component");
+  CheckLength(in.reason, msg::kReasonMaxLength, "reason");
   out.component(in.component);
   out.mode(in.mode);
   out.reason(in.reason);
@@ -153,7 +153,7 @@ void ToDds(const Diagnostics& in, ::imp_msgs::Diagnostics& out) {
   out.torque_rate_limited(in.torque_rate_limited);
 }
 
-void FromDds(const ::imp_msgs::Diagnostics& in, Diagnostics& out) {
+void FromDds(const ::imp_msgs::Diagnostics& in, msg::Diagnostics& out) {
   FromDds(in.header(), out.header);
   out.component = in.component().to_string();
   out.mode = in.mode();
@@ -168,7 +168,7 @@ void FromDds(const ::imp_msgs::Diagnostics& in, Diagnostics& out) {
   out.torque_rate_limited = in.torque_rate_limited();
 }
 
-void ToDds(const PlantJoints& in, ::imp_msgs::PlantJoints& out) {
+void ToDds(const msg::PlantJoints& in, ::imp_msgs::PlantJoints& out) {
   ToDds(in.header, out.header());
   out.t_s(in.t_s);
   out.q_rad(in.q_rad);
@@ -176,7 +176,7 @@ void ToDds(const PlantJoints& in, ::imp_msgs::PlantJoints& out) {
   out.has_velocity(in.has_velocity);
 }
 
-void FromDds(const ::imp_msgs::PlantJoints& in, PlantJoints& out) {
+void FromDds(const ::imp_msgs::PlantJoints& in, msg::PlantJoints& out) {
   FromDds(in.header(), out.header);
   out.t_s = in.t_s();
   out.q_rad = in.q_rad();
@@ -184,31 +184,31 @@ void FromDds(const ::imp_msgs::PlantJoints& in, PlantJoints& out) {
   out.has_velocity = in.has_velocity();
 }
 
-void ToDds(const PlantWrench& in, ::imp_msgs::PlantWrench& out) {
+void ToDds(const msg::PlantWrench& in, ::imp_msgs::PlantWrench& out) {
   ToDds(in.header, out.header());
   out.t_s(in.t_s);
   out.raw(in.raw);
 }
 
-void FromDds(const ::imp_msgs::PlantWrench& in, PlantWrench& out) {
+void FromDds(const ::imp_msgs::PlantWrench& in, msg::PlantWrench& out) {
   FromDds(in.header(), out.header);
   out.t_s = in.t_s();
   out.raw = in.raw();
 }
 
-void ToDds(const ActuatorCommand& in, ::imp_msgs::ActuatorCommand& out) {
+void ToDds(const msg::ActuatorCommand& in, ::imp_msgs::ActuatorCommand& out) {
   ToDds(in.header, out.header());
   out.answered_seq(in.answered_seq);
   out.tau_Nm(in.tau_Nm);
 }
 
-void FromDds(const ::imp_msgs::ActuatorCommand& in, ActuatorCommand& out) {
+void FromDds(const ::imp_msgs::ActuatorCommand& in, msg::ActuatorCommand& out) {
   FromDds(in.header(), out.header);
   out.answered_seq = in.answered_seq();
   out.tau_Nm = in.tau_Nm();
 }
 
-void ToDds(const PlantTruth& in, ::imp_msgs::PlantTruth& out) {
+void ToDds(const msg::PlantTruth& in, ::imp_msgs::PlantTruth& out) {
   ToDds(in.header, out.header());
   out.t_s(in.t_s);
   out.q_rad(in.q_rad);
@@ -218,7 +218,7 @@ void ToDds(const PlantTruth& in, ::imp_msgs::PlantTruth& out) {
   out.tau_Nm(in.tau_Nm);
 }
 
-void FromDds(const ::imp_msgs::PlantTruth& in, PlantTruth& out) {
+void FromDds(const ::imp_msgs::PlantTruth& in, msg::PlantTruth& out) {
   FromDds(in.header(), out.header);
   out.t_s = in.t_s();
   out.q_rad = in.q_rad();

@@ -3,7 +3,7 @@
 // Conversions between the value structs of messages.h and the fastddsgen-generated classes, and
 // the mapping from value type to generated type and TopicDataType.
 
-#include "imp/transport/messages.h"
+#include "imp/contract/messages.h"
 #include "imp_idl_fastdds/impedance.h"
 #include "imp_idl_fastdds/impedancePubSubTypes.h"
 
@@ -13,14 +13,14 @@ namespace imp::transport::fastdds_backend {
 template <class V>
 struct DdsTypes;
 
-#define IMP_FASTDDS_TYPES(Type)                      \
-  template <>                                        \
-  struct DdsTypes<Type> {                            \
-    using Data = ::imp_msgs::Type;                   \
-    using PubSub = ::imp_msgs::Type##PubSubType;     \
-  };                                                 \
-  void ToDds(const Type& in, ::imp_msgs::Type& out); \
-  void FromDds(const ::imp_msgs::Type& in, Type& out)
+#define IMP_FASTDDS_TYPES(Type)                           \
+  template <>                                             \
+  struct DdsTypes<msg::Type> {                            \
+    using Data = ::imp_msgs::Type;                        \
+    using PubSub = ::imp_msgs::Type##PubSubType;          \
+  };                                                      \
+  void ToDds(const msg::Type& in, ::imp_msgs::Type& out); \
+  void FromDds(const ::imp_msgs::Type& in, msg::Type& out)
 
 IMP_FASTDDS_TYPES(JointState);
 IMP_FASTDDS_TYPES(JointCommand);

@@ -20,7 +20,8 @@ namespace imp::transport::fastdds_backend {
 template <class V>
 class FastWriter final : public detail::WriterImpl {
  public:
-  FastWriter(std::shared_ptr<FastCore> core, const std::string& topic, const TopicQos& qos)
+  FastWriter(std::shared_ptr<FastCore> core, const std::string& topic,
+             const contract::TopicQos& qos)
       : core_(std::move(core)), topic_(topic), listener_(board_) {
     auto* dds_topic = core_->GetTopic(topic, TypeSupport(new typename DdsTypes<V>::PubSub()));
     writer_ = core_->publisher()->create_datawriter(dds_topic, MakeWriterQos(qos), &listener_,
@@ -49,8 +50,8 @@ class FastWriter final : public detail::WriterImpl {
 template <class V>
 class FastReader final : public detail::ReaderImpl {
  public:
-  FastReader(std::shared_ptr<FastCore> core, const std::string& topic, const TopicQos& qos,
-             detail::UntypedCallback on_data)
+  FastReader(std::shared_ptr<FastCore> core, const std::string& topic,
+             const contract::TopicQos& qos, detail::UntypedCallback on_data)
       : core_(std::move(core)),
         on_data_(std::move(on_data)),
         listener_(board_, [this](eprosima::fastdds::dds::DataReader* r) { Dispatch(r); }) {

@@ -49,7 +49,7 @@ std::chrono::nanoseconds ReaderTimerPeriod(std::chrono::nanoseconds deadline) {
 namespace {
 
 template <class EndpointQos>
-void FillCommon(const TopicQos& qos, EndpointQos& out) {
+void FillCommon(const contract::TopicQos& qos, EndpointQos& out) {
   out.reliability().kind =
       qos.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   out.durability().kind =
@@ -71,7 +71,7 @@ void FillCommon(const TopicQos& qos, EndpointQos& out) {
     out.deadline().period = ToDuration(*qos.deadline);
   }
   if (qos.liveliness_lease) {
-    out.liveliness().kind = qos.liveliness_kind == LivelinessKind::kManualByTopic
+    out.liveliness().kind = qos.liveliness_kind == contract::LivelinessKind::kManualByTopic
                                 ? dds::MANUAL_BY_TOPIC_LIVELINESS_QOS
                                 : dds::AUTOMATIC_LIVELINESS_QOS;
     out.liveliness().lease_duration = ToDuration(*qos.liveliness_lease);
@@ -150,7 +150,7 @@ dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config, in
   return qos;
 }
 
-dds::DataWriterQos MakeWriterQos(const TopicQos& qos) {
+dds::DataWriterQos MakeWriterQos(const contract::TopicQos& qos) {
   dds::DataWriterQos out = dds::DATAWRITER_QOS_DEFAULT;
   FillCommon(qos, out);
   // Fast DDS heartbeats every 3 s by default, so a lost reliable sample (the run command over a
@@ -160,7 +160,7 @@ dds::DataWriterQos MakeWriterQos(const TopicQos& qos) {
   return out;
 }
 
-dds::DataReaderQos MakeReaderQos(const TopicQos& qos) {
+dds::DataReaderQos MakeReaderQos(const contract::TopicQos& qos) {
   dds::DataReaderQos out = dds::DATAREADER_QOS_DEFAULT;
   FillCommon(qos, out);
   if (qos.deadline) out.deadline().period = ToDuration(ReaderTimerPeriod(*qos.deadline));

@@ -19,8 +19,8 @@ eprosima::fastdds::dds::DomainParticipantQos MakeParticipantQos(const Participan
                                                                 int participant_id);
 
 /// Endpoint QoS; throws TransportError for a deadline below 2 ms (Fast DDS cannot time it).
-eprosima::fastdds::dds::DataWriterQos MakeWriterQos(const TopicQos& qos);
-eprosima::fastdds::dds::DataReaderQos MakeReaderQos(const TopicQos& qos);
+eprosima::fastdds::dds::DataWriterQos MakeWriterQos(const contract::TopicQos& qos);
+eprosima::fastdds::dds::DataReaderQos MakeReaderQos(const contract::TopicQos& qos);
 
 /// The period a Fast DDS reader requests for a deadline, so that its timer, which Fast DDS 2.9
 /// rounds down to whole milliseconds, fires no earlier than `deadline` (5 ms -> 5.999 ms).

@@ -25,8 +25,8 @@ class BackendParticipant final : public Participant {
   int domain_id() const override { return core_->config().domain_id; }
 
  protected:
-  std::unique_ptr<WriterImpl> CreateWriterImpl(MessageType type, const std::string& topic,
-                                               const TopicQos& qos) override {
+  std::unique_ptr<WriterImpl> CreateWriterImpl(msg::MessageType type, const std::string& topic,
+                                               const contract::TopicQos& qos) override {
     ValidateQos(qos, topic);
     return VisitMessageType(type, [&](auto tag) -> std::unique_ptr<WriterImpl> {
       using V = typename decltype(tag)::type;
@@ -34,8 +34,8 @@ class BackendParticipant final : public Participant {
     });
   }
 
-  std::unique_ptr<ReaderImpl> CreateReaderImpl(MessageType type, const std::string& topic,
-                                               const TopicQos& qos,
+  std::unique_ptr<ReaderImpl> CreateReaderImpl(msg::MessageType type, const std::string& topic,
+                                               const contract::TopicQos& qos,
                                                UntypedCallback on_data) override {
     ValidateQos(qos, topic);
     return VisitMessageType(type, [&](auto tag) -> std::unique_ptr<ReaderImpl> {

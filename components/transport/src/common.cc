@@ -80,7 +80,7 @@ UdpEndpoint ParseDiscoveryServer(const std::string& text) {
   return e;
 }
 
-void ValidateQos(const TopicQos& qos, const std::string& topic) {
+void ValidateQos(const contract::TopicQos& qos, const std::string& topic) {
   if (qos.history_depth < 0) {
     throw TransportError("topic '" + topic + "': history_depth must be >= 0");
   }

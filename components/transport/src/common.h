@@ -17,7 +17,7 @@ void CheckLength(const std::string& value, std::size_t max_length, const char* f
 void ValidateConfig(const ParticipantConfig& config);
 
 /// Throws TransportError if the QoS is meaningless (negative depth, non-positive periods).
-void ValidateQos(const TopicQos& qos, const std::string& topic);
+void ValidateQos(const contract::TopicQos& qos, const std::string& topic);
 
 /// An IPv4 address and UDP port, parsed from "ADDRESS:PORT".
 struct UdpEndpoint {

@@ -9,23 +9,25 @@
 
 namespace imp::transport {
 
-std::string_view TypeName(MessageType type) {
+std::string_view TypeName(msg::MessageType type) {
   return VisitMessageType(type, [](auto tag) -> std::string_view {
-    return MessageTraits<typename decltype(tag)::type>::kTypeName;
+    return msg::MessageTraits<typename decltype(tag)::type>::kTypeName;
   });
 }
 
-const std::vector<MessageType>& AllMessageTypes() {
-  static const std::vector<MessageType> kAll = {
-      MessageType::kJointState,        MessageType::kJointCommand,    MessageType::kWrench,
-      MessageType::kCartesianSetpoint, MessageType::kControllerState, MessageType::kModeCommand,
-      MessageType::kDiagnostics,       MessageType::kPlantJoints,     MessageType::kPlantWrench,
-      MessageType::kActuatorCommand,   MessageType::kPlantTruth};
+const std::vector<msg::MessageType>& AllMessageTypes() {
+  static const std::vector<msg::MessageType> kAll = {
+      msg::MessageType::kJointState,      msg::MessageType::kJointCommand,
+      msg::MessageType::kWrench,          msg::MessageType::kCartesianSetpoint,
+      msg::MessageType::kControllerState, msg::MessageType::kModeCommand,
+      msg::MessageType::kDiagnostics,     msg::MessageType::kPlantJoints,
+      msg::MessageType::kPlantWrench,     msg::MessageType::kActuatorCommand,
+      msg::MessageType::kPlantTruth};
   return kAll;
 }
 
-std::optional<MessageType> MessageTypeFromName(std::string_view name) {
-  for (MessageType type : AllMessageTypes()) {
+std::optional<msg::MessageType> MessageTypeFromName(std::string_view name) {
+  for (msg::MessageType type : AllMessageTypes()) {
     if (TypeName(type) == name) return type;
   }
   return std::nullopt;

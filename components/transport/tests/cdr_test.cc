@@ -20,8 +20,8 @@ namespace {
 
 constexpr int kCycloneDomain = 160;  // this suite's range: 160..179 (recorder tests)
 
-PlantJoints MakePlantJoints(int i) {
-  PlantJoints s;
+msg::PlantJoints MakePlantJoints(int i) {
+  msg::PlantJoints s;
   s.header = MakeHeader(i);
   s.t_s = 0.0025 * i;
   s.q_rad = {0.1 * i, -0.2 * i};
@@ -30,24 +30,24 @@ PlantJoints MakePlantJoints(int i) {
   return s;
 }
 
-PlantWrench MakePlantWrench(int i) {
-  PlantWrench s;
+msg::PlantWrench MakePlantWrench(int i) {
+  msg::PlantWrench s;
   s.header = MakeHeader(i + 1);
   s.t_s = 0.01 * i;
   s.raw = {1.0 * i, -2.0, 3.5, 1e-9, -1e9, 0.25 * i};
   return s;
 }
 
-ActuatorCommand MakeActuatorCommand(int i) {
-  ActuatorCommand s;
+msg::ActuatorCommand MakeActuatorCommand(int i) {
+  msg::ActuatorCommand s;
   s.header = MakeHeader(i + 2);
   s.answered_seq = 1000u + static_cast<std::uint64_t>(i);
   s.tau_Nm = {12.5 * i, -7.75};
   return s;
 }
 
-PlantTruth MakePlantTruth(int i) {
-  PlantTruth s;
+msg::PlantTruth MakePlantTruth(int i) {
+  msg::PlantTruth s;
   s.header = MakeHeader(i + 3);
   s.t_s = 1.5 * i;
   s.q_rad = {0.3, 0.4 * i};
@@ -139,7 +139,7 @@ std::string Hex(const std::vector<std::uint8_t>& bytes) {
 /// value that serialises to the same bytes again.
 template <class T, class Make>
 void CheckType(dds_entity_t participant, Make make) {
-  const std::string name = MessageTraits<T>::kTypeName;
+  const std::string name = msg::MessageTraits<T>::kTypeName;
   SCOPED_TRACE(name);
   for (int i : {0, 1, 5, 13, 32}) {  // header.source lengths vary, and so does the padding
     const T value = make(i);
@@ -157,17 +157,17 @@ TEST(CdrTest, BytesEqualCycloneWireForEveryType) {
   CycloneDomain domain;
   ASSERT_GT(domain.participant(), 0);
   const dds_entity_t p = domain.participant();
-  CheckType<JointState>(p, MakeJointState);
-  CheckType<JointCommand>(p, MakeJointCommand);
-  CheckType<Wrench>(p, MakeWrench);
-  CheckType<CartesianSetpoint>(p, MakeCartesianSetpoint);
-  CheckType<ControllerState>(p, MakeControllerState);
-  CheckType<ModeCommand>(p, MakeModeCommand);
-  CheckType<Diagnostics>(p, MakeDiagnostics);
-  CheckType<PlantJoints>(p, MakePlantJoints);
-  CheckType<PlantWrench>(p, MakePlantWrench);
-  CheckType<ActuatorCommand>(p, MakeActuatorCommand);
-  CheckType<PlantTruth>(p, MakePlantTruth);
+  CheckType<msg::JointState>(p, MakeJointState);
+  CheckType<msg::JointCommand>(p, MakeJointCommand);
+  CheckType<msg::Wrench>(p, MakeWrench);
+  CheckType<msg::CartesianSetpoint>(p, MakeCartesianSetpoint);
+  CheckType<msg::ControllerState>(p, MakeControllerState);
+  CheckType<msg::ModeCommand>(p, MakeModeCommand);
+  CheckType<msg::Diagnostics>(p, MakeDiagnostics);
+  CheckType<msg::PlantJoints>(p, MakePlantJoints);
+  CheckType<msg::PlantWrench>(p, MakePlantWrench);
+  CheckType<msg::ActuatorCommand>(p, MakeActuatorCommand);
+  CheckType<msg::PlantTruth>(p, MakePlantTruth);
 }
 
 template <class T>
@@ -195,13 +195,13 @@ TEST(CdrTest, RoundTripEveryType) {
       ASSERT_FALSE(bytes.empty());
     }
     const auto pj = SerializeCdr(MakePlantJoints(i));
-    EXPECT_EQ(SerializeCdr(DeserializeCdr<PlantJoints>(pj.data(), pj.size())), pj);
+    EXPECT_EQ(SerializeCdr(DeserializeCdr<msg::PlantJoints>(pj.data(), pj.size())), pj);
     const auto pw = SerializeCdr(MakePlantWrench(i));
-    EXPECT_EQ(SerializeCdr(DeserializeCdr<PlantWrench>(pw.data(), pw.size())), pw);
+    EXPECT_EQ(SerializeCdr(DeserializeCdr<msg::PlantWrench>(pw.data(), pw.size())), pw);
     const auto ac = SerializeCdr(MakeActuatorCommand(i));
-    EXPECT_EQ(SerializeCdr(DeserializeCdr<ActuatorCommand>(ac.data(), ac.size())), ac);
+    EXPECT_EQ(SerializeCdr(DeserializeCdr<msg::ActuatorCommand>(ac.data(), ac.size())), ac);
     const auto pt = SerializeCdr(MakePlantTruth(i));
-    EXPECT_EQ(SerializeCdr(DeserializeCdr<PlantTruth>(pt.data(), pt.size())), pt);
+    EXPECT_EQ(SerializeCdr(DeserializeCdr<msg::PlantTruth>(pt.data(), pt.size())), pt);
   }
 }
 
@@ -209,18 +209,19 @@ TEST(CdrTest, MalformedInputThrowsTransportError) {
   const std::vector<std::uint8_t> good = SerializeCdr(MakeDiagnostics(7));
   // Every truncation of a valid payload fails cleanly (beyond the alignment padding).
   for (std::size_t n = 0; n + 4 <= good.size(); ++n) {
-    EXPECT_THROW(DeserializeCdr<Diagnostics>(good.data(), n), TransportError) << n << " bytes";
+    EXPECT_THROW(DeserializeCdr<msg::Diagnostics>(good.data(), n), TransportError) << n << " bytes";
   }
   std::vector<std::uint8_t> bad_header = good;
   bad_header[0] = 0x7f;
-  EXPECT_THROW(DeserializeCdr<Diagnostics>(bad_header.data(), bad_header.size()), TransportError);
+  EXPECT_THROW(DeserializeCdr<msg::Diagnostics>(bad_header.data(), bad_header.size()),
+               TransportError);
   // header.source claims 4 GiB.
   std::vector<std::uint8_t> huge = SerializeCdr(MakeJointState(3));
   huge[4 + 16] = huge[4 + 17] = huge[4 + 18] = huge[4 + 19] = 0xff;
-  EXPECT_THROW(DeserializeCdr<JointState>(huge.data(), huge.size()), TransportError);
+  EXPECT_THROW(DeserializeCdr<msg::JointState>(huge.data(), huge.size()), TransportError);
   // header.source longer than string<32>.
-  Header h = MakeHeader(1);
-  JointState long_source;
+  msg::Header h = MakeHeader(1);
+  msg::JointState long_source;
   long_source.header = h;
   std::vector<std::uint8_t> longer = SerializeCdr(long_source);
   std::vector<std::uint8_t> crafted(longer.begin(), longer.begin() + 4 + 16);
@@ -230,12 +231,12 @@ TEST(CdrTest, MalformedInputThrowsTransportError) {
   crafted.insert(crafted.end(), name.begin(), name.end());
   crafted.push_back(0);
   crafted.resize(crafted.size() + 128, 0);  // room for the remaining fields
-  EXPECT_THROW(DeserializeCdr<JointState>(crafted.data(), crafted.size()), TransportError);
-  EXPECT_THROW(DeserializeCdr<JointState>(nullptr, 0), TransportError);
+  EXPECT_THROW(DeserializeCdr<msg::JointState>(crafted.data(), crafted.size()), TransportError);
+  EXPECT_THROW(DeserializeCdr<msg::JointState>(nullptr, 0), TransportError);
 }
 
 TEST(CdrTest, TypeNamesAndIdl) {
-  for (MessageType type : AllMessageTypes()) {
+  for (msg::MessageType type : AllMessageTypes()) {
     const auto back = MessageTypeFromName(TypeName(type));
     ASSERT_TRUE(back.has_value()) << TypeName(type);
     EXPECT_EQ(*back, type);
@@ -244,7 +245,7 @@ TEST(CdrTest, TypeNamesAndIdl) {
     EXPECT_NE(ImpedanceIdl().find("struct " + std::string(name) + " {"), std::string_view::npos)
         << name;
   }
-  EXPECT_EQ(TypeName(MessageType::kControllerState), "imp_msgs::ControllerState");
+  EXPECT_EQ(TypeName(msg::MessageType::kControllerState), "imp_msgs::ControllerState");
   EXPECT_FALSE(MessageTypeFromName("imp_msgs::Nope").has_value());
   EXPECT_NE(ImpedanceIdl().find("module imp_msgs"), std::string_view::npos);
 }

@@ -48,16 +48,16 @@ TEST(ConfigTest, DiscoveryServersAreCheckedAndOnlyFastDdsHasAClient) {
 
 // Fast DDS re-arms deadline timers in whole milliseconds; below 2 ms it would spin.
 TEST(ConfigTest, FastDdsRefusesDeadlinesItCannotTimeCycloneTakesThem) {
-  TopicQos qos;
+  contract::TopicQos qos;
   qos.deadline = std::chrono::microseconds(1500);
   auto fast = CreateParticipant(Config(Vendor::kFastDds, kDomainBase + 1, "short_deadline"));
-  EXPECT_THROW(fast->CreateWriter<Wrench>("imp/test/short_deadline", qos), TransportError);
-  EXPECT_THROW(fast->CreateReader<Wrench>("imp/test/short_deadline", qos), TransportError);
+  EXPECT_THROW(fast->CreateWriter<msg::Wrench>("imp/test/short_deadline", qos), TransportError);
+  EXPECT_THROW(fast->CreateReader<msg::Wrench>("imp/test/short_deadline", qos), TransportError);
   qos.deadline = std::chrono::milliseconds(2);
-  EXPECT_NO_THROW(fast->CreateWriter<Wrench>("imp/test/short_deadline", qos));
+  EXPECT_NO_THROW(fast->CreateWriter<msg::Wrench>("imp/test/short_deadline", qos));
   qos.deadline = std::chrono::microseconds(1500);
   auto cyclone = CreateParticipant(Config(Vendor::kCyclone, kDomainBase + 1, "short_deadline"));
-  EXPECT_NO_THROW(cyclone->CreateWriter<Wrench>("imp/test/short_deadline", qos));
+  EXPECT_NO_THROW(cyclone->CreateWriter<msg::Wrench>("imp/test/short_deadline", qos));
 }
 
 class BoundsTest : public ::testing::TestWithParam<Vendor> {};
@@ -68,25 +68,28 @@ TEST_P(BoundsTest, OverlongStringsThrowAndBadQosIsRejected) {
   EXPECT_EQ(participant->vendor(), GetParam());
   EXPECT_EQ(participant->domain_id(), domain);
 
-  auto states = participant->CreateWriter<JointState>("imp/test/bounds_state", TopicQos{});
-  JointState state = MakeJointState(0);
-  state.header.source = FilledString(kNameMaxLength + 1, 0);
+  auto states =
+      participant->CreateWriter<msg::JointState>("imp/test/bounds_state", contract::TopicQos{});
+  msg::JointState state = MakeJointState(0);
+  state.header.source = FilledString(msg::kNameMaxLength + 1, 0);
   EXPECT_THROW(states.Write(state), TransportError);
-  state.header.source = FilledString(kNameMaxLength, 0);
+  state.header.source = FilledString(msg::kNameMaxLength, 0);
   EXPECT_NO_THROW(states.Write(state));
 
-  auto diagnostics = participant->CreateWriter<Diagnostics>("imp/test/bounds_diag", TopicQos{});
-  Diagnostics diag = MakeDiagnostics(0);
-  diag.reason = FilledString(kReasonMaxLength + 1, 0);
+  auto diagnostics =
+      participant->CreateWriter<msg::Diagnostics>("imp/test/bounds_diag", contract::TopicQos{});
+  msg::Diagnostics diag = MakeDiagnostics(0);
+  diag.reason = FilledString(msg::kReasonMaxLength + 1, 0);
   EXPECT_THROW(diagnostics.Write(diag), TransportError);
 
-  TopicQos negative_depth;
+  contract::TopicQos negative_depth;
   negative_depth.history_depth = -1;
-  EXPECT_THROW(participant->CreateReader<Wrench>("imp/test/bounds_wrench", negative_depth),
+  EXPECT_THROW(participant->CreateReader<msg::Wrench>("imp/test/bounds_wrench", negative_depth),
                TransportError);
   // The same topic name with another type is refused.
-  EXPECT_THROW(participant->CreateReader<Wrench>("imp/test/bounds_state", TopicQos{}),
-               TransportError);
+  EXPECT_THROW(
+      participant->CreateReader<msg::Wrench>("imp/test/bounds_state", contract::TopicQos{}),
+      TransportError);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, BoundsTest, ::testing::Values(Vendor::kFastDds, Vendor::kCyclone),

@@ -22,13 +22,13 @@ TEST_P(DeadlineTest, SilentWriterTriggersRequestedDeadlineMissed) {
   auto pub = CreateParticipant(Config(pair.writer, domain, "deadline_pub"));
   auto sub = CreateParticipant(Config(pair.reader, domain, "deadline_sub"));
 
-  TopicQos qos;
+  contract::TopicQos qos;
   qos.reliable = true;
   qos.deadline = 10ms;  // offered == requested, so the endpoints are compatible
-  Collector<JointState> received;
-  auto reader = sub->CreateReader<JointState>("imp/test/deadline", qos,
-                                              [&](const JointState& s) { received.Add(s); });
-  auto writer = pub->CreateWriter<JointState>("imp/test/deadline", qos);
+  Collector<msg::JointState> received;
+  auto reader = sub->CreateReader<msg::JointState>(
+      "imp/test/deadline", qos, [&](const msg::JointState& s) { received.Add(s); });
+  auto writer = pub->CreateWriter<msg::JointState>("imp/test/deadline", qos);
   ASSERT_TRUE(writer.WaitForMatch(1, kWait));
   ASSERT_TRUE(reader.WaitForMatch(1, kWait));
 
@@ -57,12 +57,12 @@ TEST_P(DeadlineTest, StoppedPeriodicWriterIsNoticedWithinTwoPeriods) {
   auto pub = CreateParticipant(Config(pair.writer, domain, "period_pub"));
   auto sub = CreateParticipant(Config(pair.reader, domain, "period_sub"));
   constexpr auto kPeriod = std::chrono::microseconds(2500);
-  TopicQos qos;
+  contract::TopicQos qos;
   qos.deadline = 2 * kPeriod;
-  Collector<JointState> received;
-  auto reader = sub->CreateReader<JointState>("imp/test/period", qos,
-                                              [&](const JointState& s) { received.Add(s); });
-  auto writer = pub->CreateWriter<JointState>("imp/test/period", qos);
+  Collector<msg::JointState> received;
+  auto reader = sub->CreateReader<msg::JointState>(
+      "imp/test/period", qos, [&](const msg::JointState& s) { received.Add(s); });
+  auto writer = pub->CreateWriter<msg::JointState>("imp/test/period", qos);
   ASSERT_TRUE(writer.WaitForMatch(1, kWait));
   ASSERT_TRUE(reader.WaitForMatch(1, kWait));
   ASSERT_TRUE(WarmUp(writer, received, MakeJointState(1))) << "no sample arrived";
@@ -91,12 +91,12 @@ TEST_P(DeadlineTest, WriterWithoutDeadlineDoesNotMatchReaderWithDeadline) {
   auto pub = CreateParticipant(Config(pair.writer, domain, "mismatch_pub"));
   auto sub = CreateParticipant(Config(pair.reader, domain, "mismatch_sub"));
 
-  TopicQos requested;
+  contract::TopicQos requested;
   requested.reliable = true;
   requested.deadline = 10ms;
-  TopicQos offered;  // best effort, infinite deadline: incompatible on two counts
-  auto reader = sub->CreateReader<JointState>("imp/test/mismatch", requested);
-  auto writer = pub->CreateWriter<JointState>("imp/test/mismatch", offered);
+  contract::TopicQos offered;  // best effort, infinite deadline: incompatible on two counts
+  auto reader = sub->CreateReader<msg::JointState>("imp/test/mismatch", requested);
+  auto writer = pub->CreateWriter<msg::JointState>("imp/test/mismatch", offered);
 
   EXPECT_TRUE(reader.WaitFor([](const ReaderStatus& s) { return s.incompatible_qos >= 1; }, kWait))
       << "reader never reported the incompatible writer";

@@ -24,16 +24,16 @@ TEST_P(InterfaceTest, ParticipantsOnOneInterfaceMatchAndDeliver) {
   const int domain = kDomainBase + pair.domain_offset;
   auto pub = CreateParticipant(OnInterface(pair.writer, domain, "if_pub"));
   auto sub = CreateParticipant(OnInterface(pair.reader, domain, "if_sub"));
-  TopicQos qos;
+  contract::TopicQos qos;
   qos.reliable = true;
   qos.transient_local = true;  // the sample written before matching still arrives
-  Collector<JointState> received;
-  auto writer = pub->CreateWriter<JointState>("imp/test/interface", qos);
+  Collector<msg::JointState> received;
+  auto writer = pub->CreateWriter<msg::JointState>("imp/test/interface", qos);
   writer.Write(MakeJointState(7));
-  auto reader = sub->CreateReader<JointState>("imp/test/interface", qos,
-                                              [&](const JointState& s) { received.Add(s); });
+  auto reader = sub->CreateReader<msg::JointState>(
+      "imp/test/interface", qos, [&](const msg::JointState& s) { received.Add(s); });
   ASSERT_TRUE(reader.WaitForMatch(1, kWait)) << "reader never matched a writer";
-  const std::vector<JointState> got = received.WaitFor(1);
+  const std::vector<msg::JointState> got = received.WaitFor(1);
   ASSERT_EQ(got.size(), 1u);
   ExpectSame(got[0], MakeJointState(7));
 }

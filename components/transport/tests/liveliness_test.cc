@@ -25,10 +25,11 @@ namespace {
 constexpr int kDomainBase = 132;  // 132..135
 constexpr auto kLease = std::chrono::milliseconds(25);
 
-TopicQos LivelyQos() {
-  TopicQos qos;
+contract::TopicQos LivelyQos() {
+  contract::TopicQos qos;
   qos.liveliness_lease = kLease;
-  qos.liveliness_kind = LivelinessKind::kManualByTopic;  // as the system's periodic streams
+  qos.liveliness_kind =
+      contract::LivelinessKind::kManualByTopic;  // as the system's periodic streams
   return qos;
 }
 
@@ -52,19 +53,19 @@ class LivelinessTest : public ::testing::TestWithParam<VendorPair> {};
 TEST_P(LivelinessTest, KilledWriterIsReportedAsLivelinessLost) {
   const VendorPair pair = GetParam();
   const int domain = kDomainBase + pair.domain_offset;
-  TopicQos automatic;
+  contract::TopicQos automatic;
   automatic.liveliness_lease = kLease;
   const pid_t bystander = StartWriter(pair.writer, domain, "imp/test/bystander", "automatic");
   const pid_t child = StartWriter(pair.writer, domain, "imp/test/lively", "manual_by_topic");
   ASSERT_GT(bystander, 0);
   ASSERT_GT(child, 0);
   auto participant = CreateParticipant(Config(pair.reader, domain, "lively_reader"));
-  Collector<JointState> received;
-  auto reader = participant->CreateReader<JointState>(
-      "imp/test/lively", LivelyQos(), [&](const JointState& s) { received.Add(s); });
-  Collector<JointState> bystanders;
-  auto bystander_reader = participant->CreateReader<JointState>(
-      "imp/test/bystander", automatic, [&](const JointState& s) { bystanders.Add(s); });
+  Collector<msg::JointState> received;
+  auto reader = participant->CreateReader<msg::JointState>(
+      "imp/test/lively", LivelyQos(), [&](const msg::JointState& s) { received.Add(s); });
+  Collector<msg::JointState> bystanders;
+  auto bystander_reader = participant->CreateReader<msg::JointState>(
+      "imp/test/bystander", automatic, [&](const msg::JointState& s) { bystanders.Add(s); });
   const bool delivered = reader.WaitForMatch(1, kWait) && received.WaitFor(3).size() >= 3 &&
                          bystanders.WaitFor(3).size() >= 3;
   const std::uint64_t before = reader.LivelinessLost();

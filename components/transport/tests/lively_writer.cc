@@ -11,6 +11,8 @@
 
 int main(int argc, char** argv) {
   using namespace imp::transport;
+  namespace msg = imp::msg;
+  namespace contract = imp::contract;
   if (argc != 6) {
     std::fprintf(stderr, "usage: lively_writer VENDOR DOMAIN TOPIC KIND LEASE_MS\n");
     return 2;
@@ -19,14 +21,15 @@ int main(int argc, char** argv) {
   config.vendor = ParseVendor(argv[1]);
   config.domain_id = std::atoi(argv[2]);
   config.name = "lively_writer";
-  TopicQos qos;
+  contract::TopicQos qos;
   qos.liveliness_lease = std::chrono::milliseconds(std::atoi(argv[5]));
-  qos.liveliness_kind = std::string(argv[4]) == "manual_by_topic" ? LivelinessKind::kManualByTopic
-                                                                  : LivelinessKind::kAutomatic;
+  qos.liveliness_kind = std::string(argv[4]) == "manual_by_topic"
+                            ? contract::LivelinessKind::kManualByTopic
+                            : contract::LivelinessKind::kAutomatic;
   auto participant = CreateParticipant(config);
-  auto writer = participant->CreateWriter<JointState>(argv[3], qos);
+  auto writer = participant->CreateWriter<msg::JointState>(argv[3], qos);
   for (std::uint64_t k = 0;; ++k) {
-    JointState s;
+    msg::JointState s;
     s.header.seq = k;
     s.header.source = "lively_writer";
     writer.Write(s);

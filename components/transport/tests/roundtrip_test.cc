@@ -16,8 +16,8 @@ constexpr int kAllTypesDomainBase = 104;    // 104..107 (and 108..111 for TakeLa
 constexpr int kTransientDomainBase = 122;   // 122..125
 constexpr int kSamples = 50;
 
-TopicQos ReliableQos() {
-  TopicQos qos;
+contract::TopicQos ReliableQos() {
+  contract::TopicQos qos;
   qos.reliable = true;
   qos.history_depth = 64;  // deeper than the burst, so no sample is replaced before delivery
   return qos;
@@ -31,19 +31,20 @@ TEST_P(RoundTripTest, FiftyReliableJointStatesArriveExactly) {
   auto pub = CreateParticipant(Config(pair.writer, domain, "rt_pub"));
   auto sub = CreateParticipant(Config(pair.reader, domain, "rt_sub"));
 
-  Collector<JointState> received;
-  Collector<JointState> warmups;
-  auto reader = sub->CreateReader<JointState>(
-      "imp/test/joint_state", ReliableQos(),
-      [&](const JointState& s) { (s.header.source == kWarmupSource ? warmups : received).Add(s); });
-  auto writer = pub->CreateWriter<JointState>("imp/test/joint_state", ReliableQos());
+  Collector<msg::JointState> received;
+  Collector<msg::JointState> warmups;
+  auto reader = sub->CreateReader<msg::JointState>(
+      "imp/test/joint_state", ReliableQos(), [&](const msg::JointState& s) {
+        (s.header.source == kWarmupSource ? warmups : received).Add(s);
+      });
+  auto writer = pub->CreateWriter<msg::JointState>("imp/test/joint_state", ReliableQos());
   ASSERT_TRUE(writer.WaitForMatch(1, kWait)) << "writer never matched a reader";
   ASSERT_TRUE(reader.WaitForMatch(1, kWait)) << "reader never matched a writer";
   ASSERT_TRUE(WarmUp(writer, warmups, MakeJointState(0))) << "no warm-up sample arrived";
 
   for (int i = 0; i < kSamples; ++i) writer.Write(MakeJointState(i));
 
-  const std::vector<JointState> got = received.WaitFor(kSamples);
+  const std::vector<msg::JointState> got = received.WaitFor(kSamples);
   ASSERT_EQ(got.size(), static_cast<std::size_t>(kSamples));
   for (int i = 0; i < kSamples; ++i) {
     SCOPED_TRACE("sample " + std::to_string(i));
@@ -94,16 +95,16 @@ TEST_P(RoundTripTest, TakeLatestReturnsNewestSample) {
   auto pub = CreateParticipant(Config(pair.writer, domain, "poll_pub"));
   auto sub = CreateParticipant(Config(pair.reader, domain, "poll_sub"));
 
-  TopicQos qos = ReliableQos();
-  auto reader = sub->CreateReader<Wrench>("imp/test/wrench", qos);
-  auto writer = pub->CreateWriter<Wrench>("imp/test/wrench", qos);
+  contract::TopicQos qos = ReliableQos();
+  auto reader = sub->CreateReader<msg::Wrench>("imp/test/wrench", qos);
+  auto writer = pub->CreateWriter<msg::Wrench>("imp/test/wrench", qos);
   ASSERT_TRUE(writer.WaitForMatch(1, kWait));
   ASSERT_TRUE(reader.WaitForMatch(1, kWait));
   EXPECT_FALSE(reader.TakeLatest().has_value());
 
   // Polls with a bounded wait until a sample with header.seq == seq is taken, which it returns.
   auto poll_until_seq = [&](std::uint64_t seq, std::chrono::nanoseconds timeout) {
-    std::optional<Wrench> latest;
+    std::optional<msg::Wrench> latest;
     const auto give_up = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < give_up) {
       if (auto s = reader.TakeLatest()) latest = s;
@@ -113,7 +114,7 @@ TEST_P(RoundTripTest, TakeLatestReturnsNewestSample) {
     return latest;
   };
   // Warm up (see WarmUp in test_support.h), then publish five samples and expect the newest.
-  Wrench probe = MakeWrench(100);
+  msg::Wrench probe = MakeWrench(100);
   probe.header.source = kWarmupSource;
   bool in_sync = false;
   for (int attempt = 0; attempt < 500 && !in_sync; ++attempt) {
@@ -123,7 +124,7 @@ TEST_P(RoundTripTest, TakeLatestReturnsNewestSample) {
   ASSERT_TRUE(in_sync) << "no warm-up sample arrived";
 
   for (int i = 0; i < 5; ++i) writer.Write(MakeWrench(i));
-  const std::optional<Wrench> latest = poll_until_seq(MakeWrench(4).header.seq, kWait);
+  const std::optional<msg::Wrench> latest = poll_until_seq(MakeWrench(4).header.seq, kWait);
   ASSERT_TRUE(latest.has_value());
   ExpectSame(*latest, MakeWrench(4));
 }
@@ -136,18 +137,18 @@ TEST_P(RoundTripTest, TransientLocalDeliversEverySampleWithoutWarmUp) {
 
   // A transient-local reader asks for the writer's history, so nothing written after (or even
   // before) matching is skipped, whatever the vendor pair.
-  TopicQos qos = ReliableQos();
+  contract::TopicQos qos = ReliableQos();
   qos.transient_local = true;
-  Collector<JointState> received;
-  auto reader = sub->CreateReader<JointState>("imp/test/joint_state_tl", qos,
-                                              [&](const JointState& s) { received.Add(s); });
-  auto writer = pub->CreateWriter<JointState>("imp/test/joint_state_tl", qos);
+  Collector<msg::JointState> received;
+  auto reader = sub->CreateReader<msg::JointState>(
+      "imp/test/joint_state_tl", qos, [&](const msg::JointState& s) { received.Add(s); });
+  auto writer = pub->CreateWriter<msg::JointState>("imp/test/joint_state_tl", qos);
   ASSERT_TRUE(writer.WaitForMatch(1, kWait));
   ASSERT_TRUE(reader.WaitForMatch(1, kWait));
 
   for (int i = 0; i < kSamples; ++i) writer.Write(MakeJointState(i));
 
-  const std::vector<JointState> got = received.WaitFor(kSamples);
+  const std::vector<msg::JointState> got = received.WaitFor(kSamples);
   ASSERT_EQ(got.size(), static_cast<std::size_t>(kSamples));
   for (int i = 0; i < kSamples; ++i) {
     SCOPED_TRACE("sample " + std::to_string(i));

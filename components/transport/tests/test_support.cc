@@ -45,7 +45,7 @@ void ExpectBits(const std::array<double, N>& a, const std::array<double, N>& b, 
 
 void ExpectBits(double a, double b, const char* what) { EXPECT_EQ(Bits(a), Bits(b)) << what; }
 
-void ExpectSame(const Header& a, const Header& b) {
+void ExpectSame(const msg::Header& a, const msg::Header& b) {
   EXPECT_EQ(a.stamp_ns, b.stamp_ns);
   EXPECT_EQ(a.seq, b.seq);
   EXPECT_EQ(a.source, b.source);
@@ -59,15 +59,15 @@ std::string FilledString(std::size_t length, int seed) {
   return out;
 }
 
-Header MakeHeader(int i) {
+msg::Header MakeHeader(int i) {
   // Full 64-bit range, and a source whose length cycles from 0 to the bound of 32.
-  return Header{0xF00DBABE00000000ULL + static_cast<std::uint64_t>(i) * 2500000ULL,
-                std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(i),
-                FilledString(static_cast<std::size_t>(i) % (kNameMaxLength + 1), i)};
+  return msg::Header{0xF00DBABE00000000ULL + static_cast<std::uint64_t>(i) * 2500000ULL,
+                     std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(i),
+                     FilledString(static_cast<std::size_t>(i) % (msg::kNameMaxLength + 1), i)};
 }
 
-JointState MakeJointState(int i) {
-  JointState s;
+msg::JointState MakeJointState(int i) {
+  msg::JointState s;
   s.header = MakeHeader(i);
   s.q_rad = Values<2>(i, 1);
   s.qd_rad_s = Values<2>(i, 2);
@@ -76,8 +76,8 @@ JointState MakeJointState(int i) {
   return s;
 }
 
-JointCommand MakeJointCommand(int i) {
-  JointCommand s;
+msg::JointCommand MakeJointCommand(int i) {
+  msg::JointCommand s;
   s.header = MakeHeader(i);
   s.answered_seq = 1000u + static_cast<std::uint64_t>(i);
   s.answered_stamp_ns = 0x0123456789ABCDEFULL;
@@ -85,8 +85,8 @@ JointCommand MakeJointCommand(int i) {
   return s;
 }
 
-Wrench MakeWrench(int i) {
-  Wrench s;
+msg::Wrench MakeWrench(int i) {
+  msg::Wrench s;
   s.header = MakeHeader(i);
   s.force_N = Values<3>(i, 5);
   s.torque_Nm = Values<3>(i, 6);
@@ -94,8 +94,8 @@ Wrench MakeWrench(int i) {
   return s;
 }
 
-CartesianSetpoint MakeCartesianSetpoint(int i) {
-  CartesianSetpoint s;
+msg::CartesianSetpoint MakeCartesianSetpoint(int i) {
+  msg::CartesianSetpoint s;
   s.header = MakeHeader(i);
   s.t_s = Value(i, 7);
   s.x_d_m = Values<2>(i, 8);
@@ -104,8 +104,8 @@ CartesianSetpoint MakeCartesianSetpoint(int i) {
   return s;
 }
 
-ControllerState MakeControllerState(int i) {
-  ControllerState s;
+msg::ControllerState MakeControllerState(int i) {
+  msg::ControllerState s;
   s.header = MakeHeader(i);
   s.answered_seq = 77u + static_cast<std::uint64_t>(i);
   s.xi_m = Values<2>(i, 11);
@@ -121,20 +121,20 @@ ControllerState MakeControllerState(int i) {
   return s;
 }
 
-ModeCommand MakeModeCommand(int i) {
-  ModeCommand s;
+msg::ModeCommand MakeModeCommand(int i) {
+  msg::ModeCommand s;
   s.header = MakeHeader(i);
-  s.target = FilledString(kNameMaxLength, i + 3);
+  s.target = FilledString(msg::kNameMaxLength, i + 3);
   s.command = 0x81;
   return s;
 }
 
-Diagnostics MakeDiagnostics(int i) {
-  Diagnostics s;
+msg::Diagnostics MakeDiagnostics(int i) {
+  msg::Diagnostics s;
   s.header = MakeHeader(i);
-  s.component = FilledString(kNameMaxLength - 1, i + 5);
+  s.component = FilledString(msg::kNameMaxLength - 1, i + 5);
   s.mode = 4;
-  s.reason = FilledString(kReasonMaxLength, i + 9);
+  s.reason = FilledString(msg::kReasonMaxLength, i + 9);
   s.deadline_missed = 1;
   s.liveliness_lost = 2;
   s.samples_rejected = 3;
@@ -146,7 +146,7 @@ Diagnostics MakeDiagnostics(int i) {
   return s;
 }
 
-void ExpectSame(const JointState& a, const JointState& b) {
+void ExpectSame(const msg::JointState& a, const msg::JointState& b) {
   ExpectSame(a.header, b.header);
   ExpectBits(a.q_rad, b.q_rad, "q_rad");
   ExpectBits(a.qd_rad_s, b.qd_rad_s, "qd_rad_s");
@@ -154,21 +154,21 @@ void ExpectSame(const JointState& a, const JointState& b) {
   EXPECT_EQ(a.mode, b.mode);
 }
 
-void ExpectSame(const JointCommand& a, const JointCommand& b) {
+void ExpectSame(const msg::JointCommand& a, const msg::JointCommand& b) {
   ExpectSame(a.header, b.header);
   EXPECT_EQ(a.answered_seq, b.answered_seq);
   EXPECT_EQ(a.answered_stamp_ns, b.answered_stamp_ns);
   ExpectBits(a.tau_Nm, b.tau_Nm, "tau_Nm");
 }
 
-void ExpectSame(const Wrench& a, const Wrench& b) {
+void ExpectSame(const msg::Wrench& a, const msg::Wrench& b) {
   ExpectSame(a.header, b.header);
   ExpectBits(a.force_N, b.force_N, "force_N");
   ExpectBits(a.torque_Nm, b.torque_Nm, "torque_Nm");
   EXPECT_EQ(a.in_range, b.in_range);
 }
 
-void ExpectSame(const CartesianSetpoint& a, const CartesianSetpoint& b) {
+void ExpectSame(const msg::CartesianSetpoint& a, const msg::CartesianSetpoint& b) {
   ExpectSame(a.header, b.header);
   ExpectBits(a.t_s, b.t_s, "t_s");
   ExpectBits(a.x_d_m, b.x_d_m, "x_d_m");
@@ -176,7 +176,7 @@ void ExpectSame(const CartesianSetpoint& a, const CartesianSetpoint& b) {
   ExpectBits(a.xdd_d_m_s2, b.xdd_d_m_s2, "xdd_d_m_s2");
 }
 
-void ExpectSame(const ControllerState& a, const ControllerState& b) {
+void ExpectSame(const msg::ControllerState& a, const msg::ControllerState& b) {
   ExpectSame(a.header, b.header);
   EXPECT_EQ(a.answered_seq, b.answered_seq);
   ExpectBits(a.xi_m, b.xi_m, "xi_m");
@@ -191,13 +191,13 @@ void ExpectSame(const ControllerState& a, const ControllerState& b) {
   EXPECT_EQ(a.mode, b.mode);
 }
 
-void ExpectSame(const ModeCommand& a, const ModeCommand& b) {
+void ExpectSame(const msg::ModeCommand& a, const msg::ModeCommand& b) {
   ExpectSame(a.header, b.header);
   EXPECT_EQ(a.target, b.target);
   EXPECT_EQ(a.command, b.command);
 }
 
-void ExpectSame(const Diagnostics& a, const Diagnostics& b) {
+void ExpectSame(const msg::Diagnostics& a, const msg::Diagnostics& b) {
   ExpectSame(a.header, b.header);
   EXPECT_EQ(a.component, b.component);
   EXPECT_EQ(a.mode, b.mode);

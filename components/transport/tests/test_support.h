@@ -93,21 +93,21 @@ bool WarmUp(Writer<T>& writer, Collector<T>& warmups, T probe) {
 /// A string of exactly `length` characters derived from `seed`.
 std::string FilledString(std::size_t length, int seed);
 
-Header MakeHeader(int i);
-JointState MakeJointState(int i);
-JointCommand MakeJointCommand(int i);
-Wrench MakeWrench(int i);
-CartesianSetpoint MakeCartesianSetpoint(int i);
-ControllerState MakeControllerState(int i);
-ModeCommand MakeModeCommand(int i);
-Diagnostics MakeDiagnostics(int i);
+msg::Header MakeHeader(int i);
+msg::JointState MakeJointState(int i);
+msg::JointCommand MakeJointCommand(int i);
+msg::Wrench MakeWrench(int i);
+msg::CartesianSetpoint MakeCartesianSetpoint(int i);
+msg::ControllerState MakeControllerState(int i);
+msg::ModeCommand MakeModeCommand(int i);
+msg::Diagnostics MakeDiagnostics(int i);
 
-void ExpectSame(const JointState& a, const JointState& b);
-void ExpectSame(const JointCommand& a, const JointCommand& b);
-void ExpectSame(const Wrench& a, const Wrench& b);
-void ExpectSame(const CartesianSetpoint& a, const CartesianSetpoint& b);
-void ExpectSame(const ControllerState& a, const ControllerState& b);
-void ExpectSame(const ModeCommand& a, const ModeCommand& b);
-void ExpectSame(const Diagnostics& a, const Diagnostics& b);
+void ExpectSame(const msg::JointState& a, const msg::JointState& b);
+void ExpectSame(const msg::JointCommand& a, const msg::JointCommand& b);
+void ExpectSame(const msg::Wrench& a, const msg::Wrench& b);
+void ExpectSame(const msg::CartesianSetpoint& a, const msg::CartesianSetpoint& b);
+void ExpectSame(const msg::ControllerState& a, const msg::ControllerState& b);
+void ExpectSame(const msg::ModeCommand& a, const msg::ModeCommand& b);
+void ExpectSame(const msg::Diagnostics& a, const msg::Diagnostics& b);
 
 }  // namespace imp::transport::testing

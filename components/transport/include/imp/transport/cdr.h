@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "imp/transport/messages.h"
+#include "imp/contract/messages.h"
 #include "imp/transport/transport.h"
 
 namespace imp::transport {
@@ -28,13 +28,13 @@ template <class T>
 T DeserializeCdr(const std::uint8_t* data, std::size_t size);
 
 /// IDL type name of `type`, e.g. "imp_msgs::JointState" (MessageTraits<T>::kTypeName).
-std::string_view TypeName(MessageType type);
+std::string_view TypeName(msg::MessageType type);
 
 /// The MessageType whose IDL type name is `name` ("imp_msgs::JointState"); nullopt if none.
-std::optional<MessageType> MessageTypeFromName(std::string_view name);
+std::optional<msg::MessageType> MessageTypeFromName(std::string_view name);
 
 /// Every MessageType, in declaration order.
-const std::vector<MessageType>& AllMessageTypes();
+const std::vector<msg::MessageType>& AllMessageTypes();
 
 /// The full text of idl/impedance.idl, embedded at build time (MCAP "omgidl" schema data).
 std::string_view ImpedanceIdl();

@@ -14,8 +14,9 @@
 #include <utility>
 #include <vector>
 
+#include "imp/contract/messages.h"
+#include "imp/contract/topic_qos.h"
 #include "imp/transport/detail/endpoint.h"
-#include "imp/transport/messages.h"
 #include "imp/transport/status.h"
 
 namespace imp::transport {
@@ -59,23 +60,6 @@ struct ParticipantConfig {
   /// UDP receive buffer [bytes] to ask the kernel for (capped by net.core.rmem_max); 0: the
   /// vendor's default. A participant that receives every topic (the recorder) needs more.
   int socket_receive_buffer_bytes = 0;
-};
-
-/// QoS of one writer or reader; both ends of a topic must be compatible (offered deadline <=
-/// requested, reliable writer for a reliable reader, lease of the writer <= lease of the reader).
-/// How a writer's liveliness is asserted. Manual by topic: by each write (what a periodic stream
-/// does anyway). Fast DDS 2.9 treats automatic liveliness of all remote writers as one: any
-/// alive automatic writer keeps a killed process's writers alive (Fast-DDS issue #4373, fixed
-/// after 2.9), so the periodic streams use manual by topic.
-enum class LivelinessKind { kAutomatic, kManualByTopic };
-
-struct TopicQos {
-  bool reliable = false;
-  int history_depth = 1;  ///< keep-last depth; 0 means keep-all
-  bool transient_local = false;
-  std::optional<std::chrono::nanoseconds> deadline;
-  std::optional<std::chrono::nanoseconds> liveliness_lease;  ///< none: infinite
-  LivelinessKind liveliness_kind = LivelinessKind::kAutomatic;
 };
 
 /// Typed data writer. It keeps its participant's DDS entity alive, so it may outlive the
@@ -158,28 +142,29 @@ class Participant {
 
   /// Creates a writer on `topic` (type name imp_msgs::<T>); throws TransportError.
   template <class T>
-  Writer<T> CreateWriter(const std::string& topic, const TopicQos& qos) {
-    return Writer<T>(CreateWriterImpl(MessageTraits<T>::kType, topic, qos));
+  Writer<T> CreateWriter(const std::string& topic, const contract::TopicQos& qos) {
+    return Writer<T>(CreateWriterImpl(msg::MessageTraits<T>::kType, topic, qos));
   }
 
   /// Creates a reader on `topic`; with `on_data` set every sample is delivered to it.
   template <class T>
-  Reader<T> CreateReader(const std::string& topic, const TopicQos& qos,
+  Reader<T> CreateReader(const std::string& topic, const contract::TopicQos& qos,
                          std::function<void(const T&)> on_data = {}) {
     detail::UntypedCallback untyped;
     if (on_data) {
       untyped = [f = std::move(on_data)](const void* v) { f(*static_cast<const T*>(v)); };
     }
-    return Reader<T>(CreateReaderImpl(MessageTraits<T>::kType, topic, qos, std::move(untyped)));
+    return Reader<T>(
+        CreateReaderImpl(msg::MessageTraits<T>::kType, topic, qos, std::move(untyped)));
   }
 
  protected:
-  virtual std::unique_ptr<detail::WriterImpl> CreateWriterImpl(MessageType type,
+  virtual std::unique_ptr<detail::WriterImpl> CreateWriterImpl(msg::MessageType type,
                                                                const std::string& topic,
-                                                               const TopicQos& qos) = 0;
-  virtual std::unique_ptr<detail::ReaderImpl> CreateReaderImpl(MessageType type,
+                                                               const contract::TopicQos& qos) = 0;
+  virtual std::unique_ptr<detail::ReaderImpl> CreateReaderImpl(msg::MessageType type,
                                                                const std::string& topic,
-                                                               const TopicQos& qos,
+                                                               const contract::TopicQos& qos,
                                                                detail::UntypedCallback on_data) = 0;
 };
 

@@ -3,7 +3,7 @@
 // Dispatch from a run-time MessageType to its value type, for code that handles every message
 // type generically (backends, recorder, replay).
 
-#include "imp/transport/messages.h"
+#include "imp/contract/messages.h"
 #include "imp/transport/transport.h"
 
 namespace imp::transport {
@@ -16,30 +16,30 @@ struct TypeTag {
 
 /// Calls `f(TypeTag<V>{})` with the value type V that `type` names.
 template <class F>
-decltype(auto) VisitMessageType(MessageType type, F&& f) {
+decltype(auto) VisitMessageType(msg::MessageType type, F&& f) {
   switch (type) {
-    case MessageType::kJointState:
-      return f(TypeTag<JointState>{});
-    case MessageType::kJointCommand:
-      return f(TypeTag<JointCommand>{});
-    case MessageType::kWrench:
-      return f(TypeTag<Wrench>{});
-    case MessageType::kCartesianSetpoint:
-      return f(TypeTag<CartesianSetpoint>{});
-    case MessageType::kControllerState:
-      return f(TypeTag<ControllerState>{});
-    case MessageType::kModeCommand:
-      return f(TypeTag<ModeCommand>{});
-    case MessageType::kDiagnostics:
-      return f(TypeTag<Diagnostics>{});
-    case MessageType::kPlantJoints:
-      return f(TypeTag<PlantJoints>{});
-    case MessageType::kPlantWrench:
-      return f(TypeTag<PlantWrench>{});
-    case MessageType::kActuatorCommand:
-      return f(TypeTag<ActuatorCommand>{});
-    case MessageType::kPlantTruth:
-      return f(TypeTag<PlantTruth>{});
+    case msg::MessageType::kJointState:
+      return f(TypeTag<msg::JointState>{});
+    case msg::MessageType::kJointCommand:
+      return f(TypeTag<msg::JointCommand>{});
+    case msg::MessageType::kWrench:
+      return f(TypeTag<msg::Wrench>{});
+    case msg::MessageType::kCartesianSetpoint:
+      return f(TypeTag<msg::CartesianSetpoint>{});
+    case msg::MessageType::kControllerState:
+      return f(TypeTag<msg::ControllerState>{});
+    case msg::MessageType::kModeCommand:
+      return f(TypeTag<msg::ModeCommand>{});
+    case msg::MessageType::kDiagnostics:
+      return f(TypeTag<msg::Diagnostics>{});
+    case msg::MessageType::kPlantJoints:
+      return f(TypeTag<msg::PlantJoints>{});
+    case msg::MessageType::kPlantWrench:
+      return f(TypeTag<msg::PlantWrench>{});
+    case msg::MessageType::kActuatorCommand:
+      return f(TypeTag<msg::ActuatorCommand>{});
+    case msg::MessageType::kPlantTruth:
+      return f(TypeTag<msg::PlantTruth>{});
   }
   throw TransportError("unknown message type");
 }

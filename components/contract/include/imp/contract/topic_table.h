@@ -6,19 +6,19 @@
 #include <string>
 #include <vector>
 
-#include "imp/transport/messages.h"
-#include "imp/transport/transport.h"
-#include "runtime/qos_profile.h"
+#include "imp/contract/messages.h"
+#include "imp/contract/qos_profile.h"
+#include "imp/contract/topic_qos.h"
 
-namespace imp::wire {
+namespace imp::contract {
 
 /// The stream classes of qos.yaml.
 enum class QosClass { kPeriodic, kState, kDiagnostics, kCommand };
 
-/// One topic of components/wire/topics.h.
+/// One topic of imp/contract/topics.h.
 struct TopicInfo {
   const char* name;
-  transport::MessageType type;
+  msg::MessageType type;
   QosClass qos_class;
   int system_writers;  ///< writers in the paper's system (imp_run and its five processes)
 };
@@ -27,9 +27,9 @@ struct TopicInfo {
 const std::vector<TopicInfo>& AllTopics();
 
 /// The class's QoS in `profile` (what writers and readers of such a topic use).
-const transport::TopicQos& QosOf(const runtime::QosProfile& profile, QosClass qos_class);
+const TopicQos& QosOf(const QosProfile& profile, QosClass qos_class);
 
 /// "periodic", "state", "diagnostics" or "command".
 const char* QosClassName(QosClass qos_class);
 
-}  // namespace imp::wire
+}  // namespace imp::contract

@@ -4,9 +4,9 @@
 #include <string>
 
 #include "imp/config_node.h"
-#include "imp/transport/transport.h"
+#include "imp/contract/topic_qos.h"
 
-namespace imp::runtime {
+namespace imp::contract {
 
 /// Simulated (lockstep) or real (wall) time; chosen at launch, same binaries.
 enum class ClockMode { kWall, kLockstep };
@@ -15,11 +15,10 @@ const char* ClockModeName(ClockMode mode);
 
 /// QoS per class of stream for one clock mode.
 struct QosProfile {
-  transport::TopicQos
-      periodic;               ///< JointState, JointCommand, Wrench, CartesianSetpoint, plant I/O.
-  transport::TopicQos state;  ///< ControllerState, plant truth.
-  transport::TopicQos diagnostics;
-  transport::TopicQos command;  ///< ModeCommand: reliable, transient local.
+  TopicQos periodic;  ///< JointState, JointCommand, Wrench, CartesianSetpoint, plant I/O.
+  TopicQos state;     ///< ControllerState, plant truth.
+  TopicQos diagnostics;
+  TopicQos command;  ///< ModeCommand: reliable, transient local.
 };
 
 /// Reads the file's `wall:` or `lockstep:` section (both are checked). Deadlines and leases are
@@ -27,4 +26,4 @@ struct QosProfile {
 /// errors are imp::Error "file:line:col: key: reason".
 QosProfile LoadQosProfile(const std::string& path, ClockMode mode, double h_s);
 
-}  // namespace imp::runtime
+}  // namespace imp::contract

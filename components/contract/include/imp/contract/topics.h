@@ -1,7 +1,7 @@
 #pragma once
 // Topic names of the system (docs/messages.md lists types, publishers, subscribers and QoS).
 
-namespace imp::wire {
+namespace imp::contract {
 
 inline constexpr const char* kJointState = "imp/joint_state";
 inline constexpr const char* kJointCommand = "imp/joint_command";
@@ -29,4 +29,4 @@ const char* ModeName(Mode mode);
 /// ModeCommand.command values.
 enum class Command : unsigned char { kRun = 1, kStop = 2 };
 
-}  // namespace imp::wire
+}  // namespace imp::contract

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-namespace imp::transport {
+namespace imp::msg {
 
 /// Upper bounds (characters, without terminator) of the bounded IDL strings.
 inline constexpr std::size_t kNameMaxLength = 32;     ///< string<32>
@@ -151,25 +151,25 @@ enum class MessageType {
 template <class T>
 struct MessageTraits;
 
-#define IMP_TRANSPORT_MESSAGE_TRAITS(Type)                       \
+#define IMP_MSG_MESSAGE_TRAITS(Type)                             \
   template <>                                                    \
   struct MessageTraits<Type> {                                   \
     static constexpr MessageType kType = MessageType::k##Type;   \
     static constexpr const char* kTypeName = "imp_msgs::" #Type; \
   }
 
-IMP_TRANSPORT_MESSAGE_TRAITS(JointState);
-IMP_TRANSPORT_MESSAGE_TRAITS(JointCommand);
-IMP_TRANSPORT_MESSAGE_TRAITS(Wrench);
-IMP_TRANSPORT_MESSAGE_TRAITS(CartesianSetpoint);
-IMP_TRANSPORT_MESSAGE_TRAITS(ControllerState);
-IMP_TRANSPORT_MESSAGE_TRAITS(ModeCommand);
-IMP_TRANSPORT_MESSAGE_TRAITS(Diagnostics);
-IMP_TRANSPORT_MESSAGE_TRAITS(PlantJoints);
-IMP_TRANSPORT_MESSAGE_TRAITS(PlantWrench);
-IMP_TRANSPORT_MESSAGE_TRAITS(ActuatorCommand);
-IMP_TRANSPORT_MESSAGE_TRAITS(PlantTruth);
+IMP_MSG_MESSAGE_TRAITS(JointState);
+IMP_MSG_MESSAGE_TRAITS(JointCommand);
+IMP_MSG_MESSAGE_TRAITS(Wrench);
+IMP_MSG_MESSAGE_TRAITS(CartesianSetpoint);
+IMP_MSG_MESSAGE_TRAITS(ControllerState);
+IMP_MSG_MESSAGE_TRAITS(ModeCommand);
+IMP_MSG_MESSAGE_TRAITS(Diagnostics);
+IMP_MSG_MESSAGE_TRAITS(PlantJoints);
+IMP_MSG_MESSAGE_TRAITS(PlantWrench);
+IMP_MSG_MESSAGE_TRAITS(ActuatorCommand);
+IMP_MSG_MESSAGE_TRAITS(PlantTruth);
 
-#undef IMP_TRANSPORT_MESSAGE_TRAITS
+#undef IMP_MSG_MESSAGE_TRAITS
 
-}  // namespace imp::transport
+}  // namespace imp::msg

@@ -1,11 +1,11 @@
-#include "wire/topic_table.h"
+#include "imp/contract/topic_table.h"
 
-#include "wire/topics.h"
+#include "imp/contract/topics.h"
 
-namespace imp::wire {
+namespace imp::contract {
 
 const std::vector<TopicInfo>& AllTopics() {
-  using transport::MessageType;
+  using msg::MessageType;
   static const std::vector<TopicInfo> kTopics = {
       {kJointState, MessageType::kJointState, QosClass::kPeriodic, 1},
       {kJointCommand, MessageType::kJointCommand, QosClass::kPeriodic, 1},
@@ -22,7 +22,7 @@ const std::vector<TopicInfo>& AllTopics() {
   return kTopics;
 }
 
-const transport::TopicQos& QosOf(const runtime::QosProfile& profile, QosClass qos_class) {
+const TopicQos& QosOf(const QosProfile& profile, QosClass qos_class) {
   switch (qos_class) {
     case QosClass::kPeriodic:
       return profile.periodic;
@@ -50,4 +50,4 @@ const char* QosClassName(QosClass qos_class) {
   return "periodic";
 }
 
-}  // namespace imp::wire
+}  // namespace imp::contract

@@ -1,11 +1,11 @@
-#include "runtime/qos_profile.h"
+#include "imp/contract/qos_profile.h"
 
 #include <chrono>
 #include <cmath>
 
 #include "imp/error.h"
 
-namespace imp::runtime {
+namespace imp::contract {
 namespace {
 
 constexpr double kMaxDuration_s = 86400.0;  ///< Longest deadline or lease (fits in ns).
@@ -16,10 +16,10 @@ std::chrono::nanoseconds Nanoseconds(double s) {
 }
 
 // Reads one stream class: {reliable, history, transient_local, deadline_*, lease_*, liveliness}.
-transport::TopicQos LoadTopicQos(const ConfigNode& n, double h_s) {
+TopicQos LoadTopicQos(const ConfigNode& n, double h_s) {
   n.AllowOnly({"reliable", "history", "transient_local", "deadline_periods", "deadline_s",
                "lease_periods", "lease_s", "liveliness"});
-  transport::TopicQos q;
+  TopicQos q;
   q.reliable = n.GetBool("reliable", false);
   q.history_depth = n.GetInt("history", 1);
   if (q.history_depth < 0 || q.history_depth > kMaxHistory) {
@@ -48,7 +48,7 @@ transport::TopicQos LoadTopicQos(const ConfigNode& n, double h_s) {
   q.liveliness_lease = duration("lease_periods", "lease_s");
   const std::string kind = n.GetString("liveliness", "automatic");
   if (kind == "manual_by_topic") {
-    q.liveliness_kind = transport::LivelinessKind::kManualByTopic;
+    q.liveliness_kind = LivelinessKind::kManualByTopic;
   } else if (kind != "automatic") {
     n["liveliness"].Fail("'" + kind + "': expected automatic or manual_by_topic");
   }
@@ -83,4 +83,4 @@ QosProfile LoadQosProfile(const std::string& path, ClockMode mode, double h_s) {
   return chosen;
 }
 
-}  // namespace imp::runtime
+}  // namespace imp::contract
