@@ -1,7 +1,9 @@
 # Code generation for the IDL messages, at build time and into the build tree only:
 #   imp_idl_fastdds - fastddsgen (no -typeobject) output, compiled against Fast DDS 2.9
 #   imp_idl_cyclone - idlc (C) output, compiled against Cyclone DDS 0.10
-# Generated code is compiled without the project's warning flags.
+# Generated code is compiled without the project's warning flags. The value types, topic table and
+# both backends' converters are generated from the same IDL by idl/generate.py
+# (components/contract).
 
 enable_language(C)  # idlc generates C
 

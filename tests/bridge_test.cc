@@ -39,7 +39,7 @@ BridgeOptions JointStateOnly() {
 }
 
 msg::JointState Sample(const char* source, int i) {
-  msg::JointState s = tp::testing::MakeJointState(i);
+  msg::JointState s = tp::testing::MakeSample<msg::JointState>(i);
   s.header.source = source;
   s.header.seq = static_cast<std::uint64_t>(i);
   return s;

@@ -125,7 +125,7 @@ void Component::Publish() {
   d.header = wire::MakeHeader(seq_++, last_publish_ns_, ctx_.name);
   d.component = ctx_.name;
   d.mode = static_cast<std::uint8_t>(mode_);
-  d.reason = reason_.substr(0, msg::kReasonMaxLength);
+  d.reason = reason_.substr(0, msg::Diagnostics::kReasonMaxLength);
   const ComponentCounters r = Reported();
   d.deadline_missed = r.deadline_missed;
   d.liveliness_lost = r.liveliness_lost;

@@ -50,7 +50,7 @@ bool ValidDiagnostics(const msg::Diagnostics& d) {
     if (!((ch >= 'a' && ch <= 'z') || ch == '_')) return false;
   }
   if (d.mode > static_cast<std::uint8_t>(contract::Mode::kFault)) return false;
-  if (d.reason.size() > msg::kReasonMaxLength || !JsonSafe(d.reason)) return false;
+  if (d.reason.size() > msg::Diagnostics::kReasonMaxLength || !JsonSafe(d.reason)) return false;
   for (double v : {d.latency_p50_us, d.latency_p99_us, d.latency_max_us}) {
     if (!std::isfinite(v) || v < 0) return false;
   }

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "imp/contract/idl_text.h"
 #include "imp/mcap/reader.h"
 #include "imp/mcap/writer.h"
 #include "imp/transport/cdr.h"
@@ -57,7 +58,7 @@ void WriterThroughput(const std::string& dir) {
     {
       imp::mcap::Writer w(path, options);
       const auto schema =
-          w.AddSchema("imp_msgs::JointState", "omgidl", std::string(tp::ImpedanceIdl()));
+          w.AddSchema("imp_msgs::JointState", "omgidl", std::string(contract::ImpedanceIdl()));
       const auto channel = w.AddChannel(schema, "imp/joint_state", "cdr", {});
       for (std::uint64_t i = 0; i < kN; ++i) {
         const std::vector<std::uint8_t> data = tp::SerializeCdr(Sample(i));

@@ -3,7 +3,7 @@
 #include <optional>
 #include <utility>
 
-#include "imp/transport/visit.h"
+#include "imp/contract/messages.h"
 #include "record/recorder.h"
 
 namespace imp::bridge {
@@ -61,7 +61,7 @@ struct VendorBridge::TypedLink final : VendorBridge::Link {
 VendorBridge::VendorBridge(tp::Participant& a, tp::Participant& b, const contract::QosProfile& qos,
                            BridgeOptions options) {
   for (const contract::TopicInfo& topic : options.topics) {
-    tp::VisitMessageType(topic.type, [&](auto tag) {
+    msg::VisitMessageType(topic.type, [&](auto tag) {
       using T = typename decltype(tag)::type;
       links_.push_back(std::make_unique<TypedLink<T>>(a, b, topic, qos, options.b_sources));
     });

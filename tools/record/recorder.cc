@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "imp/contract/idl_text.h"
+#include "imp/contract/messages.h"
 #include "imp/error.h"
 #include "imp/transport/cdr.h"
-#include "imp/transport/visit.h"
 #include "runtime/periodic_clock.h"
 
 namespace imp::record {
@@ -67,15 +68,15 @@ Recorder::Recorder(tp::Participant& participant, const contract::QosProfile& qos
   std::map<msg::MessageType, std::uint16_t> schemas;
   for (const contract::TopicInfo& topic : options_.topics) {
     if (schemas.count(topic.type) == 0) {
-      schemas[topic.type] = writer_.AddSchema(std::string(tp::TypeName(topic.type)), "omgidl",
-                                              std::string(tp::ImpedanceIdl()));
+      schemas[topic.type] = writer_.AddSchema(std::string(msg::TypeName(topic.type)), "omgidl",
+                                              std::string(contract::ImpedanceIdl()));
     }
   }
   for (const contract::TopicInfo& topic : options_.topics) {
     const contract::TopicQos& offered = contract::QosOf(qos, topic.qos_class);
     const contract::TopicQos mine = RecorderQos(offered, options_.best_effort);
     const std::map<std::string, std::string> metadata = {
-        {"type", std::string(tp::TypeName(topic.type))},
+        {"type", std::string(msg::TypeName(topic.type))},
         {"qos_class", contract::QosClassName(topic.qos_class)},
         {"qos", DescribeQos(offered)},
         {"recorder_qos", DescribeQos(mine)},
@@ -95,7 +96,7 @@ Recorder::Recorder(tp::Participant& participant, const contract::QosProfile& qos
     const auto channel = static_cast<std::uint16_t>(i);
     const contract::TopicQos mine =
         RecorderQos(contract::QosOf(qos, topic.qos_class), options_.best_effort);
-    tp::VisitMessageType(topic.type, [&](auto tag) {
+    msg::VisitMessageType(topic.type, [&](auto tag) {
       using T = typename decltype(tag)::type;
       auto reader = participant.CreateReader<T>(topic.name, mine, [this, channel](const T& v) {
         Sample s{channel,           v.header.seq,    runtime::RealtimeNs(),

@@ -7,12 +7,12 @@
 #include <set>
 #include <utility>
 
+#include "imp/contract/messages.h"
 #include "imp/contract/topic_table.h"
 #include "imp/contract/topics.h"
 #include "imp/error.h"
 #include "imp/mcap/reader.h"
 #include "imp/transport/cdr.h"
-#include "imp/transport/visit.h"
 
 namespace imp::record {
 namespace {
@@ -45,7 +45,7 @@ void ForEachHeader(
     const auto& [topic, type] = c->second;
     msg::Header header;
     try {
-      header = tp::VisitMessageType(type, [&](auto tag) {
+      header = msg::VisitMessageType(type, [&](auto tag) {
         using T = typename decltype(tag)::type;
         return tp::DeserializeCdr<T>(m.data.data(), m.data.size()).header;
       });

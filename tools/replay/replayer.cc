@@ -9,12 +9,12 @@
 #include <mutex>
 #include <optional>
 
+#include "imp/contract/messages.h"
 #include "imp/contract/topic_table.h"
 #include "imp/contract/topics.h"
 #include "imp/error.h"
 #include "imp/mcap/reader.h"
 #include "imp/transport/cdr.h"
-#include "imp/transport/visit.h"
 #include "record/topic_filter.h"
 
 namespace imp::replay {
@@ -128,13 +128,13 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
         std::find_if(selected.begin(), selected.end(),
                      [&](const contract::TopicInfo& t) { return channel.topic == t.name; });
     if (info == selected.end()) continue;
-    if (channel.schema_name != tp::TypeName(info->type)) {
+    if (channel.schema_name != msg::TypeName(info->type)) {
       throw Error(At(o, channel.topic) + "recorded type " + channel.schema_name + ", expected " +
-                  std::string(tp::TypeName(info->type)));
+                  std::string(msg::TypeName(info->type)));
     }
     auto& w = writers[channel.topic];
     if (!w) {
-      w = tp::VisitMessageType(info->type, [&](auto tag) -> std::unique_ptr<CdrWriter> {
+      w = msg::VisitMessageType(info->type, [&](auto tag) -> std::unique_ptr<CdrWriter> {
         using T = typename decltype(tag)::type;
         return std::make_unique<TypedCdrWriter<T>>(participant, channel.topic,
                                                    contract::QosOf(qos, info->qos_class));

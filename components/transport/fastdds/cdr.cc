@@ -89,21 +89,11 @@ T DeserializeCdr(const std::uint8_t* data, std::size_t size) {
   return value;
 }
 
-#define IMP_CDR_INSTANTIATE(Type)                                           \
-  template std::vector<std::uint8_t> SerializeCdr<Type>(const Type& value); \
-  template Type DeserializeCdr<Type>(const std::uint8_t* data, std::size_t size)
+#define IMP_CDR_INSTANTIATE(Type)                                                     \
+  template std::vector<std::uint8_t> SerializeCdr<msg::Type>(const msg::Type& value); \
+  template msg::Type DeserializeCdr<msg::Type>(const std::uint8_t* data, std::size_t size);
 
-IMP_CDR_INSTANTIATE(msg::JointState);
-IMP_CDR_INSTANTIATE(msg::JointCommand);
-IMP_CDR_INSTANTIATE(msg::Wrench);
-IMP_CDR_INSTANTIATE(msg::CartesianSetpoint);
-IMP_CDR_INSTANTIATE(msg::ControllerState);
-IMP_CDR_INSTANTIATE(msg::ModeCommand);
-IMP_CDR_INSTANTIATE(msg::Diagnostics);
-IMP_CDR_INSTANTIATE(msg::PlantJoints);
-IMP_CDR_INSTANTIATE(msg::PlantWrench);
-IMP_CDR_INSTANTIATE(msg::ActuatorCommand);
-IMP_CDR_INSTANTIATE(msg::PlantTruth);
+IMP_MSG_FOR_EACH_MESSAGE(IMP_CDR_INSTANTIATE)
 
 #undef IMP_CDR_INSTANTIATE
 

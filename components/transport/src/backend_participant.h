@@ -28,7 +28,7 @@ class BackendParticipant final : public Participant {
   std::unique_ptr<WriterImpl> CreateWriterImpl(msg::MessageType type, const std::string& topic,
                                                const contract::TopicQos& qos) override {
     ValidateQos(qos, topic);
-    return VisitMessageType(type, [&](auto tag) -> std::unique_ptr<WriterImpl> {
+    return msg::VisitMessageType(type, [&](auto tag) -> std::unique_ptr<WriterImpl> {
       using V = typename decltype(tag)::type;
       return std::make_unique<WriterT<V>>(core_, topic, qos);
     });
@@ -38,7 +38,7 @@ class BackendParticipant final : public Participant {
                                                const contract::TopicQos& qos,
                                                UntypedCallback on_data) override {
     ValidateQos(qos, topic);
-    return VisitMessageType(type, [&](auto tag) -> std::unique_ptr<ReaderImpl> {
+    return msg::VisitMessageType(type, [&](auto tag) -> std::unique_ptr<ReaderImpl> {
       using V = typename decltype(tag)::type;
       return std::make_unique<ReaderT<V>>(core_, topic, qos, std::move(on_data));
     });

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <string>
 
+#include "imp/contract/messages.h"
 #include "imp/transport/transport.h"
-#include "imp/transport/visit.h"
 
 namespace imp::transport::detail {
 
@@ -30,12 +30,5 @@ UdpEndpoint ParseDiscoveryServer(const std::string& text);
 
 /// RTPS well-known metatraffic unicast port of participant `index` in `domain_id` (spec 9.6.1.1).
 int DiscoveryUnicastPort(int domain_id, int index);
-
-}  // namespace imp::transport::detail
-
-namespace imp::transport::detail {
-
-using transport::TypeTag;
-using transport::VisitMessageType;
 
 }  // namespace imp::transport::detail

@@ -10,53 +10,17 @@
 
 #include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "cyclone/convert.h"
+#include "imp/contract/idl_text.h"
 #include "test_support.h"
 
 namespace imp::transport::testing {
 namespace {
 
 constexpr int kCycloneDomain = 160;  // this suite's range: 160..179 (recorder tests)
-
-msg::PlantJoints MakePlantJoints(int i) {
-  msg::PlantJoints s;
-  s.header = MakeHeader(i);
-  s.t_s = 0.0025 * i;
-  s.q_rad = {0.1 * i, -0.2 * i};
-  s.qd_rad_s = {1e-3 * i, 2e-3};
-  s.has_velocity = i % 2 == 0;
-  return s;
-}
-
-msg::PlantWrench MakePlantWrench(int i) {
-  msg::PlantWrench s;
-  s.header = MakeHeader(i + 1);
-  s.t_s = 0.01 * i;
-  s.raw = {1.0 * i, -2.0, 3.5, 1e-9, -1e9, 0.25 * i};
-  return s;
-}
-
-msg::ActuatorCommand MakeActuatorCommand(int i) {
-  msg::ActuatorCommand s;
-  s.header = MakeHeader(i + 2);
-  s.answered_seq = 1000u + static_cast<std::uint64_t>(i);
-  s.tau_Nm = {12.5 * i, -7.75};
-  return s;
-}
-
-msg::PlantTruth MakePlantTruth(int i) {
-  msg::PlantTruth s;
-  s.header = MakeHeader(i + 3);
-  s.t_s = 1.5 * i;
-  s.q_rad = {0.3, 0.4 * i};
-  s.qd_rad_s = {-0.1, 0.2};
-  s.x_m = {0.98, 0.12 * i};
-  s.f_e_N = {15.0, -1.0 * i};
-  s.tau_Nm = {100.0, -i * 3.0};
-  return s;
-}
 
 /// A Cyclone participant on kCycloneDomain, deleted with everything it owns.
 class CycloneDomain {
@@ -137,18 +101,19 @@ std::string Hex(const std::vector<std::uint8_t>& bytes) {
 
 /// For several samples of T: SerializeCdr equals Cyclone's bytes, and both deserialise to a
 /// value that serialises to the same bytes again.
-template <class T, class Make>
-void CheckType(dds_entity_t participant, Make make) {
+template <class T>
+void CheckType(dds_entity_t participant) {
   const std::string name = msg::MessageTraits<T>::kTypeName;
   SCOPED_TRACE(name);
-  for (int i : {0, 1, 5, 13, 32}) {  // header.source lengths vary, and so does the padding
-    const T value = make(i);
+  for (int i : {0, 1, 5, 13, 32}) {  // string lengths vary, and so does the padding
+    const T value = MakeSample<T>(i);
     const std::vector<std::uint8_t> ours = SerializeCdr(value);
     const std::vector<std::uint8_t> cyclone =
         CycloneBytes(participant, value, "imp_test_cdr_" + std::to_string(i));
     ASSERT_FALSE(cyclone.empty());
     EXPECT_EQ(Hex(ours), Hex(cyclone)) << "sample " << i;
     const T back = DeserializeCdr<T>(cyclone.data(), cyclone.size());
+    ExpectSame(back, value);
     EXPECT_EQ(Hex(SerializeCdr(back)), Hex(ours)) << "sample " << i;
   }
 }
@@ -156,18 +121,10 @@ void CheckType(dds_entity_t participant, Make make) {
 TEST(CdrTest, BytesEqualCycloneWireForEveryType) {
   CycloneDomain domain;
   ASSERT_GT(domain.participant(), 0);
-  const dds_entity_t p = domain.participant();
-  CheckType<msg::JointState>(p, MakeJointState);
-  CheckType<msg::JointCommand>(p, MakeJointCommand);
-  CheckType<msg::Wrench>(p, MakeWrench);
-  CheckType<msg::CartesianSetpoint>(p, MakeCartesianSetpoint);
-  CheckType<msg::ControllerState>(p, MakeControllerState);
-  CheckType<msg::ModeCommand>(p, MakeModeCommand);
-  CheckType<msg::Diagnostics>(p, MakeDiagnostics);
-  CheckType<msg::PlantJoints>(p, MakePlantJoints);
-  CheckType<msg::PlantWrench>(p, MakePlantWrench);
-  CheckType<msg::ActuatorCommand>(p, MakeActuatorCommand);
-  CheckType<msg::PlantTruth>(p, MakePlantTruth);
+  for (msg::MessageType type : msg::kAllMessageTypes) {
+    msg::VisitMessageType(
+        type, [&](auto tag) { CheckType<typename decltype(tag)::type>(domain.participant()); });
+  }
 }
 
 template <class T>
@@ -182,31 +139,39 @@ void ExpectRoundTrip(const T& value) {
 
 TEST(CdrTest, RoundTripEveryType) {
   for (int i : {0, 3, 32}) {
-    ExpectRoundTrip(MakeJointState(i));
-    ExpectRoundTrip(MakeJointCommand(i));
-    ExpectRoundTrip(MakeWrench(i));
-    ExpectRoundTrip(MakeCartesianSetpoint(i));
-    ExpectRoundTrip(MakeControllerState(i));
-    ExpectRoundTrip(MakeModeCommand(i));
-    ExpectRoundTrip(MakeDiagnostics(i));
-    // No ExpectSame for the plant types: compare through a second serialisation.
-    for (auto bytes : {SerializeCdr(MakePlantJoints(i)), SerializeCdr(MakePlantWrench(i)),
-                       SerializeCdr(MakeActuatorCommand(i)), SerializeCdr(MakePlantTruth(i))}) {
-      ASSERT_FALSE(bytes.empty());
+    for (msg::MessageType type : msg::kAllMessageTypes) {
+      msg::VisitMessageType(type, [&](auto tag) {
+        using T = typename decltype(tag)::type;
+        SCOPED_TRACE(msg::MessageTraits<T>::kTypeName);
+        ExpectRoundTrip(MakeSample<T>(i));
+      });
     }
-    const auto pj = SerializeCdr(MakePlantJoints(i));
-    EXPECT_EQ(SerializeCdr(DeserializeCdr<msg::PlantJoints>(pj.data(), pj.size())), pj);
-    const auto pw = SerializeCdr(MakePlantWrench(i));
-    EXPECT_EQ(SerializeCdr(DeserializeCdr<msg::PlantWrench>(pw.data(), pw.size())), pw);
-    const auto ac = SerializeCdr(MakeActuatorCommand(i));
-    EXPECT_EQ(SerializeCdr(DeserializeCdr<msg::ActuatorCommand>(ac.data(), ac.size())), ac);
-    const auto pt = SerializeCdr(MakePlantTruth(i));
-    EXPECT_EQ(SerializeCdr(DeserializeCdr<msg::PlantTruth>(pt.data(), pt.size())), pt);
+  }
+}
+
+// The sample factory sets every member of every type: a member added to the IDL is exercised by
+// every test that uses MakeSample, with no edit of the tests.
+TEST(CdrTest, SampleFactorySetsEveryMember) {
+  for (msg::MessageType type : msg::kAllMessageTypes) {
+    msg::VisitMessageType(type, [&](auto tag) {
+      using T = typename decltype(tag)::type;
+      msg::ForEachField<T>([&](const auto& field) {
+        bool set = false;  // a bool is false in every other sample, a string empty in some
+        for (int i : {3, 4}) {
+          const T sample = MakeSample<T>(i);
+          T cleared = sample;
+          cleared.*field.member = typename std::decay_t<decltype(field)>::Type{};
+          set = set || SerializeCdr(cleared) != SerializeCdr(sample);
+        }
+        EXPECT_TRUE(set) << msg::MessageTraits<T>::kTypeName << "." << field.name
+                         << " is left at its default";
+      });
+    });
   }
 }
 
 TEST(CdrTest, MalformedInputThrowsTransportError) {
-  const std::vector<std::uint8_t> good = SerializeCdr(MakeDiagnostics(7));
+  const std::vector<std::uint8_t> good = SerializeCdr(MakeSample<msg::Diagnostics>(7));
   // Every truncation of a valid payload fails cleanly (beyond the alignment padding).
   for (std::size_t n = 0; n + 4 <= good.size(); ++n) {
     EXPECT_THROW(DeserializeCdr<msg::Diagnostics>(good.data(), n), TransportError) << n << " bytes";
@@ -216,11 +181,11 @@ TEST(CdrTest, MalformedInputThrowsTransportError) {
   EXPECT_THROW(DeserializeCdr<msg::Diagnostics>(bad_header.data(), bad_header.size()),
                TransportError);
   // header.source claims 4 GiB.
-  std::vector<std::uint8_t> huge = SerializeCdr(MakeJointState(3));
+  std::vector<std::uint8_t> huge = SerializeCdr(MakeSample<msg::JointState>(3));
   huge[4 + 16] = huge[4 + 17] = huge[4 + 18] = huge[4 + 19] = 0xff;
   EXPECT_THROW(DeserializeCdr<msg::JointState>(huge.data(), huge.size()), TransportError);
   // header.source longer than string<32>.
-  msg::Header h = MakeHeader(1);
+  msg::Header h = MakeSample<msg::Header>(1);
   msg::JointState long_source;
   long_source.header = h;
   std::vector<std::uint8_t> longer = SerializeCdr(long_source);
@@ -236,18 +201,19 @@ TEST(CdrTest, MalformedInputThrowsTransportError) {
 }
 
 TEST(CdrTest, TypeNamesAndIdl) {
-  for (msg::MessageType type : AllMessageTypes()) {
-    const auto back = MessageTypeFromName(TypeName(type));
-    ASSERT_TRUE(back.has_value()) << TypeName(type);
+  for (msg::MessageType type : msg::kAllMessageTypes) {
+    const auto back = msg::MessageTypeFromName(msg::TypeName(type));
+    ASSERT_TRUE(back.has_value()) << msg::TypeName(type);
     EXPECT_EQ(*back, type);
     // Every type is declared in the embedded IDL.
-    const std::string_view name = TypeName(type).substr(std::string_view("imp_msgs::").size());
-    EXPECT_NE(ImpedanceIdl().find("struct " + std::string(name) + " {"), std::string_view::npos)
+    const std::string_view name = msg::TypeName(type).substr(std::string_view("imp_msgs::").size());
+    EXPECT_NE(contract::ImpedanceIdl().find("struct " + std::string(name) + " {"),
+              std::string_view::npos)
         << name;
   }
-  EXPECT_EQ(TypeName(msg::MessageType::kControllerState), "imp_msgs::ControllerState");
-  EXPECT_FALSE(MessageTypeFromName("imp_msgs::Nope").has_value());
-  EXPECT_NE(ImpedanceIdl().find("module imp_msgs"), std::string_view::npos);
+  EXPECT_EQ(msg::TypeName(msg::MessageType::kControllerState), "imp_msgs::ControllerState");
+  EXPECT_FALSE(msg::MessageTypeFromName("imp_msgs::Nope").has_value());
+  EXPECT_NE(contract::ImpedanceIdl().find("module imp_msgs"), std::string_view::npos);
 }
 
 }  // namespace

@@ -70,16 +70,16 @@ TEST_P(BoundsTest, OverlongStringsThrowAndBadQosIsRejected) {
 
   auto states =
       participant->CreateWriter<msg::JointState>("imp/test/bounds_state", contract::TopicQos{});
-  msg::JointState state = MakeJointState(0);
-  state.header.source = FilledString(msg::kNameMaxLength + 1, 0);
+  msg::JointState state = MakeSample<msg::JointState>(0);
+  state.header.source = FilledString(msg::Header::kSourceMaxLength + 1, 0);
   EXPECT_THROW(states.Write(state), TransportError);
-  state.header.source = FilledString(msg::kNameMaxLength, 0);
+  state.header.source = FilledString(msg::Header::kSourceMaxLength, 0);
   EXPECT_NO_THROW(states.Write(state));
 
   auto diagnostics =
       participant->CreateWriter<msg::Diagnostics>("imp/test/bounds_diag", contract::TopicQos{});
-  msg::Diagnostics diag = MakeDiagnostics(0);
-  diag.reason = FilledString(msg::kReasonMaxLength + 1, 0);
+  msg::Diagnostics diag = MakeSample<msg::Diagnostics>(0);
+  diag.reason = FilledString(msg::Diagnostics::kReasonMaxLength + 1, 0);
   EXPECT_THROW(diagnostics.Write(diag), TransportError);
 
   contract::TopicQos negative_depth;

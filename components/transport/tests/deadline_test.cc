@@ -34,7 +34,7 @@ TEST_P(DeadlineTest, SilentWriterTriggersRequestedDeadlineMissed) {
 
   // Deadlines are monitored per instance once it has data: write until a sample arrives (see
   // WarmUp), then go silent and expect new missed-deadline events on both sides.
-  ASSERT_TRUE(WarmUp(writer, received, MakeJointState(1))) << "no sample arrived";
+  ASSERT_TRUE(WarmUp(writer, received, MakeSample<msg::JointState>(1))) << "no sample arrived";
   const std::uint64_t reader_before = reader.RequestedDeadlineMissed();
   const std::uint64_t writer_before = writer.OfferedDeadlineMissed();
 
@@ -65,15 +65,15 @@ TEST_P(DeadlineTest, StoppedPeriodicWriterIsNoticedWithinTwoPeriods) {
   auto writer = pub->CreateWriter<msg::JointState>("imp/test/period", qos);
   ASSERT_TRUE(writer.WaitForMatch(1, kWait));
   ASSERT_TRUE(reader.WaitForMatch(1, kWait));
-  ASSERT_TRUE(WarmUp(writer, received, MakeJointState(1))) << "no sample arrived";
+  ASSERT_TRUE(WarmUp(writer, received, MakeSample<msg::JointState>(1))) << "no sample arrived";
   auto next = std::chrono::steady_clock::now();
   for (int i = 0; i < 40; ++i) {  // 0.1 s at the control rate (pacing, not synchronisation)
-    writer.Write(MakeJointState(100 + i));
+    writer.Write(MakeSample<msg::JointState>(100 + i));
     next += kPeriod;
     std::this_thread::sleep_until(next);
   }
   const std::uint64_t before = reader.RequestedDeadlineMissed();
-  writer.Write(MakeJointState(200));
+  writer.Write(MakeSample<msg::JointState>(200));
   const auto last_write = std::chrono::steady_clock::now();
   ASSERT_TRUE(reader.WaitFor(
       [&](const ReaderStatus& s) { return s.requested_deadline_missed > before; }, kWait));

@@ -29,13 +29,13 @@ TEST_P(InterfaceTest, ParticipantsOnOneInterfaceMatchAndDeliver) {
   qos.transient_local = true;  // the sample written before matching still arrives
   Collector<msg::JointState> received;
   auto writer = pub->CreateWriter<msg::JointState>("imp/test/interface", qos);
-  writer.Write(MakeJointState(7));
+  writer.Write(MakeSample<msg::JointState>(7));
   auto reader = sub->CreateReader<msg::JointState>(
       "imp/test/interface", qos, [&](const msg::JointState& s) { received.Add(s); });
   ASSERT_TRUE(reader.WaitForMatch(1, kWait)) << "reader never matched a writer";
   const std::vector<msg::JointState> got = received.WaitFor(1);
   ASSERT_EQ(got.size(), 1u);
-  ExpectSame(got[0], MakeJointState(7));
+  ExpectSame(got[0], MakeSample<msg::JointState>(7));
 }
 
 INSTANTIATE_TEST_SUITE_P(Pairs, InterfaceTest, ::testing::ValuesIn(AllPairs()), PairName);

@@ -40,15 +40,16 @@ TEST_P(RoundTripTest, FiftyReliableJointStatesArriveExactly) {
   auto writer = pub->CreateWriter<msg::JointState>("imp/test/joint_state", ReliableQos());
   ASSERT_TRUE(writer.WaitForMatch(1, kWait)) << "writer never matched a reader";
   ASSERT_TRUE(reader.WaitForMatch(1, kWait)) << "reader never matched a writer";
-  ASSERT_TRUE(WarmUp(writer, warmups, MakeJointState(0))) << "no warm-up sample arrived";
+  ASSERT_TRUE(WarmUp(writer, warmups, MakeSample<msg::JointState>(0)))
+      << "no warm-up sample arrived";
 
-  for (int i = 0; i < kSamples; ++i) writer.Write(MakeJointState(i));
+  for (int i = 0; i < kSamples; ++i) writer.Write(MakeSample<msg::JointState>(i));
 
   const std::vector<msg::JointState> got = received.WaitFor(kSamples);
   ASSERT_EQ(got.size(), static_cast<std::size_t>(kSamples));
   for (int i = 0; i < kSamples; ++i) {
     SCOPED_TRACE("sample " + std::to_string(i));
-    ExpectSame(got[static_cast<std::size_t>(i)], MakeJointState(i));
+    ExpectSame(got[static_cast<std::size_t>(i)], MakeSample<msg::JointState>(i));
   }
   EXPECT_EQ(reader.Status().samples_lost, 0u);
   EXPECT_EQ(writer.Status().incompatible_qos, 0u);
@@ -80,13 +81,14 @@ TEST_P(RoundTripTest, EveryMessageTypeArrivesExactly) {
   auto pub = CreateParticipant(Config(pair.writer, domain, "types_pub"));
   auto sub = CreateParticipant(Config(pair.reader, domain, "types_sub"));
 
-  ExpectOneRoundTrip(*pub, *sub, MakeJointState(32), "imp/test/joint_state");
-  ExpectOneRoundTrip(*pub, *sub, MakeJointCommand(7), "imp/test/joint_command");
-  ExpectOneRoundTrip(*pub, *sub, MakeWrench(3), "imp/test/wrench");
-  ExpectOneRoundTrip(*pub, *sub, MakeCartesianSetpoint(4), "imp/test/cartesian_setpoint");
-  ExpectOneRoundTrip(*pub, *sub, MakeControllerState(5), "imp/test/controller_state");
-  ExpectOneRoundTrip(*pub, *sub, MakeModeCommand(6), "imp/test/mode_command");
-  ExpectOneRoundTrip(*pub, *sub, MakeDiagnostics(8), "imp/test/diagnostics");
+  int i = 0;
+  for (msg::MessageType type : msg::kAllMessageTypes) {
+    msg::VisitMessageType(type, [&](auto tag) {
+      using T = typename decltype(tag)::type;
+      ExpectOneRoundTrip(*pub, *sub, MakeSample<T>(32 - i), "imp/test/type_" + std::to_string(i));
+      ++i;
+    });
+  }
 }
 
 TEST_P(RoundTripTest, TakeLatestReturnsNewestSample) {
@@ -114,7 +116,7 @@ TEST_P(RoundTripTest, TakeLatestReturnsNewestSample) {
     return latest;
   };
   // Warm up (see WarmUp in test_support.h), then publish five samples and expect the newest.
-  msg::Wrench probe = MakeWrench(100);
+  msg::Wrench probe = MakeSample<msg::Wrench>(100);
   probe.header.source = kWarmupSource;
   bool in_sync = false;
   for (int attempt = 0; attempt < 500 && !in_sync; ++attempt) {
@@ -123,10 +125,11 @@ TEST_P(RoundTripTest, TakeLatestReturnsNewestSample) {
   }
   ASSERT_TRUE(in_sync) << "no warm-up sample arrived";
 
-  for (int i = 0; i < 5; ++i) writer.Write(MakeWrench(i));
-  const std::optional<msg::Wrench> latest = poll_until_seq(MakeWrench(4).header.seq, kWait);
+  for (int i = 0; i < 5; ++i) writer.Write(MakeSample<msg::Wrench>(i));
+  const std::optional<msg::Wrench> latest =
+      poll_until_seq(MakeSample<msg::Wrench>(4).header.seq, kWait);
   ASSERT_TRUE(latest.has_value());
-  ExpectSame(*latest, MakeWrench(4));
+  ExpectSame(*latest, MakeSample<msg::Wrench>(4));
 }
 
 TEST_P(RoundTripTest, TransientLocalDeliversEverySampleWithoutWarmUp) {
@@ -146,13 +149,13 @@ TEST_P(RoundTripTest, TransientLocalDeliversEverySampleWithoutWarmUp) {
   ASSERT_TRUE(writer.WaitForMatch(1, kWait));
   ASSERT_TRUE(reader.WaitForMatch(1, kWait));
 
-  for (int i = 0; i < kSamples; ++i) writer.Write(MakeJointState(i));
+  for (int i = 0; i < kSamples; ++i) writer.Write(MakeSample<msg::JointState>(i));
 
   const std::vector<msg::JointState> got = received.WaitFor(kSamples);
   ASSERT_EQ(got.size(), static_cast<std::size_t>(kSamples));
   for (int i = 0; i < kSamples; ++i) {
     SCOPED_TRACE("sample " + std::to_string(i));
-    ExpectSame(got[static_cast<std::size_t>(i)], MakeJointState(i));
+    ExpectSame(got[static_cast<std::size_t>(i)], MakeSample<msg::JointState>(i));
   }
 }
 

@@ -1,14 +1,19 @@
 #pragma once
 
-// Helpers for the transport tests: vendor pairs, a thread-safe sample collector, sample factories
-// and exact field comparisons.
+// Helpers for the transport tests: vendor pairs, a thread-safe sample collector, and sample
+// factories and exact comparisons for every message type (through msg::StructTraits, so a member
+// added to the IDL is filled and compared without editing the tests).
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
+#include <cstring>
 #include <mutex>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "imp/transport/transport.h"
@@ -93,21 +98,76 @@ bool WarmUp(Writer<T>& writer, Collector<T>& warmups, T probe) {
 /// A string of exactly `length` characters derived from `seed`.
 std::string FilledString(std::size_t length, int seed);
 
-msg::Header MakeHeader(int i);
-msg::JointState MakeJointState(int i);
-msg::JointCommand MakeJointCommand(int i);
-msg::Wrench MakeWrench(int i);
-msg::CartesianSetpoint MakeCartesianSetpoint(int i);
-msg::ControllerState MakeControllerState(int i);
-msg::ModeCommand MakeModeCommand(int i);
-msg::Diagnostics MakeDiagnostics(int i);
+/// A double that exercises every byte: varies with i and field, includes -0 and sub-normals.
+double AwkwardDouble(int i, int field);
 
-void ExpectSame(const msg::JointState& a, const msg::JointState& b);
-void ExpectSame(const msg::JointCommand& a, const msg::JointCommand& b);
-void ExpectSame(const msg::Wrench& a, const msg::Wrench& b);
-void ExpectSame(const msg::CartesianSetpoint& a, const msg::CartesianSetpoint& b);
-void ExpectSame(const msg::ControllerState& a, const msg::ControllerState& b);
-void ExpectSame(const msg::ModeCommand& a, const msg::ModeCommand& b);
-void ExpectSame(const msg::Diagnostics& a, const msg::Diagnostics& b);
+namespace detail {
+
+template <class T, class = void>
+struct IsStruct : std::false_type {};
+template <class T>
+struct IsStruct<T, std::void_t<decltype(msg::StructTraits<T>::kFields)>> : std::true_type {};
+
+template <class T>
+struct IsArray : std::false_type {};
+template <class T, std::size_t N>
+struct IsArray<std::array<T, N>> : std::true_type {};
+
+/// Fills one member from sample number i and the member's running index: every byte of an
+/// integer varies, doubles include -0, sub-normals and huge values, strings run up to their bound.
+template <class M>
+void Fill(M& m, int i, int& field, std::size_t max_length) {
+  ++field;
+  if constexpr (IsStruct<M>::value) {
+    msg::ForEachField<M>([&](const auto& f) { Fill(m.*f.member, i, field, f.max_length); });
+  } else if constexpr (IsArray<M>::value) {
+    for (auto& e : m) Fill(e, i, field, 0);
+  } else if constexpr (std::is_same_v<M, std::string>) {
+    m = FilledString(static_cast<std::size_t>(i + field) % (max_length + 1), i + field);
+  } else if constexpr (std::is_same_v<M, bool>) {
+    m = (i + field) % 2 == 1;
+  } else if constexpr (std::is_floating_point_v<M>) {
+    m = static_cast<M>(AwkwardDouble(i, field));
+  } else {
+    static_assert(std::is_integral_v<M>);
+    const std::uint64_t pattern =
+        0xA5C3F00DBABE1234ULL ^ (static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ULL +
+                                 static_cast<std::uint64_t>(field) * 0x100000001B3ULL);
+    m = static_cast<M>(pattern);
+  }
+}
+
+template <class M>
+void ExpectSameMember(const M& a, const M& b, const std::string& what) {
+  if constexpr (IsStruct<M>::value) {
+    msg::ForEachField<M>(
+        [&](const auto& f) { ExpectSameMember(a.*f.member, b.*f.member, what + "." + f.name); });
+  } else if constexpr (IsArray<M>::value) {
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      ExpectSameMember(a[k], b[k], what + "[" + std::to_string(k) + "]");
+    }
+  } else if constexpr (std::is_floating_point_v<M>) {
+    EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << what << ": " << a << " vs " << b;
+  } else {
+    EXPECT_EQ(a, b) << what;
+  }
+}
+
+}  // namespace detail
+
+/// Sample number i of message (or struct) type T: every member set, none left at its default.
+template <class T>
+T MakeSample(int i) {
+  T value{};
+  int field = 0;
+  detail::Fill(value, i, field, 0);
+  return value;
+}
+
+/// Expects every member of a and b to be equal (doubles bit for bit), naming the one that is not.
+template <class T>
+void ExpectSame(const T& a, const T& b) {
+  detail::ExpectSameMember(a, b, msg::StructTraits<T>::kTypeName);
+}
 
 }  // namespace imp::transport::testing

@@ -1,35 +1,19 @@
 #pragma once
-// Every topic of the system with its message type, QoS class (qos.yaml) and the number of
-// writers the paper's system has on it (docs/messages.md), for tools that handle all topics
-// generically (recorder, replay).
+// Every topic of the system (generated from idl/contract.yaml into topics.h) as a list, and the
+// QoS of a topic's class, for tools that handle all topics generically (recorder, replay, bridge).
 
-#include <string>
 #include <vector>
 
-#include "imp/contract/messages.h"
 #include "imp/contract/qos_profile.h"
 #include "imp/contract/topic_qos.h"
+#include "imp/contract/topics.h"
 
 namespace imp::contract {
 
-/// The stream classes of qos.yaml.
-enum class QosClass { kPeriodic, kState, kDiagnostics, kCommand };
-
-/// One topic of imp/contract/topics.h.
-struct TopicInfo {
-  const char* name;
-  msg::MessageType type;
-  QosClass qos_class;
-  int system_writers;  ///< writers in the paper's system (imp_run and its five processes)
-};
-
-/// All topics of topics.h, in declaration order.
+/// All topics of kTopics, in the order of contract.yaml.
 const std::vector<TopicInfo>& AllTopics();
 
 /// The class's QoS in `profile` (what writers and readers of such a topic use).
 const TopicQos& QosOf(const QosProfile& profile, QosClass qos_class);
-
-/// "periodic", "state", "diagnostics" or "command".
-const char* QosClassName(QosClass qos_class);
 
 }  // namespace imp::contract

@@ -1,13 +1,12 @@
 #pragma once
 
-// Vendor-neutral CDR serialisation of the messages of messages.h: the exact payload bytes a DDS
-// writer of either vendor puts on the wire (encapsulated XCDR1, little endian; every type is
-// @final). Used to record samples (MCAP "cdr" message encoding) and to replay them.
+// Vendor-neutral CDR serialisation of the messages of imp/contract/messages.h: the exact payload
+// bytes a DDS writer of either vendor puts on the wire (encapsulated XCDR1, little endian; every
+// type is @final). Used to record samples (MCAP "cdr" message encoding) and to replay them. The
+// type names and the IDL text are in the contract (msg::TypeName, contract::ImpedanceIdl).
 
 #include <cstddef>
 #include <cstdint>
-#include <optional>
-#include <string_view>
 #include <vector>
 
 #include "imp/contract/messages.h"
@@ -26,17 +25,5 @@ std::vector<std::uint8_t> SerializeCdr(const T& value);
 /// other malformed content; never reads outside [data, data + size).
 template <class T>
 T DeserializeCdr(const std::uint8_t* data, std::size_t size);
-
-/// IDL type name of `type`, e.g. "imp_msgs::JointState" (MessageTraits<T>::kTypeName).
-std::string_view TypeName(msg::MessageType type);
-
-/// The MessageType whose IDL type name is `name` ("imp_msgs::JointState"); nullopt if none.
-std::optional<msg::MessageType> MessageTypeFromName(std::string_view name);
-
-/// Every MessageType, in declaration order.
-const std::vector<msg::MessageType>& AllMessageTypes();
-
-/// The full text of idl/impedance.idl, embedded at build time (MCAP "omgidl" schema data).
-std::string_view ImpedanceIdl();
 
 }  // namespace imp::transport

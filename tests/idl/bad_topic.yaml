@@ -1,0 +1,8 @@
+# expect: 6: type Pose is not a message
+components: [plant]
+qos_classes: [periodic]
+qos_keys: [reliable]
+topics:
+  - {name: imp/pose, type: Pose, qos: periodic, writers: 1}
+modes: {0: starting}
+commands: {1: run}
