@@ -8,7 +8,6 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -16,15 +15,17 @@
 
 #include "imp/contract/messages.h"
 #include "imp/contract/topic_qos.h"
+#include "imp/error.h"
 #include "imp/transport/detail/endpoint.h"
 #include "imp/transport/status.h"
 
 namespace imp::transport {
 
-/// The single exception type of the transport layer.
-class TransportError : public std::runtime_error {
+/// The transport's failures (DDS entities, configuration, over-long strings, malformed CDR): an
+/// imp::Error, the project's one exception root, so one handler catches every failure.
+class TransportError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 /// DDS implementation behind a participant.
