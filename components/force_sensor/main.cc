@@ -77,6 +77,7 @@ int Run(runtime::ProcessContext& ctx) {
     const WrenchSample processed = sensor.Update(wire::FromMessage(sample));
     if (!processed.in_range) ++component.counters().samples_rejected;
     msg::Wrench msg = wire::ToMessage(processed);
+    msg.ft_sequence = static_cast<std::uint32_t>(sample.header.seq);  // the device's counter
     const std::uint64_t seq = lockstep ? sample.header.seq : n++;
     msg.header = wire::MakeHeader(seq, lockstep ? wire::SimStampNs(seq, h) : runtime::MonotonicNs(),
                                   ctx.name);
