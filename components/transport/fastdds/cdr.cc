@@ -33,11 +33,11 @@ std::vector<std::uint8_t> SerializeCdr(const T& value) {
     ser.serialize_encapsulation();
     dds.serialize(ser);
   } catch (const eprosima::fastcdr::exception::Exception& e) {
-    throw TransportError(std::string("CDR serialisation of ") + MessageTraits<T>::kTypeName +
+    throw TransportError(std::string("CDR serialisation of ") + msg::MessageTraits<T>::kTypeName +
                          " failed: " + e.what());
   }
   if (ser.getSerializedDataLength() != kEncapsulationSize + body) {
-    throw TransportError(std::string("CDR serialisation of ") + MessageTraits<T>::kTypeName +
+    throw TransportError(std::string("CDR serialisation of ") + msg::MessageTraits<T>::kTypeName +
                          " produced an unexpected length");
   }
   out[3] = static_cast<std::uint8_t>(padding);  // XTypes 1.3, 7.6.3.1.2: options = padding
@@ -46,7 +46,7 @@ std::vector<std::uint8_t> SerializeCdr(const T& value) {
 
 template <class T>
 T DeserializeCdr(const std::uint8_t* data, std::size_t size) {
-  const std::string type = MessageTraits<T>::kTypeName;
+  const std::string type = msg::MessageTraits<T>::kTypeName;
   if (data == nullptr || size < kEncapsulationSize) {
     throw TransportError("CDR payload of " + type + " too short: " + std::to_string(size) +
                          " bytes");
@@ -89,21 +89,11 @@ T DeserializeCdr(const std::uint8_t* data, std::size_t size) {
   return value;
 }
 
-#define IMP_CDR_INSTANTIATE(Type)                                           \
-  template std::vector<std::uint8_t> SerializeCdr<Type>(const Type& value); \
-  template Type DeserializeCdr<Type>(const std::uint8_t* data, std::size_t size)
+#define IMP_CDR_INSTANTIATE(Type)                                                     \
+  template std::vector<std::uint8_t> SerializeCdr<msg::Type>(const msg::Type& value); \
+  template msg::Type DeserializeCdr<msg::Type>(const std::uint8_t* data, std::size_t size);
 
-IMP_CDR_INSTANTIATE(JointState);
-IMP_CDR_INSTANTIATE(JointCommand);
-IMP_CDR_INSTANTIATE(Wrench);
-IMP_CDR_INSTANTIATE(CartesianSetpoint);
-IMP_CDR_INSTANTIATE(ControllerState);
-IMP_CDR_INSTANTIATE(ModeCommand);
-IMP_CDR_INSTANTIATE(Diagnostics);
-IMP_CDR_INSTANTIATE(PlantJoints);
-IMP_CDR_INSTANTIATE(PlantWrench);
-IMP_CDR_INSTANTIATE(ActuatorCommand);
-IMP_CDR_INSTANTIATE(PlantTruth);
+IMP_MSG_FOR_EACH_MESSAGE(IMP_CDR_INSTANTIATE)
 
 #undef IMP_CDR_INSTANTIATE
 

@@ -25,20 +25,20 @@ class BackendParticipant final : public Participant {
   int domain_id() const override { return core_->config().domain_id; }
 
  protected:
-  std::unique_ptr<WriterImpl> CreateWriterImpl(MessageType type, const std::string& topic,
-                                               const TopicQos& qos) override {
+  std::unique_ptr<WriterImpl> CreateWriterImpl(msg::MessageType type, const std::string& topic,
+                                               const contract::TopicQos& qos) override {
     ValidateQos(qos, topic);
-    return VisitMessageType(type, [&](auto tag) -> std::unique_ptr<WriterImpl> {
+    return msg::VisitMessageType(type, [&](auto tag) -> std::unique_ptr<WriterImpl> {
       using V = typename decltype(tag)::type;
       return std::make_unique<WriterT<V>>(core_, topic, qos);
     });
   }
 
-  std::unique_ptr<ReaderImpl> CreateReaderImpl(MessageType type, const std::string& topic,
-                                               const TopicQos& qos,
+  std::unique_ptr<ReaderImpl> CreateReaderImpl(msg::MessageType type, const std::string& topic,
+                                               const contract::TopicQos& qos,
                                                UntypedCallback on_data) override {
     ValidateQos(qos, topic);
-    return VisitMessageType(type, [&](auto tag) -> std::unique_ptr<ReaderImpl> {
+    return msg::VisitMessageType(type, [&](auto tag) -> std::unique_ptr<ReaderImpl> {
       using V = typename decltype(tag)::type;
       return std::make_unique<ReaderT<V>>(core_, topic, qos, std::move(on_data));
     });

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <string>
 
+#include "imp/contract/messages.h"
 #include "imp/transport/transport.h"
-#include "imp/transport/visit.h"
 
 namespace imp::transport::detail {
 
@@ -17,7 +17,7 @@ void CheckLength(const std::string& value, std::size_t max_length, const char* f
 void ValidateConfig(const ParticipantConfig& config);
 
 /// Throws TransportError if the QoS is meaningless (negative depth, non-positive periods).
-void ValidateQos(const TopicQos& qos, const std::string& topic);
+void ValidateQos(const contract::TopicQos& qos, const std::string& topic);
 
 /// An IPv4 address and UDP port, parsed from "ADDRESS:PORT".
 struct UdpEndpoint {
@@ -30,12 +30,5 @@ UdpEndpoint ParseDiscoveryServer(const std::string& text);
 
 /// RTPS well-known metatraffic unicast port of participant `index` in `domain_id` (spec 9.6.1.1).
 int DiscoveryUnicastPort(int domain_id, int index);
-
-}  // namespace imp::transport::detail
-
-namespace imp::transport::detail {
-
-using transport::TypeTag;
-using transport::VisitMessageType;
 
 }  // namespace imp::transport::detail

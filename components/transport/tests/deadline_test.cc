@@ -22,19 +22,19 @@ TEST_P(DeadlineTest, SilentWriterTriggersRequestedDeadlineMissed) {
   auto pub = CreateParticipant(Config(pair.writer, domain, "deadline_pub"));
   auto sub = CreateParticipant(Config(pair.reader, domain, "deadline_sub"));
 
-  TopicQos qos;
+  contract::TopicQos qos;
   qos.reliable = true;
   qos.deadline = 10ms;  // offered == requested, so the endpoints are compatible
-  Collector<JointState> received;
-  auto reader = sub->CreateReader<JointState>("imp/test/deadline", qos,
-                                              [&](const JointState& s) { received.Add(s); });
-  auto writer = pub->CreateWriter<JointState>("imp/test/deadline", qos);
+  Collector<msg::JointState> received;
+  auto reader = sub->CreateReader<msg::JointState>(
+      "imp/test/deadline", qos, [&](const msg::JointState& s) { received.Add(s); });
+  auto writer = pub->CreateWriter<msg::JointState>("imp/test/deadline", qos);
   ASSERT_TRUE(writer.WaitForMatch(1, kWait));
   ASSERT_TRUE(reader.WaitForMatch(1, kWait));
 
   // Deadlines are monitored per instance once it has data: write until a sample arrives (see
   // WarmUp), then go silent and expect new missed-deadline events on both sides.
-  ASSERT_TRUE(WarmUp(writer, received, MakeJointState(1))) << "no sample arrived";
+  ASSERT_TRUE(WarmUp(writer, received, MakeSample<msg::JointState>(1))) << "no sample arrived";
   const std::uint64_t reader_before = reader.RequestedDeadlineMissed();
   const std::uint64_t writer_before = writer.OfferedDeadlineMissed();
 
@@ -57,23 +57,23 @@ TEST_P(DeadlineTest, StoppedPeriodicWriterIsNoticedWithinTwoPeriods) {
   auto pub = CreateParticipant(Config(pair.writer, domain, "period_pub"));
   auto sub = CreateParticipant(Config(pair.reader, domain, "period_sub"));
   constexpr auto kPeriod = std::chrono::microseconds(2500);
-  TopicQos qos;
+  contract::TopicQos qos;
   qos.deadline = 2 * kPeriod;
-  Collector<JointState> received;
-  auto reader = sub->CreateReader<JointState>("imp/test/period", qos,
-                                              [&](const JointState& s) { received.Add(s); });
-  auto writer = pub->CreateWriter<JointState>("imp/test/period", qos);
+  Collector<msg::JointState> received;
+  auto reader = sub->CreateReader<msg::JointState>(
+      "imp/test/period", qos, [&](const msg::JointState& s) { received.Add(s); });
+  auto writer = pub->CreateWriter<msg::JointState>("imp/test/period", qos);
   ASSERT_TRUE(writer.WaitForMatch(1, kWait));
   ASSERT_TRUE(reader.WaitForMatch(1, kWait));
-  ASSERT_TRUE(WarmUp(writer, received, MakeJointState(1))) << "no sample arrived";
+  ASSERT_TRUE(WarmUp(writer, received, MakeSample<msg::JointState>(1))) << "no sample arrived";
   auto next = std::chrono::steady_clock::now();
   for (int i = 0; i < 40; ++i) {  // 0.1 s at the control rate (pacing, not synchronisation)
-    writer.Write(MakeJointState(100 + i));
+    writer.Write(MakeSample<msg::JointState>(100 + i));
     next += kPeriod;
     std::this_thread::sleep_until(next);
   }
   const std::uint64_t before = reader.RequestedDeadlineMissed();
-  writer.Write(MakeJointState(200));
+  writer.Write(MakeSample<msg::JointState>(200));
   const auto last_write = std::chrono::steady_clock::now();
   ASSERT_TRUE(reader.WaitFor(
       [&](const ReaderStatus& s) { return s.requested_deadline_missed > before; }, kWait));
@@ -91,12 +91,12 @@ TEST_P(DeadlineTest, WriterWithoutDeadlineDoesNotMatchReaderWithDeadline) {
   auto pub = CreateParticipant(Config(pair.writer, domain, "mismatch_pub"));
   auto sub = CreateParticipant(Config(pair.reader, domain, "mismatch_sub"));
 
-  TopicQos requested;
+  contract::TopicQos requested;
   requested.reliable = true;
   requested.deadline = 10ms;
-  TopicQos offered;  // best effort, infinite deadline: incompatible on two counts
-  auto reader = sub->CreateReader<JointState>("imp/test/mismatch", requested);
-  auto writer = pub->CreateWriter<JointState>("imp/test/mismatch", offered);
+  contract::TopicQos offered;  // best effort, infinite deadline: incompatible on two counts
+  auto reader = sub->CreateReader<msg::JointState>("imp/test/mismatch", requested);
+  auto writer = pub->CreateWriter<msg::JointState>("imp/test/mismatch", offered);
 
   EXPECT_TRUE(reader.WaitFor([](const ReaderStatus& s) { return s.incompatible_qos >= 1; }, kWait))
       << "reader never reported the incompatible writer";
