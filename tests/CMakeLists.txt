@@ -61,6 +61,17 @@ if(IMP_BUILD_DDS)
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
 endif()
 
+# imp_run's parts without DDS: its options, fault plan, fault judge and JSON report.
+if(IMP_BUILD_DDS)
+  foreach(test run_options_test fault_plan_test fault_judge_test run_json_test)
+    add_executable(${test} ${test}.cc)
+    target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${test} PRIVATE imp_run_lib GTest::gtest GTest::gtest_main
+                          Imp::warnings)
+    gtest_discover_tests(${test} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+  endforeach()
+endif()
+
 # The recorder for real: imp_run --record, signals, recovery; read back by @mcap/core (Node.js,
 # packages installed by tools/install_deps.sh with npm ci into tests/mcap_interop).
 if(IMP_BUILD_DDS)

@@ -260,10 +260,36 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
       {{"--law", "pid"}, "--law: unknown control law 'pid'"},
       {{"--config"}, "option '--config' needs a value"},
   };
+  // imp_run's command line is CLI11's (Imp::cli): one usage-error wording, CLI11's own words
+  // for an unknown option and a missing value.
+  const auto worded = [](const std::string& binary, const std::string& expect) -> std::string {
+    if (binary != "imp_run") return expect;
+    if (expect == "unknown option '--bogus'")
+      return "imp_run: usage error: The following arguments were not expected: 1 --bogus";
+    if (expect == "option '--config' needs a value")
+      return "imp_run: usage error: --config: 1 required TEXT missing";
+    return "imp_run: usage error: " + expect;
+  };
   for (const char* binary : kProcesses) {
     int n = 0;
     for (const auto& c : cases)
-      ExpectRefused(binary, c.args, {c.expect}, "cli" + std::to_string(n++));
+      ExpectRefused(binary, c.args, {worded(binary, c.expect)}, "cli" + std::to_string(n++));
+  }
+  // What imp_run would find out only halfway through a run, refused before anything starts.
+  int n = 0;
+  const struct {
+    std::vector<std::string> args;
+    std::string expect;
+  } run[] = {
+      {{"--record", "/nonexistent/x.mcap"}, "--record /nonexistent/x.mcap: folder /nonexistent"},
+      {{"--record-compression", "brotli"}, "--record-compression: "},
+      {{"--logs", "/nonexistent"}, "--logs /nonexistent: not a writable folder"},
+      {{"--kill", "robot@3"}, "--kill: unknown process 'robot'"},
+      {{"--kill", "plant@3", "--restart", "plant@2"}, "--restart: must come after the --kill"},
+  };
+  for (const auto& c : run) {
+    ExpectRefused("imp_run", c.args, {"imp_run: usage error: " + c.expect},
+                  "run_cli" + std::to_string(n++));
   }
   ExpectRefused("imp_reproduce", {"--bogus"}, {"unknown argument '--bogus'"}, "cli");
   ExpectRefused("imp_reproduce", {"--law", "pid"}, {"--law: unknown control law 'pid'"}, "cli_law");
@@ -278,7 +304,7 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
       {{"--domain", "216", "--kind", "nan", "--vendor", "rti"}, "--vendor: unknown vendor"},
       {{"--kind", "nan"}, "--domain is required"},
   };
-  int n = 0;
+  n = 0;
   for (const auto& c : rogue)
     ExpectRefused("imp_rogue", c.args, {c.expect}, "cli" + std::to_string(n++));
   const struct {

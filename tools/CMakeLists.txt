@@ -27,10 +27,18 @@ if(IMP_BUILD_DDS)
   add_executable(imp_record record/record_main.cc)
   target_link_libraries(imp_record PRIVATE imp_record_lib Imp::warnings)
 
-  # The main job: launches the processes, scores the run (and checks its recording).
-  add_executable(imp_run run/run_main.cc run/child_process.cc)
-  target_include_directories(imp_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(imp_run PRIVATE Imp::runtime Imp::score imp_record_lib Imp::warnings)
+  # The main job: launches the processes, scores the run (and checks its recording). Its parts
+  # (docs/architecture.md, "imp_run"): options, supervisor, monitor, fault plan, judge, report.
+  find_package(nlohmann_json 3 REQUIRED)
+  add_library(imp_run_lib STATIC
+    run/child_process.cc run/run_options.cc run/system_launch.cc run/supervisor.cc
+    run/system_monitor.cc run/fault_plan.cc run/fault_runner.cc run/fault_judge.cc
+    run/run_json.cc run/status_file.cc run/recording_check.cc)
+  target_include_directories(imp_run_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(imp_run_lib PUBLIC Imp::runtime Imp::score Imp::cli imp_record_lib
+                        nlohmann_json::nlohmann_json PRIVATE Imp::warnings)
+  add_executable(imp_run run/run_main.cc)
+  target_link_libraries(imp_run PRIVATE imp_run_lib Imp::warnings)
 endif()
 
 # Figures and tables from recordings (needs the MCAP reader of tools/mcap).

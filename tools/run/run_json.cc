@@ -1,0 +1,76 @@
+#include "run/run_json.h"
+
+#include "imp/error.h"
+
+namespace imp::tools {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+void AddVerdict(Json& j, const FaultVerdict& v) {
+  j["joint_io_mode"] = v.joint_io_mode;
+  j["joint_io_reason"] = v.joint_io_reason;
+  j["controller_mode"] = v.controller_mode;
+  j["controller_reason"] = v.controller_reason;
+  j["safe_by"] = v.safe_by;
+  j["safe_drop_m"] = v.drop_m;
+  j["truth_tau_max_Nm"] = v.tau_max_Nm;
+  if (!v.fault) return;
+  j["fault_at_s"] = v.fault_at_s;
+  j["fault_window_s"] = v.fault_window_s;
+  j["fault_drop_m"] = v.drop_m;
+  j["fault_tau_max_Nm"] = v.tau_max_Nm;
+  j["fault_safe_after_s"] = v.safe_after_s;
+  j["rearm_at_s"] = v.rearm_at_s;
+  j["joint_io_mode_before_rearm"] = v.joint_io_mode_before_rearm;
+  j["controller_mode_before_rearm"] = v.controller_mode_before_rearm;
+  j["joint_io_rearmed_at_s"] = v.joint_io_rearmed_at_s;
+  j["xi_max_after_rearm_m"] = v.xi_max_after_rearm_m;
+}
+
+}  // namespace
+
+Json RunJson(const RunRecord& r) {
+  // The reproduction's own summary, so that both print the same scores under the same keys.
+  Json j = Json::parse(ToJson(r.summary), nullptr, false);
+  if (j.is_discarded()) throw Error("scores are not finite: " + ToJson(r.summary));
+  j["clock"] = r.clock;
+  j["received"] = r.received;
+  j["expected"] = r.expected;
+  std::uint64_t misses = 0;
+  for (const auto& [name, d] : r.diagnostics) misses += d.deadline_missed;
+  j["deadline_missed"] = misses;
+  const auto latency = [&](const char* name, double transport::Diagnostics::*field) {
+    const auto d = r.diagnostics.find(name);
+    return d == r.diagnostics.end() ? 0.0 : d->second.*field;
+  };
+  using D = transport::Diagnostics;
+  j["latency_p50_us"] = latency("joint_io", &D::latency_p50_us);
+  j["latency_p99_us"] = latency("joint_io", &D::latency_p99_us);
+  j["latency_max_us"] = latency("joint_io", &D::latency_max_us);
+  j["wrench_latency_p50_us"] = latency("impedance_controller", &D::latency_p50_us);
+  j["wrench_latency_p99_us"] = latency("impedance_controller", &D::latency_p99_us);
+  for (const auto& [name, d] : r.diagnostics) j[name + "_deadline_missed"] = d.deadline_missed;
+  j["steps_per_s"] = r.steps_per_s;
+  j["idle_poll_cpus"] = r.idle_poll_cpus;
+  if (r.platform) {
+    const runtime::StallSummary& p = *r.platform;
+    j["host_late_over_1ms"] = p.late_over_1ms;
+    j["host_late_over_5ms"] = p.late_over_5ms;
+    j["host_late_max_us"] = p.late_max_us;
+    j["host_probe_realtime"] = p.realtime_cpus == p.cpus && p.cpus > 0;
+  }
+  for (const auto& [name, u] : r.usage) {
+    j[name + "_cpu_s"] = u.cpu_s;
+    j[name + "_peak_rss_mib"] = u.peak_rss_mib;
+  }
+  AddVerdict(j, r.verdict);
+  if (r.recording) {
+    j["recording_streams_before_fault"] = r.recording->streams;
+    j["recording_states_before_fault"] = r.recording->states;
+    j["recording_gaps_before_fault"] = r.recording->gaps;
+  }
+  return j;
+}
+
+}  // namespace imp::tools

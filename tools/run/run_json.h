@@ -1,0 +1,46 @@
+#pragma once
+// imp_run's per-run JSON object (--json), written with nlohmann-json: the in-process
+// reproduction's summary (experiment/run_report.h) first, unchanged, then the transport's
+// figures, the platform's and each process's, and the fault verdict. Tests and deploy scripts
+// read these keys.
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiment/run_report.h"
+#include "imp/transport/messages.h"
+#include "run/child_process.h"
+#include "run/fault_judge.h"
+#include "runtime/stall_probe.h"
+
+namespace imp::tools {
+
+/// How complete the recording is up to the fault (--record with a fault).
+struct RecordingBeforeFault {
+  std::uint64_t streams = 0;  ///< counted streams seen before the fault
+  std::uint64_t states = 0;   ///< ControllerStates imp_run received before it
+  std::uint64_t gaps = 0;     ///< samples of either missing from the file
+};
+
+/// Everything one run reports.
+struct RunRecord {
+  RunSummary summary;
+  std::string clock;
+  std::uint64_t received = 0, expected = 0;  ///< ControllerStates
+  std::map<std::string, transport::Diagnostics> diagnostics;  ///< the final ones
+  double steps_per_s = 0;
+  int idle_poll_cpus = 0;
+  std::optional<runtime::StallSummary> platform;  ///< the stall probe's (wall mode)
+  std::vector<std::pair<std::string, ChildProcess::Usage>> usage;  ///< per process, start order
+  FaultVerdict verdict;
+  std::optional<RecordingBeforeFault> recording;
+};
+
+/// The JSON object of one run, keys in a fixed order ("law" first, the scores before "clock").
+nlohmann::ordered_json RunJson(const RunRecord& r);
+
+}  // namespace imp::tools

@@ -1,0 +1,67 @@
+#pragma once
+// imp_run's command line: every option of `imp_run --help`, filled into RunOptions by CLI11
+// (Imp::cli) and checked before anything starts, so that a bad value is a usage error (exit 2)
+// and not a failure halfway through a run.
+
+#include <CLI/CLI.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "imp/impedance_law.h"
+#include "run/launch_plan.h"
+
+namespace imp::tools {
+
+/// The five processes of the system, in their start order.
+const std::vector<std::string>& SystemComponents();
+
+/// The fault-injection options as given; ParseFaultPlan turns them into timed actions.
+struct FaultOptions {
+  std::string pause;                ///< --pause NAME@T:D ("" none)
+  std::string kill;                 ///< --kill NAME@T
+  std::string restart;              ///< --restart NAME@T
+  double rearm_at_s = -1;           ///< --rearm T [s after the run command]; < 0: none
+  std::vector<std::string> at;      ///< --at T:COMMAND, in the given order
+};
+
+/// Everything imp_run was asked to do.
+struct RunOptions {
+  std::string config = IMP_DEFAULT_CONFIG;  ///< --config
+  std::string qos;                          ///< --qos (default: qos.yaml beside the config)
+  std::string profile;                      ///< --profile ("" the configuration's)
+  std::vector<Law> laws = {Law::kPd, Law::kTanhD, Law::kHogan};  ///< --law
+  bool all_laws = true;                     ///< --law all (record file names get _<law>)
+  std::string clock = "lockstep";           ///< --clock lockstep|wall
+  std::string default_vendor = "fastdds";   ///< --vendor
+  std::map<std::string, std::string> vendors;  ///< --vendors NAME=VENDOR,...
+  int domain = 0;                              ///< --domain
+  std::string logs = "/tmp";                   ///< --logs
+  bool json = false;                           ///< --json
+  double timeout_s = 600;                      ///< --timeout
+  FaultOptions faults;
+  std::string interface_address;               ///< --interface
+  std::vector<std::string> peers;              ///< --peer
+  bool multicast = false;                      ///< --multicast
+  std::vector<std::string> discovery_servers;  ///< --discovery-server
+  LaunchPlan plan;                             ///< --launch
+  std::string status_file;                     ///< --status-file
+  std::string record;                          ///< --record FILE ("" none)
+  std::string record_compression = "zstd";     ///< --record-compression
+  bool idle_poll = true;                       ///< --idle-poll (wall mode only)
+  bool stall_probe = true;                     ///< --stall-probe (wall mode only)
+
+  bool wall() const { return clock == "wall"; }
+  /// The vendor of process `name` (--vendors, else --vendor).
+  const std::string& VendorOf(const std::string& name) const;
+};
+
+/// Declares every option of imp_run on `app`, each writing into `o`. A value that does not
+/// parse (a range, an unknown name, a launch plan that does not load) is a CLI11 usage error.
+void AddRunOptions(CLI::App& app, RunOptions& o);
+
+/// The checks that need several options or the file system, after parsing: fills in the
+/// default --qos, and refuses an unwritable --logs or --record folder. Throws imp::Error.
+void CheckRunOptions(RunOptions& o);
+
+}  // namespace imp::tools

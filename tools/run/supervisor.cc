@@ -1,0 +1,104 @@
+#include "run/supervisor.h"
+
+#include <signal.h>
+
+#include <cstdio>
+
+#include "imp/error.h"
+
+namespace imp::tools {
+
+using namespace std::chrono_literals;
+
+Supervisor::Supervisor(std::vector<ChildSpec> start_order, std::vector<std::string> stop_order,
+                       runtime::StopSignal& stop)
+    : specs_(std::move(start_order)), stop_order_(std::move(stop_order)), stop_(stop) {
+  for (const ChildSpec& s : specs_)
+    children_.push_back(std::make_unique<ChildProcess>(s.name, s.argv, s.log_path));
+}
+
+void Supervisor::StartRecorder(const std::string& exe, const std::vector<std::string>& common,
+                               const std::string& output, const std::string& compression,
+                               const std::string& log_path) {
+  recorder_ = std::make_unique<RecorderChild>(exe, common, output, compression, log_path);
+}
+
+ChildProcess* Supervisor::Find(const std::string& name) {
+  for (auto& c : children_) {
+    if (c->name() == name) return c.get();
+  }
+  return nullptr;
+}
+
+void Supervisor::Check() {
+  if (recorder_) recorder_->Check();
+  for (auto& c : children_) {
+    if (Gone(c->name())) continue;  // ended by the fault injection
+    if (auto how = c->Poll()) {
+      throw Error(c->name() + " ended early (" + *how + "); last lines of " + c->log_path() +
+                  ":\n" + c->LogTail(8));
+    }
+  }
+}
+
+void Supervisor::WaitUntil(const std::function<bool()>& done, double timeout_s,
+                           const std::string& what) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!done()) {
+    if (each_poll_) each_poll_();
+    Check();
+    if (stop_.requested()) throw Error("interrupted");
+    if (std::chrono::steady_clock::now() > until) throw Error("timed out " + what);
+    stop_.WaitFor(20ms);  // children report through DDS and waitpid; re-check at 50 Hz
+  }
+}
+
+void Supervisor::Signal(const std::string& name, int signal) {
+  if (ChildProcess* c = Find(name)) c->Signal(signal);
+}
+
+void Supervisor::Kill(const std::string& name) {
+  Signal(name, SIGKILL);
+  gone_.insert(name);
+}
+
+void Supervisor::Restart(const std::string& name, const std::string& log_path) {
+  for (size_t i = 0; i < children_.size(); ++i) {
+    if (children_[i]->name() != name) continue;
+    children_[i] = std::make_unique<ChildProcess>(name, specs_[i].argv, log_path);
+    gone_.erase(name);
+  }
+}
+
+std::vector<std::string> Supervisor::Running() const {
+  std::vector<std::string> names;
+  for (const auto& c : children_) {
+    if (!Gone(c->name())) names.push_back(c->name());
+  }
+  return names;
+}
+
+std::string Supervisor::Stop() {
+  std::string failures;
+  for (const std::string& name : stop_order_) {
+    ChildProcess* c = Find(name);
+    if (c == nullptr || Gone(name)) continue;
+    // DDS teardown can wait for a departed peer's lease (about 10 s): allow 30 s, and say so
+    // when it took long.
+    const auto asked = std::chrono::steady_clock::now();
+    const auto status = c->Stop(SIGTERM, 30s);
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+    if (took > 2.0) std::fprintf(stderr, "imp_run: %s took %.1f s to stop\n", name.c_str(), took);
+    if (!status) {
+      c->Stop(SIGKILL, 5s);
+      failures += name + " did not stop within 30 s of SIGTERM\n";
+    } else if (*status != 0) {
+      failures += name + " exited with status " + std::to_string(*status) + ":\n" + c->LogTail(8);
+    }
+  }
+  if (recorder_) failures += recorder_->Stop();  // after the processes: the whole run is recorded
+  return failures;
+}
+
+}  // namespace imp::tools

@@ -1,0 +1,33 @@
+#pragma once
+// The command lines imp_run starts: each process of the system with the run's options (through
+// the --launch plan's wrapper when there is one), and imp_record for --record.
+
+#include <string>
+#include <vector>
+
+#include "imp/impedance_law.h"
+#include "run/run_options.h"
+#include "run/supervisor.h"
+
+namespace imp::tools {
+
+/// The five processes for `law`, in start order; binaries in `bin_dir`, logs
+/// LOGS/<law>_<name>.log.
+std::vector<ChildSpec> SystemProcesses(const RunOptions& o, Law law, const std::string& bin_dir);
+
+/// The order to stop them in: the loop's clock first, so that no cycle runs on the inputs of a
+/// process already gone (the controller would rightly hold the arm on a stale Wrench), and the
+/// hardware last.
+std::vector<std::string> StopOrder();
+
+/// imp_record's options shared with the system (config, qos, clock, vendor, domain, network,
+/// --bridged N with a discovery server and processes of another vendor).
+std::vector<std::string> RecorderOptions(const RunOptions& o);
+
+/// The recording of `law`: --record FILE, or FILE_<law>.ext with --law all.
+std::string RecordingFile(const RunOptions& o, Law law);
+
+/// The folder of imp_run's own binary (the other binaries are beside it); throws imp::Error.
+std::string SelfDirectory();
+
+}  // namespace imp::tools

@@ -1,0 +1,153 @@
+#include "run/system_monitor.h"
+
+#include "runtime/periodic_clock.h"
+#include "wire/convert.h"
+#include "wire/inbound.h"
+#include "wire/topics.h"
+
+namespace imp::tools {
+namespace {
+
+namespace tp = transport;
+
+std::unique_ptr<tp::Participant> Join(const RunOptions& o) {
+  tp::ParticipantConfig pc;
+  pc.vendor = tp::ParseVendor(o.default_vendor);
+  pc.domain_id = o.domain;
+  pc.name = "imp_run";
+  if (!o.interface_address.empty()) {
+    pc.loopback_only = false;
+    pc.interface_address = o.interface_address;
+    pc.allow_multicast = o.multicast;
+  }
+  pc.unicast_peers = o.peers;
+  if (!pc.unicast_peers.empty()) pc.loopback_only = false;
+  pc.discovery_servers = o.discovery_servers;
+  return tp::CreateParticipant(pc);
+}
+
+}  // namespace
+
+SystemMonitor::SystemMonitor(const RunOptions& o, const runtime::QosProfile& qos,
+                             std::uint64_t steps)
+    : wall_(o.wall()),
+      steps_(steps),
+      truth_limit_(2 * steps),
+      participant_(Join(o)),
+      states_(participant_->CreateReader<tp::ControllerState>(
+          wire::kControllerState, qos.state,
+          [this](const tp::ControllerState& s) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (seen_.states.size() < steps_) seen_.states.push_back(s);
+          })),
+      diagnostics_(participant_->CreateReader<tp::Diagnostics>(
+          wire::kDiagnostics, qos.diagnostics,
+          [this](const tp::Diagnostics& d) {
+            if (!wire::ValidDiagnostics(d)) return;  // malformed (a rogue writer): never used
+            std::lock_guard<std::mutex> lock(mutex_);
+            seen_.diagnostics[d.component] = d;
+            if (d.reason.rfind("safe stop at t=", 0) == 0)
+              seen_.first_safe_stop.emplace(d.component, d.reason);  // kept only the first time
+          })),
+      truth_(participant_->CreateReader<tp::PlantTruth>(
+          wire::kPlantTruth, qos.state,
+          [this](const tp::PlantTruth& t) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (seen_.truth.size() < truth_limit_) seen_.truth.push_back(t);
+          })),
+      commands_(participant_->CreateWriter<tp::ModeCommand>(wire::kModeCommand, qos.command)) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  seen_.states.reserve(steps_);
+  seen_.truth.reserve(truth_limit_);
+}
+
+bool SystemMonitor::ReadyLocked(const std::string& name) const {
+  const auto d = seen_.diagnostics.find(name);
+  return d != seen_.diagnostics.end() &&
+         d->second.mode >= static_cast<std::uint8_t>(wire::Mode::kReady);
+}
+
+bool SystemMonitor::Ready(const std::string& name) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return ReadyLocked(name);
+}
+
+bool SystemMonitor::AllReady(const std::vector<std::string>& names) const {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const std::string& name : names) {
+      if (!ReadyLocked(name)) return false;
+    }
+  }
+  return states_.MatchedWriters() >= 1;
+}
+
+bool SystemMonitor::AllFinished(const std::vector<std::string>& names) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const std::string& name : names) {
+    const auto d = seen_.diagnostics.find(name);
+    if (d == seen_.diagnostics.end() || d->second.reason != "task finished") return false;
+  }
+  return true;
+}
+
+int SystemMonitor::Mode(const std::string& name) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto d = seen_.diagnostics.find(name);
+  return d == seen_.diagnostics.end() ? -1 : d->second.mode;
+}
+
+void SystemMonitor::Forget(const std::string& name) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  seen_.diagnostics.erase(name);
+}
+
+std::size_t SystemMonitor::states_received() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return seen_.states.size();
+}
+
+double SystemMonitor::PlantNowLocked() const {
+  if (seen_.states.empty()) return 0.0;
+  const tp::ControllerState& last = seen_.states.back();
+  if (!wall_) return last.t_s;
+  const auto since_ns = static_cast<std::int64_t>(runtime::MonotonicNs() - last.header.stamp_ns);
+  return last.t_s + 1e-9 * static_cast<double>(since_ns);
+}
+
+double SystemMonitor::PlantNow() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return PlantNowLocked();
+}
+
+void SystemMonitor::SendRun() {
+  run_.header = wire::MakeHeader(0, 0, "imp_run");
+  run_.target = "*";
+  run_.command = static_cast<std::uint8_t>(wire::Command::kRun);
+  commands_.Write(run_);
+}
+
+void SystemMonitor::SendRearm() {
+  tp::ModeCommand rearm = run_;
+  rearm.header.seq = 2;  // a new run command: re-arm
+  commands_.Write(rearm);
+}
+
+void SystemMonitor::SendStop() {
+  tp::ModeCommand finish = run_;
+  finish.header.seq = 1;
+  finish.command = static_cast<std::uint8_t>(wire::Command::kStop);
+  commands_.Write(finish);
+}
+
+Observations SystemMonitor::Snapshot() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return seen_;
+}
+
+std::map<std::string, transport::Diagnostics> SystemMonitor::Diagnostics() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return seen_.diagnostics;
+}
+
+}  // namespace imp::tools

@@ -1,0 +1,72 @@
+#pragma once
+// imp_run's own DDS participant: it receives the ControllerState, Diagnostics and plant-truth
+// streams of the running system into Observations and sends the ModeCommands (run, re-arm,
+// stop).
+//
+// Subscribes  imp/controller_state (ControllerState), imp/diagnostics (Diagnostics),
+//             sim/plant_truth (PlantTruth).
+// Publishes   imp/mode_command (ModeCommand kRun / kStop to "*").
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "imp/transport/transport.h"
+#include "run/observations.h"
+#include "run/run_options.h"
+#include "runtime/qos_profile.h"
+
+namespace imp::tools {
+
+class SystemMonitor {
+ public:
+  /// Joins the options' domain and network; keeps at most `steps` ControllerStates (and twice
+  /// that of ground truth). Throws transport::TransportError.
+  SystemMonitor(const RunOptions& o, const runtime::QosProfile& qos, std::uint64_t steps);
+
+  /// Every component in `names` has reported mode ready or later, and a ControllerState writer
+  /// is matched.
+  bool AllReady(const std::vector<std::string>& names) const;
+  /// `name` has reported mode ready or later.
+  bool Ready(const std::string& name) const;
+  /// Every component in `names` has reported "task finished".
+  bool AllFinished(const std::vector<std::string>& names) const;
+  /// Latest Diagnostics mode of `name`; -1 if none was received.
+  int Mode(const std::string& name) const;
+  /// Forgets what `name` reported (a restarted process is ready only when it says so).
+  void Forget(const std::string& name);
+  std::size_t states_received() const;
+
+  /// Plant time now [s]: in wall mode the newest ControllerState's t_s advanced by the
+  /// CLOCK_MONOTONIC time since its stamp, so that this process's own delivery lag does not
+  /// shift a fault's instant; in lockstep the newest t_s; 0 before any.
+  double PlantNow() const;
+
+  void SendRun();    ///< ModeCommand run to "*" (seq 0)
+  void SendRearm();  ///< the run command again with seq 2: an explicit re-arm
+  void SendStop();   ///< ModeCommand stop to "*" (seq 1)
+
+  /// A copy of everything received so far.
+  Observations Snapshot() const;
+  std::map<std::string, transport::Diagnostics> Diagnostics() const;
+
+ private:
+  double PlantNowLocked() const;
+  bool ReadyLocked(const std::string& name) const;
+
+  const bool wall_;
+  const std::size_t steps_, truth_limit_;
+  mutable std::mutex mutex_;
+  Observations seen_;
+  transport::ModeCommand run_;
+  // After the data they write to: readers stop delivering before it is destroyed.
+  std::unique_ptr<transport::Participant> participant_;
+  transport::Reader<transport::ControllerState> states_;
+  transport::Reader<transport::Diagnostics> diagnostics_;
+  transport::Reader<transport::PlantTruth> truth_;
+  transport::Writer<transport::ModeCommand> commands_;
+};
+
+}  // namespace imp::tools
