@@ -80,7 +80,8 @@ TEST(FaultJudge, HeldByJointIoAfterTheFault) {
 
 TEST(FaultJudge, TheControllerHoldingFirstIsTheSafeReaction) {
   Observations seen;
-  Saw(seen, "impedance_controller", 3, "safe stop at t=7.020000 s: stale Wrench or CartesianSetpoint");
+  Saw(seen, "impedance_controller", 3,
+      "safe stop at t=7.020000 s: stale Wrench or CartesianSetpoint");
   Saw(seen, "joint_io", 3, "safe stop at t=7.0400 s (cycle 2816): commands missed their deadline");
   const FaultVerdict v = JudgeFault(seen, FaultAt(7.0));
   EXPECT_EQ(v.safe_by, "impedance_controller");

@@ -25,7 +25,8 @@ Reported ReportOf(const Observations& seen, const std::string& name) {
     r.reason = d->second.reason;
   }
   const auto first = seen.first_safe_stop.find(name);
-  if (first != seen.first_safe_stop.end()) r.safe_t_s = wire::SafeStopTime(first->second).value_or(NAN);
+  if (first != seen.first_safe_stop.end())
+    r.safe_t_s = wire::SafeStopTime(first->second).value_or(NAN);
   return r;
 }
 

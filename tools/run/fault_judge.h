@@ -24,8 +24,8 @@ struct FaultVerdict {
   std::array<double, 2> tau_max_Nm{};  ///< largest |τ| the plant applied over the run [N·m]
   bool fault = false;                  ///< a fault was injected: the fields below mean something
   double fault_at_s = -1, fault_window_s = 0;
-  double safe_after_s = -1;         ///< safe stop's t − the fault's; -1: no safe stop
-  double rearm_at_s = -1;           ///< plant time of the re-arm; -1: none
+  double safe_after_s = -1;  ///< safe stop's t − the fault's; -1: no safe stop
+  double rearm_at_s = -1;    ///< plant time of the re-arm; -1: none
   int joint_io_mode_before_rearm = -1, controller_mode_before_rearm = -1;
   double joint_io_rearmed_at_s = -1;  ///< t of joint_io's "re-armed at t=…"; -1: not re-armed
   double xi_max_after_rearm_m = -1;   ///< largest ‖ξ‖ from 1.5 s after the re-arm; -1: none

@@ -53,9 +53,8 @@ FaultPlan ParseFaultPlan(const FaultOptions& o) {
     const size_t colon = v.find(':');
     if (colon == std::string::npos || colon + 1 == v.size())
       throw Error("--at: expected T:COMMAND, got '" + v + "'");
-    previous_shell =
-        add(Kind::kShell, Seconds("--at", v.substr(0, colon)), "", v.substr(colon + 1),
-            previous_shell);
+    previous_shell = add(Kind::kShell, Seconds("--at", v.substr(0, colon)), "", v.substr(colon + 1),
+                         previous_shell);
   }
   double kill_at_s = 0;
   if (!o.kill.empty()) std::tie(plan.killed, kill_at_s) = NameAt("--kill", o.kill);

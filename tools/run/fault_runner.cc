@@ -99,4 +99,3 @@ void FaultRunner::Carry(const FaultAction& a, double t_s) {
 }
 
 }  // namespace imp::tools
-

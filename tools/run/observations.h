@@ -14,16 +14,16 @@ namespace imp::tools {
 struct Observations {
   std::vector<transport::ControllerState> states;  ///< the first `steps` ControllerStates
   std::map<std::string, transport::Diagnostics> diagnostics;  ///< the latest, per component
-  std::map<std::string, std::string> first_safe_stop;  ///< first "safe stop at t=…" reason
-  std::vector<transport::PlantTruth> truth;             ///< the plant's ground truth
+  std::map<std::string, std::string> first_safe_stop;         ///< first "safe stop at t=…" reason
+  std::vector<transport::PlantTruth> truth;                   ///< the plant's ground truth
 };
 
 /// What the fault plan did, in plant time (the t_s of the streams) [s].
 struct FaultRecord {
-  double fault_t_s = -1;           ///< the fault's instant; < 0: no fault
-  std::uint64_t fault_log_ns = 0;  ///< its CLOCK_REALTIME (the recorder's log time)
-  double fault_window_s = 0;       ///< its uncertainty (an --at command's duration)
-  double rearm_t_s = -1;           ///< when the re-arm was sent; < 0: none
+  double fault_t_s = -1;                ///< the fault's instant; < 0: no fault
+  std::uint64_t fault_log_ns = 0;       ///< its CLOCK_REALTIME (the recorder's log time)
+  double fault_window_s = 0;            ///< its uncertainty (an --at command's duration)
+  double rearm_t_s = -1;                ///< when the re-arm was sent; < 0: none
   int joint_io_mode_before_rearm = -1;  ///< Diagnostics mode then (-1: none seen)
   int controller_mode_before_rearm = -1;
 };

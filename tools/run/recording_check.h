@@ -15,8 +15,8 @@ namespace imp::tools {
 /// Reads `file` back up to the fault (CLOCK_REALTIME `fault_log_ns`, plant time `fault_t_s`)
 /// and compares it with the `states` imp_run received; names each gap on stderr. Throws
 /// imp::Error if the file cannot be read.
-RecordingBeforeFault CheckRecordingBeforeFault(const std::string& file, std::uint64_t fault_log_ns,
-                                               double fault_t_s,
-                                               const std::vector<transport::ControllerState>& states);
+RecordingBeforeFault CheckRecordingBeforeFault(
+    const std::string& file, std::uint64_t fault_log_ns, double fault_t_s,
+    const std::vector<transport::ControllerState>& states);
 
 }  // namespace imp::tools

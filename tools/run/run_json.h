@@ -30,7 +30,7 @@ struct RecordingBeforeFault {
 struct RunRecord {
   RunSummary summary;
   std::string clock;
-  std::uint64_t received = 0, expected = 0;  ///< ControllerStates
+  std::uint64_t received = 0, expected = 0;                   ///< ControllerStates
   std::map<std::string, transport::Diagnostics> diagnostics;  ///< the final ones
   double steps_per_s = 0;
   int idle_poll_cpus = 0;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <type_traits>
 
 #include "imp/error.h"
 #include "imp/mcap/mcap.h"
@@ -24,11 +25,11 @@ std::string Directory(const std::string& path) {
   return s == std::string::npos ? "." : s == 0 ? "/" : path.substr(0, s);
 }
 
-/// `parse` for the value of option `name`, with its imp::Error turned into the CLI11 error
+/// Declares option `name` whose value `parse` reads; parse's imp::Error becomes the CLI11 error
 /// that imp::cli::Parse reports as a usage error ("--name: what").
-std::function<void(const std::string&)> Parsed(const std::string& name,
-                                               std::function<void(const std::string&)> parse) {
-  return [name, parse](const std::string& value) {
+void AddParsed(CLI::App& app, const std::string& name, const std::string& type,
+               const std::string& help, std::function<void(const std::string&)> parse) {
+  const auto checked = [name, parse](const std::string& value) {
     try {
       parse(value);
     } catch (const std::exception& e) {
@@ -36,6 +37,16 @@ std::function<void(const std::string&)> Parsed(const std::string& name,
       throw CLI::ValidationError(what.rfind(name + ":", 0) == 0 ? what : name + ": " + what);
     }
   };
+  app.add_option_function<std::string>(name, checked, help)->type_name(type);
+}
+
+/// Declares option `name` that keeps its text in `*value` (repeatable when `value` is a list).
+template <class T>
+void AddText(CLI::App& app, const std::string& name, const std::string& type, T* value,
+             const std::string& help) {
+  CLI::Option* option = app.add_option(name, *value, help)->type_name(type);
+  if constexpr (std::is_same_v<T, std::vector<std::string>>)
+    option->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 void CheckVendor(const std::string& name) {
@@ -44,6 +55,29 @@ void CheckVendor(const std::string& name) {
   } catch (const std::exception&) {
     throw Error("unknown vendor '" + name + "' (expected fastdds or cyclone)");
   }
+}
+
+/// --vendors NAME=VENDOR,...
+std::map<std::string, std::string> ParseVendors(const std::string& v) {
+  std::map<std::string, std::string> vendors;
+  size_t start = 0;
+  while (start < v.size()) {
+    const size_t comma = v.find(',', start);
+    const std::string item = v.substr(start, comma - start);
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos) throw Error("expected NAME=VENDOR, got '" + item + "'");
+    const std::string name = item.substr(0, eq);
+    if (!IsComponent(name)) throw Error("unknown process '" + name + "'");
+    try {
+      CheckVendor(item.substr(eq + 1));
+    } catch (const Error& e) {
+      throw Error(name + ": " + e.what());
+    }
+    vendors[name] = item.substr(eq + 1);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return vendors;
 }
 
 }  // namespace
@@ -60,168 +94,84 @@ const std::string& RunOptions::VendorOf(const std::string& name) const {
 }
 
 void AddRunOptions(CLI::App& app, RunOptions& o) {
+  using runtime::ParseDoubleOption;
+  using V = const std::string&;
   // As before CLI11: an option given twice takes its last value (imp_deploy appends overrides).
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  app.add_option("--config", o.config, "system configuration")
-      ->type_name("FILE")
-      ->capture_default_str();
-  app.add_option("--qos", o.qos, "QoS file (default: qos.yaml beside the configuration)")
-      ->type_name("FILE");
-  app.add_option("--profile", o.profile,
-                 "plant profile (ideal, rig or a path; default: the configuration's)")
-      ->type_name("NAME");
-  app.add_option_function<std::string>(
-         "--law", Parsed("--law",
-                         [&o](const std::string& v) {
-                           o.all_laws = v == "all";
-                           o.laws = o.all_laws ? std::vector<Law>{Law::kPd, Law::kTanhD,
-                                                                  Law::kHogan}
-                                               : std::vector<Law>{ParseLaw(v)};
-                         }),
-         "pd, tanhd, hogan or all (default: all)")
-      ->type_name("LAW");
-  app.add_option_function<std::string>("--clock",
-                                       Parsed("--clock",
-                                              [&o](const std::string& v) {
-                                                runtime::ParseClockMode(v);
-                                                o.clock = v;
-                                              }),
-                                       "lockstep (default) or wall")
-      ->type_name("MODE");
-  app.add_option_function<std::string>("--vendor",
-                                       Parsed("--vendor",
-                                              [&o](const std::string& v) {
-                                                CheckVendor(v);
-                                                o.default_vendor = v;
-                                              }),
-                                       "fastdds (default) or cyclone for every process")
-      ->type_name("NAME");
-  app.add_option_function<std::string>(
-         "--vendors",
-         Parsed("--vendors",
-                [&o](const std::string& v) {
-                  size_t start = 0;
-                  while (start < v.size()) {
-                    const size_t comma = v.find(',', start);
-                    const std::string item = v.substr(start, comma - start);
-                    const size_t eq = item.find('=');
-                    if (eq == std::string::npos)
-                      throw Error("expected NAME=VENDOR, got '" + item + "'");
-                    const std::string name = item.substr(0, eq);
-                    if (!IsComponent(name)) throw Error("unknown process '" + name + "'");
-                    try {
-                      CheckVendor(item.substr(eq + 1));
-                    } catch (const Error& e) {
-                      throw Error(name + ": " + e.what());
-                    }
-                    o.vendors[name] = item.substr(eq + 1);
-                    if (comma == std::string::npos) break;
-                    start = comma + 1;
-                  }
-                }),
-         "per process, e.g. plant=cyclone,force_sensor=cyclone")
-      ->type_name("LIST");
-  app.add_option_function<std::string>(
-         "--domain",
-         Parsed("--domain",
-                [&o](const std::string& v) {
-                  o.domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));
-                }),
-         "DDS domain id (default: 0)")
-      ->type_name("N");
-  app.add_option("--logs", o.logs, "one log per process and law (default: /tmp)")
-      ->type_name("DIR");
+  AddText(app, "--config", "FILE", &o.config, "system configuration (default: " + o.config + ")");
+  AddText(app, "--qos", "FILE", &o.qos, "QoS file (default: qos.yaml beside the configuration)");
+  AddText(app, "--profile", "NAME", &o.profile,
+          "plant profile (ideal, rig or a path; default: the configuration's)");
+  AddParsed(app, "--law", "LAW", "pd, tanhd, hogan or all (default: all)", [&o](V v) {
+    o.all_laws = v == "all";
+    o.laws = o.all_laws ? std::vector<Law>{Law::kPd, Law::kTanhD, Law::kHogan}
+                        : std::vector<Law>{ParseLaw(v)};
+  });
+  AddParsed(app, "--clock", "MODE", "lockstep (default) or wall", [&o](V v) {
+    runtime::ParseClockMode(v);
+    o.clock = v;
+  });
+  AddParsed(app, "--vendor", "NAME", "fastdds (default) or cyclone for every process", [&o](V v) {
+    CheckVendor(v);
+    o.default_vendor = v;
+  });
+  AddParsed(app, "--vendors", "LIST", "per process, e.g. plant=cyclone,force_sensor=cyclone",
+            [&o](V v) { o.vendors = ParseVendors(v); });
+  AddParsed(app, "--domain", "N", "DDS domain id (default: 0)", [&o](V v) {
+    o.domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));
+  });
+  AddText(app, "--logs", "DIR", &o.logs, "one log per process and law (default: /tmp)");
   app.add_flag("--json", o.json, "also print one JSON object per run");
-  app.add_option_function<std::string>(
-         "--timeout",
-         Parsed("--timeout",
-                [&o](const std::string& v) {
-                  o.timeout_s = runtime::ParseDoubleOption("--timeout", v, 0.0, 1e6);
-                }),
-         "give up on a run after S seconds (default: 600)")
-      ->type_name("S");
-  app.add_option("--pause", o.faults.pause,
-                 "fault injection: freeze process NAME (SIGSTOP) T s after the run command, for "
-                 "D s, then continue it (SIGCONT)")
-      ->type_name("NAME@T:D");
-  app.add_option("--kill", o.faults.kill,
-                 "fault injection: SIGKILL process NAME T s after the run command; the run then "
-                 "lasts timing.duration_s of wall time and is judged by the plant's ground truth "
-                 "(fault_* fields in the JSON)")
-      ->type_name("NAME@T");
-  app.add_option("--restart", o.faults.restart,
-                 "after --kill: start process NAME again T s after the run command")
-      ->type_name("NAME@T");
-  app.add_option_function<std::string>(
-         "--rearm",
-         Parsed("--rearm",
-                [&o](const std::string& v) {
-                  o.faults.rearm_at_s = runtime::ParseDoubleOption("--rearm", v, 0.0, 1e6);
-                }),
-         "send ModeCommand run again (an explicit re-arm) T s after the run command, or as soon "
-         "after as a restarted process is ready")
-      ->type_name("T");
-  app.add_option("--at", o.faults.at,
-                 "fault injection: run /bin/sh -c COMMAND T s after the run command (repeatable; "
-                 "e.g. a link cut); the first one is the fault's instant")
-      ->type_name("T:COMMAND")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  app.add_option("--interface", o.interface_address,
-                 "own DDS participant on this IPv4 interface only (spread systems)")
-      ->type_name("ADDR");
-  app.add_option("--peer", o.peers, "own unicast discovery peer on another host (repeatable)")
-      ->type_name("ADDR")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  AddParsed(app, "--timeout", "S", "give up on a run after S seconds (default: 600)",
+            [&o](V v) { o.timeout_s = ParseDoubleOption("--timeout", v, 0.0, 1e6); });
+  AddText(app, "--pause", "NAME@T:D", &o.faults.pause,
+          "fault injection: freeze process NAME (SIGSTOP) T s after the run command, for D s, "
+          "then continue it (SIGCONT)");
+  AddText(app, "--kill", "NAME@T", &o.faults.kill,
+          "fault injection: SIGKILL process NAME T s after the run command; the run then lasts "
+          "timing.duration_s of wall time and is judged by the plant's ground truth (fault_* "
+          "fields in the JSON)");
+  AddText(app, "--restart", "NAME@T", &o.faults.restart,
+          "after --kill: start process NAME again T s after the run command");
+  AddParsed(app, "--rearm", "T",
+            "send ModeCommand run again (an explicit re-arm) T s after the run command, or as "
+            "soon after as a restarted process is ready",
+            [&o](V v) { o.faults.rearm_at_s = ParseDoubleOption("--rearm", v, 0.0, 1e6); });
+  AddText(app, "--at", "T:COMMAND", &o.faults.at,
+          "fault injection: run /bin/sh -c COMMAND T s after the run command (repeatable; e.g. "
+          "a link cut); the first one is the fault's instant");
+  AddText(app, "--interface", "ADDR", &o.interface_address,
+          "own DDS participant on this IPv4 interface only (spread systems)");
+  AddText(app, "--peer", "ADDR", &o.peers,
+          "own unicast discovery peer on another host (repeatable)");
   app.add_flag("--multicast", o.multicast, "with --interface: multicast discovery too");
-  app.add_option("--discovery-server", o.discovery_servers,
-                 "own discovery through this server only (repeatable)")
-      ->type_name("IPV4:PORT")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  app.add_option_function<std::string>(
-         "--launch",
-         Parsed("--launch",
-                [&o](const std::string& v) {
-                  o.plan = LoadLaunchPlan(v);
-                  for (const auto& [name, pattern] : o.plan) {
-                    if (!IsComponent(name)) throw Error(v + ": unknown process '" + name + "'");
-                  }
-                }),
-         "how to start each process (wrappers, extra options; see launch_plan.h)")
-      ->type_name("FILE");
-  app.add_option("--status-file", o.status_file,
-                 "keep the state of the run (phase, each process's mode) in PATH")
-      ->type_name("PATH");
-  app.add_option("--record", o.record,
-                 "record every topic with imp_record into FILE (MCAP; with several laws "
-                 "FILE_<law>.mcap); the run starts once the recorder is ready")
-      ->type_name("FILE");
-  app.add_option_function<std::string>("--record-compression",
-                                       Parsed("--record-compression",
-                                              [&o](const std::string& v) {
-                                                mcap::ParseCompression(v);
-                                                o.record_compression = v;
-                                              }),
-                                       "none, zstd (default) or lz4")
-      ->type_name("NAME");
-  app.add_option_function<std::string>(
-         "--idle-poll",
-         Parsed("--idle-poll",
-                [&o](const std::string& v) {
-                  o.idle_poll = runtime::ParseOnOffOption("--idle-poll", v);
-                }),
-         "wall mode: keep every CPU out of its idle halt during the run with one SCHED_IDLE "
-         "spinning thread per CPU, like the kernel's idle=poll (default: on; see docs/qos.md)")
-      ->type_name("on|off");
-  app.add_option_function<std::string>(
-         "--stall-probe",
-         Parsed("--stall-probe",
-                [&o](const std::string& v) {
-                  o.stall_probe = runtime::ParseOnOffOption("--stall-probe", v);
-                }),
-         "wall mode: measure during the run how late this machine wakes a SCHED_FIFO 99 thread "
-         "on each CPU (every 0.5 ms), reported as host_late_* in the JSON: the platform's share "
-         "of any deadline miss (default: on)")
-      ->type_name("on|off");
+  AddText(app, "--discovery-server", "IPV4:PORT", &o.discovery_servers,
+          "own discovery through this server only (repeatable)");
+  AddParsed(app, "--launch", "FILE",
+            "how to start each process (wrappers, extra options; see launch_plan.h)", [&o](V v) {
+              o.plan = LoadLaunchPlan(v);
+              for (const auto& [name, pattern] : o.plan) {
+                if (!IsComponent(name)) throw Error(v + ": unknown process '" + name + "'");
+              }
+            });
+  AddText(app, "--status-file", "PATH", &o.status_file,
+          "keep the state of the run (phase, each process's mode) in PATH");
+  AddText(app, "--record", "FILE", &o.record,
+          "record every topic with imp_record into FILE (MCAP; with several laws "
+          "FILE_<law>.mcap); the run starts once the recorder is ready");
+  AddParsed(app, "--record-compression", "NAME", "none, zstd (default) or lz4", [&o](V v) {
+    mcap::ParseCompression(v);
+    o.record_compression = v;
+  });
+  AddParsed(app, "--idle-poll", "on|off",
+            "wall mode: keep every CPU out of its idle halt during the run with one SCHED_IDLE "
+            "spinning thread per CPU, like the kernel's idle=poll (default: on; docs/qos.md)",
+            [&o](V v) { o.idle_poll = runtime::ParseOnOffOption("--idle-poll", v); });
+  AddParsed(app, "--stall-probe", "on|off",
+            "wall mode: measure during the run how late this machine wakes a SCHED_FIFO 99 "
+            "thread on each CPU (every 0.5 ms), reported as host_late_* in the JSON: the "
+            "platform's share of any deadline miss (default: on)",
+            [&o](V v) { o.stall_probe = runtime::ParseOnOffOption("--stall-probe", v); });
 }
 
 void CheckRunOptions(RunOptions& o) {

@@ -18,11 +18,11 @@ const std::vector<std::string>& SystemComponents();
 
 /// The fault-injection options as given; ParseFaultPlan turns them into timed actions.
 struct FaultOptions {
-  std::string pause;                ///< --pause NAME@T:D ("" none)
-  std::string kill;                 ///< --kill NAME@T
-  std::string restart;              ///< --restart NAME@T
-  double rearm_at_s = -1;           ///< --rearm T [s after the run command]; < 0: none
-  std::vector<std::string> at;      ///< --at T:COMMAND, in the given order
+  std::string pause;            ///< --pause NAME@T:D ("" none)
+  std::string kill;             ///< --kill NAME@T
+  std::string restart;          ///< --restart NAME@T
+  double rearm_at_s = -1;       ///< --rearm T [s after the run command]; < 0: none
+  std::vector<std::string> at;  ///< --at T:COMMAND, in the given order
 };
 
 /// Everything imp_run was asked to do.
@@ -31,9 +31,9 @@ struct RunOptions {
   std::string qos;                          ///< --qos (default: qos.yaml beside the config)
   std::string profile;                      ///< --profile ("" the configuration's)
   std::vector<Law> laws = {Law::kPd, Law::kTanhD, Law::kHogan};  ///< --law
-  bool all_laws = true;                     ///< --law all (record file names get _<law>)
-  std::string clock = "lockstep";           ///< --clock lockstep|wall
-  std::string default_vendor = "fastdds";   ///< --vendor
+  bool all_laws = true;                        ///< --law all (record file names get _<law>)
+  std::string clock = "lockstep";              ///< --clock lockstep|wall
+  std::string default_vendor = "fastdds";      ///< --vendor
   std::map<std::string, std::string> vendors;  ///< --vendors NAME=VENDOR,...
   int domain = 0;                              ///< --domain
   std::string logs = "/tmp";                   ///< --logs

@@ -37,7 +37,8 @@ void StatusFile::Update(const std::string& phase, const std::string& law,
                                          {"processes", std::move(processes)}};
   const std::string tmp = path_ + ".tmp";
   if (FILE* f = std::fopen(tmp.c_str(), "w")) {
-    std::fputs((status.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n").c_str(), f);
+    std::fputs(
+        (status.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n").c_str(), f);
     std::fclose(f);
     std::rename(tmp.c_str(), path_.c_str());
   }

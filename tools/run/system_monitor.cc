@@ -34,12 +34,13 @@ SystemMonitor::SystemMonitor(const RunOptions& o, const runtime::QosProfile& qos
       steps_(steps),
       truth_limit_(2 * steps),
       participant_(Join(o)),
-      states_(participant_->CreateReader<tp::ControllerState>(
-          wire::kControllerState, qos.state,
-          [this](const tp::ControllerState& s) {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (seen_.states.size() < steps_) seen_.states.push_back(s);
-          })),
+      states_(participant_->CreateReader<tp::ControllerState>(wire::kControllerState, qos.state,
+                                                              [this](const tp::ControllerState& s) {
+                                                                std::lock_guard<std::mutex> lock(
+                                                                    mutex_);
+                                                                if (seen_.states.size() < steps_)
+                                                                  seen_.states.push_back(s);
+                                                              })),
       diagnostics_(participant_->CreateReader<tp::Diagnostics>(
           wire::kDiagnostics, qos.diagnostics,
           [this](const tp::Diagnostics& d) {
@@ -49,12 +50,12 @@ SystemMonitor::SystemMonitor(const RunOptions& o, const runtime::QosProfile& qos
             if (d.reason.rfind("safe stop at t=", 0) == 0)
               seen_.first_safe_stop.emplace(d.component, d.reason);  // kept only the first time
           })),
-      truth_(participant_->CreateReader<tp::PlantTruth>(
-          wire::kPlantTruth, qos.state,
-          [this](const tp::PlantTruth& t) {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (seen_.truth.size() < truth_limit_) seen_.truth.push_back(t);
-          })),
+      truth_(participant_->CreateReader<tp::PlantTruth>(wire::kPlantTruth, qos.state,
+                                                        [this](const tp::PlantTruth& t) {
+                                                          std::lock_guard<std::mutex> lock(mutex_);
+                                                          if (seen_.truth.size() < truth_limit_)
+                                                            seen_.truth.push_back(t);
+                                                        })),
       commands_(participant_->CreateWriter<tp::ModeCommand>(wire::kModeCommand, qos.command)) {
   std::lock_guard<std::mutex> lock(mutex_);
   seen_.states.reserve(steps_);
