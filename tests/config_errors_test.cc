@@ -275,22 +275,6 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
     for (const auto& c : cases)
       ExpectRefused(binary, c.args, {worded(binary, c.expect)}, "cli" + std::to_string(n++));
   }
-  // What imp_run would find out only halfway through a run, refused before anything starts.
-  int n = 0;
-  const struct {
-    std::vector<std::string> args;
-    std::string expect;
-  } run[] = {
-      {{"--record", "/nonexistent/x.mcap"}, "--record /nonexistent/x.mcap: folder /nonexistent"},
-      {{"--record-compression", "brotli"}, "--record-compression: "},
-      {{"--logs", "/nonexistent"}, "--logs /nonexistent: not a writable folder"},
-      {{"--kill", "robot@3"}, "--kill: unknown process 'robot'"},
-      {{"--kill", "plant@3", "--restart", "plant@2"}, "--restart: must come after the --kill"},
-  };
-  for (const auto& c : run) {
-    ExpectRefused("imp_run", c.args, {"imp_run: usage error: " + c.expect},
-                  "run_cli" + std::to_string(n++));
-  }
   ExpectRefused("imp_reproduce", {"--bogus"}, {"unknown argument '--bogus'"}, "cli");
   ExpectRefused("imp_reproduce", {"--law", "pid"}, {"--law: unknown control law 'pid'"}, "cli_law");
   const struct {
@@ -304,7 +288,7 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
       {{"--domain", "216", "--kind", "nan", "--vendor", "rti"}, "--vendor: unknown vendor"},
       {{"--kind", "nan"}, "--domain is required"},
   };
-  n = 0;
+  int n = 0;
   for (const auto& c : rogue)
     ExpectRefused("imp_rogue", c.args, {c.expect}, "cli" + std::to_string(n++));
   const struct {
@@ -324,6 +308,25 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
   for (const auto& c : bridge)
     ExpectRefused("imp_bridge", c.args, {c.expect}, "bridge_cli" + std::to_string(n++));
   ExpectRefused("imp_record", {"--domain", "216"}, {"--output FILE is required"}, "record_cli");
+}
+
+TEST_F(ConfigErrors, ImpRunRefusesBeforeAnythingStartsWhatARunWouldFindOutLate) {
+  const struct {
+    std::vector<std::string> args;
+    std::string expect;
+  } cases[] = {
+      {{"--record", "/nonexistent/x.mcap"}, "--record /nonexistent/x.mcap: folder /nonexistent"},
+      {{"--record-compression", "brotli"}, "--record-compression: unknown compression 'brotli'"},
+      {{"--logs", "/nonexistent"}, "--logs /nonexistent: not a writable folder"},
+      {{"--kill", "robot@3"}, "--kill: unknown process 'robot'"},
+      {{"--kill", "plant@3", "--restart", "plant@2"}, "--restart: must come after the --kill"},
+      {{"--at", "3:"}, "--at: expected T:COMMAND, got '3:'"},
+  };
+  int n = 0;
+  for (const auto& c : cases) {
+    ExpectRefused("imp_run", c.args, {"imp_run: usage error: " + c.expect},
+                  "run_cli" + std::to_string(n++));
+  }
 }
 
 TEST_F(ConfigErrors, StraceSeesTheParticipantOfAValidStart) {
