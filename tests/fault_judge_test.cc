@@ -8,18 +8,16 @@
 namespace imp::tools {
 namespace {
 
-namespace tp = transport;
-
-tp::PlantTruth Truth(double t_s, double y_m, double tau1 = 0, double tau2 = 0) {
-  tp::PlantTruth p;
+msg::PlantTruth Truth(double t_s, double y_m, double tau1 = 0, double tau2 = 0) {
+  msg::PlantTruth p;
   p.t_s = t_s;
   p.x_m = {0.4, y_m};
   p.tau_Nm = {tau1, tau2};
   return p;
 }
 
-tp::Diagnostics Report(const std::string& component, int mode, const std::string& reason) {
-  tp::Diagnostics d;
+msg::Diagnostics Report(const std::string& component, int mode, const std::string& reason) {
+  msg::Diagnostics d;
   d.component = component;
   d.mode = static_cast<std::uint8_t>(mode);
   d.reason = reason;
@@ -149,7 +147,7 @@ TEST(FaultJudge, TheDropEndsAtTheRearmAndTrackingIsJudgedOnceSettled) {
   Observations seen;
   seen.truth = {Truth(1.5, 0.5), Truth(2.0, 0.49), Truth(2.6, 0.2)};  // after the re-arm: the task
   for (double t : {2.6, 3.9, 4.0, 4.5}) {
-    tp::ControllerState s;
+    msg::ControllerState s;
     s.t_s = t;
     s.xi_m = {t == 2.6 ? 0.3 : 0.003, t == 4.5 ? 0.004 : 0.0};
     seen.states.push_back(s);
@@ -172,7 +170,7 @@ TEST(FaultJudge, TheDropEndsAtTheRearmAndTrackingIsJudgedOnceSettled) {
 
 TEST(FaultJudge, NoStateSettledAfterTheRearmLeavesTrackingUnjudged) {
   Observations seen;
-  tp::ControllerState s;
+  msg::ControllerState s;
   s.t_s = 3.0;
   seen.states.push_back(s);
   FaultRecord f = FaultAt(1.0);

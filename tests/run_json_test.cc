@@ -29,7 +29,7 @@ RunRecord Record() {
   r.clock = "wall";
   r.received = 3998;
   r.expected = 4000;
-  transport::Diagnostics jio, ctl;
+  msg::Diagnostics jio, ctl;
   jio.deadline_missed = 3;
   jio.latency_p50_us = 210.5;
   jio.latency_p99_us = 400;

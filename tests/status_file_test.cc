@@ -30,7 +30,7 @@ TEST(StatusFile, EachProcessWithItsModeAndEscapedLogPath) {
       "joint_io", std::vector<std::string>{"/bin/sleep", "30"}, log));
   children.push_back(
       std::make_unique<ChildProcess>("plant", std::vector<std::string>{"/bin/sleep", "30"}, log));
-  transport::Diagnostics d;
+  msg::Diagnostics d;
   d.mode = 3;
   d.deadline_missed = 5;
   d.liveliness_lost = 1;

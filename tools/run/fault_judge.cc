@@ -52,7 +52,7 @@ FaultVerdict JudgeFault(const Observations& seen, const FaultRecord& fault) {
   const double from = fault.fault_t_s >= 0 ? fault.fault_t_s : safe_t;
   const double until = fault.rearm_t_s >= 0 ? fault.rearm_t_s : INFINITY;
   double y_fault = NAN;
-  for (const transport::PlantTruth& p : seen.truth) {
+  for (const msg::PlantTruth& p : seen.truth) {
     v.tau_max_Nm[0] = std::max(v.tau_max_Nm[0], std::abs(p.tau_Nm[0]));
     v.tau_max_Nm[1] = std::max(v.tau_max_Nm[1], std::abs(p.tau_Nm[1]));
     if (!(p.t_s >= from) || p.t_s > until) continue;  // also skips all with `from` NaN
@@ -72,7 +72,7 @@ FaultVerdict JudgeFault(const Observations& seen, const FaultRecord& fault) {
   if (joint_io.reason.rfind(tag, 0) == 0)
     v.joint_io_rearmed_at_s = std::strtod(joint_io.reason.c_str() + tag.size(), nullptr);
   if (fault.rearm_t_s >= 0) {
-    for (const transport::ControllerState& c : seen.states) {
+    for (const msg::ControllerState& c : seen.states) {
       if (c.t_s >= fault.rearm_t_s + kSettle_s)
         v.xi_max_after_rearm_m = std::max(v.xi_max_after_rearm_m, std::hypot(c.xi_m[0], c.xi_m[1]));
     }

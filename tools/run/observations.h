@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "imp/transport/messages.h"
+#include "imp/contract/messages.h"
 
 namespace imp::tools {
 
 /// The streams of one run, as received.
 struct Observations {
-  std::vector<transport::ControllerState> states;  ///< the first `steps` ControllerStates
-  std::map<std::string, transport::Diagnostics> diagnostics;  ///< the latest, per component
-  std::map<std::string, std::string> first_safe_stop;         ///< first "safe stop at t=…" reason
-  std::vector<transport::PlantTruth> truth;                   ///< the plant's ground truth
+  std::vector<msg::ControllerState> states;             ///< the first `steps` ControllerStates
+  std::map<std::string, msg::Diagnostics> diagnostics;  ///< the latest, per component
+  std::map<std::string, std::string> first_safe_stop;   ///< first "safe stop at t=…" reason
+  std::vector<msg::PlantTruth> truth;                   ///< the plant's ground truth
 };
 
 /// What the fault plan did, in plant time (the t_s of the streams) [s].

@@ -2,14 +2,14 @@
 
 #include <cstdio>
 
+#include "imp/contract/topics.h"
 #include "record/recording_gaps.h"
-#include "wire/topics.h"
 
 namespace imp::tools {
 
-RecordingBeforeFault CheckRecordingBeforeFault(
-    const std::string& file, std::uint64_t fault_log_ns, double fault_t_s,
-    const std::vector<transport::ControllerState>& states) {
+RecordingBeforeFault CheckRecordingBeforeFault(const std::string& file, std::uint64_t fault_log_ns,
+                                               double fault_t_s,
+                                               const std::vector<msg::ControllerState>& states) {
   RecordingBeforeFault r;
   std::uint64_t missing = 0;
   for (const record::StreamGaps& g : record::RecordingGapsBefore(file, fault_log_ns)) {
@@ -25,12 +25,12 @@ RecordingBeforeFault CheckRecordingBeforeFault(
     }
   }
   std::vector<std::uint64_t> state_seqs;
-  for (const transport::ControllerState& st : states) {
+  for (const msg::ControllerState& st : states) {
     if (st.t_s < fault_t_s && st.header.source == "impedance_controller")
       state_seqs.push_back(st.header.seq);
   }
   const std::uint64_t states_missing = record::MissingFromRecording(
-      file, wire::kControllerState, "impedance_controller", state_seqs);
+      file, contract::kControllerState, "impedance_controller", state_seqs);
   if (states_missing > 0) {
     std::fprintf(stderr,
                  "imp_run: recording gap before the fault: %llu of the %zu ControllerStates "

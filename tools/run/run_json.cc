@@ -40,11 +40,11 @@ Json RunJson(const RunRecord& r) {
   std::uint64_t misses = 0;
   for (const auto& [name, d] : r.diagnostics) misses += d.deadline_missed;
   j["deadline_missed"] = misses;
-  const auto latency = [&](const char* name, double transport::Diagnostics::*field) {
+  const auto latency = [&](const char* name, double msg::Diagnostics::*field) {
     const auto d = r.diagnostics.find(name);
     return d == r.diagnostics.end() ? 0.0 : d->second.*field;
   };
-  using D = transport::Diagnostics;
+  using D = msg::Diagnostics;
   j["latency_p50_us"] = latency("joint_io", &D::latency_p50_us);
   j["latency_p99_us"] = latency("joint_io", &D::latency_p99_us);
   j["latency_max_us"] = latency("joint_io", &D::latency_max_us);

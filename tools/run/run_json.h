@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "experiment/run_report.h"
-#include "imp/transport/messages.h"
+#include "imp/contract/messages.h"
 #include "run/child_process.h"
 #include "run/fault_judge.h"
 #include "runtime/stall_probe.h"
@@ -30,8 +30,8 @@ struct RecordingBeforeFault {
 struct RunRecord {
   RunSummary summary;
   std::string clock;
-  std::uint64_t received = 0, expected = 0;                   ///< ControllerStates
-  std::map<std::string, transport::Diagnostics> diagnostics;  ///< the final ones
+  std::uint64_t received = 0, expected = 0;             ///< ControllerStates
+  std::map<std::string, msg::Diagnostics> diagnostics;  ///< the final ones
   double steps_per_s = 0;
   int idle_poll_cpus = 0;
   std::optional<runtime::StallSummary> platform;  ///< the stall probe's (wall mode)

@@ -16,6 +16,7 @@
 #include "experiment/run_report.h"
 #include "experiment/system_config.h"
 #include "imp/cli/app.h"
+#include "imp/contract/qos_profile.h"
 #include "imp/error.h"
 #include "run/fault_judge.h"
 #include "run/fault_plan.h"
@@ -28,7 +29,6 @@
 #include "run/system_launch.h"
 #include "run/system_monitor.h"
 #include "runtime/cpu_idle_poll.h"
-#include "runtime/qos_profile.h"
 #include "runtime/stall_probe.h"
 #include "runtime/stop_signal.h"
 #include "score/state_score.h"
@@ -66,8 +66,8 @@ void MeasureCosts(runtime::StallProbe* stall_probe, const Supervisor& children, 
 /// log) on failure.
 RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPlan& plan, Law law,
                  runtime::StopSignal& stop) {
-  const runtime::QosProfile qos =
-      runtime::LoadQosProfile(o.qos, runtime::ParseClockMode(o.clock), config.h_s);
+  const contract::QosProfile qos =
+      contract::LoadQosProfile(o.qos, contract::ParseClockMode(o.clock), config.h_s);
   const auto steps = static_cast<std::uint64_t>(std::llround(config.duration_s / config.h_s));
   SystemMonitor monitor(o, qos, steps);
   const std::string bin = SelfDirectory(), prefix = o.logs + "/" + LawName(law) + "_";
@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
   try {
     // Every law that will run is checked against the gains (eq. 33), as each process will.
     for (Law law : o.laws) config = LoadSystemConfig(o.config, o.profile, LawName(law));
-    runtime::LoadQosProfile(o.qos, runtime::ParseClockMode(o.clock), config.h_s);
+    contract::LoadQosProfile(o.qos, contract::ParseClockMode(o.clock), config.h_s);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imp_run: %s\n", e.what());
     return cli::kExitUsage;

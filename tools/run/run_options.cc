@@ -6,11 +6,11 @@
 #include <functional>
 #include <type_traits>
 
+#include "imp/contract/qos_profile.h"
 #include "imp/error.h"
 #include "imp/mcap/mcap.h"
 #include "imp/transport/transport.h"
 #include "runtime/cli.h"
-#include "runtime/qos_profile.h"
 
 namespace imp::tools {
 namespace {
@@ -108,7 +108,7 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
                         : std::vector<Law>{ParseLaw(v)};
   });
   AddParsed(app, "--clock", "MODE", "lockstep (default) or wall", [&o](V v) {
-    runtime::ParseClockMode(v);
+    contract::ParseClockMode(v);
     o.clock = v;
   });
   AddParsed(app, "--vendor", "NAME", "fastdds (default) or cyclone for every process", [&o](V v) {

@@ -5,14 +5,13 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "wire/topics.h"
+#include "imp/contract/topics.h"
 
 namespace imp::tools {
 
 void StatusFile::Update(const std::string& phase, const std::string& law,
                         const std::vector<std::unique_ptr<ChildProcess>>& children,
-                        const std::map<std::string, transport::Diagnostics>& diagnostics,
-                        bool force) {
+                        const std::map<std::string, msg::Diagnostics>& diagnostics, bool force) {
   if (path_.empty()) return;
   const auto now = std::chrono::steady_clock::now();
   if (!force && now - last_ < std::chrono::milliseconds(500)) return;
@@ -25,7 +24,7 @@ void StatusFile::Update(const std::string& phase, const std::string& law,
                                 {"log", c->log_path()}};
     const auto d = diagnostics.find(c->name());
     if (d != diagnostics.end()) {
-      p["mode"] = wire::ModeName(static_cast<wire::Mode>(d->second.mode));
+      p["mode"] = contract::ModeName(static_cast<contract::Mode>(d->second.mode));
       p["deadline_missed"] = d->second.deadline_missed;
       p["liveliness_lost"] = d->second.liveliness_lost;
     }

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "imp/transport/messages.h"
+#include "imp/contract/messages.h"
 #include "run/child_process.h"
 
 namespace imp::tools {
@@ -24,7 +24,7 @@ class StatusFile {
   /// Writes the file unless it was written less than 0.5 s ago (`force`: always).
   void Update(const std::string& phase, const std::string& law,
               const std::vector<std::unique_ptr<ChildProcess>>& children,
-              const std::map<std::string, transport::Diagnostics>& diagnostics, bool force);
+              const std::map<std::string, msg::Diagnostics>& diagnostics, bool force);
 
  private:
   std::string path_;

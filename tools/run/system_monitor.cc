@@ -1,9 +1,9 @@
 #include "run/system_monitor.h"
 
+#include "imp/contract/topics.h"
 #include "runtime/periodic_clock.h"
 #include "wire/convert.h"
 #include "wire/inbound.h"
-#include "wire/topics.h"
 
 namespace imp::tools {
 namespace {
@@ -28,35 +28,34 @@ std::unique_ptr<tp::Participant> Join(const RunOptions& o) {
 
 }  // namespace
 
-SystemMonitor::SystemMonitor(const RunOptions& o, const runtime::QosProfile& qos,
+SystemMonitor::SystemMonitor(const RunOptions& o, const contract::QosProfile& qos,
                              std::uint64_t steps)
     : wall_(o.wall()),
       steps_(steps),
       truth_limit_(2 * steps),
       participant_(Join(o)),
-      states_(participant_->CreateReader<tp::ControllerState>(wire::kControllerState, qos.state,
-                                                              [this](const tp::ControllerState& s) {
-                                                                std::lock_guard<std::mutex> lock(
-                                                                    mutex_);
-                                                                if (seen_.states.size() < steps_)
-                                                                  seen_.states.push_back(s);
-                                                              })),
-      diagnostics_(participant_->CreateReader<tp::Diagnostics>(
-          wire::kDiagnostics, qos.diagnostics,
-          [this](const tp::Diagnostics& d) {
+      states_(participant_->CreateReader<msg::ControllerState>(
+          contract::kControllerState, qos.state,
+          [this](const msg::ControllerState& s) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (seen_.states.size() < steps_) seen_.states.push_back(s);
+          })),
+      diagnostics_(participant_->CreateReader<msg::Diagnostics>(
+          contract::kDiagnostics, qos.diagnostics,
+          [this](const msg::Diagnostics& d) {
             if (!wire::ValidDiagnostics(d)) return;  // malformed (a rogue writer): never used
             std::lock_guard<std::mutex> lock(mutex_);
             seen_.diagnostics[d.component] = d;
             if (d.reason.rfind("safe stop at t=", 0) == 0)
               seen_.first_safe_stop.emplace(d.component, d.reason);  // kept only the first time
           })),
-      truth_(participant_->CreateReader<tp::PlantTruth>(wire::kPlantTruth, qos.state,
-                                                        [this](const tp::PlantTruth& t) {
-                                                          std::lock_guard<std::mutex> lock(mutex_);
-                                                          if (seen_.truth.size() < truth_limit_)
-                                                            seen_.truth.push_back(t);
-                                                        })),
-      commands_(participant_->CreateWriter<tp::ModeCommand>(wire::kModeCommand, qos.command)) {
+      truth_(participant_->CreateReader<msg::PlantTruth>(contract::kPlantTruth, qos.state,
+                                                         [this](const msg::PlantTruth& t) {
+                                                           std::lock_guard<std::mutex> lock(mutex_);
+                                                           if (seen_.truth.size() < truth_limit_)
+                                                             seen_.truth.push_back(t);
+                                                         })),
+      commands_(participant_->CreateWriter<msg::ModeCommand>(contract::kModeCommand, qos.command)) {
   std::lock_guard<std::mutex> lock(mutex_);
   seen_.states.reserve(steps_);
   seen_.truth.reserve(truth_limit_);
@@ -65,7 +64,7 @@ SystemMonitor::SystemMonitor(const RunOptions& o, const runtime::QosProfile& qos
 bool SystemMonitor::ReadyLocked(const std::string& name) const {
   const auto d = seen_.diagnostics.find(name);
   return d != seen_.diagnostics.end() &&
-         d->second.mode >= static_cast<std::uint8_t>(wire::Mode::kReady);
+         d->second.mode >= static_cast<std::uint8_t>(contract::Mode::kReady);
 }
 
 bool SystemMonitor::Ready(const std::string& name) const {
@@ -110,7 +109,7 @@ std::size_t SystemMonitor::states_received() const {
 
 double SystemMonitor::PlantNowLocked() const {
   if (seen_.states.empty()) return 0.0;
-  const tp::ControllerState& last = seen_.states.back();
+  const msg::ControllerState& last = seen_.states.back();
   if (!wall_) return last.t_s;
   const auto since_ns = static_cast<std::int64_t>(runtime::MonotonicNs() - last.header.stamp_ns);
   return last.t_s + 1e-9 * static_cast<double>(since_ns);
@@ -124,20 +123,20 @@ double SystemMonitor::PlantNow() const {
 void SystemMonitor::SendRun() {
   run_.header = wire::MakeHeader(0, 0, "imp_run");
   run_.target = "*";
-  run_.command = static_cast<std::uint8_t>(wire::Command::kRun);
+  run_.command = static_cast<std::uint8_t>(contract::Command::kRun);
   commands_.Write(run_);
 }
 
 void SystemMonitor::SendRearm() {
-  tp::ModeCommand rearm = run_;
+  msg::ModeCommand rearm = run_;
   rearm.header.seq = 2;  // a new run command: re-arm
   commands_.Write(rearm);
 }
 
 void SystemMonitor::SendStop() {
-  tp::ModeCommand finish = run_;
+  msg::ModeCommand finish = run_;
   finish.header.seq = 1;
-  finish.command = static_cast<std::uint8_t>(wire::Command::kStop);
+  finish.command = static_cast<std::uint8_t>(contract::Command::kStop);
   commands_.Write(finish);
 }
 
@@ -146,7 +145,7 @@ Observations SystemMonitor::Snapshot() const {
   return seen_;
 }
 
-std::map<std::string, transport::Diagnostics> SystemMonitor::Diagnostics() const {
+std::map<std::string, msg::Diagnostics> SystemMonitor::Diagnostics() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return seen_.diagnostics;
 }

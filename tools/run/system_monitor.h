@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "imp/contract/qos_profile.h"
 #include "imp/transport/transport.h"
 #include "run/observations.h"
 #include "run/run_options.h"
-#include "runtime/qos_profile.h"
 
 namespace imp::tools {
 
@@ -24,7 +24,7 @@ class SystemMonitor {
  public:
   /// Joins the options' domain and network; keeps at most `steps` ControllerStates (and twice
   /// that of ground truth). Throws transport::TransportError.
-  SystemMonitor(const RunOptions& o, const runtime::QosProfile& qos, std::uint64_t steps);
+  SystemMonitor(const RunOptions& o, const contract::QosProfile& qos, std::uint64_t steps);
 
   /// Every component in `names` has reported mode ready or later, and a ControllerState writer
   /// is matched.
@@ -50,7 +50,7 @@ class SystemMonitor {
 
   /// A copy of everything received so far.
   Observations Snapshot() const;
-  std::map<std::string, transport::Diagnostics> Diagnostics() const;
+  std::map<std::string, msg::Diagnostics> Diagnostics() const;
 
  private:
   double PlantNowLocked() const;
@@ -60,13 +60,13 @@ class SystemMonitor {
   const std::size_t steps_, truth_limit_;
   mutable std::mutex mutex_;
   Observations seen_;
-  transport::ModeCommand run_;
+  msg::ModeCommand run_;
   // After the data they write to: readers stop delivering before it is destroyed.
   std::unique_ptr<transport::Participant> participant_;
-  transport::Reader<transport::ControllerState> states_;
-  transport::Reader<transport::Diagnostics> diagnostics_;
-  transport::Reader<transport::PlantTruth> truth_;
-  transport::Writer<transport::ModeCommand> commands_;
+  transport::Reader<msg::ControllerState> states_;
+  transport::Reader<msg::Diagnostics> diagnostics_;
+  transport::Reader<msg::PlantTruth> truth_;
+  transport::Writer<msg::ModeCommand> commands_;
 };
 
 }  // namespace imp::tools
