@@ -25,8 +25,9 @@ std::string Directory(const std::string& path) {
   return s == std::string::npos ? "." : s == 0 ? "/" : path.substr(0, s);
 }
 
-/// Declares option `name` whose value `parse` reads; parse's imp::Error becomes the CLI11 error
-/// that imp::cli::Parse reports as a usage error ("--name: what").
+/// Declares option `name` (value shown as `type` in --help; "": CLI11's TEXT, as the process
+/// binaries show the options they share with imp_run) whose value `parse` reads; parse's imp::Error
+/// becomes the CLI11 error that imp::cli::Parse reports as a usage error ("--name: what").
 void AddParsed(CLI::App& app, const std::string& name, const std::string& type,
                const std::string& help, std::function<void(const std::string&)> parse) {
   const auto checked = [name, parse](const std::string& value) {
@@ -37,14 +38,17 @@ void AddParsed(CLI::App& app, const std::string& name, const std::string& type,
       throw CLI::ValidationError(what.rfind(name + ":", 0) == 0 ? what : name + ": " + what);
     }
   };
-  app.add_option_function<std::string>(name, checked, help)->type_name(type);
+  CLI::Option* option = app.add_option_function<std::string>(name, checked, help);
+  if (!type.empty()) option->type_name(type);
 }
 
-/// Declares option `name` that keeps its text in `*value` (repeatable when `value` is a list).
+/// Declares option `name` (`type` as for AddParsed) that keeps its text in `*value` (repeatable
+/// when `value` is a list).
 template <class T>
 void AddText(CLI::App& app, const std::string& name, const std::string& type, T* value,
              const std::string& help) {
-  CLI::Option* option = app.add_option(name, *value, help)->type_name(type);
+  CLI::Option* option = app.add_option(name, *value, help);
+  if (!type.empty()) option->type_name(type);
   if constexpr (std::is_same_v<T, std::vector<std::string>>)
     option->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
@@ -98,26 +102,26 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
   using V = const std::string&;
   // As before CLI11: an option given twice takes its last value (imp_deploy appends overrides).
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  AddText(app, "--config", "FILE", &o.config, "system configuration (default: " + o.config + ")");
-  AddText(app, "--qos", "FILE", &o.qos, "QoS file (default: qos.yaml beside the configuration)");
-  AddText(app, "--profile", "NAME", &o.profile,
+  AddText(app, "--config", "", &o.config, "system configuration (default: " + o.config + ")");
+  AddText(app, "--qos", "", &o.qos, "QoS file (default: qos.yaml beside the configuration)");
+  AddText(app, "--profile", "", &o.profile,
           "plant profile (ideal, rig or a path; default: the configuration's)");
-  AddParsed(app, "--law", "LAW", "pd, tanhd, hogan or all (default: all)", [&o](V v) {
+  AddParsed(app, "--law", "", "pd, tanhd, hogan or all (default: all)", [&o](V v) {
     o.all_laws = v == "all";
     o.laws = o.all_laws ? std::vector<Law>{Law::kPd, Law::kTanhD, Law::kHogan}
                         : std::vector<Law>{ParseLaw(v)};
   });
-  AddParsed(app, "--clock", "MODE", "lockstep (default) or wall", [&o](V v) {
+  AddParsed(app, "--clock", "", "lockstep (default) or wall", [&o](V v) {
     contract::ParseClockMode(v);
     o.clock = v;
   });
-  AddParsed(app, "--vendor", "NAME", "fastdds (default) or cyclone for every process", [&o](V v) {
+  AddParsed(app, "--vendor", "", "fastdds (default) or cyclone for every process", [&o](V v) {
     CheckVendor(v);
     o.default_vendor = v;
   });
   AddParsed(app, "--vendors", "LIST", "per process, e.g. plant=cyclone,force_sensor=cyclone",
             [&o](V v) { o.vendors = ParseVendors(v); });
-  AddParsed(app, "--domain", "N", "DDS domain id (default: 0)", [&o](V v) {
+  AddParsed(app, "--domain", "", "DDS domain id (default: 0)", [&o](V v) {
     o.domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));
   });
   AddText(app, "--logs", "DIR", &o.logs, "one log per process and law (default: /tmp)");
@@ -140,12 +144,11 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
   AddText(app, "--at", "T:COMMAND", &o.faults.at,
           "fault injection: run /bin/sh -c COMMAND T s after the run command (repeatable; e.g. "
           "a link cut); the first one is the fault's instant");
-  AddText(app, "--interface", "ADDR", &o.interface_address,
+  AddText(app, "--interface", "", &o.interface_address,
           "own DDS participant on this IPv4 interface only (spread systems)");
-  AddText(app, "--peer", "ADDR", &o.peers,
-          "own unicast discovery peer on another host (repeatable)");
+  AddText(app, "--peer", "", &o.peers, "own unicast discovery peer on another host (repeatable)");
   app.add_flag("--multicast", o.multicast, "with --interface: multicast discovery too");
-  AddText(app, "--discovery-server", "IPV4:PORT", &o.discovery_servers,
+  AddText(app, "--discovery-server", "", &o.discovery_servers,
           "own discovery through this server only (repeatable)");
   AddParsed(app, "--launch", "FILE",
             "how to start each process (wrappers, extra options; see launch_plan.h)", [&o](V v) {
