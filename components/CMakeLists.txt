@@ -2,6 +2,7 @@
 # (added with the DDS layer) is a thin shell over its step library.
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(json)
 
 add_library(imp_steps
   force_sensor/force_sensor.cc

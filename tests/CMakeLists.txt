@@ -30,6 +30,7 @@ target_link_libraries(mcap_test PRIVATE Imp::mcap GTest::gtest GTest::gtest_main
 gtest_discover_tests(mcap_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 imp_add_test(inbound_test)
 imp_add_test(qos_config_test)
+imp_add_test(run_report_test)
 
 # The reproduction command itself: exit codes and output shape.
 add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}
@@ -69,10 +70,20 @@ if(IMP_BUILD_DDS)
                         Imp::warnings)
   gtest_discover_tests(recorder_parts_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 
+  # The JSON of imp_rogue and imp_report (no DDS entity, label "unit").
+  add_executable(rogue_report_test rogue_report_test.cc)
+  target_link_libraries(rogue_report_test PRIVATE imp_rogue_lib GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  gtest_discover_tests(rogue_report_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+  add_executable(report_writer_test report_writer_test.cc)
+  target_link_libraries(report_writer_test PRIVATE imp_report_lib GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  gtest_discover_tests(report_writer_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+
   find_program(IMP_NODE node REQUIRED)
   add_executable(record_test record_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
   target_include_directories(record_test PRIVATE ${PROJECT_SOURCE_DIR}/tools)
-  target_link_libraries(record_test PRIVATE Imp::mcap GTest::gtest GTest::gtest_main
+  target_link_libraries(record_test PRIVATE Imp::mcap Imp::json GTest::gtest GTest::gtest_main
                         Imp::warnings)
   target_compile_definitions(record_test PRIVATE
     IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>" IMP_NODE="${IMP_NODE}"
@@ -130,8 +141,8 @@ if(IMP_BUILD_DDS)
                  ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
   target_include_directories(replay_report_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                              ${PROJECT_SOURCE_DIR}/tools)
-  target_link_libraries(replay_report_test PRIVATE Imp::core GTest::gtest GTest::gtest_main
-                        Imp::warnings)
+  target_link_libraries(replay_report_test PRIVATE Imp::core Imp::json GTest::gtest
+                        GTest::gtest_main Imp::warnings)
   target_compile_definitions(replay_report_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>")
   add_dependencies(replay_report_test imp_run imp_record imp_replay imp_report imp_plant
                    imp_force_sensor imp_joint_io imp_trajectory_generator imp_impedance_controller)
@@ -149,3 +160,35 @@ if(IMP_BUILD_DDS)
                         Imp::warnings)
   gtest_discover_tests(bridge_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS dds TIMEOUT 60)
 endif()
+
+# The command line every program shares (Imp::cli): each executable defined outside a tests folder
+# answers --version with "NAME VERSION (git COMMIT)" and exit 0, --help with exit 0, and an
+# unknown option with the one usage-error wording and exit 2. The programs are found among the
+# build's targets, so a new one is checked without being listed here.
+function(imp_collect_programs dir out)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  set(found ${${out}})
+  foreach(target ${targets})
+    get_target_property(type ${target} TYPE)
+    get_target_property(source_dir ${target} SOURCE_DIR)
+    file(RELATIVE_PATH where ${PROJECT_SOURCE_DIR} ${source_dir})
+    if(type STREQUAL "EXECUTABLE" AND NOT where MATCHES "(^|/)tests(/|$)")
+      list(APPEND found ${target})
+    endif()
+  endforeach()
+  foreach(subdir ${subdirs})
+    imp_collect_programs(${subdir} found)
+  endforeach()
+  set(${out} ${found} PARENT_SCOPE)
+endfunction()
+set(IMP_PROGRAMS)
+imp_collect_programs(${PROJECT_SOURCE_DIR} IMP_PROGRAMS)
+set(IMP_PROGRAM_FILES)
+foreach(program ${IMP_PROGRAMS})
+  list(APPEND IMP_PROGRAM_FILES "$<TARGET_FILE:${program}>")
+endforeach()
+list(JOIN IMP_PROGRAM_FILES "," IMP_PROGRAM_FILES)
+add_test(NAME programs_cli COMMAND ${CMAKE_COMMAND} -DPROGRAMS=${IMP_PROGRAM_FILES}
+  -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs_cli_test.cmake)
+set_tests_properties(programs_cli PROPERTIES LABELS unit TIMEOUT 300)

@@ -265,8 +265,9 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
     for (const auto& c : cases)
       ExpectRefused(binary, c.args, {c.expect}, "cli" + std::to_string(n++));
   }
-  ExpectRefused("imp_reproduce", {"--bogus"}, {"unknown argument '--bogus'"}, "cli");
-  ExpectRefused("imp_reproduce", {"--law", "pid"}, {"--law: unknown control law 'pid'"}, "cli_law");
+  ExpectRefused("imp_reproduce", {"--bogus"}, {"imp_reproduce: usage error: ", "--bogus"}, "cli");
+  ExpectRefused("imp_reproduce", {"--law", "pid"},
+                {"imp_reproduce: usage error: --law: unknown control law 'pid'"}, "cli_law");
   const struct {
     std::vector<std::string> args;
     std::string expect;

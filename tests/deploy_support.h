@@ -66,20 +66,28 @@ inline bool Alive(int pid) {
   return close != std::string::npos && text[close + 2] != 'Z';
 }
 
-// Numbers of the value of "key" in a JSON line (a number or an array of numbers).
+/// The value of "key" in the JSON line `json` as numbers (a number or an array of numbers);
+/// empty if absent or `json` is not JSON.
 inline std::vector<double> Numbers(const std::string& json, const std::string& key) {
-  std::smatch m;
-  const std::regex re("\"" + key + "\":(\\[[^\\]]*\\]|[-0-9.eE+]+)");
+  const Json j = test::ParseJson(json);
   std::vector<double> values;
-  if (!std::regex_search(json, m, re)) return values;
-  std::stringstream items(std::regex_replace(m[1].str(), std::regex("[\\[\\],]"), " "));
-  for (double v; items >> v;) values.push_back(v);
+  if (!j.is_object() || !j.contains(key)) return values;
+  const Json& v = j[key];
+  if (v.is_number()) values.push_back(v.get<double>());
+  for (const Json& item : v.is_array() ? v : Json::array()) {
+    if (item.is_number()) values.push_back(item.get<double>());
+  }
   return values;
 }
 
+/// The first line of `out` that is a JSON object with a "law" (imp_run's or imp_reproduce's);
+/// empty if none.
 inline std::string JsonLine(const std::string& out) {
-  std::smatch m;
-  return std::regex_search(out, m, std::regex("\\{\"law\":[^\\n]*\\}")) ? m[0].str() : "";
+  for (const std::string& line : test::JsonLines(out)) {
+    const Json j = test::ParseJson(line);
+    if (j.is_object() && j.contains("law")) return line;
+  }
+  return "";
 }
 
 class DeployTest : public ::testing::Test {

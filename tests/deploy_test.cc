@@ -306,7 +306,8 @@ bool ExpectRunningOrHeld(const std::string& j, double xi_tolerance) {
     EXPECT_LE(tau[0], 150.0);
     EXPECT_LE(tau[1], 15.0);
   }
-  if (j.find("\"safe_by\":\"\"") != std::string::npos) {  // nobody held
+  const imp::Json parsed = imp::test::ParseJson(j);
+  if (parsed.is_object() && parsed.contains("safe_by") && parsed["safe_by"] == "") {  // nobody held
     EXPECT_EQ(Numbers(j, "controller_mode"), std::vector<double>{2.0}) << j;
     EXPECT_EQ(Numbers(j, "joint_io_mode"), std::vector<double>{2.0}) << j;
     const std::vector<double> xi = Numbers(j, "xi_L2_m");

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "force_sensor/force_sensor.h"
+#include "imp/json/json.h"
 #include "joint_io/joint_io.h"
 #include "wire/convert.h"
 #include "wire/topics.h"
@@ -56,7 +57,7 @@ TEST(Inbound, ActuatorCommandMustBeFinite) {
   EXPECT_FALSE(ValidActuatorCommand(a));
 }
 
-TEST(Inbound, DiagnosticsThatWouldBreakTheJsonLineAreRefused) {
+TEST(Inbound, MalformedDiagnosticsAreRefused) {
   transport::Diagnostics d;
   d.component = "joint_io";
   d.mode = static_cast<std::uint8_t>(Mode::kSafeStop);
@@ -66,7 +67,7 @@ TEST(Inbound, DiagnosticsThatWouldBreakTheJsonLineAreRefused) {
   bad.component = "joint_io\",\"x";
   EXPECT_FALSE(ValidDiagnostics(bad));
   bad = d;
-  bad.reason = "a \\ b";
+  bad.reason = std::string(transport::kReasonMaxLength + 1, 'x');
   EXPECT_FALSE(ValidDiagnostics(bad));
   bad = d;
   bad.mode = 5;
@@ -77,6 +78,34 @@ TEST(Inbound, DiagnosticsThatWouldBreakTheJsonLineAreRefused) {
   bad = d;
   bad.component = "";
   EXPECT_FALSE(ValidDiagnostics(bad));
+}
+
+// A reason used to be refused (and the whole Diagnostics, mode and counters, dropped) when it held
+// a quote, a backslash or a control character, because the JSON lines it was copied into were
+// formatted by hand; they are written by nlohmann-json (DumpJson) now, so any reason is taken and
+// survives the JSON line.
+TEST(Inbound, DiagnosticsWithAnyReasonTextAreTakenAndSurviveJson) {
+  transport::Diagnostics d;
+  d.component = "joint_io";
+  d.mode = static_cast<std::uint8_t>(Mode::kSafeStop);
+  for (const std::string& reason :
+       {std::string("say \"stop\", then \\ and \\\" and a \"quoted\\\\path\""),
+        std::string("line one\nline two\ttab\r\x01\x1f end"),
+        std::string("\xce\xbe = 3 mm, \xcf\x84\xe2\x82\x81 > 150 N\xc2\xb7m \xe2\x9c\x93"),
+        std::string(1, '\0') + "nul first"}) {
+    d.reason = reason;
+    EXPECT_TRUE(ValidDiagnostics(d)) << reason;
+    const std::string line = DumpJson(Json{{"joint_io_reason", d.reason}, {"mode", d.mode}});
+    EXPECT_EQ(line.find('\n'), std::string::npos) << line;  // still one line
+    const Json back = Json::parse(line);
+    EXPECT_EQ(back.at("joint_io_reason").get<std::string>(), reason) << line;
+    EXPECT_EQ(back.at("mode").get<int>(), static_cast<int>(Mode::kSafeStop));
+  }
+  // Bytes that are not UTF-8 (a corrupt or hostile writer) still give valid JSON.
+  d.reason = "bad \xff\xfe byte";
+  EXPECT_TRUE(ValidDiagnostics(d));
+  const Json back = Json::parse(DumpJson(Json{{"reason", d.reason}}));
+  EXPECT_EQ(back.at("reason").get<std::string>(), "bad \xef\xbf\xbd\xef\xbf\xbd byte");
 }
 
 TEST(Inbound, SafeStopTimeIsParsedWithoutExceptions) {

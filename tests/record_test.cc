@@ -13,7 +13,6 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -49,11 +48,18 @@ CommandResult NodeCheck(const std::string& file, const std::string& args) {
                  " " + args);
 }
 
-/// A number after "key": in a JSON line.
-long long JsonNumber(const std::string& json, const std::string& key) {
-  std::smatch m;
-  if (!std::regex_search(json, m, std::regex("\"" + key + "\":\"?([0-9]+)"))) return -1;
-  return std::stoll(m[1].str());
+/// The last JSON object of `out` (check_recording.js's summary, imp_run's line); null if none.
+Json LastJson(const std::string& out) {
+  const std::vector<std::string> lines = test::JsonLines(out);
+  return lines.empty() ? Json() : test::ParseJson(lines.back());
+}
+
+/// The count under `key` of the last JSON object of `out`, a number or (MCAP metadata) a
+/// decimal string; -1 if absent.
+long long Count(const std::string& out, const std::string& key) {
+  const Json j = LastJson(out);
+  if (!j.is_object() || !j.contains(key)) return -1;
+  return j[key].is_string() ? std::stoll(j[key].get<std::string>()) : j[key].get<long long>();
 }
 
 std::uint64_t FileSize(const std::string& path) {
@@ -127,12 +133,14 @@ TEST_P(RecordInteropTest, LockstepRecordingReadsBackCompletelyWithMcapCore) {
   const CommandResult check = NodeCheck(file, "--no-gaps --min-messages 36000 --topics 11");
   ASSERT_EQ(check.status, 0) << check.out;
   std::printf("%s", check.out.c_str());
-  EXPECT_GE(JsonNumber(check.out, "controller_states"), 4000);
-  EXPECT_EQ(JsonNumber(check.out, "total"), 0) << "lost samples in lockstep: " << check.out;
+  EXPECT_GE(Count(check.out, "controller_states"), 4000);
+  const Json lost = LastJson(check.out).value("lost_samples_metadata", Json());
+  ASSERT_TRUE(lost.is_object()) << check.out;
+  EXPECT_EQ(lost.value("total", ""), "0") << "lost samples in lockstep: " << check.out;
 
   mcap::Reader ours(file);  // and our own reader agrees
   EXPECT_TRUE(ours.finalised());
-  EXPECT_EQ(static_cast<long long>(ours.message_count()), JsonNumber(check.out, "messages"));
+  EXPECT_EQ(static_cast<long long>(ours.message_count()), Count(check.out, "messages"));
   EXPECT_EQ(ours.channels().size(), 11u);
 }
 
@@ -219,7 +227,7 @@ TEST(RecorderSignals, SigkillMidRunIsRecoveredUpToTheLastCompleteChunk) {
   EXPECT_GE(reader.message_count(), in_chunks);
   const CommandResult check = NodeCheck(fixed, "--no-gaps --topics 11");  // no gap before the cut
   ASSERT_EQ(check.status, 0) << check.out;
-  EXPECT_GE(JsonNumber(check.out, "messages"), static_cast<long long>(in_chunks));
+  EXPECT_GE(Count(check.out, "messages"), static_cast<long long>(in_chunks));
   std::printf("recovered %zu messages (%zu in complete chunks): %s", reader.message_count(),
               in_chunks, check.out.c_str());
   const CommandResult info = Execute(Bin("imp_mcap") + " info " + fixed);
@@ -241,8 +249,7 @@ TEST(RecorderWall, LostSamplesAreReportedAndDeadlineMissesPrinted) {
   ASSERT_EQ(recorded.status, 0) << recorded.out;
   // The figure (not an assertion: wall-clock misses depend on the machine's load).
   std::printf("wall mode deadline misses: without recorder %lld, with recorder %lld\n",
-              JsonNumber(plain.out, "deadline_missed"),
-              JsonNumber(recorded.out, "deadline_missed"));
+              Count(plain.out, "deadline_missed"), Count(recorded.out, "deadline_missed"));
   EXPECT_NE(recorded.out.find("imp_run: recorder: imp_record: total"), std::string::npos)
       << recorded.out;
   mcap::Reader reader(file);

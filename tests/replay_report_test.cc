@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -95,16 +96,17 @@ TEST_F(RecordingTest, ReportHasEveryFigureAndTheTableWithTheRunsFigures) {
   std::ifstream md(out + "/report.md");
   const std::string table((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   std::ifstream js(out + "/summary.json");
-  const std::string summary((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  const Json summary = Json::parse(js);
   // The report scores each law as imp_run scored it live (same stream, same scoring).
   for (const std::string& line : test::JsonLines(run_.out)) {
     const std::string law = test::JsonText(line, "law");
     EXPECT_NE(table.find("| " + law + " | 1 |"), std::string::npos) << table;
-    const auto at = summary.find("\"law\": \"" + law + "\", \"runs\"");
-    ASSERT_NE(at, std::string::npos) << summary;
-    const double xi = test::JsonNumber(summary.substr(at), "xi_L2_m");
+    const auto of_law = std::find_if(summary.at("laws").begin(), summary.at("laws").end(),
+                                     [&](const Json& l) { return l.at("law") == law; });
+    ASSERT_NE(of_law, summary.at("laws").end()) << summary.dump(2);
+    EXPECT_EQ(of_law->at("runs"), 1);
     const double live = test::JsonNumber(line, "xi_L2_m");
-    EXPECT_NEAR(xi, live, 1e-8 * live) << law;
+    EXPECT_NEAR(of_law->at("xi_L2_m").get<double>(), live, 1e-8 * live) << law;
   }
   EXPECT_NE(table.find("0.0054"), std::string::npos) << "paper's PD value missing: " << table;
 }

@@ -7,12 +7,12 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "experiment/experiment.h"
+#include "experiment/run_report.h"
 #include "support/command.h"
 
 namespace imp {
@@ -87,9 +87,11 @@ TEST(Lockstep, FastDdsEverywhereEqualsInProcessAndRepeats) {
   ASSERT_EQ(a.status, 0) << a.out;
   ASSERT_EQ(b.status, 0) << b.out;
   ASSERT_EQ(JsonLines(a.out).size(), 1u);
-  // The scores are identical to the last digit (timing figures after "clock" differ).
-  const std::string sa = JsonLines(a.out)[0], sb = JsonLines(b.out)[0];
-  EXPECT_EQ(sa.substr(0, sa.find(",\"clock\"")), sb.substr(0, sb.find(",\"clock\"")));
+  // The scores are identical to the last digit (the timing figures differ).
+  const Json ja = test::ParseJson(JsonLines(a.out)[0]), jb = test::ParseJson(JsonLines(b.out)[0]);
+  for (const auto& score : RunJson({Law::kTanhD, "", {}}).items()) {
+    EXPECT_EQ(ja.at(score.key()), jb.at(score.key())) << score.key();
+  }
 }
 
 TEST(Lockstep, CycloneEverywhereEqualsInProcess) { ExpectSameAsInProcess("--vendor cyclone", 142); }
@@ -126,7 +128,7 @@ void ExpectWallRunTracksLockstepWithoutMisses(const std::string& vendor_flags, i
   const double h_us = LoadSystemConfig(IMP_DEFAULT_CONFIG).h_s * 1e6;
   const double quiet_us = 0.8 * h_us - 500.0 - Number(runs[0], "latency_p50_us");
   const double host_late_us = Number(runs[0], "host_late_max_us");
-  ASSERT_EQ(runs[0].find("\"host_probe_realtime\":true") != std::string::npos, true) << runs[0];
+  ASSERT_EQ(test::ParseJson(runs[0]).value("host_probe_realtime", false), true) << runs[0];
   if (host_late_us < quiet_us) {
     EXPECT_EQ(misses, 0) << "deadline misses though the machine never paused " << quiet_us
                          << " us: " << runs[0];

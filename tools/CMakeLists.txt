@@ -9,10 +9,14 @@ endif()
 if(IMP_BUILD_DDS)
   # The platform's wake-up latency (the floor under any deadline; docs/qos.md).
   add_executable(imp_wake_probe probe/wake_probe_main.cc)
-  target_link_libraries(imp_wake_probe PRIVATE Imp::runtime Imp::warnings)
+  target_link_libraries(imp_wake_probe PRIVATE Imp::runtime Imp::json Imp::warnings)
 
+  # Fault injection: bad JointCommands, and the JSON line of what joint_io made of them.
+  add_library(imp_rogue_lib STATIC rogue/rogue_report.cc)
+  target_include_directories(imp_rogue_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(imp_rogue_lib PUBLIC Imp::wire Imp::json PRIVATE Imp::warnings)
   add_executable(imp_rogue rogue/rogue_main.cc)
-  target_link_libraries(imp_rogue PRIVATE Imp::runtime Imp::warnings)
+  target_link_libraries(imp_rogue PRIVATE imp_rogue_lib Imp::runtime Imp::warnings)
 endif()
 
 # MCAP recording library (no DDS) and its command-line tool.
@@ -35,11 +39,13 @@ endif()
 
 # Figures and tables from recordings (needs the MCAP reader of tools/mcap).
 if(IMP_BUILD_DDS)
-  add_executable(imp_report report/report_main.cc report/recorded_runs.cc report/report_writer.cc)
-  target_include_directories(imp_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_library(imp_report_lib STATIC report/recorded_runs.cc report/report_writer.cc)
+  target_include_directories(imp_report_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(imp_report_lib PUBLIC Imp::score Imp::mcap Imp::json PRIVATE Imp::warnings)
+  add_executable(imp_report report/report_main.cc)
   target_compile_definitions(imp_report PRIVATE
     IMP_REPORT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py")
-  target_link_libraries(imp_report PRIVATE Imp::score Imp::mcap Imp::warnings)
+  target_link_libraries(imp_report PRIVATE imp_report_lib Imp::cli Imp::warnings)
 endif()
 
 # imp_replay: recordings back onto DDS (reuses the recorder's topic selection).

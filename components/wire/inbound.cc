@@ -28,13 +28,6 @@ bool Bounded(const std::array<double, N>& a, double bound) {
   return true;
 }
 
-bool JsonSafe(const std::string& s) {
-  for (char ch : s) {
-    if (ch < 0x20 || ch > 0x7e || ch == '"' || ch == '\\') return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 bool ValidPlantJoints(const transport::PlantJoints& m) {
@@ -50,7 +43,7 @@ bool ValidDiagnostics(const transport::Diagnostics& d) {
     if (!((ch >= 'a' && ch <= 'z') || ch == '_')) return false;
   }
   if (d.mode > static_cast<std::uint8_t>(Mode::kFault)) return false;
-  if (d.reason.size() > transport::kReasonMaxLength || !JsonSafe(d.reason)) return false;
+  if (d.reason.size() > transport::kReasonMaxLength) return false;
   for (double v : {d.latency_p50_us, d.latency_p99_us, d.latency_max_us}) {
     if (!std::isfinite(v) || v < 0) return false;
   }

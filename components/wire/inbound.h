@@ -20,7 +20,7 @@ bool ValidPlantJoints(const transport::PlantJoints& m);
 bool ValidActuatorCommand(const transport::ActuatorCommand& m);
 
 /// Diagnostics as imp_run and imp_rogue take them: a component name of [a-z_] (1..32), a mode
-/// of wire::Mode, a reason of printable ASCII without '"' or '\' (it goes into JSON), finite
+/// of wire::Mode, a reason of at most 128 bytes (any text: the JSON writers escape it), finite
 /// non-negative latencies.
 bool ValidDiagnostics(const transport::Diagnostics& d);
 

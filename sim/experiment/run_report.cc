@@ -33,21 +33,26 @@ void PrintTable(std::FILE* out, const std::vector<RunSummary>& runs) {
   }
 }
 
-std::string ToJson(const RunSummary& r) {
+Json RunJson(const RunSummary& r) {
   const RunMetrics& m = r.metrics;
   const PaperValues p = PaperResult(r.law);
-  char buf[1024];
-  std::snprintf(buf, sizeof(buf),
-                "{\"law\":\"%s\",\"profile\":\"%s\",\"xi_L2_m\":%.17g,\"xi_dot_L2_m_s\":%.17g,"
-                "\"f_max_N\":%.17g,\"tau_peak_Nm\":[%.17g,%.17g],\"tau_rms_Nm\":[%.17g,%.17g],"
-                "\"x_final_m\":[%.17g,%.17g],\"duration_s\":%.17g,\"samples\":%ld,"
-                "\"paper_xi_L2_m\":%g,\"paper_xi_dot_L2_m_s\":%g}",
-                LawName(r.law), r.profile.c_str(), m.xi_L2_m, m.xi_dot_L2_m_s, m.f_max_N,
-                m.tau_peak_Nm(0), m.tau_peak_Nm(1), m.tau_rms_Nm(0), m.tau_rms_Nm(1),
-                m.x_final_m(0), m.x_final_m(1), m.duration_s, m.samples, p.xi_L2_m,
-                p.xi_dot_L2_m_s);
-  return buf;
+  Json j;
+  j["law"] = LawName(r.law);
+  j["profile"] = r.profile;
+  j["xi_L2_m"] = m.xi_L2_m;
+  j["xi_dot_L2_m_s"] = m.xi_dot_L2_m_s;
+  j["f_max_N"] = m.f_max_N;
+  j["tau_peak_Nm"] = {m.tau_peak_Nm(0), m.tau_peak_Nm(1)};
+  j["tau_rms_Nm"] = {m.tau_rms_Nm(0), m.tau_rms_Nm(1)};
+  j["x_final_m"] = {m.x_final_m(0), m.x_final_m(1)};
+  j["duration_s"] = m.duration_s;
+  j["samples"] = m.samples;
+  j["paper_xi_L2_m"] = p.xi_L2_m;
+  j["paper_xi_dot_L2_m_s"] = p.xi_dot_L2_m_s;
+  return j;
 }
+
+std::string ToJson(const RunSummary& r) { return DumpJson(RunJson(r)); }
 
 void WriteSeriesCsv(const std::string& path, const std::vector<CycleRecord>& series,
                     const RunMetrics& metrics) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiment/experiment.h"
+#include "imp/json/json.h"
 
 namespace imp {
 
@@ -24,8 +25,11 @@ struct PaperValues {
 PaperValues PaperResult(Law law);
 
 void PrintTable(std::FILE* out, const std::vector<RunSummary>& runs);
-/// {"law", "profile", "xi_L2_m", "xi_dot_L2_m_s", "f_max_N", "tau_peak_Nm", "x_final_m", ...}
-/// with 17 significant digits, so that runs can be compared exactly.
+/// {"law", "profile", "xi_L2_m", "xi_dot_L2_m_s", "f_max_N", "tau_peak_Nm", "tau_rms_Nm",
+/// "x_final_m", "duration_s", "samples", "paper_xi_L2_m", "paper_xi_dot_L2_m_s"} in this order;
+/// numbers round-trip exactly, so that runs can be compared bit for bit.
+Json RunJson(const RunSummary& run);
+/// RunJson as one line of text.
 std::string ToJson(const RunSummary& run);
 /// Writes the series; throws imp::Error if the file cannot be written.
 void WriteSeriesCsv(const std::string& path, const std::vector<CycleRecord>& series,

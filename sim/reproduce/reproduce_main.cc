@@ -3,25 +3,16 @@
 // paper's values, optionally one JSON object per run, and writes the time series as CSV.
 
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "experiment/experiment.h"
 #include "experiment/run_report.h"
+#include "imp/cli/app.h"
+#include "imp/cli/checks.h"
 #include "imp/error.h"
 
 namespace {
-
-constexpr const char* kUsage = R"(usage: imp_reproduce [options]
-  --config FILE    system configuration (default: %s)
-  --profile NAME   plant profile: ideal, rig, or a path to a profile .yaml (default: the config's)
-  --law LAW        pd, tanhd, hogan or all (default: all)
-  --json           also print one JSON object per run
-  --csv DIR        write DIR/<law>_<profile>.csv with the time series of every run
-  --help           this text
-)";
 
 struct Options {
   std::string config = IMP_DEFAULT_CONFIG;
@@ -31,50 +22,39 @@ struct Options {
   std::string csv_dir;
 };
 
-int UsageError(const std::string& message) {
-  std::fprintf(stderr, "imp_reproduce: %s\n", message.c_str());
-  std::fprintf(stderr, kUsage, IMP_DEFAULT_CONFIG);
-  return 2;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* flag) -> const char* {
-      if (i + 1 >= argc) return nullptr;
-      (void)flag;
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::printf(kUsage, IMP_DEFAULT_CONFIG);
-      return 0;
-    } else if (a == "--json") {
-      o.json = true;
-    } else if (a == "--config" || a == "--profile" || a == "--law" || a == "--csv") {
-      const char* v = value(a.c_str());
-      if (v == nullptr) return UsageError("option " + a + " needs a value");
-      (a == "--config"    ? o.config
-       : a == "--profile" ? o.profile
-       : a == "--law"     ? o.law
-                          : o.csv_dir) = v;
-    } else {
-      return UsageError("unknown argument '" + a + "'");
-    }
-  }
+  auto app = imp::cli::MakeApp(
+      "imp_reproduce",
+      "The paper's experiment (section 4) in one process, on simulated time: the table of "
+      "(29)-(30) and peaks beside the paper's values.");
+  app->add_option("--config", o.config, "system configuration")
+      ->type_name("FILE")
+      ->capture_default_str();
+  app->add_option("--profile", o.profile,
+                  "plant profile: ideal, rig, or a path to a profile .yaml (default: the "
+                  "config's)")
+      ->type_name("NAME");
+  app->add_option("--law", o.law, "pd, tanhd, hogan or all")
+      ->type_name("LAW")
+      ->capture_default_str()
+      ->check(imp::cli::ParsedBy([](const std::string& v) {
+        if (v != "all") imp::ParseLaw(v);
+      }));
+  app->add_flag("--json", o.json, "also print one JSON object per run");
+  app->add_option("--csv", o.csv_dir,
+                  "write DIR/<law>_<profile>.csv with the time series of every run")
+      ->type_name("DIR");
+  if (const int status = imp::cli::Parse(*app, argc, argv); status >= 0) return status;
 
   try {
     std::vector<imp::Law> laws;
     if (o.law == "all") {
       laws = {imp::Law::kPd, imp::Law::kTanhD, imp::Law::kHogan};
     } else {
-      try {
-        laws = {imp::ParseLaw(o.law)};
-      } catch (const imp::Error& e) {
-        throw imp::Error(std::string("--law: ") + e.what());
-      }
+      laws = {imp::ParseLaw(o.law)};  // checked by the parser
     }
     // Every law that will run is checked against the gains (eq. 33) before the first run.
     std::vector<imp::SystemConfig> configs;

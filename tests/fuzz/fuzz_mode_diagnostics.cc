@@ -4,8 +4,9 @@
 // mode, reason, three latencies (make_seeds.py writes the commands and reports of a real run).
 //
 // Invariants: only a command addressed to the component (or "*") with a known command value
-// runs or stops it; accepted Diagnostics carry a known mode and names and reasons that cannot
-// break imp_run's JSON line; the safe-stop time is parsed without exceptions and is finite.
+// runs or stops it; accepted Diagnostics carry a known mode and a [a-z_] name, and their reason,
+// whatever its bytes, goes into a JSON line that parses back (unchanged if it was UTF-8); the
+// safe-stop time is parsed without exceptions and is finite.
 
 #include <cmath>
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include <string>
 
 #include "fuzz_support.h"
+#include "imp/json/json.h"
 #include "wire/inbound.h"
 #include "wire/topics.h"
 
@@ -43,11 +45,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   d.latency_max_us = std::strtod(f[8].c_str(), nullptr);
   if (wire::ValidDiagnostics(d)) {
     fuzz::Check(d.mode <= static_cast<std::uint8_t>(wire::Mode::kFault), "unknown mode accepted");
-    for (const std::string* s : {&d.component, &d.reason}) {
-      for (char ch : *s) {
-        fuzz::Check(ch >= 0x20 && ch <= 0x7e && ch != '"' && ch != '\\', "JSON-unsafe text");
-      }
+    for (char ch : d.component) fuzz::Check((ch >= 'a' && ch <= 'z') || ch == '_', "bad name");
+    const Json line = {{"component", d.component}, {"reason", d.reason}};
+    const Json back = Json::parse(DumpJson(line));  // throws (a crash) on invalid JSON
+    fuzz::Check(back["component"] == d.component, "name changed in JSON");
+    bool utf8 = true;  // the strict writer refuses anything else
+    try {
+      (void)Json(d.reason).dump();
+    } catch (const Json::type_error&) {
+      utf8 = false;
     }
+    fuzz::Check(!utf8 || back["reason"] == d.reason, "UTF-8 reason changed in JSON");
     fuzz::Check(std::isfinite(d.latency_max_us), "non-finite latency accepted");
   }
   if (const auto t = wire::SafeStopTime(d.reason))

@@ -1,15 +1,17 @@
 #pragma once
 // Running the project's programs from tests: a command's exit status and output, and the JSON
-// lines imp_run prints. Header-only, shared by the tests that start real processes.
+// lines imp_run prints (read with nlohmann-json). Header-only, shared by the tests that start
+// real processes.
 
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <limits>
-#include <regex>
 #include <string>
 #include <vector>
+
+#include "imp/json/json.h"
 
 namespace imp::test {
 
@@ -45,21 +47,25 @@ inline std::vector<std::string> JsonLines(const std::string& out) {
   return lines;
 }
 
-/// The number after "key": in `json` (with `index` 0 or 1: that element of an array); NaN if
-/// absent.
+/// `json` parsed; a discarded value (is_discarded()) if it is not valid JSON.
+inline Json ParseJson(const std::string& json) { return Json::parse(json, nullptr, false); }
+
+/// The number under `key` of the JSON object `json` (with `index` >= 0: that element of the
+/// array there); NaN if `json` is not a JSON object or holds no such number.
 inline double JsonNumber(const std::string& json, const std::string& key, int index = -1) {
-  const std::string pattern = "\"" + key + "\": ?" + (index < 0 ? "" : "\\[") + "([-+0-9.eE]+)" +
-                              (index == 1 ? ", ?([-+0-9.eE]+)" : "");
-  std::smatch m;
-  if (!std::regex_search(json, m, std::regex(pattern)))
-    return std::numeric_limits<double>::quiet_NaN();
-  return std::stod(m[index == 1 ? 2 : 1].str());
+  const Json j = ParseJson(json);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!j.is_object() || !j.contains(key)) return nan;
+  const Json& v = j[key];
+  if (index < 0) return v.is_number() ? v.get<double>() : nan;
+  const auto i = static_cast<std::size_t>(index);
+  return v.is_array() && i < v.size() && v[i].is_number() ? v[i].get<double>() : nan;
 }
 
-/// The string after "key": in `json`; empty if absent.
+/// The string under `key` of the JSON object `json`; empty if absent or not a string.
 inline std::string JsonText(const std::string& json, const std::string& key) {
-  std::smatch m;
-  return std::regex_search(json, m, std::regex("\"" + key + "\": ?\"([^\"]*)\"")) ? m[1].str() : "";
+  const Json j = ParseJson(json);
+  return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "";
 }
 
 }  // namespace imp::test

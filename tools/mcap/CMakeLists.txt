@@ -18,4 +18,4 @@ target_link_libraries(imp_mcap_lib PUBLIC Imp::core
 add_library(Imp::mcap ALIAS imp_mcap_lib)
 
 add_executable(imp_mcap mcap_main.cc)
-target_link_libraries(imp_mcap PRIVATE Imp::mcap Imp::warnings)
+target_link_libraries(imp_mcap PRIVATE Imp::mcap Imp::cli Imp::warnings)

@@ -1,7 +1,7 @@
 // imp_mcap: inspect and repair MCAP recordings.
-//   imp_mcap info FILE...              channels, message counts, time range, metadata (lost
-//   samples) imp_mcap recover IN OUT [--compression none|zstd|lz4]
-//                                      rewrite the valid prefix of a cut file as a finalised file
+//   imp_mcap info FILE...        channels, message counts, time range, metadata (lost samples)
+//   imp_mcap recover IN OUT [--compression none|zstd|lz4]
+//                                rewrite the valid prefix of a cut file as a finalised file
 // Exit status: 0 on success, 1 on an unreadable or corrupt file, 2 on bad usage.
 
 #include <cstdio>
@@ -9,14 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "imp/cli/app.h"
+#include "imp/cli/checks.h"
 #include "imp/error.h"
+#include "imp/mcap/mcap.h"
 #include "imp/mcap/reader.h"
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: imp_mcap info FILE...\n"
-    "       imp_mcap recover IN OUT [--compression none|zstd|lz4]   (default: zstd)\n";
 
 /// Per-channel tally of one file.
 struct Tally {
@@ -69,35 +68,35 @@ void Info(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::fputs(kUsage, args.empty() ? stderr : stdout);
-    return args.empty() ? 2 : 0;
-  }
+  auto app = imp::cli::MakeApp("imp_mcap", "Inspects and repairs MCAP recordings.");
+  app->require_subcommand(1);
+  std::vector<std::string> info_files;
+  CLI::App* info =
+      app->add_subcommand("info", "channels, message counts, time range and metadata of FILEs");
+  info->add_option("FILE", info_files, "MCAP recording")->type_name("FILE")->required();
+  std::string in, out, compression = "zstd";
+  CLI::App* recover = app->add_subcommand(
+      "recover", "rewrite the valid prefix of a cut file IN as a finalised file OUT");
+  recover->add_option("IN", in, "the cut recording")->type_name("FILE")->required();
+  recover->add_option("OUT", out, "the finalised file to write")->type_name("FILE")->required();
+  recover->add_option("--compression", compression, "chunk compression: none, zstd or lz4")
+      ->type_name("NAME")
+      ->capture_default_str()
+      ->check(imp::cli::ParsedBy(imp::mcap::ParseCompression));
+  if (const int status = imp::cli::Parse(*app, argc, argv); status >= 0) return status;
   try {
-    if (args[0] == "info" && args.size() >= 2) {
-      for (std::size_t i = 1; i < args.size(); ++i) Info(args[i]);
-      return 0;
-    }
-    if (args[0] == "recover" && (args.size() == 3 || args.size() == 5)) {
-      imp::mcap::Compression compression = imp::mcap::Compression::kZstd;
-      if (args.size() == 5) {
-        if (args[3] != "--compression") {
-          std::fprintf(stderr, "imp_mcap: unknown option '%s'\n%s", args[3].c_str(), kUsage);
-          return 2;
-        }
-        compression = imp::mcap::ParseCompression(args[4]);
-      }
-      const imp::mcap::RecoverResult r = imp::mcap::Recover(args[1], args[2], compression);
+    if (info->parsed()) {
+      for (const std::string& file : info_files) Info(file);
+    } else {
+      const imp::mcap::RecoverResult r =
+          imp::mcap::Recover(in, out, imp::mcap::ParseCompression(compression));
       std::printf("recovered %zu messages from %zu complete chunks of %s into %s\n", r.messages,
-                  r.chunks, args[1].c_str(), args[2].c_str());
+                  r.chunks, in.c_str(), out.c_str());
       if (!r.stopped_by.empty()) std::printf("input ended: %s\n", r.stopped_by.c_str());
-      return 0;
     }
   } catch (const imp::Error& e) {
     std::fprintf(stderr, "imp_mcap: %s\n", e.what());
     return 1;
   }
-  std::fprintf(stderr, "imp_mcap: bad arguments\n%s", kUsage);
-  return 2;
+  return 0;
 }

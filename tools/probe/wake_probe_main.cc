@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "imp/error.h"
+#include "imp/json/json.h"
 #include "runtime/cli.h"
 #include "runtime/cpu_idle_poll.h"
 #include "runtime/stall_probe.h"
@@ -29,16 +30,19 @@ int Probe(double seconds, int priority, bool idle_poll) {
   imp::runtime::StallProbe probe(std::chrono::microseconds(500), priority);
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));  // the measuring time
   const imp::runtime::StallSummary s = probe.Stop();
-  std::printf(
-      "{\"seconds\":%.1f,\"cpus\":%d,\"sched_fifo\":%s,\"idle_poll_cpus\":%d,\"wakeups\":%llu,"
-      "\"late_over_0_1ms\":%llu,\"late_over_1ms\":%llu,\"late_over_5ms\":%llu,"
-      "\"late_p50_us\":%.1f,\"late_p99_us\":%.1f,\"late_max_us\":%.1f}\n",
-      seconds, s.cpus, s.realtime_cpus == s.cpus ? "true" : "false", poller ? poller->cpus() : 0,
-      static_cast<unsigned long long>(s.wakeups),
-      static_cast<unsigned long long>(s.late_over_100us),
-      static_cast<unsigned long long>(s.late_over_1ms),
-      static_cast<unsigned long long>(s.late_over_5ms), s.late_p50_us, s.late_p99_us,
-      s.late_max_us);
+  imp::Json j;
+  j["seconds"] = seconds;
+  j["cpus"] = s.cpus;
+  j["sched_fifo"] = s.realtime_cpus == s.cpus;
+  j["idle_poll_cpus"] = poller ? poller->cpus() : 0;
+  j["wakeups"] = s.wakeups;
+  j["late_over_0_1ms"] = s.late_over_100us;
+  j["late_over_1ms"] = s.late_over_1ms;
+  j["late_over_5ms"] = s.late_over_5ms;
+  j["late_p50_us"] = s.late_p50_us;
+  j["late_p99_us"] = s.late_p99_us;
+  j["late_max_us"] = s.late_max_us;
+  std::printf("%s\n", imp::DumpJson(j).c_str());
   return 0;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "experiment/system_config.h"
+#include "imp/cli/app.h"
 #include "imp/error.h"
 #include "report/recorded_runs.h"
 #include "report/report_writer.h"
@@ -21,54 +22,11 @@ namespace {
 
 using namespace imp;
 
-constexpr const char* kUsage = R"(usage: imp_report [options] RECORDING...
-  RECORDING            an MCAP file written by imp_record, or a directory of them
-  --out DIR            where the report goes (default: report/ beside the first recording)
-  --config FILE        the system configuration the runs used, for h, Table 1 limits and the
-                       wall (default: deploy/config/paper_experiment.yaml)
-  --profile NAME       plant profile of the runs (default: the configuration's)
-  --no-figures         write the table and the CSV series only
-  --python EXE         Python with matplotlib for the figures (default: /usr/bin/python3,
-                       Debian's, where python3-matplotlib lives)
-Writes DIR/report.md, DIR/report.html, DIR/summary.json, DIR/runs/<law>_<n>.csv and
-DIR/fig2_xy.png ... DIR/fig6_index.png. Exit status 2 on bad arguments, 1 on failure.
-)";
-
 struct Options {
   std::vector<std::string> recordings;
   std::string out, config = IMP_DEFAULT_CONFIG, profile, python = "/usr/bin/python3";
   bool figures = true;
 };
-
-Options Parse(int argc, char** argv, bool* help) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw Error("option " + a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      *help = true;
-    } else if (a == "--out") {
-      o.out = value();
-    } else if (a == "--config") {
-      o.config = value();
-    } else if (a == "--profile") {
-      o.profile = value();
-    } else if (a == "--python") {
-      o.python = value();
-    } else if (a == "--no-figures") {
-      o.figures = false;
-    } else if (!a.empty() && a[0] == '-') {
-      throw Error("unknown option '" + a + "'");
-    } else {
-      o.recordings.push_back(a);
-    }
-  }
-  if (!*help && o.recordings.empty()) throw Error("no recording given (see --help)");
-  return o;
-}
 
 // Runs the plotting script on `dir`; throws imp::Error if it fails or a figure is missing.
 void RenderFigures(const std::string& python, const std::string& dir) {
@@ -95,15 +53,37 @@ void RenderFigures(const std::string& python, const std::string& dir) {
 
 int main(int argc, char** argv) {
   Options o;
+  auto app = cli::MakeApp(
+      "imp_report",
+      "Renders the paper's Figs. 2-6 and its table of |xi|L2, |xi'|L2 (29-30) and J (31) from "
+      "MCAP recordings of the ControllerState stream. Writes DIR/report.md, DIR/report.html, "
+      "DIR/summary.json, DIR/runs/<law>_<n>.csv and DIR/fig2_xy.png ... DIR/fig6_index.png. "
+      "Exit status 2 on bad arguments, 1 on failure.");
+  app->add_option("RECORDING", o.recordings,
+                  "an MCAP file written by imp_record, or a directory of them")
+      ->required();
+  app->add_option("--out", o.out,
+                  "where the report goes (default: report/ beside the first "
+                  "recording)")
+      ->type_name("DIR");
+  app->add_option("--config", o.config,
+                  "the system configuration the runs used, for h, Table 1 limits and the wall")
+      ->type_name("FILE")
+      ->capture_default_str();
+  app->add_option("--profile", o.profile,
+                  "plant profile of the runs (default: the "
+                  "configuration's)")
+      ->type_name("NAME");
+  app->add_flag("--no-figures{false}", o.figures, "write the table and the CSV series only");
+  app->add_option("--python", o.python,
+                  "Python with matplotlib for the figures (Debian's, where python3-matplotlib "
+                  "lives)")
+      ->type_name("EXE")
+      ->capture_default_str();
+  if (const int status = cli::Parse(*app, argc, argv); status >= 0) return status;
   SystemConfig config;
   std::vector<std::string> files;
   try {
-    bool help = false;
-    o = Parse(argc, argv, &help);
-    if (help) {
-      std::printf("%s", kUsage);
-      return 0;
-    }
     config = LoadSystemConfig(o.config, o.profile);
     files = tools::ExpandRecordings(o.recordings);
   } catch (const std::exception& e) {

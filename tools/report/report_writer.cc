@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "experiment/run_report.h"
 #include "imp/error.h"
+#include "imp/json/json.h"
 
 namespace imp::tools {
 namespace {
@@ -48,44 +50,40 @@ void WriteRunCsv(const std::string& path, const ScoredRun& run) {
   Close(std::move(f), path);
 }
 
-// JSON string literal of a file name or path (quotes and backslashes escaped).
-std::string Quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
-}
-
 void WriteSummaryJson(const std::string& path, const SystemConfig& config,
                       const std::vector<ReportRun>& runs, const std::vector<LawSummary>& laws) {
-  File f = Open(path);
-  std::FILE* o = f.get();
-  std::fprintf(o, "{\n  \"wall_x_m\": %.9g,\n  \"tau_limit_Nm\": [%.9g, %.9g],\n  \"runs\": [\n",
-               config.plant.wall.point_m(0), config.joint_io.tau_limit_Nm(0),
-               config.joint_io.tau_limit_Nm(1));
+  Json summary;
+  summary["wall_x_m"] = config.plant.wall.point_m(0);
+  summary["tau_limit_Nm"] = {config.joint_io.tau_limit_Nm(0), config.joint_io.tau_limit_Nm(1)};
+  summary["runs"] = Json::array();
   std::map<Law, int> count;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const ReportRun& r = runs[i];
+  for (const ReportRun& r : runs) {
     const RunMetrics& m = r.scored.metrics;
-    std::fprintf(o,
-                 "    {\"law\": \"%s\", \"source\": %s, \"csv\": \"%s\", \"xi_L2_m\": %.9g, "
-                 "\"xi_dot_L2_m_s\": %.9g, \"J_mean\": %.9g, \"f_max_N\": %.9g}%s\n",
-                 LawName(r.law), Quoted(r.source).c_str(), CsvName(r, ++count[r.law]).c_str(),
-                 m.xi_L2_m, m.xi_dot_L2_m_s, r.J_mean, m.f_max_N, i + 1 < runs.size() ? "," : "");
+    Json run;
+    run["law"] = LawName(r.law);
+    run["source"] = r.source;
+    run["csv"] = CsvName(r, ++count[r.law]);
+    run["xi_L2_m"] = m.xi_L2_m;
+    run["xi_dot_L2_m_s"] = m.xi_dot_L2_m_s;
+    run["J_mean"] = r.J_mean;
+    run["f_max_N"] = m.f_max_N;
+    summary["runs"].push_back(std::move(run));
   }
-  std::fprintf(o, "  ],\n  \"laws\": [\n");
-  for (std::size_t i = 0; i < laws.size(); ++i) {
-    const LawSummary& l = laws[i];
+  summary["laws"] = Json::array();
+  for (const LawSummary& l : laws) {
     const PaperValues p = PaperResult(l.law);
-    std::fprintf(o,
-                 "    {\"law\": \"%s\", \"runs\": %d, \"xi_L2_m\": %.9g, \"xi_dot_L2_m_s\": %.9g, "
-                 "\"J_mean\": %.9g, \"paper_xi_L2_m\": %g, \"paper_xi_dot_L2_m_s\": %g}%s\n",
-                 LawName(l.law), l.runs, l.xi_L2_m, l.xi_dot_L2_m_s, l.J_mean, p.xi_L2_m,
-                 p.xi_dot_L2_m_s, i + 1 < laws.size() ? "," : "");
+    Json law;
+    law["law"] = LawName(l.law);
+    law["runs"] = l.runs;
+    law["xi_L2_m"] = l.xi_L2_m;
+    law["xi_dot_L2_m_s"] = l.xi_dot_L2_m_s;
+    law["J_mean"] = l.J_mean;
+    law["paper_xi_L2_m"] = p.xi_L2_m;
+    law["paper_xi_dot_L2_m_s"] = p.xi_dot_L2_m_s;
+    summary["laws"].push_back(std::move(law));
   }
-  std::fprintf(o, "  ]\n}\n");
+  File f = Open(path);
+  std::fprintf(f.get(), "%s\n", DumpJson(summary, 2).c_str());
   Close(std::move(f), path);
 }
 

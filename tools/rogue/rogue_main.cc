@@ -14,6 +14,7 @@
 
 #include "imp/error.h"
 #include "imp/transport/transport.h"
+#include "rogue/rogue_report.h"
 #include "runtime/cli.h"
 #include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
@@ -86,27 +87,29 @@ int main(int argc, char** argv) {
     pc.name = "imp_rogue";
     auto participant = tp::CreateParticipant(pc);
     std::mutex mutex;
-    tp::Diagnostics joint_io;
-    double tau_max[2] = {0, 0}, rate_max[2] = {0, 0};  // [N·m], [N·m/s]
+    rogue::RogueOutcome outcome;  // what the JSON line reports
+    outcome.kind = kind;
+    std::uint64_t& sent = outcome.sent;
     double last_t = NAN, last_tau[2] = {0, 0};
-    std::uint64_t sent = 0, seen = 0, first_seq = 0;
+    std::uint64_t seen = 0, first_seq = 0;
     auto writer = participant->CreateWriter<tp::JointCommand>(wire::kJointCommand, qos.periodic);
     auto diagnostics = participant->CreateReader<tp::Diagnostics>(
         wire::kDiagnostics, qos.diagnostics, [&](const tp::Diagnostics& d) {
-          if (!wire::ValidDiagnostics(d)) return;  // its reason goes into JSON
+          if (!wire::ValidDiagnostics(d)) return;  // malformed (another rogue): never used
           std::lock_guard<std::mutex> lock(mutex);
-          if (d.component == "joint_io") joint_io = d;
+          if (d.component == "joint_io") outcome.joint_io = d;
         });
     auto truth = participant->CreateReader<tp::PlantTruth>(
         wire::kPlantTruth, qos.state, [&](const tp::PlantTruth& t) {
           std::lock_guard<std::mutex> lock(mutex);
           for (int i = 0; i < 2; ++i) {
-            tau_max[i] = std::max(tau_max[i], std::abs(t.tau_Nm[i]));
+            outcome.tau_max_Nm[i] = std::max(outcome.tau_max_Nm[i], std::abs(t.tau_Nm[i]));
             // |Δτ|/Δt between truth samples once the rogue sends (a lost sample only
             // lengthens Δt).
             if (first_seq != 0 && t.t_s > last_t)
-              rate_max[i] =
-                  std::max(rate_max[i], std::abs(t.tau_Nm[i] - last_tau[i]) / (t.t_s - last_t));
+              outcome.tau_rate_max_Nm_s[i] =
+                  std::max(outcome.tau_rate_max_Nm_s[i],
+                           std::abs(t.tau_Nm[i] - last_tau[i]) / (t.t_s - last_t));
             last_tau[i] = t.tau_Nm[i];
           }
           last_t = t.t_s;
@@ -138,14 +141,7 @@ int main(int argc, char** argv) {
     }
     stop.WaitFor(1s);  // joint_io publishes Diagnostics at 2 Hz and on every mode change
     std::lock_guard<std::mutex> lock(mutex);
-    std::printf(
-        "{\"kind\":\"%s\",\"sent\":%llu,\"joint_io_rejected\":%llu,\"joint_io_mode\":%d,"
-        "\"joint_io_reason\":\"%s\",\"tau_max_Nm\":[%.3f,%.3f],\"joint_io_rate_limited\":%llu,"
-        "\"tau_rate_max_Nm_s\":[%.1f,%.1f]}\n",
-        kind.c_str(), static_cast<unsigned long long>(sent),
-        static_cast<unsigned long long>(joint_io.samples_rejected), joint_io.mode,
-        joint_io.reason.c_str(), tau_max[0], tau_max[1],
-        static_cast<unsigned long long>(joint_io.torque_rate_limited), rate_max[0], rate_max[1]);
+    std::printf("%s\n", DumpJson(rogue::RogueReportJson(outcome)).c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imp_rogue: %s\n", e.what());
     return 1;
