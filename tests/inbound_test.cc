@@ -9,16 +9,16 @@
 #include <cmath>
 
 #include "force_sensor/force_sensor.h"
+#include "imp/contract/topics.h"
 #include "imp/json/json.h"
 #include "joint_io/joint_io.h"
 #include "wire/convert.h"
-#include "wire/topics.h"
 
 namespace imp::wire {
 namespace {
 
 TEST(Inbound, PlantJointsMustBeFiniteAndPlausible) {
-  transport::PlantJoints m;
+  msg::PlantJoints m;
   m.q_rad = {0.1, -0.1};
   EXPECT_TRUE(ValidPlantJoints(m));
   m.qd_rad_s = {NAN, 0};  // no velocity sensor: the field is not used
@@ -39,7 +39,7 @@ TEST(Inbound, OneCorruptEncoderSampleWouldPoisonTheVelocityFilterForEver) {
   c.velocity_cutoff_hz = 50;
   JointIo io(c);
   io.Read(0.0, {Vec2(0, 0), std::nullopt});
-  transport::PlantJoints bad;
+  msg::PlantJoints bad;
   bad.q_rad = {NAN, 0};
   ASSERT_FALSE(ValidPlantJoints(bad));
   io.Read(0.0025, FromMessage(bad));
@@ -48,7 +48,7 @@ TEST(Inbound, OneCorruptEncoderSampleWouldPoisonTheVelocityFilterForEver) {
 }
 
 TEST(Inbound, ActuatorCommandMustBeFinite) {
-  transport::ActuatorCommand a;
+  msg::ActuatorCommand a;
   a.tau_Nm = {1e6, -1e6};  // the amplifiers saturate it
   EXPECT_TRUE(ValidActuatorCommand(a));
   a.tau_Nm[0] = NAN;
@@ -58,16 +58,16 @@ TEST(Inbound, ActuatorCommandMustBeFinite) {
 }
 
 TEST(Inbound, MalformedDiagnosticsAreRefused) {
-  transport::Diagnostics d;
+  msg::Diagnostics d;
   d.component = "joint_io";
-  d.mode = static_cast<std::uint8_t>(Mode::kSafeStop);
+  d.mode = static_cast<std::uint8_t>(contract::Mode::kSafeStop);
   d.reason = "safe stop at t=3.0000 s (cycle 1200): commands missed their deadline";
   EXPECT_TRUE(ValidDiagnostics(d));
   auto bad = d;
   bad.component = "joint_io\",\"x";
   EXPECT_FALSE(ValidDiagnostics(bad));
   bad = d;
-  bad.reason = std::string(transport::kReasonMaxLength + 1, 'x');
+  bad.reason = std::string(msg::kReasonMaxLength + 1, 'x');
   EXPECT_FALSE(ValidDiagnostics(bad));
   bad = d;
   bad.mode = 5;
@@ -85,9 +85,9 @@ TEST(Inbound, MalformedDiagnosticsAreRefused) {
 // formatted by hand; they are written by nlohmann-json (DumpJson) now, so any reason is taken and
 // survives the JSON line.
 TEST(Inbound, DiagnosticsWithAnyReasonTextAreTakenAndSurviveJson) {
-  transport::Diagnostics d;
+  msg::Diagnostics d;
   d.component = "joint_io";
-  d.mode = static_cast<std::uint8_t>(Mode::kSafeStop);
+  d.mode = static_cast<std::uint8_t>(contract::Mode::kSafeStop);
   for (const std::string& reason :
        {std::string("say \"stop\", then \\ and \\\" and a \"quoted\\\\path\""),
         std::string("line one\nline two\ttab\r\x01\x1f end"),
@@ -99,7 +99,7 @@ TEST(Inbound, DiagnosticsWithAnyReasonTextAreTakenAndSurviveJson) {
     EXPECT_EQ(line.find('\n'), std::string::npos) << line;  // still one line
     const Json back = Json::parse(line);
     EXPECT_EQ(back.at("joint_io_reason").get<std::string>(), reason) << line;
-    EXPECT_EQ(back.at("mode").get<int>(), static_cast<int>(Mode::kSafeStop));
+    EXPECT_EQ(back.at("mode").get<int>(), static_cast<int>(contract::Mode::kSafeStop));
   }
   // Bytes that are not UTF-8 (a corrupt or hostile writer) still give valid JSON.
   d.reason = "bad \xff\xfe byte";
@@ -116,12 +116,12 @@ TEST(Inbound, SafeStopTimeIsParsedWithoutExceptions) {
 }
 
 TEST(Inbound, ModeCommandRunsOrStopsOnlyItsTarget) {
-  transport::ModeCommand c;
+  msg::ModeCommand c;
   c.target = "*";
-  c.command = static_cast<std::uint8_t>(Command::kRun);
+  c.command = static_cast<std::uint8_t>(contract::Command::kRun);
   EXPECT_EQ(ClassifyModeCommand(c, "joint_io"), ModeRequest::kRun);
   c.target = "joint_io";
-  c.command = static_cast<std::uint8_t>(Command::kStop);
+  c.command = static_cast<std::uint8_t>(contract::Command::kStop);
   EXPECT_EQ(ClassifyModeCommand(c, "joint_io"), ModeRequest::kStop);
   EXPECT_EQ(ClassifyModeCommand(c, "plant"), ModeRequest::kNone);
   c.command = 7;

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "imp/contract/messages.h"
 #include "imp/json/json.h"
-#include "imp/transport/messages.h"
 
 namespace imp::rogue {
 
@@ -15,7 +15,7 @@ namespace imp::rogue {
 struct RogueOutcome {
   std::string kind;                               ///< nan, huge, old, repeat or step
   std::uint64_t sent = 0;                         ///< bad JointCommands written
-  transport::Diagnostics joint_io;                ///< joint_io's last Diagnostics
+  msg::Diagnostics joint_io;                      ///< joint_io's last Diagnostics
   std::array<double, 2> tau_max_Nm{0, 0};         ///< largest |τ| the plant applied
   std::array<double, 2> tau_rate_max_Nm_s{0, 0};  ///< largest |Δτ|/Δt between truth samples
 };
