@@ -89,7 +89,8 @@ TEST(Lockstep, FastDdsEverywhereEqualsInProcessAndRepeats) {
   ASSERT_EQ(JsonLines(a.out).size(), 1u);
   // The scores are identical to the last digit (the timing figures differ).
   const Json ja = test::ParseJson(JsonLines(a.out)[0]), jb = test::ParseJson(JsonLines(b.out)[0]);
-  for (const auto& score : RunJson({Law::kTanhD, "", {}}).items()) {
+  const Json scores = RunJson({Law::kTanhD, "", {}});  // the keys of the scores
+  for (const auto& score : scores.items()) {
     EXPECT_EQ(ja.at(score.key()), jb.at(score.key())) << score.key();
   }
 }

@@ -69,7 +69,6 @@ void Info(const std::string& path) {
 
 int main(int argc, char** argv) {
   auto app = imp::cli::MakeApp("imp_mcap", "Inspects and repairs MCAP recordings.");
-  app->require_subcommand(1);
   std::vector<std::string> info_files;
   CLI::App* info =
       app->add_subcommand("info", "channels, message counts, time range and metadata of FILEs");
@@ -84,6 +83,11 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(imp::cli::ParsedBy(imp::mcap::ParseCompression));
   if (const int status = imp::cli::Parse(*app, argc, argv); status >= 0) return status;
+  // Checked here, not by CLI11's require_subcommand, which would report a missing subcommand
+  // before an unknown option.
+  if (!info->parsed() && !recover->parsed()) {
+    return imp::cli::UsageError("imp_mcap", "a subcommand is required: info or recover");
+  }
   try {
     if (info->parsed()) {
       for (const std::string& file : info_files) Info(file);

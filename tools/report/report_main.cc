@@ -60,8 +60,7 @@ int main(int argc, char** argv) {
       "DIR/summary.json, DIR/runs/<law>_<n>.csv and DIR/fig2_xy.png ... DIR/fig6_index.png. "
       "Exit status 2 on bad arguments, 1 on failure.");
   app->add_option("RECORDING", o.recordings,
-                  "an MCAP file written by imp_record, or a directory of them")
-      ->required();
+                  "an MCAP file written by imp_record, or a directory of them");
   app->add_option("--out", o.out,
                   "where the report goes (default: report/ beside the first "
                   "recording)")
@@ -81,6 +80,8 @@ int main(int argc, char** argv) {
       ->type_name("EXE")
       ->capture_default_str();
   if (const int status = cli::Parse(*app, argc, argv); status >= 0) return status;
+  // Checked here, not by CLI11's required(), which would report it before an unknown option.
+  if (o.recordings.empty()) return cli::UsageError("imp_report", "no RECORDING given");
   SystemConfig config;
   std::vector<std::string> files;
   try {
