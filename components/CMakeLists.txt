@@ -3,6 +3,7 @@
 add_subdirectory(core)
 add_subdirectory(contract)
 add_subdirectory(cli)
+add_subdirectory(json)
 
 add_library(imp_steps
   force_sensor/force_sensor.cc
