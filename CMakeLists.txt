@@ -23,6 +23,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(Threads REQUIRED)
 
+# The system configuration every binary reads unless given --config.
+set(IMP_DEFAULT_CONFIG_FILE ${PROJECT_SOURCE_DIR}/deploy/config/paper_experiment.yaml)
+
 # Warnings as errors for our own targets only (generated DDS code is compiled without them).
 add_library(imp_warnings INTERFACE)
 target_compile_options(imp_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)

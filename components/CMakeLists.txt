@@ -5,10 +5,14 @@ add_subdirectory(cli)
 
 add_library(imp_steps
   force_sensor/force_sensor.cc
+  force_sensor/process_config.cc
   impedance_controller/impedance_controller.cc
   impedance_controller/input_guard.cc
+  impedance_controller/process_config.cc
   joint_io/joint_io.cc
+  joint_io/process_config.cc
   joint_io/safety_monitor.cc
+  trajectory_generator/process_config.cc
   trajectory_generator/trajectory_generator.cc
 )
 add_library(Imp::steps ALIAS imp_steps)
@@ -27,10 +31,11 @@ add_library(imp_wire
 add_library(Imp::wire ALIAS imp_wire)
 target_include_directories(imp_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                            ${CMAKE_CURRENT_SOURCE_DIR}/transport/include)
-target_link_libraries(imp_wire PUBLIC Imp::steps PRIVATE Imp::warnings)
+target_link_libraries(imp_wire PUBLIC Imp::steps Imp::cli PRIVATE Imp::warnings)
 
 if(IMP_BUILD_DDS)
   add_subdirectory(transport)
+  find_package(spdlog REQUIRED)
 
   # The process shell (options, signals, clocks, readiness, diagnostics) over the transport.
   # Vendor-neutral: only Imp::transport.
@@ -40,6 +45,7 @@ if(IMP_BUILD_DDS)
     runtime/cpus.cc
     runtime/stall_probe.cc
     runtime/latency_stats.cc
+    runtime/log.cc
     runtime/periodic_clock.cc
     runtime/process.cc
     runtime/stop_signal.cc
@@ -48,8 +54,9 @@ if(IMP_BUILD_DDS)
   )
   add_library(Imp::runtime ALIAS imp_runtime)
   target_include_directories(imp_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(imp_runtime PUBLIC Imp::wire Imp::sim Imp::transport Threads::Threads
-                        PRIVATE Imp::warnings)
+  target_link_libraries(imp_runtime PUBLIC Imp::wire Imp::cli Imp::transport Threads::Threads
+                        PRIVATE spdlog::spdlog Imp::warnings)
+  target_compile_definitions(imp_runtime PUBLIC IMP_DEFAULT_CONFIG="${IMP_DEFAULT_CONFIG_FILE}")
 
   foreach(process force_sensor joint_io trajectory_generator impedance_controller)
     add_executable(imp_${process} ${process}/main.cc)

@@ -11,7 +11,7 @@ add_library(Imp::sim ALIAS imp_sim)
 target_include_directories(imp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imp_sim PUBLIC
   IMP_DEFAULT_PROFILES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/profiles"
-  IMP_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/deploy/config/paper_experiment.yaml")
+  IMP_DEFAULT_CONFIG="${IMP_DEFAULT_CONFIG_FILE}")
 target_link_libraries(imp_sim PUBLIC Imp::steps PRIVATE Imp::warnings)
 
 add_executable(imp_reproduce reproduce/reproduce_main.cc)
@@ -19,5 +19,5 @@ target_link_libraries(imp_reproduce PRIVATE Imp::sim Imp::warnings)
 
 if(IMP_BUILD_DDS)
   add_executable(imp_plant plant_main.cc)
-  target_link_libraries(imp_plant PRIVATE Imp::runtime Imp::warnings)
+  target_link_libraries(imp_plant PRIVATE Imp::runtime Imp::sim Imp::warnings)
 endif()

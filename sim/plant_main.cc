@@ -10,6 +10,7 @@
 // lockstep that is simulated time, for timing.duration_s; in wall mode joint_io's real-time
 // clock paces it (one amplifier update per period), until stopped.
 
+#include "experiment/system_config.h"
 #include "plant/plant.h"
 #include "runtime/component.h"
 #include "runtime/mailbox.h"
@@ -27,9 +28,8 @@ namespace tp = imp::transport;
 constexpr const char* kUsage =
     "imp_plant: simulated 2-DOF direct-drive arm, wall and sensors (profile from plant.profile).";
 
-int Run(runtime::ProcessContext& ctx) {
+int Run(runtime::ProcessContext& ctx, const SystemConfig& config) {
   const runtime::QosProfile& qos = ctx.qos;
-  const SystemConfig& config = ctx.config;
   const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
   runtime::Notifier notifier;
   runtime::Mailbox<tp::ActuatorCommand> actuators(&notifier);
@@ -110,5 +110,12 @@ int Run(runtime::ProcessContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return imp::runtime::RunProcess(argc, argv, "plant", kUsage, Run);
+  // The simulated hardware is the one process that needs the whole system (the true arm is the
+  // nominal one perturbed by the profile, its actuators joint_io's): it loads the composition.
+  return imp::runtime::RunProcess(
+      argc, argv, {"plant", "imp_plant", kUsage},
+      [](const imp::SystemFile& file, const imp::runtime::ProcessOptions& options) {
+        return imp::LoadSystemConfig(file, options.profile, options.law);
+      },
+      Run);
 }

@@ -16,6 +16,7 @@ imp_add_test(impedance_law_test)
 imp_add_test(inverse_dynamics_test)
 imp_add_test(metrics_test)
 imp_add_test(config_test)
+imp_add_test(process_config_test)
 imp_add_test(plant_test)
 imp_add_test(steps_test)
 imp_add_test(experiment_test)
@@ -96,7 +97,8 @@ if(IMP_BUILD_DDS)
                         Imp::warnings)
   target_compile_definitions(config_errors_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
     IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
-  add_dependencies(config_errors_test imp_run imp_rogue imp_bridge imp_record imp_plant imp_force_sensor imp_joint_io
+  add_dependencies(config_errors_test imp_run imp_rogue imp_bridge imp_record imp_replay
+                   imp_wake_probe imp_plant imp_force_sensor imp_joint_io
                    imp_trajectory_generator imp_impedance_controller imp_reproduce)
   gtest_discover_tests(config_errors_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS dds TIMEOUT 120)
 endif()

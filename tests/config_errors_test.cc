@@ -1,6 +1,8 @@
 // The configuration error contract of every process binary (docs/running.md): a bad
 // configuration, QoS file or command line stops the process with exit status 2 and a message
-// with file:line, key and reason — before it touches DDS.
+// with file:line, key and reason — before it touches DDS. Each process loads only its own
+// section(s) of the system file (and the shared ones it needs): a bad value in another
+// process's section does not stop it.
 //
 // "Before DDS" is observed, not assumed: each binary runs under strace (-f, all threads and
 // children), and the trace must show no AF_INET socket. Both Fast DDS and Cyclone DDS open
@@ -57,7 +59,7 @@ int LineOf(const std::string& text, const std::string& needle) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
 }
 
-/// A child under strace; its stderr goes to `log`, the syscall trace to `trace`.
+/// A child under strace; its stdout and stderr go to `log`, the syscall trace to `trace`.
 struct Traced {
   pid_t pid = -1;
   std::string log, trace;
@@ -85,8 +87,8 @@ Traced Start(const std::string& binary, const std::vector<std::string>& args,
   raw.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, t.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 2, 1);  // stdout (--help, --version) into the log
   const int rc = posix_spawn(&t.pid, raw[0], &actions, nullptr, raw.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   EXPECT_EQ(rc, 0) << "cannot start strace";
@@ -107,6 +109,9 @@ int Wait(const Traced& t, double seconds) {
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
+
+/// True once strace has seen the traced process exit.
+bool Exited(const Traced& t) { return Read(t.trace).find("+++ exited with") != std::string::npos; }
 
 bool OpenedAnInetSocket(const std::string& trace) {
   return Read(trace).find("socket(AF_INET") != std::string::npos;
@@ -136,37 +141,89 @@ class ConfigErrors : public ::testing::Test {
                                               << Read(t.trace);
   }
 
+  /// Runs `binary args` and checks that it gets past its configuration: it opens its DDS
+  /// sockets, and exits 0 when asked to stop, as imp_run would.
+  void ExpectStarts(const std::string& binary, const std::vector<std::string>& args,
+                    const std::string& tag) {
+    const Traced t = Start(binary, args, binary + "_" + tag);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    bool seen = false;
+    while (!seen && std::chrono::steady_clock::now() < until && !Exited(t)) {
+      seen = OpenedAnInetSocket(t.trace);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling the trace file
+    }
+    // The traced process (the first pid in the trace) is asked to stop; strace then exits with
+    // its status.
+    const pid_t traced = static_cast<pid_t>(std::atol(Read(t.trace).c_str()));
+    ASSERT_GT(traced, 0) << Read(t.trace);
+    kill(traced, SIGTERM);
+    const int status = Wait(t, 30);
+    EXPECT_TRUE(seen) << binary << " " << tag << ": no AF_INET socket in\n"
+                      << Read(t.trace) << "\nlog:\n"
+                      << Read(t.log);
+    EXPECT_EQ(status, 0) << binary << " " << tag << ":\n" << Read(t.log);
+  }
+
   const std::string config_ = Read(IMP_DEFAULT_CONFIG);
   const std::string qos_ = Read(IMP_DEFAULT_QOS);
 };
 
-// A configuration with one error, its path and what the message must contain.
+// The binaries that load the whole system configuration (the composition, with the profile).
+const std::vector<std::string> kWholeSystem = {"imp_plant", "imp_run", "imp_reproduce"};
+
+// A configuration with one error, its path, what the message must contain and which binaries
+// own the broken value (all of them: empty).
 struct BadFile {
   std::string tag, path;
   std::vector<std::string> expect;  ///< the first one is "path:line:" (syntax: "path:")
+  std::vector<std::string> owners;  ///< besides kWholeSystem; empty: every binary
 };
+
+bool Owns(const BadFile& f, const std::string& binary) {
+  return f.owners.empty() ||
+         std::find(f.owners.begin(), f.owners.end(), binary) != f.owners.end() ||
+         std::find(kWholeSystem.begin(), kWholeSystem.end(), binary) != kWholeSystem.end();
+}
 
 std::vector<BadFile> BadConfigs(const std::string& config) {
   std::vector<BadFile> out;
   const auto add = [&](const std::string& tag, const std::string& from, const std::string& to,
-                       const std::string& key, const std::string& reason) {
+                       const std::string& key, const std::string& reason,
+                       std::vector<std::string> owners) {
     const std::string text = Replace(config, from, to);
     const std::string path = Write("config_" + tag + ".yaml", text);
     out.push_back(
         {tag,
          path,
          {path + ":" + std::to_string(LineOf(text, to.substr(to.find_first_not_of(' ')))) + ":",
-          key, reason}});
+          key, reason},
+         std::move(owners)});
   };
+  const std::string controller = "imp_impedance_controller";
   // yaml-cpp reports a syntax error where it noticed it (here two lines further down).
-  add("syntax", "  duration_s: 10.0", "  duration_s: [10.0", "", "YAML syntax error");
+  add("syntax", "  duration_s: 10.0", "  duration_s: [10.0", "", "YAML syntax error", {});
   out.back().expect[0] =
       out.back().path + ":" + std::to_string(LineOf(config, "  duration_s: 10.0") + 2) + ":1:";
   add("unknown_key", "    Kv: [60, 60]", "    Kvv: [60, 60]", "controller.gains",
-      "unknown key 'Kvv'");
-  add("wrong_type", "  h_s: 0.0025", "  h_s: fast", "timing.h_s", "expected a number");
-  add("out_of_range", "  substeps: 20", "  substeps: 0", "plant.substeps", "must be in [1, 10000]");
-  add("eq33", "    Kv: [60, 60]", "    Kv: [1, 1]", "controller.gains.Kv", "eq. 33");
+      "unknown key 'Kvv'", {controller});
+  add("wrong_type", "  h_s: 0.0025", "  h_s: fast", "timing.h_s", "expected a number", {});
+  add("unknown_section", "force_sensor:\n", "force_sensr:\n", "force_sensr",
+      "unknown key 'force_sensr'", {});
+  add("out_of_range", "  substeps: 20", "  substeps: 0", "plant.substeps", "must be in [1, 10000]",
+      {"imp_plant"});
+  add("eq33", "    Kv: [60, 60]", "    Kv: [1, 1]", "controller.gains.Kv", "eq. 33", {controller});
+  // An unknown key in each process's own section, and the sections several processes share.
+  add("robot", "  m1_kg: 23.902", "  m1_kgg: 23.902", "robot", "unknown key 'm1_kgg'",
+      {"imp_joint_io", "imp_trajectory_generator", controller});
+  add("force_sensor", "  bias_samples: 200", "  bias_samplez: 200", "force_sensor",
+      "unknown key 'bias_samplez'", {"imp_force_sensor"});
+  add("joint_io", "  velocity_cutoff_hz: 0", "  velocity_cutof_hz: 0", "joint_io",
+      "unknown key 'velocity_cutof_hz'", {"imp_joint_io"});
+  add("trajectory", "  segments:", "  segmentz:", "trajectory", "unknown key 'segmentz'",
+      {"imp_trajectory_generator"});
+  // The controller's own safe hold uses joint_io's torque limits and damping.
+  add("tau_limit", "  tau_limit_Nm: [150.0, 15.0]", "  tau_limit_Nm: [0.0, 15.0]",
+      "joint_io.tau_limit_Nm", "limits must be positive", {"imp_joint_io", controller});
   return out;
 }
 
@@ -199,22 +256,38 @@ const char* const kProcesses[] = {"imp_plant",
                                   "imp_impedance_controller",
                                   "imp_run"};
 
-TEST_F(ConfigErrors, EveryProcessRefusesEveryKindOfConfigurationError) {
-  for (const char* binary : kProcesses) {
-    for (const BadFile& f : BadConfigs(config_)) {
+TEST_F(ConfigErrors, EveryProcessRefusesEveryKindOfErrorInWhatItLoads) {
+  for (const BadFile& f : BadConfigs(config_)) {
+    for (const char* binary : kProcesses) {
+      if (!Owns(f, binary)) continue;
       ExpectRefused(binary, {"--config", f.path, "--qos", IMP_DEFAULT_QOS, "--domain", "216"},
                     f.expect, "config_" + f.tag);
     }
-  }
-  for (const BadFile& f : BadConfigs(config_)) {
-    ExpectRefused(
-        "imp_bridge",
-        {"--config", f.path, "--qos", IMP_DEFAULT_QOS, "--domain", "216", "--b-sources", "plant"},
-        f.expect, "bridge_config_" + f.tag);
-  }
-  for (const BadFile& f : BadConfigs(config_)) {  // no DDS at all, same contract
+    if (Owns(f, "imp_bridge")) {
+      ExpectRefused(
+          "imp_bridge",
+          {"--config", f.path, "--qos", IMP_DEFAULT_QOS, "--domain", "216", "--b-sources", "plant"},
+          f.expect, "bridge_config_" + f.tag);
+    }
+    // No DDS at all, same contract.
     ExpectRefused("imp_reproduce", {"--config", f.path, "--law", "pd"}, f.expect,
                   "config_" + f.tag);
+  }
+}
+
+TEST_F(ConfigErrors, ABadValueInAnotherProcesssSectionDoesNotStopAProcess) {
+  for (const BadFile& f : BadConfigs(config_)) {
+    for (const char* binary : kProcesses) {
+      if (Owns(f, binary)) continue;
+      ExpectStarts(binary, {"--config", f.path, "--qos", IMP_DEFAULT_QOS, "--domain", "218"},
+                   "starts_" + f.tag);
+    }
+    if (!Owns(f, "imp_bridge")) {
+      ExpectStarts(
+          "imp_bridge",
+          {"--config", f.path, "--qos", IMP_DEFAULT_QOS, "--domain", "218", "--b-sources", "plant"},
+          "bridge_starts_" + f.tag);
+    }
   }
 }
 
@@ -239,9 +312,11 @@ TEST_F(ConfigErrors, LawOverrideBreakingEq33IsAConfigurationError) {
   const std::vector<std::string> expect = {
       path + ":" + std::to_string(LineOf(text, "Kv: [1, 1]")) + ":", "controller.gains.Kv",
       "eq. 33", "with --law pd"};
-  for (const char* binary : {"imp_impedance_controller", "imp_joint_io"}) {
-    ExpectRefused(binary, {"--config", path, "--domain", "216", "--law", "pd"}, expect, "law");
-  }
+  ExpectRefused("imp_impedance_controller", {"--config", path, "--domain", "216", "--law", "pd"},
+                expect, "law");
+  ExpectRefused("imp_plant", {"--config", path, "--domain", "216", "--law", "pd"}, expect, "law");
+  // joint_io has no law: the override is only checked for spelling there.
+  ExpectStarts("imp_joint_io", {"--config", path, "--domain", "218", "--law", "pd"}, "law");
   ExpectRefused("imp_reproduce", {"--config", path, "--law", "pd"}, expect, "law");
   // imp_run runs every law by default: pd and tanhd break eq. 33 with these gains.
   ExpectRefused("imp_run", {"--config", path, "--domain", "216"}, expect, "law_all");
@@ -252,13 +327,13 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
     std::vector<std::string> args;
     std::string expect;
   } cases[] = {
-      {{"--bogus", "1"}, "unknown option '--bogus'"},
+      {{"--bogus"}, "usage error: The following argument was not expected: --bogus"},
       {{"--domain", "x"}, "--domain: expected an integer in 0..230, got 'x'"},
       {{"--domain", "231"}, "--domain: expected an integer in 0..230, got '231'"},
       {{"--vendor", "rti"}, "--vendor: unknown vendor 'rti'"},
       {{"--clock", "sundial"}, "--clock: unknown clock 'sundial'"},
       {{"--law", "pid"}, "--law: unknown control law 'pid'"},
-      {{"--config"}, "option '--config' needs a value"},
+      {{"--config"}, "usage error: --config: 1 required TEXT missing"},
   };
   for (const char* binary : kProcesses) {
     int n = 0;
@@ -271,7 +346,7 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
     std::vector<std::string> args;
     std::string expect;
   } rogue[] = {
-      {{"--domain", "216", "--kind", "nan", "--bogus", "1"}, "unknown option '--bogus'"},
+      {{"--domain", "216", "--kind", "nan", "--bogus"}, "argument was not expected: --bogus"},
       {{"--domain", "many", "--kind", "nan"}, "--domain: expected an integer in 0..230"},
       {{"--domain", "216", "--kind", "nan", "--count", "-3"}, "--count: expected an integer"},
       {{"--domain", "216", "--kind", "gentle"}, "--kind: expected nan, huge, old, repeat or step"},
@@ -304,23 +379,23 @@ TEST_F(ConfigErrors, StraceSeesTheParticipantOfAValidStart) {
   // The positive control of the probe: a correctly configured process opens its DDS sockets
   // (it then waits for peers that never come; it is stopped once the socket is seen).
   for (const char* vendor : {"fastdds", "cyclone"}) {
-    const Traced t = Start("imp_joint_io",
-                           {"--config", IMP_DEFAULT_CONFIG, "--domain", "217", "--vendor", vendor},
-                           std::string("valid_") + vendor);
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    bool seen = false;
-    while (!seen && std::chrono::steady_clock::now() < until) {
-      seen = OpenedAnInetSocket(t.trace);
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling the trace file
-    }
-    // The traced process (the first pid in the trace) is asked to stop, as imp_run would;
-    // strace then exits with its status.
-    const pid_t traced = static_cast<pid_t>(std::atol(Read(t.trace).c_str()));
-    ASSERT_GT(traced, 0) << Read(t.trace);
-    kill(traced, SIGTERM);
-    const int status = Wait(t, 30);
-    EXPECT_TRUE(seen) << vendor << ": no AF_INET socket in\n" << Read(t.trace);
-    EXPECT_EQ(status, 0) << Read(t.log);
+    ExpectStarts("imp_joint_io",
+                 {"--config", IMP_DEFAULT_CONFIG, "--domain", "217", "--vendor", vendor},
+                 std::string("valid_") + vendor);
+  }
+}
+
+TEST_F(ConfigErrors, EveryProcessHasAVersion) {
+  for (const char* binary : {"imp_plant", "imp_force_sensor", "imp_joint_io",
+                             "imp_trajectory_generator", "imp_impedance_controller", "imp_record",
+                             "imp_bridge", "imp_replay", "imp_rogue", "imp_wake_probe"}) {
+    const Traced t = Start(binary, {"--version"}, std::string(binary) + "_version");
+    EXPECT_EQ(Wait(t, 30), 0) << binary << ":\n" << Read(t.log);
+    // "NAME VERSION (git COMMIT)"
+    EXPECT_TRUE(std::regex_search(
+        Read(t.log), std::regex(std::string("^") + binary + " [0-9]+\\.[0-9]+\\.[0-9]+ \\(git ")))
+        << binary << ": " << Read(t.log);
+    EXPECT_FALSE(OpenedAnInetSocket(t.trace)) << binary;
   }
 }
 

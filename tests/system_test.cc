@@ -162,7 +162,8 @@ TEST(Processes, BadConfigurationExitsWithFileKeyAndReason) {
   const CommandResult copy =
       Execute("sed 's/    Kv: \\[60, 60\\]/    Kv: [1, 60]/' " IMP_DEFAULT_CONFIG " > " + bad);
   ASSERT_EQ(copy.status, 0);
-  for (const char* process : {"imp_impedance_controller", "imp_joint_io", "imp_plant"}) {
+  // The processes that load controller.gains: the controller and the plant (the composition).
+  for (const char* process : {"imp_impedance_controller", "imp_plant"}) {
     const CommandResult r = Execute(std::string(IMP_BIN_DIR) + "/" + process +
                                     " --domain 146 --config " + bad + " --qos " IMP_DEFAULT_QOS);
     EXPECT_EQ(r.status, 2) << process << ": " << r.out;

@@ -3,7 +3,7 @@ if(IMP_BUILD_DDS)
   add_library(imp_score STATIC score/state_score.cc)
   add_library(Imp::score ALIAS imp_score)
   target_include_directories(imp_score PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(imp_score PUBLIC Imp::runtime PRIVATE Imp::warnings)
+  target_link_libraries(imp_score PUBLIC Imp::runtime Imp::sim PRIVATE Imp::warnings)
 endif()
 
 if(IMP_BUILD_DDS)

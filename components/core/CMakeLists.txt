@@ -10,6 +10,8 @@ add_library(imp_core
   src/impedance_law.cc
   src/inverse_dynamics.cc
   src/metrics.cc
+  src/safe_hold.cc
+  src/system_file.cc
   src/trajectory.cc
 )
 add_library(Imp::core ALIAS imp_core)

@@ -7,6 +7,7 @@
 // Lockstep: one Wrench per device sample, with its sequence number. Wall: at timing.h_s.
 
 #include "force_sensor/force_sensor.h"
+#include "force_sensor/process_config.h"
 #include "runtime/component.h"
 #include "runtime/mailbox.h"
 #include "runtime/periodic_clock.h"
@@ -22,7 +23,7 @@ namespace tp = imp::transport;
 constexpr const char* kUsage =
     "imp_force_sensor: F/T acquisition with bias removal and range check (Table 2).";
 
-int Run(runtime::ProcessContext& ctx) {
+int Run(runtime::ProcessContext& ctx, const ForceSensorConfig& config) {
   const runtime::QosProfile& qos = ctx.qos;
   const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
   runtime::Notifier notifier;
@@ -48,8 +49,8 @@ int Run(runtime::ProcessContext& ctx) {
     component.SetMode(wire::Mode::kRunning, "F/T device streaming");
   }
 
-  ForceSensorProcessor sensor(ctx.config.force_sensor);
-  const double h = ctx.config.h_s;
+  ForceSensorProcessor sensor(config);
+  const double h = ctx.timing.h_s;
   runtime::PeriodicClock clock(static_cast<std::uint64_t>(h * 1e9));
   std::uint64_t seen = 0, n = 0;
   while (!ctx.stop->requested()) {
@@ -90,5 +91,10 @@ int Run(runtime::ProcessContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return imp::runtime::RunProcess(argc, argv, "force_sensor", kUsage, Run);
+  return imp::runtime::RunProcess(
+      argc, argv, {"force_sensor", "imp_force_sensor", kUsage},
+      [](const imp::SystemFile& file, const imp::runtime::ProcessOptions&) {
+        return imp::LoadForceSensorConfig(file);
+      },
+      Run);
 }

@@ -18,6 +18,7 @@
 #include "imp/safe_hold.h"
 #include "impedance_controller/impedance_controller.h"
 #include "impedance_controller/input_guard.h"
+#include "impedance_controller/process_config.h"
 #include "runtime/component.h"
 #include "runtime/mailbox.h"
 #include "runtime/periodic_clock.h"
@@ -34,7 +35,7 @@ constexpr const char* kUsage =
     "imp_impedance_controller: inverse-dynamics impedance control (eq. 14) with the PD (23),\n"
     "Tanh-D (24) or Hogan (25) acceleration; one cycle per JointState.";
 
-int Run(runtime::ProcessContext& ctx) {
+int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
   const runtime::QosProfile& qos = ctx.qos;
   const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
   runtime::Notifier notifier;
@@ -79,15 +80,14 @@ int Run(runtime::ProcessContext& ctx) {
   });
   if (!component.AwaitPeers(30s)) return ctx.stop->requested() ? 0 : 1;
 
-  ImpedanceController controller(ctx.config.nominal, ctx.config.controller);
-  const Law law = ctx.config.controller.law;
-  const std::uint64_t h_ns = static_cast<std::uint64_t>(ctx.config.h_s * 1e9);
+  ImpedanceController controller(config.nominal, config.controller);
+  const Law law = config.controller.law;
+  const std::uint64_t h_ns = static_cast<std::uint64_t>(ctx.timing.h_s * 1e9);
   std::mutex cycle_mutex;  // one cycle at a time; guards controller and component counters
   std::uint64_t last_wrench_seq = ~std::uint64_t{0};  // Wrench whose latency was recorded last
 
   // Read → update → write for one JointState with the newest Wrench and CartesianSetpoint.
-  InputGuard guard(ctx.config.controller.guard);
-  const Vec2 hold_damping = ctx.config.joint_io.safety.damping_Nms_rad;
+  InputGuard guard(config.controller.guard);
   const auto report = [&](InputEvent e, std::uint64_t seq) {
     if (guard.rejected() <= 20) {
       runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": " + InputEventName(e));
@@ -149,7 +149,7 @@ int Run(runtime::ProcessContext& ctx) {
       runtime::Log(ctx.name, why);
     }
     const Vec2 tau =
-        safe ? SafeHoldTorque(ctx.config.nominal, hold_damping, ctx.config.joint_io.tau_limit_Nm,
+        safe ? SafeHoldTorque(config.nominal, config.hold.damping_Nms_rad, config.hold.tau_limit_Nm,
                               joint_sample.q_rad, joint_sample.qd_rad_s)
              : out.tau_Nm;
     tp::JointCommand cmd;
@@ -221,5 +221,11 @@ int Run(runtime::ProcessContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return imp::runtime::RunProcess(argc, argv, "impedance_controller", kUsage, Run);
+  return imp::runtime::RunProcess(
+      argc, argv, {"impedance_controller", "imp_impedance_controller", kUsage},
+      [](const imp::SystemFile& file, const imp::runtime::ProcessOptions& options) {
+        // The law override is part of the configuration: its design check (eq. 33) runs here.
+        return imp::LoadControllerProcessConfig(file, options.law);
+      },
+      Run);
 }

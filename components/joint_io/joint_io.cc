@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "imp/error.h"
+#include "imp/safe_hold.h"
 
 namespace imp {
 
@@ -10,9 +11,8 @@ JointIoConfig LoadJointIoConfig(const ConfigNode& n, double h_s) {
   n.AllowOnly({"tau_limit_Nm", "velocity_cutoff_hz", "safety"});
   JointIoConfig c;
   c.h_s = h_s;
-  c.tau_limit_Nm = n.GetVec2("tau_limit_Nm", c.tau_limit_Nm);
+  c.tau_limit_Nm = LoadTorqueLimits(n, c.tau_limit_Nm);
   c.velocity_cutoff_hz = n.GetDouble("velocity_cutoff_hz", c.velocity_cutoff_hz);
-  if (!(c.tau_limit_Nm.array() > 0).all()) n["tau_limit_Nm"].Fail("limits must be positive");
   if (c.velocity_cutoff_hz < 0)
     n["velocity_cutoff_hz"].Fail("must be >= 0 (0 disables the filter)");
   if (n.Has("safety")) c.safety = LoadSafetyConfig(n["safety"]);

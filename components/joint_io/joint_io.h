@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "imp/config_node.h"
+#include "imp/safe_hold.h"
 #include "imp/types.h"
 #include "joint_io/safety_monitor.h"
 
@@ -28,8 +29,8 @@ struct JointSample {
 };
 
 struct JointIoConfig {
-  double h_s = 0.0025;              ///< Control period h [s].
-  Vec2 tau_limit_Nm{150.0, 15.0};   ///< Actuator limits (Table 1).
+  double h_s = 0.0025;                                ///< Control period h [s].
+  Vec2 tau_limit_Nm = SafeHoldConfig{}.tau_limit_Nm;  ///< Actuator limits (Table 1).
   double velocity_cutoff_hz = 0.0;  ///< First-order filter on the differentiated velocity; 0: none.
   SafetyConfig safety;              ///< `joint_io.safety`: command checks and safe reaction.
 };

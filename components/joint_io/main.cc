@@ -15,6 +15,7 @@
 
 #include "joint_io/joint_io.h"
 #include "joint_io/plant_device.h"
+#include "joint_io/process_config.h"
 #include "joint_io/safety_monitor.h"
 #include "runtime/component.h"
 #include "runtime/mailbox.h"
@@ -31,7 +32,7 @@ namespace tp = imp::transport;
 constexpr const char* kUsage =
     "imp_joint_io: encoder sampling, velocity by differentiation, torque saturation (Table 1).";
 
-int Run(runtime::ProcessContext& ctx) {
+int Run(runtime::ProcessContext& ctx, const JointIoProcessConfig& config) {
   const runtime::QosProfile& qos = ctx.qos;
   const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
   PlantJointDevice device(*ctx.participant, qos, ctx.name);
@@ -55,10 +56,10 @@ int Run(runtime::ProcessContext& ctx) {
   if (!component.AwaitPeers(30s)) return ctx.stop->requested() ? 0 : 1;
   if (!lockstep && !component.AwaitRun()) return 0;
 
-  JointIo joint_io(ctx.config.joint_io);
-  SafetyMonitor safety(ctx.config.joint_io.safety, ctx.config.nominal,
-                       ctx.config.joint_io.tau_limit_Nm, ctx.config.h_s);
-  const double h = ctx.config.h_s;
+  JointIo joint_io(config.joint_io);
+  SafetyMonitor safety(config.joint_io.safety, config.nominal, config.joint_io.tau_limit_Nm,
+                       ctx.timing.h_s);
+  const double h = ctx.timing.h_s;
   const auto period_ns = static_cast<std::uint64_t>(h * 1e9);
   runtime::PeriodicClock clock(period_ns);
   std::uint64_t seen = 0;  // device samples consumed (lockstep)
@@ -239,5 +240,10 @@ int Run(runtime::ProcessContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return imp::runtime::RunProcess(argc, argv, "joint_io", kUsage, Run);
+  return imp::runtime::RunProcess(
+      argc, argv, {"joint_io", "imp_joint_io", kUsage},
+      [](const imp::SystemFile& file, const imp::runtime::ProcessOptions&) {
+        return imp::LoadJointIoProcessConfig(file);
+      },
+      Run);
 }

@@ -41,8 +41,7 @@ SafetyConfig LoadSafetyConfig(const ConfigNode& n) {
   c.controller_source = n.GetString("controller_source", c.controller_source);
   c.missed_limit = n.GetInt("missed_limit", c.missed_limit);
   if (c.missed_limit < 1) n["missed_limit"].Fail("must be >= 1");
-  c.damping_Nms_rad = n.GetVec2("damping_Nms_rad", c.damping_Nms_rad);
-  if ((c.damping_Nms_rad.array() < 0).any()) n["damping_Nms_rad"].Fail("must be >= 0");
+  c.damping_Nms_rad = LoadHoldDamping(n, c.damping_Nms_rad);
   c.max_torque_rate_Nm_s = n.GetVec2("max_torque_rate_Nm_s", c.max_torque_rate_Nm_s);
   if (!(c.max_torque_rate_Nm_s.array() > 0).all() || !c.max_torque_rate_Nm_s.allFinite())
     n["max_torque_rate_Nm_s"].Fail("must be positive and finite [N·m/s per joint]");

@@ -8,6 +8,7 @@
 
 #include "imp/arm_model.h"
 #include "imp/config_node.h"
+#include "imp/safe_hold.h"
 #include "imp/types.h"
 
 namespace imp {
@@ -29,8 +30,8 @@ struct SafetyConfig {
   double out_of_range_factor = 10.0;  ///< Beyond it a command is corrupt, not merely saturated.
   double max_age_periods = 2.0;       ///< Oldest acceptable answered stamp [periods].
   std::string controller_source = "impedance_controller";
-  int missed_limit = 4;             ///< Consecutive misses (or refusals) → safe stop.
-  Vec2 damping_Nms_rad{20.0, 2.0};  ///< Safe reaction: τ = g(q) − D q̇.
+  int missed_limit = 4;  ///< Consecutive misses (or refusals) → safe stop.
+  Vec2 damping_Nms_rad = SafeHoldConfig{}.damping_Nms_rad;  ///< Safe reaction: τ = g(q) − D q̇.
   /// Torque-rate limit |dτ/dt| per joint [N·m/s]: the applied torque moves at most this × h per
   /// period, whatever is commanded. The paper's laws need up to 8,400 / 770 N·m/s (PD, Tanh-D)
   /// and 24,900 N·m/s on joint 1 at Hogan's impact (rig profile, torque_rate_limit_test): the

@@ -2,57 +2,103 @@
 
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
 #include "imp/error.h"
 
 namespace imp::runtime {
+namespace {
 
-long ParseIntOption(const std::string& option, const std::string& text, long lo, long hi) {
+// The reason `text` is not an integer in [lo, hi], or "".
+std::string IntProblem(const std::string& text, long lo, long hi) {
   char* end = nullptr;
   errno = 0;
   const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || end == text.c_str() || *end != '\0' || errno == ERANGE || v < lo || v > hi) {
-    std::ostringstream s;
-    s << option << ": expected an integer in " << lo << ".." << hi << ", got '" << text << "'";
-    throw Error(s.str());
+  if (!text.empty() && end != text.c_str() && *end == '\0' && errno != ERANGE && v >= lo &&
+      v <= hi) {
+    return "";
   }
-  return v;
+  std::ostringstream s;
+  s << "expected an integer in " << lo << ".." << hi << ", got '" << text << "'";
+  return s.str();
+}
+
+// The reason `text` is not a finite number in [lo, hi], or "".
+std::string NumberProblem(const std::string& text, double lo, double hi) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (!text.empty() && end != text.c_str() && *end == '\0' && std::isfinite(v) && v >= lo &&
+      v <= hi) {
+    return "";
+  }
+  std::ostringstream s;
+  s << "expected a number in [" << lo << ", " << hi << "], got '" << text << "'";
+  return s.str();
+}
+
+std::string OnOffProblem(const std::string& text) {
+  return text == "on" || text == "off" ? "" : "expected on or off, got '" + text + "'";
+}
+
+}  // namespace
+
+long ParseIntOption(const std::string& option, const std::string& text, long lo, long hi) {
+  const std::string problem = IntProblem(text, lo, hi);
+  if (!problem.empty()) throw Error(option + ": " + problem);
+  return std::strtol(text.c_str(), nullptr, 10);
 }
 
 double ParseDoubleOption(const std::string& option, const std::string& text, double lo, double hi) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < lo ||
-      v > hi) {
-    std::ostringstream s;
-    s << option << ": expected a number in [" << lo << ", " << hi << "], got '" << text << "'";
-    throw Error(s.str());
-  }
-  return v;
+  const std::string problem = NumberProblem(text, lo, hi);
+  if (!problem.empty()) throw Error(option + ": " + problem);
+  return std::strtod(text.c_str(), nullptr);
 }
 
 bool ParseOnOffOption(const std::string& option, const std::string& text) {
-  if (text != "on" && text != "off") {
-    throw Error(option + ": expected on or off, got '" + text + "'");
-  }
+  const std::string problem = OnOffProblem(text);
+  if (!problem.empty()) throw Error(option + ": " + problem);
   return text == "on";
 }
 
-bool ForEachOption(int argc, char** argv, const char* usage,
-                   const std::function<void(const std::string&, const std::string&)>& on_option) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::printf("%s", usage);
-      return false;
-    }
-    if (i + 1 >= argc) throw Error("option '" + a + "' needs a value (or is unknown)");
-    on_option(a, argv[++i]);
-  }
-  return true;
+CLI::Validator IntIn(long lo, long hi) {
+  return CLI::Validator([lo, hi](std::string& text) { return IntProblem(text, lo, hi); },
+                        std::to_string(lo) + ".." + std::to_string(hi));
+}
+
+CLI::Validator NumberIn(double lo, double hi) {
+  std::ostringstream range;
+  range << "[" << lo << ", " << hi << "]";
+  return CLI::Validator([lo, hi](std::string& text) { return NumberProblem(text, lo, hi); },
+                        range.str());
+}
+
+CLI::Validator OnOff() { return CLI::Validator(OnOffProblem, "on|off"); }
+
+CLI::Validator Parses(std::function<void(const std::string&)> parse, std::string description) {
+  return CLI::Validator(
+      [parse = std::move(parse)](std::string& text) -> std::string {
+        try {
+          parse(text);
+          return "";
+        } catch (const Error& e) {
+          return e.what();
+        }
+      },
+      std::move(description));
+}
+
+CLI::Option* AddRepeatable(CLI::App& app, const std::string& name,
+                           std::function<void(const std::string&)> each, const std::string& help) {
+  return app
+      .add_option_function<std::vector<std::string>>(
+          name,
+          [each = std::move(each)](const std::vector<std::string>& values) {
+            for (const std::string& v : values) each(v);
+          },
+          help)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->allow_extra_args(false);
 }
 
 }  // namespace imp::runtime

@@ -1,7 +1,9 @@
 #pragma once
-// Strict parsing of numeric command-line values: the whole text must be a number in range, and
-// the error names the option (e.g. "--domain: expected an integer in 0..230, got 'x'").
+// Strict command-line values: the whole text must be a number in range, and the error names the
+// option (e.g. "--domain: expected an integer in 0..230, got 'x'"). As parse functions and as
+// CLI11 validators with the same wording (CLI11 puts the option's name in front).
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 
@@ -14,10 +16,19 @@ double ParseDoubleOption(const std::string& option, const std::string& text, dou
 /// true for "on", false for "off"; throws imp::Error naming `option` otherwise.
 bool ParseOnOffOption(const std::string& option, const std::string& text);
 
-/// Walks a command line of `--name value` pairs, calling `on_option(name, value)` for each (it
-/// throws imp::Error for a name it does not know). Prints `usage` and returns false on --help
-/// or -h; throws imp::Error for a last option without a value.
-bool ForEachOption(int argc, char** argv, const char* usage,
-                   const std::function<void(const std::string&, const std::string&)>& on_option);
+/// A CLI11 validator: an integer in [lo, hi].
+CLI::Validator IntIn(long lo, long hi);
+/// A CLI11 validator: a finite number in [lo, hi].
+CLI::Validator NumberIn(double lo, double hi);
+/// A CLI11 validator: on or off.
+CLI::Validator OnOff();
+/// A CLI11 validator from a parser that throws imp::Error for a bad value (its message is the
+/// reason); `description` is shown in --help (e.g. "fastdds|cyclone").
+CLI::Validator Parses(std::function<void(const std::string&)> parse, std::string description);
+
+/// A repeatable option ("--allow A --allow B"): `each` gets every value, in order, during
+/// parsing (an imp::Error it throws is a usage error).
+CLI::Option* AddRepeatable(CLI::App& app, const std::string& name,
+                           std::function<void(const std::string&)> each, const std::string& help);
 
 }  // namespace imp::runtime

@@ -1,146 +1,111 @@
 #include "runtime/process.h"
 
-#include <algorithm>
-#include <cstdio>
-
+#include "imp/cli/app.h"
 #include "imp/error.h"
+#include "imp/impedance_law.h"
 #include "runtime/cli.h"
 #include "runtime/periodic_clock.h"
 
 namespace imp::runtime {
 namespace {
 
-constexpr const char* kCommonUsage = R"(common options:
-  --config FILE     system configuration (default: deploy/config/paper_experiment.yaml)
-  --qos FILE        QoS file (default: qos.yaml beside the configuration)
-  --vendor NAME     fastdds or cyclone (default: fastdds)
-  --domain N        DDS domain id, 0..230 (default: 0)
-  --clock MODE      lockstep or wall (default: lockstep)
-  --peer ADDRESS    unicast discovery peer on another host (repeatable); implies not loopback-only
-  --interface ADDR  IPv4 address of the one interface all DDS traffic uses (not loopback-only)
-  --multicast       with --interface: multicast discovery too (default: unicast peers only)
-  --discovery-server IPV4:PORT
-                    discover only through this discovery server (repeatable; server ids 0, 1,
-                    ... in order), instead of peers or multicast; not every vendor has it
-  --profile NAME    plant profile override (ideal, rig or a path)
-  --law LAW         control law override (pd, tanhd, hogan)
-  --help            this text
-)";
-
 std::string DirectoryOf(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? "." : path.substr(0, slash);
 }
 
-// Throws imp::Error with a message naming the offending argument.
-ProcessOptions ParseOptions(int argc, char** argv, bool* help, const ExtraOptions& extra) {
-  ProcessOptions o;
-  *help = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      *help = true;
-      return o;
-    }
-    if (a == "--multicast") {
-      o.multicast = true;
-      continue;
-    }
-    if (std::find(extra.flags.begin(), extra.flags.end(), a) != extra.flags.end()) {
-      extra.handle(a, "");
-      continue;
-    }
-    if (i + 1 >= argc) throw Error("option '" + a + "' needs a value (or is unknown)");
-    const std::string v = argv[++i];
-    if (a == "--config") {
-      o.config_path = v;
-    } else if (a == "--qos") {
-      o.qos_path = v;
-    } else if (a == "--vendor") {
-      try {
-        o.vendor = transport::ParseVendor(v);
-      } catch (const transport::TransportError&) {
-        throw Error("--vendor: unknown vendor '" + v + "' (expected fastdds or cyclone)");
-      }
-    } else if (a == "--domain") {
-      o.domain_id = static_cast<int>(ParseIntOption("--domain", v, 0, 230));
-    } else if (a == "--clock") {
-      try {
-        o.clock = ParseClockMode(v);
-      } catch (const Error& e) {
-        throw Error(std::string("--clock: ") + e.what());
-      }
-    } else if (a == "--peer") {
-      o.peers.push_back(v);
-      o.loopback_only = false;
-    } else if (a == "--interface") {
-      o.interface_address = v;
-      o.loopback_only = false;
-    } else if (a == "--discovery-server") {
-      o.discovery_servers.push_back(v);
-    } else if (a == "--profile") {
-      o.profile = v;
-    } else if (a == "--law") {
-      try {
-        ParseLaw(v);
-      } catch (const Error& e) {
-        throw Error(std::string("--law: ") + e.what());
-      }
-      o.law = v;
-    } else if (!extra.handle || !extra.handle(a, v)) {
-      throw Error("unknown option '" + a + "'");
-    }
+transport::Vendor VendorNamed(const std::string& name) {
+  try {
+    return transport::ParseVendor(name);
+  } catch (const transport::TransportError&) {
+    throw Error("unknown vendor '" + name + "' (expected fastdds or cyclone)");
   }
+}
+
+// The common options of every process, bound to `o`.
+void AddCommonOptions(CLI::App& app, ProcessOptions& o) {
+  app.add_option("--config", o.config_path,
+                 "system configuration (default: deploy/config/paper_experiment.yaml)");
+  app.add_option("--qos", o.qos_path, "QoS file (default: qos.yaml beside the configuration)");
+  app.add_option_function<std::string>(
+         "--vendor", [&o](const std::string& v) { o.vendor = VendorNamed(v); },
+         "fastdds or cyclone (default: fastdds)")
+      ->check(Parses([](const std::string& v) { VendorNamed(v); }, "NAME"));
+  app.add_option("--domain", o.domain_id, "DDS domain id (default: 0)")->check(IntIn(0, 230));
+  app.add_option_function<std::string>(
+         "--clock", [&o](const std::string& v) { o.clock = ParseClockMode(v); },
+         "lockstep or wall (default: lockstep)")
+      ->check(Parses([](const std::string& v) { ParseClockMode(v); }, "MODE"));
+  AddRepeatable(
+      app, "--peer", [&o](const std::string& v) { o.peers.push_back(v); },
+      "unicast discovery peer on another host (repeatable); implies not loopback-only");
+  app.add_option("--interface", o.interface_address,
+                 "IPv4 address of the one interface all DDS traffic uses (not loopback-only)");
+  app.add_flag("--multicast", o.multicast,
+               "with --interface: multicast discovery too (default: unicast peers only)");
+  AddRepeatable(
+      app, "--discovery-server", [&o](const std::string& v) { o.discovery_servers.push_back(v); },
+      "IPV4:PORT: discover only through this discovery server (repeatable; server ids 0, 1, ... "
+      "in order), instead of peers or multicast; not every vendor has it");
+  app.add_option("--profile", o.profile, "plant profile override (ideal, rig or a path)");
+  app.add_option("--law", o.law, "control law override (pd, tanhd, hogan)")
+      ->check(Parses([](const std::string& v) { ParseLaw(v); }, "LAW"));
+}
+
+// Cross-option rules of the common options; throws imp::Error.
+void CheckCommonOptions(ProcessOptions& o) {
   if (o.multicast && o.interface_address.empty()) throw Error("--multicast needs --interface");
   if (o.multicast && !o.discovery_servers.empty()) {
     throw Error("--multicast and --discovery-server exclude each other");
   }
+  o.loopback_only = o.peers.empty() && o.interface_address.empty();
   if (o.qos_path.empty()) o.qos_path = DirectoryOf(o.config_path) + "/qos.yaml";
-  return o;
 }
 
 }  // namespace
 
-void Log(const std::string& name, const std::string& message) {
-  std::fprintf(stderr, "%s: %s\n", name.c_str(), message.c_str());
-  std::fflush(stderr);
-}
-
-int RunProcess(int argc, char** argv, const std::string& name, const std::string& usage,
-               const std::function<int(ProcessContext&)>& body, const ExtraOptions& extra) {
+int RunProcess(int argc, char** argv, const ProcessSpec& spec,
+               const std::function<int(ProcessContext&)>& body) {
   StopSignal stop;  // first: DDS threads inherit the blocked signal mask
   ProcessContext ctx;
-  ctx.name = name;
+  ctx.name = spec.name;
   ctx.stop = &stop;
+  const std::unique_ptr<CLI::App> app = cli::MakeApp(spec.binary, spec.description);
+  // A repeated option takes its last value, as a later word overrides an earlier one.
+  app->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  AddCommonOptions(*app, ctx.options);
+  if (spec.add_options) spec.add_options(*app);
+  if (!spec.footer.empty()) app->footer(spec.footer);
   try {
-    bool help = false;
-    ctx.options = ParseOptions(argc, argv, &help, extra);
-    if (help) {
-      std::printf("%s\n%s", usage.c_str(), kCommonUsage);
-      return 0;
-    }
-    if (extra.check) extra.check(ctx.options);
-    // The law override is part of the configuration: its design check (eq. 33) runs here too.
-    ctx.config = LoadSystemConfig(ctx.options.config_path, ctx.options.profile, ctx.options.law);
-    ctx.qos = LoadQosProfile(ctx.options.qos_path, ctx.options.clock, ctx.config.h_s);
+    const int parsed = cli::Parse(*app, argc, argv);  // option callbacks may throw imp::Error
+    if (parsed >= 0) return parsed;
+    CheckCommonOptions(ctx.options);
+    if (spec.check) spec.check(ctx.options);
   } catch (const Error& e) {
-    Log(name, e.what());
-    Log(name, "run with --help for usage");
-    return 2;
+    return cli::UsageError(spec.binary, e.what());
+  }
+  try {
+    const SystemFile file = SystemFile::Load(ctx.options.config_path);
+    ctx.timing = file.timing();
+    ctx.qos = LoadQosProfile(ctx.options.qos_path, ctx.options.clock, ctx.timing.h_s);
+    if (spec.load_config) spec.load_config(file, ctx.options);
+  } catch (const Error& e) {
+    Log(ctx.name, e.what());
+    return cli::kExitUsage;
   }
   // Which deadline this process offers/requests on the periodic streams, and from which file:
   // a deployment's QoS settings must be visible where they take effect.
   const auto& deadline = ctx.qos.periodic.deadline;
-  Log(name, "QoS " + ctx.options.qos_path + ": periodic deadline " +
-                (deadline ? std::to_string(static_cast<double>(deadline->count()) / 1e6) + " ms"
-                          : std::string("none")));
-  if (ctx.options.clock == ClockMode::kWall && extra.realtime_priority > 0) {
+  Log(ctx.name, "QoS " + ctx.options.qos_path + ": periodic deadline " +
+                    (deadline ? std::to_string(static_cast<double>(deadline->count()) / 1e6) + " ms"
+                              : std::string("none")));
+  if (ctx.options.clock == ClockMode::kWall && spec.realtime_priority > 0) {
     // Real time where permitted (root or CAP_SYS_NICE): SCHED_FIFO and locked memory, so that
     // page faults and ordinary processes do not stretch the control period.
-    const std::string missing = TryRealtime(extra.realtime_priority);
-    Log(name, missing.empty() ? "real-time: SCHED_FIFO " + std::to_string(extra.realtime_priority) +
-                                    ", memory locked"
-                              : "real-time: " + missing);
+    const std::string missing = TryRealtime(spec.realtime_priority);
+    Log(ctx.name, missing.empty() ? "real-time: SCHED_FIFO " +
+                                        std::to_string(spec.realtime_priority) + ", memory locked"
+                                  : "real-time: " + missing);
   }
   try {
     transport::ParticipantConfig pc;
@@ -151,18 +116,18 @@ int RunProcess(int argc, char** argv, const std::string& name, const std::string
     pc.interface_address = ctx.options.interface_address;
     pc.allow_multicast = ctx.options.multicast;
     pc.discovery_servers = ctx.options.discovery_servers;
-    pc.name = name;
-    pc.socket_receive_buffer_bytes = extra.socket_receive_buffer_bytes;
+    pc.name = ctx.name;
+    pc.socket_receive_buffer_bytes = spec.socket_receive_buffer_bytes;
     ctx.participant = transport::CreateParticipant(pc);
     const int status = body(ctx);
     ctx.participant.reset();
     return status;
   } catch (const transport::TransportError& e) {
-    Log(name, std::string("DDS error: ") + e.what());
-    return 1;
+    Log(ctx.name, std::string("DDS error: ") + e.what());
+    return cli::kExitFailure;
   } catch (const Error& e) {
-    Log(name, e.what());
-    return 1;
+    Log(ctx.name, e.what());
+    return cli::kExitFailure;
   }
 }
 

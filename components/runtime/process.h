@@ -1,22 +1,27 @@
 #pragma once
-// The common shell of every process: command line, configuration (checked before any DDS
-// entity exists), participant, stop on SIGINT/SIGTERM, exit status.
+// The common shell of every process: command line (CLI11), its own configuration (checked
+// before any DDS entity exists), participant, stop on SIGINT/SIGTERM, exit status.
 //
-// Exit status: 0 after a requested stop or a finished task, 1 on a runtime failure (DDS,
-// device), 2 on bad command line or configuration.
+// Exit status: 0 after a requested stop, a finished task, --help or --version; 1 on a runtime
+// failure (DDS, device); 2 on a bad command line or configuration.
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
-#include "experiment/system_config.h"
+#include "imp/system_file.h"
 #include "imp/transport/transport.h"
+#include "runtime/log.h"
 #include "runtime/qos_profile.h"
 #include "runtime/stop_signal.h"
 
 namespace imp::runtime {
 
-/// What every process is started with.
+/// What every process is started with (the common options).
 struct ProcessOptions {
   std::string config_path = IMP_DEFAULT_CONFIG;
   std::string qos_path;  ///< Default: qos.yaml beside the configuration.
@@ -33,36 +38,57 @@ struct ProcessOptions {
   bool loopback_only = true;
 };
 
-/// Everything a process body needs, built and validated by RunProcess.
+/// Everything a process body needs, built and validated by RunProcess. The process's own
+/// configuration is its loader's result (see the RunProcess overload with a loader).
 struct ProcessContext {
   std::string name;
   ProcessOptions options;
-  SystemConfig config;
+  Timing timing;  ///< `timing:` of the system file, shared by every process.
   QosProfile qos;
   StopSignal* stop = nullptr;
   std::unique_ptr<transport::Participant> participant;
 };
 
-/// Options of one process beyond the common ones, and whether it asks for real-time scheduling.
-struct ExtraOptions {
-  std::vector<std::string> flags;  ///< options without a value (e.g. "--best-effort")
-  /// Called with an option that is not common (value empty for a flag); returns false if it is
-  /// unknown, throws imp::Error for a bad value.
-  std::function<bool(const std::string& option, const std::string& value)> handle;
+/// How one process is started, beyond the common options.
+struct ProcessSpec {
+  ProcessSpec(std::string name_, std::string binary_, std::string description_)
+      : name(std::move(name_)), binary(std::move(binary_)), description(std::move(description_)) {}
+
+  std::string name;         ///< In logs, Diagnostics and the participant ("joint_io").
+  std::string binary;       ///< In usage errors and --version ("imp_joint_io").
+  std::string description;  ///< First line of --help.
+  std::string footer;       ///< Last lines of --help (optional).
+  /// Declares the process's own options on `app`, bound to the caller's variables; their
+  /// values are checked by CLI11 validators (usage error, exit 2).
+  std::function<void(CLI::App& app)> add_options;
   /// Called once every option is parsed, before any DDS entity exists: throws imp::Error for a
-  /// missing or contradictory option (exit status 2, like any other usage error).
+  /// missing or contradictory option (a usage error, exit 2).
   std::function<void(const ProcessOptions& common)> check;
+  /// Loads and validates the process's own section(s) of the system file (imp::Error: exit 2).
+  std::function<void(const SystemFile& file, const ProcessOptions& common)> load_config;
   /// --clock wall: SCHED_FIFO priority to try (with locked memory); 0: stay SCHED_OTHER.
   int realtime_priority = 50;
   int socket_receive_buffer_bytes = 0;  ///< ParticipantConfig::socket_receive_buffer_bytes
 };
 
-/// Parses options, loads and checks configuration, creates the participant and runs `body`,
-/// which returns the exit status. `usage` is printed for --help and on usage errors.
-int RunProcess(int argc, char** argv, const std::string& name, const std::string& usage,
-               const std::function<int(ProcessContext&)>& body, const ExtraOptions& extra = {});
+/// Parses the command line, loads the system file (syntax, section names, timing), the QoS file
+/// and the process's own configuration, creates the participant and runs `body`, which returns
+/// the exit status.
+int RunProcess(int argc, char** argv, const ProcessSpec& spec,
+               const std::function<int(ProcessContext&)>& body);
 
-/// "NAME: message" on stderr, flushed.
-void Log(const std::string& name, const std::string& message);
+/// The same with the process's own configuration: `load(file, options)` returns it (and throws
+/// imp::Error for a bad value: exit 2), `body(ctx, config)` runs the process. `spec.load_config`
+/// is replaced.
+template <typename Load, typename Body>
+int RunProcess(int argc, char** argv, ProcessSpec spec, Load load, Body body) {
+  using Config =
+      decltype(load(std::declval<const SystemFile&>(), std::declval<const ProcessOptions&>()));
+  std::optional<Config> config;
+  spec.load_config = [&](const SystemFile& file, const ProcessOptions& o) {
+    config.emplace(load(file, o));
+  };
+  return RunProcess(argc, argv, spec, [&](ProcessContext& ctx) { return body(ctx, *config); });
+}
 
 }  // namespace imp::runtime

@@ -8,6 +8,7 @@
 #include "runtime/component.h"
 #include "runtime/mailbox.h"
 #include "runtime/periodic_clock.h"
+#include "trajectory_generator/process_config.h"
 #include "trajectory_generator/trajectory_generator.h"
 #include "wire/convert.h"
 #include "wire/topics.h"
@@ -21,7 +22,7 @@ namespace tp = imp::transport;
 constexpr const char* kUsage =
     "imp_trajectory_generator: cubic joint segments (eq. 26) as Cartesian setpoints (27-28).";
 
-int Run(runtime::ProcessContext& ctx) {
+int Run(runtime::ProcessContext& ctx, const TrajectoryProcessConfig& config) {
   const runtime::QosProfile& qos = ctx.qos;
   const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
   runtime::Notifier notifier;
@@ -39,8 +40,8 @@ int Run(runtime::ProcessContext& ctx) {
   });
   if (!component.AwaitPeers(30s)) return ctx.stop->requested() ? 0 : 1;
 
-  const TrajectoryGenerator generator(ctx.config.nominal, ctx.config.trajectory);
-  const double lead_s = lockstep ? 0.0 : ctx.config.h_s;
+  const TrajectoryGenerator generator(config.nominal, config.trajectory);
+  const double lead_s = lockstep ? 0.0 : ctx.timing.h_s;
   if (!lockstep) {  // the controller needs a setpoint already for the first JointState
     tp::CartesianSetpoint first = wire::ToMessage(generator.Update(0.0));
     first.header = wire::MakeHeader(0, runtime::MonotonicNs(), ctx.name);
@@ -73,5 +74,10 @@ int Run(runtime::ProcessContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return imp::runtime::RunProcess(argc, argv, "trajectory_generator", kUsage, Run);
+  return imp::runtime::RunProcess(
+      argc, argv, {"trajectory_generator", "imp_trajectory_generator", kUsage},
+      [](const imp::SystemFile& file, const imp::runtime::ProcessOptions&) {
+        return imp::LoadTrajectoryProcessConfig(file);
+      },
+      Run);
 }

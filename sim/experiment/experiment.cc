@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "trajectory_generator/trajectory_generator.h"
+
 namespace imp {
 
 RunMetrics RunExperiment(const SystemConfig& config, Law law,

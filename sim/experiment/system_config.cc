@@ -2,14 +2,15 @@
 
 #include <cmath>
 
-#include "imp/arm_config.h"
+#include "force_sensor/process_config.h"
 #include "imp/error.h"
+#include "imp/system_file.h"
+#include "impedance_controller/process_config.h"
+#include "joint_io/process_config.h"
+#include "trajectory_generator/process_config.h"
 
 namespace imp {
 namespace {
-
-// Longest task: the scorer keeps every ControllerState of a run (1.44 million at h = 2.5 ms).
-constexpr double kMaxDuration_s = 3600.0;
 
 std::string DirectoryOf(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -55,29 +56,23 @@ Wall LoadWallGeometry(const ConfigNode& n) {
 
 SystemConfig LoadSystemConfig(const std::string& path, const std::string& profile_override,
                               const std::string& law_override, const std::string& profiles_dir) {
-  const ConfigNode root = ConfigNode::LoadFile(path);
-  root.AllowOnly(
-      {"robot", "timing", "trajectory", "controller", "joint_io", "force_sensor", "plant"});
+  return LoadSystemConfig(SystemFile::Load(path), profile_override, law_override, profiles_dir);
+}
+
+SystemConfig LoadSystemConfig(const SystemFile& file, const std::string& profile_override,
+                              const std::string& law_override, const std::string& profiles_dir) {
+  const std::string& path = file.path();
   SystemConfig c;
   c.source = path;
-  if (root.Has("robot")) c.nominal = LoadTwoLinkParameters(root["robot"]);
+  c.nominal = file.LoadRobot();
+  c.h_s = file.timing().h_s;
+  c.duration_s = file.timing().duration_s;
+  c.trajectory = LoadTrajectory(file);
+  c.controller = LoadControllerConfig(file, law_override);
+  c.joint_io = LoadJointIoConfig(file);
+  c.force_sensor = LoadForceSensorConfig(file);
 
-  const ConfigNode timing = root["timing"];
-  timing.AllowOnly({"h_s", "duration_s"});
-  c.h_s = timing["h_s"].AsDouble();
-  if (c.h_s < 1e-5 || c.h_s > 0.1) timing["h_s"].Fail("must be in [1e-5, 0.1] s");
-  c.duration_s = timing["duration_s"].AsDouble();
-  if (c.duration_s <= 0 || c.duration_s > kMaxDuration_s) {
-    timing["duration_s"].Fail("must be in (0, 3600] s");
-  }
-
-  c.trajectory = LoadTrajectory(root["trajectory"]);
-  c.controller = LoadControllerConfig(root["controller"], c.h_s, law_override);
-  c.joint_io = root.Has("joint_io") ? LoadJointIoConfig(root["joint_io"], c.h_s) : JointIoConfig{};
-  c.joint_io.h_s = c.h_s;
-  if (root.Has("force_sensor")) c.force_sensor = LoadForceSensorConfig(root["force_sensor"]);
-
-  const ConfigNode plant = root["plant"];
+  const ConfigNode plant = file.root()["plant"];
   plant.AllowOnly({"profile", "substeps", "wall", "initial_offset_deg"});
   c.initial_offset_rad = plant.GetVec2("initial_offset_deg", Vec2::Zero()) * (M_PI / 180.0);
   const int substeps = plant.GetInt("substeps", 20);

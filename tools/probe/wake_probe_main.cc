@@ -9,19 +9,16 @@
 #include <string>
 #include <thread>
 
-#include "imp/error.h"
+#include "imp/cli/app.h"
 #include "runtime/cli.h"
 #include "runtime/cpu_idle_poll.h"
 #include "runtime/stall_probe.h"
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: imp_wake_probe [--seconds S] [--priority P] [--idle-poll on|off]\n"
-    "  --seconds S      how long to probe (default 10)\n"
-    "  --priority P     SCHED_FIFO priority of the probe threads, 1..99 (default 99)\n"
-    "  --idle-poll      keep the CPUs out of their idle halt meanwhile (default off)\n"
-    "Prints one JSON line: wake-ups, late by more than 0.1/1/5 ms, p50/p99/max lateness [us].\n";
+constexpr const char* kDescription =
+    "imp_wake_probe: how late this machine wakes a real-time thread. Prints one JSON line:\n"
+    "wake-ups, late by more than 0.1/1/5 ms, p50/p99/max lateness [us].";
 
 int Probe(double seconds, int priority, bool idle_poll) {
   std::unique_ptr<imp::runtime::CpuIdlePoller> poller;
@@ -47,24 +44,18 @@ int Probe(double seconds, int priority, bool idle_poll) {
 int main(int argc, char** argv) {
   double seconds = 10;
   int priority = 99;
-  bool idle_poll = false;
-  try {
-    const bool run = imp::runtime::ForEachOption(
-        argc, argv, kUsage, [&](const std::string& a, const std::string& v) {
-          if (a == "--seconds") {
-            seconds = imp::runtime::ParseDoubleOption("--seconds", v, 0.1, 3600);
-          } else if (a == "--priority") {
-            priority = static_cast<int>(imp::runtime::ParseIntOption("--priority", v, 1, 99));
-          } else if (a == "--idle-poll") {
-            idle_poll = imp::runtime::ParseOnOffOption("--idle-poll", v);
-          } else {
-            throw imp::Error("unknown option '" + a + "'");
-          }
-        });
-    if (!run) return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "imp_wake_probe: %s\n%s", e.what(), kUsage);
-    return 2;
-  }
-  return Probe(seconds, priority, idle_poll);
+  std::string idle_poll = "off";
+  const auto app = imp::cli::MakeApp("imp_wake_probe", kDescription);
+  app->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app->add_option("--seconds", seconds, "how long to probe (default 10)")
+      ->check(imp::runtime::NumberIn(0.1, 3600));
+  app->add_option("--priority", priority,
+                  "SCHED_FIFO priority of the probe threads, 1..99 (default 99)")
+      ->check(imp::runtime::IntIn(1, 99));
+  app->add_option("--idle-poll", idle_poll,
+                  "on: keep the CPUs out of their idle halt meanwhile (default off)")
+      ->check(imp::runtime::OnOff());
+  const int parsed = imp::cli::Parse(*app, argc, argv);
+  if (parsed >= 0) return parsed;
+  return Probe(seconds, priority, idle_poll == "on");
 }

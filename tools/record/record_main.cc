@@ -22,21 +22,11 @@ namespace {
 using namespace imp;
 using namespace std::chrono_literals;
 
-constexpr const char* kUsage = R"(usage: imp_record --output FILE [options]
-  --output FILE         MCAP file to write (with splitting: FILE_000.mcap, FILE_001.mcap, ...)
-  --allow LIST          only topics matching one of these patterns (comma-separated, '*'
-                        matches anything; repeatable; default: every topic of the system)
-  --block LIST          never topics matching these patterns (repeatable)
-  --compression NAME    none, zstd or lz4 chunk compression (default: zstd)
-  --chunk-size BYTES    uncompressed bytes per chunk (default: 262144)
-  --split-size BYTES    start a new file beyond this size (suffix k, M or G; default: never)
-  --split-duration S    start a new file after S seconds of recording (default: never)
-  --best-effort         best-effort readers even where the writers are reliable
-  --ready-file PATH     create PATH once every topic has matched the system's writers
-  --duration S          stop by itself after S seconds (default: at SIGINT/SIGTERM)
-  --bridged N           N of the system's processes publish through imp_bridge (its one
-                        writer per topic stands for them in the ready check; default 0)
-Prints progress on stderr once a second and, at exit, the messages and lost samples per topic.)";
+constexpr const char* kDescription =
+    "imp_record: records the system's DDS topics into an MCAP file (docs/recording.md).";
+constexpr const char* kFooter =
+    "Prints progress on stderr once a second and, at exit, the messages and lost samples per "
+    "topic.";
 
 /// Parses a positive number of seconds; throws imp::Error naming `option`.
 double ParseSeconds(const std::string& option, const std::string& v) {
@@ -87,115 +77,137 @@ int main(int argc, char** argv) {
   std::vector<std::string> allow, block;
   std::string ready_file;
   double duration_s = 0;
-  runtime::ExtraOptions extra;
+  runtime::ProcessSpec spec("imp_record", "imp_record", kDescription);
+  spec.footer = kFooter;
   // Wall clock: SCHED_FIFO 10, below the control loop's 50 (which always preempts it) but above
   // ordinary load, which would otherwise starve the best-effort readers into losing samples.
-  extra.realtime_priority = 10;
+  spec.realtime_priority = 10;
   // It receives every topic on one socket: a large buffer rides out a moment without CPU.
-  extra.socket_receive_buffer_bytes = 4 << 20;
-  extra.flags = {"--best-effort"};
-  extra.handle = [&](const std::string& a, const std::string& v) {
-    if (a == "--best-effort") {
-      options.best_effort = true;
-    } else if (a == "--output") {
-      options.output = v;
-    } else if (a == "--allow") {
-      for (auto& p : record::SplitPatterns(v, a)) allow.push_back(p);
-    } else if (a == "--block") {
-      for (auto& p : record::SplitPatterns(v, a)) block.push_back(p);
-    } else if (a == "--compression") {
-      options.writer.compression = mcap::ParseCompression(v);
-    } else if (a == "--chunk-size") {
-      options.writer.chunk_size = ParseBytes(a, v);
-    } else if (a == "--split-size") {
-      options.writer.split_size_bytes = ParseBytes(a, v);
-    } else if (a == "--split-duration") {
-      options.writer.split_duration_ns = static_cast<std::uint64_t>(ParseSeconds(a, v) * 1e9);
-    } else if (a == "--ready-file") {
-      ready_file = v;
-    } else if (a == "--bridged") {
-      options.bridged_processes = static_cast<int>(runtime::ParseIntOption(a, v, 0, 5));
-    } else if (a == "--duration") {
-      duration_s = ParseSeconds(a, v);
-    } else {
-      return false;
-    }
-    return true;
+  spec.socket_receive_buffer_bytes = 4 << 20;
+  spec.add_options = [&](CLI::App& app) {
+    app.add_option("--output", options.output,
+                   "MCAP file to write (with splitting: FILE_000.mcap, FILE_001.mcap, ...)");
+    runtime::AddRepeatable(
+        app, "--allow",
+        [&](const std::string& v) {
+          for (auto& p : record::SplitPatterns(v, "--allow")) allow.push_back(p);
+        },
+        "only topics matching one of these patterns (comma-separated, '*' matches anything; "
+        "repeatable; default: every topic of the system)");
+    runtime::AddRepeatable(
+        app, "--block",
+        [&](const std::string& v) {
+          for (auto& p : record::SplitPatterns(v, "--block")) block.push_back(p);
+        },
+        "never topics matching these patterns (repeatable)");
+    app.add_option_function<std::string>(
+        "--compression",
+        [&](const std::string& v) { options.writer.compression = mcap::ParseCompression(v); },
+        "none, zstd or lz4 chunk compression (default: zstd)");
+    app.add_option_function<std::string>(
+        "--chunk-size",
+        [&](const std::string& v) { options.writer.chunk_size = ParseBytes("--chunk-size", v); },
+        "BYTES: uncompressed bytes per chunk (default: 262144)");
+    app.add_option_function<std::string>(
+        "--split-size",
+        [&](const std::string& v) {
+          options.writer.split_size_bytes = ParseBytes("--split-size", v);
+        },
+        "BYTES: start a new file beyond this size (suffix k, M or G; default: never)");
+    app.add_option_function<std::string>(
+        "--split-duration",
+        [&](const std::string& v) {
+          options.writer.split_duration_ns =
+              static_cast<std::uint64_t>(ParseSeconds("--split-duration", v) * 1e9);
+        },
+        "S: start a new file after S seconds of recording (default: never)");
+    app.add_flag("--best-effort", options.best_effort,
+                 "best-effort readers even where the writers are reliable");
+    app.add_option("--ready-file", ready_file,
+                   "create PATH once every topic has matched the system's writers");
+    app.add_option_function<std::string>(
+        "--duration", [&](const std::string& v) { duration_s = ParseSeconds("--duration", v); },
+        "S: stop by itself after S seconds (default: at SIGINT/SIGTERM)");
+    app.add_option("--bridged", options.bridged_processes,
+                   "N of the system's processes publish through imp_bridge (its one writer per "
+                   "topic stands for them in the ready check; default 0)")
+        ->check(runtime::IntIn(0, 5));
   };
-  extra.check = [&](const runtime::ProcessOptions&) {
+  spec.check = [&](const runtime::ProcessOptions&) {
     if (options.output.empty()) throw Error("--output FILE is required");
     options.topics = record::SelectTopics(allow, block);
   };
-  return runtime::RunProcess(
-      argc, argv, "imp_record", kUsage,
-      [&](runtime::ProcessContext& ctx) -> int {
-        options.writer.profile = "";
-        options.info = {{"vendor", std::string(transport::ToString(ctx.options.vendor))},
-                        {"domain", std::to_string(ctx.options.domain_id)},
-                        {"clock", runtime::ClockModeName(ctx.options.clock)},
-                        {"config", ctx.options.config_path},
-                        {"qos_file", ctx.options.qos_path},
-                        {"compression", std::string(mcap::ToString(options.writer.compression))},
-                        {"best_effort", options.best_effort ? "true" : "false"}};
-        record::Recorder recorder(*ctx.participant, ctx.qos, options);
-        runtime::Log(ctx.name, "recording " + std::to_string(options.topics.size()) +
-                                   " topics to " + options.output);
-        const auto start = std::chrono::steady_clock::now();
-        auto last_report = start;
-        std::uint64_t last_messages = 0;
-        bool ready = false;
-        while (!ctx.stop->requested()) {
-          recorder.Pump(100ms);
-          const auto now = std::chrono::steady_clock::now();
-          if (!ready && recorder.AllMatched()) {
-            ready = true;
-            runtime::Log(ctx.name, "ready: every topic has matched the system's writers");
-            if (!ready_file.empty()) WriteReadyFile(ready_file, "ready");
-          }
-          if (now - last_report >= 1s) {
-            const double dt = std::chrono::duration<double>(now - last_report).count();
-            int matched = 0;
-            for (const auto& s : recorder.Stats()) matched += s.matched_writers > 0 ? 1 : 0;
-            char line[256];
-            std::snprintf(line, sizeof line,
-                          "%zu topics (%d with writers), %llu msgs, %s, %.0f msg/s, %llu lost",
-                          options.topics.size(), matched,
-                          static_cast<unsigned long long>(recorder.messages()),
-                          Mib(recorder.bytes()).c_str(),
-                          static_cast<double>(recorder.messages() - last_messages) / dt,
-                          static_cast<unsigned long long>(recorder.lost()));
-            runtime::Log(ctx.name, line);
-            last_report = now;
-            last_messages = recorder.messages();
-          }
-          if (duration_s > 0 && std::chrono::duration<double>(now - start).count() >= duration_s) {
-            break;
-          }
-        }
-        recorder.Finish();
-        const double elapsed =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::fprintf(stderr, "imp_record: %-26s %10s %8s %s\n", "topic", "messages", "lost",
-                     "lost per source");
-        for (const record::TopicStats& s : recorder.Stats()) {
-          std::string by_source;
-          for (const auto& [source, n] : s.loss.lost_by_source()) {
-            if (n > 0) by_source += source + "=" + std::to_string(n) + " ";
-          }
-          std::fprintf(stderr, "imp_record: %-26s %10llu %8llu %s\n", s.topic.c_str(),
-                       static_cast<unsigned long long>(s.messages),
-                       static_cast<unsigned long long>(s.loss.lost()), by_source.c_str());
-        }
-        std::fprintf(stderr,
-                     "imp_record: total %llu messages, %s in %.1f s, lost %llu, dropped by the "
-                     "recorder %llu; wrote",
-                     static_cast<unsigned long long>(recorder.messages()),
-                     Mib(recorder.bytes()).c_str(), elapsed,
-                     static_cast<unsigned long long>(recorder.lost()),
-                     static_cast<unsigned long long>(recorder.dropped()));
-        for (const std::string& p : recorder.paths()) std::fprintf(stderr, " %s", p.c_str());
-        std::fprintf(stderr, "\n");
-        return 0;
-      },
-      extra);
+  return runtime::RunProcess(argc, argv, spec, [&](runtime::ProcessContext& ctx) -> int {
+    options.writer.profile = "";
+    options.info = {{"vendor", std::string(transport::ToString(ctx.options.vendor))},
+                    {"domain", std::to_string(ctx.options.domain_id)},
+                    {"clock", runtime::ClockModeName(ctx.options.clock)},
+                    {"config", ctx.options.config_path},
+                    {"qos_file", ctx.options.qos_path},
+                    {"compression", std::string(mcap::ToString(options.writer.compression))},
+                    {"best_effort", options.best_effort ? "true" : "false"}};
+    record::Recorder recorder(*ctx.participant, ctx.qos, options);
+    runtime::Log(ctx.name, "recording " + std::to_string(options.topics.size()) + " topics to " +
+                               options.output);
+    const auto start = std::chrono::steady_clock::now();
+    auto last_report = start;
+    std::uint64_t last_messages = 0;
+    bool ready = false;
+    while (!ctx.stop->requested()) {
+      recorder.Pump(100ms);
+      const auto now = std::chrono::steady_clock::now();
+      if (!ready && recorder.AllMatched()) {
+        ready = true;
+        runtime::Log(ctx.name, "ready: every topic has matched the system's writers");
+        if (!ready_file.empty()) WriteReadyFile(ready_file, "ready");
+      }
+      if (now - last_report >= 1s) {
+        const double dt = std::chrono::duration<double>(now - last_report).count();
+        int matched = 0;
+        for (const auto& s : recorder.Stats()) matched += s.matched_writers > 0 ? 1 : 0;
+        char line[256];
+        std::snprintf(
+            line, sizeof line, "%zu topics (%d with writers), %llu msgs, %s, %.0f msg/s, %llu lost",
+            options.topics.size(), matched, static_cast<unsigned long long>(recorder.messages()),
+            Mib(recorder.bytes()).c_str(),
+            static_cast<double>(recorder.messages() - last_messages) / dt,
+            static_cast<unsigned long long>(recorder.lost()));
+        runtime::Log(ctx.name, line);
+        last_report = now;
+        last_messages = recorder.messages();
+      }
+      if (duration_s > 0 && std::chrono::duration<double>(now - start).count() >= duration_s) {
+        break;
+      }
+    }
+    recorder.Finish();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // Through the log, after its last progress line.
+    char line[512];
+    std::snprintf(line, sizeof line, "%-26s %10s %8s %s", "topic", "messages", "lost",
+                  "lost per source");
+    runtime::Log(ctx.name, line);
+    for (const record::TopicStats& s : recorder.Stats()) {
+      std::string by_source;
+      for (const auto& [source, n] : s.loss.lost_by_source()) {
+        if (n > 0) by_source += source + "=" + std::to_string(n) + " ";
+      }
+      std::snprintf(line, sizeof line, "%-26s %10llu %8llu %s", s.topic.c_str(),
+                    static_cast<unsigned long long>(s.messages),
+                    static_cast<unsigned long long>(s.loss.lost()), by_source.c_str());
+      runtime::Log(ctx.name, line);
+    }
+    std::snprintf(line, sizeof line,
+                  "total %llu messages, %s in %.1f s, lost %llu, dropped by the recorder "
+                  "%llu; wrote",
+                  static_cast<unsigned long long>(recorder.messages()),
+                  Mib(recorder.bytes()).c_str(), elapsed,
+                  static_cast<unsigned long long>(recorder.lost()),
+                  static_cast<unsigned long long>(recorder.dropped()));
+    std::string total = line;
+    for (const std::string& p : recorder.paths()) total += " " + p;
+    runtime::Log(ctx.name, total);
+    return 0;
+  });
 }

@@ -14,27 +14,18 @@
 #include "imp/error.h"
 #include "record/topic_filter.h"
 #include "replay/replayer.h"
+#include "runtime/cli.h"
 #include "runtime/process.h"
 
 namespace {
 
 using namespace imp;
 
-constexpr const char* kUsage = R"(usage: imp_replay --input FILE [options]
-  --input FILE          MCAP recording (imp_record)
-  --allow LIST          only topics matching these patterns (comma-separated, '*' wildcard)
-  --block LIST          never topics matching these patterns
-  --rate F              original timing sped up by F (default 1: as recorded)
-  --fast                as fast as possible
-  --lockstep            step by step (grouped by header.seq): after each step's messages, wait
-                        for the JointCommand answering its JointState (replay into a lockstep
-                        controller)
-  --arm                 send the run command (ModeCommand kRun to "*") once every replayed
-                        topic has a reader
-  --compare             compare the JointCommands that come back with the recorded ones (same
-                        answered_seq); exit status 1 unless all are bit-for-bit identical
-Use --clock to pick the QoS class of the recording (lockstep or wall) and --domain for the
-target domain.)";
+constexpr const char* kDescription =
+    "imp_replay: publishes an MCAP recording back onto DDS (docs/recording.md).";
+constexpr const char* kFooter =
+    "Use --clock to pick the QoS class of the recording (lockstep or wall) and --domain for the\n"
+    "target domain.";
 
 double ParseRate(const std::string& v) {
   char* end = nullptr;
@@ -49,53 +40,55 @@ double ParseRate(const std::string& v) {
 
 int main(int argc, char** argv) {
   replay::ReplayOptions options;
-  runtime::ExtraOptions extra;
-  extra.realtime_priority = 0;  // a replay is not part of the control loop
-  extra.flags = {"--fast", "--lockstep", "--arm", "--compare"};
-  extra.handle = [&](const std::string& a, const std::string& v) {
-    if (a == "--input") {
-      options.recording = v;
-    } else if (a == "--allow") {
-      for (auto& p : record::SplitPatterns(v, a)) options.allow.push_back(p);
-    } else if (a == "--block") {
-      for (auto& p : record::SplitPatterns(v, a)) options.block.push_back(p);
-    } else if (a == "--rate") {
-      options.rate = ParseRate(v);
-    } else if (a == "--fast") {
-      options.pace = replay::Pace::kFast;
-    } else if (a == "--lockstep") {
-      options.pace = replay::Pace::kLockstep;
-    } else if (a == "--arm") {
-      options.arm = true;
-    } else if (a == "--compare") {
-      options.compare = true;
-    } else {
-      return false;
-    }
-    return true;
+  runtime::ProcessSpec spec("imp_replay", "imp_replay", kDescription);
+  spec.footer = kFooter;
+  spec.realtime_priority = 0;  // a replay is not part of the control loop
+  spec.add_options = [&](CLI::App& app) {
+    app.add_option("--input", options.recording, "FILE: MCAP recording (imp_record)");
+    runtime::AddRepeatable(
+        app, "--allow",
+        [&](const std::string& v) {
+          for (auto& p : record::SplitPatterns(v, "--allow")) options.allow.push_back(p);
+        },
+        "only topics matching these patterns (comma-separated, '*' wildcard)");
+    runtime::AddRepeatable(
+        app, "--block",
+        [&](const std::string& v) {
+          for (auto& p : record::SplitPatterns(v, "--block")) options.block.push_back(p);
+        },
+        "never topics matching these patterns");
+    app.add_option_function<std::string>(
+        "--rate", [&](const std::string& v) { options.rate = ParseRate(v); },
+        "F: original timing sped up by F (default 1: as recorded)");
+    app.add_flag_callback(
+        "--fast", [&] { options.pace = replay::Pace::kFast; }, "as fast as possible");
+    app.add_flag_callback(
+        "--lockstep", [&] { options.pace = replay::Pace::kLockstep; },
+        "step by step (grouped by header.seq): after each step's messages, wait for the "
+        "JointCommand answering its JointState (replay into a lockstep controller)");
+    app.add_flag("--arm", options.arm,
+                 "send the run command (ModeCommand kRun to \"*\") once every replayed topic has "
+                 "a reader");
+    app.add_flag("--compare", options.compare,
+                 "compare the JointCommands that come back with the recorded ones (same "
+                 "answered_seq); exit status 1 unless all are bit-for-bit identical");
   };
-  return runtime::RunProcess(
-      argc, argv, "imp_replay", kUsage,
-      [&](runtime::ProcessContext& ctx) -> int {
-        if (options.recording.empty()) {
-          runtime::Log(ctx.name, "--input FILE is required (run with --help for usage)");
-          return 2;
-        }
-        const replay::ReplayResult r =
-            replay::Replay(options, *ctx.participant, ctx.qos, *ctx.stop);
-        std::printf("published %llu messages", static_cast<unsigned long long>(r.published));
-        if (options.pace == replay::Pace::kLockstep) {
-          std::printf(", %llu steps answered", static_cast<unsigned long long>(r.steps));
-        }
-        std::printf("\n");
-        if (!options.compare) return 0;
-        std::printf(
-            "compared %llu JointCommands: %llu identical, %llu never answered, max |dtau| "
-            "%.3g Nm\n",
-            static_cast<unsigned long long>(r.compared),
-            static_cast<unsigned long long>(r.identical),
-            static_cast<unsigned long long>(r.missing), r.max_tau_difference_Nm);
-        return r.compared > 0 && r.identical == r.compared && r.missing == 0 ? 0 : 1;
-      },
-      extra);
+  spec.check = [&](const runtime::ProcessOptions&) {
+    if (options.recording.empty()) throw Error("--input FILE is required");
+  };
+  return runtime::RunProcess(argc, argv, spec, [&](runtime::ProcessContext& ctx) -> int {
+    const replay::ReplayResult r = replay::Replay(options, *ctx.participant, ctx.qos, *ctx.stop);
+    std::printf("published %llu messages", static_cast<unsigned long long>(r.published));
+    if (options.pace == replay::Pace::kLockstep) {
+      std::printf(", %llu steps answered", static_cast<unsigned long long>(r.steps));
+    }
+    std::printf("\n");
+    if (!options.compare) return 0;
+    std::printf(
+        "compared %llu JointCommands: %llu identical, %llu never answered, max |dtau| "
+        "%.3g Nm\n",
+        static_cast<unsigned long long>(r.compared), static_cast<unsigned long long>(r.identical),
+        static_cast<unsigned long long>(r.missing), r.max_tau_difference_Nm);
+    return r.compared > 0 && r.identical == r.compared && r.missing == 0 ? 0 : 1;
+  });
 }

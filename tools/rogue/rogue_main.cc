@@ -12,6 +12,7 @@
 #include <mutex>
 #include <string>
 
+#include "imp/cli/app.h"
 #include "imp/error.h"
 #include "imp/transport/transport.h"
 #include "runtime/cli.h"
@@ -27,13 +28,9 @@ using namespace imp;
 using namespace std::chrono_literals;
 namespace tp = imp::transport;
 
-constexpr const char* kUsage =
-    R"(usage: imp_rogue --domain N --kind nan|huge|old|repeat|step [options]
-  --count N        bad commands to send (default 40)
-  --source NAME    header.source to claim (default impedance_controller: a spoofing rogue)
-  --vendor NAME    fastdds or cyclone (default fastdds)
-  --qos FILE       QoS file (default deploy/config/qos.yaml)
-)";
+constexpr const char* kDescription =
+    "imp_rogue: a rogue publisher of bad JointCommands (fault injection); prints what joint_io\n"
+    "made of them as one JSON line.";
 
 }  // namespace
 
@@ -44,40 +41,39 @@ int main(int argc, char** argv) {
       std::string(IMP_DEFAULT_CONFIG).substr(0, std::string(IMP_DEFAULT_CONFIG).rfind('/')) +
       "/qos.yaml";
   int domain = -1, count = 40;
+  const auto app = cli::MakeApp("imp_rogue", kDescription);
+  app->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app->add_option("--domain", domain, "DDS domain id (required)")->check(runtime::IntIn(0, 230));
+  app->add_option("--kind", kind, "nan, huge, old, repeat or step (required)");
+  app->add_option("--count", count, "bad commands to send (default 40)")
+      ->check(runtime::IntIn(1, 1000000));
+  app->add_option("--source", source,
+                  "header.source to claim (default impedance_controller: a spoofing rogue)");
+  app->add_option("--vendor", vendor, "fastdds or cyclone (default fastdds)")
+      ->check(runtime::Parses(
+          [](const std::string& v) {
+            try {
+              tp::ParseVendor(v);
+            } catch (const tp::TransportError&) {
+              throw Error("unknown vendor '" + v + "' (expected fastdds or cyclone)");
+            }
+          },
+          "NAME"));
+  app->add_option("--qos", qos_path, "QoS file (default deploy/config/qos.yaml)");
+  const int parsed = cli::Parse(*app, argc, argv);
+  if (parsed >= 0) return parsed;
+  if (domain < 0) return cli::UsageError("imp_rogue", "--domain is required");
+  if (kind != "nan" && kind != "huge" && kind != "old" && kind != "repeat" && kind != "step") {
+    return cli::UsageError("imp_rogue",
+                           "--kind: expected nan, huge, old, repeat or step, got '" + kind + "'");
+  }
+  // The QoS file is checked before any DDS entity exists: an error exits with 2.
   runtime::QosProfile qos;
-  // Command line and QoS file are checked before any DDS entity exists: errors exit with 2.
   try {
-    const bool run =
-        runtime::ForEachOption(argc, argv, kUsage, [&](const std::string& a, const std::string& v) {
-          if (a == "--kind")
-            kind = v;
-          else if (a == "--domain")
-            domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));
-          else if (a == "--count")
-            count = static_cast<int>(runtime::ParseIntOption("--count", v, 1, 1000000));
-          else if (a == "--source")
-            source = v;
-          else if (a == "--vendor")
-            vendor = v;
-          else if (a == "--qos")
-            qos_path = v;
-          else
-            throw Error("unknown option '" + a + "'");
-        });
-    if (!run) return 0;
-    if (domain < 0) throw Error("--domain is required");
-    if (kind != "nan" && kind != "huge" && kind != "old" && kind != "repeat" && kind != "step") {
-      throw Error("--kind: expected nan, huge, old, repeat or step, got '" + kind + "'");
-    }
-    try {
-      tp::ParseVendor(vendor);
-    } catch (const tp::TransportError&) {
-      throw Error("--vendor: unknown vendor '" + vendor + "' (expected fastdds or cyclone)");
-    }
     qos = runtime::LoadQosProfile(qos_path, runtime::ClockMode::kWall, 0.0025);
   } catch (const Error& e) {
-    std::fprintf(stderr, "imp_rogue: %s\n%s", e.what(), kUsage);
-    return 2;
+    std::fprintf(stderr, "imp_rogue: %s\n", e.what());
+    return cli::kExitUsage;
   }
   try {
     tp::ParticipantConfig pc;
@@ -148,7 +144,7 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(joint_io.torque_rate_limited), rate_max[0], rate_max[1]);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imp_rogue: %s\n", e.what());
-    return 1;
+    return cli::kExitFailure;
   }
   return 0;
 }
