@@ -12,7 +12,8 @@ target_include_directories(imp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imp_sim PUBLIC
   IMP_DEFAULT_PROFILES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/profiles"
   IMP_DEFAULT_CONFIG="${IMP_DEFAULT_CONFIG_FILE}")
-target_link_libraries(imp_sim PUBLIC Imp::steps PRIVATE Imp::warnings)
+target_link_libraries(imp_sim PUBLIC Imp::force_sensor Imp::joint_io Imp::trajectory_generator
+                      Imp::impedance_controller PRIVATE Imp::warnings)
 
 add_executable(imp_reproduce reproduce/reproduce_main.cc)
 target_link_libraries(imp_reproduce PRIVATE Imp::sim Imp::warnings)

@@ -4,8 +4,8 @@ include(GoogleTest)
 
 function(imp_add_test name)
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE Imp::sim Imp::wire GTest::gtest GTest::gtest_main
-                        Imp::warnings)
+  target_link_libraries(${name} PRIVATE Imp::sim Imp::wire Imp::runtime GTest::gtest
+                        GTest::gtest_main Imp::warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 endfunction()
 
@@ -31,6 +31,15 @@ target_link_libraries(mcap_test PRIVATE Imp::mcap GTest::gtest GTest::gtest_main
 gtest_discover_tests(mcap_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 imp_add_test(inbound_test)
 imp_add_test(qos_config_test)
+
+# Layers that depend one way (docs/architecture.md): every #include of components/, sim/ and
+# tools/ checked against the layer table, and the checker itself shown to catch a wrong one.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
+         ${PROJECT_SOURCE_DIR})
+add_test(NAME layers_checker COMMAND Python3::Interpreter
+         ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py --self-test)
+set_tests_properties(layers layers_checker PROPERTIES LABELS unit)
 
 # The reproduction command itself: exit codes and output shape.
 add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}

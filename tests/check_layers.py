@@ -22,18 +22,18 @@ LAYERS = {
     "components/cli": 0,  # the command line of every binary (CLI11)
     "components/contract": 1,  # generated messages, topics, QoS classes, modes
     "components/transport": 2,  # vendor-neutral DDS over the contract
-    "components/wire": 2,  # contract messages <-> core signal types, inbound checks
-    "components/runtime": 3,  # process shell, QoS file, logs, clocks
-    "components/force_sensor": 4,
-    "components/joint_io": 4,
-    "components/impedance_controller": 4,
-    "components/trajectory_generator": 4,
-    "sim": 5,  # the plant and the whole system's composition
-    "tools/*": 5,
+    "components/wire": 3,  # contract messages <-> core signal types, inbound checks
+    "components/runtime": 4,  # process shell, QoS file, logs, clocks
+    "components/force_sensor": 5,
+    "components/joint_io": 5,
+    "components/impedance_controller": 5,
+    "components/trajectory_generator": 5,
+    "sim": 6,  # the plant and the whole system's composition
+    "tools/*": 6,
 }
-LAYER_NAMES = {0: "core", 1: "contract", 2: "transport", 3: "runtime", 4: "components",
-               5: "sim / tools"}
-PEERS_MAY_INCLUDE = {5}
+LAYER_NAMES = {0: "core", 1: "contract", 2: "transport", 3: "wire", 4: "runtime",
+               5: "components", 6: "sim / tools"}
+PEERS_MAY_INCLUDE = {6}
 CHECKED_TOPS = ("components", "sim", "tools")
 SOURCE_SUFFIXES = (".h", ".hpp", ".cc", ".cpp", ".h.in", ".cc.in")
 

@@ -233,7 +233,8 @@ std::vector<BadFile> BadQos(const std::string& qos) {
                        const std::string& key, const std::string& reason) {
     const std::string text = Replace(qos, from, to);
     const std::string path = Write("qos_" + tag + ".yaml", text);
-    out.push_back({tag, path, {path + ":" + std::to_string(LineOf(text, to)) + ":", key, reason}});
+    out.push_back(
+        {tag, path, {path + ":" + std::to_string(LineOf(text, to)) + ":", key, reason}, {}});
   };
   add("syntax", "{reliable: false, history: 1}\n  diagnostics",
       "{reliable: false, history: 1\n  diagnostics", "", "YAML syntax error");

@@ -5,6 +5,7 @@
 //   publishes Wrench; device: the F/T sensor (ATI Gamma, Table 2) or the plant's sensor model.
 
 #include "imp/config_node.h"
+#include "imp/signals.h"
 #include "imp/types.h"
 
 namespace imp {
@@ -15,14 +16,6 @@ struct ForceSensorConfig {
 };
 
 ForceSensorConfig LoadForceSensorConfig(const ConfigNode& section);
-
-/// One processed reading, in the sensor frame (the paper's convention: force of tool on world).
-struct WrenchSample {
-  Vec6 wrench = Vec6::Zero();
-  bool in_range = true;     ///< False if any raw channel exceeded the sensor's range.
-  bool bias_ready = false;  ///< False while the start-up bias is still being averaged.
-  Vec2 planar_force_N() const { return wrench.head<2>(); }
-};
 
 /// Bias estimation and range check; allocation-free.
 class ForceSensorProcessor {

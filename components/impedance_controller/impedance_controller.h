@@ -5,15 +5,14 @@
 // Process (components/impedance_controller): one cycle per JointState.
 //   subscribes JointState, Wrench, CartesianSetpoint; publishes JointCommand, ControllerState.
 
-#include "force_sensor/force_sensor.h"
 #include "imp/arm_model.h"
 #include "imp/config_node.h"
 #include "imp/force_filter.h"
 #include "imp/impedance_law.h"
 #include "imp/inverse_dynamics.h"
+#include "imp/signals.h"
 #include "imp/trajectory.h"
 #include "impedance_controller/input_guard.h"
-#include "joint_io/joint_io.h"
 
 namespace imp {
 

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "imp/safe_hold.h"
+#include "impedance_controller/controller_messages.h"
 #include "impedance_controller/impedance_controller.h"
 #include "impedance_controller/input_guard.h"
 #include "impedance_controller/process_config.h"

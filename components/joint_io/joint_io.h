@@ -6,27 +6,14 @@
 //   publishes JointState every h; subscribes JointCommand; device: encoders and amplifiers.
 
 #include <cstdint>
-#include <optional>
 
 #include "imp/config_node.h"
 #include "imp/safe_hold.h"
+#include "imp/signals.h"
 #include "imp/types.h"
 #include "joint_io/safety_monitor.h"
 
 namespace imp {
-
-/// What a joint device (real encoders and amplifiers, or the simulated plant) reports.
-struct JointReading {
-  Vec2 q_rad = Vec2::Zero();
-  std::optional<Vec2> qd_rad_s;  ///< Only devices with a velocity sensor (or the ideal plant).
-};
-
-/// The joint state of one period: the JointState payload.
-struct JointSample {
-  double t_s = 0.0;
-  Vec2 q_rad = Vec2::Zero();
-  Vec2 qd_rad_s = Vec2::Zero();
-};
 
 struct JointIoConfig {
   double h_s = 0.0025;                                ///< Control period h [s].

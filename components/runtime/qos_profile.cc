@@ -83,4 +83,18 @@ QosProfile LoadQosProfile(const std::string& path, ClockMode mode, double h_s) {
   return chosen;
 }
 
+const transport::TopicQos& QosOf(const QosProfile& profile, wire::QosClass qos_class) {
+  switch (qos_class) {
+    case wire::QosClass::kPeriodic:
+      return profile.periodic;
+    case wire::QosClass::kState:
+      return profile.state;
+    case wire::QosClass::kDiagnostics:
+      return profile.diagnostics;
+    case wire::QosClass::kCommand:
+      return profile.command;
+  }
+  return profile.periodic;
+}
+
 }  // namespace imp::runtime

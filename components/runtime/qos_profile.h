@@ -5,6 +5,7 @@
 
 #include "imp/config_node.h"
 #include "imp/transport/transport.h"
+#include "wire/topic_table.h"
 
 namespace imp::runtime {
 
@@ -26,5 +27,8 @@ struct QosProfile {
 /// given in periods of h (`deadline_periods`) or in seconds (`deadline_s`), at most one day;
 /// errors are imp::Error "file:line:col: key: reason".
 QosProfile LoadQosProfile(const std::string& path, ClockMode mode, double h_s);
+
+/// The class's QoS in `profile` (what writers and readers of such a topic use).
+const transport::TopicQos& QosOf(const QosProfile& profile, wire::QosClass qos_class);
 
 }  // namespace imp::runtime

@@ -1,16 +1,16 @@
 #pragma once
-// Conversions between the step functions' value types and the IDL message values. The only
-// place where the two meet, so neither side knows the other's layout.
+// Conversions between the core's signal types (imp/signals.h, imp/trajectory.h) and the IDL
+// message values that several processes share; a process's own ones live beside it (e.g.
+// impedance_controller/controller_messages.h). Neither side knows the other's layout.
 
 #include <array>
 #include <cstdint>
 #include <string>
 
-#include "force_sensor/force_sensor.h"
+#include "imp/signals.h"
+#include "imp/trajectory.h"
 #include "imp/transport/messages.h"
-#include "impedance_controller/impedance_controller.h"
-#include "impedance_controller/input_guard.h"
-#include "joint_io/joint_io.h"
+#include "imp/types.h"
 
 namespace imp::wire {
 
@@ -31,13 +31,6 @@ Vec2 PlanarForce(const transport::Wrench& m);
 
 transport::CartesianSetpoint ToMessage(const TaskReference& r);
 TaskReference FromMessage(const transport::CartesianSetpoint& m);
-
-transport::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s);
-
-/// What the controller's input checks judge for one JointState with the newest Wrench and
-/// CartesianSetpoint; the arrival ages are left at 0 (lockstep) for the caller to set in wall mode.
-CycleInputs ToCycleInputs(const transport::JointState& js, const transport::Wrench& w,
-                          const transport::CartesianSetpoint& sp);
 
 transport::PlantJoints ToMessage(const JointReading& r, double t_s);
 JointReading FromMessage(const transport::PlantJoints& m);

@@ -22,20 +22,6 @@ const std::vector<TopicInfo>& AllTopics() {
   return kTopics;
 }
 
-const transport::TopicQos& QosOf(const runtime::QosProfile& profile, QosClass qos_class) {
-  switch (qos_class) {
-    case QosClass::kPeriodic:
-      return profile.periodic;
-    case QosClass::kState:
-      return profile.state;
-    case QosClass::kDiagnostics:
-      return profile.diagnostics;
-    case QosClass::kCommand:
-      return profile.command;
-  }
-  return profile.periodic;
-}
-
 const char* QosClassName(QosClass qos_class) {
   switch (qos_class) {
     case QosClass::kPeriodic:

@@ -7,8 +7,6 @@
 #include <vector>
 
 #include "imp/transport/messages.h"
-#include "imp/transport/transport.h"
-#include "runtime/qos_profile.h"
 
 namespace imp::wire {
 
@@ -25,9 +23,6 @@ struct TopicInfo {
 
 /// All topics of topics.h, in declaration order.
 const std::vector<TopicInfo>& AllTopics();
-
-/// The class's QoS in `profile` (what writers and readers of such a topic use).
-const transport::TopicQos& QosOf(const runtime::QosProfile& profile, QosClass qos_class);
 
 /// "periodic", "state", "diagnostics" or "command".
 const char* QosClassName(QosClass qos_class);

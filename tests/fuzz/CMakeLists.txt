@@ -12,6 +12,6 @@ set(IMP_FUZZERS
 )
 foreach(name ${IMP_FUZZERS})
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE Imp::sim Imp::wire Imp::warnings)
+  target_link_libraries(${name} PRIVATE Imp::sim Imp::wire Imp::runtime Imp::warnings)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -15,6 +15,7 @@
 #include "experiment/system_config.h"
 #include "fuzz_support.h"
 #include "imp/safe_hold.h"
+#include "impedance_controller/controller_messages.h"
 #include "impedance_controller/impedance_controller.h"
 #include "impedance_controller/input_guard.h"
 #include "wire/convert.h"

@@ -5,6 +5,7 @@
 
 #include "imp/transport/visit.h"
 #include "record/recorder.h"
+#include "runtime/qos_profile.h"
 
 namespace imp::bridge {
 
@@ -21,7 +22,7 @@ struct VendorBridge::TypedLink final : VendorBridge::Link {
   TypedLink(tp::Participant& a, tp::Participant& b, const wire::TopicInfo& topic,
             const runtime::QosProfile& qos, const std::set<std::string>& b_sources)
       : name(topic.name), b_sources(b_sources) {
-    const tp::TopicQos& offered = wire::QosOf(qos, topic.qos_class);
+    const tp::TopicQos& offered = runtime::QosOf(qos, topic.qos_class);
     const tp::TopicQos reader_qos = record::RecorderQos(offered, /*best_effort=*/false);
     to_a.emplace(a.CreateWriter<T>(name, offered));
     to_b.emplace(b.CreateWriter<T>(name, offered));

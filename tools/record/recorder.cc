@@ -7,6 +7,7 @@
 #include "imp/transport/cdr.h"
 #include "imp/transport/visit.h"
 #include "runtime/periodic_clock.h"
+#include "runtime/qos_profile.h"
 
 namespace imp::record {
 
@@ -72,7 +73,7 @@ Recorder::Recorder(tp::Participant& participant, const runtime::QosProfile& qos,
     }
   }
   for (const wire::TopicInfo& topic : options_.topics) {
-    const tp::TopicQos& offered = wire::QosOf(qos, topic.qos_class);
+    const tp::TopicQos& offered = runtime::QosOf(qos, topic.qos_class);
     const tp::TopicQos mine = RecorderQos(offered, options_.best_effort);
     const std::map<std::string, std::string> metadata = {
         {"type", std::string(tp::TypeName(topic.type))},
@@ -93,7 +94,8 @@ Recorder::Recorder(tp::Participant& participant, const runtime::QosProfile& qos,
   for (std::size_t i = 0; i < options_.topics.size(); ++i) {
     const wire::TopicInfo& topic = options_.topics[i];
     const auto channel = static_cast<std::uint16_t>(i);
-    const tp::TopicQos mine = RecorderQos(wire::QosOf(qos, topic.qos_class), options_.best_effort);
+    const tp::TopicQos mine =
+        RecorderQos(runtime::QosOf(qos, topic.qos_class), options_.best_effort);
     tp::VisitMessageType(topic.type, [&](auto tag) {
       using T = typename decltype(tag)::type;
       auto reader = participant.CreateReader<T>(topic.name, mine, [this, channel](const T& v) {

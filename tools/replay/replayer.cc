@@ -14,6 +14,7 @@
 #include "imp/transport/cdr.h"
 #include "imp/transport/visit.h"
 #include "record/topic_filter.h"
+#include "runtime/qos_profile.h"
 #include "wire/topic_table.h"
 #include "wire/topics.h"
 
@@ -137,7 +138,7 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
       w = tp::VisitMessageType(info->type, [&](auto tag) -> std::unique_ptr<CdrWriter> {
         using T = typename decltype(tag)::type;
         return std::make_unique<TypedCdrWriter<T>>(participant, channel.topic,
-                                                   wire::QosOf(qos, info->qos_class));
+                                                   runtime::QosOf(qos, info->qos_class));
       });
     }
     by_channel[id] = w.get();

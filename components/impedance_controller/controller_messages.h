@@ -1,0 +1,19 @@
+#pragma once
+// The controller's own conversions between its step types and the contract's messages (the
+// ones shared with other processes are in wire/convert.h).
+
+#include "imp/impedance_law.h"
+#include "imp/transport/messages.h"
+#include "impedance_controller/impedance_controller.h"
+#include "impedance_controller/input_guard.h"
+
+namespace imp::wire {
+
+transport::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s);
+
+/// What the controller's input checks judge for one JointState with the newest Wrench and
+/// CartesianSetpoint; the arrival ages are left at 0 (lockstep) for the caller to set in wall mode.
+CycleInputs ToCycleInputs(const transport::JointState& js, const transport::Wrench& w,
+                          const transport::CartesianSetpoint& sp);
+
+}  // namespace imp::wire

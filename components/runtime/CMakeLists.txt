@@ -1,0 +1,22 @@
+# Imp::runtime — the process shell every process shares: command line, QoS file, logs, signals,
+# clocks, readiness and diagnostics over the vendor-neutral transport. Without DDS only its
+# DDS-free part (command-line values, the QoS file, logs) is built, for the fuzzers.
+find_package(spdlog REQUIRED)
+add_library(imp_runtime_lib STATIC cli.cc log.cc qos_profile.cc)
+add_library(Imp::runtime ALIAS imp_runtime_lib)
+target_include_directories(imp_runtime_lib PUBLIC ${PROJECT_SOURCE_DIR}/components)
+target_compile_definitions(imp_runtime_lib PUBLIC IMP_DEFAULT_CONFIG="${IMP_DEFAULT_CONFIG_FILE}")
+target_link_libraries(imp_runtime_lib PUBLIC Imp::wire Imp::cli Threads::Threads
+                      PRIVATE spdlog::spdlog Imp::warnings)
+if(IMP_BUILD_DDS)
+  target_sources(imp_runtime_lib PRIVATE
+    component.cc
+    cpu_idle_poll.cc
+    cpus.cc
+    latency_stats.cc
+    periodic_clock.cc
+    process.cc
+    stall_probe.cc
+    stop_signal.cc)
+  target_link_libraries(imp_runtime_lib PUBLIC Imp::transport)
+endif()
