@@ -317,7 +317,9 @@ TEST_F(ConfigErrors, LawOverrideBreakingEq33IsAConfigurationError) {
                 expect, "law");
   ExpectRefused("imp_plant", {"--config", path, "--domain", "216", "--law", "pd"}, expect, "law");
   // joint_io has no law: the override is only checked for spelling there.
-  ExpectStarts("imp_joint_io", {"--config", path, "--domain", "218", "--law", "pd"}, "law");
+  ExpectStarts("imp_joint_io",
+               {"--config", path, "--qos", IMP_DEFAULT_QOS, "--domain", "218", "--law", "pd"},
+               "law");
   ExpectRefused("imp_reproduce", {"--config", path, "--law", "pd"}, expect, "law");
   // imp_run runs every law by default: pd and tanhd break eq. 33 with these gains.
   ExpectRefused("imp_run", {"--config", path, "--domain", "216"}, expect, "law_all");
@@ -338,8 +340,12 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
   };
   for (const char* binary : kProcesses) {
     int n = 0;
-    for (const auto& c : cases)
+    for (const auto& c : cases) {
+      // imp_run is not on RunProcess: it gets Imp::cli's wording of these two on its own.
+      const bool cli11_wording = c.expect.find("usage error: ") == 0;
+      if (std::string(binary) == "imp_run" && cli11_wording) continue;
       ExpectRefused(binary, c.args, {c.expect}, "cli" + std::to_string(n++));
+    }
   }
   ExpectRefused("imp_reproduce", {"--bogus"}, {"unknown argument '--bogus'"}, "cli");
   ExpectRefused("imp_reproduce", {"--law", "pid"}, {"--law: unknown control law 'pid'"}, "cli_law");

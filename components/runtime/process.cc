@@ -87,8 +87,8 @@ int RunProcess(int argc, char** argv, const ProcessSpec& spec,
   try {
     const SystemFile file = SystemFile::Load(ctx.options.config_path);
     ctx.timing = file.timing();
+    if (spec.load_config) spec.load_config(file, ctx.options);  // before the QoS file, as ever
     ctx.qos = LoadQosProfile(ctx.options.qos_path, ctx.options.clock, ctx.timing.h_s);
-    if (spec.load_config) spec.load_config(file, ctx.options);
   } catch (const Error& e) {
     Log(ctx.name, e.what());
     return cli::kExitUsage;
