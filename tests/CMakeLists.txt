@@ -4,8 +4,8 @@ include(GoogleTest)
 
 function(imp_add_test name)
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE Imp::sim Imp::wire GTest::gtest GTest::gtest_main
-                        Imp::warnings)
+  target_link_libraries(${name} PRIVATE Imp::sim Imp::wire Imp::runtime GTest::gtest
+                        GTest::gtest_main Imp::warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 endfunction()
 
@@ -16,6 +16,7 @@ imp_add_test(impedance_law_test)
 imp_add_test(inverse_dynamics_test)
 imp_add_test(metrics_test)
 imp_add_test(config_test)
+imp_add_test(process_config_test)
 imp_add_test(plant_test)
 imp_add_test(steps_test)
 imp_add_test(experiment_test)
@@ -31,6 +32,15 @@ gtest_discover_tests(mcap_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 imp_add_test(inbound_test)
 imp_add_test(qos_config_test)
 imp_add_test(run_report_test)
+
+# Layers that depend one way (docs/architecture.md): every #include of components/, sim/ and
+# tools/ checked against the layer table, and the checker itself shown to catch a wrong one.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
+         ${PROJECT_SOURCE_DIR})
+add_test(NAME layers_checker COMMAND Python3::Interpreter
+         ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py --self-test)
+set_tests_properties(layers layers_checker PROPERTIES LABELS unit)
 
 # The reproduction command itself: exit codes and output shape.
 add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}
@@ -119,7 +129,8 @@ if(IMP_BUILD_DDS)
                         Imp::warnings)
   target_compile_definitions(config_errors_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
     IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
-  add_dependencies(config_errors_test imp_run imp_rogue imp_bridge imp_record imp_plant imp_force_sensor imp_joint_io
+  add_dependencies(config_errors_test imp_run imp_rogue imp_bridge imp_record imp_replay
+                   imp_wake_probe imp_plant imp_force_sensor imp_joint_io
                    imp_trajectory_generator imp_impedance_controller imp_reproduce)
   gtest_discover_tests(config_errors_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS dds TIMEOUT 120)
 endif()

@@ -67,7 +67,7 @@ TEST(Inbound, MalformedDiagnosticsAreRefused) {
   bad.component = "joint_io\",\"x";
   EXPECT_FALSE(ValidDiagnostics(bad));
   bad = d;
-  bad.reason = std::string(msg::kReasonMaxLength + 1, 'x');
+  bad.reason = std::string(msg::Diagnostics::kReasonMaxLength + 1, 'x');
   EXPECT_FALSE(ValidDiagnostics(bad));
   bad = d;
   bad.mode = 5;

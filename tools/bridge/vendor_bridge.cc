@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "imp/contract/messages.h"
+#include "imp/contract/qos_profile.h"
 #include "record/recorder.h"
 
 namespace imp::bridge {

@@ -5,6 +5,7 @@
 
 #include "imp/contract/idl_text.h"
 #include "imp/contract/messages.h"
+#include "imp/contract/qos_profile.h"
 #include "imp/error.h"
 #include "imp/transport/cdr.h"
 #include "runtime/periodic_clock.h"

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "imp/contract/messages.h"
+#include "imp/contract/qos_profile.h"
 #include "imp/contract/topic_table.h"
 #include "imp/contract/topics.h"
 #include "imp/error.h"
