@@ -5,9 +5,11 @@ add_subdirectory(cli)
 
 add_library(imp_steps
   force_sensor/force_sensor.cc
+  impedance_controller/controller_cycle.cc
   impedance_controller/impedance_controller.cc
   impedance_controller/input_guard.cc
   joint_io/joint_io.cc
+  joint_io/joint_io_cycle.cc
   joint_io/safety_monitor.cc
   trajectory_generator/trajectory_generator.cc
 )

@@ -11,9 +11,7 @@
 // clock paces it (one amplifier update per period), until stopped.
 
 #include "plant/plant.h"
-#include "runtime/component.h"
-#include "runtime/mailbox.h"
-#include "runtime/periodic_clock.h"
+#include "runtime/cycle_driver.h"
 #include "wire/convert.h"
 #include "wire/inbound.h"
 #include "wire/topics.h"
@@ -28,42 +26,42 @@ constexpr const char* kUsage =
     "imp_plant: simulated 2-DOF direct-drive arm, wall and sensors (profile from plant.profile).";
 
 int Run(runtime::ProcessContext& ctx) {
-  const runtime::QosProfile& qos = ctx.qos;
   const SystemConfig& config = ctx.config;
-  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
   runtime::Notifier notifier;
-  runtime::Mailbox<tp::ActuatorCommand> actuators(&notifier);
-  auto actuator_reader = ctx.participant->CreateReader<tp::ActuatorCommand>(
-      wire::kActuatorCommand, qos.periodic,
-      [&](const tp::ActuatorCommand& m) { actuators.Put(m); });
+  runtime::CycleInput<tp::ActuatorCommand> actuators(ctx, notifier, wire::kActuatorCommand,
+                                                     ctx.qos.periodic);
   auto joints_writer =
-      ctx.participant->CreateWriter<tp::PlantJoints>(wire::kPlantJoints, qos.periodic);
+      ctx.participant->CreateWriter<tp::PlantJoints>(wire::kPlantJoints, ctx.qos.periodic);
   auto wrench_writer =
-      ctx.participant->CreateWriter<tp::PlantWrench>(wire::kPlantWrench, qos.periodic);
-  auto truth_writer = ctx.participant->CreateWriter<tp::PlantTruth>(wire::kPlantTruth, qos.state);
+      ctx.participant->CreateWriter<tp::PlantWrench>(wire::kPlantWrench, ctx.qos.periodic);
+  auto truth_writer =
+      ctx.participant->CreateWriter<tp::PlantTruth>(wire::kPlantTruth, ctx.qos.state);
   runtime::Component component(
-      ctx, {{"encoder reader (joint_io)", [&] { return joints_writer.MatchedReaders() >= 1; }},
-            {"F/T reader (force_sensor)", [&] { return wrench_writer.MatchedReaders() >= 1; }},
-            {"actuator writer (joint_io)", [&] { return actuator_reader.MatchedWriters() >= 1; }}});
+      ctx,
+      {{"encoder reader (joint_io)", [&] { return joints_writer.MatchedReaders() >= 1; }},
+       {"F/T reader (force_sensor)", [&] { return wrench_writer.MatchedReaders() >= 1; }},
+       {"actuator writer (joint_io)", [&] { return actuators.reader().MatchedWriters() >= 1; }}});
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
-    c->deadline_missed = actuator_reader.RequestedDeadlineMissed();
+    c->deadline_missed = actuators.reader().RequestedDeadlineMissed();
   });
-  if (!component.AwaitPeers(30s) || !component.AwaitRun()) return ctx.stop->requested() ? 0 : 1;
+  runtime::CycleDriver driver(ctx, component, notifier);
+  if (!component.AwaitPeers(30s) || !component.AwaitRun()) return driver.PeerFailureStatus();
 
   const JointReference start = config.trajectory.Evaluate(0.0);
   Plant plant(config.plant, start.q_rad + config.initial_offset_rad, start.qd_rad_s);
   const double h = config.h_s;
   const auto steps = static_cast<std::uint64_t>(std::llround(config.duration_s / h));
+  std::uint64_t k = 0;
   Vec2 tau = Vec2::Zero();
-  for (std::uint64_t k = 0; !ctx.stop->requested(); ++k) {
-    if (lockstep && k >= steps) {  // the task is over: idle until stopped
+  // Sensors at t_k, in the in-process reproduction's order; or, in lockstep once the task is
+  // over, idle until stopped.
+  const auto write_sensors = [&] {
+    if (driver.lockstep() && k >= steps) {
       component.SetMode(wire::Mode::kReady, "task finished");
       while (!ctx.stop->WaitFor(500ms)) component.Publish();
-      break;
+      return;
     }
-    // Sensors at t_k, in the in-process reproduction's order.
     const double t = static_cast<double>(k) * h;
-    const std::uint64_t stamp = wire::SimStampNs(k, h);
     tp::PlantWrench wrench = wire::ToMessage(plant.ReadForceTorque(), t);
     tp::PlantJoints joints = wire::ToMessage(plant.ReadJoints(), t);
     tp::PlantTruth truth;
@@ -73,37 +71,38 @@ int Run(runtime::ProcessContext& ctx) {
     truth.x_m = wire::ToArray(plant.x());
     truth.f_e_N = wire::ToArray(plant.ContactForceNow());
     truth.tau_Nm = wire::ToArray(tau);
-    wrench.header = joints.header = truth.header = wire::MakeHeader(k, stamp, ctx.name);
+    wrench.header = joints.header = truth.header =
+        wire::MakeHeader(k, wire::SimStampNs(k, h), ctx.name);
     truth_writer.Write(truth);
     wrench_writer.Write(wrench);
     joints_writer.Write(joints);
-
-    // The torque answering sample k. Lockstep: however long it takes. Wall: joint_io's clock
-    // paces the plant, one period per amplifier update, as the real arm moves on between
-    // encoder samples; the waiting is bounded only so that a stop is noticed.
-    // A non-finite torque is refused and counted: the amplifiers hold the previous one.
-    bool got = false;
-    while (!got && !ctx.stop->requested()) {
-      got = notifier.WaitFor(
-          [&] {
-            const auto& a = actuators.LatestLocked();
-            if (!a || a->answered_seq != k) return false;
-            if (wire::ValidActuatorCommand(*a)) {
-              tau = wire::ToVec2(a->tau_Nm);
-            } else {
-              ++component.counters().samples_rejected;
-            }
-            return true;
-          },
-          100ms);
-      component.MaybePublish();
-    }
-    if (!got) break;
-    component.StartCounting();
-    plant.Step(tau, h);
-    ++component.counters().cycles;
-  }
-  component.LogSummary();
+  };
+  write_sensors();
+  // The torque answering sample k. Lockstep: however long it takes. Wall: joint_io's clock
+  // paces the plant, one period per amplifier update, as the real arm moves on between
+  // encoder samples. A non-finite torque is refused and counted: the amplifiers hold the
+  // previous one.
+  driver.RunEachStep(
+      [&](std::chrono::nanoseconds timeout) {
+        return notifier.WaitFor(
+            [&] {
+              const auto& a = actuators.box().LatestLocked();
+              if (!a || a->answered_seq != k) return false;
+              if (wire::ValidActuatorCommand(*a)) {
+                tau = wire::ToVec2(a->tau_Nm);
+              } else {
+                ++component.counters().samples_rejected;
+              }
+              return true;
+            },
+            timeout);
+      },
+      [&] {
+        plant.Step(tau, h);
+        ++component.counters().cycles;
+        ++k;
+        write_sensors();
+      });
   return 0;
 }
 

@@ -22,6 +22,8 @@ imp_add_test(experiment_test)
 imp_add_test(allocation_test)
 imp_add_test(safety_monitor_test)
 imp_add_test(input_guard_test)
+imp_add_test(controller_cycle_test)
+imp_add_test(joint_io_cycle_test)
 imp_add_test(torque_rate_limit_test)
 
 # The MCAP library (no DDS).

@@ -7,11 +7,8 @@
 // Lockstep: one Wrench per device sample, with its sequence number. Wall: at timing.h_s.
 
 #include "force_sensor/force_sensor.h"
-#include "runtime/component.h"
-#include "runtime/mailbox.h"
-#include "runtime/periodic_clock.h"
+#include "runtime/cycle_driver.h"
 #include "wire/convert.h"
-#include "wire/topics.h"
 
 namespace {
 
@@ -23,25 +20,23 @@ constexpr const char* kUsage =
     "imp_force_sensor: F/T acquisition with bias removal and range check (Table 2).";
 
 int Run(runtime::ProcessContext& ctx) {
-  const runtime::QosProfile& qos = ctx.qos;
-  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
   runtime::Notifier notifier;
-  runtime::Mailbox<tp::PlantWrench> raw(&notifier);
-  auto device = ctx.participant->CreateReader<tp::PlantWrench>(
-      wire::kPlantWrench, qos.periodic, [&](const tp::PlantWrench& m) { raw.Put(m); });
-  auto writer = ctx.participant->CreateWriter<tp::Wrench>(wire::kWrench, qos.periodic);
+  runtime::CycleInput<tp::PlantWrench> device(ctx, notifier, wire::kPlantWrench, ctx.qos.periodic);
+  auto writer = ctx.participant->CreateWriter<tp::Wrench>(wire::kWrench, ctx.qos.periodic);
   runtime::Component component(
-      ctx, {{"F/T device (sim/plant_wrench)", [&] { return device.MatchedWriters() >= 1; }},
-            {"Wrench reader (controller)", [&] { return writer.MatchedReaders() >= 1; }}});
+      ctx,
+      {{"F/T device (sim/plant_wrench)", [&] { return device.reader().MatchedWriters() >= 1; }},
+       {"Wrench reader (controller)", [&] { return writer.MatchedReaders() >= 1; }}});
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
-    c->deadline_missed = device.RequestedDeadlineMissed() + writer.OfferedDeadlineMissed();
+    c->deadline_missed = device.reader().RequestedDeadlineMissed() + writer.OfferedDeadlineMissed();
   });
-  if (!component.AwaitPeers(30s)) return ctx.stop->requested() ? 0 : 1;
-  if (!lockstep) {
+  runtime::CycleDriver driver(ctx, component, notifier);
+  if (!component.AwaitPeers(30s)) return driver.PeerFailureStatus();
+  if (!driver.lockstep()) {
     // The sensor streams once its device does (the plant starts on the run command), not on
     // the run command itself: that crosses the link to the sensor host and, lost there, would
     // leave the controller without force feedback while the arm moves (seen: 3 s over 20 % loss).
-    while (!notifier.WaitFor([&] { return raw.CountLocked() > 0; }, 20ms)) {
+    while (!notifier.WaitFor([&] { return device.box().CountLocked() > 0; }, 20ms)) {
       if (ctx.stop->requested()) return 0;
       component.MaybePublish();
     }
@@ -50,40 +45,23 @@ int Run(runtime::ProcessContext& ctx) {
 
   ForceSensorProcessor sensor(ctx.config.force_sensor);
   const double h = ctx.config.h_s;
-  runtime::PeriodicClock clock(static_cast<std::uint64_t>(h * 1e9));
-  std::uint64_t seen = 0, n = 0;
-  while (!ctx.stop->requested()) {
-    tp::PlantWrench sample;
-    bool have = false;
-    if (lockstep) {
-      have = notifier.WaitFor(
-          [&] {
-            if (raw.CountLocked() <= seen) return false;
-            sample = *raw.LatestLocked();
-            return true;
-          },
-          100ms);
-      if (have) seen = raw.count();
-    } else {
-      if (!clock.WaitNext()) ++component.counters().overruns;
-      if (auto latest = raw.Latest()) {
-        sample = *latest;
-        have = true;
-      }
-    }
-    component.MaybePublish();
-    if (!have) continue;
-    component.StartCounting();
+  std::uint64_t n = 0;  // wall: own sample count
+  const auto cycle = [&](const tp::PlantWrench& sample) {
     const WrenchSample processed = sensor.Update(wire::FromMessage(sample));
     if (!processed.in_range) ++component.counters().samples_rejected;
     tp::Wrench msg = wire::ToMessage(processed);
-    const std::uint64_t seq = lockstep ? sample.header.seq : n++;
-    msg.header = wire::MakeHeader(seq, lockstep ? wire::SimStampNs(seq, h) : runtime::MonotonicNs(),
-                                  ctx.name);
+    const std::uint64_t seq = driver.lockstep() ? sample.header.seq : n++;
+    const std::uint64_t stamp =
+        driver.lockstep() ? wire::SimStampNs(seq, h) : runtime::MonotonicNs();
+    msg.header = wire::MakeHeader(seq, stamp, ctx.name);
     writer.Write(msg);
     ++component.counters().cycles;
+  };
+  if (driver.lockstep()) {
+    driver.RunOnInputs(cycle, device);
+  } else {
+    driver.RunEveryPeriod(static_cast<std::uint64_t>(h * 1e9), cycle, device);
   }
-  component.LogSummary();
   return 0;
 }
 

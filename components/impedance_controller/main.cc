@@ -5,24 +5,14 @@
 // Publishes   imp/joint_command (JointCommand, periodic QoS), imp/controller_state
 //             (ControllerState, state QoS), imp/diagnostics.
 // Lockstep: cycle k runs once JointState, Wrench and CartesianSetpoint of step k are all in.
-// Wall: every new JointState runs a cycle with the newest Wrench and CartesianSetpoint; their
-// age is checked each cycle (Fast DDS rounds deadline timers to whole milliseconds). The
-// latency in its Diagnostics is the Wrench transport latency [us]: arrival here minus the
-// force_sensor's stamp, each sample once (meaningful when both share one clock: one machine or
-// emulated hosts; across real machines only with synchronised clocks).
+// Wall: every new JointState runs a cycle, on the middleware thread that delivers it, with the
+// newest Wrench and CartesianSetpoint, whose ages the cycle checks (Fast DDS rounds deadline
+// timers to whole milliseconds). Diagnostics latency: the Wrench transport latency [us],
+// arrival here minus the force_sensor's stamp, each sample once (one clock: one machine).
 
-#include <functional>
-#include <mutex>
-#include <string>
-
-#include "imp/safe_hold.h"
-#include "impedance_controller/impedance_controller.h"
-#include "impedance_controller/input_guard.h"
-#include "runtime/component.h"
-#include "runtime/mailbox.h"
-#include "runtime/periodic_clock.h"
+#include "impedance_controller/controller_cycle.h"
+#include "runtime/cycle_driver.h"
 #include "wire/convert.h"
-#include "wire/topics.h"
 
 namespace {
 
@@ -35,36 +25,22 @@ constexpr const char* kUsage =
     "Tanh-D (24) or Hogan (25) acceleration; one cycle per JointState.";
 
 int Run(runtime::ProcessContext& ctx) {
-  const runtime::QosProfile& qos = ctx.qos;
-  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
   runtime::Notifier notifier;
-  runtime::Mailbox<tp::JointState> joint(&notifier);
-  runtime::Mailbox<tp::Wrench> wrench(&notifier);
-  runtime::Mailbox<tp::CartesianSetpoint> setpoint(&notifier);
-  std::function<void(const tp::JointState&)> on_joint_state;  // set once running (wall)
-  std::mutex on_joint_mutex;
-  auto joint_reader = ctx.participant->CreateReader<tp::JointState>(
-      wire::kJointState, qos.periodic, [&](const tp::JointState& m) {
-        joint.Put(m);
-        std::lock_guard<std::mutex> lock(on_joint_mutex);
-        if (on_joint_state) on_joint_state(m);
-      });
-  auto wrench_reader = ctx.participant->CreateReader<tp::Wrench>(
-      wire::kWrench, qos.periodic, [&](const tp::Wrench& m) { wrench.Put(m); });
-  auto setpoint_reader = ctx.participant->CreateReader<tp::CartesianSetpoint>(
-      wire::kCartesianSetpoint, qos.periodic,
-      [&](const tp::CartesianSetpoint& m) { setpoint.Put(m); });
+  runtime::CycleInput<tp::JointState> joint(ctx, notifier, wire::kJointState, ctx.qos.periodic);
+  runtime::CycleInput<tp::Wrench> wrench(ctx, notifier, wire::kWrench, ctx.qos.periodic);
+  runtime::CycleInput<tp::CartesianSetpoint> setpoint(ctx, notifier, wire::kCartesianSetpoint,
+                                                      ctx.qos.periodic);
   auto command_writer =
-      ctx.participant->CreateWriter<tp::JointCommand>(wire::kJointCommand, qos.periodic);
+      ctx.participant->CreateWriter<tp::JointCommand>(wire::kJointCommand, ctx.qos.periodic);
   auto state_writer =
-      ctx.participant->CreateWriter<tp::ControllerState>(wire::kControllerState, qos.state);
-
+      ctx.participant->CreateWriter<tp::ControllerState>(wire::kControllerState, ctx.qos.state);
   std::vector<runtime::PeerRequirement> peers = {
-      {"JointState writer (joint_io)", [&] { return joint_reader.MatchedWriters() >= 1; }},
-      {"Wrench writer (force_sensor)", [&] { return wrench_reader.MatchedWriters() >= 1; }},
+      {"JointState writer (joint_io)", [&] { return joint.reader().MatchedWriters() >= 1; }},
+      {"Wrench writer (force_sensor)", [&] { return wrench.reader().MatchedWriters() >= 1; }},
       {"CartesianSetpoint writer (trajectory_generator)",
-       [&] { return setpoint_reader.MatchedWriters() >= 1; }},
+       [&] { return setpoint.reader().MatchedWriters() >= 1; }},
       {"JointCommand reader (joint_io)", [&] { return command_writer.MatchedReaders() >= 1; }}};
+  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
   if (lockstep) {  // simulated runs are always observed: nothing may be written to no one
     peers.push_back({"ControllerState reader (scorer or recorder)",
                      [&] { return state_writer.MatchedReaders() >= 1; }});
@@ -72,149 +48,59 @@ int Run(runtime::ProcessContext& ctx) {
   runtime::Component component(ctx, peers);
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
     c->deadline_missed =
-        joint_reader.RequestedDeadlineMissed() + wrench_reader.RequestedDeadlineMissed() +
-        setpoint_reader.RequestedDeadlineMissed() + command_writer.OfferedDeadlineMissed();
-    c->liveliness_lost = joint_reader.LivelinessLost() + wrench_reader.LivelinessLost() +
-                         setpoint_reader.LivelinessLost();
+        joint.reader().RequestedDeadlineMissed() + wrench.reader().RequestedDeadlineMissed() +
+        setpoint.reader().RequestedDeadlineMissed() + command_writer.OfferedDeadlineMissed();
+    c->liveliness_lost = joint.reader().LivelinessLost() + wrench.reader().LivelinessLost() +
+                         setpoint.reader().LivelinessLost();
   });
-  if (!component.AwaitPeers(30s)) return ctx.stop->requested() ? 0 : 1;
+  runtime::CycleDriver driver(ctx, component, notifier);
+  if (!component.AwaitPeers(30s)) return driver.PeerFailureStatus();
 
-  ImpedanceController controller(ctx.config.nominal, ctx.config.controller);
-  const Law law = ctx.config.controller.law;
-  const std::uint64_t h_ns = static_cast<std::uint64_t>(ctx.config.h_s * 1e9);
-  std::mutex cycle_mutex;  // one cycle at a time; guards controller and component counters
-  std::uint64_t last_wrench_seq = ~std::uint64_t{0};  // Wrench whose latency was recorded last
-
-  // Read → update → write for one JointState with the newest Wrench and CartesianSetpoint.
-  InputGuard guard(ctx.config.controller.guard);
-  const Vec2 hold_damping = ctx.config.joint_io.safety.damping_Nms_rad;
-  const auto report = [&](InputEvent e, std::uint64_t seq) {
-    if (guard.rejected() <= 20) {
-      runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": " + InputEventName(e));
-    }
-  };
-
-  // Read → check → update → check → write for one JointState with the newest Wrench and
-  // CartesianSetpoint. Invalid samples are counted and never used (no command: joint_io holds);
-  // `controller.safety.event_limit` events in a row engage the safe hold until re-armed.
-  const auto cycle = [&](const tp::JointState& js, const tp::Wrench& w,
-                         const tp::CartesianSetpoint& sp, std::uint64_t wrench_arrival_ns,
-                         std::uint64_t setpoint_arrival_ns) {
-    component.StartCounting();
-    const std::uint64_t now = runtime::MonotonicNs();
-    const JointSample joint_sample = wire::FromMessage(js);
-    const TaskReference reference = wire::FromMessage(sp);
-    CycleInputs in = wire::ToCycleInputs(js, w, sp);
-    if (!lockstep) {
-      in.wrench_age_periods =
-          static_cast<double>(now - wrench_arrival_ns) / static_cast<double>(h_ns);
-      in.setpoint_age_periods =
-          static_cast<double>(now - setpoint_arrival_ns) / static_cast<double>(h_ns);
-      if (in.wrench_age_periods > 2.0) ++component.counters().deadline_missed;  // own check
-      if (w.header.seq != last_wrench_seq) {
-        last_wrench_seq = w.header.seq;
-        component.latency().Add(
-            (static_cast<double>(wrench_arrival_ns) - static_cast<double>(w.header.stamp_ns)) /
-            1e3);
-      }
-    }
-    const InputEvent input_event = guard.CheckInputs(in);
-    if (input_event == InputEvent::kInvalidJointState ||
-        input_event == InputEvent::kInvalidWrench || input_event == InputEvent::kInvalidSetpoint) {
-      guard.Record(input_event);
-      ++component.counters().samples_rejected;
-      report(input_event, js.header.seq);
-      return;
-    }
-    const ControllerOutput out = controller.Update({joint_sample, in.f_sensor_N, reference});
-    const InputEvent outcome = input_event != InputEvent::kNone
-                                   ? input_event
-                                   : guard.CheckOutcome(out.f_e_N, out.error.xi, out.near_singular);
-    const bool was_safe = guard.safe_stopped();
-    if (component.mode() == wire::Mode::kReady && !component.finished()) {  // first answer
-      component.SetMode(wire::Mode::kRunning, "answering JointStates");
-    }
-    if (component.TakeRearm() && was_safe) {
-      guard.Rearm();
-      const std::string why = "re-armed at t=" + std::to_string(js.t_s) + " s";
-      component.SetMode(wire::Mode::kRunning, why);
-      runtime::Log(ctx.name, why);
-    }
-    if (outcome != InputEvent::kNone) report(outcome, js.header.seq);
-    const bool safe = guard.Record(outcome);
-    if (safe && !was_safe) {
-      const std::string why = std::string("safe stop at t=") + std::to_string(js.t_s) +
-                              " s: " + InputEventName(guard.reason());
-      component.SetMode(wire::Mode::kSafeStop, why);
-      runtime::Log(ctx.name, why);
-    }
-    const Vec2 tau =
-        safe ? SafeHoldTorque(ctx.config.nominal, hold_damping, ctx.config.joint_io.tau_limit_Nm,
-                              joint_sample.q_rad, joint_sample.qd_rad_s)
-             : out.tau_Nm;
-    tp::JointCommand cmd;
-    cmd.header = wire::MakeHeader(js.header.seq, lockstep ? js.header.stamp_ns : now, ctx.name);
-    cmd.answered_seq = js.header.seq;
-    cmd.answered_stamp_ns = js.header.stamp_ns;
-    cmd.tau_Nm = wire::ToArray(tau);
-    command_writer.Write(cmd);
-    tp::ControllerState state = wire::ToMessage(out, law, js.t_s);
-    state.header = cmd.header;
-    state.answered_seq = js.header.seq;
-    state.tau_Nm = cmd.tau_Nm;
-    state.mode = static_cast<std::uint8_t>(safe ? wire::Mode::kSafeStop : wire::Mode::kRunning);
-    state_writer.Write(state);
-    ++component.counters().cycles;
-  };
-
-  // Wall: the cycle runs on the middleware thread that delivers the JointState, which saves
-  // two thread wake-ups per loop on the latency path.
-  std::uint64_t cycles_done = 0;  // JointStates consumed
-  if (!lockstep) {
-    std::lock_guard<std::mutex> lock(on_joint_mutex);
-    on_joint_state = [&](const tp::JointState& js) {
-      const auto w = wrench.Latest();
-      const auto sp = setpoint.Latest();
-      if (!w || !sp) return;
-      std::lock_guard<std::mutex> lock(cycle_mutex);
-      cycle(js, *w, *sp, wrench.arrival_ns(), setpoint.arrival_ns());
-    };
-  }
-  while (!ctx.stop->requested()) {
-    if (!lockstep) {
-      ctx.stop->WaitFor(100ms);
-      std::lock_guard<std::mutex> lock(cycle_mutex);
-      component.MaybePublish();
-      continue;
-    }
-    tp::JointState js;
-    tp::Wrench w;
-    tp::CartesianSetpoint sp;
-    const bool ready = notifier.WaitFor(
-        [&] {
-          if (ctx.stop->requested() || joint.CountLocked() <= cycles_done) return false;
-          const auto& j = joint.LatestLocked();
-          const auto& f = wrench.LatestLocked();
-          const auto& s = setpoint.LatestLocked();
-          if (!f || !s || f->header.seq != j->header.seq || s->header.seq != j->header.seq) {
-            return false;
+  ControllerCycle cycle({ctx.config.nominal, ctx.config.controller,
+                         ctx.config.joint_io.safety.damping_Nms_rad,
+                         ctx.config.joint_io.tau_limit_Nm});
+  const auto period_ns = static_cast<std::uint64_t>(ctx.config.h_s * 1e9);
+  std::uint64_t last_wrench_seq = ~std::uint64_t{0};
+  driver.RunOnInputs(
+      [&](const tp::JointState& js, const runtime::Arrived<tp::Wrench>& w,
+          const runtime::Arrived<tp::CartesianSetpoint>& sp) {
+        const std::uint64_t now = runtime::MonotonicNs();
+        ControllerCycleInput in = wire::ToControllerCycleInput(js, w.sample, sp.sample);
+        if (!lockstep) {
+          in.wrench_age_periods = w.AgePeriods(now, period_ns);
+          in.setpoint_age_periods = sp.AgePeriods(now, period_ns);
+          if (w.sample.header.seq != last_wrench_seq) {  // transport latency, each Wrench once
+            last_wrench_seq = w.sample.header.seq;
+            component.latency().Add((static_cast<double>(w.arrival_ns) -
+                                     static_cast<double>(w.sample.header.stamp_ns)) /
+                                    1e3);
           }
-          js = *j;
-          w = *f;
-          sp = *s;
-          return true;
-        },
-        100ms);
-    component.MaybePublish();
-    if (!ready) continue;
-    cycles_done = joint.count();
-    cycle(js, w, sp, 0, 0);
-  }
-  {
-    std::lock_guard<std::mutex> lock(on_joint_mutex);
-    on_joint_state = nullptr;
-  }
-  component.LogSummary();
+        }
+        in.rearm_requested = component.TakeRearm();
+        const ControllerCycleOutput out = cycle.Update(in);
+        component.counters().samples_rejected += out.samples_rejected;
+        component.counters().deadline_missed += out.deadline_missed;
+        if (out.started && !component.finished()) {
+          component.SetMode(wire::Mode::kRunning, "answering JointStates");
+        }
+        if (out.rearmed)
+          component.SetModeAndLog(wire::Mode::kRunning, ControllerRearmReason(js.t_s));
+        if (out.report_event) {
+          runtime::Log(ctx.name,
+                       "cycle " + std::to_string(js.header.seq) + ": " + InputEventName(out.event));
+        }
+        if (out.stopped) {
+          component.SetModeAndLog(wire::Mode::kSafeStop,
+                                  ControllerSafeStopReason(js.t_s, out.stop_reason));
+        }
+        if (!out.tau_Nm) return;  // refused: no answer, joint_io holds
+        const tp::JointCommand cmd =
+            wire::ToJointCommand(*out.tau_Nm, js, lockstep ? js.header.stamp_ns : now, ctx.name);
+        command_writer.Write(cmd);
+        state_writer.Write(wire::ToControllerState(out, cycle.config().controller.law, js, cmd));
+        ++component.counters().cycles;
+      },
+      joint, wrench, setpoint);
   return 0;
 }
 

@@ -68,6 +68,11 @@ void Component::SetMode(wire::Mode mode, const std::string& reason) {
   Publish();
 }
 
+void Component::SetModeAndLog(wire::Mode mode, const std::string& reason) {
+  SetMode(mode, reason);
+  Log(ctx_.name, reason);
+}
+
 void Component::PollCommands() {
   if (finished_) return;
   while (auto c = TakeCommand()) {

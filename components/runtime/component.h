@@ -57,6 +57,8 @@ class Component {
   wire::Mode mode() const { return mode_; }
   void Publish();
   void SetMode(wire::Mode mode, const std::string& reason);
+  /// SetMode, and the reason in the process log (a safe stop, a re-arm).
+  void SetModeAndLog(wire::Mode mode, const std::string& reason);
 
   ComponentCounters& counters() { return counters_; }
   LatencyStats& latency() { return latency_; }

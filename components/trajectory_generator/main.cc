@@ -4,13 +4,12 @@
 //
 // Subscribes  imp/joint_state (JointState, periodic QoS) — its t_s is the time base.
 // Publishes   imp/cartesian_setpoint (CartesianSetpoint, periodic QoS), imp/diagnostics.
+// Lockstep: one setpoint per JointState, on this thread. Wall: one per JointState, on the
+// middleware thread that delivers it.
 
-#include "runtime/component.h"
-#include "runtime/mailbox.h"
-#include "runtime/periodic_clock.h"
+#include "runtime/cycle_driver.h"
 #include "trajectory_generator/trajectory_generator.h"
 #include "wire/convert.h"
-#include "wire/topics.h"
 
 namespace {
 
@@ -22,51 +21,38 @@ constexpr const char* kUsage =
     "imp_trajectory_generator: cubic joint segments (eq. 26) as Cartesian setpoints (27-28).";
 
 int Run(runtime::ProcessContext& ctx) {
-  const runtime::QosProfile& qos = ctx.qos;
-  const bool lockstep = ctx.options.clock == runtime::ClockMode::kLockstep;
   runtime::Notifier notifier;
-  runtime::Mailbox<tp::JointState> joint(&notifier);
-  auto reader = ctx.participant->CreateReader<tp::JointState>(
-      wire::kJointState, qos.periodic, [&](const tp::JointState& m) { joint.Put(m); });
-  auto writer =
-      ctx.participant->CreateWriter<tp::CartesianSetpoint>(wire::kCartesianSetpoint, qos.periodic);
+  runtime::CycleInput<tp::JointState> joint(ctx, notifier, wire::kJointState, ctx.qos.periodic);
+  auto writer = ctx.participant->CreateWriter<tp::CartesianSetpoint>(wire::kCartesianSetpoint,
+                                                                     ctx.qos.periodic);
   runtime::Component component(
       ctx,
-      {{"JointState writer (joint_io)", [&] { return reader.MatchedWriters() >= 1; }},
+      {{"JointState writer (joint_io)", [&] { return joint.reader().MatchedWriters() >= 1; }},
        {"CartesianSetpoint reader (controller)", [&] { return writer.MatchedReaders() >= 1; }}});
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
-    c->deadline_missed = reader.RequestedDeadlineMissed() + writer.OfferedDeadlineMissed();
+    c->deadline_missed = joint.reader().RequestedDeadlineMissed() + writer.OfferedDeadlineMissed();
   });
-  if (!component.AwaitPeers(30s)) return ctx.stop->requested() ? 0 : 1;
+  runtime::CycleDriver driver(ctx, component, notifier);
+  if (!component.AwaitPeers(30s)) return driver.PeerFailureStatus();
 
   const TrajectoryGenerator generator(ctx.config.nominal, ctx.config.trajectory);
+  const bool lockstep = driver.lockstep();
   const double lead_s = lockstep ? 0.0 : ctx.config.h_s;
   if (!lockstep) {  // the controller needs a setpoint already for the first JointState
     tp::CartesianSetpoint first = wire::ToMessage(generator.Update(0.0));
     first.header = wire::MakeHeader(0, runtime::MonotonicNs(), ctx.name);
     writer.Write(first);
   }
-  std::uint64_t seen = 0;
-  while (!ctx.stop->requested()) {
-    tp::JointState js;
-    const bool have = notifier.WaitFor(
-        [&] {
-          if (joint.CountLocked() <= seen) return false;
-          js = *joint.LatestLocked();
-          return true;
-        },
-        100ms);
-    component.MaybePublish();
-    if (!have) continue;
-    seen = joint.count();
-    component.StartCounting();
-    tp::CartesianSetpoint msg = wire::ToMessage(generator.Update(js.t_s + lead_s));
-    msg.header = wire::MakeHeader(js.header.seq + (lockstep ? 0 : 1),
-                                  lockstep ? js.header.stamp_ns : runtime::MonotonicNs(), ctx.name);
-    writer.Write(msg);
-    ++component.counters().cycles;
-  }
-  component.LogSummary();
+  driver.RunOnInputs(
+      [&](const tp::JointState& js) {
+        tp::CartesianSetpoint msg = wire::ToMessage(generator.Update(js.t_s + lead_s));
+        msg.header =
+            wire::MakeHeader(js.header.seq + (lockstep ? 0 : 1),
+                             lockstep ? js.header.stamp_ns : runtime::MonotonicNs(), ctx.name);
+        writer.Write(msg);
+        ++component.counters().cycles;
+      },
+      joint);
   return 0;
 }
 

@@ -65,20 +65,37 @@ TaskReference FromMessage(const transport::CartesianSetpoint& m) {
   return r;
 }
 
-CycleInputs ToCycleInputs(const transport::JointState& js, const transport::Wrench& w,
-                          const transport::CartesianSetpoint& sp) {
-  const JointSample joint = FromMessage(js);
-  const TaskReference reference = FromMessage(sp);
-  CycleInputs in;
+ControllerCycleInput ToControllerCycleInput(const transport::JointState& js,
+                                            const transport::Wrench& w,
+                                            const transport::CartesianSetpoint& sp) {
+  ControllerCycleInput in;
   in.joint_seq = js.header.seq;
-  in.q_rad = joint.q_rad;
-  in.qd_rad_s = joint.qd_rad_s;
+  in.joint = FromMessage(js);
   in.f_sensor_N = PlanarForce(w);
   in.force_in_range = w.in_range;
-  in.x_d_m = reference.x_d_m;
-  in.xd_d_m_s = reference.xd_d_m_s;
-  in.xdd_d_m_s2 = reference.xdd_d_m_s2;
+  in.setpoint = FromMessage(sp);
   return in;
+}
+
+transport::JointCommand ToJointCommand(const Vec2& tau_Nm, const transport::JointState& js,
+                                       std::uint64_t stamp_ns, const std::string& source) {
+  transport::JointCommand cmd;
+  cmd.header = MakeHeader(js.header.seq, stamp_ns, source);
+  cmd.answered_seq = js.header.seq;
+  cmd.answered_stamp_ns = js.header.stamp_ns;
+  cmd.tau_Nm = ToArray(tau_Nm);
+  return cmd;
+}
+
+transport::ControllerState ToControllerState(const ControllerCycleOutput& out, Law law,
+                                             const transport::JointState& js,
+                                             const transport::JointCommand& cmd) {
+  transport::ControllerState state = ToMessage(out.state, law, js.t_s);
+  state.header = cmd.header;
+  state.answered_seq = js.header.seq;
+  state.tau_Nm = cmd.tau_Nm;
+  state.mode = static_cast<std::uint8_t>(out.safe_stopped ? Mode::kSafeStop : Mode::kRunning);
+  return state;
 }
 
 transport::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s) {
@@ -96,6 +113,18 @@ transport::ControllerState ToMessage(const ControllerOutput& out, Law law, doubl
   m.near_singular = out.near_singular;
   m.law = static_cast<std::uint8_t>(law);
   return m;
+}
+
+transport::JointState ToJointState(const JointIoReadout& r, std::uint64_t seq,
+                                   std::uint64_t stamp_ns, const std::string& source) {
+  transport::JointState m = ToMessage(r.joint, r.tau_applied_Nm);
+  m.header = MakeHeader(seq, stamp_ns, source);
+  m.mode = static_cast<std::uint32_t>(r.safe_stopped ? Mode::kSafeStop : Mode::kRunning);
+  return m;
+}
+
+CommandView ToCommandView(const transport::JointCommand& cmd) {
+  return {cmd.answered_seq, cmd.answered_stamp_ns, ToVec2(cmd.tau_Nm), &cmd.header.source};
 }
 
 transport::PlantJoints ToMessage(const JointReading& r, double t_s) {

@@ -8,9 +8,11 @@
 
 #include "force_sensor/force_sensor.h"
 #include "imp/transport/messages.h"
+#include "impedance_controller/controller_cycle.h"
 #include "impedance_controller/impedance_controller.h"
 #include "impedance_controller/input_guard.h"
 #include "joint_io/joint_io.h"
+#include "joint_io/joint_io_cycle.h"
 
 namespace imp::wire {
 
@@ -34,10 +36,24 @@ TaskReference FromMessage(const transport::CartesianSetpoint& m);
 
 transport::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s);
 
-/// What the controller's input checks judge for one JointState with the newest Wrench and
-/// CartesianSetpoint; the arrival ages are left at 0 (lockstep) for the caller to set in wall mode.
-CycleInputs ToCycleInputs(const transport::JointState& js, const transport::Wrench& w,
-                          const transport::CartesianSetpoint& sp);
+/// The controller cycle's inputs for one JointState with the newest Wrench and
+/// CartesianSetpoint; arrival ages (wall) and the re-arm request are left for the caller.
+ControllerCycleInput ToControllerCycleInput(const transport::JointState& js,
+                                            const transport::Wrench& w,
+                                            const transport::CartesianSetpoint& sp);
+/// The JointCommand answering `js` with `tau_Nm`, stamped `stamp_ns` by `source`.
+transport::JointCommand ToJointCommand(const Vec2& tau_Nm, const transport::JointState& js,
+                                       std::uint64_t stamp_ns, const std::string& source);
+/// The ControllerState of an answered cycle: header and torque as in its JointCommand `cmd`.
+transport::ControllerState ToControllerState(const ControllerCycleOutput& out, Law law,
+                                             const transport::JointState& js,
+                                             const transport::JointCommand& cmd);
+
+/// joint_io's JointState for a readout, with sequence number, stamp and mode.
+transport::JointState ToJointState(const JointIoReadout& r, std::uint64_t seq,
+                                   std::uint64_t stamp_ns, const std::string& source);
+/// A JointCommand as joint_io's safety monitor sees it; refers to `cmd`'s source.
+CommandView ToCommandView(const transport::JointCommand& cmd);
 
 transport::PlantJoints ToMessage(const JointReading& r, double t_s);
 JointReading FromMessage(const transport::PlantJoints& m);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "impedance_controller/controller_cycle.h"
 #include "impedance_controller/impedance_controller.h"
 #include "plant/plant.h"
 
@@ -30,6 +31,27 @@ void BM_ControllerCycle(benchmark::State& state) {
   state.SetLabel(LawName(c.law));
 }
 BENCHMARK(BM_ControllerCycle)->Arg(0)->Arg(1)->Arg(2);
+
+// The process's whole cycle: input checks, the law, outcome checks, safe-stop logic.
+void BM_ControllerCycleWithChecks(benchmark::State& state) {
+  ControllerCycleConfig c;
+  c.controller.law = static_cast<Law>(state.range(0));
+  ControllerCycle cycle(c);
+  ControllerCycleInput in;
+  in.joint.q_rad = Vec2(1.2, -0.3);
+  in.joint.qd_rad_s = Vec2(0.2, -0.05);
+  in.f_sensor_N = Vec2(3.0, 0.5);
+  in.setpoint.x_d_m = Vec2(0.99, -0.4);
+  in.setpoint.xd_d_m_s = Vec2(0.05, 0.1);
+  in.setpoint.xdd_d_m_s2 = Vec2(0.01, 0.02);
+  for (auto _ : state) {
+    in.joint.q_rad(0) += 1e-9;  // defeat constant folding
+    ++in.joint_seq;
+    benchmark::DoNotOptimize(cycle.Update(in));
+  }
+  state.SetLabel(LawName(c.controller.law));
+}
+BENCHMARK(BM_ControllerCycleWithChecks)->Arg(0)->Arg(1)->Arg(2);
 
 void BM_PlantPeriod(benchmark::State& state) {
   PlantConfig pc;

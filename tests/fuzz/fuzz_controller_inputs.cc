@@ -1,7 +1,7 @@
-// libFuzzer harness: the controller's InputGuard on JointState, Wrench and CartesianSetpoint,
-// cycle by cycle as impedance_controller's main loop runs it: the three messages (any content,
-// incl. NaN/Inf/huge values and sequence numbers going backwards) → CheckInputs → the law
-// (eq. 14 with (23), (24) or (25)) → CheckOutcome → JointCommand torque or the safe hold.
+// libFuzzer harness: the controller's cycle (ControllerCycle, as impedance_controller's main
+// runs it) on JointState, Wrench and CartesianSetpoint: the three messages (any content, incl.
+// NaN/Inf/huge values and sequence numbers going backwards) → input checks → the law (eq. 14
+// with (23), (24) or (25)) → outcome checks → JointCommand torque or the safe hold.
 //
 // Invariants: every non-finite JointState/Wrench/setpoint value and every JointState sequence
 // going backwards is refused and never reaches the law; the torque commanded for physically
@@ -14,9 +14,7 @@
 
 #include "experiment/system_config.h"
 #include "fuzz_support.h"
-#include "imp/safe_hold.h"
-#include "impedance_controller/impedance_controller.h"
-#include "impedance_controller/input_guard.h"
+#include "impedance_controller/controller_cycle.h"
 #include "wire/convert.h"
 
 namespace {
@@ -59,13 +57,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   SystemConfig c = Shipped();
   c.controller.law = static_cast<Law>(data[0] % 3);
-  ImpedanceController controller(c.nominal, c.controller);
-  InputGuard guard(c.controller.guard);
   const Vec2 limit = c.joint_io.tau_limit_Nm;
+  ControllerCycle cycle({c.nominal, c.controller, c.joint_io.safety.damping_Nms_rad, limit});
   std::uint64_t seq = 1000;
   bool have_seq = false;
   std::uint64_t last_accepted_seq = 0;
-  bool all_plausible = true;  // the force filter remembers: once implausible, always
+  bool all_plausible = true;   // the force filter remembers: once implausible, always
+  bool rearm_pending = false;  // a re-arm seen on a refused sample waits for the next answer
   const std::uint8_t* p = data + 1;
   Cycle r;
   while (fuzz::NextRecord(&p, data + size, &r)) {
@@ -81,46 +79,35 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     sp.x_d_m = {r.x_d_m[0], r.x_d_m[1]};
     sp.xd_d_m_s = {r.xd_d_m_s[0], r.xd_d_m_s[1]};
     sp.xdd_d_m_s2 = {r.xdd_d_m_s2[0], r.xdd_d_m_s2[1]};
-    const bool rearm = r.rearm == 1;
-    const bool plausible = Plausible(r);
+    ControllerCycleInput in = wire::ToControllerCycleInput(js, w, sp);
+    in.wrench_age_periods = r.wrench_age_periods;
+    in.setpoint_age_periods = r.setpoint_age_periods;
+    in.rearm_requested = r.rearm == 1;
+    rearm_pending = rearm_pending || in.rearm_requested;
+    const bool was_safe = cycle.safe_stopped();
+    const ControllerCycleOutput out = cycle.Update(in);
 
-    // As the controller's cycle builds them (components/impedance_controller/main.cc).
-    const JointSample joint = wire::FromMessage(js);
-    const TaskReference reference = wire::FromMessage(sp);
-    CycleInputs ci = wire::ToCycleInputs(js, w, sp);
-    ci.wrench_age_periods = r.wrench_age_periods;
-    ci.setpoint_age_periods = r.setpoint_age_periods;
-    const InputEvent e = guard.CheckInputs(ci);
     const bool backwards = have_seq && js.header.seq < last_accepted_seq;
-    const bool invalid = !AllFinite(js) || backwards || !ci.f_sensor_N.allFinite() ||
-                         !reference.x_d_m.allFinite() || !reference.xd_d_m_s.allFinite() ||
-                         !reference.xdd_d_m_s2.allFinite();
-    const bool refused = e == InputEvent::kInvalidJointState || e == InputEvent::kInvalidWrench ||
-                         e == InputEvent::kInvalidSetpoint;
-    fuzz::Check(!invalid || refused, "an invalid sample passed the input checks");
+    const bool invalid = !AllFinite(js) || backwards || !in.f_sensor_N.allFinite() ||
+                         !in.setpoint.x_d_m.allFinite() || !in.setpoint.xd_d_m_s.allFinite() ||
+                         !in.setpoint.xdd_d_m_s2.allFinite();
+    fuzz::Check(!invalid || !out.tau_Nm, "an invalid sample passed the input checks");
     if (AllFinite(js) && !backwards) {
       have_seq = true;
       last_accepted_seq = js.header.seq;
     }
-    if (refused) {  // never used: no command this cycle
-      guard.Record(e);
-      continue;
+    if (!out.tau_Nm) continue;  // refused: never used, no command this cycle
+    all_plausible = all_plausible && Plausible(r);
+    if (was_safe && !rearm_pending) {
+      fuzz::Check(out.safe_stopped, "resumed after a safe stop without re-arm");
     }
-    all_plausible = all_plausible && plausible;
-    const ControllerOutput out = controller.Update({joint, ci.f_sensor_N, reference});
-    const InputEvent outcome =
-        e != InputEvent::kNone ? e : guard.CheckOutcome(out.f_e_N, out.error.xi, out.near_singular);
-    const bool was_safe = guard.safe_stopped();
-    if (rearm && was_safe) guard.Rearm();
-    const bool safe = guard.Record(outcome);
-    if (was_safe && !rearm) fuzz::Check(safe, "resumed after a safe stop without re-arm");
-    if (safe) {
-      const Vec2 hold = SafeHoldTorque(c.nominal, c.joint_io.safety.damping_Nms_rad, limit,
-                                       joint.q_rad, joint.qd_rad_s);
-      fuzz::Check(hold.allFinite() && (hold.cwiseAbs().array() <= limit.array()).all(),
-                  "safe hold not finite or beyond Table 1");
+    rearm_pending = false;
+    if (out.safe_stopped) {
+      fuzz::Check(
+          out.tau_Nm->allFinite() && (out.tau_Nm->cwiseAbs().array() <= limit.array()).all(),
+          "safe hold not finite or beyond Table 1");
     } else if (all_plausible) {
-      fuzz::Check(out.tau_Nm.allFinite(), "non-finite torque for plausible inputs");
+      fuzz::Check(out.tau_Nm->allFinite(), "non-finite torque for plausible inputs");
     }
   }
   return 0;

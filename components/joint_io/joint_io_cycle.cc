@@ -1,0 +1,142 @@
+#include "joint_io/joint_io_cycle.h"
+
+#include <cstdio>
+
+namespace imp {
+namespace {
+
+constexpr std::uint64_t kReported = 20;  // logs stay short under a stream of faults
+
+}  // namespace
+
+JointIoCycle::JointIoCycle(const JointIoCycleConfig& config, std::uint64_t liveliness_lost_at_start)
+    : joint_io_(config.joint_io),
+      safety_(config.joint_io.safety, config.nominal, config.joint_io.tau_limit_Nm,
+              config.joint_io.h_s),
+      liveliness_lost_seen_(liveliness_lost_at_start) {}
+
+JointIoReadout JointIoCycle::Read(const DeviceSample& sample, double t_s) {
+  JointIoReadout r;
+  r.tau_applied_Nm = tau_applied_Nm_;
+  r.safe_stopped = safety_.safe_stopped();
+  if (!sample.valid) {  // a corrupt encoder sample: never used, the last torque is held
+    r.samples_rejected = 1;
+    r.report = ++rejected_ <= kReported;
+    return r;
+  }
+  r.valid = true;
+  r.joint = joint_ = joint_io_.Read(t_s, sample.reading);
+  return r;
+}
+
+bool JointIoCycle::Screen(const CommandView& c, std::uint64_t seq, std::uint64_t stamp_ns,
+                          std::uint64_t now_ns) {
+  const SafetyEvent e = safety_.Check(c, seq, stamp_ns, now_ns);
+  if (e == SafetyEvent::kStale || e == SafetyEvent::kWrongSource ||
+      e == SafetyEvent::kSequenceBackwards) {
+    ++rejected_;  // refused; a valid answer may still come
+    return false;
+  }
+  return true;  // a valid answer, or one that Answer refuses (non-finite, out of range)
+}
+
+// A liveliness loss with no JointCommand writer left alive is a definitive sign that the
+// controller is gone (lockstep: the only one, as its deadlines are generous; wall: a backstop
+// behind the miss rule). A rogue writer that falls silent while the controller lives is not
+// (seen: imp_rogue's last command).
+bool JointIoCycle::ControllerGone(const CommandLiveliness& l) const {
+  return l.liveliness_lost > liveliness_lost_seen_ && l.alive_writers == 0;
+}
+
+bool JointIoCycle::StopWaiting(const CommandLiveliness& l) const {
+  return ControllerGone(l) || safety_.reason() == SafetyEvent::kLivelinessLost;
+}
+
+JointIoAnswer JointIoCycle::Answer(const JointIoAnswerInput& in) {
+  JointIoAnswer a;
+  // The simulated plant takes one torque per sample: a wall cycle that sees the same sample
+  // again (the plant was late) writes no new torque and repeats the last one (in case that
+  // was lost), so that the plant gets every torque the saturation and rate limit shaped.
+  const bool fresh_sample = !applied_sample_ || *applied_sample_ != in.device_seq;
+  applied_sample_ = in.device_seq;
+
+  a.event = SafetyEvent::kMissed;
+  if (in.command) {
+    a.event = safety_.Check(*in.command, in.seq, in.stamp_ns, in.now_ns);
+    if (in.now_ns != 0) {
+      a.latency_us = static_cast<double>(in.now_ns - in.command->answered_stamp_ns) / 1e3;
+    }
+  }
+  // The contract starts with the controller's first valid answer.
+  const bool contract = in.command.has_value() || commands_used_ > 0;
+  if (in.command && a.event == SafetyEvent::kNone) ++commands_used_;
+  if (a.event == SafetyEvent::kMissed && contract) {
+    a.deadline_missed = 1;
+    ++missed_;
+  }
+  if (a.event != SafetyEvent::kNone && a.event != SafetyEvent::kMissed) {
+    a.samples_rejected = 1;
+    ++rejected_;
+  }
+  a.report_event = contract && a.event != SafetyEvent::kNone && rejected_ + missed_ <= kReported;
+
+  const bool was_safe = safety_.safe_stopped();
+  if (in.rearm_requested && was_safe) {
+    safety_.Rearm();
+    a.rearmed = true;
+  }
+  if (contract && ControllerGone(in.liveliness)) {
+    liveliness_lost_seen_ = in.liveliness.liveliness_lost;
+    safety_.Trip(SafetyEvent::kLivelinessLost);
+  } else if (in.liveliness.alive_writers > 0) {
+    liveliness_lost_seen_ = in.liveliness.liveliness_lost;  // lost ones, others still alive
+  }
+
+  // One missed or refused command holds the last torque; `safety.missed_limit` in a row engage
+  // gravity compensation with damping until an explicit re-arm. Before the controller's first
+  // answer the arm is held as in the safe reaction, never left at zero torque.
+  const bool hold = contract ? safety_.Record(a.event, in.seq) : a.event != SafetyEvent::kNone;
+  if (contract && hold && !was_safe) {
+    a.stopped = true;
+    a.stop_reason = safety_.reason();
+  }
+  if (fresh_sample) {
+    if (hold) {
+      tau_applied_Nm_ = joint_io_.Write(safety_.SafeTorque(joint_.q_rad, joint_.qd_rad_s));
+    } else if (a.event == SafetyEvent::kNone) {
+      tau_applied_Nm_ = joint_io_.Write(in.command->tau_Nm);
+    }
+    // A torque cut by the rate limit is a counted event, not a fault: the limit is itself the
+    // reaction (like saturation); docs/safety.md.
+    if (joint_io_.rate_limited()) {
+      a.rate_limited = true;
+      a.torque_rate_limited = 1;
+      a.report_rate_limit = ++rate_limited_ <= kReported;
+    }
+  }
+  a.tau_Nm = tau_applied_Nm_;
+  return a;
+}
+
+std::string JointIoRearmReason(double t_s, std::uint64_t seq) {
+  char why[96];  // same time base as "safe stop at t=…"
+  std::snprintf(why, sizeof(why), "re-armed at t=%.4f s (cycle %llu)", t_s,
+                static_cast<unsigned long long>(seq));
+  return why;
+}
+
+std::string JointIoSafeStopReason(double t_s, std::uint64_t seq, SafetyEvent reason) {
+  char why[160];  // t: the JointState time base, which ControllerState.t_s shares
+  std::snprintf(why, sizeof(why), "safe stop at t=%.4f s (cycle %llu): %s", t_s,
+                static_cast<unsigned long long>(seq), SafetyEventName(reason));
+  return why;
+}
+
+std::string JointIoRateLimitReport(std::uint64_t seq, const Vec2& tau_Nm) {
+  char what[160];
+  std::snprintf(what, sizeof(what), "cycle %llu: torque rate-limited to (%.2f, %.3f) N·m",
+                static_cast<unsigned long long>(seq), tau_Nm(0), tau_Nm(1));
+  return what;
+}
+
+}  // namespace imp

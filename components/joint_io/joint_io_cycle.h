@@ -1,0 +1,107 @@
+#pragma once
+// joint_io's whole cycle without DDS, in the two halves around the wait for the controller:
+// Read (device sample → JointState) and Answer (the JointCommand answering it, or none →
+// checked, saturated, rate-limited torque or the safe hold), with the safety monitor's
+// decisions (refusals, misses, safe stop on a stream of them or on the controller's lost
+// liveliness, re-arm on request). The process main only moves values between DDS, the device
+// and these calls; unit tests drive it case by case (tests/joint_io_cycle_test.cc).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "joint_io/joint_device.h"
+#include "joint_io/joint_io.h"
+#include "joint_io/safety_monitor.h"
+
+namespace imp {
+
+/// Validated parameters of the cycle; plain values, loaded elsewhere.
+struct JointIoCycleConfig {
+  JointIoConfig joint_io;     ///< `joint_io:` (h, Table 1 limits, velocity filter, safety).
+  TwoLinkParameters nominal;  ///< Model of the safe hold's gravity compensation.
+};
+
+/// What joint_io publishes for one device sample, or that the sample is refused.
+struct JointIoReadout {
+  bool valid = false;  ///< False: corrupt sample; apply tau_applied_Nm, no JointState.
+  JointSample joint;   ///< JointState payload.
+  Vec2 tau_applied_Nm = Vec2::Zero();  ///< Torque last applied (JointState.tau_applied_Nm).
+  bool safe_stopped = false;           ///< JointState.mode: safe stop (else running).
+  std::uint64_t samples_rejected = 0;  ///< 1 for a corrupt sample.
+  bool report = false;                 ///< Log the refusal: one of the first 20.
+};
+
+/// The controller's JointCommand writers as the reader sees them.
+struct CommandLiveliness {
+  std::uint64_t liveliness_lost = 0;  ///< Cumulative liveliness losses.
+  int alive_writers = 0;
+};
+
+/// Everything the answer half sees.
+struct JointIoAnswerInput {
+  std::uint64_t seq = 0;         ///< The JointState's sequence number.
+  double t_s = 0;                ///< Its time (the time base of mode-change reasons).
+  std::uint64_t stamp_ns = 0;    ///< Its stamp.
+  std::uint64_t now_ns = 0;      ///< CLOCK_MONOTONIC now (wall); 0 in lockstep (no age check).
+  std::uint64_t device_seq = 0;  ///< The device sample being answered.
+  std::optional<CommandView> command;  ///< The JointCommand answering it; none: missed.
+  bool rearm_requested = false;        ///< An explicit re-arm since the last cycle.
+  CommandLiveliness liveliness;        ///< One snapshot per cycle.
+};
+
+/// What the answer half decided.
+struct JointIoAnswer {
+  Vec2 tau_Nm = Vec2::Zero();  ///< To apply to the device sample (the last torque if held).
+  SafetyEvent event = SafetyEvent::kNone;  ///< kMissed: no command in time.
+  bool report_event = false;               ///< Log `event`: one of the first 20.
+  bool rearmed = false;                    ///< A requested re-arm left the safe stop.
+  bool stopped = false;                    ///< Entered the safe stop; why: stop_reason.
+  SafetyEvent stop_reason = SafetyEvent::kNone;
+  bool rate_limited = false;         ///< The torque-rate limit cut tau_Nm.
+  bool report_rate_limit = false;    ///< Log it: one of the first 20.
+  std::optional<double> latency_us;  ///< Wall: JointState stamp → command use [µs].
+  // Counters to add to the process's Diagnostics.
+  std::uint64_t deadline_missed = 0, samples_rejected = 0, torque_rate_limited = 0;
+};
+
+/// joint_io's cycle over a constant model; allocation-free.
+class JointIoCycle {
+ public:
+  /// `liveliness_lost_at_start`: losses before the contract started are not faults.
+  JointIoCycle(const JointIoCycleConfig& config, std::uint64_t liveliness_lost_at_start);
+
+  /// The read half for a device sample taken at `t_s`.
+  JointIoReadout Read(const DeviceSample& sample, double t_s);
+  /// Wall: a JointCommand arriving while waiting. False: refused (stale, repeated, foreign) —
+  /// count one rejected sample and wait on; true: it ends the wait (Answer judges it fully).
+  bool Screen(const CommandView& c, std::uint64_t seq, std::uint64_t stamp_ns,
+              std::uint64_t now_ns);
+  /// Lockstep: waiting for an answer ends once the controller is gone (its liveliness lost
+  /// with no JointCommand writer alive) or the arm is already held for that reason.
+  bool StopWaiting(const CommandLiveliness& l) const;
+  /// The answer half: the command answering `in.seq` (or none) → the torque to apply.
+  JointIoAnswer Answer(const JointIoAnswerInput& in);
+
+  bool safe_stopped() const { return safety_.safe_stopped(); }
+
+ private:
+  bool ControllerGone(const CommandLiveliness& l) const;
+
+  JointIo joint_io_;
+  SafetyMonitor safety_;
+  JointSample joint_;  ///< The sample being answered.
+  Vec2 tau_applied_Nm_ = Vec2::Zero();
+  std::optional<std::uint64_t> applied_sample_;  ///< Device sample last given a torque.
+  std::uint64_t commands_used_ = 0;              ///< Valid commands so far (the contract).
+  std::uint64_t liveliness_lost_seen_;
+  std::uint64_t rejected_ = 0, missed_ = 0, rate_limited_ = 0;  ///< Totals, for the logs.
+};
+
+/// Mode-change reasons as Diagnostics carry them ("re-armed at t=…", "safe stop at t=…").
+std::string JointIoRearmReason(double t_s, std::uint64_t seq);
+std::string JointIoSafeStopReason(double t_s, std::uint64_t seq, SafetyEvent reason);
+/// The log line of a torque cut by the rate limit.
+std::string JointIoRateLimitReport(std::uint64_t seq, const Vec2& tau_Nm);
+
+}  // namespace imp

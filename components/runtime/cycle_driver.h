@@ -1,0 +1,232 @@
+#pragma once
+// The one loop every process runs: it owns how a cycle is triggered — lockstep (once every
+// input of step k is in), wall on arrival (on the middleware thread that delivers the
+// triggering sample) or wall periodic (an absolute-time clock at h) — publishes Diagnostics
+// through the Component between cycles and returns on the stop signal. A process main
+// declares its inputs (CycleInput) and writers, builds its pure cycle and hands both here.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <tuple>
+
+#include "runtime/component.h"
+#include "runtime/mailbox.h"
+#include "runtime/periodic_clock.h"
+
+namespace imp::runtime {
+
+/// A DDS reader whose newest sample waits in a Mailbox for the cycle; in wall mode a hook may
+/// run the cycle on the thread that delivers it (CycleDriver::RunOnArrival).
+template <class T>
+class CycleInput {
+ public:
+  CycleInput(ProcessContext& ctx, Notifier& notifier, const char* topic,
+             const transport::TopicQos& qos)
+      : box_(&notifier),
+        reader_(ctx.participant->template CreateReader<T>(topic, qos, [this](const T& m) {
+          box_.Put(m);
+          std::lock_guard<std::mutex> lock(hook_mutex_);
+          if (hook_) hook_(m);
+        })) {}
+
+  Mailbox<T>& box() { return box_; }
+  std::uint64_t taken = 0;  ///< Samples judged by CycleDriver::AwaitAnswer (wall).
+  transport::Reader<T>& reader() { return reader_; }
+  /// Runs `hook` after each arrival, on the middleware thread; empty: none.
+  void OnArrival(std::function<void(const T&)> hook) {
+    std::lock_guard<std::mutex> lock(hook_mutex_);
+    hook_ = std::move(hook);
+  }
+
+ private:
+  std::mutex hook_mutex_;
+  std::function<void(const T&)> hook_;
+  Mailbox<T> box_;
+  transport::Reader<T> reader_;  // last member: no callback outlives the others
+};
+
+/// A sample of a non-triggering input with the CLOCK_MONOTONIC time it arrived here.
+template <class T>
+struct Arrived {
+  T sample;
+  std::uint64_t arrival_ns = 0;
+  /// Time since arrival at `now_ns` in periods of `period_ns`.
+  double AgePeriods(std::uint64_t now_ns, std::uint64_t period_ns) const {
+    return static_cast<double>(now_ns - arrival_ns) / static_cast<double>(period_ns);
+  }
+};
+
+class CycleDriver {
+ public:
+  CycleDriver(ProcessContext& ctx, Component& component, Notifier& notifier)
+      : ctx_(ctx), component_(component), notifier_(notifier) {}
+
+  bool lockstep() const { return ctx_.options.clock == ClockMode::kLockstep; }
+
+  /// Runs `cycle(trigger_sample, Arrived<U>...)` for each sample of `trigger`. Lockstep: on
+  /// this thread, once a new trigger sample and the samples of the same step (header.seq) of
+  /// every other input are in. Wall: on the middleware thread that delivers the trigger sample
+  /// (two thread wake-ups fewer on the latency path), with the newest of each other input; no
+  /// cycle until each has one.
+  template <class Cycle, class T, class... U>
+  void RunOnInputs(Cycle&& cycle, CycleInput<T>& trigger, CycleInput<U>&... others) {
+    T t{};
+    std::tuple<Arrived<U>...> o;
+    const auto run = [&] { std::apply([&](const Arrived<U>&... a) { cycle(t, a...); }, o); };
+    if (!lockstep()) {
+      RunOnArrival(trigger, [&](const T& m) {
+        {
+          std::lock_guard<std::mutex> lock(notifier_.mutex());
+          if (!(others.box().LatestLocked() && ...)) return;
+          o = std::tuple<Arrived<U>...>{
+              Arrived<U>{*others.box().LatestLocked(), others.box().ArrivalLocked()}...};
+        }
+        t = m;
+        component_.StartCounting();
+        run();
+      });
+      return;
+    }
+    std::uint64_t consumed = 0;  // trigger samples used
+    const auto step_complete = [&] {
+      if (ctx_.stop->requested() || trigger.box().CountLocked() <= consumed) return false;
+      [[maybe_unused]] const std::uint64_t seq = trigger.box().LatestLocked()->header.seq;
+      if (!((others.box().LatestLocked() && others.box().LatestLocked()->header.seq == seq) &&
+            ...)) {
+        return false;
+      }
+      consumed = trigger.box().CountLocked();
+      t = *trigger.box().LatestLocked();
+      o = std::tuple<Arrived<U>...>{
+          Arrived<U>{*others.box().LatestLocked(), others.box().ArrivalLocked()}...};
+      return true;
+    };
+    RunEachStep([&](auto timeout) { return notifier_.WaitFor(step_complete, timeout); }, run);
+  }
+
+  /// Wall, periodic: `cycle(newest sample of each input...)` once every `period_ns`; no cycle
+  /// until each input has a sample.
+  template <class Cycle, class... T>
+  void RunEveryPeriod(std::uint64_t period_ns, Cycle&& cycle, CycleInput<T>&... inputs) {
+    std::tuple<T...> newest;
+    RunPeriodic(
+        period_ns,
+        [&] {
+          std::lock_guard<std::mutex> lock(notifier_.mutex());
+          if (!(inputs.box().LatestLocked() && ...)) return false;
+          newest = std::tuple<T...>{*inputs.box().LatestLocked()...};
+          return true;
+        },
+        [&] { std::apply(cycle, newest); });
+  }
+
+  /// One cycle per step on this thread: `take(timeout)` waits up to `timeout` for every input
+  /// of the next step and copies them (true: go); then `cycle()` runs. Lockstep processes, and
+  /// wall processes woken by their inputs.
+  template <class Take, class Cycle>
+  void RunEachStep(Take&& take, Cycle&& cycle) {
+    while (!ctx_.stop->requested()) {
+      const bool ready = take(kPoll);
+      component_.MaybePublish();
+      if (!ready) continue;
+      component_.StartCounting();
+      cycle();
+    }
+    component_.LogSummary();
+  }
+
+  /// Wall, periodic: one tick every `period_ns` (clock_nanosleep TIMER_ABSTIME; an overrun
+  /// skips a tick, counted); `take()` copies the newest inputs (false: none yet, no cycle).
+  template <class Take, class Cycle>
+  void RunPeriodic(std::uint64_t period_ns, Take&& take, Cycle&& cycle) {
+    PeriodicClock clock(period_ns);
+    std::uint64_t ticks = 0;
+    while (!ctx_.stop->requested()) {
+      if (!clock.WaitNext() && ++component_.counters().overruns <= 20) {
+        Log(ctx_.name, "cycle " + std::to_string(ticks) + ": period overrun (tick skipped)");
+      }
+      ++ticks;
+      component_.MaybePublish();
+      if (!take()) continue;
+      component_.StartCounting();
+      cycle();
+    }
+    component_.LogSummary();
+  }
+
+  /// Wall, on arrival: each sample of `trigger` runs `cycle(sample)` on the middleware thread
+  /// that delivers it (two thread wake-ups fewer on the latency path), one at a time and never
+  /// while Diagnostics are published from this thread.
+  template <class T, class Cycle>
+  void RunOnArrival(CycleInput<T>& trigger, Cycle&& cycle) {
+    std::mutex cycle_mutex;
+    trigger.OnArrival([&](const T& m) {
+      std::lock_guard<std::mutex> lock(cycle_mutex);
+      cycle(m);
+    });
+    while (!ctx_.stop->requested()) {
+      ctx_.stop->WaitFor(kPoll);
+      std::lock_guard<std::mutex> lock(cycle_mutex);
+      component_.MaybePublish();
+    }
+    trigger.OnArrival(nullptr);
+    component_.LogSummary();
+  }
+
+  /// Within a cycle, the wait for the sample of `input` that answers it. Lockstep
+  /// (`deadline_ns` 0): until the newest one is `accept`ed, however long it takes (publishing
+  /// Diagnostics meanwhile) unless `give_up()`. Wall: until `deadline_ns` (CLOCK_MONOTONIC),
+  /// judging each arrival; a refused one is counted (samples_rejected) and waiting goes on.
+  /// Empty if not answered or stopped.
+  template <class T, class Accept, class GiveUp>
+  std::optional<T> AwaitAnswer(CycleInput<T>& input, std::uint64_t deadline_ns, Accept&& accept,
+                               GiveUp&& give_up) {
+    std::optional<T> answer;
+    if (deadline_ns == 0) {
+      const auto answered = [&] {
+        const std::optional<T>& latest = input.box().LatestLocked();
+        if (ctx_.stop->requested() || !latest || !accept(*latest)) return ctx_.stop->requested();
+        answer = latest;
+        return true;
+      };
+      bool got = false;
+      while (!got && !ctx_.stop->requested() && !give_up()) {
+        got = notifier_.WaitFor(answered, kPoll) && !ctx_.stop->requested();
+        component_.MaybePublish();
+      }
+      return got ? answer : std::nullopt;
+    }
+    const auto arrived = [&] {
+      if (input.box().CountLocked() <= input.taken) return false;
+      input.taken = input.box().CountLocked();
+      if (accept(*input.box().LatestLocked())) {
+        answer = input.box().LatestLocked();
+        return true;
+      }
+      ++component_.counters().samples_rejected;  // refused; a valid answer may still come
+      return false;
+    };
+    const std::uint64_t now = MonotonicNs();
+    if (now >= deadline_ns ||
+        !notifier_.WaitFor(arrived, std::chrono::nanoseconds(deadline_ns - now)) ||
+        ctx_.stop->requested()) {
+      return std::nullopt;
+    }
+    return answer;
+  }
+
+  /// Exit status after the peers did not match (0 if that was a stop request).
+  int PeerFailureStatus() const { return ctx_.stop->requested() ? 0 : 1; }
+
+ private:
+  static constexpr std::chrono::milliseconds kPoll{100};  // how late a stop may be noticed
+  ProcessContext& ctx_;
+  Component& component_;
+  Notifier& notifier_;
+};
+
+}  // namespace imp::runtime

@@ -1,0 +1,238 @@
+// joint_io's whole cycle without DDS, case by case: a valid answer applied (saturated,
+// rate-limited), a corrupt device sample, misses and refusals, the safe stop and its hold,
+// re-arm only on request, the controller's lost liveliness, a repeated device sample.
+
+#include "joint_io/joint_io_cycle.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace imp {
+namespace {
+
+constexpr double kH = 0.0025;
+constexpr std::uint64_t kMs = 1000000;
+const std::string kController = "impedance_controller";
+
+JointIoCycleConfig Config() {
+  JointIoCycleConfig c;
+  c.joint_io.h_s = kH;
+  return c;
+}
+
+DeviceSample Sample(std::uint64_t seq) {
+  DeviceSample s;
+  s.seq = seq;
+  s.t_s = static_cast<double>(seq) * kH;
+  s.reading.q_rad = Vec2(1.2, -0.4);
+  return s;
+}
+
+CommandView Command(std::uint64_t seq, const Vec2& tau_Nm) {
+  return {seq, seq * 2 * kMs, tau_Nm, &kController};
+}
+
+// The answer half for device sample `seq` (lockstep: now = 0), with or without a command.
+JointIoAnswerInput Answer(std::uint64_t seq, std::optional<CommandView> command) {
+  JointIoAnswerInput in;
+  in.seq = in.device_seq = seq;
+  in.t_s = static_cast<double>(seq) * kH;
+  in.stamp_ns = seq * 2 * kMs;
+  in.command = command;
+  in.liveliness.alive_writers = 1;
+  return in;
+}
+
+// Read + Answer for device sample `seq`.
+JointIoAnswer Cycle(JointIoCycle& cycle, std::uint64_t seq, std::optional<CommandView> command) {
+  EXPECT_TRUE(cycle.Read(Sample(seq), static_cast<double>(seq) * kH).valid);
+  return cycle.Answer(Answer(seq, command));
+}
+
+Vec2 Hold(const JointIoCycleConfig& c, const Vec2& q_rad, const Vec2& qd_rad_s) {
+  const SafetyMonitor m(c.joint_io.safety, c.nominal, c.joint_io.tau_limit_Nm, kH);
+  return m.SafeTorque(q_rad, qd_rad_s);
+}
+
+TEST(JointIoCycle, AValidAnswerIsAppliedAsJointIoWritesIt) {
+  const JointIoCycleConfig c = Config();
+  JointIoCycle cycle(c, 0);
+  JointIo reference(c.joint_io);
+  Vec2 last_applied = Vec2::Zero();
+  for (std::uint64_t k = 0; k < 4; ++k) {
+    const double t = static_cast<double>(k) * kH;
+    const JointIoReadout r = cycle.Read(Sample(k), t);
+    const JointSample expected = reference.Read(t, Sample(k).reading);
+    EXPECT_TRUE(r.valid);
+    EXPECT_EQ(r.joint.q_rad, expected.q_rad);
+    EXPECT_EQ(r.joint.qd_rad_s, expected.qd_rad_s);
+    EXPECT_EQ(r.tau_applied_Nm, last_applied);  // JointState reports the torque last applied
+    EXPECT_FALSE(r.safe_stopped);
+    const Vec2 tau(10.0 + static_cast<double>(k), 1.0);
+    const JointIoAnswer a = cycle.Answer(Answer(k, Command(k, tau)));
+    EXPECT_EQ(a.tau_Nm, reference.Write(tau));
+    EXPECT_EQ(a.event, SafetyEvent::kNone);
+    EXPECT_EQ(a.deadline_missed + a.samples_rejected + a.torque_rate_limited, 0u);
+    EXPECT_FALSE(a.latency_us.has_value());  // lockstep: no latency on simulated stamps
+    EXPECT_FALSE(a.report_event || a.rearmed || a.stopped);
+    last_applied = a.tau_Nm;
+  }
+}
+
+TEST(JointIoCycle, SaturatesAndRateLimitsTheCommand) {
+  JointIoCycleConfig c = Config();
+  c.joint_io.safety.max_torque_rate_Nm_s = Vec2(4000, 400);  // 10 / 1 N·m per period
+  JointIoCycle cycle(c, 0);
+  EXPECT_EQ(Cycle(cycle, 0, Command(0, Vec2(0, 0))).tau_Nm, Vec2(0, 0));
+  const JointIoAnswer a = Cycle(cycle, 1, Command(1, Vec2(100, -14)));
+  EXPECT_EQ(a.tau_Nm, Vec2(10, -1));
+  EXPECT_TRUE(a.rate_limited);
+  EXPECT_TRUE(a.report_rate_limit);
+  EXPECT_EQ(a.torque_rate_limited, 1u);
+  EXPECT_EQ(a.event, SafetyEvent::kNone);  // a counted event, not a fault
+  EXPECT_EQ(JointIoRateLimitReport(1, a.tau_Nm),
+            "cycle 1: torque rate-limited to (10.00, -1.000) N·m");
+}
+
+TEST(JointIoCycle, ACorruptDeviceSampleIsRefusedAndTheLastTorqueHeld) {
+  JointIoCycle cycle(Config(), 0);
+  const Vec2 applied = Cycle(cycle, 0, Command(0, Vec2(10, 1))).tau_Nm;
+  DeviceSample bad = Sample(1);
+  bad.valid = false;
+  const JointIoReadout r = cycle.Read(bad, kH);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.samples_rejected, 1u);
+  EXPECT_TRUE(r.report);
+  EXPECT_EQ(r.tau_applied_Nm, applied);
+}
+
+TEST(JointIoCycle, BeforeTheFirstAnswerTheArmIsHeldWithoutCountingMisses) {
+  const JointIoCycleConfig c = Config();
+  JointIoCycle cycle(c, 0);
+  const JointIoReadout r = cycle.Read(Sample(0), 0);
+  const JointIoAnswer a = cycle.Answer(Answer(0, std::nullopt));
+  EXPECT_EQ(a.event, SafetyEvent::kMissed);
+  EXPECT_EQ(a.deadline_missed, 0u);  // the contract starts with the controller's first answer
+  EXPECT_FALSE(a.report_event || a.stopped);
+  EXPECT_EQ(a.tau_Nm, Hold(c, r.joint.q_rad, r.joint.qd_rad_s));
+}
+
+TEST(JointIoCycle, OneMissHoldsTheLastTorqueFourInARowStopWithTheSafeHold) {
+  const JointIoCycleConfig c = Config();
+  JointIoCycle cycle(c, 0);
+  const Vec2 applied = Cycle(cycle, 0, Command(0, Vec2(10, 1))).tau_Nm;
+  for (std::uint64_t k = 1; k <= 3; ++k) {
+    const JointIoAnswer a = Cycle(cycle, k, std::nullopt);
+    EXPECT_EQ(a.event, SafetyEvent::kMissed);
+    EXPECT_EQ(a.deadline_missed, 1u);
+    EXPECT_TRUE(a.report_event);
+    EXPECT_EQ(a.tau_Nm, applied);
+    EXPECT_FALSE(a.stopped);
+  }
+  const JointIoReadout r = cycle.Read(Sample(4), 4 * kH);
+  const JointIoAnswer a = cycle.Answer(Answer(4, std::nullopt));
+  EXPECT_TRUE(a.stopped);
+  EXPECT_EQ(a.stop_reason, SafetyEvent::kMissed);
+  EXPECT_EQ(a.tau_Nm, Hold(c, r.joint.q_rad, r.joint.qd_rad_s));
+  EXPECT_EQ(JointIoSafeStopReason(0.01, 4, a.stop_reason),
+            "safe stop at t=0.0100 s (cycle 4): commands missed their deadline");
+  // Valid answers do not resume motion; JointState reports the safe stop.
+  EXPECT_TRUE(cycle.Read(Sample(5), 5 * kH).safe_stopped);
+  const JointIoAnswer held = cycle.Answer(Answer(5, Command(5, Vec2(10, 1))));
+  EXPECT_FALSE(held.stopped);
+  EXPECT_NE(held.tau_Nm, Vec2(10, 1));
+}
+
+TEST(JointIoCycle, ReArmsOnlyOnAnExplicitRequest) {
+  JointIoCycle cycle(Config(), 0);
+  Cycle(cycle, 0, Command(0, Vec2(10, 1)));
+  for (std::uint64_t k = 1; k <= 4; ++k) Cycle(cycle, k, std::nullopt);
+  ASSERT_TRUE(cycle.safe_stopped());
+  cycle.Read(Sample(5), 5 * kH);
+  JointIoAnswerInput in = Answer(5, Command(5, Vec2(10, 1)));
+  in.rearm_requested = true;
+  const JointIoAnswer a = cycle.Answer(in);
+  EXPECT_TRUE(a.rearmed);
+  EXPECT_FALSE(cycle.safe_stopped());
+  EXPECT_EQ(a.tau_Nm, Vec2(10, 1));
+  EXPECT_EQ(JointIoRearmReason(0.0125, 5), "re-armed at t=0.0125 s (cycle 5)");
+}
+
+TEST(JointIoCycle, RefusesBadCommandsAndCountsThem) {
+  JointIoCycle cycle(Config(), 0);
+  const Vec2 applied = Cycle(cycle, 0, Command(0, Vec2(10, 1))).tau_Nm;
+  const JointIoAnswer nan = Cycle(cycle, 1, Command(1, Vec2(NAN, 1)));
+  EXPECT_EQ(nan.event, SafetyEvent::kNonFinite);
+  EXPECT_EQ(nan.samples_rejected, 1u);
+  EXPECT_EQ(nan.deadline_missed, 0u);
+  EXPECT_EQ(nan.tau_Nm, applied);
+  const JointIoAnswer big = Cycle(cycle, 2, Command(2, Vec2(10, 151)));
+  EXPECT_EQ(big.event, SafetyEvent::kOutOfRange);
+  EXPECT_EQ(big.tau_Nm, applied);
+}
+
+TEST(JointIoCycle, WallScreensStaleForeignAndRepeatedCommandsWhileWaiting) {
+  JointIoCycle cycle(Config(), 0);
+  cycle.Read(Sample(7), 7 * kH);
+  const std::uint64_t stamp = 100 * kMs;
+  const std::string rogue = "rogue";
+  EXPECT_FALSE(cycle.Screen({6, 97 * kMs, Vec2(10, 1), &kController}, 7, stamp, 101 * kMs));
+  EXPECT_FALSE(cycle.Screen({7, stamp, Vec2(10, 1), &rogue}, 7, stamp, 101 * kMs));
+  EXPECT_TRUE(cycle.Screen({7, stamp, Vec2(NAN, 1), &kController}, 7, stamp, 101 * kMs));
+  const CommandView good{7, stamp, Vec2(10, 1), &kController};
+  ASSERT_TRUE(cycle.Screen(good, 7, stamp, 101 * kMs));
+  JointIoAnswerInput in = Answer(7, good);
+  in.stamp_ns = stamp;
+  in.now_ns = 101 * kMs;
+  const JointIoAnswer a = cycle.Answer(in);
+  EXPECT_EQ(a.event, SafetyEvent::kNone);
+  ASSERT_TRUE(a.latency_us.has_value());
+  EXPECT_DOUBLE_EQ(*a.latency_us, 1000.0);                // stamp → use, on this process's clock
+  EXPECT_FALSE(cycle.Screen(good, 7, stamp, 101 * kMs));  // the same sequence again: repeated
+}
+
+TEST(JointIoCycle, TheControllersLostLivelinessTripsTheSafeStopAtOnce) {
+  const JointIoCycleConfig c = Config();
+  JointIoCycle cycle(c, 2);  // two losses before the contract started: not faults
+  CommandLiveliness l{2, 0};
+  EXPECT_FALSE(cycle.StopWaiting(l));
+  Cycle(cycle, 0, Command(0, Vec2(10, 1)));
+  l = {3, 0};  // lost, and no writer alive
+  EXPECT_TRUE(cycle.StopWaiting(l));
+  const JointIoReadout r = cycle.Read(Sample(1), kH);
+  JointIoAnswerInput in = Answer(1, std::nullopt);
+  in.liveliness = l;
+  const JointIoAnswer a = cycle.Answer(in);
+  EXPECT_TRUE(a.stopped);
+  EXPECT_EQ(a.stop_reason, SafetyEvent::kLivelinessLost);
+  EXPECT_EQ(a.tau_Nm, Hold(c, r.joint.q_rad, r.joint.qd_rad_s));
+  EXPECT_TRUE(cycle.StopWaiting({3, 0}));  // held for that reason: lockstep no longer waits
+}
+
+TEST(JointIoCycle, ALostWriterWhileAnotherLivesIsNoFault) {
+  JointIoCycle cycle(Config(), 0);
+  Cycle(cycle, 0, Command(0, Vec2(10, 1)));
+  cycle.Read(Sample(1), kH);
+  JointIoAnswerInput in = Answer(1, Command(1, Vec2(10, 1)));
+  in.liveliness = {1, 1};  // a rogue writer fell silent; the controller lives
+  EXPECT_FALSE(cycle.Answer(in).stopped);
+  EXPECT_FALSE(cycle.StopWaiting({1, 0}));  // that loss is already accounted for
+}
+
+TEST(JointIoCycle, ARepeatedDeviceSampleGetsNoNewTorque) {
+  JointIoCycleConfig c = Config();
+  c.joint_io.safety.max_torque_rate_Nm_s = Vec2(4000, 400);
+  JointIoCycle cycle(c, 0);
+  Cycle(cycle, 0, Command(0, Vec2(0, 0)));
+  const Vec2 first = Cycle(cycle, 1, Command(1, Vec2(100, 10))).tau_Nm;
+  cycle.Read(Sample(1), 2 * kH);  // the plant was late: the same device sample again
+  JointIoAnswerInput in = Answer(2, Command(2, Vec2(100, 10)));
+  in.device_seq = 1;
+  const JointIoAnswer a = cycle.Answer(in);
+  EXPECT_EQ(a.tau_Nm, first);  // repeated, not ramped further
+  EXPECT_FALSE(a.rate_limited);
+}
+
+}  // namespace
+}  // namespace imp
