@@ -188,8 +188,10 @@ TEST(JointIoCycle, WallScreensStaleForeignAndRepeatedCommandsWhileWaiting) {
   const JointIoAnswer a = cycle.Answer(in);
   EXPECT_EQ(a.event, SafetyEvent::kNone);
   ASSERT_TRUE(a.latency_us.has_value());
-  EXPECT_DOUBLE_EQ(*a.latency_us, 1000.0);                // stamp → use, on this process's clock
-  EXPECT_FALSE(cycle.Screen(good, 7, stamp, 101 * kMs));  // the same sequence again: repeated
+  EXPECT_DOUBLE_EQ(*a.latency_us, 1000.0);  // stamp → use, on this process's clock
+  // Next period: the same answer arriving again answers an older JointState.
+  cycle.Read(Sample(8), 8 * kH);
+  EXPECT_FALSE(cycle.Screen(good, 8, stamp + 2500000, 103 * kMs));
 }
 
 TEST(JointIoCycle, TheControllersLostLivelinessTripsTheSafeStopAtOnce) {
