@@ -39,7 +39,7 @@ ControllerCycleInput FarOff(std::uint64_t seq) {
 }
 
 Vec2 Hold(const ControllerCycleConfig& c, const ControllerCycleInput& in) {
-  return SafeHoldTorque(c.nominal, c.hold_damping_Nms_rad, c.tau_limit_Nm, in.joint.q_rad,
+  return SafeHoldTorque(c.nominal, c.hold.damping_Nms_rad, c.hold.tau_limit_Nm, in.joint.q_rad,
                         in.joint.qd_rad_s);
 }
 

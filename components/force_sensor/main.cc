@@ -7,6 +7,7 @@
 // Lockstep: one Wrench per device sample, with its sequence number. Wall: at timing.h_s.
 
 #include "force_sensor/force_sensor.h"
+#include "force_sensor/process_config.h"
 #include "runtime/cycle_driver.h"
 #include "wire/convert.h"
 
@@ -19,7 +20,7 @@ namespace tp = imp::transport;
 constexpr const char* kUsage =
     "imp_force_sensor: F/T acquisition with bias removal and range check (Table 2).";
 
-int Run(runtime::ProcessContext& ctx) {
+int Run(runtime::ProcessContext& ctx, const ForceSensorConfig& config) {
   runtime::Notifier notifier;
   runtime::CycleInput<tp::PlantWrench> device(ctx, notifier, wire::kPlantWrench, ctx.qos.periodic);
   auto writer = ctx.participant->CreateWriter<tp::Wrench>(wire::kWrench, ctx.qos.periodic);
@@ -43,8 +44,8 @@ int Run(runtime::ProcessContext& ctx) {
     component.SetMode(wire::Mode::kRunning, "F/T device streaming");
   }
 
-  ForceSensorProcessor sensor(ctx.config.force_sensor);
-  const double h = ctx.config.h_s;
+  ForceSensorProcessor sensor(config);
+  const double h = ctx.timing.h_s;
   std::uint64_t n = 0;  // wall: own sample count
   const auto cycle = [&](const tp::PlantWrench& sample) {
     const WrenchSample processed = sensor.Update(wire::FromMessage(sample));
@@ -68,5 +69,10 @@ int Run(runtime::ProcessContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return imp::runtime::RunProcess(argc, argv, "force_sensor", kUsage, Run);
+  return imp::runtime::RunProcess(
+      argc, argv, {"force_sensor", "imp_force_sensor", kUsage},
+      [](const imp::SystemFile& file, const imp::runtime::ProcessOptions&) {
+        return imp::LoadForceSensorConfig(file);
+      },
+      Run);
 }

@@ -67,8 +67,8 @@ ControllerCycleOutput ControllerCycle::Update(const ControllerCycleInput& in) {
     out.stop_reason = guard_.reason();
   }
   out.tau_Nm = out.safe_stopped
-                   ? SafeHoldTorque(config_.nominal, config_.hold_damping_Nms_rad,
-                                    config_.tau_limit_Nm, in.joint.q_rad, in.joint.qd_rad_s)
+                   ? SafeHoldTorque(config_.nominal, config_.hold.damping_Nms_rad,
+                                    config_.hold.tau_limit_Nm, in.joint.q_rad, in.joint.qd_rad_s)
                    : out.state.tau_Nm;
   return out;
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "imp/arm_model.h"
+#include "imp/safe_hold.h"
 #include "impedance_controller/impedance_controller.h"
 #include "impedance_controller/input_guard.h"
 
@@ -16,10 +17,9 @@ namespace imp {
 
 /// Validated parameters of the cycle; plain values, loaded elsewhere.
 struct ControllerCycleConfig {
-  TwoLinkParameters nominal;             ///< Model of the law and of the safe hold.
-  ControllerConfig controller;           ///< Law, gains, filter, input guard (`controller:`).
-  Vec2 hold_damping_Nms_rad{20.0, 2.0};  ///< Safe hold τ = g(q) − D q̇ (`joint_io.safety.damping`).
-  Vec2 tau_limit_Nm{150.0, 15.0};        ///< Safe hold saturation (Table 1).
+  TwoLinkParameters nominal;    ///< Model of the law and of the safe hold.
+  ControllerConfig controller;  ///< Law, gains, filter, input guard (`controller:`).
+  SafeHoldConfig hold;          ///< Safe hold τ = g(q) − D q̇, saturated to Table 1.
 };
 
 /// One JointState with the newest Wrench and CartesianSetpoint.

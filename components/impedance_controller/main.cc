@@ -11,6 +11,7 @@
 // arrival here minus the force_sensor's stamp, each sample once (one clock: one machine).
 
 #include "impedance_controller/controller_cycle.h"
+#include "impedance_controller/process_config.h"
 #include "runtime/cycle_driver.h"
 #include "wire/convert.h"
 
@@ -24,7 +25,7 @@ constexpr const char* kUsage =
     "imp_impedance_controller: inverse-dynamics impedance control (eq. 14) with the PD (23),\n"
     "Tanh-D (24) or Hogan (25) acceleration; one cycle per JointState.";
 
-int Run(runtime::ProcessContext& ctx) {
+int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
   runtime::Notifier notifier;
   runtime::CycleInput<tp::JointState> joint(ctx, notifier, wire::kJointState, ctx.qos.periodic);
   runtime::CycleInput<tp::Wrench> wrench(ctx, notifier, wire::kWrench, ctx.qos.periodic);
@@ -56,10 +57,8 @@ int Run(runtime::ProcessContext& ctx) {
   runtime::CycleDriver driver(ctx, component, notifier);
   if (!component.AwaitPeers(30s)) return driver.PeerFailureStatus();
 
-  ControllerCycle cycle({ctx.config.nominal, ctx.config.controller,
-                         ctx.config.joint_io.safety.damping_Nms_rad,
-                         ctx.config.joint_io.tau_limit_Nm});
-  const auto period_ns = static_cast<std::uint64_t>(ctx.config.h_s * 1e9);
+  ControllerCycle cycle({config.nominal, config.controller, config.hold});
+  const auto period_ns = static_cast<std::uint64_t>(ctx.timing.h_s * 1e9);
   std::uint64_t last_wrench_seq = ~std::uint64_t{0};
   driver.RunOnInputs(
       [&](const tp::JointState& js, const runtime::Arrived<tp::Wrench>& w,
@@ -107,5 +106,11 @@ int Run(runtime::ProcessContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return imp::runtime::RunProcess(argc, argv, "impedance_controller", kUsage, Run);
+  return imp::runtime::RunProcess(
+      argc, argv, {"impedance_controller", "imp_impedance_controller", kUsage},
+      [](const imp::SystemFile& file, const imp::runtime::ProcessOptions& options) {
+        // The law override is part of the configuration: its design check (eq. 33) runs here.
+        return imp::LoadControllerProcessConfig(file, options.law);
+      },
+      Run);
 }

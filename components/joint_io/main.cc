@@ -13,6 +13,7 @@
 
 #include "joint_io/joint_io_cycle.h"
 #include "joint_io/plant_device.h"
+#include "joint_io/process_config.h"
 #include "runtime/cycle_driver.h"
 #include "wire/convert.h"
 
@@ -25,7 +26,7 @@ namespace tp = imp::transport;
 constexpr const char* kUsage =
     "imp_joint_io: encoder sampling, velocity by differentiation, torque saturation (Table 1).";
 
-int Run(runtime::ProcessContext& ctx) {
+int Run(runtime::ProcessContext& ctx, const JointIoProcessConfig& config) {
   PlantJointDevice device(*ctx.participant, ctx.qos, ctx.name);
   runtime::Notifier notifier;
   runtime::CycleInput<tp::JointCommand> command(ctx, notifier, wire::kJointCommand,
@@ -47,8 +48,8 @@ int Run(runtime::ProcessContext& ctx) {
   if (!component.AwaitPeers(30s)) return driver.PeerFailureStatus();
   if (!driver.lockstep() && !component.AwaitRun()) return 0;
 
-  JointIoCycle cycle({ctx.config.joint_io, ctx.config.nominal}, command.reader().LivelinessLost());
-  const double h = ctx.config.h_s;
+  JointIoCycle cycle({config.joint_io, config.nominal}, command.reader().LivelinessLost());
+  const double h = ctx.timing.h_s;
   const auto period_ns = static_cast<std::uint64_t>(h * 1e9);
   const auto liveliness = [&] {
     const tp::ReaderStatus s = command.reader().Status();
@@ -120,5 +121,10 @@ int Run(runtime::ProcessContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return imp::runtime::RunProcess(argc, argv, "joint_io", kUsage, Run);
+  return imp::runtime::RunProcess(
+      argc, argv, {"joint_io", "imp_joint_io", kUsage},
+      [](const imp::SystemFile& file, const imp::runtime::ProcessOptions&) {
+        return imp::LoadJointIoProcessConfig(file);
+      },
+      Run);
 }

@@ -8,6 +8,7 @@
 // middleware thread that delivers it.
 
 #include "runtime/cycle_driver.h"
+#include "trajectory_generator/process_config.h"
 #include "trajectory_generator/trajectory_generator.h"
 #include "wire/convert.h"
 
@@ -20,7 +21,7 @@ namespace tp = imp::transport;
 constexpr const char* kUsage =
     "imp_trajectory_generator: cubic joint segments (eq. 26) as Cartesian setpoints (27-28).";
 
-int Run(runtime::ProcessContext& ctx) {
+int Run(runtime::ProcessContext& ctx, const TrajectoryProcessConfig& config) {
   runtime::Notifier notifier;
   runtime::CycleInput<tp::JointState> joint(ctx, notifier, wire::kJointState, ctx.qos.periodic);
   auto writer = ctx.participant->CreateWriter<tp::CartesianSetpoint>(wire::kCartesianSetpoint,
@@ -35,9 +36,9 @@ int Run(runtime::ProcessContext& ctx) {
   runtime::CycleDriver driver(ctx, component, notifier);
   if (!component.AwaitPeers(30s)) return driver.PeerFailureStatus();
 
-  const TrajectoryGenerator generator(ctx.config.nominal, ctx.config.trajectory);
+  const TrajectoryGenerator generator(config.nominal, config.trajectory);
   const bool lockstep = driver.lockstep();
-  const double lead_s = lockstep ? 0.0 : ctx.config.h_s;
+  const double lead_s = lockstep ? 0.0 : ctx.timing.h_s;
   if (!lockstep) {  // the controller needs a setpoint already for the first JointState
     tp::CartesianSetpoint first = wire::ToMessage(generator.Update(0.0));
     first.header = wire::MakeHeader(0, runtime::MonotonicNs(), ctx.name);
@@ -59,5 +60,10 @@ int Run(runtime::ProcessContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return imp::runtime::RunProcess(argc, argv, "trajectory_generator", kUsage, Run);
+  return imp::runtime::RunProcess(
+      argc, argv, {"trajectory_generator", "imp_trajectory_generator", kUsage},
+      [](const imp::SystemFile& file, const imp::runtime::ProcessOptions&) {
+        return imp::LoadTrajectoryProcessConfig(file);
+      },
+      Run);
 }

@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   SystemConfig c = Shipped();
   c.controller.law = static_cast<Law>(data[0] % 3);
   const Vec2 limit = c.joint_io.tau_limit_Nm;
-  ControllerCycle cycle({c.nominal, c.controller, c.joint_io.safety.damping_Nms_rad, limit});
+  ControllerCycle cycle({c.nominal, c.controller, {limit, c.joint_io.safety.damping_Nms_rad}});
   std::uint64_t seq = 1000;
   bool have_seq = false;
   std::uint64_t last_accepted_seq = 0;
