@@ -65,7 +65,7 @@ class CycleDriver {
   CycleDriver(ProcessContext& ctx, Component& component, Notifier& notifier)
       : ctx_(ctx), component_(component), notifier_(notifier) {}
 
-  bool lockstep() const { return ctx_.options.clock == ClockMode::kLockstep; }
+  bool lockstep() const { return ctx_.options.clock == runtime::ClockMode::kLockstep; }
 
   /// Runs `cycle(trigger_sample, Arrived<U>...)` for each sample of `trigger`. Lockstep: on
   /// this thread, once a new trigger sample and the samples of the same step (header.seq) of

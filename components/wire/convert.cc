@@ -94,7 +94,8 @@ transport::ControllerState ToControllerState(const ControllerCycleOutput& out, L
   state.header = cmd.header;
   state.answered_seq = js.header.seq;
   state.tau_Nm = cmd.tau_Nm;
-  state.mode = static_cast<std::uint8_t>(out.safe_stopped ? Mode::kSafeStop : Mode::kRunning);
+  state.mode =
+      static_cast<std::uint8_t>(out.safe_stopped ? wire::Mode::kSafeStop : wire::Mode::kRunning);
   return state;
 }
 
@@ -119,7 +120,8 @@ transport::JointState ToJointState(const JointIoReadout& r, std::uint64_t seq,
                                    std::uint64_t stamp_ns, const std::string& source) {
   transport::JointState m = ToMessage(r.joint, r.tau_applied_Nm);
   m.header = MakeHeader(seq, stamp_ns, source);
-  m.mode = static_cast<std::uint32_t>(r.safe_stopped ? Mode::kSafeStop : Mode::kRunning);
+  m.mode =
+      static_cast<std::uint32_t>(r.safe_stopped ? wire::Mode::kSafeStop : wire::Mode::kRunning);
   return m;
 }
 

@@ -12,18 +12,25 @@
 namespace imp {
 namespace {
 
-void BM_ControllerCycle(benchmark::State& state) {
-  ControllerConfig c;
-  c.law = static_cast<Law>(state.range(0));
-  const TwoLinkParameters arm;
-  ImpedanceController controller(arm, c);
-  ControllerInput in;
+// A mid-task state: in motion, in contact, some way from the setpoint.
+ControllerCycleInput MidTask() {
+  ControllerCycleInput in;
   in.joint.q_rad = Vec2(1.2, -0.3);
   in.joint.qd_rad_s = Vec2(0.2, -0.05);
   in.f_sensor_N = Vec2(3.0, 0.5);
   in.setpoint.x_d_m = Vec2(0.99, -0.4);
   in.setpoint.xd_d_m_s = Vec2(0.05, 0.1);
   in.setpoint.xdd_d_m_s2 = Vec2(0.01, 0.02);
+  return in;
+}
+
+void BM_ControllerCycle(benchmark::State& state) {
+  ControllerConfig c;
+  c.law = static_cast<Law>(state.range(0));
+  const TwoLinkParameters arm;
+  ImpedanceController controller(arm, c);
+  const ControllerCycleInput mid = MidTask();
+  ControllerInput in{mid.joint, mid.f_sensor_N, mid.setpoint};
   for (auto _ : state) {
     in.joint.q_rad(0) += 1e-9;  // defeat constant folding
     benchmark::DoNotOptimize(controller.Update(in));
@@ -37,13 +44,7 @@ void BM_ControllerCycleWithChecks(benchmark::State& state) {
   ControllerCycleConfig c;
   c.controller.law = static_cast<Law>(state.range(0));
   ControllerCycle cycle(c);
-  ControllerCycleInput in;
-  in.joint.q_rad = Vec2(1.2, -0.3);
-  in.joint.qd_rad_s = Vec2(0.2, -0.05);
-  in.f_sensor_N = Vec2(3.0, 0.5);
-  in.setpoint.x_d_m = Vec2(0.99, -0.4);
-  in.setpoint.xd_d_m_s = Vec2(0.05, 0.1);
-  in.setpoint.xdd_d_m_s2 = Vec2(0.01, 0.02);
+  ControllerCycleInput in = MidTask();
   for (auto _ : state) {
     in.joint.q_rad(0) += 1e-9;  // defeat constant folding
     ++in.joint_seq;
