@@ -1,6 +1,7 @@
 # Imp::impedance_controller — the law (14) with (23)/(24)/(25), the filter (46), its input
 # guard, its configuration and its message conversions; imp_impedance_controller.
 add_library(imp_impedance_controller_lib STATIC
+  controller_cycle.cc
   controller_messages.cc
   impedance_controller.cc
   input_guard.cc

@@ -1,24 +1,9 @@
 #include "impedance_controller/controller_messages.h"
 
+#include "imp/contract/topics.h"
 #include "wire/convert.h"
 
 namespace imp::wire {
-
-CycleInputs ToCycleInputs(const msg::JointState& js, const msg::Wrench& w,
-                          const msg::CartesianSetpoint& sp) {
-  const JointSample joint = FromMessage(js);
-  const TaskReference reference = FromMessage(sp);
-  CycleInputs in;
-  in.joint_seq = js.header.seq;
-  in.q_rad = joint.q_rad;
-  in.qd_rad_s = joint.qd_rad_s;
-  in.f_sensor_N = PlanarForce(w);
-  in.force_in_range = w.in_range;
-  in.x_d_m = reference.x_d_m;
-  in.xd_d_m_s = reference.xd_d_m_s;
-  in.xdd_d_m_s2 = reference.xdd_d_m_s2;
-  return in;
-}
 
 msg::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s) {
   msg::ControllerState m;
@@ -35,6 +20,38 @@ msg::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s)
   m.near_singular = out.near_singular;
   m.law = static_cast<std::uint8_t>(law);
   return m;
+}
+
+ControllerCycleInput ToControllerCycleInput(const msg::JointState& js, const msg::Wrench& w,
+                                            const msg::CartesianSetpoint& sp) {
+  ControllerCycleInput in;
+  in.joint_seq = js.header.seq;
+  in.joint = FromMessage(js);
+  in.f_sensor_N = PlanarForce(w);
+  in.force_in_range = w.in_range;
+  in.setpoint = FromMessage(sp);
+  return in;
+}
+
+msg::JointCommand ToJointCommand(const Vec2& tau_Nm, const msg::JointState& js,
+                                 std::uint64_t stamp_ns, const std::string& source) {
+  msg::JointCommand cmd;
+  cmd.header = MakeHeader(js.header.seq, stamp_ns, source);
+  cmd.answered_seq = js.header.seq;
+  cmd.answered_stamp_ns = js.header.stamp_ns;
+  cmd.tau_Nm = ToArray(tau_Nm);
+  return cmd;
+}
+
+msg::ControllerState ToControllerState(const ControllerCycleOutput& out, Law law,
+                                       const msg::JointState& js, const msg::JointCommand& cmd) {
+  msg::ControllerState state = ToMessage(out.state, law, js.t_s);
+  state.header = cmd.header;
+  state.answered_seq = js.header.seq;
+  state.tau_Nm = cmd.tau_Nm;
+  state.mode = static_cast<std::uint8_t>(out.safe_stopped ? contract::Mode::kSafeStop
+                                                          : contract::Mode::kRunning);
+  return state;
 }
 
 }  // namespace imp::wire

@@ -4,6 +4,7 @@
 
 #include "imp/contract/messages.h"
 #include "imp/impedance_law.h"
+#include "impedance_controller/controller_cycle.h"
 #include "impedance_controller/impedance_controller.h"
 #include "impedance_controller/input_guard.h"
 
@@ -11,9 +12,15 @@ namespace imp::wire {
 
 msg::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s);
 
-/// What the controller's input checks judge for one JointState with the newest Wrench and
-/// CartesianSetpoint; the arrival ages are left at 0 (lockstep) for the caller to set in wall mode.
-CycleInputs ToCycleInputs(const msg::JointState& js, const msg::Wrench& w,
-                          const msg::CartesianSetpoint& sp);
+/// The controller cycle's inputs for one JointState with the newest Wrench and
+/// CartesianSetpoint; arrival ages (wall) and the re-arm request are left for the caller.
+ControllerCycleInput ToControllerCycleInput(const msg::JointState& js, const msg::Wrench& w,
+                                            const msg::CartesianSetpoint& sp);
+/// The JointCommand answering `js` with `tau_Nm`, stamped `stamp_ns` by `source`.
+msg::JointCommand ToJointCommand(const Vec2& tau_Nm, const msg::JointState& js,
+                                 std::uint64_t stamp_ns, const std::string& source);
+/// The ControllerState of an answered cycle: header and torque as in its JointCommand `cmd`.
+msg::ControllerState ToControllerState(const ControllerCycleOutput& out, Law law,
+                                       const msg::JointState& js, const msg::JointCommand& cmd);
 
 }  // namespace imp::wire
