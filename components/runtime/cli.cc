@@ -75,19 +75,6 @@ CLI::Validator NumberIn(double lo, double hi) {
 
 CLI::Validator OnOff() { return CLI::Validator(OnOffProblem, "on|off"); }
 
-CLI::Validator Parses(std::function<void(const std::string&)> parse, std::string description) {
-  return CLI::Validator(
-      [parse = std::move(parse)](std::string& text) -> std::string {
-        try {
-          parse(text);
-          return "";
-        } catch (const Error& e) {
-          return e.what();
-        }
-      },
-      std::move(description));
-}
-
 CLI::Option* AddRepeatable(CLI::App& app, const std::string& name,
                            std::function<void(const std::string&)> each, const std::string& help) {
   return app

@@ -22,10 +22,6 @@ CLI::Validator IntIn(long lo, long hi);
 CLI::Validator NumberIn(double lo, double hi);
 /// A CLI11 validator: on or off.
 CLI::Validator OnOff();
-/// A CLI11 validator from a parser that throws imp::Error for a bad value (its message is the
-/// reason); `description` is shown in --help (e.g. "fastdds|cyclone").
-CLI::Validator Parses(std::function<void(const std::string&)> parse, std::string description);
-
 /// A repeatable option ("--allow A --allow B"): `each` gets every value, in order, during
 /// parsing (an imp::Error it throws is a usage error).
 CLI::Option* AddRepeatable(CLI::App& app, const std::string& name,

@@ -1,6 +1,7 @@
 #include "runtime/process.h"
 
 #include "imp/cli/app.h"
+#include "imp/cli/checks.h"
 #include "imp/error.h"
 #include "imp/impedance_law.h"
 #include "runtime/cli.h"
@@ -30,12 +31,12 @@ void AddCommonOptions(CLI::App& app, ProcessOptions& o) {
   app.add_option_function<std::string>(
          "--vendor", [&o](const std::string& v) { o.vendor = VendorNamed(v); },
          "fastdds or cyclone (default: fastdds)")
-      ->check(Parses([](const std::string& v) { VendorNamed(v); }, "NAME"));
+      ->check(cli::ParsedBy([](const std::string& v) { VendorNamed(v); }, "NAME"));
   app.add_option("--domain", o.domain_id, "DDS domain id (default: 0)")->check(IntIn(0, 230));
   app.add_option_function<std::string>(
          "--clock", [&o](const std::string& v) { o.clock = contract::ParseClockMode(v); },
          "lockstep or wall (default: lockstep)")
-      ->check(Parses([](const std::string& v) { contract::ParseClockMode(v); }, "MODE"));
+      ->check(cli::ParsedBy([](const std::string& v) { contract::ParseClockMode(v); }, "MODE"));
   AddRepeatable(
       app, "--peer", [&o](const std::string& v) { o.peers.push_back(v); },
       "unicast discovery peer on another host (repeatable); implies not loopback-only");
@@ -49,7 +50,7 @@ void AddCommonOptions(CLI::App& app, ProcessOptions& o) {
       "in order), instead of peers or multicast; not every vendor has it");
   app.add_option("--profile", o.profile, "plant profile override (ideal, rig or a path)");
   app.add_option("--law", o.law, "control law override (pd, tanhd, hogan)")
-      ->check(Parses([](const std::string& v) { ParseLaw(v); }, "LAW"));
+      ->check(cli::ParsedBy([](const std::string& v) { ParseLaw(v); }, "LAW"));
 }
 
 // Cross-option rules of the common options; throws imp::Error.

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "imp/cli/app.h"
+#include "imp/cli/checks.h"
 #include "imp/contract/qos_profile.h"
 #include "imp/contract/topics.h"
 #include "imp/error.h"
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
   app->add_option("--source", source,
                   "header.source to claim (default impedance_controller: a spoofing rogue)");
   app->add_option("--vendor", vendor, "fastdds or cyclone (default fastdds)")
-      ->check(runtime::Parses(
+      ->check(cli::ParsedBy(
           [](const std::string& v) {
             try {
               tp::ParseVendor(v);

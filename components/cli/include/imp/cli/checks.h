@@ -11,9 +11,10 @@
 namespace imp::cli {
 
 /// The text is accepted by `parse`, a function of the text that throws (imp::Error, ...) with
-/// the reason when it is not; that reason is the message.
+/// the reason when it is not; that reason is the message. `description` is shown in --help
+/// (e.g. "NAME").
 template <class Parse>
-CLI::Validator ParsedBy(Parse parse) {
+CLI::Validator ParsedBy(Parse parse, std::string description = "") {
   return CLI::Validator(
       [parse = std::move(parse)](std::string& text) -> std::string {
         try {
@@ -23,7 +24,7 @@ CLI::Validator ParsedBy(Parse parse) {
           return e.what();
         }
       },
-      "");
+      std::move(description));
 }
 
 }  // namespace imp::cli
