@@ -76,8 +76,10 @@ TEST(VendorBridgeTest, ForwardsEveryTopicSampleEachWayAndNeverBack) {
   auto writer_a = a->CreateWriter<msg::JointState>(kTopic, qos);  // "joint_io", side A
   auto writer_b = b->CreateWriter<msg::JointState>(kTopic, qos);  // "plant", side B
   VendorBridge bridge(*bridge_a, *bridge_b, Profile(qos), JointStateOnly());
-  WarmUp(writer_a, on_b, "joint_io");  // warm-up samples have seq 0; the run's 1..kSamples
-  WarmUp(writer_b, on_a, "plant");
+  // Warm-up samples have seq 0; the run's 1..kSamples. A path that never comes up ends the test
+  // here, with its message, instead of running into ctest's timeout through the waits below.
+  ASSERT_NO_FATAL_FAILURE(WarmUp(writer_a, on_b, "joint_io"));
+  ASSERT_NO_FATAL_FAILURE(WarmUp(writer_b, on_a, "plant"));
 
   constexpr std::uint64_t kSamples = 300;
   std::vector<msg::JointState> sent_a, sent_b;
@@ -153,7 +155,7 @@ TEST(VendorBridgeTest, ReaderBehindTheBridgeSeesItsWriterFallSilent) {
   auto reader_b = b->CreateReader<msg::JointState>(kTopic, qos, [&](auto& s) { on_b.Add(s); });
   auto writer_a = a->CreateWriter<msg::JointState>(kTopic, qos);
   VendorBridge bridge(*bridge_a, *bridge_b, Profile(qos), JointStateOnly());
-  WarmUp(writer_a, on_b, "joint_io");
+  ASSERT_NO_FATAL_FAILURE(WarmUp(writer_a, on_b, "joint_io"));
   ASSERT_TRUE(
       reader_b.WaitFor([](const tp::ReaderStatus& s) { return s.alive_writers == 1; }, kWait));
   const tp::ReaderStatus before = reader_b.Status();
