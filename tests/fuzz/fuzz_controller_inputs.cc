@@ -21,7 +21,6 @@
 namespace {
 
 using namespace imp;
-namespace tp = imp::transport;
 
 #pragma pack(push, 1)
 struct Cycle {

@@ -22,7 +22,6 @@
 namespace {
 
 using namespace imp;
-namespace tp = imp::transport;
 
 const SystemConfig& Shipped() {
   static const SystemConfig c = LoadSystemConfig(IMP_DEFAULT_CONFIG);
