@@ -32,8 +32,7 @@ void AddVerdict(Json& j, const FaultVerdict& v) {
 
 Json RunJson(const RunRecord& r) {
   // The reproduction's own summary, so that both print the same scores under the same keys.
-  Json j = Json::parse(ToJson(r.summary), nullptr, false);
-  if (j.is_discarded()) throw Error("scores are not finite: " + ToJson(r.summary));
+  Json j = imp::RunJson(r.summary);
   j["clock"] = r.clock;
   j["received"] = r.received;
   j["expected"] = r.expected;
