@@ -44,6 +44,13 @@ add_test(NAME layers_checker COMMAND Python3::Interpreter
          ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py --self-test)
 set_tests_properties(layers layers_checker PROPERTIES LABELS unit)
 
+# Every reference in README, docs/ and idl/ resolves inside the repository (docs/architecture.md).
+add_test(NAME links COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py
+         ${PROJECT_SOURCE_DIR})
+add_test(NAME links_checker COMMAND Python3::Interpreter
+         ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py --self-test)
+set_tests_properties(links links_checker PROPERTIES LABELS unit)
+
 # The reproduction command itself: exit codes and output shape.
 add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:imp_reproduce> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reproduce_cli
