@@ -23,7 +23,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(Threads REQUIRED)
 
-# The system configuration every binary reads unless given --config.
+# The system configuration the tests read from the sources (the binaries find theirs beside them).
 set(IMP_DEFAULT_CONFIG_FILE ${PROJECT_SOURCE_DIR}/deploy/config/paper_experiment.yaml)
 
 # Warnings as errors for our own targets only (generated DDS code is compiled without them).
@@ -50,6 +50,26 @@ if(IMP_BUILD_TESTS)
   enable_testing()
 endif()
 
+# The programs: every executable target defined outside a tests folder, found among the build's
+# targets so that a new program is installed and checked (tests/programs_cli) without a list.
+function(imp_collect_programs dir out)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  set(found ${${out}})
+  foreach(target ${targets})
+    get_target_property(type ${target} TYPE)
+    get_target_property(source_dir ${target} SOURCE_DIR)
+    file(RELATIVE_PATH where ${PROJECT_SOURCE_DIR} ${source_dir})
+    if(type STREQUAL "EXECUTABLE" AND NOT where MATCHES "(^|/)tests(/|$)")
+      list(APPEND found ${target})
+    endif()
+  endforeach()
+  foreach(subdir ${subdirs})
+    imp_collect_programs(${subdir} found)
+  endforeach()
+  set(${out} ${found} PARENT_SCOPE)
+endfunction()
+
 if(IMP_BUILD_DDS)
   add_subdirectory(idl)
 endif()
@@ -62,3 +82,4 @@ endif()
 if(IMP_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
+add_subdirectory(tools/package)  # last: it installs the targets of every folder above

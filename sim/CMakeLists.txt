@@ -9,11 +9,8 @@ add_library(imp_sim
 )
 add_library(Imp::sim ALIAS imp_sim)
 target_include_directories(imp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(imp_sim PUBLIC
-  IMP_DEFAULT_PROFILES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/profiles"
-  IMP_DEFAULT_CONFIG="${IMP_DEFAULT_CONFIG_FILE}")
 target_link_libraries(imp_sim PUBLIC Imp::force_sensor Imp::joint_io Imp::trajectory_generator
-                      Imp::impedance_controller Imp::json PRIVATE Imp::warnings)
+                      Imp::impedance_controller Imp::json Imp::cli PRIVATE Imp::warnings)
 
 add_executable(imp_reproduce reproduce/reproduce_main.cc)
 target_link_libraries(imp_reproduce PRIVATE Imp::sim Imp::cli Imp::warnings)

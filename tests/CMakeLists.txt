@@ -1,4 +1,6 @@
 # Unit tests: one file per unit, GoogleTest, registered with ctest.
+# Tests read the source tree's configuration directly (the binaries find theirs beside them).
+add_compile_definitions(IMP_DEFAULT_CONFIG="${IMP_DEFAULT_CONFIG_FILE}")
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -206,24 +208,7 @@ endif()
 # The command line every program shares (Imp::cli): each executable defined outside a tests folder
 # answers --version with "NAME VERSION (git COMMIT)" and exit 0, --help with exit 0, and an
 # unknown option with the one usage-error wording and exit 2. The programs are found among the
-# build's targets, so a new one is checked without being listed here.
-function(imp_collect_programs dir out)
-  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
-  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
-  set(found ${${out}})
-  foreach(target ${targets})
-    get_target_property(type ${target} TYPE)
-    get_target_property(source_dir ${target} SOURCE_DIR)
-    file(RELATIVE_PATH where ${PROJECT_SOURCE_DIR} ${source_dir})
-    if(type STREQUAL "EXECUTABLE" AND NOT where MATCHES "(^|/)tests(/|$)")
-      list(APPEND found ${target})
-    endif()
-  endforeach()
-  foreach(subdir ${subdirs})
-    imp_collect_programs(${subdir} found)
-  endforeach()
-  set(${out} ${found} PARENT_SCOPE)
-endfunction()
+# build's targets (imp_collect_programs), so a new one is checked without being listed here.
 set(IMP_PROGRAMS)
 imp_collect_programs(${PROJECT_SOURCE_DIR} IMP_PROGRAMS)
 set(IMP_PROGRAM_FILES)
@@ -234,3 +219,10 @@ list(JOIN IMP_PROGRAM_FILES "," IMP_PROGRAM_FILES)
 add_test(NAME programs_cli COMMAND ${CMAKE_COMMAND} -DPROGRAMS=${IMP_PROGRAM_FILES}
   -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs_cli_test.cmake)
 set_tests_properties(programs_cli PROPERTIES LABELS unit TIMEOUT 300)
+
+# The installed and packaged tree works with the sources hidden (tests/install, docs/install.md).
+if(IMP_BUILD_DDS)
+  add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
+           ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+endif()

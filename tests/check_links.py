@@ -26,7 +26,7 @@ import tempfile
 TOP_FOLDERS = ("components", "deploy", "docs", "idl", "sim", "tests", "tools")
 MD_LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)(?:\s+\"[^\"]*\")?\)")
 REPO_PATH = re.compile(r"(?<![\w./-])((?:%s)/[\w.+-]+(?:/[\w.+-]+)*)" % "|".join(TOP_FOLDERS))
-OUTSIDE = re.compile(r"(?<![\w.])(\.\./[\w./-]+|/work/[\w./-]+|/home/[\w./-]+)")
+OUTSIDE = re.compile(r"(?<![\w./>}])(\.\./[\w./-]+|/work/[\w./-]+|/home/[\w./-]+)")
 WEB = ("http://", "https://", "mailto:")
 
 

@@ -51,8 +51,6 @@ if(IMP_BUILD_DDS)
   target_include_directories(imp_report_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(imp_report_lib PUBLIC Imp::score Imp::mcap Imp::json PRIVATE Imp::warnings)
   add_executable(imp_report report/report_main.cc)
-  target_compile_definitions(imp_report PRIVATE
-    IMP_REPORT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py")
   target_link_libraries(imp_report PRIVATE imp_report_lib Imp::cli Imp::warnings)
 endif()
 

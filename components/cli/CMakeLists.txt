@@ -11,7 +11,7 @@ add_custom_target(imp_version_cc
           -P ${CMAKE_CURRENT_SOURCE_DIR}/write_version.cmake
   COMMENT "" VERBATIM)
 
-add_library(imp_cli STATIC src/app.cc ${IMP_VERSION_CC})
+add_library(imp_cli STATIC src/app.cc src/data_dir.cc ${IMP_VERSION_CC})
 add_dependencies(imp_cli imp_version_cc)
 add_library(Imp::cli ALIAS imp_cli)
 target_include_directories(imp_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

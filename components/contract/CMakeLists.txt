@@ -39,9 +39,11 @@ add_library(imp_contract
 )
 add_library(Imp::contract ALIAS imp_contract)
 add_dependencies(imp_contract imp_contract_generate)
-target_include_directories(imp_contract PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                               ${IMP_CONTRACT_GEN_DIR}/include)
-target_link_libraries(imp_contract PUBLIC Imp::core PRIVATE Imp::warnings)
+set_target_properties(imp_contract PROPERTIES EXPORT_NAME contract)  # Imp::contract once installed
+target_include_directories(imp_contract PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               $<BUILD_INTERFACE:${IMP_CONTRACT_GEN_DIR}/include>
+                                               $<INSTALL_INTERFACE:include>)
+target_link_libraries(imp_contract PUBLIC Imp::core PRIVATE $<BUILD_INTERFACE:Imp::warnings>)
 
 if(IMP_BUILD_TESTS)
   # The generator's errors on unsupported IDL (tests/idl).

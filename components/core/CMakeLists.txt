@@ -15,5 +15,7 @@ add_library(imp_core
   src/trajectory.cc
 )
 add_library(Imp::core ALIAS imp_core)
-target_include_directories(imp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(imp_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE Imp::warnings)
+set_target_properties(imp_core PROPERTIES EXPORT_NAME core)  # Imp::core once installed
+target_include_directories(imp_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:include>)
+target_link_libraries(imp_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE $<BUILD_INTERFACE:Imp::warnings>)

@@ -5,7 +5,6 @@ find_package(spdlog REQUIRED)
 add_library(imp_runtime_lib STATIC cli.cc log.cc)
 add_library(Imp::runtime ALIAS imp_runtime_lib)
 target_include_directories(imp_runtime_lib PUBLIC ${PROJECT_SOURCE_DIR}/components)
-target_compile_definitions(imp_runtime_lib PUBLIC IMP_DEFAULT_CONFIG="${IMP_DEFAULT_CONFIG_FILE}")
 target_link_libraries(imp_runtime_lib PUBLIC Imp::wire Imp::cli Threads::Threads
                       PRIVATE spdlog::spdlog Imp::warnings)
 if(IMP_BUILD_DDS)

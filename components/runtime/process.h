@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "imp/cli/data_dir.h"
 #include "imp/contract/qos_profile.h"
 #include "imp/system_file.h"
 #include "imp/transport/transport.h"
@@ -23,7 +24,7 @@ namespace imp::runtime {
 
 /// What every process is started with (the common options).
 struct ProcessOptions {
-  std::string config_path = IMP_DEFAULT_CONFIG;
+  std::string config_path = cli::DefaultConfigPath();
   std::string qos_path;  ///< Default: qos.yaml beside the configuration.
   transport::Vendor vendor = transport::Vendor::kFastDds;
   int domain_id = 0;

@@ -8,6 +8,7 @@
 
 #include "force_sensor/force_sensor.h"
 #include "imp/arm_model.h"
+#include "imp/cli/data_dir.h"
 #include "imp/system_file.h"
 #include "imp/trajectory.h"
 #include "impedance_controller/impedance_controller.h"
@@ -37,10 +38,10 @@ struct SystemConfig {
 /// in .yaml is a path relative to the configuration file.
 SystemConfig LoadSystemConfig(const std::string& path, const std::string& profile_override = "",
                               const std::string& law_override = "",
-                              const std::string& profiles_dir = IMP_DEFAULT_PROFILES_DIR);
+                              const std::string& profiles_dir = cli::DefaultProfilesDirectory());
 /// The same from a loaded file (the plant's process shell has loaded it already).
 SystemConfig LoadSystemConfig(const SystemFile& file, const std::string& profile_override = "",
                               const std::string& law_override = "",
-                              const std::string& profiles_dir = IMP_DEFAULT_PROFILES_DIR);
+                              const std::string& profiles_dir = cli::DefaultProfilesDirectory());
 
 }  // namespace imp

@@ -10,12 +10,13 @@
 #include "experiment/run_report.h"
 #include "imp/cli/app.h"
 #include "imp/cli/checks.h"
+#include "imp/cli/data_dir.h"
 #include "imp/error.h"
 
 namespace {
 
 struct Options {
-  std::string config = IMP_DEFAULT_CONFIG;
+  std::string config = imp::cli::DefaultConfigPath();
   std::string profile;
   std::string law = "all";
   bool json = false;

@@ -1,6 +1,8 @@
 # libFuzzer harnesses (IMP_BUILD_FUZZERS, clang): the configuration loaders and the checks on
 # every incoming message type. tools/run_fuzzers.sh runs each on its seed corpus in corpus/<name>
 # for a fixed budget; docs/safety.md (Fuzzing) says how to run them locally.
+# Tests read the source tree's configuration directly (the binaries find theirs beside them).
+add_compile_definitions(IMP_DEFAULT_CONFIG="${IMP_DEFAULT_CONFIG_FILE}")
 set(IMP_FUZZERS
   fuzz_system_config
   fuzz_qos_config

@@ -12,6 +12,7 @@
 
 #include "experiment/system_config.h"
 #include "imp/cli/app.h"
+#include "imp/cli/data_dir.h"
 #include "imp/error.h"
 #include "report/recorded_runs.h"
 #include "report/report_writer.h"
@@ -24,13 +25,14 @@ using namespace imp;
 
 struct Options {
   std::vector<std::string> recordings;
-  std::string out, config = IMP_DEFAULT_CONFIG, profile, python = "/usr/bin/python3";
+  std::string out, config = cli::DefaultConfigPath(), profile, python = "/usr/bin/python3";
   bool figures = true;
 };
 
 // Runs the plotting script on `dir`; throws imp::Error if it fails or a figure is missing.
 void RenderFigures(const std::string& python, const std::string& dir) {
-  std::vector<std::string> args = {python, IMP_REPORT_PLOT_SCRIPT, dir};
+  const std::string script = cli::DataPath("tools/report/plot_report.py");
+  std::vector<std::string> args = {python, script, dir};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -40,7 +42,7 @@ void RenderFigures(const std::string& python, const std::string& dir) {
   }
   int status = 0;
   if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw Error(std::string(IMP_REPORT_PLOT_SCRIPT) + " failed (is python3-matplotlib installed?)");
+    throw Error(script + " failed (is python3-matplotlib installed?)");
   }
   for (const std::string& fig : tools::FigureFiles()) {
     if (!std::filesystem::is_regular_file(dir + "/" + fig)) {

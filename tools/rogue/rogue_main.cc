@@ -14,6 +14,7 @@
 
 #include "imp/cli/app.h"
 #include "imp/cli/checks.h"
+#include "imp/cli/data_dir.h"
 #include "imp/contract/qos_profile.h"
 #include "imp/contract/topics.h"
 #include "imp/error.h"
@@ -39,9 +40,7 @@ constexpr const char* kDescription =
 int main(int argc, char** argv) {
   runtime::StopSignal stop;
   std::string kind, source = "impedance_controller", vendor = "fastdds";
-  std::string qos_path =
-      std::string(IMP_DEFAULT_CONFIG).substr(0, std::string(IMP_DEFAULT_CONFIG).rfind('/')) +
-      "/qos.yaml";
+  std::string qos_path = cli::DataPath("deploy/config/qos.yaml");
   int domain = -1, count = 40;
   const auto app = cli::MakeApp("imp_rogue", kDescription);
   app->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);

@@ -16,6 +16,7 @@
 #include "experiment/run_report.h"
 #include "experiment/system_config.h"
 #include "imp/cli/app.h"
+#include "imp/cli/data_dir.h"
 #include "imp/contract/qos_profile.h"
 #include "imp/error.h"
 #include "run/fault_judge.h"
@@ -70,7 +71,7 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
       contract::LoadQosProfile(o.qos, contract::ParseClockMode(o.clock), config.h_s);
   const auto steps = static_cast<std::uint64_t>(std::llround(config.duration_s / config.h_s));
   SystemMonitor monitor(o, qos, steps);
-  const std::string bin = SelfDirectory(), prefix = o.logs + "/" + LawName(law) + "_";
+  const std::string bin = cli::ProgramDirectory(), prefix = o.logs + "/" + LawName(law) + "_";
   Supervisor children(SystemProcesses(o, law, bin), StopOrder(), stop);
   StatusFile status(o.status_file);
   std::string phase = "starting";

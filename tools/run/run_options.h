@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "imp/cli/data_dir.h"
 #include "imp/impedance_law.h"
 #include "run/launch_plan.h"
 
@@ -27,9 +28,9 @@ struct FaultOptions {
 
 /// Everything imp_run was asked to do.
 struct RunOptions {
-  std::string config = IMP_DEFAULT_CONFIG;  ///< --config
-  std::string qos;                          ///< --qos (default: qos.yaml beside the config)
-  std::string profile;                      ///< --profile ("" the configuration's)
+  std::string config = cli::DefaultConfigPath();  ///< --config
+  std::string qos;                                ///< --qos (default: qos.yaml beside the config)
+  std::string profile;                            ///< --profile ("" the configuration's)
   std::vector<Law> laws = {Law::kPd, Law::kTanhD, Law::kHogan};  ///< --law
   bool all_laws = true;                        ///< --law all (record file names get _<law>)
   std::string clock = "lockstep";              ///< --clock lockstep|wall

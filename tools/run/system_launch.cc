@@ -1,7 +1,5 @@
 #include "run/system_launch.h"
 
-#include <unistd.h>
-
 #include "imp/error.h"
 
 namespace imp::tools {
@@ -62,16 +60,6 @@ std::string RecordingFile(const RunOptions& o, Law law) {
     file = file.substr(0, cut) + "_" + LawName(law) + file.substr(cut);
   }
   return file;
-}
-
-std::string SelfDirectory() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  if (n <= 0) throw Error("cannot locate imp_run's own directory");
-  buf[n] = '\0';
-  const std::string self(buf);
-  const auto s = self.find_last_of('/');
-  return s == std::string::npos ? "." : self.substr(0, s);
 }
 
 }  // namespace imp::tools

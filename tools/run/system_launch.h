@@ -27,7 +27,4 @@ std::vector<std::string> RecorderOptions(const RunOptions& o);
 /// The recording of `law`: --record FILE, or FILE_<law>.ext with --law all.
 std::string RecordingFile(const RunOptions& o, Law law);
 
-/// The folder of imp_run's own binary (the other binaries are beside it); throws imp::Error.
-std::string SelfDirectory();
-
 }  // namespace imp::tools
