@@ -147,14 +147,35 @@ def bridge_argv(d, bridge, imp_run_args=()):
         d, host) + _peer_options(d, host, "--b-peer")
 
 
+# The folder this module's data lies in: the source tree, or PREFIX/share/impedance_dds.
+DATA_ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def on_host(host, path):
+    """`path` (a launcher-side file) as the processes on `host` read it: a file of the launcher's
+    data folder is the same file of the host's installed prefix; any other path is unchanged
+    (it must then exist at that path over there)."""
+    if not host.prefix:
+        return path
+    relative = os.path.relpath(os.path.realpath(path), os.path.realpath(DATA_ROOT))
+    if relative.startswith(".."):
+        return path
+    return os.path.join(host.prefix, "share", "impedance_dds", relative)
+
+
 def launch_plan(d):
-    """imp_run --launch lines: NAME, wrapper, env, {} and the per-host DDS options."""
+    """imp_run --launch lines: NAME, wrapper, env, {} and the per-host DDS options. On a host
+    with a prefix, {prefix=P} runs P/bin/<program> with the files mapped by on_host."""
     lines = []
     for name, comp in d.components.items():
+        host = d.hosts[comp.host]
         env = [f"{k}={v}" for k, v in sorted(comp.env.items())]
-        tokens = wrapper(d.hosts[comp.host]) + ((["/usr/bin/env"] + env) if env else []) + ["{}"]
+        hole = f"{{prefix={host.prefix}}}" if host.prefix else "{}"
+        tokens = wrapper(host) + ((["/usr/bin/env"] + env) if env else []) + [hole]
         tokens += _dds_options(d, comp.host, comp.vendor)
-        if comp.config != d.config:
+        if host.prefix:
+            tokens += ["--config", on_host(host, comp.config), "--qos", on_host(host, d.qos)]
+        elif comp.config != d.config:
             tokens += ["--config", comp.config]
         lines.append("\t".join([name] + tokens))
     return "\n".join(lines) + "\n"

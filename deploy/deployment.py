@@ -100,8 +100,13 @@ def _host(c, name, spec):
     if reach.kind == "netns" and not _emulated_address(address):
         c.fail(key + ".address", f"{address} is neither 10.77.0.1..254 (bridged) nor "
                "10.77.N.2 (routed) (emulated hosts, deploy/hosts.sh)")
+    prefix = spec.get("prefix")
+    if prefix is not None and not os.path.isabs(prefix):
+        c.fail(key + ".prefix", f"'{prefix}' is not an absolute path (the folder the project is "
+               "installed under on that host, e.g. /usr or /opt/impedance_dds)")
     return Host(name=name, reach=reach, env=frozen(_env(spec.get("env"))), address=address,
-                vendor=spec.get("vendor"), ssh_config=ssh_config)
+                vendor=spec.get("vendor"), ssh_config=ssh_config,
+                prefix=os.path.normpath(prefix) if prefix else None)
 
 
 def _hosts(c, specs):

@@ -36,17 +36,22 @@ class Reach:
 @dataclass(frozen=True)
 class Host:
     """One machine: how it is reached, the IPv4 address its DDS sockets bind to (None: a lone
-    loopback-only host), its environment, its components' default vendor, its ssh_config."""
+    loopback-only host), its environment, its components' default vendor, its ssh_config and
+    the prefix the project is installed under there (None: the launcher's own binaries)."""
     name: str
     reach: Reach
     env: Mapping[str, str]
     address: Optional[str]
     vendor: Optional[str]
     ssh_config: Optional[str]
+    prefix: Optional[str] = None
 
     def plan(self):
-        return {"name": self.name, "reach": self.reach.plan(), "env": dict(self.env),
+        plan = {"name": self.name, "reach": self.reach.plan(), "env": dict(self.env),
                 "address": self.address, "vendor": self.vendor, "ssh_config": self.ssh_config}
+        if self.prefix:
+            plan["prefix"] = self.prefix
+        return plan
 
 
 @dataclass(frozen=True)

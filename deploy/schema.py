@@ -33,6 +33,7 @@ HOST = {
         "env": _ENV,
         "vendor": {"enum": list(VENDORS)},  # default of the components on this host
         "ssh_config": _STRING,   # file, for 'reach: ssh' hosts
+        "prefix": _STRING,       # installed prefix there (PREFIX/bin, PREFIX/share/impedance_dds)
     },
 }
 

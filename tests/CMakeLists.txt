@@ -83,10 +83,11 @@ if(IMP_BUILD_DDS)
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
 endif()
 
-# imp_run's parts without DDS: its options, fault plan, fault judge, JSON report, status file.
+# imp_run's parts without DDS: its options, launch plan, fault plan, fault judge, JSON report,
+# status file.
 if(IMP_BUILD_DDS)
   foreach(test run_options_test fault_plan_test fault_judge_test run_json_test
-               status_file_test)
+               status_file_test launch_plan_test)
     add_executable(${test} ${test}.cc)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${test} PRIVATE imp_run_lib GTest::gtest GTest::gtest_main

@@ -86,7 +86,8 @@ CASES = [
     ("no_host", {"hosts": {}}, "hosts: {}: expected at least 1 entry"),
     ("host_type", {"hosts.robot": "netns robot"}, "hosts.robot: 'netns robot': expected a mapping"),
     ("host_unknown_key", {"hosts.robot.adress": "10.77.0.2"},
-     "hosts.robot.adress: unknown key (expected one of address, env, reach, ssh_config, vendor)"),
+     "hosts.robot.adress: unknown key (expected one of address, env, prefix, reach, ssh_config, "
+     "vendor)"),
     ("host_missing_reach", {"hosts.robot.reach": DELETE}, "hosts.robot.reach: missing key"),
     ("unknown_component", {"components.trajectory_generatr": {"host": "robot"}},
      "components.trajectory_generatr: unknown key (expected one of force_sensor, "
@@ -135,6 +136,9 @@ CASES = [
      "hosts.robot.ssh_config: only for 'reach: ssh' hosts"),
     ("ssh_config_file", {"hosts": dict(SSH, sensor=dict(SSH["sensor"], ssh_config="/no/f"))},
      "hosts.sensor.ssh_config: file '/no/f' does not exist"),
+    ("prefix_relative", {"hosts.robot.prefix": "opt/imp"},
+     "hosts.robot.prefix: 'opt/imp' is not an absolute path (the folder the project is installed "
+     "under on that host, e.g. /usr or /opt/impedance_dds)"),
     ("address", {"hosts.robot.address": "10.77.0.256"},
      "hosts.robot.address: '10.77.0.256' is not an IPv4 address"),
     ("netns_without_address", {"hosts.robot.address": DELETE},
