@@ -137,6 +137,16 @@ if(IMP_BUILD_DDS)
   gtest_discover_tests(config_errors_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS dds TIMEOUT 120)
 endif()
 
+# Hostile files (issue 18): every reader of recordings and configurations refuses a directory,
+# /dev/zero, a FIFO and a file beyond its size limit with exit 2, before any DDS entity exists.
+if(IMP_BUILD_DDS)
+  add_test(NAME hostile_files COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE_DIR:imp_run>
+    -DCONFIG=${PROJECT_SOURCE_DIR}/deploy/config/paper_experiment.yaml
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hostile_files
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/hostile_files_test.cmake)
+  set_tests_properties(hostile_files PROPERTIES LABELS unit TIMEOUT 300)
+endif()
+
 # deploy/'s typed model (Python unittest, no root, label "unit"): every validation rule on a small
 # bad file, the constants from idl/contract.yaml, and the resolved plans of the shipped
 # deployments unchanged (deploy_model/plans).

@@ -1,8 +1,10 @@
 // Bad configuration is refused with file, line, key and reason; the shipped one loads.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -214,6 +216,127 @@ TEST(Config, OutOfRangeValuesNameTheirKey) {
     EXPECT_NE(m.find(path + ":" + std::to_string(LineOf(text, c.to + 2)) + ":"), std::string::npos)
         << m;
     EXPECT_NE(m.find(c.key), std::string::npos) << m;
+  }
+}
+
+// Issue 18, row 8: every number has a physically meaningful range, refused outside it with
+// file:line, the key and the allowed range (docs/configuration.md lists them).
+TEST(Config, EveryNumberOutsideItsRangeIsRefusedWithTheRange) {
+  const struct {
+    const char* from;
+    const char* to;
+    const char* message;
+  } cases[] = {
+      {"    Kp: [600, 600]", "    Kp: [1e308, 600]",
+       "controller.gains.Kp[0]: 1e+308 is outside the allowed range [0, 1e+06] N/m"},
+      {"    Md: [2, 2]", "    Md: [2, 1e9]",
+       "controller.gains.Md[1]: 1e+09 is outside the allowed range [0, 1000] kg"},
+      {"    Kv: [60, 60]", "    Kv: [[60, -1e7], [0, 60]]",
+       "controller.gains.Kv[0][1]: -1e+07 is outside the allowed range [-100000, 100000] N·s/m "
+       "(off-diagonal)"},
+      {"  m2_kg: 3.880", "  m2_kg: 5000",
+       "robot.m2_kg: 5000 is outside the allowed range [0, 1000]"},
+      {"  g_m_s2: 9.81", "  g_m_s2: 1e6", "robot.g_m_s2: 1e+06 is outside the allowed range"},
+      {"  fc_Nm: [7.17, 1.734]", "  fc_Nm: [7.17, 1e9]", "robot.fc_Nm[1]: 1e+09 is outside"},
+      {"q0_deg: [5.0, -5.0]", "q0_deg: [5.0, -5000.0]",
+       "trajectory.segments[0].q0_deg[1]: -5000 is outside the allowed range [-360, 360] deg"},
+      {"  singularity: {sigma_threshold_m: 0.01", "  singularity: {sigma_threshold_m: 5",
+       "controller.singularity.sigma_threshold_m: 5 is outside the allowed range [0, 1] m"},
+      {"    max_contact_force_N: 80.0", "    max_contact_force_N: 1e9",
+       "controller.safety.max_contact_force_N: 1e+09 is outside"},
+      {"  tau_limit_Nm: [150.0, 15.0]", "  tau_limit_Nm: [150.0, 1e9]",
+       "joint_io.tau_limit_Nm[1]: 1e+09 is outside the allowed range [0, 10000] N·m"},
+      {"  velocity_cutoff_hz: 0", "  velocity_cutoff_hz: 1000",
+       "joint_io.velocity_cutoff_hz: 1000 is outside the allowed range [0, 200] Hz (Nyquist)"},
+      {"    out_of_range_factor: 10.0", "    out_of_range_factor: 1e9",
+       "joint_io.safety.out_of_range_factor: 1e+09 is outside"},
+      {"    missed_limit: 4", "    missed_limit: 100000000",
+       "joint_io.safety.missed_limit: 1e+08 is outside"},
+      {"    damping_Nms_rad: [20.0, 2.0]", "    damping_Nms_rad: [1e9, 2.0]",
+       "joint_io.safety.damping_Nms_rad[0]: 1e+09 is outside"},
+      {"  bias_samples: 200", "  bias_samples: 100000000",
+       "force_sensor.bias_samples: 1e+08 is outside"},
+      {"  range: [130, 130, 400, 10, 10, 10]", "  range: [130, 130, 400, 10, 10, 1e9]",
+       "force_sensor.range[5]: 1e+09 is outside"},
+      {"    k_e_N_m: 10000.0", "    k_e_N_m: 1e12", "plant.wall.k_e_N_m: 1e+12 is outside"},
+      {"    point_m: [0.98, 0.0]", "    point_m: [98, 0.0]",
+       "plant.wall.point_m[0]: 98 is outside"},
+  };
+  for (const auto& c : cases) {
+    const std::string text = Replace(ShippedConfig(), c.from, c.to);
+    std::string path;
+    const std::string m = LoadError(text, &path);
+    const std::string to = std::string(c.to).substr(std::string(c.to).find_first_not_of(' '));
+    EXPECT_NE(m.find(path + ":" + std::to_string(LineOf(text, to)) + ":"), std::string::npos) << m;
+    EXPECT_NE(m.find(c.message), std::string::npos) << "expected '" << c.message << "', got " << m;
+  }
+}
+
+TEST(Config, ProfileNumbersOutsideTheirRangeAreRefused) {
+  const std::string profile = ::testing::TempDir() + "/imp_config_range_profile.yaml";
+  std::ofstream(profile) << "payload_kg: 0.0\nwall: {mu: 0.3, damping_Ns_m: 1e9}\n";
+  const std::string m =
+      LoadError(Replace(ShippedConfig(), "  profile: rig", "  profile: " + profile));
+  EXPECT_NE(m.find(profile + ":2:"), std::string::npos) << m;
+  EXPECT_NE(m.find("wall.damping_Ns_m: 1e+09 is outside the allowed range [0, 1e+06] N·s/m"),
+            std::string::npos)
+      << m;
+}
+
+// Issue 18, row 9: a second YAML document was silently ignored (and with it `h_s: .nan`).
+TEST(Config, SecondYamlDocumentIsRefusedAtItsLine) {
+  const std::string text = ShippedConfig() + "---\ntiming:\n  h_s: .nan\n";
+  std::string path;
+  const std::string m = LoadError(text, &path);
+  EXPECT_NE(m.find(path + ":" + std::to_string(LineOf(text, "---\ntiming") + 1) + ":"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("a second YAML document"), std::string::npos) << m;
+  // An empty second document is a second document too, reported at its "---".
+  const std::string empty_second = ShippedConfig() + "---\n";
+  const std::string e = LoadError(empty_second, &path);
+  EXPECT_NE(e.find(path + ":" + std::to_string(LineOf(empty_second, "\n---\n") + 1) +
+                   ":1: a second YAML document"),
+            std::string::npos)
+      << e;
+  // The end-of-document marker alone is not.
+  EXPECT_EQ(LoadError(ShippedConfig() + "...\n"), "");
+}
+
+// Issue 18, rows 5 and 6, for configuration files: never read a directory, a device or a FIFO
+// (which would block on open), nor more than 1 MiB.
+TEST(Config, NonRegularAndHugeFilesAreRefusedWithoutReadingThem) {
+  const std::string dir = ::testing::TempDir() + "/imp_config_hostile";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/sub");
+  const std::string fifo = dir + "/fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string huge = dir + "/huge.yaml";
+  std::ofstream(huge).close();
+  std::filesystem::resize_file(huge, (1 << 20) + 1);
+  const struct {
+    std::string path;
+    const char* reason;
+  } cases[] = {{dir + "/sub", "is a directory, not a regular file"},
+               {"/dev/zero", "is a device, not a regular file"},
+               {fifo, "is a FIFO, not a regular file"},
+               {huge, "1048577 bytes, larger than the limit of 1 MiB"}};
+  for (const auto& c : cases) {
+    for (const bool as_profile : {false, true}) {
+      std::string m;
+      try {
+        if (as_profile) {
+          const std::string cfg = dir + "/with_profile.yaml";
+          std::ofstream(cfg) << Replace(ShippedConfig(), "  profile: rig", "  profile: " + c.path);
+          LoadSystemConfig(cfg);
+        } else {
+          LoadSystemConfig(c.path);
+        }
+      } catch (const Error& e) {
+        m = e.what();
+      }
+      EXPECT_NE(m.find(c.path + ": " + c.reason), std::string::npos) << m;
+    }
   }
 }
 

@@ -2,7 +2,10 @@
 // files, recovery of a cut file, and clear errors (never a crash) on corrupt or truncated input.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -207,16 +210,137 @@ TEST(McapTest, CorruptBytesNeverCrash) {
         EXPECT_NE(std::string(e.what()).find("bad.mcap: offset"), std::string::npos) << e.what();
       }
       if (at < 8) {
-        EXPECT_THROW(Reader::FromBytes(bytes, "bad.mcap", true), Error);  // not MCAP at all
-        continue;
+        EXPECT_THROW(Reader::FromBytes(bytes, "bad.mcap", Reader::Mode::kSalvage), Error);
+        continue;  // not MCAP at all
       }
-      Reader prefix = Reader::FromBytes(bytes, "bad.mcap", true);  // never throws on content
-      Message m;
-      while (prefix.Next(&m)) {
-      }
+      // Never throws on content, and what it keeps is written out as a valid file.
+      Reader salvaged = Reader::FromBytes(bytes, "bad.mcap", Reader::Mode::kSalvage);
+      const std::string fixed = (dir / "salvaged.mcap").string();
+      const RecoverResult r = Recover(salvaged, "bad.mcap", fixed, Compression::kNone);
+      EXPECT_EQ(Reader(fixed).message_count(), r.messages) << at;
     }
     EXPECT_GT(rejected, 0);
   }
+}
+
+/// Offsets of the top-level chunk records of a finalised file, walked by opcode and length.
+std::vector<std::size_t> ChunkOffsets(const std::vector<std::uint8_t>& bytes) {
+  std::vector<std::size_t> chunks;
+  std::size_t pos = 8;
+  while (pos + 9 <= bytes.size() && bytes[pos] != 0x0F) {  // up to the data end record
+    if (bytes[pos] == 0x06) chunks.push_back(pos);
+    std::uint64_t length = 0;
+    for (int k = 7; k >= 0; --k)
+      length = length << 8 | bytes[pos + 1 + static_cast<std::size_t>(k)];
+    pos += 9 + static_cast<std::size_t>(length);
+  }
+  return chunks;
+}
+
+/// One damaged byte in chunk 5 of 18: where it is flipped, in the chunk's records or in the
+/// record's length (then the framing after it is lost and the scan must resynchronise).
+struct Damage {
+  Compression compression;
+  std::size_t at;  ///< offset within the chunk record; SIZE_MAX: the middle of the record
+};
+
+class McapRecoverDamageTest : public ::testing::TestWithParam<Damage> {};
+
+TEST_P(McapRecoverDamageTest, KeepsEveryIntactChunkBeforeAndAfterADamagedOne) {
+  const fs::path dir = TempDir();
+  const std::string path = (dir / "18_chunks.mcap").string();
+  constexpr int kChunks = 18;
+  constexpr int kPerChunk = 20;
+  {
+    WriterOptions options;
+    options.compression = GetParam().compression;
+    Writer writer(path, options);
+    const std::uint16_t schema = writer.AddSchema("imp_msgs::JointState", "omgidl", "module m {};");
+    const std::uint16_t a = writer.AddChannel(schema, "imp/joint_state", "cdr", {});
+    const std::uint16_t b = writer.AddChannel(schema, "imp/other", "cdr", {});
+    for (int i = 0; i < kChunks * kPerChunk; ++i) {
+      const std::vector<std::uint8_t> p = Payload(i);
+      writer.Write(i % 2 == 0 ? a : b, static_cast<std::uint32_t>(i / 2),
+                   1'000'000'000ull + 1'000'000ull * static_cast<std::uint64_t>(i),
+                   999'000'000ull + static_cast<std::uint64_t>(i), p.data(), p.size());
+      if ((i + 1) % kPerChunk == 0) writer.Flush();  // one chunk per kPerChunk messages
+    }
+    writer.Close();
+  }
+  std::vector<std::uint8_t> bytes = ReadBytes(path);
+  const std::vector<std::size_t> chunks = ChunkOffsets(bytes);
+  ASSERT_EQ(chunks.size(), static_cast<std::size_t>(kChunks));
+  const std::size_t chunk5 = chunks[4];
+  const std::size_t at =
+      GetParam().at == SIZE_MAX ? (chunk5 + chunks[5]) / 2 : chunk5 + GetParam().at;
+  bytes[at] ^= 0x5a;
+  const std::string damaged = (dir / "damaged.mcap").string();
+  WriteBytes(damaged, bytes);
+  EXPECT_THROW(Reader{damaged}, Error);
+
+  const std::string fixed = (dir / "recovered.mcap").string();
+  const RecoverResult r = Recover(damaged, fixed, Compression::kZstd);
+  ASSERT_FALSE(r.damage.empty());
+  EXPECT_NE(r.damage[0].find("offset"), std::string::npos) << r.damage[0];
+  if (GetParam().at == SIZE_MAX) {  // a damaged record: exactly that chunk is lost
+    EXPECT_EQ(r.chunks, static_cast<std::size_t>(kChunks - 1));
+    EXPECT_EQ(r.messages, static_cast<std::size_t>((kChunks - 1) * kPerChunk));
+  }
+  // The recovered file is finalised (summary rebuilt) and holds every message of the other 17
+  // chunks, in order and as written; chunk 5 whole or not at all (a longer length can still
+  // frame it intact, and the scan resynchronises on the records after it).
+  Reader reader(fixed);
+  EXPECT_TRUE(reader.finalised());
+  std::vector<int> kept;
+  Message m;
+  while (reader.Next(&m)) {
+    const int i = static_cast<int>((m.log_time_ns - 1'000'000'000ull) / 1'000'000ull);
+    EXPECT_EQ(m.channel_id, i % 2 == 0 ? 0 : 1) << i;
+    EXPECT_EQ(m.sequence, static_cast<std::uint32_t>(i / 2));
+    EXPECT_EQ(m.data, Payload(i));
+    kept.push_back(i);
+  }
+  std::vector<int> expected;
+  const bool chunk5_kept = std::find(kept.begin(), kept.end(), 4 * kPerChunk) != kept.end();
+  for (int i = 0; i < kChunks * kPerChunk; ++i) {
+    if (i / kPerChunk != 4 || chunk5_kept) expected.push_back(i);
+  }
+  EXPECT_EQ(kept, expected);
+  EXPECT_EQ(r.messages, expected.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, McapRecoverDamageTest,
+    ::testing::Values(Damage{Compression::kNone, SIZE_MAX}, Damage{Compression::kZstd, SIZE_MAX},
+                      Damage{Compression::kLz4, SIZE_MAX}, Damage{Compression::kZstd, 1},
+                      Damage{Compression::kZstd, 3}, Damage{Compression::kNone, 2}),
+    [](const auto& info) {
+      const std::string_view s = ToString(info.param.compression);
+      return (s.empty() ? std::string("none") : std::string(s)) +
+             (info.param.at == SIZE_MAX ? "_records"
+                                        : "_length_byte_" + std::to_string(info.param.at));
+    });
+
+TEST(McapTest, RefusesWhatIsNotARegularFileOfBoundedSize) {
+  const fs::path dir = TempDir();
+  const auto refused = [](const std::string& path, const std::string& why) {
+    try {
+      Reader reader(path);
+      ADD_FAILURE() << path << " was read";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(path + ": " + why), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(Reader::Salvage(path), Error) << path;
+  };
+  refused(dir.string(), "is a directory");
+  refused("/dev/zero", "is a device");
+  const std::string fifo = (dir / "fifo.mcap").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  refused(fifo, "is a FIFO");  // neither waits for a writer nor reads forever
+  const std::string huge = (dir / "huge.mcap").string();
+  std::ofstream(huge).close();
+  fs::resize_file(huge, kMaxFileBytes + 1);  // sparse: no disk used
+  refused(huge, "4294967297 bytes, larger than the limit of 4 GiB");
 }
 
 TEST(McapTest, NotAnMcapFile) {

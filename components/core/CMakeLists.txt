@@ -4,12 +4,14 @@ add_library(imp_core
   src/arm_config.cc
   src/arm_model.cc
   src/config_node.cc
+  src/config_range.cc
   src/contact.cc
   src/design_check.cc
   src/force_filter.cc
   src/impedance_law.cc
   src/inverse_dynamics.cc
   src/metrics.cc
+  src/regular_file.cc
   src/safe_hold.cc
   src/system_file.cc
   src/trajectory.cc

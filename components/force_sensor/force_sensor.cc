@@ -1,5 +1,7 @@
 #include "force_sensor/force_sensor.h"
 
+#include "imp/config_range.h"
+
 namespace imp {
 
 ForceSensorConfig LoadForceSensorConfig(const ConfigNode& n) {
@@ -7,6 +9,7 @@ ForceSensorConfig LoadForceSensorConfig(const ConfigNode& n) {
   ForceSensorConfig c;
   c.bias_samples = n.GetInt("bias_samples", c.bias_samples);
   if (c.bias_samples < 0) n["bias_samples"].Fail("must be >= 0");
+  CheckRange(n, "bias_samples", c.bias_samples, {0, 1e6, "samples"});
   if (n.Has("range")) {
     const ConfigNode r = n["range"];
     if (!r.IsSequence() || r.size() != 6) r.Fail("expected 6 limits (fx, fy, fz, tx, ty, tz)");
@@ -14,6 +17,7 @@ ForceSensorConfig LoadForceSensorConfig(const ConfigNode& n) {
       c.range(i) = r.At(i).AsDouble();
       if (c.range(i) <= 0) r.At(i).Fail("limits must be positive");
     }
+    CheckRange(n, "range", c.range, {0, 1e5, "N or N·m"});
   }
   return c;
 }

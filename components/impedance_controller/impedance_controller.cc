@@ -2,10 +2,24 @@
 
 #include <cmath>
 
+#include "imp/config_range.h"
 #include "imp/design_check.h"
 #include "imp/error.h"
 
 namespace imp {
+namespace {
+
+// Table 3's gains are 600, 60, 10, 25 and 2; beyond these ranges the impedance is none a
+// manipulator can render (the design check of (33) guards the lower end and definiteness).
+void LoadGainRanges(const ConfigNode& g, const ImpedanceGains& gains) {
+  CheckRange(g, "Kp", gains.Kp, {0, 1e6, "N/m"});
+  CheckRange(g, "Kv", gains.Kv, {0, 1e5, "N·s/m"});
+  CheckRange(g, "Kd", gains.Kd, {0, 1e6, "N/m"});
+  CheckRange(g, "Bd", gains.Bd, {0, 1e5, "N·s/m"});
+  CheckRange(g, "Md", gains.Md, {0, 1e3, "kg"});
+}
+
+}  // namespace
 
 ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s,
                                       const std::string& law_override) {
@@ -45,6 +59,7 @@ ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s,
     c.gains.Bd = g.GetMat2("Bd", c.gains.Bd);
     c.gains.Md = g.GetMat2("Md", c.gains.Md);
     check(g, g.Where());
+    LoadGainRanges(g, c.gains);
   } else {
     check(n, n.Where() + ": controller.gains (defaults)");
   }
@@ -55,6 +70,8 @@ ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s,
     c.singularity.max_damping_m = s.GetDouble("max_damping_m", 0.05);
     if (c.singularity.sigma_threshold_m <= 0) s["sigma_threshold_m"].Fail("must be positive");
     if (c.singularity.max_damping_m < 0) s["max_damping_m"].Fail("must be >= 0");
+    CheckRange(s, "sigma_threshold_m", c.singularity.sigma_threshold_m, {0, 1, "m"});
+    CheckRange(s, "max_damping_m", c.singularity.max_damping_m, {0, 1, "m"});
   }
   c.force_in_sensor_frame = n.GetBool("force_in_sensor_frame", c.force_in_sensor_frame);
   if (n.Has("safety")) c.guard = LoadInputGuardConfig(n["safety"]);

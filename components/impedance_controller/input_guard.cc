@@ -1,5 +1,7 @@
 #include "impedance_controller/input_guard.h"
 
+#include "imp/config_range.h"
+
 namespace imp {
 
 const char* InputEventName(InputEvent e) {
@@ -39,6 +41,10 @@ InputGuardConfig LoadInputGuardConfig(const ConfigNode& n) {
   if (c.max_impedance_error_m <= 0) n["max_impedance_error_m"].Fail("must be positive");
   if (c.max_age_periods <= 0) n["max_age_periods"].Fail("must be positive");
   if (c.event_limit < 1) n["event_limit"].Fail("must be >= 1");
+  CheckRange(n, "max_contact_force_N", c.max_contact_force_N, {0, 1e4, "N"});
+  CheckRange(n, "max_impedance_error_m", c.max_impedance_error_m, {0, 10, "m"});
+  CheckRange(n, "max_age_periods", c.max_age_periods, {0, 1e6, "periods"});
+  CheckRange(n, "event_limit", c.event_limit, {1, 1e6, "events"});
   return c;
 }
 

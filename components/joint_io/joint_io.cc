@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "imp/config_range.h"
 #include "imp/error.h"
 #include "imp/safe_hold.h"
 
@@ -15,6 +16,8 @@ JointIoConfig LoadJointIoConfig(const ConfigNode& n, double h_s) {
   c.velocity_cutoff_hz = n.GetDouble("velocity_cutoff_hz", c.velocity_cutoff_hz);
   if (c.velocity_cutoff_hz < 0)
     n["velocity_cutoff_hz"].Fail("must be >= 0 (0 disables the filter)");
+  // A discrete filter at period h cuts off below the Nyquist frequency 1/(2h).
+  CheckRange(n, "velocity_cutoff_hz", c.velocity_cutoff_hz, {0, 0.5 / h_s, "Hz (Nyquist)"});
   if (n.Has("safety")) c.safety = LoadSafetyConfig(n["safety"]);
   return c;
 }

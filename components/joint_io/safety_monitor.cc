@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "imp/config_range.h"
 #include "imp/safe_hold.h"
 
 namespace imp {
@@ -45,6 +46,10 @@ SafetyConfig LoadSafetyConfig(const ConfigNode& n) {
   c.max_torque_rate_Nm_s = n.GetVec2("max_torque_rate_Nm_s", c.max_torque_rate_Nm_s);
   if (!(c.max_torque_rate_Nm_s.array() > 0).all() || !c.max_torque_rate_Nm_s.allFinite())
     n["max_torque_rate_Nm_s"].Fail("must be positive and finite [N·m/s per joint]");
+  CheckRange(n, "out_of_range_factor", c.out_of_range_factor, {1, 1000, "x tau_limit_Nm"});
+  CheckRange(n, "missed_limit", c.missed_limit, {1, 1e6, "periods"});
+  CheckRange(n, "damping_Nms_rad", c.damping_Nms_rad, {0, 1e4, "N·m·s/rad"});
+  CheckRange(n, "max_torque_rate_Nm_s", c.max_torque_rate_Nm_s, {0, 1e8, "N·m/s"});
   return c;
 }
 

@@ -90,7 +90,7 @@ int RunProcess(int argc, char** argv, const ProcessSpec& spec,
     ctx.timing = file.timing();
     if (spec.load_config) spec.load_config(file, ctx.options);  // before the QoS file, as ever
     ctx.qos = contract::LoadQosProfile(ctx.options.qos_path, ctx.options.clock, ctx.timing.h_s);
-  } catch (const Error& e) {
+  } catch (const std::exception& e) {  // imp::Error, and anything a library throws alike
     Log(ctx.name, e.what());
     return cli::kExitUsage;
   }
@@ -126,7 +126,7 @@ int RunProcess(int argc, char** argv, const ProcessSpec& spec,
   } catch (const transport::TransportError& e) {
     Log(ctx.name, std::string("DDS error: ") + e.what());
     return cli::kExitFailure;
-  } catch (const Error& e) {
+  } catch (const std::exception& e) {  // imp::Error, and anything a library throws alike
     Log(ctx.name, e.what());
     return cli::kExitFailure;
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "imp/config_range.h"
 #include "imp/error.h"
 
 namespace imp {
@@ -22,6 +23,10 @@ JointTrajectory LoadTrajectory(const ConfigNode& n) {
     c.q0_rad = s["q0_deg"].AsVec2() * kDeg;
     c.qf_rad = s["qf_deg"].AsVec2() * kDeg;
     if (c.tf_s <= c.t0_s) s["tf_s"].Fail("must be greater than t0_s");
+    CheckRange(s, "t0_s", c.t0_s, {0, 3600, "s"});  // timing.duration_s is at most 3600 s
+    CheckRange(s, "tf_s", c.tf_s, {0, 3600, "s"});
+    CheckRange(s, "q0_deg", Vec2(c.q0_rad / kDeg), {-360, 360, "deg"});
+    CheckRange(s, "qf_deg", Vec2(c.qf_rad / kDeg), {-360, 360, "deg"});
     segments.push_back(c);
   }
   try {

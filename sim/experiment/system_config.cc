@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "force_sensor/process_config.h"
+#include "imp/config_range.h"
 #include "imp/error.h"
 #include "imp/system_file.h"
 #include "impedance_controller/process_config.h"
@@ -49,6 +50,9 @@ Wall LoadWallGeometry(const ConfigNode& n) {
   }
   if (w.k_e_N_m <= 0) n["k_e_N_m"].Fail("must be positive");
   if (w.slip_velocity_m_s <= 0) n["slip_velocity_m_s"].Fail("must be positive");
+  CheckRange(n, "point_m", w.point_m, {-10, 10, "m"});
+  CheckRange(n, "k_e_N_m", w.k_e_N_m, {0, 1e8, "N/m"});
+  CheckRange(n, "slip_velocity_m_s", w.slip_velocity_m_s, {0, 10, "m/s"});
   return w;
 }
 
@@ -77,6 +81,8 @@ SystemConfig LoadSystemConfig(const SystemFile& file, const std::string& profile
   c.initial_offset_rad = plant.GetVec2("initial_offset_deg", Vec2::Zero()) * (M_PI / 180.0);
   const int substeps = plant.GetInt("substeps", 20);
   if (substeps < 1 || substeps > 10000) plant["substeps"].Fail("must be in [1, 10000]");
+  CheckRange(plant, "initial_offset_deg", Vec2(c.initial_offset_rad * (180.0 / M_PI)),
+             {-180, 180, "deg"});
   const Wall wall = plant.Has("wall") ? LoadWallGeometry(plant["wall"]) : Wall{};
   const std::string profile_value =
       profile_override.empty() ? plant["profile"].AsString() : profile_override;

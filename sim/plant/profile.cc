@@ -1,5 +1,7 @@
 #include "plant/profile.h"
 
+#include "imp/config_range.h"
+
 namespace imp {
 namespace {
 
@@ -14,6 +16,27 @@ Vec6 GetVec6(const ConfigNode& n, const std::string& key, const Vec6& fallback) 
 
 void RequirePositive(const ConfigNode& n, const char* key, const Vec2& v) {
   if (!(v.array() > 0).all()) n[key].Fail("scale factors must be positive");
+}
+
+// After the loader's own checks: the sensor and wall models of a real rig, generously.
+void CheckProfileRanges(const ConfigNode& n, const PlantProfile& p) {
+  CheckRange(n, "payload_kg", p.payload_kg, {0, 100, "kg"});
+  CheckRange(n, "inertia_scale", p.inertia_scale, {0, 10, "x nominal"});
+  CheckRange(n, "coulomb_scale", p.coulomb_scale, {0, 10, "x nominal"});
+  CheckRange(n, "viscous_scale", p.viscous_scale, {0, 10, "x nominal"});
+  CheckRange(n, "coulomb_epsilon_rad_s", p.coulomb_epsilon_rad_s, {0, 100, "rad/s"});
+  if (const auto e = n.Find("encoder")) {
+    CheckRange(*e, "counts_per_rev", p.encoder.counts_per_rev, {0, 1e9, "counts/rev"});
+  }
+  if (const auto f = n.Find("ft")) {
+    CheckRange(*f, "noise_std", p.ft.noise_std, {0, 1000, "N or N·m"});
+    CheckRange(*f, "offset", p.ft.offset, {-1000, 1000, "N or N·m"});
+    CheckRange(*f, "seed", f->GetInt("seed", 1), {0, 2147483647, ""});
+  }
+  if (const auto w = n.Find("wall")) {
+    CheckRange(*w, "mu", p.wall_mu, {0, 10, ""});
+    CheckRange(*w, "damping_Ns_m", p.wall_damping_Ns_m, {0, 1e6, "N·s/m"});
+  }
 }
 
 }  // namespace
@@ -53,6 +76,7 @@ PlantProfile LoadPlantProfile(const ConfigNode& n, const std::string& name) {
     if (p.wall_mu < 0) (*w)["mu"].Fail("must be >= 0");
     if (p.wall_damping_Ns_m < 0) (*w)["damping_Ns_m"].Fail("must be >= 0");
   }
+  CheckProfileRanges(n, p);
   return p;
 }
 

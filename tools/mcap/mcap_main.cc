@@ -1,8 +1,10 @@
 // imp_mcap: inspect and repair MCAP recordings.
 //   imp_mcap info FILE...        channels, message counts, time range, metadata (lost samples)
 //   imp_mcap recover IN OUT [--compression none|zstd|lz4]
-//                                rewrite the valid prefix of a cut file as a finalised file
-// Exit status: 0 on success, 1 on an unreadable or corrupt file, 2 on bad usage.
+//                                rewrite the intact chunks of a cut or damaged file as a
+//                                finalised file (damaged chunks skipped, the summary rebuilt)
+// Exit status: 0 on success, 1 on an unreadable or corrupt file, 2 on bad usage (including a
+// FILE or IN that is not a regular file of at most 4 GiB).
 
 #include <cstdio>
 #include <map>
@@ -14,6 +16,7 @@
 #include "imp/error.h"
 #include "imp/mcap/mcap.h"
 #include "imp/mcap/reader.h"
+#include "imp/regular_file.h"
 
 namespace {
 
@@ -65,6 +68,11 @@ void Info(const std::string& path) {
   }
 }
 
+/// A recording argument: a regular file the reader may hold in memory.
+void CheckRecording(const std::string& path) {
+  imp::CheckRegularFile(path, imp::mcap::kMaxFileBytes);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,11 +80,17 @@ int main(int argc, char** argv) {
   std::vector<std::string> info_files;
   CLI::App* info =
       app->add_subcommand("info", "channels, message counts, time range and metadata of FILEs");
-  info->add_option("FILE", info_files, "MCAP recording")->type_name("FILE")->required();
+  info->add_option("FILE", info_files, "MCAP recording")
+      ->type_name("FILE")
+      ->required()
+      ->check(imp::cli::ParsedBy(CheckRecording));
   std::string in, out, compression = "zstd";
   CLI::App* recover = app->add_subcommand(
-      "recover", "rewrite the valid prefix of a cut file IN as a finalised file OUT");
-  recover->add_option("IN", in, "the cut recording")->type_name("FILE")->required();
+      "recover", "rewrite the intact chunks of a cut or damaged file IN as a finalised file OUT");
+  recover->add_option("IN", in, "the cut or damaged recording")
+      ->type_name("FILE")
+      ->required()
+      ->check(imp::cli::ParsedBy(CheckRecording));
   recover->add_option("OUT", out, "the finalised file to write")->type_name("FILE")->required();
   recover->add_option("--compression", compression, "chunk compression: none, zstd or lz4")
       ->type_name("NAME")
@@ -94,11 +108,11 @@ int main(int argc, char** argv) {
     } else {
       const imp::mcap::RecoverResult r =
           imp::mcap::Recover(in, out, imp::mcap::ParseCompression(compression));
-      std::printf("recovered %zu messages from %zu complete chunks of %s into %s\n", r.messages,
+      std::printf("recovered %zu messages from %zu intact chunks of %s into %s\n", r.messages,
                   r.chunks, in.c_str(), out.c_str());
-      if (!r.stopped_by.empty()) std::printf("input ended: %s\n", r.stopped_by.c_str());
+      for (const std::string& d : r.damage) std::printf("skipped: %s\n", d.c_str());
     }
-  } catch (const imp::Error& e) {
+  } catch (const std::exception& e) {  // imp::Error, and std::bad_alloc on a huge claim alike
     std::fprintf(stderr, "imp_mcap: %s\n", e.what());
     return 1;
   }

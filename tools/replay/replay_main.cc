@@ -12,6 +12,8 @@
 #include <string>
 
 #include "imp/error.h"
+#include "imp/mcap/reader.h"
+#include "imp/regular_file.h"
 #include "record/topic_filter.h"
 #include "replay/replayer.h"
 #include "runtime/cli.h"
@@ -75,6 +77,7 @@ int main(int argc, char** argv) {
   };
   spec.check = [&](const runtime::ProcessOptions&) {
     if (options.recording.empty()) throw Error("--input FILE is required");
+    CheckRegularFile(options.recording, mcap::kMaxFileBytes);  // before any DDS entity exists
   };
   return runtime::RunProcess(argc, argv, spec, [&](runtime::ProcessContext& ctx) -> int {
     const replay::ReplayResult r = replay::Replay(options, *ctx.participant, ctx.qos, *ctx.stop);

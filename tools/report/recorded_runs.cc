@@ -6,6 +6,7 @@
 #include "imp/contract/topics.h"
 #include "imp/error.h"
 #include "imp/mcap/reader.h"
+#include "imp/regular_file.h"
 #include "imp/transport/cdr.h"
 
 namespace imp::tools {
@@ -74,7 +75,8 @@ std::vector<std::string> ExpandRecordings(const std::vector<std::string>& argume
       if (found.empty()) throw Error(a + ": directory holds no .mcap recording");
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
-    } else if (fs::is_regular_file(a, ec)) {
+    } else if (fs::exists(a, ec)) {
+      CheckRegularFile(a, mcap::kMaxFileBytes);  // a FIFO, a device or a huge file: refused
       files.push_back(a);
     } else {
       throw Error(a + ": no such recording");

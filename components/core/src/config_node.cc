@@ -1,19 +1,17 @@
 #include "imp/config_node.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "imp/error.h"
+#include "imp/regular_file.h"
 
 namespace imp {
 namespace {
 
-constexpr off_t kMaxFileBytes = 1 << 20;  ///< A configuration file is a few kB.
+constexpr std::uint64_t kMaxFileBytes = 1 << 20;  ///< A configuration file is a few kB.
 
 std::string Location(const std::string& file, const YAML::Mark& mark) {
   std::ostringstream s;
@@ -32,6 +30,24 @@ std::string KeyText(const std::string& file, const std::string& path, const YAML
   return key.Scalar();
 }
 
+// 1-based line of the "---" that starts the second document of `text`, or 0: for an empty
+// second document, which yaml-cpp gives no position.
+int SecondDocumentMarkerLine(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  bool content = false;  // a first document without its own "---" has begun
+  int markers = 0;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const bool marker = line.rfind("---", 0) == 0 && (line.size() == 3 || line[3] == ' ');
+    if (marker && (content || ++markers == 2)) return number;
+    const auto first = line.find_first_not_of(" \t");
+    if (!marker && first != std::string::npos && line[first] != '#' && line[first] != '%') {
+      content = content || markers == 0;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
@@ -39,24 +55,26 @@ ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file,
 
 ConfigNode ConfigNode::LoadFile(const std::string& path) {
   // Only regular files of sane size: a path such as /dev/zero must not hang the process.
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw Error(path + ": cannot open configuration file");
-  if (!S_ISREG(st.st_mode)) throw Error(path + ": not a regular file");
-  if (st.st_size > kMaxFileBytes) throw Error(path + ": larger than 1 MiB");
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open configuration file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return LoadString(text.str(), path);
+  return LoadString(ReadRegularFile(path, kMaxFileBytes), path);
 }
 
 ConfigNode ConfigNode::LoadString(const std::string& text, const std::string& name) {
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {  // ParserException and the rarer others alike
     throw Error(Location(name, e.mark) + ": YAML syntax error: " + e.msg);
   }
+  // A second document ("---" and more) would be silently ignored by a single-document load.
+  if (documents.size() > 1) {
+    const YAML::Mark at = documents[1].Mark();
+    const int marker = SecondDocumentMarkerLine(text);
+    const std::string where = at.line >= 0 ? Location(name, at)
+                              : marker > 0 ? name + ":" + std::to_string(marker) + ":1"
+                                           : name;
+    throw Error(where + ": a second YAML document: a configuration file holds exactly one");
+  }
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   ConfigNode n(root, std::make_shared<const std::string>(name), "");
   if (!root.IsMap()) {
     // An empty document has no position of its own: it is wrong from its first line.

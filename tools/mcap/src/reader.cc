@@ -2,14 +2,12 @@
 
 #include "imp/mcap/reader.h"
 
-#include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 
 #include "compression.h"
 #include "format.h"
 #include "imp/error.h"
+#include "imp/regular_file.h"
 
 namespace imp::mcap {
 
@@ -17,10 +15,7 @@ using detail::Cursor;
 
 void Reader::Load(const std::string& path) {
   path_ = path;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open: " + std::strerror(errno));
-  file_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) throw Error(path + ": read failed");
+  file_ = ReadRegularFileBytes(path, kMaxFileBytes);
   CheckMagic();
 }
 
@@ -30,24 +25,24 @@ void Reader::CheckMagic() {
   }
 }
 
-Reader Reader::FromBytes(std::vector<std::uint8_t> bytes, const std::string& name, bool prefix) {
+Reader Reader::FromBytes(std::vector<std::uint8_t> bytes, const std::string& name, Mode mode) {
   Reader reader;
   reader.path_ = name;
   reader.file_ = std::move(bytes);
   reader.CheckMagic();
-  reader.Scan(!prefix);
+  reader.Scan(mode);
   return reader;
 }
 
 Reader::Reader(const std::string& path) {
   Load(path);
-  Scan(true);
+  Scan(Mode::kStrict);
 }
 
-Reader Reader::OpenPrefix(const std::string& path) {
+Reader Reader::Salvage(const std::string& path) {
   Reader reader;
   reader.Load(path);
-  reader.Scan(false);
+  reader.Scan(Mode::kSalvage);
   return reader;
 }
 
@@ -92,73 +87,126 @@ void Reader::OnMetadata(const std::uint8_t* p, std::size_t n, std::size_t at) {
 // chunk; offsets are then reported within the chunk) and stops at the end of the data section
 // (file) or of the buffer (chunk).
 void Reader::ScanRecords(int buffer, std::size_t record_offset, bool in_chunk) {
-  const std::vector<std::uint8_t>& bytes = buffer < 0 ? file_ : chunks_[buffer];
+  const std::size_t size = buffer < 0 ? file_.size() : chunks_[buffer].size();
   std::size_t pos = record_offset;
   bool first = !in_chunk;
-  while (pos < bytes.size()) {
-    Cursor head(bytes.data() + pos, bytes.size() - pos, pos, path_);
-    const std::uint8_t opcode = head.U8("record opcode");
-    const std::uint64_t length = head.U64("record length");
-    const std::size_t content = pos + detail::kRecordPrefix;
-    const std::uint8_t* p = head.Take(length, "record");
-    const std::size_t n = static_cast<std::size_t>(length);
-    if (first && opcode != detail::kHeader) head.Fail("first record is not a header");
+  while (pos < size) {
+    pos = ScanRecord(buffer, pos, in_chunk, first, true);
+    if (pos == kDataEnded) return;
     first = false;
-    switch (opcode) {
-      case detail::kHeader: {
-        Cursor c(p, n, content, path_);
-        c.String("header profile");
-        c.String("header library");
-        break;
-      }
-      case detail::kSchema:
-        OnSchema(p, n, content);
-        break;
-      case detail::kChannel:
-        OnChannel(p, n, content);
-        break;
-      case detail::kMessage: {
-        Cursor c(p, n, content, path_);
-        const std::uint16_t channel = c.U16("message channel id");
-        c.U32("message sequence");
-        c.U64("message log time");
-        c.U64("message publish time");
-        if (channels_.count(channel) == 0) {
-          c.Fail("message on unknown channel " + std::to_string(channel));
-        }
-        messages_.push_back({buffer, content, n});
-        break;
-      }
-      case detail::kChunk:
-        if (in_chunk) head.Fail("chunk inside a chunk");
-        ScanChunk(pos, content, n);
-        break;
-      case detail::kMetadata:
-        OnMetadata(p, n, content);
-        break;
-      case detail::kDataEnd: {
-        if (in_chunk) head.Fail("data end inside a chunk");
-        Cursor c(p, n, content, path_);
-        const std::uint32_t crc = c.U32("data section crc");
-        if (crc != 0 && crc != detail::Crc32(0, file_.data(), pos)) {
-          head.Fail("data section CRC mismatch");
-        }
-        ScanSummary(content + n);
-        return;
-      }
-      case detail::kFooter:
-        if (in_chunk) head.Fail("footer inside a chunk");
-        ScanSummary(pos);
-        return;
-      default:
-        break;  // message indexes, attachments, unknown records: skipped
-    }
-    pos = content + n;
   }
   if (!in_chunk) {
-    Cursor end(bytes.data() + pos, 0, pos, path_);
+    Cursor end(file_.data() + pos, 0, pos, path_);
     end.Fail("file ends without data end and footer (truncated)");
   }
+}
+
+std::size_t Reader::ScanRecord(int buffer, std::size_t pos, bool in_chunk, bool first,
+                               bool summary) {
+  const std::vector<std::uint8_t>& bytes = buffer < 0 ? file_ : chunks_[buffer];
+  Cursor head(bytes.data() + pos, bytes.size() - pos, pos, path_);
+  const std::uint8_t opcode = head.U8("record opcode");
+  const std::uint64_t length = head.U64("record length");
+  const std::size_t content = pos + detail::kRecordPrefix;
+  const std::uint8_t* p = head.Take(length, "record");
+  const std::size_t n = static_cast<std::size_t>(length);
+  if (first && opcode != detail::kHeader) head.Fail("first record is not a header");
+  switch (opcode) {
+    case detail::kHeader: {
+      Cursor c(p, n, content, path_);
+      c.String("header profile");
+      c.String("header library");
+      break;
+    }
+    case detail::kSchema:
+      OnSchema(p, n, content);
+      break;
+    case detail::kChannel:
+      OnChannel(p, n, content);
+      break;
+    case detail::kMessage: {
+      Cursor c(p, n, content, path_);
+      const std::uint16_t channel = c.U16("message channel id");
+      c.U32("message sequence");
+      c.U64("message log time");
+      c.U64("message publish time");
+      if (channels_.count(channel) == 0) {
+        c.Fail("message on unknown channel " + std::to_string(channel));
+      }
+      messages_.push_back({buffer, content, n});
+      break;
+    }
+    case detail::kChunk:
+      if (in_chunk) head.Fail("chunk inside a chunk");
+      ScanChunk(pos, content, n);
+      break;
+    case detail::kMetadata:
+      OnMetadata(p, n, content);
+      break;
+    case detail::kDataEnd: {
+      if (in_chunk) head.Fail("data end inside a chunk");
+      if (!summary) return kDataEnded;
+      Cursor c(p, n, content, path_);
+      const std::uint32_t crc = c.U32("data section crc");
+      if (crc != 0 && crc != detail::Crc32(0, file_.data(), pos)) {
+        head.Fail("data section CRC mismatch");
+      }
+      ScanSummary(content + n);
+      return kDataEnded;
+    }
+    case detail::kFooter:
+      if (in_chunk) head.Fail("footer inside a chunk");
+      if (summary) ScanSummary(pos);
+      return kDataEnded;
+    default:
+      break;  // message indexes, attachments, unknown records: skipped
+  }
+  return content + n;
+}
+
+void Reader::SalvageRecords() {
+  std::size_t pos = 8;
+  bool first = true;
+  while (pos < file_.size()) {
+    try {
+      pos = ScanRecord(-1, pos, false, first, false);
+      if (pos == kDataEnded) return;  // the summary is not needed: Recover rebuilds it
+    } catch (const Error& e) {
+      const std::size_t bad = pos;
+      pos = NextIntactChunk(pos + 1);
+      damage_.push_back(std::string(e.what()) +
+                        (pos == kDataEnded ? "; no intact chunk after offset " + std::to_string(bad)
+                                           : "; resumed after the intact chunk ending at offset " +
+                                                 std::to_string(pos)));
+      if (pos == kDataEnded) return;
+    }
+    first = false;
+  }
+  damage_.push_back(path_ + ": offset " + std::to_string(pos) +
+                    ": file ends without data end and footer (truncated)");
+}
+
+std::size_t Reader::NextIntactChunk(std::size_t from) {
+  // Smallest chunk content: times, sizes, CRC and an empty compression string.
+  constexpr std::size_t kMinChunk = 8 + 8 + 8 + 4 + 4 + 8;
+  for (std::size_t at = from; at + detail::kRecordPrefix + kMinChunk <= file_.size(); ++at) {
+    if (file_[at] != detail::kChunk) continue;
+    Cursor head(file_.data() + at + 1, file_.size() - at - 1, at + 1, path_);
+    const std::uint64_t length = head.U64("record length");
+    if (length < kMinChunk || length > head.remaining()) continue;
+    // A candidate must carry a CRC (every chunk this writer makes does): bytes that merely look
+    // like a chunk header inside damaged data are then all but certain to be refused.
+    Cursor fields(file_.data() + at + detail::kRecordPrefix, kMinChunk, 0, path_);
+    fields.Take(24, "chunk times and size");
+    if (fields.U32("chunk crc") == 0) continue;
+    try {
+      ScanChunk(at, at + detail::kRecordPrefix, static_cast<std::size_t>(length));
+      return at + detail::kRecordPrefix + static_cast<std::size_t>(length);
+    } catch (const Error&) {
+      // not an intact chunk: keep looking
+    }
+  }
+  return kDataEnded;
 }
 
 void Reader::ScanChunk(std::size_t record_offset, std::size_t content, std::size_t length) {
@@ -226,13 +274,11 @@ void Reader::ScanSummary(std::size_t start) {
   }
 }
 
-void Reader::Scan(bool strict) {
-  try {
+void Reader::Scan(Mode mode) {
+  if (mode == Mode::kStrict) {
     ScanRecords(-1, 8, false);
-  } catch (const Error& e) {
-    if (strict) throw;
-    partial_error_ = e.what();
-    finalised_ = false;
+  } else {
+    SalvageRecords();
   }
 }
 

@@ -1,4 +1,4 @@
-// Recovery of a cut recording: re-writes the valid prefix of a file as a finalised file.
+// Recovery of a cut or damaged recording: re-writes its intact records as a finalised file.
 
 #include <map>
 
@@ -8,7 +8,13 @@
 namespace imp::mcap {
 
 RecoverResult Recover(const std::string& in, const std::string& out, Compression compression) {
-  Reader reader = Reader::OpenPrefix(in);
+  Reader reader = Reader::Salvage(in);
+  return Recover(reader, in, out, compression);
+}
+
+RecoverResult Recover(Reader& reader, const std::string& source, const std::string& out,
+                      Compression compression) {
+  reader.Rewind();
   WriterOptions options;
   options.compression = compression;
   Writer writer(out, options);
@@ -30,13 +36,17 @@ RecoverResult Recover(const std::string& in, const std::string& out, Compression
     ++result.messages;
   }
   for (const auto& [name, values] : reader.metadata()) writer.AddMetadata(name, values);
-  std::map<std::string, std::string> note = {{"source", in},
-                                             {"messages", std::to_string(result.messages)},
-                                             {"stopped_by", reader.partial_error()}};
+  std::map<std::string, std::string> note = {
+      {"source", source},
+      {"messages", std::to_string(result.messages)},
+      {"damaged_regions", std::to_string(reader.damage().size())}};
+  for (std::size_t i = 0; i < reader.damage().size(); ++i) {
+    note["damage_" + std::to_string(i)] = reader.damage()[i];
+  }
   writer.AddMetadata("imp_mcap_recover", note);
   writer.Close();
   result.chunks = reader.chunk_count();
-  result.stopped_by = reader.partial_error();
+  result.damage = reader.damage();
   return result;
 }
 
