@@ -229,11 +229,10 @@ TEST(Config, EveryNumberOutsideItsRangeIsRefusedWithTheRange) {
   } cases[] = {
       {"    Kp: [600, 600]", "    Kp: [1e308, 600]",
        "controller.gains.Kp[0]: 1e+308 is outside the allowed range [0, 1e+06] N/m"},
-      {"    Md: [2, 2]", "    Md: [2, 1e9]",
-       "controller.gains.Md[1]: 1e+09 is outside the allowed range [0, 1000] kg"},
-      {"    Kv: [60, 60]", "    Kv: [[60, -1e7], [0, 60]]",
-       "controller.gains.Kv[0][1]: -1e+07 is outside the allowed range [-100000, 100000] N·s/m "
-       "(off-diagonal)"},
+      {"    Kd: [10, 10]", "    Kd: [10, 1e9]",
+       "controller.gains.Kd[1]: 1e+09 is outside the allowed range [0, 1e+06] N/m"},
+      {"    Bd: [25, 25]", "    Bd: [1e7, 25]",
+       "controller.gains.Bd[0]: 1e+07 is outside the allowed range [0, 100000] N·s/m"},
       {"  m2_kg: 3.880", "  m2_kg: 5000",
        "robot.m2_kg: 5000 is outside the allowed range [0, 1000]"},
       {"  g_m_s2: 9.81", "  g_m_s2: 1e6", "robot.g_m_s2: 1e+06 is outside the allowed range"},
@@ -288,7 +287,7 @@ TEST(Config, SecondYamlDocumentIsRefusedAtItsLine) {
   const std::string text = ShippedConfig() + "---\ntiming:\n  h_s: .nan\n";
   std::string path;
   const std::string m = LoadError(text, &path);
-  EXPECT_NE(m.find(path + ":" + std::to_string(LineOf(text, "---\ntiming") + 1) + ":"),
+  EXPECT_NE(m.find(path + ":" + std::to_string(LineOf(text, "---\ntiming")) + ":1: "),
             std::string::npos)
       << m;
   EXPECT_NE(m.find("a second YAML document"), std::string::npos) << m;
@@ -317,9 +316,9 @@ TEST(Config, NonRegularAndHugeFilesAreRefusedWithoutReadingThem) {
   const struct {
     std::string path;
     const char* reason;
-  } cases[] = {{dir + "/sub", "is a directory, not a regular file"},
-               {"/dev/zero", "is a device, not a regular file"},
-               {fifo, "is a FIFO, not a regular file"},
+  } cases[] = {{dir + "/sub", "not a regular file (a directory)"},
+               {"/dev/zero", "not a regular file (a device)"},
+               {fifo, "not a regular file (a FIFO)"},
                {huge, "1048577 bytes, larger than the limit of 1 MiB"}};
   for (const auto& c : cases) {
     for (const bool as_profile : {false, true}) {

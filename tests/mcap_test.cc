@@ -332,11 +332,11 @@ TEST(McapTest, RefusesWhatIsNotARegularFileOfBoundedSize) {
     }
     EXPECT_THROW(Reader::Salvage(path), Error) << path;
   };
-  refused(dir.string(), "is a directory");
-  refused("/dev/zero", "is a device");
+  refused(dir.string(), "not a regular file (a directory)");
+  refused("/dev/zero", "not a regular file (a device)");
   const std::string fifo = (dir / "fifo.mcap").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  refused(fifo, "is a FIFO");  // neither waits for a writer nor reads forever
+  refused(fifo, "not a regular file (a FIFO)");  // neither waits for a writer nor reads forever
   const std::string huge = (dir / "huge.mcap").string();
   std::ofstream(huge).close();
   fs::resize_file(huge, kMaxFileBytes + 1);  // sparse: no disk used

@@ -82,9 +82,16 @@ std::string ReadText(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-/// Messages in the complete, uncompressed chunks of a (possibly cut) MCAP file, counted by a
-/// walk over the raw records independent of imp::mcap.
-std::size_t MessagesInCompleteChunks(const std::string& path) {
+/// A complete chunk of an MCAP file: where its record starts, its content length, its messages.
+struct RawChunk {
+  std::size_t offset;
+  std::size_t length;
+  std::size_t messages;
+};
+
+/// The complete chunks of a (possibly cut) MCAP file with uncompressed chunks, found by a walk
+/// over the raw records independent of imp::mcap.
+std::vector<RawChunk> CompleteChunks(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   const std::vector<unsigned char> b{std::istreambuf_iterator<char>(in),
                                      std::istreambuf_iterator<char>()};
@@ -93,7 +100,7 @@ std::size_t MessagesInCompleteChunks(const std::string& path) {
     for (int i = 7; i >= 0; --i) v = v << 8 | b[at + static_cast<std::size_t>(i)];
     return v;
   };
-  std::size_t count = 0;
+  std::vector<RawChunk> chunks;
   std::size_t pos = 8;
   while (pos + 9 <= b.size()) {
     const unsigned char op = b[pos];
@@ -102,10 +109,19 @@ std::size_t MessagesInCompleteChunks(const std::string& path) {
     if (op == 0x06) {                     // chunk: start, end, size, crc, compression "", records
       const std::size_t records = pos + 9 + 8 + 8 + 8 + 4 + 4 + 8;
       const std::size_t end = pos + 9 + len;
+      std::size_t count = 0;
       for (std::size_t r = records; r + 9 <= end; r += 9 + u64(r + 1)) count += b[r] == 0x05;
+      chunks.push_back({pos, static_cast<std::size_t>(len), count});
     }
     pos += 9 + len;
   }
+  return chunks;
+}
+
+/// Messages in the complete, uncompressed chunks of a (possibly cut) MCAP file.
+std::size_t MessagesInCompleteChunks(const std::string& path) {
+  std::size_t count = 0;
+  for (const RawChunk& c : CompleteChunks(path)) count += c.messages;
   return count;
 }
 
@@ -116,6 +132,32 @@ struct InteropCase {
   const char* vendor;
   int domain;
 };
+
+/// Issue 18, row 7: one byte flipped inside a middle chunk of a real recording; imp_mcap recover
+/// keeps every other chunk, and @mcap/core reads the result through its rebuilt summary
+/// (statistics, chunk and message indexes) with exactly the messages of the other chunks.
+void DamagedMiddleChunkIsRecoveredAroundIt(const std::string& file) {
+  const std::vector<RawChunk> chunks = CompleteChunks(file);
+  ASSERT_GE(chunks.size(), 3u) << "too few chunks to damage one in the middle";
+  const RawChunk& victim = chunks[chunks.size() / 2];
+  std::size_t total = 0;
+  for (const RawChunk& k : chunks) total += k.messages;
+  std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekg(static_cast<std::streamoff>(victim.offset + 9 + victim.length / 2));
+  const char byte = static_cast<char>(f.get() ^ 0x5a);
+  f.seekp(static_cast<std::streamoff>(victim.offset + 9 + victim.length / 2));
+  f.put(byte);
+  f.close();
+  const std::string fixed = file + ".recovered.mcap";
+  const CommandResult recover = Execute(Bin("imp_mcap") + " recover " + file + " " + fixed);
+  ASSERT_EQ(recover.status, 0) << recover.out;
+  EXPECT_NE(recover.out.find("skipped: "), std::string::npos) << recover.out;
+  const CommandResult check = NodeCheck(fixed, "--topics 11");
+  ASSERT_EQ(check.status, 0) << check.out;
+  EXPECT_EQ(Count(check.out, "messages"), static_cast<long long>(total - victim.messages))
+      << check.out;
+  EXPECT_GT(Count(check.out, "chunks"), 0) << check.out;
+}
 
 class RecordInteropTest : public ::testing::TestWithParam<InteropCase> {};
 
@@ -142,6 +184,7 @@ TEST_P(RecordInteropTest, LockstepRecordingReadsBackCompletelyWithMcapCore) {
   EXPECT_TRUE(ours.finalised());
   EXPECT_EQ(static_cast<long long>(ours.message_count()), Count(check.out, "messages"));
   EXPECT_EQ(ours.channels().size(), 11u);
+  if (std::string(c.compression) == "none") DamagedMiddleChunkIsRecoveredAroundIt(file);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -24,6 +24,12 @@ inline void Check(bool ok, const std::string& what) {
   std::abort();
 }
 
+/// Whether the bytes start with the 8-byte MCAP magic (https://mcap.dev/spec).
+inline bool HasMcapMagic(const std::uint8_t* data, std::size_t size) {
+  static const std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', 0x30, '\r', '\n'};
+  return size >= 8 && std::memcmp(data, kMagic, 8) == 0;
+}
+
 /// Writes `size` bytes to this process's own temporary file ending in `suffix`; returns its path.
 inline std::string WriteTempFile(const std::uint8_t* data, std::size_t size,
                                  const std::string& suffix) {
@@ -38,8 +44,9 @@ inline std::string WriteTempFile(const std::uint8_t* data, std::size_t size,
 inline bool IsLocatedConfigError(const std::string& message) {
   static const std::regex located(":[0-9]+:[0-9]+: ");
   static const std::regex unreadable(
-      ": (cannot open configuration file|not a regular file|"
-      "larger than 1 MiB)$");
+      ": (cannot open: .*|not a regular file \\(a [a-zA-Z]+\\)|not a regular file|"
+      "[0-9]+ bytes, larger than the limit of 1 MiB|"
+      "a second YAML document: a configuration file holds exactly one)$");
   return std::regex_search(message, located) || std::regex_search(message, unreadable);
 }
 

@@ -6,6 +6,7 @@ import math
 import os
 import pathlib
 import struct
+import zlib
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -133,10 +134,69 @@ def mode_seeds():
         write("fuzz_mode_diagnostics", name, text)
 
 
+# fuzz_mcap_reader, fuzz_mcap_recover: small MCAP files (https://mcap.dev/spec) with
+# uncompressed, CRC-checked chunks, written here so that the seeds need no C++ build.
+MCAP_MAGIC = b"\x89MCAP0\r\n"
+
+
+def mcap_record(opcode, content):
+    return struct.pack("<BQ", opcode, len(content)) + content
+
+
+def mcap_string(s):
+    b = s.encode()
+    return struct.pack("<I", len(b)) + b
+
+
+def mcap_map(m):
+    body = b"".join(mcap_string(k) + mcap_string(v) for k, v in m.items())
+    return struct.pack("<I", len(body)) + body
+
+
+def mcap_file(chunks, messages_per_chunk=4, finalised=True):
+    out = MCAP_MAGIC + mcap_record(1, mcap_string("") + mcap_string("make_seeds"))
+    out += mcap_record(3, struct.pack("<H", 1) + mcap_string("imp_msgs::JointState") +
+                       mcap_string("omgidl") + mcap_string("module m {};"))
+    for channel, topic in ((0, "imp/joint_state"), (1, "imp/other")):
+        out += mcap_record(4, struct.pack("<HH", channel, 1) + mcap_string(topic) +
+                           mcap_string("cdr") + mcap_map({"qos": "reliable"}))
+    n = 0
+    for _ in range(chunks):
+        records = b""
+        for _ in range(messages_per_chunk):
+            payload = bytes((n * 31 + k) & 0xFF for k in range(8 + n % 9))
+            records += mcap_record(5, struct.pack("<HIQQ", n % 2, n // 2, 10**9 + 10**6 * n,
+                                                  10**9 + n) + payload)
+            n += 1
+        content = struct.pack("<QQQI", 10**9, 10**9 + 10**6 * n, len(records),
+                              zlib.crc32(records)) + mcap_string("") + \
+            struct.pack("<Q", len(records)) + records
+        out += mcap_record(6, content)
+    out += mcap_record(12, mcap_string("lost_samples") + mcap_map({"imp/joint_state": "0"}))
+    if not finalised:
+        return out
+    out += mcap_record(15, struct.pack("<I", zlib.crc32(out)))
+    out += mcap_record(2, struct.pack("<QQI", 0, 0, 0))
+    return out + MCAP_MAGIC
+
+
+def mcap_seeds():
+    whole = mcap_file(6)
+    damaged = bytearray(whole)
+    damaged[len(whole) // 2] ^= 0x5A  # inside a middle chunk
+    for harness in ("fuzz_mcap_reader", "fuzz_mcap_recover"):
+        write(harness, "finalised", whole)
+        write(harness, "one_chunk", mcap_file(1, 2))
+        write(harness, "cut", whole[: len(whole) * 2 // 3])
+        write(harness, "unfinalised", mcap_file(3, finalised=False))
+        write(harness, "damaged_chunk", bytes(damaged))
+
+
 if __name__ == "__main__":
     yaml_seeds()
     joint_command_seeds()
     controller_seeds()
     plant_io_seeds()
     mode_seeds()
+    mcap_seeds()
     print("seeds in", os.path.relpath(CORPUS, ROOT))

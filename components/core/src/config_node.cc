@@ -30,8 +30,8 @@ std::string KeyText(const std::string& file, const std::string& path, const YAML
   return key.Scalar();
 }
 
-// 1-based line of the "---" that starts the second document of `text`, or 0: for an empty
-// second document, which yaml-cpp gives no position.
+// 1-based line of the "---" that starts the second document of `text`, or 0 if there is none
+// (a document after "..." may begin without one).
 int SecondDocumentMarkerLine(const std::string& text) {
   std::istringstream in(text);
   std::string line;
@@ -67,11 +67,12 @@ ConfigNode ConfigNode::LoadString(const std::string& text, const std::string& na
   }
   // A second document ("---" and more) would be silently ignored by a single-document load.
   if (documents.size() > 1) {
-    const YAML::Mark at = documents[1].Mark();
+    // At its "---" when it has one; yaml-cpp places an empty document after it.
     const int marker = SecondDocumentMarkerLine(text);
-    const std::string where = at.line >= 0 ? Location(name, at)
-                              : marker > 0 ? name + ":" + std::to_string(marker) + ":1"
-                                           : name;
+    const YAML::Mark at = documents[1].Mark();
+    const std::string where = marker > 0     ? name + ":" + std::to_string(marker) + ":1"
+                              : at.line >= 0 ? Location(name, at)
+                                             : name;
     throw Error(where + ": a second YAML document: a configuration file holds exactly one");
   }
   const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();

@@ -14,10 +14,10 @@ namespace {
 
 // The reason a file of this status is refused, or "" if it is acceptable.
 std::string Refusal(const struct stat& st, std::uint64_t max_bytes) {
-  if (S_ISDIR(st.st_mode)) return "is a directory, not a regular file";
-  if (S_ISFIFO(st.st_mode)) return "is a FIFO, not a regular file";
-  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "is a device, not a regular file";
-  if (S_ISSOCK(st.st_mode)) return "is a socket, not a regular file";
+  if (S_ISDIR(st.st_mode)) return "not a regular file (a directory)";
+  if (S_ISFIFO(st.st_mode)) return "not a regular file (a FIFO)";
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "not a regular file (a device)";
+  if (S_ISSOCK(st.st_mode)) return "not a regular file (a socket)";
   if (!S_ISREG(st.st_mode)) return "not a regular file";
   if (static_cast<std::uint64_t>(st.st_size) > max_bytes) {
     return std::to_string(st.st_size) + " bytes, larger than the limit of " + ByteSize(max_bytes);

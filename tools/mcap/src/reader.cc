@@ -111,6 +111,7 @@ std::size_t Reader::ScanRecord(int buffer, std::size_t pos, bool in_chunk, bool 
   const std::uint8_t* p = head.Take(length, "record");
   const std::size_t n = static_cast<std::size_t>(length);
   if (first && opcode != detail::kHeader) head.Fail("first record is not a header");
+  used_end_ = content + n;
   switch (opcode) {
     case detail::kHeader: {
       Cursor c(p, n, content, path_);
@@ -138,8 +139,8 @@ std::size_t Reader::ScanRecord(int buffer, std::size_t pos, bool in_chunk, bool 
     }
     case detail::kChunk:
       if (in_chunk) head.Fail("chunk inside a chunk");
-      ScanChunk(pos, content, n);
-      break;
+      used_end_ = ScanChunk(pos, content, n);
+      return content + n;
     case detail::kMetadata:
       OnMetadata(p, n, content);
       break;
@@ -166,14 +167,19 @@ std::size_t Reader::ScanRecord(int buffer, std::size_t pos, bool in_chunk, bool 
 
 void Reader::SalvageRecords() {
   std::size_t pos = 8;
+  // Where the bytes of the last intact record end: a damaged length can frame a chunk intact yet
+  // claim more bytes than it uses, and the search for the next chunk must not skip those.
+  std::size_t resume = pos;
   bool first = true;
   while (pos < file_.size()) {
     try {
       pos = ScanRecord(-1, pos, false, first, false);
       if (pos == kDataEnded) return;  // the summary is not needed: Recover rebuilds it
+      resume = used_end_;
     } catch (const Error& e) {
       const std::size_t bad = pos;
-      pos = NextIntactChunk(pos + 1);
+      pos = NextIntactChunk(resume < pos ? resume : pos + 1);
+      resume = pos;
       damage_.push_back(std::string(e.what()) +
                         (pos == kDataEnded ? "; no intact chunk after offset " + std::to_string(bad)
                                            : "; resumed after the intact chunk ending at offset " +
@@ -200,8 +206,7 @@ std::size_t Reader::NextIntactChunk(std::size_t from) {
     fields.Take(24, "chunk times and size");
     if (fields.U32("chunk crc") == 0) continue;
     try {
-      ScanChunk(at, at + detail::kRecordPrefix, static_cast<std::size_t>(length));
-      return at + detail::kRecordPrefix + static_cast<std::size_t>(length);
+      return ScanChunk(at, at + detail::kRecordPrefix, static_cast<std::size_t>(length));
     } catch (const Error&) {
       // not an intact chunk: keep looking
     }
@@ -209,7 +214,7 @@ std::size_t Reader::NextIntactChunk(std::size_t from) {
   return kDataEnded;
 }
 
-void Reader::ScanChunk(std::size_t record_offset, std::size_t content, std::size_t length) {
+std::size_t Reader::ScanChunk(std::size_t record_offset, std::size_t content, std::size_t length) {
   Cursor c(file_.data() + content, length, content, path_);
   c.U64("chunk start time");
   c.U64("chunk end time");
@@ -240,6 +245,7 @@ void Reader::ScanChunk(std::size_t record_offset, std::size_t content, std::size
                 std::to_string(record_offset) + ")");
   }
   ++chunk_count_;
+  return data_offset + static_cast<std::size_t>(size);
 }
 
 void Reader::ScanSummary(std::size_t start) {

@@ -73,13 +73,14 @@ class Reader {
   void Load(const std::string& path);
   void CheckMagic();
   void Scan(Mode mode);
-  void ScanChunk(std::size_t record_offset, std::size_t content, std::size_t length);
+  /// Scans a chunk record's content; returns where the bytes it uses end (its records' end).
+  std::size_t ScanChunk(std::size_t record_offset, std::size_t content, std::size_t length);
   void ScanRecords(int buffer, std::size_t record_offset, bool in_chunk);
   /// Scans the record at `pos` of `buffer`; returns the offset after it or kDataEnded. With
   /// `summary` the summary section after a data end is validated too.
   std::size_t ScanRecord(int buffer, std::size_t pos, bool in_chunk, bool first, bool summary);
   void SalvageRecords();
-  /// Scans the first intact chunk record at or after `from`; returns the offset after it, or
+  /// Scans the first intact chunk record at or after `from`; returns where its bytes end, or
   /// kDataEnded if there is none.
   std::size_t NextIntactChunk(std::size_t from);
   void OnSchema(const std::uint8_t* p, std::size_t n, std::size_t at);
@@ -98,6 +99,7 @@ class Reader {
   std::size_t next_ = 0;
   bool finalised_ = false;
   std::vector<std::string> damage_;
+  std::size_t used_end_ = 0;  // where the bytes of the record ScanRecord last read end
 };
 
 /// Summary of a recovery.
