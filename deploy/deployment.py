@@ -8,6 +8,7 @@ the file and the key path ("FILE: key.path: reason").
 
 import ipaddress
 import os
+import stat
 
 import yaml
 
@@ -44,9 +45,19 @@ class _Checker:
         return name
 
 
+MAX_FILE_BYTES = 1 << 20  # a deployment file is a few kB, as the C++ loaders' limit
+
+
 def _read(path):
     try:
-        with open(path, encoding="utf-8") as f:
+        # Opened without blocking (a FIFO) and read only if regular and small (not /dev/zero).
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode) or st.st_size > MAX_FILE_BYTES:
+            os.close(fd)
+            raise DeploymentError(f"{path}: not a regular file" if not stat.S_ISREG(st.st_mode)
+                                  else f"{path}: {st.st_size} bytes, larger than the limit of 1 MiB")
+        with os.fdopen(fd, encoding="utf-8") as f:
             return yaml.safe_load(f)
     except OSError as e:
         raise DeploymentError(f"{path}: cannot read: {e.strerror}") from e

@@ -210,6 +210,22 @@ class ValidationTest(unittest.TestCase):
             deployment.load(path)
         self.assertTrue(str(e.exception).startswith(f"{path}: not valid YAML: "), e.exception)
 
+    def test_hostile_files_are_refused_without_reading_them(self):
+        self.expect_error("/dev/zero", "not a regular file")
+        self.expect_error(self.dir.name, "not a regular file")
+        fifo = os.path.join(self.dir.name, "fifo.yaml")
+        os.mkfifo(fifo)
+        self.expect_error(fifo, "not a regular file")
+        huge = os.path.join(self.dir.name, "huge.yaml")
+        with open(huge, "w", encoding="utf-8") as f:
+            f.truncate(deployment.MAX_FILE_BYTES + 1)
+        self.expect_error(huge,
+                          f"{deployment.MAX_FILE_BYTES + 1} bytes, larger than the limit of 1 MiB")
+        two = self.write("two_documents", yaml.safe_dump(BASE) + "---\nname: other\n")
+        with self.assertRaises(deployment.DeploymentError) as e:
+            deployment.load(two)
+        self.assertIn("but found another document", str(e.exception))
+
     def test_relative_paths_are_resolved_beside_the_file(self):
         os.mkdir(os.path.join(self.dir.name, "config"))
         with open(os.path.join(self.dir.name, "config", "c.yaml"), "w", encoding="utf-8") as f:
