@@ -55,8 +55,9 @@ def _read(path):
         st = os.fstat(fd)
         if not stat.S_ISREG(st.st_mode) or st.st_size > MAX_FILE_BYTES:
             os.close(fd)
-            raise DeploymentError(f"{path}: not a regular file" if not stat.S_ISREG(st.st_mode)
-                                  else f"{path}: {st.st_size} bytes, larger than the limit of 1 MiB")
+            if not stat.S_ISREG(st.st_mode):
+                raise DeploymentError(f"{path}: not a regular file")
+            raise DeploymentError(f"{path}: {st.st_size} bytes, larger than the limit of 1 MiB")
         with os.fdopen(fd, encoding="utf-8") as f:
             return yaml.safe_load(f)
     except OSError as e:
