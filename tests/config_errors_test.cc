@@ -224,6 +224,13 @@ std::vector<BadFile> BadConfigs(const std::string& config) {
   // The controller's own safe hold uses joint_io's torque limits and damping.
   add("tau_limit", "  tau_limit_Nm: [150.0, 15.0]", "  tau_limit_Nm: [0.0, 15.0]",
       "joint_io.tau_limit_Nm", "limits must be positive", {"imp_joint_io", controller});
+  // Issue 18: a number beyond its physical range (row 8), a second YAML document (row 9).
+  add("range", "    Kp: [600, 600]", "    Kp: [1e308, 600]", "controller.gains.Kp[0]",
+      "1e+308 is outside the allowed range [0, 1e+06] N/m", {controller});
+  const std::string last = "    k_e_N_m: 10000.0            # eq. (6)\n";  // the file's end
+  add("second_document", last, last + "---\ntiming: {h_s: .nan}\n", "", "a second YAML document",
+      {});
+  out.back().expect[0] = out.back().path + ":" + std::to_string(LineOf(config, last) + 1) + ":1:";
   return out;
 }
 

@@ -1,6 +1,7 @@
 # libFuzzer harnesses (IMP_BUILD_FUZZERS, clang): the configuration loaders, the checks on
-# every incoming message type, and the MCAP reader and recovery. tools/run_fuzzers.sh runs each on its seed corpus in corpus/<name>
-# for a fixed budget; docs/safety.md (Fuzzing) says how to run them locally.
+# every incoming message type, and the MCAP reader and recovery. tools/run_fuzzers.sh runs each
+# on its seed corpus in corpus/<name> for a fixed budget; docs/safety.md (Fuzzing) says how to
+# run them locally.
 set(IMP_FUZZERS
   fuzz_system_config
   fuzz_qos_config
@@ -9,11 +10,15 @@ set(IMP_FUZZERS
   fuzz_controller_inputs
   fuzz_plant_io
   fuzz_mode_diagnostics
-  fuzz_mcap_reader
-  fuzz_mcap_recover
 )
 foreach(name ${IMP_FUZZERS})
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE Imp::sim Imp::wire Imp::runtime Imp::mcap Imp::warnings)
+  target_link_libraries(${name} PRIVATE Imp::sim Imp::wire Imp::runtime Imp::warnings)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endforeach()
+# The MCAP reader and recovery (tools/mcap) on arbitrary bytes.
+foreach(name fuzz_mcap_reader fuzz_mcap_recover)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE Imp::mcap Imp::warnings)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
