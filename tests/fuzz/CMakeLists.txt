@@ -1,6 +1,7 @@
-# libFuzzer harnesses (IMP_BUILD_FUZZERS, clang): the configuration loaders and the checks on
-# every incoming message type. tools/run_fuzzers.sh runs each on its seed corpus in corpus/<name>
-# for a fixed budget; docs/safety.md (Fuzzing) says how to run them locally.
+# libFuzzer harnesses (IMP_BUILD_FUZZERS, clang): the configuration loaders, the checks on
+# every incoming message type, and the MCAP reader and recovery. tools/run_fuzzers.sh runs each
+# on its seed corpus in corpus/<name> for a fixed budget; docs/safety.md (Fuzzing) says how to
+# run them locally.
 # Tests read the source tree's configuration directly (the binaries find theirs beside them).
 add_compile_definitions(IMP_DEFAULT_CONFIG="${IMP_DEFAULT_CONFIG_FILE}")
 set(IMP_FUZZERS
@@ -15,5 +16,11 @@ set(IMP_FUZZERS
 foreach(name ${IMP_FUZZERS})
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE Imp::sim Imp::wire Imp::runtime Imp::warnings)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endforeach()
+# The MCAP reader and recovery (tools/mcap) on arbitrary bytes.
+foreach(name fuzz_mcap_reader fuzz_mcap_recover)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE Imp::mcap Imp::warnings)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
