@@ -157,6 +157,8 @@ def launch_plan(d):
         if comp.config != d.config:
             tokens += ["--config", comp.config]
         lines.append("\t".join([name] + tokens))
+        if comp.device == "netft":  # its box, on its host, with the same options
+            lines.append("\t".join(["netft_emulator"] + tokens))
     return "\n".join(lines) + "\n"
 
 
@@ -170,6 +172,9 @@ def imp_run_argv(d, imp_run, run_dir, extra):
         "--status-file", os.path.join(run_dir, "status.json"), "--json"]
     if d.profile:
         argv += ["--profile", d.profile]
+    device = d.components["force_sensor"].device
+    if device is not None:
+        argv += ["--device", device]
     return argv + _dds_options(d, d.launcher) + list(extra)
 
 

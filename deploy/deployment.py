@@ -124,10 +124,15 @@ def _components(c, doc, hosts, config):
         env = _env(doc["env"])
         env.update(hosts[host].env)
         env.update(_env(spec["env"]))
+        device = spec.get("device")
+        if device is not None and name != "force_sensor":
+            c.fail(key + ".device", "only force_sensor has an F/T device")
+        if device == "netft" and doc["clock"] != "wall":
+            c.fail(key + ".device", "netft streams in wall time: needs 'clock: wall'")
         components[name] = Component(
             host=host, vendor=spec.get("vendor", hosts[host].vendor or doc["vendor"]),
             config=c.file(spec["config"], key + ".config") if "config" in spec else config,
-            env=frozen(env))
+            env=frozen(env), device=device)
     return components
 
 

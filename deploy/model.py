@@ -52,15 +52,20 @@ class Host:
 @dataclass(frozen=True)
 class Component:
     """Where and how one process runs: its host's name, vendor, configuration file and the
-    merged environment."""
+    merged environment; force_sensor's F/T device if the deployment names one (None: the
+    configuration's; "netft": the Net F/T driver with imp_netft_emulator on the same host)."""
     host: str
     vendor: str
     config: str
     env: Mapping[str, str]
+    device: Optional[str] = None
 
     def plan(self):
-        return {"host": self.host, "vendor": self.vendor, "config": self.config,
+        plan = {"host": self.host, "vendor": self.vendor, "config": self.config,
                 "env": dict(self.env)}
+        if self.device is not None:
+            plan["device"] = self.device
+        return plan
 
 
 @dataclass(frozen=True)

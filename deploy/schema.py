@@ -18,6 +18,9 @@ DISCOVERY = ("unicast", "multicast", "server")
 SERVER_PORT = 11811  # `fastdds discovery`'s default UDP port
 
 _STRING = {"type": "string", "minLength": 1}
+# force_sensor's F/T devices (force_sensor/process_config.h): the plant's sensor model, or the
+# ATI Net F/T driver, whose box imp_deploy then starts too (imp_netft_emulator, same host).
+FT_DEVICES = ("sim", "netft")
 _ENV = {"type": ["object", "null"], "default": None,
         "propertyNames": {"pattern": r"[A-Za-z_][A-Za-z0-9_]*",
                           "pattern_text": "an environment variable name"},
@@ -45,6 +48,7 @@ COMPONENT = {
         "config": _STRING,
         "env": _ENV,
         "domain": {"type": "integer"},  # must be the deployment's
+        "device": {"enum": list(FT_DEVICES)},  # force_sensor only (deployment.py)
     },
 }
 

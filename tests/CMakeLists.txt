@@ -26,6 +26,12 @@ imp_add_test(input_guard_test)
 imp_add_test(controller_cycle_test)
 imp_add_test(joint_io_cycle_test)
 imp_add_test(torque_rate_limit_test)
+imp_add_test(rdt_test)
+imp_add_test(rdt_stream_test)
+imp_add_test(ft_freshness_test)
+# The Net F/T driver against the emulated box over real UDP on loopback (no DDS).
+imp_add_test(netft_device_test)
+target_link_libraries(netft_device_test PRIVATE imp_netft_box_lib)
 
 # The MCAP library (no DDS).
 add_executable(mcap_test mcap_test.cc)
@@ -72,6 +78,18 @@ if(IMP_BUILD_DDS)
                    imp_trajectory_generator imp_impedance_controller)
   gtest_discover_tests(system_test DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+
+  # The simulated rig through the Net F/T driver and imp_netft_emulator (UDP on loopback).
+  add_executable(netft_system_test netft_system_test.cc)
+  target_link_libraries(netft_system_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  target_compile_definitions(netft_system_test PRIVATE
+    IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
+    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
+  add_dependencies(netft_system_test imp_run imp_netft_emulator imp_plant imp_force_sensor
+                   imp_joint_io imp_trajectory_generator imp_impedance_controller)
+  gtest_discover_tests(netft_system_test DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300)
 endif()
 
 # imp_run's parts without DDS: its options, fault plan, fault judge, JSON report, status file.
@@ -158,7 +176,7 @@ if(IMP_BUILD_DDS)
     target_link_libraries(${test} PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
     target_compile_definitions(${test} PRIVATE
       IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_dependencies(${test} imp_run imp_reproduce imp_plant imp_force_sensor imp_joint_io
+    add_dependencies(${test} imp_run imp_reproduce imp_plant imp_force_sensor imp_netft_emulator imp_joint_io
                      imp_trajectory_generator imp_impedance_controller)
     gtest_discover_tests(${test} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
       PROPERTIES LABELS deploy RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_REQUIRED deploy_hosts

@@ -30,6 +30,7 @@ LAYERS = {
     "components/impedance_controller": 5,
     "components/trajectory_generator": 5,
     "sim": 6,  # the plant and the whole system's composition
+    "tools/netft_emulator": 6,  # the emulated Net F/T box (uses force_sensor's RDT codec)
     "tools/*": 6,
 }
 LAYER_NAMES = {0: "core", 1: "contract", 2: "transport", 3: "wire", 4: "runtime",

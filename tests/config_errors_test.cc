@@ -217,6 +217,10 @@ std::vector<BadFile> BadConfigs(const std::string& config) {
       {"imp_joint_io", "imp_trajectory_generator", controller});
   add("force_sensor", "  bias_samples: 200", "  bias_samplez: 200", "force_sensor",
       "unknown key 'bias_samplez'", {"imp_force_sensor"});
+  add("ft_device", "  device: sim ", "  device: ati ", "force_sensor.device",
+      "expected sim or netft, got 'ati'", {"imp_force_sensor"});
+  add("netft_port", "    port: 49152", "    port: 70000", "force_sensor.netft.port",
+      "must be 1..65535", {"imp_force_sensor"});
   add("joint_io", "  velocity_cutoff_hz: 0", "  velocity_cutof_hz: 0", "joint_io",
       "unknown key 'velocity_cutof_hz'", {"imp_joint_io"});
   add("trajectory", "  segments:", "  segmentz:", "trajectory", "unknown key 'segmentz'",

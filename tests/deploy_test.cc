@@ -29,6 +29,26 @@ TEST_F(DeployTest, MixedVendorsWithMulticastDiscoveryGiveTheSameNumbers) {
   ExpectSameNumbers(one, two);
 }
 
+// The paper's two computers with the real driver path: the sensor host runs imp_netft_emulator
+// (a Net F/T box on its own loopback) and force_sensor --device netft, the robot host the rest;
+// wall clock, so it must track as the reproduction does within 25 % (as the sim device does).
+TEST_F(DeployTest, TwoHostsThroughTheNetFtDriverTrackLikeTheSimDevice) {
+  const std::string json = Up(kDeployments + "two_hosts_netft.yaml", "pd", 206);
+  ASSERT_FALSE(json.empty()) << last_.out;
+  const double lockstep =
+      imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::Law::kPd).xi_L2_m;
+  const double xi = Numbers(json, "xi_L2_m").at(0);
+  std::printf("two hosts through netft: xi_L2 %.6f m (reproduction %.6f m), force_sensor "
+              "deadline misses %.0f, Wrench latency p50 %.0f us\n",
+              xi, lockstep, Numbers(json, "force_sensor_deadline_missed").at(0),
+              Numbers(json, "wrench_latency_p50_us").at(0));
+  EXPECT_NEAR(xi, lockstep, 0.25 * lockstep) << json;
+  EXPECT_NE(ReadFile(run_ + "/pd_force_sensor.log").find("Net F/T at 127.0.0.1:49152: samples="),
+            std::string::npos);
+  EXPECT_NE(ReadFile(run_ + "/pd_netft_emulator.log").find("records="), std::string::npos);
+  EXPECT_TRUE(NoEmulatedHosts()) << Namespaces();
+}
+
 // Wall clock across routed hosts with 1 ms +- 0.2 ms on the link (deploy/link_relay.py), with
 // the periodic streams' deadline set by the deployment (qos_override).
 struct DeadlineCase {

@@ -35,6 +35,7 @@ RunRecord Record() {
   jio.latency_p99_us = 400;
   jio.latency_max_us = 900;
   ctl.deadline_missed = 4;
+  ctl.samples_rejected = 6;
   ctl.latency_p50_us = 120;
   r.diagnostics = {{"joint_io", jio}, {"impedance_controller", ctl}};
   r.steps_per_s = 399.87;
@@ -80,6 +81,7 @@ TEST(RunJson, TransportPlatformAndProcessFigures) {
   EXPECT_EQ(test::JsonNumber(line, "deadline_missed"), 7);  // summed over processes
   EXPECT_EQ(test::JsonNumber(line, "joint_io_deadline_missed"), 3);
   EXPECT_EQ(test::JsonNumber(line, "impedance_controller_deadline_missed"), 4);
+  EXPECT_EQ(test::JsonNumber(line, "impedance_controller_samples_rejected"), 6);
   EXPECT_EQ(test::JsonNumber(line, "latency_p50_us"), 210.5);  // joint_io's loop latency
   EXPECT_EQ(test::JsonNumber(line, "wrench_latency_p50_us"), 120);
   EXPECT_EQ(test::JsonNumber(line, "steps_per_s"), 399.87);

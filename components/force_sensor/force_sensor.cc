@@ -3,7 +3,8 @@
 namespace imp {
 
 ForceSensorConfig LoadForceSensorConfig(const ConfigNode& n) {
-  n.AllowOnly({"bias_samples", "range"});
+  // device, stale_after_ms and netft: the device's keys, read by LoadFtDeviceConfig.
+  n.AllowOnly({"bias_samples", "range", "device", "stale_after_ms", "netft"});
   ForceSensorConfig c;
   c.bias_samples = n.GetInt("bias_samples", c.bias_samples);
   if (c.bias_samples < 0) n["bias_samples"].Fail("must be >= 0");

@@ -60,6 +60,17 @@ joint_io:
 force_sensor:
   bias_samples: 200             # 0.5 s in free space at start-up
   range: [130, 130, 400, 10, 10, 10]   # Table 2
+  device: sim                   # sim: the plant's sensor model; netft: an ATI Net F/T over RDT
+                                # (docs/hardware.md); --device overrides it
+  stale_after_ms: 10            # wall clock: a device sample older than 4 h is not published,
+                                # so a silent device meets the controller's max_age_periods
+  netft:                        # device: netft (imp_netft_emulator serves the same keys)
+    address: 127.0.0.1          # the box; a real one: its IP address
+    port: 49152                 # RDT's UDP port
+    counts_per_force: 1000000   # counts per N: the box's calibration page (netftapi2.xml cfgcpf)
+    counts_per_torque: 1000000  # counts per N.m (cfgcpt)
+    status_error_mask: 0xFFFFFFFF   # status bits that make a record unusable
+    restart_after_ms: 50        # silence before the start request is sent again
 
 plant:
   profile: rig                  # sim/profiles/<name>.yaml: ideal or rig

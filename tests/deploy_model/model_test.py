@@ -94,7 +94,10 @@ CASES = [
     ("missing_component", {"components.plant": DELETE}, "components.plant: missing key"),
     ("component_missing_host", {"components.plant": {}}, "components.plant.host: missing key"),
     ("component_unknown_key", {"components.plant.hots": "robot"},
-     "components.plant.hots: unknown key (expected one of config, domain, env, host, vendor)"),
+     "components.plant.hots: unknown key (expected one of config, device, domain, env, host, "
+     "vendor)"),
+    ("device_unknown", {"components.force_sensor.device": "ati"},
+     "components.force_sensor.device: 'ati': expected sim or netft"),
     ("link_negative", {"hosts": ROUTED, "link": {"delay_ms": -1}},
      "link.delay_ms: -1: expected a number >= 0"),
     ("link_loss", {"hosts": ROUTED, "link": {"loss": 1.5}},
@@ -122,6 +125,10 @@ CASES = [
     ("qos_liveliness", {"qos_override": {"wall": {"periodic": {"liveliness": "manual"}}}},
      "qos_override.wall.periodic.liveliness: 'manual': expected automatic or manual_by_topic"),
     # Rules across keys and files (deploy/deployment.py).
+    ("device_not_force_sensor", {"clock": "wall", "components.plant.device": "netft"},
+     "components.plant.device: only force_sensor has an F/T device"),
+    ("device_netft_lockstep", {"components.force_sensor.device": "netft"},
+     "components.force_sensor.device: netft streams in wall time: needs 'clock: wall'"),
     ("config_file", {"config": "/nonexistent/c.yaml"},
      "config: file '/nonexistent/c.yaml' does not exist"),
     ("qos_file", {"qos": "/nonexistent/q.yaml"}, "qos: file '/nonexistent/q.yaml' does not exist"),

@@ -9,6 +9,7 @@ set(IMP_FUZZERS
   fuzz_controller_inputs
   fuzz_plant_io
   fuzz_mode_diagnostics
+  fuzz_rdt_record
 )
 foreach(name ${IMP_FUZZERS})
   add_executable(${name} ${name}.cc)

@@ -133,10 +133,32 @@ def mode_seeds():
         write("fuzz_mode_diagnostics", name, text)
 
 
+def rdt_record(rdt, ft, status=0, counts=(0, 0, 0, 0, 0, 0)):
+    return struct.pack(">III6i", rdt, ft, status, *counts)
+
+
+def rdt_seeds():
+    """fuzz_rdt_record: option byte, then (length byte, datagram) pairs."""
+    def stream(*datagrams):
+        return b"".join(bytes([len(d)]) + d for d in datagrams)
+    ok = [rdt_record(i, 100 + i, 0, (1000000, -1, -2000000, 1500, -250, 0)) for i in range(1, 9)]
+    write("fuzz_rdt_record", "ordered", bytes([0]) + stream(*ok))
+    write("fuzz_rdt_record", "lost_dup_late", bytes([0]) + stream(ok[0], ok[2], ok[2], ok[1], ok[5]))
+    write("fuzz_rdt_record", "status_error", bytes([0]) + stream(
+        ok[0], rdt_record(2, 102, 0x80000000), rdt_record(3, 103, 0x00000001), ok[3]))
+    write("fuzz_rdt_record", "restart", bytes([3 << 1]) + stream(*ok, rdt_record(1, 0), rdt_record(2, 1)))
+    write("fuzz_rdt_record", "wrap", bytes([1]) + stream(
+        rdt_record(0xFFFFFFFE, 0xFFFFFFFF), rdt_record(0xFFFFFFFF, 0), rdt_record(0, 1)))
+    write("fuzz_rdt_record", "extremes", bytes([0]) + stream(
+        rdt_record(1, 1, 0, (2**31 - 1, -2**31, 0, 2**31 - 1, -2**31, 1))))
+    write("fuzz_rdt_record", "bad_lengths", bytes([0]) + stream(ok[0][:35], ok[1] + b"\0", b"", ok[2]))
+
+
 if __name__ == "__main__":
     yaml_seeds()
     joint_command_seeds()
     controller_seeds()
     plant_io_seeds()
     mode_seeds()
+    rdt_seeds()
     print("seeds in", os.path.relpath(CORPUS, ROOT))

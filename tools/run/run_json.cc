@@ -50,6 +50,7 @@ Json RunJson(const RunRecord& r) {
   j["wrench_latency_p50_us"] = latency("impedance_controller", &D::latency_p50_us);
   j["wrench_latency_p99_us"] = latency("impedance_controller", &D::latency_p99_us);
   for (const auto& [name, d] : r.diagnostics) j[name + "_deadline_missed"] = d.deadline_missed;
+  for (const auto& [name, d] : r.diagnostics) j[name + "_samples_rejected"] = d.samples_rejected;
   j["steps_per_s"] = r.steps_per_s;
   j["idle_poll_cpus"] = r.idle_poll_cpus;
   if (r.platform) {

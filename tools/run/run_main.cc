@@ -6,6 +6,7 @@
 // system_monitor (its DDS participant), fault_plan / fault_runner (the timed actions),
 // fault_judge (the verdict), run_json (the report).
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -128,7 +129,9 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   phase = "stopping";
   report(true);
   monitor.SendStop();
-  children.WaitUntil([&] { return monitor.AllFinished(children.Running()); }, 30,
+  std::vector<std::string> reporting = children.Running();  // those publishing Diagnostics
+  reporting.erase(std::remove(reporting.begin(), reporting.end(), kNetFtEmulator), reporting.end());
+  children.WaitUntil([&] { return monitor.AllFinished(reporting); }, 30,
                      "waiting for the final diagnostics");
   const std::string failures = children.Stop();
   const FaultRecord& fault = faults.record();

@@ -166,6 +166,31 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
     mcap::ParseCompression(v);
     o.record_compression = v;
   });
+  AddParsed(app, "--device", "NAME",
+            "force_sensor's F/T device: sim (the plant's sensor) or netft (the ATI Net F/T "
+            "driver, with imp_netft_emulator started as the box; wall clock only); default: the "
+            "configuration's",
+            [&o](V v) {
+              if (v != "sim" && v != "netft") {
+                throw Error("unknown F/T device '" + v + "' (expected sim or netft)");
+              }
+              o.device = v;
+            });
+  AddParsed(app, "--emulator", "ARGS",
+            "with --device netft: options of imp_netft_emulator, e.g. \"--drop 5 --stall "
+            "200@3\" (its faults; see imp_netft_emulator --help)",
+            [&o](V v) {
+              o.emulator_args.clear();
+              std::string word;
+              for (const char c : v + " ") {
+                if (c != ' ') {
+                  word += c;
+                } else if (!word.empty()) {
+                  o.emulator_args.push_back(word);
+                  word.clear();
+                }
+              }
+            });
   AddParsed(app, "--idle-poll", "on|off",
             "wall mode: keep every CPU out of its idle halt during the run with one SCHED_IDLE "
             "spinning thread per CPU, like the kernel's idle=poll (default: on; docs/qos.md)",
@@ -179,6 +204,10 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
 
 void CheckRunOptions(RunOptions& o) {
   if (o.qos.empty()) o.qos = Directory(o.config) + "/qos.yaml";
+  if (o.netft() && !o.wall()) {
+    throw Error("--device netft: the Net F/T streams in wall time; add --clock wall");
+  }
+  if (!o.emulator_args.empty() && !o.netft()) throw Error("--emulator: needs --device netft");
   if (::access(o.logs.c_str(), W_OK | X_OK) != 0)
     throw Error("--logs " + o.logs + ": not a writable folder");
   if (!o.record.empty() && ::access(Directory(o.record).c_str(), W_OK | X_OK) != 0) {

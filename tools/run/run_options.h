@@ -15,6 +15,8 @@ namespace imp::tools {
 
 /// The five processes of the system, in their start order.
 const std::vector<std::string>& SystemComponents();
+/// The emulated Net F/T box that imp_run starts with --device netft (no DDS Diagnostics).
+inline const std::string kNetFtEmulator = "netft_emulator";
 
 /// The fault-injection options as given; ParseFaultPlan turns them into timed actions.
 struct FaultOptions {
@@ -50,8 +52,11 @@ struct RunOptions {
   std::string record_compression = "zstd";     ///< --record-compression
   bool idle_poll = true;                       ///< --idle-poll (wall mode only)
   bool stall_probe = true;                     ///< --stall-probe (wall mode only)
+  std::string device;                          ///< --device sim|netft ("" the configuration's)
+  std::vector<std::string> emulator_args;      ///< --emulator "ARGS" (netft only), split on spaces
 
   bool wall() const { return clock == "wall"; }
+  bool netft() const { return device == "netft"; }
   /// The vendor of process `name` (--vendors, else --vendor).
   const std::string& VendorOf(const std::string& name) const;
 };

@@ -6,6 +6,18 @@
 
 namespace imp::tools {
 
+namespace {
+
+// Process `name` with its own command line `argv`, through the launch plan's wrapper if any.
+ChildSpec Launched(const RunOptions& o, Law law, const std::string& name,
+                   std::vector<std::string> argv) {
+  const auto launch = o.plan.find(name);
+  if (launch != o.plan.end()) argv = ExpandLaunch(launch->second, argv);
+  return {name, argv, o.logs + "/" + LawName(law) + "_" + name + ".log"};
+}
+
+}  // namespace
+
 std::vector<ChildSpec> SystemProcesses(const RunOptions& o, Law law, const std::string& bin_dir) {
   std::vector<ChildSpec> specs;
   for (const std::string& name : SystemComponents()) {
@@ -23,15 +35,31 @@ std::vector<ChildSpec> SystemProcesses(const RunOptions& o, Law law, const std::
                                      "--law",
                                      LawName(law)};
     if (!o.profile.empty()) argv.insert(argv.end(), {"--profile", o.profile});
-    const auto launch = o.plan.find(name);
-    if (launch != o.plan.end()) argv = ExpandLaunch(launch->second, argv);
-    specs.push_back({name, argv, o.logs + "/" + LawName(law) + "_" + name + ".log"});
+    if (name == "force_sensor" && !o.device.empty())
+      argv.insert(argv.end(), {"--device", o.device});
+    specs.push_back(Launched(o, law, name, argv));
+    if (name == "plant" && o.netft()) {  // the box, before its client
+      std::vector<std::string> box = {bin_dir + "/imp_" + kNetFtEmulator,
+                                      "--config",
+                                      o.config,
+                                      "--qos",
+                                      o.qos,
+                                      "--clock",
+                                      o.clock,
+                                      "--vendor",
+                                      o.VendorOf("force_sensor"),
+                                      "--domain",
+                                      std::to_string(o.domain)};
+      box.insert(box.end(), o.emulator_args.begin(), o.emulator_args.end());
+      specs.push_back(Launched(o, law, kNetFtEmulator, box));
+    }
   }
   return specs;
 }
 
 std::vector<std::string> StopOrder() {
-  return {"joint_io", "impedance_controller", "trajectory_generator", "force_sensor", "plant"};
+  return {"joint_io",     "impedance_controller", "trajectory_generator",
+          "force_sensor", kNetFtEmulator,         "plant"};
 }
 
 std::vector<std::string> RecorderOptions(const RunOptions& o) {

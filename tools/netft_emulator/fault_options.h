@@ -1,0 +1,19 @@
+#pragma once
+// imp_netft_emulator's fault options as text → BoxFaults; throws imp::Error naming the option.
+
+#include <string>
+
+#include "netft_emulator/netft_box.h"
+
+namespace imp::tools {
+
+struct FaultTexts {
+  std::string drop, duplicate, reorder;  ///< "P" [%]
+  std::string stall;                     ///< "MS@T": frozen for MS ms from plant time T s
+  std::string saturate, error_bit;       ///< "T[:MS]"; error_bit "BITS@T[:MS]"
+  std::string restart;                   ///< "T[:MS]": reboot at T taking MS (default 100)
+};
+
+BoxFaults ParseFaults(const FaultTexts& t, std::uint32_t seed);
+
+}  // namespace imp::tools
