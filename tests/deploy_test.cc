@@ -38,10 +38,11 @@ TEST_F(DeployTest, TwoHostsThroughTheNetFtDriverTrackLikeTheSimDevice) {
   const double lockstep =
       imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::Law::kPd).xi_L2_m;
   const double xi = Numbers(json, "xi_L2_m").at(0);
-  std::printf("two hosts through netft: xi_L2 %.6f m (reproduction %.6f m), force_sensor "
-              "deadline misses %.0f, Wrench latency p50 %.0f us\n",
-              xi, lockstep, Numbers(json, "force_sensor_deadline_missed").at(0),
-              Numbers(json, "wrench_latency_p50_us").at(0));
+  std::printf(
+      "two hosts through netft: xi_L2 %.6f m (reproduction %.6f m), force_sensor "
+      "deadline misses %.0f, Wrench latency p50 %.0f us\n",
+      xi, lockstep, Numbers(json, "force_sensor_deadline_missed").at(0),
+      Numbers(json, "wrench_latency_p50_us").at(0));
   EXPECT_NEAR(xi, lockstep, 0.25 * lockstep) << json;
   EXPECT_NE(ReadFile(run_ + "/pd_force_sensor.log").find("Net F/T at 127.0.0.1:49152: samples="),
             std::string::npos);

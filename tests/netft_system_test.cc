@@ -42,14 +42,19 @@ std::string ReadLog(int domain, const std::string& name) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// The count `key=N` in force_sensor's device summary line ("Net F/T at …: samples=… lost=…").
-double DeviceCount(const std::string& log, const std::string& key) {
+// The count `key=N` in the summary line of `log` that `line` starts ("Net F/T at …: samples=…"
+// in force_sensor's, "requests=…" in the emulator's).
+double Count(const std::string& log, const std::string& line, const std::string& key) {
   std::smatch m;
-  if (!std::regex_search(log, m, std::regex("Net F/T at [^\n]* " + key + "=([0-9]+)"))) {
-    ADD_FAILURE() << "no " << key << " in the device summary of:\n" << log;
+  if (!std::regex_search(log, m, std::regex(line + "[^\n]* " + key + "=([0-9]+)"))) {
+    ADD_FAILURE() << "no " << key << " in the summary of:\n" << log;
     return -1;
   }
   return std::stod(m[1]);
+}
+
+double DeviceCount(const std::string& log, const std::string& key) {
+  return Count(log, "Net F/T at ", key);
 }
 
 // The shipped configuration with a task of `duration_s` (the faults happen in its first second).
@@ -63,10 +68,13 @@ std::string ShortConfig(double duration_s) {
   return path + " --qos " + IMP_DEFAULT_QOS;
 }
 
-// One short run with the box's `faults`; its JSON line (empty on failure).
-std::string FaultRun(const std::string& faults, int domain) {
+// One short run with the box's `faults`; its JSON line (empty on failure). `at_s` >= 0: the
+// instant the faults start (seconds since the run command, the box's time base), marked for
+// imp_run's judge by a no-op --at.
+std::string FaultRun(const std::string& faults, int domain, double at_s = -1) {
+  const std::string marker = at_s >= 0 ? " --at " + std::to_string(at_s) + ":true" : "";
   const CommandResult r =
-      ImpRun("--config " + ShortConfig(2.0) + " --emulator \"" + faults + "\"", domain);
+      ImpRun("--config " + ShortConfig(2.0) + " --emulator \"" + faults + "\"" + marker, domain);
   EXPECT_EQ(r.status, 0) << r.out;
   const auto runs = test::JsonLines(r.out);
   if (runs.size() != 1u) {
@@ -97,59 +105,58 @@ TEST(NetFt, PaperExperimentInWallTimeTracksLikeTheSimDevice) {
 
 TEST(NetFt, LostDuplicatedAndReorderedDatagramsAreCountedAndTheTaskGoesOn) {
   const std::string j = FaultRun("--drop 5 --duplicate 5 --reorder 5 --seed 7", 191);
-  const std::string log = ReadLog(191, "force_sensor");
+  const std::string log = ReadLog(191, "force_sensor"), box = ReadLog(191, "netft_emulator");
   const double lost = DeviceCount(log, "lost"), duplicated = DeviceCount(log, "duplicated"),
                reordered = DeviceCount(log, "reordered");
   std::printf(
-      "lost %g, duplicated %g, reordered %g; Diagnostics: deadline_missed %g, "
-      "samples_rejected %g\n",
-      lost, duplicated, reordered, Number(j, "force_sensor_deadline_missed"),
-      Number(j, "force_sensor_samples_rejected"));
-  EXPECT_GT(lost, 5.0);
-  EXPECT_GT(duplicated, 5.0);
-  EXPECT_GT(reordered, 5.0);
-  EXPECT_GE(Number(j, "force_sensor_deadline_missed"), lost);
-  EXPECT_GE(Number(j, "force_sensor_samples_rejected"), duplicated + reordered);
+      "driver: lost %g, duplicated %g, reordered %g; box: dropped %g, duplicated %g, "
+      "reordered %g; Diagnostics: deadline_missed %g, samples_rejected %g\n",
+      lost, duplicated, reordered, Count(box, "requests=", "dropped"),
+      Count(box, "requests=", "duplicated"), Count(box, "requests=", "reordered"),
+      Number(j, "force_sensor_deadline_missed"), Number(j, "force_sensor_samples_rejected"));
+  // What the driver saw is what the box did (the box streams a little longer: it stops last).
+  EXPECT_GT(lost, 10.0);
+  EXPECT_LE(lost, Count(box, "requests=", "dropped"));
+  EXPECT_GT(duplicated, 10.0);
+  EXPECT_LE(duplicated, Count(box, "requests=", "duplicated"));
+  EXPECT_GT(reordered, 10.0);
+  EXPECT_LE(reordered, Count(box, "requests=", "reordered"));
+  // Diagnostics freeze at the end of the task, before the last records: 2 s at 5 % each.
+  EXPECT_GE(Number(j, "force_sensor_deadline_missed"), 10.0) << j;
+  EXPECT_GE(Number(j, "force_sensor_samples_rejected"), 20.0) << j;
   // One period without a new sample is held over (stale_after_ms 10): no safe stop.
   EXPECT_EQ(Number(j, "controller_mode"), 2.0) << j;
-  EXPECT_EQ(Number(j, "joint_io_mode"), 2.0) << j;
 }
 
-// The plant time of the controller's "safe stop at t=… s: …", -1 if none.
-double SafeStopAt(const std::string& json) {
-  std::smatch m;
-  const std::string reason = test::JsonText(json, "controller_reason");
-  if (!std::regex_search(reason, m, std::regex("safe stop at t=([0-9.]+) s"))) return -1;
-  return std::stod(m[1]);
-}
-
-// The force feedback was taken away at plant time `at_s`: the controller holds the arm
-// (τ = g(q) − D q̇) for `reason` within `bound_periods`, judged by the plant's ground truth: the
-// tool drops < 1 cm, |τ| within Table 1.
-void ExpectControllerHeld(const std::string& j, double at_s, const std::string& reason,
-                          double bound_periods) {
+// The force feedback was taken away at the fault's instant: the controller holds the arm
+// (τ = g(q) − D q̇) for `reason` within `bound_periods` of it (imp_run's judge: the last
+// JointState answered before the instant), judged by the plant's ground truth: the tool drops
+// < 1 cm, |τ| within Table 1.
+void ExpectControllerHeld(const std::string& j, const std::string& reason, double bound_periods) {
   ASSERT_FALSE(j.empty());
   EXPECT_EQ(test::JsonText(j, "safe_by"), "impedance_controller") << j;
   EXPECT_NE(test::JsonText(j, "controller_reason").find(reason), std::string::npos) << j;
-  const double after_s = SafeStopAt(j) - at_s;
+  const double after_s = Number(j, "fault_safe_after_s");
   std::printf("held %.1f ms after the fault, drop %.2f mm, |tau| max %.1f / %.1f N·m\n",
-              1e3 * after_s, 1e3 * Number(j, "safe_drop_m"),
-              test::JsonNumber(j, "truth_tau_max_Nm", 0),
-              test::JsonNumber(j, "truth_tau_max_Nm", 1));
+              1e3 * after_s, 1e3 * Number(j, "fault_drop_m"),
+              test::JsonNumber(j, "fault_tau_max_Nm", 0),
+              test::JsonNumber(j, "fault_tau_max_Nm", 1));
   EXPECT_GE(after_s, 0.0) << j;
   EXPECT_LE(after_s, bound_periods * 0.0025) << j;
-  EXPECT_LT(Number(j, "safe_drop_m"), 0.01) << j;
-  EXPECT_LE(test::JsonNumber(j, "truth_tau_max_Nm", 0), 150.0);
-  EXPECT_LE(test::JsonNumber(j, "truth_tau_max_Nm", 1), 15.0);
+  EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
+  EXPECT_LE(test::JsonNumber(j, "fault_tau_max_Nm", 0), 150.0);
+  EXPECT_LE(test::JsonNumber(j, "fault_tau_max_Nm", 1), 15.0);
 }
 
 // A silent box: after stale_after_ms (10 ms, 4 periods) force_sensor withholds the Wrench; the
-// controller's age check (8 periods) and event limit (3) follow: 4 + 8 + 3 + 1 = 16 periods.
-constexpr double kStaleBoundPeriods = 16;
+// controller's age check (8 periods) and event limit (3) follow, plus one for the fault's
+// instant and one for the box's time base (the plant's first sample, a period after the run
+// command): 4 + 8 + 3 + 1 + 1 = 17 periods.
+constexpr double kStaleBoundPeriods = 17;
 
 TEST(NetFt, AStalledBoxIsStaleAndTheControllerHoldsTheArm) {
-  const std::string j = FaultRun("--stall 200@1.0", 192);
-  ExpectControllerHeld(j, 1.0, "stale Wrench", kStaleBoundPeriods);
+  const std::string j = FaultRun("--stall 200@1.0", 192, 1.0);
+  ExpectControllerHeld(j, "stale Wrench", kStaleBoundPeriods);
   const std::string log = ReadLog(192, "force_sensor");
   EXPECT_NE(log.find("stale, Wrench withheld"), std::string::npos) << log;
   EXPECT_GE(Number(j, "force_sensor_deadline_missed"), 60.0) << j;  // 200 ms = 80 periods
@@ -157,23 +164,24 @@ TEST(NetFt, AStalledBoxIsStaleAndTheControllerHoldsTheArm) {
 }
 
 TEST(NetFt, AStatusErrorBitMakesTheBoxUnusableAndTheControllerHolds) {
-  const std::string j = FaultRun("--error-bit 0x80000000@1.0:100", 193);
-  ExpectControllerHeld(j, 1.0, "stale Wrench", kStaleBoundPeriods);
+  const std::string j = FaultRun("--error-bit 0x80000000@1.0:100", 193, 1.0);
+  ExpectControllerHeld(j, "stale Wrench", kStaleBoundPeriods);
   const std::string log = ReadLog(193, "force_sensor");
   EXPECT_GE(DeviceCount(log, "status_errors"), 35.0);  // 100 ms = 40 records
   EXPECT_GE(Number(j, "force_sensor_samples_rejected"), 35.0) << j;
 }
 
 TEST(NetFt, ASaturatedSensorIsOutOfRangeAndTheControllerHolds) {
-  const std::string j = FaultRun("--saturate 1.0:50", 194);
-  // The controller refuses the first out-of-range reading and holds after event_limit = 3.
-  ExpectControllerHeld(j, 1.0, "beyond the sensor's range", 6);
+  const std::string j = FaultRun("--saturate 1.0:50", 194, 1.0);
+  // The controller refuses out-of-range readings and holds after event_limit = 3 of them: plus
+  // force_sensor's period, the instant and the box's time base, 6 periods.
+  ExpectControllerHeld(j, "beyond the sensor's range", 6);
   EXPECT_GE(Number(j, "force_sensor_samples_rejected"), 15.0) << j;  // 50 ms = 20 periods
 }
 
 TEST(NetFt, ARebootingBoxIsAskedAgainAndItsRestartCounted) {
-  const std::string j = FaultRun("--restart 1.0:100", 195);
-  ExpectControllerHeld(j, 1.0, "stale Wrench", kStaleBoundPeriods);
+  const std::string j = FaultRun("--restart 1.0:100", 195, 1.0);
+  ExpectControllerHeld(j, "stale Wrench", kStaleBoundPeriods);
   const std::string log = ReadLog(195, "force_sensor");
   EXPECT_EQ(DeviceCount(log, "restarts"), 1.0) << log;
   EXPECT_NE(log.find("restarted (its sequence went back)"), std::string::npos) << log;

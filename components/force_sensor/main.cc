@@ -116,9 +116,10 @@ int Run(runtime::ProcessContext& ctx, const ForceSensorProcessConfig& config) {
         [&] {
           const FreshnessDecision d = freshness.Judge(sample->arrival_ns, runtime::MonotonicNs());
           if (d.became_stale) {
-            runtime::Log(ctx.name, device->Describe() + ": no sample for " +
-                                       std::to_string(config.device.stale_after_ms) +
-                                       " ms: stale, Wrench withheld");
+            char why[96];
+            std::snprintf(why, sizeof(why), ": no sample for %.1f ms: stale, Wrench withheld",
+                          config.device.stale_after_ms);
+            runtime::Log(ctx.name, device->Describe() + why);
           }
           if (d.recovered) runtime::Log(ctx.name, device->Describe() + ": streaming again");
           if (!d.publish) {

@@ -9,7 +9,7 @@ namespace imp::tools {
 
 struct FaultTexts {
   std::string drop, duplicate, reorder;  ///< "P" [%]
-  std::string stall;                     ///< "MS@T": frozen for MS ms from plant time T s
+  std::string stall;                     ///< "MS@T": frozen for MS ms from T s
   std::string saturate, error_bit;       ///< "T[:MS]"; error_bit "BITS@T[:MS]"
   std::string restart;                   ///< "T[:MS]": reboot at T taking MS (default 100)
 };

@@ -1,8 +1,8 @@
 #pragma once
 // The emulated ATI Net F/T box, without sockets: what it answers to each RDT request and which
-// datagrams it sends for each new sensor sample, with the faults asked for. Time is the sensor
-// samples' own (the plant's t_s), so a fault happens at the same point of every run. The
-// process around it (netft_emulator_main.cc) moves datagrams and DDS samples.
+// datagrams it sends for each new sensor sample, with the faults asked for. Time is the caller's
+// (the emulator: wall seconds since the plant's first sample; tests: their own). The process
+// around it (netft_emulator_main.cc) moves datagrams and DDS samples.
 
 #include <array>
 #include <cstdint>
@@ -13,7 +13,7 @@
 
 namespace imp::tools {
 
-/// A fault switched on at `at_s` (plant time) for `for_s` (< 0: to the end).
+/// A fault switched on at `at_s` for `for_s` (< 0: to the end), in the box's time [s].
 struct TimedFault {
   double at_s = -1;  ///< < 0: never
   double for_s = -1;
@@ -54,9 +54,9 @@ class NetFtBox {
   using Datagram = std::array<std::uint8_t, rdt::kRecordBytes>;
   explicit NetFtBox(const BoxConfig& config);
 
-  /// One datagram from the client at plant time `t_s`; true if it was a valid request.
+  /// One datagram from the client at time `t_s`; true if it was a valid request.
   bool OnRequest(const std::uint8_t* data, std::size_t size, double t_s);
-  /// The sensor's sample at plant time `t_s`: the datagrams to send now, in order, into `out`.
+  /// The sensor's sample at time `t_s`: the datagrams to send now, in order, into `out`.
   void OnSample(double t_s, const Vec6& wrench, std::vector<Datagram>* out);
 
   bool streaming() const { return streaming_; }

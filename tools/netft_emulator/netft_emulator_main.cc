@@ -2,7 +2,8 @@
 // whose gauges read the simulated plant's sensor: each PlantWrench becomes one record (to the
 // client that sent the last start request), so the simulated rig runs through the real driver
 // over real UDP. Faults from the command line (netft_box.h): loss, duplicates, reordering, a
-// stall, saturation, a status error bit, a reboot.
+// stall, saturation, a status error bit, a reboot, at T s of wall time since the plant's first
+// sample: in a run, the run command (imp_run --at T:true marks the same instant for its judge).
 //
 // Subscribes  sim/plant_wrench (PlantWrench, periodic QoS).
 // UDP         binds force_sensor.netft.address:port of the configuration (--bind, --port).
@@ -22,6 +23,7 @@
 #include "imp/contract/topics.h"
 #include "netft_emulator/fault_options.h"
 #include "runtime/cli.h"
+#include "runtime/periodic_clock.h"
 #include "runtime/process.h"
 #include "wire/convert.h"
 
@@ -31,7 +33,8 @@ using namespace imp;
 
 constexpr const char* kUsage =
     "imp_netft_emulator: an ATI Net F/T box (RDT over UDP) serving the plant's simulated wrench,\n"
-    "with injectable faults. Fault times T are the plant's time [s].";
+    "with injectable faults. Fault times T are seconds of wall time since the plant's first\n"
+    "sample (in a run of imp_run: its run command, within a period).";
 
 struct EmulatorOptions {
   std::string bind;  ///< "" force_sensor.netft.address
@@ -65,13 +68,16 @@ int Run(runtime::ProcessContext& ctx, const EmulatorOptions& o, const tools::Box
   tools::NetFtBox box(box_config);
   sockaddr_in client{};
   bool have_client = false;
-  double plant_t_s = 0;
+  std::uint64_t first_ns = 0;  // the plant's first sample: the faults' time 0
+  const auto box_t_s = [&] {
+    return first_ns == 0 ? 0.0 : static_cast<double>(runtime::MonotonicNs() - first_ns) * 1e-9;
+  };
   std::vector<tools::NetFtBox::Datagram> out;
   auto reader = ctx.participant->CreateReader<msg::PlantWrench>(
       contract::kPlantWrench, ctx.qos.periodic, [&](const msg::PlantWrench& m) {
         std::lock_guard<std::mutex> lock(mutex);
-        plant_t_s = m.t_s;
-        box.OnSample(m.t_s, wire::FromMessage(m), &out);
+        if (first_ns == 0) first_ns = runtime::MonotonicNs();
+        box.OnSample(box_t_s(), wire::FromMessage(m), &out);
         if (!have_client) return;
         for (const auto& d : out) {
           sendto(fd, d.data(), d.size(), MSG_NOSIGNAL, reinterpret_cast<const sockaddr*>(&client),
@@ -91,7 +97,7 @@ int Run(runtime::ProcessContext& ctx, const EmulatorOptions& o, const tools::Box
     if (n < 0) continue;
     std::lock_guard<std::mutex> lock(mutex);
     const std::size_t size = static_cast<std::size_t>(n);
-    if (box.OnRequest(buffer, std::min(size, sizeof(buffer)) == size ? size : 0, plant_t_s)) {
+    if (box.OnRequest(buffer, std::min(size, sizeof(buffer)) == size ? size : 0, box_t_s())) {
       client = from;  // a box streams to whoever asked last
       have_client = true;
     }

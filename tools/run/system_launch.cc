@@ -8,6 +8,22 @@ namespace imp::tools {
 
 namespace {
 
+// The options every process of the run shares: binary, configuration, QoS, clock, vendor, domain.
+std::vector<std::string> Common(const RunOptions& o, const std::string& bin_dir,
+                                const std::string& name, const std::string& vendor) {
+  return {bin_dir + "/imp_" + name,
+          "--config",
+          o.config,
+          "--qos",
+          o.qos,
+          "--clock",
+          o.clock,
+          "--vendor",
+          vendor,
+          "--domain",
+          std::to_string(o.domain)};
+}
+
 // Process `name` with its own command line `argv`, through the launch plan's wrapper if any.
 ChildSpec Launched(const RunOptions& o, Law law, const std::string& name,
                    std::vector<std::string> argv) {
@@ -21,35 +37,14 @@ ChildSpec Launched(const RunOptions& o, Law law, const std::string& name,
 std::vector<ChildSpec> SystemProcesses(const RunOptions& o, Law law, const std::string& bin_dir) {
   std::vector<ChildSpec> specs;
   for (const std::string& name : SystemComponents()) {
-    std::vector<std::string> argv = {bin_dir + "/imp_" + name,
-                                     "--config",
-                                     o.config,
-                                     "--qos",
-                                     o.qos,
-                                     "--clock",
-                                     o.clock,
-                                     "--vendor",
-                                     o.VendorOf(name),
-                                     "--domain",
-                                     std::to_string(o.domain),
-                                     "--law",
-                                     LawName(law)};
+    std::vector<std::string> argv = Common(o, bin_dir, name, o.VendorOf(name));
+    argv.insert(argv.end(), {"--law", LawName(law)});
     if (!o.profile.empty()) argv.insert(argv.end(), {"--profile", o.profile});
     if (name == "force_sensor" && !o.device.empty())
       argv.insert(argv.end(), {"--device", o.device});
     specs.push_back(Launched(o, law, name, argv));
-    if (name == "plant" && o.netft()) {  // the box, before its client
-      std::vector<std::string> box = {bin_dir + "/imp_" + kNetFtEmulator,
-                                      "--config",
-                                      o.config,
-                                      "--qos",
-                                      o.qos,
-                                      "--clock",
-                                      o.clock,
-                                      "--vendor",
-                                      o.VendorOf("force_sensor"),
-                                      "--domain",
-                                      std::to_string(o.domain)};
+    if (name == "plant" && o.netft()) {  // the box, before its client, on its host's vendor
+      std::vector<std::string> box = Common(o, bin_dir, kNetFtEmulator, o.VendorOf("force_sensor"));
       box.insert(box.end(), o.emulator_args.begin(), o.emulator_args.end());
       specs.push_back(Launched(o, law, kNetFtEmulator, box));
     }
