@@ -39,7 +39,8 @@ int Run(runtime::ProcessContext& ctx, const SystemConfig& config) {
   runtime::Component component(
       ctx,
       {{"encoder reader (joint_io)", [&] { return joints_writer.MatchedReaders() >= 1; }},
-       {"F/T reader (force_sensor)", [&] { return wrench_writer.MatchedReaders() >= 1; }},
+       {"F/T reader (force_sensor, or imp_netft_emulator for --device netft)",
+        [&] { return wrench_writer.MatchedReaders() >= 1; }},
        {"actuator writer (joint_io)", [&] { return actuators.reader().MatchedWriters() >= 1; }}});
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
     c->deadline_missed = actuators.reader().RequestedDeadlineMissed();
