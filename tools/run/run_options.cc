@@ -154,7 +154,9 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
             "how to start each process (wrappers, extra options; see launch_plan.h)", [&o](V v) {
               o.plan = LoadLaunchPlan(v);
               for (const auto& [name, pattern] : o.plan) {
-                if (!IsComponent(name)) throw Error(v + ": unknown process '" + name + "'");
+                if (!IsComponent(name) && name != kNetFtEmulator) {
+                  throw Error(v + ": unknown process '" + name + "'");
+                }
               }
             });
   AddText(app, "--status-file", "PATH", &o.status_file,
