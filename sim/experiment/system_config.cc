@@ -71,6 +71,9 @@ SystemConfig LoadSystemConfig(const SystemFile& file, const std::string& profile
   c.controller = LoadControllerConfig(file, law_override);
   c.joint_io = LoadJointIoConfig(file);
   c.force_sensor = LoadForceSensorConfig(file);
+  // The device keys too: whoever loads the whole system refuses a bad value in any section.
+  // The in-process reproduction always reads the plant's sensor directly.
+  LoadFtDeviceConfig(file, "");
 
   const ConfigNode plant = file.root()["plant"];
   plant.AllowOnly({"profile", "substeps", "wall", "initial_offset_deg"});
