@@ -141,7 +141,10 @@ void ExpectControllerHeld(const std::string& j, const std::string& reason, doubl
               1e3 * after_s, 1e3 * Number(j, "fault_drop_m"),
               test::JsonNumber(j, "fault_tau_max_Nm", 0),
               test::JsonNumber(j, "fault_tau_max_Nm", 1));
-  EXPECT_GE(after_s, 0.0) << j;
+  // imp_run carries out its plan at 50 Hz, so its marker starts up to 20 ms after the box's
+  // fault began: the reaction may appear to come that much early (and the bound is that much
+  // looser than it reads).
+  EXPECT_GE(after_s, -0.020) << j;
   EXPECT_LE(after_s, bound_periods * 0.0025) << j;
   EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
   EXPECT_LE(test::JsonNumber(j, "fault_tau_max_Nm", 0), 150.0);
