@@ -26,6 +26,16 @@ imp_add_test(input_guard_test)
 imp_add_test(controller_cycle_test)
 imp_add_test(joint_io_cycle_test)
 imp_add_test(torque_rate_limit_test)
+# Potentials by name; support/quartic_potential.cc is the test tree's own (docs/design.md).
+add_executable(potential_test potential_test.cc support/quartic_potential.cc)
+target_link_libraries(potential_test PRIVATE Imp::sim Imp::wire Imp::runtime GTest::gtest
+                      GTest::gtest_main Imp::warnings)
+gtest_discover_tests(potential_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+# imp_design check over the whole system (tools/design).
+add_executable(design_check_test design_check_test.cc)
+target_link_libraries(design_check_test PRIVATE imp_design_lib GTest::gtest GTest::gtest_main
+                      Imp::warnings)
+gtest_discover_tests(design_check_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 
 # The MCAP library (no DDS).
 add_executable(mcap_test mcap_test.cc)
@@ -49,6 +59,12 @@ add_test(NAME reproduce_cli COMMAND ${CMAKE_COMMAND}
   -DEXE=$<TARGET_FILE:imp_reproduce> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reproduce_cli
   -P ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_cli_test.cmake)
 set_tests_properties(reproduce_cli PROPERTIES LABELS unit)
+
+# imp_design check as a user runs it: exit statuses, table and JSON rows.
+add_test(NAME design_cli COMMAND ${CMAKE_COMMAND}
+  -DEXE=$<TARGET_FILE:imp_design> -DCONFIG=${IMP_DEFAULT_CONFIG_FILE}
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/design_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/design_cli_test.cmake)
+set_tests_properties(design_cli PROPERTIES LABELS unit)
 
 if(IMP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

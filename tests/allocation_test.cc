@@ -45,7 +45,7 @@ TEST(Allocation, ControlCycleAllocatesNothing) {
   Plant plant(pc, s.q0_rad, Vec2::Zero());
   JointIo joint_io(JointIoConfig{});
   ForceSensorProcessor sensor(ForceSensorConfig{});
-  for (Law law : {Law::kPd, Law::kTanhD, Law::kHogan}) {
+  for (Law law : {ParseLaw("pd"), ParseLaw("tanhd"), ParseLaw("hogan")}) {
     ControllerConfig cc;
     cc.law = law;
     ImpedanceController controller(arm, cc);

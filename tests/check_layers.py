@@ -30,6 +30,7 @@ LAYERS = {
     "components/impedance_controller": 5,
     "components/trajectory_generator": 5,
     "sim": 6,  # the plant and the whole system's composition
+    "tools/design": 6,  # imp_design: the design tool (check), over sim
     "tools/*": 6,
 }
 LAYER_NAMES = {0: "core", 1: "contract", 2: "transport", 3: "wire", 4: "runtime",

@@ -51,7 +51,7 @@ std::string Replace(std::string text, const std::string& from, const std::string
 TEST(Config, ShippedConfigurationLoads) {
   const SystemConfig c = LoadSystemConfig(IMP_DEFAULT_CONFIG);
   EXPECT_DOUBLE_EQ(c.h_s, 0.0025);
-  EXPECT_EQ(c.controller.law, Law::kPd);
+  EXPECT_EQ(c.controller.law, ParseLaw("pd"));
   EXPECT_EQ(c.profile.name, "rig");
   EXPECT_DOUBLE_EQ(c.controller.gains.Kp(0, 0), 600);
   EXPECT_DOUBLE_EQ(c.plant.wall.point_m(0), 0.98);
@@ -181,7 +181,7 @@ TEST(Config, LawOverrideIsCheckedAgainstTheGains) {
   text = Replace(text, "    Kv: [60, 60]", "    Kv: [1, 1]");
   const std::string path = ::testing::TempDir() + "/imp_config_law_override.yaml";
   std::ofstream(path) << text;
-  EXPECT_EQ(LoadSystemConfig(path).controller.law, Law::kHogan);
+  EXPECT_EQ(LoadSystemConfig(path).controller.law, ParseLaw("hogan"));
   try {
     LoadSystemConfig(path, "", "pd");
     FAIL() << "accepted";
@@ -192,7 +192,7 @@ TEST(Config, LawOverrideIsCheckedAgainstTheGains) {
     EXPECT_NE(m.find("eq. 33"), std::string::npos) << m;
     EXPECT_NE(m.find("with --law pd"), std::string::npos) << m;
   }
-  EXPECT_EQ(LoadSystemConfig(path, "", "hogan").controller.law, Law::kHogan);
+  EXPECT_EQ(LoadSystemConfig(path, "", "hogan").controller.law, ParseLaw("hogan"));
 }
 
 TEST(Config, OutOfRangeValuesNameTheirKey) {

@@ -355,7 +355,7 @@ TEST_F(NetworkFaultTest, LinkCutHoldsTheArmUntilRearmedAfterRestore) {
 // true if it held.
 bool ExpectRunningOrHeld(const std::string& j, double xi_tolerance) {
   const double lockstep =
-      imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::Law::kPd).xi_L2_m;
+      imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::ParseLaw("pd")).xi_L2_m;
   const std::vector<double> tau = Numbers(j, "truth_tau_max_Nm");
   EXPECT_EQ(tau.size(), 2u) << j;
   if (tau.size() == 2) {

@@ -11,7 +11,7 @@
 namespace imp {
 namespace {
 
-constexpr Law kLaws[] = {Law::kPd, Law::kTanhD, Law::kHogan};
+const Law kLaws[] = {ParseLaw("pd"), ParseLaw("tanhd"), ParseLaw("hogan")};
 
 SystemConfig Load(const char* profile) { return LoadSystemConfig(IMP_DEFAULT_CONFIG, profile); }
 
@@ -31,7 +31,7 @@ TEST(IdealProfile, ImpedanceErrorAndItsRateTendToZero) {
   // its ξ decays with the slow pole −k_d/b_d ≈ −0.4 s⁻¹ and is not covered by the theorem.)
   SystemConfig c = Load("ideal");
   c.duration_s = 16.0;
-  for (Law law : {Law::kPd, Law::kTanhD}) {
+  for (Law law : {ParseLaw("pd"), ParseLaw("tanhd")}) {
     double peak_xi = 0, late_xi = 0, late_xi_dot = 0;
     RunExperiment(c, law, [&](const CycleRecord& r) {
       peak_xi = std::max(peak_xi, r.xi_m.norm());
@@ -54,7 +54,7 @@ TEST(IdealProfile, LyapunovFunctionDecreasesToZeroFromAPerturbedStart) {
   c.trajectory = JointTrajectory({CubicSegment{0.0, 1.0, start.q_rad, start.q_rad}});
   c.initial_offset_rad = Vec2(2.0, -2.0) * M_PI / 180.0;
   c.duration_s = 3.0;
-  for (Law law : {Law::kPd, Law::kTanhD}) {
+  for (Law law : {ParseLaw("pd"), ParseLaw("tanhd")}) {
     std::vector<double> V;
     RunExperiment(c, law, [&](const CycleRecord& r) { V.push_back(r.V); });
     ASSERT_GT(V.front(), 1e-3);
@@ -88,9 +88,9 @@ TEST(IdealProfile, SteadyContactForceIsTheSeriesStiffnessTimesPenetrationOfTheRe
 
 TEST(RigProfile, TanhDAndPdTrackClosely_HoganFarWorse) {
   const SystemConfig c = Load("rig");
-  const double pd = RunExperiment(c, Law::kPd).xi_L2_m;
-  const double tanhd = RunExperiment(c, Law::kTanhD).xi_L2_m;
-  const double hogan = RunExperiment(c, Law::kHogan).xi_L2_m;
+  const double pd = RunExperiment(c, ParseLaw("pd")).xi_L2_m;
+  const double tanhd = RunExperiment(c, ParseLaw("tanhd")).xi_L2_m;
+  const double hogan = RunExperiment(c, ParseLaw("hogan")).xi_L2_m;
   // With millimetre errors tanh(ξ) = ξ(1 − ξ²/3 …): Tanh-D equals PD to first order, so the
   // ordering Tanh-D ≤ PD is asserted to a relative 1e-3 (the paper's 13% gap is not physics
   // this model can produce; see docs/profiles.md).
@@ -101,8 +101,8 @@ TEST(RigProfile, TanhDAndPdTrackClosely_HoganFarWorse) {
 
 TEST(Reproduction, IsDeterministic) {
   const SystemConfig c = Load("rig");
-  const RunMetrics a = RunExperiment(c, Law::kTanhD);
-  const RunMetrics b = RunExperiment(c, Law::kTanhD);
+  const RunMetrics a = RunExperiment(c, ParseLaw("tanhd"));
+  const RunMetrics b = RunExperiment(c, ParseLaw("tanhd"));
   EXPECT_EQ(a.xi_L2_m, b.xi_L2_m);
   EXPECT_EQ(a.xi_dot_L2_m_s, b.xi_dot_L2_m_s);
   EXPECT_EQ(a.tau_peak_Nm, b.tau_peak_Nm);

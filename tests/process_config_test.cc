@@ -73,7 +73,7 @@ TEST(ProcessConfig, EachProcessLoadsWhatTheCompositionLoads) {
   const TrajectoryProcessConfig trajectory = LoadTrajectoryProcessConfig(file);
   EXPECT_EQ(trajectory.trajectory.Evaluate(3.0).q_rad, all.trajectory.Evaluate(3.0).q_rad);
   const ControllerProcessConfig controller = LoadControllerProcessConfig(file, "tanhd");
-  EXPECT_EQ(controller.controller.law, Law::kTanhD);
+  EXPECT_EQ(controller.controller.law, ParseLaw("tanhd"));
   EXPECT_EQ(controller.controller.gains.Kp, all.controller.gains.Kp);
   EXPECT_EQ(controller.controller.h_s, all.controller.h_s);
   EXPECT_EQ(controller.hold.tau_limit_Nm, all.joint_io.tau_limit_Nm);

@@ -16,7 +16,7 @@
 namespace imp::tools {
 namespace {
 
-ReportRun ScoredRunOf(Law law, const std::string& source, double xi_L2_m) {
+ReportRun ScoredRunOf(const std::string& law, const std::string& source, double xi_L2_m) {
   ReportRun r;
   r.source = source;
   r.law = law;
@@ -42,8 +42,8 @@ TEST(ReportWriter, SummaryJsonKeepsOddRecordingPathsAndItsKeys) {
   const SystemConfig config = LoadSystemConfig(IMP_DEFAULT_CONFIG, "ideal");
   const std::string odd = "/data/run \"3\"\\take\n2/\xce\xbe.mcap";
   WriteReport(dir, config,
-              {ScoredRunOf(Law::kPd, odd, 0.005), ScoredRunOf(Law::kPd, "/data/b.mcap", 0.006),
-               ScoredRunOf(Law::kHogan, "/data/c.mcap", 0.1)});
+              {ScoredRunOf("pd", odd, 0.005), ScoredRunOf("pd", "/data/b.mcap", 0.006),
+               ScoredRunOf("hogan", "/data/c.mcap", 0.1)});
   const Json j = ReadJson(dir + "/summary.json");
   EXPECT_EQ(j["wall_x_m"].get<double>(), config.plant.wall.point_m(0));
   EXPECT_EQ(j["tau_limit_Nm"][1].get<double>(), config.joint_io.tau_limit_Nm(1));

@@ -17,7 +17,7 @@ using Json = nlohmann::ordered_json;
 
 RunRecord Record() {
   RunRecord r;
-  r.summary.law = Law::kTanhD;
+  r.summary.law = ParseLaw("tanhd");
   r.summary.profile = "ideal";
   RunMetrics& m = r.summary.metrics;
   m.xi_L2_m = 0.1 + 0.2;  // not short in decimal

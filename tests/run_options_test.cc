@@ -104,7 +104,7 @@ TEST(RunOptions, EveryOptionAsDeployAndTheTestsSpellIt) {
   EXPECT_EQ(o.qos, "/c/q.yaml");
   EXPECT_EQ(o.profile, "rig");
   ASSERT_EQ(o.laws.size(), 1u);
-  EXPECT_EQ(o.laws[0], Law::kTanhD);
+  EXPECT_EQ(o.laws[0], ParseLaw("tanhd"));
   EXPECT_FALSE(o.all_laws);
   EXPECT_TRUE(o.wall());
   EXPECT_EQ(o.VendorOf("plant"), "cyclone");

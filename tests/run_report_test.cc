@@ -13,7 +13,7 @@ namespace imp {
 namespace {
 
 RunSummary Summary(const std::string& profile) {
-  RunSummary r{Law::kTanhD, profile, {}};
+  RunSummary r{ParseLaw("tanhd"), profile, {}};
   r.metrics.duration_s = 10.0;
   r.metrics.xi_L2_m = 0.1 + 0.2;  // 0.30000000000000004: the last bit must survive
   r.metrics.xi_dot_L2_m_s = 5.138123456789012e-3;
@@ -43,7 +43,7 @@ TEST(RunReport, JsonHasEveryKeyInOrderAndExactNumbers) {
   EXPECT_EQ(j["tau_rms_Nm"][1].get<double>(), r.metrics.tau_rms_Nm(1));
   EXPECT_EQ(j["x_final_m"][1].get<double>(), 0.1214);
   EXPECT_EQ(j["samples"], 4000);
-  EXPECT_EQ(j["paper_xi_L2_m"].get<double>(), PaperResult(Law::kTanhD).xi_L2_m);
+  EXPECT_EQ(j["paper_xi_L2_m"].get<double>(), PaperResult(ParseLaw("tanhd")).xi_L2_m);
 }
 
 TEST(RunReport, ProfilePathWithQuotesBackslashesAndNewlineStaysOneValidLine) {

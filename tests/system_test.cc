@@ -89,7 +89,7 @@ TEST(Lockstep, FastDdsEverywhereEqualsInProcessAndRepeats) {
   ASSERT_EQ(JsonLines(a.out).size(), 1u);
   // The scores are identical to the last digit (the timing figures differ).
   const Json ja = test::ParseJson(JsonLines(a.out)[0]), jb = test::ParseJson(JsonLines(b.out)[0]);
-  const Json scores = RunJson({Law::kTanhD, "", {}});  // the keys of the scores
+  const Json scores = RunJson({ParseLaw("tanhd"), "", {}});  // the keys of the scores
   for (const auto& score : scores.items()) {
     EXPECT_EQ(ja.at(score.key()), jb.at(score.key())) << score.key();
   }
@@ -108,7 +108,8 @@ void ExpectWallRunTracksLockstepWithoutMisses(const std::string& vendor_flags, i
   ASSERT_EQ(r.status, 0) << r.out;
   const std::vector<std::string> runs = JsonLines(r.out);
   ASSERT_EQ(runs.size(), 1u) << r.out;
-  const double lockstep = RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), Law::kPd).xi_L2_m;
+  const double lockstep =
+      RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), ParseLaw("pd")).xi_L2_m;
   const double wall = Number(runs[0], "xi_L2_m");
   EXPECT_NEAR(wall, lockstep, 0.25 * lockstep);
   const double cycles = Number(runs[0], "expected");
@@ -288,7 +289,8 @@ TEST(Faults, RogueNaNAndHugeTorquesAreRefusedAndTheArmHeld) {
 }
 
 TEST(Faults, RogueStaleAndRepeatedCommandsAreRefusedWithoutStoppingTheTask) {
-  const double lockstep = RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), Law::kPd).xi_L2_m;
+  const double lockstep =
+      RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), ParseLaw("pd")).xi_L2_m;
   for (const char* kind : {"old", "repeat"}) {
     std::string run;
     const std::string r = RogueDuringRun(kind, 152, &run);
@@ -395,7 +397,7 @@ TEST(Faults, TrajectoryGeneratorKilledInContact) {
 // Largest ‖ξ‖ of the fault-free in-process run from t0 on: what "tracks again" is judged by.
 double XiMaxFrom(double t0) {
   double xi_max = 0;
-  RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), Law::kPd, [&](const CycleRecord& c) {
+  RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), ParseLaw("pd"), [&](const CycleRecord& c) {
     if (c.t_s >= t0) xi_max = std::max(xi_max, c.xi_m.norm());
   });
   return xi_max;

@@ -129,7 +129,7 @@ TEST(TorqueRateLimit, DefaultLeavesThePapersExperimentUnchanged) {
     SystemConfig unlimited = limited;
     unlimited.joint_io.safety.max_torque_rate_Nm_s = Vec2(1e12, 1e12);
     const Vec2 rate = limited.joint_io.safety.max_torque_rate_Nm_s;
-    for (Law law : {Law::kPd, Law::kTanhD, Law::kHogan}) {
+    for (Law law : {ParseLaw("pd"), ParseLaw("tanhd"), ParseLaw("hogan")}) {
       const Vec2 peak = PeakRate(unlimited, law);
       std::printf("%s %s: peak |dtau/dt| %.0f / %.0f N·m/s, margin %.1fx / %.1fx\n", profile,
                   LawName(law), peak(0), peak(1), rate(0) / peak(0), rate(1) / peak(1));

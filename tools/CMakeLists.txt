@@ -22,6 +22,9 @@ endif()
 # MCAP recording library (no DDS) and its command-line tool.
 add_subdirectory(mcap)
 
+# The design tool (no DDS): imp_design check.
+add_subdirectory(design)
+
 # imp_record: the DDS recorder (needs the transport and the process shell).
 if(IMP_BUILD_DDS)
   add_library(imp_record_lib STATIC record/recorder.cc record/loss_counter.cc

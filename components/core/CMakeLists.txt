@@ -10,10 +10,20 @@ add_library(imp_core
   src/impedance_law.cc
   src/inverse_dynamics.cc
   src/metrics.cc
+  src/potential.cc
+  src/potential_registry.cc
+  src/potentials/axis_blend.cc
+  src/potentials/axis_shapes.cc
+  src/potentials/ln_cosh.cc
+  src/potentials/pseudo_huber.cc
+  src/potentials/quadratic.cc
+  src/potentials/saturated.cc
   src/safe_hold.cc
+  src/sampled_loop.cc
   src/system_file.cc
   src/trajectory.cc
 )
 add_library(Imp::core ALIAS imp_core)
-target_include_directories(imp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(imp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(imp_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE Imp::warnings)

@@ -5,7 +5,7 @@
 
 namespace imp::wire {
 
-msg::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s) {
+msg::ControllerState ToMessage(const ControllerOutput& out, const Law& law, double t_s) {
   msg::ControllerState m;
   m.t_s = t_s;
   m.xi_m = ToArray(out.error.xi);
@@ -18,7 +18,7 @@ msg::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s)
   m.V_dot = out.V_dot;
   m.tau_Nm = ToArray(out.tau_Nm);
   m.near_singular = out.near_singular;
-  m.law = static_cast<std::uint8_t>(law);
+  m.law = law.name;
   return m;
 }
 
@@ -43,7 +43,7 @@ msg::JointCommand ToJointCommand(const Vec2& tau_Nm, const msg::JointState& js,
   return cmd;
 }
 
-msg::ControllerState ToControllerState(const ControllerCycleOutput& out, Law law,
+msg::ControllerState ToControllerState(const ControllerCycleOutput& out, const Law& law,
                                        const msg::JointState& js, const msg::JointCommand& cmd) {
   msg::ControllerState state = ToMessage(out.state, law, js.t_s);
   state.header = cmd.header;

@@ -10,7 +10,7 @@
 
 namespace imp::wire {
 
-msg::ControllerState ToMessage(const ControllerOutput& out, Law law, double t_s);
+msg::ControllerState ToMessage(const ControllerOutput& out, const Law& law, double t_s);
 
 /// The controller cycle's inputs for one JointState with the newest Wrench and
 /// CartesianSetpoint; arrival ages (wall) and the re-arm request are left for the caller.
@@ -20,7 +20,7 @@ ControllerCycleInput ToControllerCycleInput(const msg::JointState& js, const msg
 msg::JointCommand ToJointCommand(const Vec2& tau_Nm, const msg::JointState& js,
                                  std::uint64_t stamp_ns, const std::string& source);
 /// The ControllerState of an answered cycle: header and torque as in its JointCommand `cmd`.
-msg::ControllerState ToControllerState(const ControllerCycleOutput& out, Law law,
+msg::ControllerState ToControllerState(const ControllerCycleOutput& out, const Law& law,
                                        const msg::JointState& js, const msg::JointCommand& cmd);
 
 }  // namespace imp::wire

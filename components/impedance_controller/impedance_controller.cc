@@ -1,25 +1,41 @@
 #include "impedance_controller/impedance_controller.h"
 
 #include <cmath>
+#include <optional>
 
 #include "imp/design_check.h"
 #include "imp/error.h"
+#include "imp/potential_registry.h"
 
 namespace imp {
+
+Law LoadLaw(const ConfigNode& n) {
+  std::optional<ConfigNode> params;
+  std::string name;
+  if (n.IsMap()) {
+    n.AllowOnly({"name", "params"});
+    name = n["name"].AsString();
+    params = n.Find("params");
+  } else {
+    name = n.AsString();
+  }
+  try {
+    return MakeLaw(name, params ? &*params : nullptr);
+  } catch (const Error& e) {
+    if (FindLaw(name) != nullptr) throw;  // a parameter's error, already at its line
+    (n.IsMap() ? n["name"] : n).Fail(e.what());
+  }
+}
 
 ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s,
                                       const std::string& law_override) {
   n.AllowOnly({"law", "gains", "singularity", "force_in_sensor_frame", "safety"});
   ControllerConfig c;
   c.h_s = h_s;
-  try {
-    c.law = ParseLaw(n.GetString("law", "pd"));
-  } catch (const Error& e) {
-    n["law"].Fail(e.what());
-  }
-  if (!law_override.empty()) {
+  if (n.Has("law")) c.law = LoadLaw(n["law"]);
+  if (!law_override.empty() && law_override != c.law.name) {
     try {
-      c.law = ParseLaw(law_override);
+      c.law = ParseLaw(law_override);  // the registry's default parameters
     } catch (const Error& e) {
       throw Error(std::string("--law: ") + e.what());
     }
@@ -59,6 +75,23 @@ ControllerConfig LoadControllerConfig(const ConfigNode& n, double h_s,
   c.force_in_sensor_frame = n.GetBool("force_in_sensor_frame", c.force_in_sensor_frame);
   if (n.Has("safety")) c.guard = LoadInputGuardConfig(n["safety"]);
   return c;
+}
+
+DesignCheckSetup ControllerDesignSetup(const ControllerConfig& c, const TwoLinkParameters& arm) {
+  DesignCheckSetup s;
+  s.law = c.law;
+  s.gains = c.gains;
+  s.loop.h_s = c.h_s;
+  s.task_radius_m = 2.0 * (arm.l1_m + arm.l2_m);
+  return s;
+}
+
+void CheckControllerDesign(const ControllerConfig& c, const TwoLinkParameters& arm,
+                           const std::string& where) {
+  const std::string failed = FailedRows(CheckDesign(ControllerDesignSetup(c, arm)));
+  if (!failed.empty()) {
+    throw Error(where + ": design check failed (imp_design check shows every row): " + failed);
+  }
 }
 
 ImpedanceController::ImpedanceController(const TwoLinkParameters& nominal,

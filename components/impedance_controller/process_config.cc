@@ -10,6 +10,7 @@ ControllerProcessConfig LoadControllerProcessConfig(const SystemFile& file,
                                                     const std::string& law_override) {
   ControllerProcessConfig c{file.LoadRobot(), LoadControllerConfig(file, law_override), {}};
   c.hold = LoadSafeHoldConfig(file.Section("joint_io"));
+  CheckControllerDesign(c.controller, c.nominal, file.root()["controller"].Where());
   return c;
 }
 

@@ -4,6 +4,7 @@
 #include "imp/cli/checks.h"
 #include "imp/error.h"
 #include "imp/impedance_law.h"
+#include "imp/potential_registry.h"
 #include "runtime/cli.h"
 #include "runtime/periodic_clock.h"
 
@@ -49,7 +50,7 @@ void AddCommonOptions(CLI::App& app, ProcessOptions& o) {
       "IPV4:PORT: discover only through this discovery server (repeatable; server ids 0, 1, ... "
       "in order), instead of peers or multicast; not every vendor has it");
   app.add_option("--profile", o.profile, "plant profile override (ideal, rig or a path)");
-  app.add_option("--law", o.law, "control law override (pd, tanhd, hogan)")
+  app.add_option("--law", o.law, "control law override (" + LawNameList() + ")")
       ->check(cli::ParsedBy([](const std::string& v) { ParseLaw(v); }, "LAW"));
 }
 

@@ -26,7 +26,8 @@ trajectory:           # eq. (26): (5°, −5°) → (115°, −28°) in t_f = 10
     - {t0_s: 0.0, tf_s: 10.0, q0_deg: [5.0, -5.0], qf_deg: [115.0, -28.0]}
 
 controller:
-  law: pd             # pd (23), tanhd (24) or hogan (25)
+  law: pd             # pd (23), tanhd (24), hogan (25), or any registered potential, also as
+                      # {name: sat_pd, params: {delta_m: 0.02}} (docs/design.md)
   gains:              # Table 3; [a, b] is diag(a, b)
     Kp: [600, 600]
     Kv: [60, 60]

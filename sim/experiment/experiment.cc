@@ -6,7 +6,7 @@
 
 namespace imp {
 
-RunMetrics RunExperiment(const SystemConfig& config, Law law,
+RunMetrics RunExperiment(const SystemConfig& config, const Law& law,
                          const std::function<void(const CycleRecord&)>& on_cycle) {
   ControllerConfig controller_config = config.controller;
   controller_config.law = law;

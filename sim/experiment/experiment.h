@@ -25,7 +25,7 @@ struct CycleRecord {
 
 /// Runs `config` with `law` (overriding controller.law) for timing.duration_s. If `on_cycle` is
 /// given it is called once per period. Throws imp::Error on invalid configuration only.
-RunMetrics RunExperiment(const SystemConfig& config, Law law,
+RunMetrics RunExperiment(const SystemConfig& config, const Law& law,
                          const std::function<void(const CycleRecord&)>& on_cycle = nullptr);
 
 }  // namespace imp

@@ -1,22 +1,18 @@
 #include "experiment/run_report.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 
 #include "imp/error.h"
 
 namespace imp {
 
-PaperValues PaperResult(Law law) {
-  switch (law) {
-    case Law::kPd:
-      return {0.0054, 0.0083};
-    case Law::kTanhD:
-      return {0.0047, 0.0062};
-    case Law::kHogan:
-      return {0.0664, 0.0328};
-  }
-  return {0, 0};
+PaperValues PaperResult(const std::string& law) {
+  if (law == "pd") return {0.0054, 0.0083};
+  if (law == "tanhd") return {0.0047, 0.0062};
+  if (law == "hogan") return {0.0664, 0.0328};
+  return {std::nan(""), std::nan("")};  // not in the paper (JSON null)
 }
 
 void PrintTable(std::FILE* out, const std::vector<RunSummary>& runs) {
@@ -25,7 +21,7 @@ void PrintTable(std::FILE* out, const std::vector<RunSummary>& runs) {
                "peak|t2| Nm", "x_final [m]");
   for (const RunSummary& r : runs) {
     const RunMetrics& m = r.metrics;
-    const PaperValues p = PaperResult(r.law);
+    const PaperValues p = PaperResult(r.law.name);
     std::fprintf(out, "%-6s %-8s %12.6f %8.4f %14.6f %8.4f %10.3f %11.3f %11.3f (%.4f, %.4f)\n",
                  LawName(r.law), r.profile.c_str(), m.xi_L2_m, p.xi_L2_m, m.xi_dot_L2_m_s,
                  p.xi_dot_L2_m_s, m.f_max_N, m.tau_peak_Nm(0), m.tau_peak_Nm(1), m.x_final_m(0),
@@ -35,7 +31,7 @@ void PrintTable(std::FILE* out, const std::vector<RunSummary>& runs) {
 
 Json RunJson(const RunSummary& r) {
   const RunMetrics& m = r.metrics;
-  const PaperValues p = PaperResult(r.law);
+  const PaperValues p = PaperResult(r.law.name);
   Json j;
   j["law"] = LawName(r.law);
   j["profile"] = r.profile;

@@ -22,7 +22,8 @@ struct RunSummary {
 struct PaperValues {
   double xi_L2_m, xi_dot_L2_m_s;
 };
-PaperValues PaperResult(Law law);
+/// NaN for a law the paper did not run.
+PaperValues PaperResult(const std::string& law);
 
 void PrintTable(std::FILE* out, const std::vector<RunSummary>& runs);
 /// {"law", "profile", "xi_L2_m", "xi_dot_L2_m_s", "f_max_N", "tau_peak_Nm", "tau_rms_Nm",

@@ -11,6 +11,7 @@
 #include "imp/cli/app.h"
 #include "imp/cli/checks.h"
 #include "imp/error.h"
+#include "imp/potential_registry.h"
 
 namespace {
 
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
                   "plant profile: ideal, rig, or a path to a profile .yaml (default: the "
                   "config's)")
       ->type_name("NAME");
-  app->add_option("--law", o.law, "pd, tanhd, hogan or all")
+  app->add_option("--law", o.law, imp::LawNameList() + ", or all (the paper's three)")
       ->type_name("LAW")
       ->capture_default_str()
       ->check(imp::cli::ParsedBy([](const std::string& v) {
@@ -50,20 +51,16 @@ int main(int argc, char** argv) {
   if (const int status = imp::cli::Parse(*app, argc, argv); status >= 0) return status;
 
   try {
-    std::vector<imp::Law> laws;
-    if (o.law == "all") {
-      laws = {imp::Law::kPd, imp::Law::kTanhD, imp::Law::kHogan};
-    } else {
-      laws = {imp::ParseLaw(o.law)};  // checked by the parser
-    }
-    // Every law that will run is checked against the gains (eq. 33) before the first run.
+    const std::vector<std::string> laws =
+        o.law == "all" ? imp::PaperLawNames() : std::vector<std::string>{o.law};
+    // Every law that will run is checked against the gains (eq. 33) before the first run; the
+    // configuration's parameters of a law stay when it is the one named.
     std::vector<imp::SystemConfig> configs;
-    for (imp::Law law : laws)
-      configs.push_back(imp::LoadSystemConfig(o.config, o.profile, imp::LawName(law)));
+    for (const std::string& law : laws)
+      configs.push_back(imp::LoadSystemConfig(o.config, o.profile, law));
     std::vector<imp::RunSummary> runs;
-    for (size_t i = 0; i < laws.size(); ++i) {
-      const imp::Law law = laws[i];
-      const imp::SystemConfig& config = configs[i];
+    for (const imp::SystemConfig& config : configs) {
+      const imp::Law& law = config.controller.law;
       std::vector<imp::CycleRecord> series;
       const imp::RunMetrics m =
           imp::RunExperiment(config, law, [&](const imp::CycleRecord& r) { series.push_back(r); });

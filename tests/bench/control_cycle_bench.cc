@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "imp/potential_registry.h"
 #include "impedance_controller/controller_cycle.h"
 #include "impedance_controller/impedance_controller.h"
 #include "plant/plant.h"
@@ -24,9 +25,13 @@ ControllerCycleInput MidTask() {
   return in;
 }
 
+// Every registered law, by its place in the registry.
+int LawCount() { return static_cast<int>(RegisteredLaws().size()); }
+Law LawAt(std::int64_t i) { return ParseLaw(RegisteredLaws()[static_cast<std::size_t>(i)].name); }
+
 void BM_ControllerCycle(benchmark::State& state) {
   ControllerConfig c;
-  c.law = static_cast<Law>(state.range(0));
+  c.law = LawAt(state.range(0));
   const TwoLinkParameters arm;
   ImpedanceController controller(arm, c);
   const ControllerCycleInput mid = MidTask();
@@ -37,12 +42,12 @@ void BM_ControllerCycle(benchmark::State& state) {
   }
   state.SetLabel(LawName(c.law));
 }
-BENCHMARK(BM_ControllerCycle)->Arg(0)->Arg(1)->Arg(2);
+BENCHMARK(BM_ControllerCycle)->DenseRange(0, LawCount() - 1);
 
 // The process's whole cycle: input checks, the law, outcome checks, safe-stop logic.
 void BM_ControllerCycleWithChecks(benchmark::State& state) {
   ControllerCycleConfig c;
-  c.controller.law = static_cast<Law>(state.range(0));
+  c.controller.law = LawAt(state.range(0));
   ControllerCycle cycle(c);
   ControllerCycleInput in = MidTask();
   for (auto _ : state) {
@@ -52,7 +57,7 @@ void BM_ControllerCycleWithChecks(benchmark::State& state) {
   }
   state.SetLabel(LawName(c.controller.law));
 }
-BENCHMARK(BM_ControllerCycleWithChecks)->Arg(0)->Arg(1)->Arg(2);
+BENCHMARK(BM_ControllerCycleWithChecks)->DenseRange(0, LawCount() - 1);
 
 void BM_PlantPeriod(benchmark::State& state) {
   PlantConfig pc;

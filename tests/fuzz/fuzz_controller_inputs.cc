@@ -14,6 +14,7 @@
 
 #include "experiment/system_config.h"
 #include "fuzz_support.h"
+#include "imp/potential_registry.h"
 #include "impedance_controller/controller_cycle.h"
 #include "impedance_controller/controller_messages.h"
 #include "wire/convert.h"
@@ -56,7 +57,7 @@ bool AllFinite(const msg::JointState& m) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   SystemConfig c = Shipped();
-  c.controller.law = static_cast<Law>(data[0] % 3);
+  c.controller.law = ParseLaw(RegisteredLaws()[data[0] % RegisteredLaws().size()].name);
   const Vec2 limit = c.joint_io.tau_limit_Nm;
   ControllerCycle cycle({c.nominal, c.controller, {limit, c.joint_io.safety.damping_Nms_rad}});
   std::uint64_t seq = 1000;

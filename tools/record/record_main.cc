@@ -147,6 +147,7 @@ int main(int argc, char** argv) {
                     {"qos_file", ctx.options.qos_path},
                     {"compression", std::string(mcap::ToString(options.writer.compression))},
                     {"best_effort", options.best_effort ? "true" : "false"}};
+    if (!ctx.options.law.empty()) options.info["law"] = ctx.options.law;  // the law recorded
     record::Recorder recorder(*ctx.participant, ctx.qos, options);
     runtime::Log(ctx.name, "recording " + std::to_string(options.topics.size()) + " topics to " +
                                options.output);

@@ -15,10 +15,18 @@ import matplotlib
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 
-LAW_LABEL = {"pd": "PD (23)", "tanhd": "Tanh-D (24)", "hogan": "Hogan (25)"}
-LAW_STYLE = {"pd": "-", "tanhd": "--", "hogan": ":"}
-LAW_COLOR = {"pd": "tab:blue", "tanhd": "tab:orange", "hogan": "tab:green"}
-LAW_ORDER = ["pd", "tanhd", "hogan"]
+# Curves are labelled from summary.json (each law's registry label) and styled by the law's place
+# in summary["laws"] (the registry's order), so a new law needs nothing here.
+STYLES = ["-", "--", ":", "-."]
+COLORS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown",
+          "tab:pink", "tab:gray", "tab:olive", "tab:cyan"]
+
+
+def law_styles(summary):
+    """{law name: (line style, color, label)} in the order of summary["laws"]."""
+    return {law["law"]: (STYLES[i % len(STYLES)], COLORS[i % len(COLORS)],
+                         law.get("label", law["law"]))
+            for i, law in enumerate(summary["laws"])}
 
 
 def read_series(path):
@@ -34,15 +42,16 @@ def first_run_per_law(summary, folder):
     for run in summary["runs"]:
         if run["law"] not in seen:
             seen[run["law"]] = read_series(os.path.join(folder, run["csv"]))
-    return {law: seen[law] for law in LAW_ORDER if law in seen}
+    return {law["law"]: seen[law["law"]] for law in summary["laws"] if law["law"] in seen}
 
 
-def fig_xy(series, wall_x, out):
+def fig_xy(series, styles, wall_x, out):
     fig, ax = plt.subplots(figsize=(6, 5))
     desired = next(iter(series.values()))
     ax.plot(desired["x_d_m"], desired["y_d_m"], color="0.6", lw=3, label="desired $x_d$")
     for law, s in series.items():
-        ax.plot(s["x_m"], s["y_m"], LAW_STYLE[law], color=LAW_COLOR[law], label=LAW_LABEL[law])
+        style, color, label = styles[law]
+        ax.plot(s["x_m"], s["y_m"], style, color=color, label=label)
     ax.axvline(wall_x, color="k", lw=2, label=f"wall $x_e$ = {wall_x:g} m")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
@@ -54,11 +63,12 @@ def fig_xy(series, wall_x, out):
     plt.close(fig)
 
 
-def fig_pairs(series, keys, ylabels, title, out, limits=None):
+def fig_pairs(series, styles, keys, ylabels, title, out, limits=None):
     fig, axes = plt.subplots(len(keys), 1, figsize=(7, 2.6 * len(keys)), sharex=True)
     for i, (ax, key) in enumerate(zip(axes, keys)):
         for law, s in series.items():
-            ax.plot(s["t_s"], s[key], LAW_STYLE[law], color=LAW_COLOR[law], label=LAW_LABEL[law])
+            style, color, label = styles[law]
+            ax.plot(s["t_s"], s[key], style, color=color, label=label)
         if limits is not None:
             for sign in (-1, 1):
                 ax.axhline(sign * limits[i], color="r", lw=1, ls="-.",
@@ -73,23 +83,24 @@ def fig_pairs(series, keys, ylabels, title, out, limits=None):
     plt.close(fig)
 
 
-def fig_index(summary, folder, out):
+def fig_index(summary, styles, folder, out):
     fig, (ax_t, ax_bar) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw={"width_ratios": [3, 1]})
     for law in summary["laws"]:
         runs = [r for r in summary["runs"] if r["law"] == law["law"]]
         curves = [read_series(os.path.join(folder, r["csv"])) for r in runs]
         n = min(len(c["J"]) for c in curves)
         mean_j = [sum(c["J"][k] for c in curves) / len(curves) for k in range(n)]
-        ax_t.plot(curves[0]["t_s"][:n], mean_j, LAW_STYLE[law["law"]], color=LAW_COLOR[law["law"]],
-                  label=f"{LAW_LABEL[law['law']]} ({len(curves)} run(s))")
+        style, color, label = styles[law["law"]]
+        ax_t.plot(curves[0]["t_s"][:n], mean_j, style, color=color,
+                  label=f"{label} ({len(curves)} run(s))")
     ax_t.set_xlabel("t [s]")
     ax_t.set_ylabel("J (31)")
     ax_t.set_title("Fig. 6: interaction index, mean over runs")
     ax_t.legend(loc="best", fontsize="small")
     ax_t.grid(True, alpha=0.3)
-    names = [LAW_LABEL[law["law"]].split(" ")[0] for law in summary["laws"]]
+    names = [styles[law["law"]][2].split(" (")[0] for law in summary["laws"]]
     ax_bar.bar(names, [law["J_mean"] for law in summary["laws"]],
-               color=[LAW_COLOR[law["law"]] for law in summary["laws"]])
+               color=[styles[law["law"]][1] for law in summary["laws"]])
     ax_bar.set_ylabel("time mean of J")
     ax_bar.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()
@@ -104,17 +115,18 @@ def main():
     with open(os.path.join(folder, "summary.json")) as f:
         summary = json.load(f)
     series = first_run_per_law(summary, folder)
-    fig_xy(series, summary["wall_x_m"], os.path.join(folder, "fig2_xy.png"))
-    fig_pairs(series, ["xi_x_m", "xi_y_m", "xi_dot_x_m_s", "xi_dot_y_m_s"],
+    styles = law_styles(summary)
+    fig_xy(series, styles, summary["wall_x_m"], os.path.join(folder, "fig2_xy.png"))
+    fig_pairs(series, styles, ["xi_x_m", "xi_y_m", "xi_dot_x_m_s", "xi_dot_y_m_s"],
               ["$\\xi_x$ [m]", "$\\xi_y$ [m]", "$\\dot\\xi_x$ [m/s]", "$\\dot\\xi_y$ [m/s]"],
               "Fig. 3: impedance error and its derivative",
               os.path.join(folder, "fig3_impedance_error.png"))
-    fig_pairs(series, ["f_x_N", "f_y_N"], ["$f_x$ [N]", "$f_y$ [N]"],
+    fig_pairs(series, styles, ["f_x_N", "f_y_N"], ["$f_x$ [N]", "$f_y$ [N]"],
               "Fig. 4: interaction forces", os.path.join(folder, "fig4_forces.png"))
-    fig_pairs(series, ["tau1_Nm", "tau2_Nm"], ["$\\tau_1$ shoulder [N m]", "$\\tau_2$ elbow [N m]"],
+    fig_pairs(series, styles, ["tau1_Nm", "tau2_Nm"], ["$\\tau_1$ shoulder [N m]", "$\\tau_2$ elbow [N m]"],
               "Fig. 5: applied torques", os.path.join(folder, "fig5_torques.png"),
               limits=summary["tau_limit_Nm"])
-    fig_index(summary, folder, os.path.join(folder, "fig6_index.png"))
+    fig_index(summary, styles, folder, os.path.join(folder, "fig6_index.png"))
 
 
 if __name__ == "__main__":

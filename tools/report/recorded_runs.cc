@@ -17,13 +17,6 @@ namespace fs = std::filesystem;
 // drop larger than this is a new run whose processes started counting again.
 constexpr std::uint64_t kRestartDrop = 100;
 
-Law LawFromWire(std::uint8_t law, const std::string& path) {
-  if (law > static_cast<std::uint8_t>(Law::kHogan)) {
-    throw Error(path + ": ControllerState with unknown law " + std::to_string(law));
-  }
-  return static_cast<Law>(law);
-}
-
 }  // namespace
 
 std::vector<RecordedRun> ReadRecordedRuns(const std::string& path) {
@@ -50,7 +43,11 @@ std::vector<RecordedRun> ReadRecordedRuns(const std::string& path) {
       throw Error(path + ": ControllerState at log time " + std::to_string(message.log_time_ns) +
                   " ns does not decode: " + e.what());
     }
-    const Law law = LawFromWire(s.law, path);
+    if (s.law.empty()) {
+      throw Error(path + ": ControllerState at log time " + std::to_string(message.log_time_ns) +
+                  " ns names no law");
+    }
+    const std::string& law = s.law;
     const bool restart = !runs.empty() && !runs.back().states.empty() &&
                          s.answered_seq + kRestartDrop < runs.back().states.back().answered_seq;
     if (runs.empty() || runs.back().law != law || restart) runs.push_back({path, law, {}});

@@ -13,8 +13,8 @@ namespace imp::tools {
 
 /// One run of one law, as recorded.
 struct RecordedRun {
-  std::string source;  ///< Recording it came from.
-  Law law = Law::kPd;
+  std::string source;                        ///< Recording it came from.
+  std::string law;                           ///< ControllerState.law: the registry name of the law.
   std::vector<msg::ControllerState> states;  ///< In recording order.
 };
 

@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
     tools::WriteReport(o.out, config, runs);
     if (o.figures) RenderFigures(o.python, o.out);
     for (const tools::LawSummary& l : tools::SummariseByLaw(runs)) {
-      std::printf("%-6s runs %d  |xi|L2 %.6f m  |xi'|L2 %.6f m/s  mean J %.4g\n", LawName(l.law),
+      std::printf("%-6s runs %d  |xi|L2 %.6f m  |xi'|L2 %.6f m/s  mean J %.4g\n", l.law.c_str(),
                   l.runs, l.xi_L2_m, l.xi_dot_L2_m_s, l.J_mean);
     }
     std::printf("report: %s/report.md (and report.html, %s)\n", o.out.c_str(),

@@ -1,5 +1,6 @@
 #include "report/report_writer.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "experiment/run_report.h"
 #include "imp/error.h"
 #include "imp/json/json.h"
+#include "imp/potential_registry.h"
 
 namespace imp::tools {
 namespace {
@@ -31,7 +33,7 @@ void Close(File f, const std::string& path) {
 }
 
 std::string CsvName(const ReportRun& run, int n) {
-  return std::string("runs/") + LawName(run.law) + "_" + std::to_string(n) + ".csv";
+  return std::string("runs/") + run.law + "_" + std::to_string(n) + ".csv";
 }
 
 void WriteRunCsv(const std::string& path, const ScoredRun& run) {
@@ -56,11 +58,11 @@ void WriteSummaryJson(const std::string& path, const SystemConfig& config,
   summary["wall_x_m"] = config.plant.wall.point_m(0);
   summary["tau_limit_Nm"] = {config.joint_io.tau_limit_Nm(0), config.joint_io.tau_limit_Nm(1)};
   summary["runs"] = Json::array();
-  std::map<Law, int> count;
+  std::map<std::string, int> count;
   for (const ReportRun& r : runs) {
     const RunMetrics& m = r.scored.metrics;
     Json run;
-    run["law"] = LawName(r.law);
+    run["law"] = r.law;
     run["source"] = r.source;
     run["csv"] = CsvName(r, ++count[r.law]);
     run["xi_L2_m"] = m.xi_L2_m;
@@ -73,7 +75,8 @@ void WriteSummaryJson(const std::string& path, const SystemConfig& config,
   for (const LawSummary& l : laws) {
     const PaperValues p = PaperResult(l.law);
     Json law;
-    law["law"] = LawName(l.law);
+    law["law"] = l.law;
+    law["label"] = l.label;
     law["runs"] = l.runs;
     law["xi_L2_m"] = l.xi_L2_m;
     law["xi_dot_L2_m_s"] = l.xi_dot_L2_m_s;
@@ -97,7 +100,7 @@ std::vector<Row> TableRows(const std::vector<LawSummary>& laws) {
   char b[9][64];
   for (const LawSummary& l : laws) {
     const PaperValues p = PaperResult(l.law);
-    std::snprintf(b[0], 64, "%s", LawName(l.law));
+    std::snprintf(b[0], 64, "%s", l.law.c_str());
     std::snprintf(b[1], 64, "%d", l.runs);
     std::snprintf(b[2], 64, "%.4f", l.xi_L2_m);
     std::snprintf(b[3], 64, "%.4f", p.xi_L2_m);
@@ -185,9 +188,16 @@ const std::vector<std::string>& FigureFiles() {
 
 std::vector<LawSummary> SummariseByLaw(const std::vector<ReportRun>& runs) {
   std::vector<LawSummary> laws;
-  for (Law law : {Law::kPd, Law::kTanhD, Law::kHogan}) {
+  std::vector<std::string> order;
+  for (const LawEntry& e : RegisteredLaws()) order.push_back(e.name);
+  for (const ReportRun& r : runs) {
+    if (std::find(order.begin(), order.end(), r.law) == order.end()) order.push_back(r.law);
+  }
+  for (const std::string& law : order) {
     LawSummary s;
     s.law = law;
+    const LawEntry* entry = FindLaw(law);
+    s.label = entry != nullptr ? entry->label : law;
     double xi_sq = 0, xi_dot_sq = 0;
     for (const ReportRun& r : runs) {
       if (r.law != law) continue;
@@ -213,7 +223,7 @@ void WriteReport(const std::string& dir, const SystemConfig& config,
   std::error_code ec;
   std::filesystem::create_directories(dir + "/runs", ec);
   if (ec) throw Error(dir + "/runs: cannot create: " + ec.message());
-  std::map<Law, int> count;
+  std::map<std::string, int> count;
   for (const ReportRun& r : runs) WriteRunCsv(dir + "/" + CsvName(r, ++count[r.law]), r.scored);
   const std::vector<LawSummary> laws = SummariseByLaw(runs);
   WriteSummaryJson(dir + "/summary.json", config, runs, laws);

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "experiment/system_config.h"
-#include "imp/impedance_law.h"
 #include "score/state_score.h"
 
 namespace imp::tools {
@@ -15,14 +14,15 @@ namespace imp::tools {
 /// A scored run with where it came from.
 struct ReportRun {
   std::string source;
-  Law law = Law::kPd;
+  std::string law;  ///< Registry name of the law (as recorded).
   ScoredRun scored;
   double J_mean = 0;  ///< Time mean of J (31) over the run.
 };
 
 /// The five-run figures of one law (§4.3: "the RMS average of the impedance errors of five runs").
 struct LawSummary {
-  Law law = Law::kPd;
+  std::string law;    ///< Registry name.
+  std::string label;  ///< The registry's label ("Tanh-D (24)"), or the name if not registered.
   int runs = 0;
   double xi_L2_m = 0, xi_dot_L2_m_s = 0;  ///< RMS average over the runs of (29), (30).
   double J_mean = 0;                      ///< Mean over the runs of the time mean of (31).
@@ -30,7 +30,7 @@ struct LawSummary {
   Vec2 tau_peak_Nm = Vec2::Zero();        ///< Largest applied torque over the runs.
 };
 
-/// Groups runs by law, in the order pd, tanhd, hogan.
+/// Groups runs by law: registered laws in the registry's order, then any other in order seen.
 std::vector<LawSummary> SummariseByLaw(const std::vector<ReportRun>& runs);
 
 /// Writes `dir`/runs/<law>_<n>.csv, summary.json, report.md and report.html (figures referenced

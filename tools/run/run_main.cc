@@ -88,8 +88,10 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   // starts only when it has matched every writer, so nothing of the run is missed.
   const std::string record_file = o.record.empty() ? "" : RecordingFile(o, law);
   if (!record_file.empty()) {
-    children.StartRecorder(bin + "/imp_record", RecorderOptions(o), record_file,
-                           o.record_compression, prefix + "recorder.log");
+    std::vector<std::string> recorder_options = RecorderOptions(o);
+    recorder_options.insert(recorder_options.end(), {"--law", LawName(law)});  // its metadata
+    children.StartRecorder(bin + "/imp_record", recorder_options, record_file, o.record_compression,
+                           prefix + "recorder.log");
     children.WaitUntil([&] { return children.RecorderReady(); }, 60,
                        "waiting for the recorder to match");
   }

@@ -9,6 +9,7 @@
 #include "imp/contract/qos_profile.h"
 #include "imp/error.h"
 #include "imp/mcap/mcap.h"
+#include "imp/potential_registry.h"
 #include "imp/transport/transport.h"
 #include "runtime/cli.h"
 
@@ -106,11 +107,14 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
   AddText(app, "--qos", "", &o.qos, "QoS file (default: qos.yaml beside the configuration)");
   AddText(app, "--profile", "", &o.profile,
           "plant profile (ideal, rig or a path; default: the configuration's)");
-  AddParsed(app, "--law", "", "pd, tanhd, hogan or all (default: all)", [&o](V v) {
-    o.all_laws = v == "all";
-    o.laws = o.all_laws ? std::vector<Law>{Law::kPd, Law::kTanhD, Law::kHogan}
-                        : std::vector<Law>{ParseLaw(v)};
-  });
+  AddParsed(
+      app, "--law", "", LawNameList() + ", or all: the paper's three (default: all)", [&o](V v) {
+        o.all_laws = v == "all";
+        o.laws.clear();
+        for (const std::string& name : o.all_laws ? PaperLawNames() : std::vector<std::string>{v}) {
+          o.laws.push_back(ParseLaw(name));
+        }
+      });
   AddParsed(app, "--clock", "", "lockstep (default) or wall", [&o](V v) {
     contract::ParseClockMode(v);
     o.clock = v;

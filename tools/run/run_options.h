@@ -30,7 +30,7 @@ struct RunOptions {
   std::string config = IMP_DEFAULT_CONFIG;  ///< --config
   std::string qos;                          ///< --qos (default: qos.yaml beside the config)
   std::string profile;                      ///< --profile ("" the configuration's)
-  std::vector<Law> laws = {Law::kPd, Law::kTanhD, Law::kHogan};  ///< --law
+  std::vector<Law> laws = {ParseLaw("pd"), ParseLaw("tanhd"), ParseLaw("hogan")};  ///< --law
   bool all_laws = true;                        ///< --law all (record file names get _<law>)
   std::string clock = "lockstep";              ///< --clock lockstep|wall
   std::string default_vendor = "fastdds";      ///< --vendor

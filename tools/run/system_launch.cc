@@ -6,7 +6,8 @@
 
 namespace imp::tools {
 
-std::vector<ChildSpec> SystemProcesses(const RunOptions& o, Law law, const std::string& bin_dir) {
+std::vector<ChildSpec> SystemProcesses(const RunOptions& o, const Law& law,
+                                       const std::string& bin_dir) {
   std::vector<ChildSpec> specs;
   for (const std::string& name : SystemComponents()) {
     std::vector<std::string> argv = {bin_dir + "/imp_" + name,
@@ -53,7 +54,7 @@ std::vector<std::string> RecorderOptions(const RunOptions& o) {
   return common;
 }
 
-std::string RecordingFile(const RunOptions& o, Law law) {
+std::string RecordingFile(const RunOptions& o, const Law& law) {
   std::string file = o.record;
   if (o.all_laws) {
     const size_t dot = file.find_last_of('.');

@@ -13,7 +13,8 @@ namespace imp::tools {
 
 /// The five processes for `law`, in start order; binaries in `bin_dir`, logs
 /// LOGS/<law>_<name>.log.
-std::vector<ChildSpec> SystemProcesses(const RunOptions& o, Law law, const std::string& bin_dir);
+std::vector<ChildSpec> SystemProcesses(const RunOptions& o, const Law& law,
+                                       const std::string& bin_dir);
 
 /// The order to stop them in: the loop's clock first, so that no cycle runs on the inputs of a
 /// process already gone (the controller would rightly hold the arm on a stale Wrench), and the
@@ -25,7 +26,7 @@ std::vector<std::string> StopOrder();
 std::vector<std::string> RecorderOptions(const RunOptions& o);
 
 /// The recording of `law`: --record FILE, or FILE_<law>.ext with --law all.
-std::string RecordingFile(const RunOptions& o, Law law);
+std::string RecordingFile(const RunOptions& o, const Law& law);
 
 /// The folder of imp_run's own binary (the other binaries are beside it); throws imp::Error.
 std::string SelfDirectory();

@@ -1,55 +1,32 @@
 #include "imp/impedance_law.h"
 
-#include <cmath>
-
+#include "imp/config_node.h"
 #include "imp/error.h"
+#include "imp/potential_registry.h"
 
 namespace imp {
-namespace {
 
-// ln cosh(x) without overflow for large |x|.
-double LogCosh(double x) {
-  const double a = std::abs(x);
-  return a + std::log1p(std::exp(-2.0 * a)) - std::log(2.0);
-}
-
-// Hogan's law has no potential; monitoring uses the PD one.
-Law PotentialLaw(Law law) { return law == Law::kTanhD ? Law::kTanhD : Law::kPd; }
-
-}  // namespace
-
-Law ParseLaw(const std::string& name) {
-  if (name == "pd") return Law::kPd;
-  if (name == "tanhd") return Law::kTanhD;
-  if (name == "hogan") return Law::kHogan;
-  throw Error("unknown control law '" + name + "' (expected pd, tanhd or hogan)");
-}
-
-const char* LawName(Law law) {
-  switch (law) {
-    case Law::kPd:
-      return "pd";
-    case Law::kTanhD:
-      return "tanhd";
-    case Law::kHogan:
-      return "hogan";
+Law MakeLaw(const std::string& name, const ConfigNode* params) {
+  const LawEntry* entry = FindLaw(name);
+  if (entry == nullptr) {
+    throw Error("unknown control law '" + name + "' (expected " + LawNameList() + ")");
   }
-  return "?";
-}
-
-Vec2 PdGradient(const Mat2& Kp, const Vec2& xi) { return Kp * xi; }
-
-Vec2 TanhGradient(const Mat2& Kp, const Vec2& xi) { return Kp * xi.array().tanh().matrix(); }
-
-double Potential(Law law, const Mat2& Kp, const Vec2& xi) {
-  if (PotentialLaw(law) == Law::kTanhD) {
-    return Kp(0, 0) * LogCosh(xi(0)) + Kp(1, 1) * LogCosh(xi(1));
+  if (entry->make == nullptr && params != nullptr) {
+    params->Fail("law '" + name + "' has no potential and takes no params");
   }
-  return 0.5 * xi.dot(Kp * xi);
+  Law law{entry->name, entry->label, entry->make ? entry->make(params) : nullptr, nullptr};
+  law.monitored = law.potential ? law.potential : ParseLaw("pd").potential;
+  return law;
 }
 
-Vec2 PotentialGradient(Law law, const Mat2& Kp, const Vec2& xi) {
-  return PotentialLaw(law) == Law::kTanhD ? TanhGradient(Kp, xi) : PdGradient(Kp, xi);
+Law ParseLaw(const std::string& name) { return MakeLaw(name, nullptr); }
+
+double PotentialValue(const Law& law, const Mat2& Kp, const Vec2& xi) {
+  return law.monitored->Value(Kp, xi);
+}
+
+Vec2 PotentialGradient(const Law& law, const Mat2& Kp, const Vec2& xi) {
+  return law.monitored->Gradient(Kp, xi);
 }
 
 Vec2 DesignToolAcceleration(const Vec2& xdd_d, const Vec2& xdd_fe, const Vec2& grad_Up,
@@ -62,26 +39,20 @@ Vec2 HoganAcceleration(const Vec2& xdd_d, const Vec2& x_tilde, const Vec2& xd_ti
   return xdd_d + g.Md.inverse() * (g.Kd * x_tilde + g.Bd * xd_tilde - f_e);  // (25)
 }
 
-Vec2 ControlAcceleration(Law law, const ImpedanceGains& g, const ImpedanceError& e,
+Vec2 ControlAcceleration(const Law& law, const ImpedanceGains& g, const ImpedanceError& e,
                          const Vec2& xdd_d, const Vec2& xdd_fe, const Vec2& f_e) {
-  switch (law) {
-    case Law::kPd:  // (23)
-      return DesignToolAcceleration(xdd_d, xdd_fe, PdGradient(g.Kp, e.xi), e.xi_dot, g.Md, g.Kv);
-    case Law::kTanhD:  // (24)
-      return DesignToolAcceleration(xdd_d, xdd_fe, TanhGradient(g.Kp, e.xi), e.xi_dot, g.Md, g.Kv);
-    case Law::kHogan:  // (25)
-      return HoganAcceleration(xdd_d, e.x_tilde, e.xd_tilde, f_e, g);
-  }
-  return Vec2::Zero();
+  if (!law.potential) return HoganAcceleration(xdd_d, e.x_tilde, e.xd_tilde, f_e, g);  // (25)
+  return DesignToolAcceleration(xdd_d, xdd_fe, law.potential->Gradient(g.Kp, e.xi), e.xi_dot, g.Md,
+                                g.Kv);  // (18): (23), (24) and every registered U_p
 }
 
-double Lyapunov(Law law, const ImpedanceGains& g, const Vec2& xi, const Vec2& xi_dot) {
+double Lyapunov(const Law& law, const ImpedanceGains& g, const Vec2& xi, const Vec2& xi_dot) {
   const double quadratic =
       xi.dot(g.Kv * xi) + 2.0 * xi.dot(g.Md * xi_dot) + xi_dot.dot(g.Md * xi_dot);  // (17)
-  return 0.5 * quadratic + Potential(law, g.Kp, xi);
+  return 0.5 * quadratic + PotentialValue(law, g.Kp, xi);
 }
 
-double LyapunovRate(Law law, const ImpedanceGains& g, const Vec2& xi, const Vec2& xi_dot) {
+double LyapunovRate(const Law& law, const ImpedanceGains& g, const Vec2& xi, const Vec2& xi_dot) {
   return -xi.dot(PotentialGradient(law, g.Kp, xi)) - xi_dot.dot((g.Kv - g.Md) * xi_dot);  // (20)
 }
 

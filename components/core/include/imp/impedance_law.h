@@ -2,17 +2,35 @@
 // Control accelerations a of the inverse-dynamics law: the design tool (eq. 18) with its PD (23)
 // and Tanh-D (24) instances, and Hogan's impedance law (25); Lyapunov function V (17), V̇ (20).
 
+#include <memory>
 #include <string>
 
+#include "imp/potential.h"
 #include "imp/types.h"
 
 namespace imp {
 
-enum class Law { kPd, kTanhD, kHogan };
+/// A control law, made once from the registry (imp/potential_registry.h): the design tool (18)
+/// with the potential U_p, or Hogan's impedance law (25) when `potential` is null.
+struct Law {
+  std::string name;   ///< Registry name: configuration, --law, ControllerState.law.
+  std::string label;  ///< For tables and plots, e.g. "Tanh-D (24)".
+  std::shared_ptr<const Potential> potential;
+  /// U_p of V (17) and V̇ (20): `potential`, or for Hogan's law the PD one (23), so that runs
+  /// stay comparable.
+  std::shared_ptr<const Potential> monitored;
+};
 
-/// "pd", "tanhd" or "hogan"; throws imp::Error naming the accepted values otherwise.
+/// Laws are the same law when their names are (parameters are part of the configuration).
+inline bool operator==(const Law& a, const Law& b) { return a.name == b.name; }
+inline bool operator!=(const Law& a, const Law& b) { return !(a == b); }
+
+/// The registered law `name` with its potential's parameters from `params` (null: defaults);
+/// throws imp::Error naming the registered laws if there is none of that name.
+Law MakeLaw(const std::string& name, const ConfigNode* params);
+/// MakeLaw(name) with default parameters.
 Law ParseLaw(const std::string& name);
-const char* LawName(Law law);
+inline const char* LawName(const Law& law) { return law.name.c_str(); }
 
 /// Gains of Table 3. Kp, Kv are used by (23)–(24); Md, Bd, Kd by the force filter (8) and (25).
 struct ImpedanceGains {
@@ -31,14 +49,10 @@ struct ImpedanceError {
   Vec2 xd_tilde;  ///< ẋ̃ = ẋ_d − ẋ [m/s].
 };
 
-/// ∇U_p(ξ) of the PD potential U_p = ½ ξᵀ Kp ξ (Example 3.1.1).
-Vec2 PdGradient(const Mat2& Kp, const Vec2& xi);
-/// ∇U_p(ξ) = Kp tanh(ξ) of the potential Σ kp_i ln cosh ξ_i (Example 3.1.2).
-Vec2 TanhGradient(const Mat2& Kp, const Vec2& xi);
-/// U_p(ξ) of the law's potential (PD or Tanh-D) [J-like units of Kp·m²].
-double Potential(Law law, const Mat2& Kp, const Vec2& xi);
-/// ∇U_p(ξ) of the law's potential.
-Vec2 PotentialGradient(Law law, const Mat2& Kp, const Vec2& xi);
+/// U_p(ξ) of law.monitored [N·m].
+double PotentialValue(const Law& law, const Mat2& Kp, const Vec2& xi);
+/// ∇U_p(ξ) of law.monitored [N].
+Vec2 PotentialGradient(const Law& law, const Mat2& Kp, const Vec2& xi);
 
 /// Eq. (18): a = ẍ_d − ẍ_fe + Md⁻¹ [∇U_p(ξ) + Kv ξ̇], for any gradient ∇U_p.
 Vec2 DesignToolAcceleration(const Vec2& xdd_d, const Vec2& xdd_fe, const Vec2& grad_Up,
@@ -48,14 +62,15 @@ Vec2 DesignToolAcceleration(const Vec2& xdd_d, const Vec2& xdd_fe, const Vec2& g
 Vec2 HoganAcceleration(const Vec2& xdd_d, const Vec2& x_tilde, const Vec2& xd_tilde,
                        const Vec2& f_e, const ImpedanceGains& gains);
 
-/// The acceleration of `law`: (23), (24) or (25).
-Vec2 ControlAcceleration(Law law, const ImpedanceGains& gains, const ImpedanceError& e,
+/// The acceleration of `law`: (18) with its potential, or (25).
+Vec2 ControlAcceleration(const Law& law, const ImpedanceGains& gains, const ImpedanceError& e,
                          const Vec2& xdd_d, const Vec2& xdd_fe, const Vec2& f_e);
 
 /// Eq. (17): V = ½ [ξ; ξ̇]ᵀ [[Kv, Md], [Md, Md]] [ξ; ξ̇] + U_p(ξ). For Hogan's law, which has no
 /// U_p of its own, the PD potential with Kp is used so that runs stay comparable.
-double Lyapunov(Law law, const ImpedanceGains& gains, const Vec2& xi, const Vec2& xi_dot);
+double Lyapunov(const Law& law, const ImpedanceGains& gains, const Vec2& xi, const Vec2& xi_dot);
 /// Eq. (20): V̇ = −ξᵀ ∇U_p(ξ) − ξ̇ᵀ (Kv − Md) ξ̇ along the closed loop (19).
-double LyapunovRate(Law law, const ImpedanceGains& gains, const Vec2& xi, const Vec2& xi_dot);
+double LyapunovRate(const Law& law, const ImpedanceGains& gains, const Vec2& xi,
+                    const Vec2& xi_dot);
 
 }  // namespace imp
