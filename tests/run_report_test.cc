@@ -43,7 +43,7 @@ TEST(RunReport, JsonHasEveryKeyInOrderAndExactNumbers) {
   EXPECT_EQ(j["tau_rms_Nm"][1].get<double>(), r.metrics.tau_rms_Nm(1));
   EXPECT_EQ(j["x_final_m"][1].get<double>(), 0.1214);
   EXPECT_EQ(j["samples"], 4000);
-  EXPECT_EQ(j["paper_xi_L2_m"].get<double>(), PaperResult(ParseLaw("tanhd")).xi_L2_m);
+  EXPECT_EQ(j["paper_xi_L2_m"].get<double>(), PaperResult("tanhd").xi_L2_m);
 }
 
 TEST(RunReport, ProfilePathWithQuotesBackslashesAndNewlineStaysOneValidLine) {
