@@ -36,7 +36,7 @@ TEST_F(DeployTest, TwoHostsThroughTheNetFtDriverTrackLikeTheSimDevice) {
   const std::string json = Up(kDeployments + "two_hosts_netft.yaml", "pd", 206);
   ASSERT_FALSE(json.empty()) << last_.out;
   const double lockstep =
-      imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::Law::kPd).xi_L2_m;
+      imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::ParseLaw("pd")).xi_L2_m;
   const double xi = Numbers(json, "xi_L2_m").at(0);
   std::printf(
       "two hosts through netft: xi_L2 %.6f m (reproduction %.6f m), force_sensor "
@@ -376,7 +376,7 @@ TEST_F(NetworkFaultTest, LinkCutHoldsTheArmUntilRearmedAfterRestore) {
 // true if it held.
 bool ExpectRunningOrHeld(const std::string& j, double xi_tolerance) {
   const double lockstep =
-      imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::Law::kPd).xi_L2_m;
+      imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::ParseLaw("pd")).xi_L2_m;
   const std::vector<double> tau = Numbers(j, "truth_tau_max_Nm");
   EXPECT_EQ(tau.size(), 2u) << j;
   if (tau.size() == 2) {

@@ -24,6 +24,8 @@ add_subdirectory(mcap)
 
 # The emulated ATI Net F/T box (its logic without DDS; the process with DDS).
 add_subdirectory(netft_emulator)
+# The design tool (no DDS): imp_design check.
+add_subdirectory(design)
 
 # imp_record: the DDS recorder (needs the transport and the process shell).
 if(IMP_BUILD_DDS)

@@ -23,7 +23,7 @@ std::vector<std::string> Common(const RunOptions& o, const std::string& bin_dir,
 }
 
 // Process `name` with its own command line `argv`, through the launch plan's wrapper if any.
-ChildSpec Launched(const RunOptions& o, Law law, const std::string& name,
+ChildSpec Launched(const RunOptions& o, const Law& law, const std::string& name,
                    std::vector<std::string> argv) {
   const auto launch = o.plan.find(name);
   if (launch != o.plan.end()) argv = ExpandLaunch(launch->second, argv);
@@ -32,7 +32,8 @@ ChildSpec Launched(const RunOptions& o, Law law, const std::string& name,
 
 }  // namespace
 
-std::vector<ChildSpec> SystemProcesses(const RunOptions& o, Law law, const std::string& bin_dir) {
+std::vector<ChildSpec> SystemProcesses(const RunOptions& o, const Law& law,
+                                       const std::string& bin_dir) {
   std::vector<ChildSpec> specs;
   for (const std::string& name : SystemComponents()) {
     std::vector<std::string> argv = Common(o, bin_dir, name, o.VendorOf(name));
@@ -74,7 +75,7 @@ std::vector<std::string> RecorderOptions(const RunOptions& o) {
   return common;
 }
 
-std::string RecordingFile(const RunOptions& o, Law law) {
+std::string RecordingFile(const RunOptions& o, const Law& law) {
   std::string file = o.record;
   if (o.all_laws) {
     const size_t dot = file.find_last_of('.');
