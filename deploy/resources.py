@@ -8,6 +8,7 @@ is ready) makes `up` fail right after that step; the deploy tests use it to chec
 failure anywhere leaves nothing behind.
 """
 
+import ctypes
 import json
 import os
 import select
@@ -52,6 +53,16 @@ def alive(pid):
             return f.read().split(") ")[-1][0] != "Z"
     except (OSError, IndexError):
         return False
+
+
+def die_with_supervisor():
+    """A Popen preexec_fn: the child gets SIGTERM when the supervisor dies, even by SIGKILL
+    (PR_SET_PDEATHSIG), and stops as on the stop sequence's SIGTERM; imp_run then stops its own
+    children in order. A supervisor already gone before this ran: the child ends at once."""
+    supervisor = os.getppid()
+    ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # 1: PR_SET_PDEATHSIG
+    if os.getppid() != supervisor:
+        os._exit(1)
 
 
 def hosts_sh(*args):
@@ -115,7 +126,8 @@ def start_relay(stack, d, run_dir):
     argv = commands.relay_argv(d, os.path.join(HERE, "link_relay.py"))
     if argv is not None:
         log = _log(stack, run_dir, "link_relay.log")
-        relay = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=log)
+        relay = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=log,
+                                 preexec_fn=die_with_supervisor)
 
         def stop():
             relay.terminate()
@@ -138,7 +150,8 @@ def start_server(stack, d, run_dir, state):
             f.write(commands.server_xml(d))
         log = _log(stack, run_dir, "discovery_server.log")
         server = subprocess.Popen(commands.server_argv(d, xml), stdout=log,
-                                  stderr=subprocess.STDOUT, start_new_session=True)
+                                  stderr=subprocess.STDOUT, start_new_session=True,
+                                  preexec_fn=die_with_supervisor)
         stack.callback(stop_group, server)
         state.update(server_pgid=server.pid)  # `down` stops it too if this supervisor was killed
         if not _wait_bound(commands.server_probe(d), server):
@@ -165,7 +178,7 @@ def start_bridge(stack, d, argv, run_dir, state):
     if argv is not None:
         log = _log(stack, run_dir, "imp_bridge.log")
         bridge = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=log,
-                                  start_new_session=True)
+                                  start_new_session=True, preexec_fn=die_with_supervisor)
         stack.callback(bridge.stdout.close)
         stack.callback(stop_group, bridge)
         state.update(bridge_pgid=bridge.pid)
@@ -226,7 +239,8 @@ def wait_ready(run_dir, proc, timeout):
 def start_imp_run(stack, argv, run_dir):
     """Starts imp_run (its output piped to the caller); stopped in order when the stack unwinds
     while it still runs."""
-    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            preexec_fn=die_with_supervisor)
     stack.callback(_end_imp_run, proc, run_dir)
     fail_point("imp_run")
     if failing_after("ready"):

@@ -116,6 +116,17 @@ if(IMP_BUILD_DDS)
                    imp_joint_io imp_trajectory_generator imp_impedance_controller)
   gtest_discover_tests(record_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)
+
+  # imp_run as a supervisor: no orphans when it is killed, usage errors before anything starts.
+  add_executable(supervise_test supervise_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
+  target_include_directories(supervise_test PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+  target_link_libraries(supervise_test PRIVATE Imp::json GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  target_compile_definitions(supervise_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>")
+  add_dependencies(supervise_test imp_run imp_record imp_plant imp_force_sensor imp_joint_io
+                   imp_trajectory_generator imp_impedance_controller)
+  gtest_discover_tests(supervise_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)
   if(IMP_BUILD_BENCHMARKS)  # figures for tools/benchmark.sh, not a test
     add_executable(record_bench bench/record_bench.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
     target_include_directories(record_bench PRIVATE ${PROJECT_SOURCE_DIR}/tools)

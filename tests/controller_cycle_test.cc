@@ -1,5 +1,6 @@
 // The controller's whole cycle without DDS, case by case: the law's answer, refused samples,
-// stale inputs, safe stop and hold, re-arm only on request, mode changes and counters.
+// stale inputs, safe stop and hold, re-arm only on request, mode changes and counters, the
+// JointState stream falling silent.
 
 #include "impedance_controller/controller_cycle.h"
 
@@ -218,6 +219,28 @@ TEST(ControllerCycle, ReportsOnlyTheFirstTwentyRejections) {
     reported += out.report_event ? 1 : 0;
   }
   EXPECT_EQ(reported, 20);
+}
+
+// joint_io silent (frozen, gone, its encoder stream lost): once answering, a JointState older
+// than max_age_periods latches the safe stop; the next JointStates get the hold until a re-arm.
+TEST(ControllerCycle, ASilentJointStateStreamLatchesTheSafeStop) {
+  const ControllerCycleConfig c = Config();
+  ControllerCycle cycle(c);
+  const double limit = c.controller.guard.max_age_periods;
+  EXPECT_FALSE(cycle.CheckJointStateSilence(limit + 5));  // not answering yet: start-up
+  ASSERT_TRUE(cycle.Update(Good(0)).tau_Nm.has_value());
+  EXPECT_FALSE(cycle.CheckJointStateSilence(limit));  // at the bound: not yet
+  EXPECT_FALSE(cycle.safe_stopped());
+  EXPECT_TRUE(cycle.CheckJointStateSilence(limit + 0.1));
+  EXPECT_TRUE(cycle.safe_stopped());
+  EXPECT_FALSE(cycle.CheckJointStateSilence(limit + 10));    // entered once
+  const ControllerCycleOutput held = cycle.Update(Good(1));  // joint_io back
+  ASSERT_TRUE(held.tau_Nm.has_value());
+  EXPECT_TRUE(held.safe_stopped);
+  EXPECT_EQ(*held.tau_Nm, Hold(c, Good(1)));
+  ControllerCycleInput rearm = Good(2);
+  rearm.rearm_requested = true;
+  EXPECT_TRUE(cycle.Update(rearm).rearmed);
 }
 
 }  // namespace

@@ -4,6 +4,11 @@
 // nothing behind; bad deployment files are refused before anything starts.
 // Needs root and `ip netns` (skipped otherwise, except the validation tests).
 
+#include <signal.h>
+
+#include <chrono>
+#include <thread>
+
 #include "deploy_support.h"
 #include "experiment/experiment.h"
 
@@ -133,6 +138,38 @@ TEST_F(DeployTest, DownLeavesNoProcessAndNoNamespace) {
   EXPECT_EQ(OwnProcesses(), std::vector<int>{}) << CommandLines(OwnProcesses());
   EXPECT_EQ(Execute(ImpDeploy(state_) + " status").status, 3);
   EXPECT_EQ(Execute("ls /dev/shm | grep -ci fastrtps").out, "0\n");
+}
+
+// The supervisor killed by SIGKILL mid-run on two emulated hosts: no orphan. imp_run gets
+// SIGTERM on its supervisor's death (PR_SET_PDEATHSIG) and stops the five components in the stop
+// order (joint_io first: the arm is held before the rest goes); all are gone within the bound.
+TEST_F(DeployTest, AKilledSupervisorLeavesNoProcessRunning) {
+  const std::string run = TempDir("supervisor_killed");
+  const CommandResult up = Execute(ImpDeploy(state_) + " up " + kDeployments +
+                                   "two_hosts_netns.yaml --detach --law pd --run-dir " + run +
+                                   " -- --domain 219 --clock wall");
+  ASSERT_EQ(up.status, 0) << up.out;
+  const CommandResult status = Execute(ImpDeploy(state_) + " status");
+  const std::vector<int> supervisor = AlivePids(status.out, "(supervisor) pid ([0-9]+) alive");
+  ASSERT_EQ(supervisor.size(), 1u) << status.out;
+  const std::vector<int> pids =
+      AlivePids(status.out, "(\\w+) +pid +([0-9]+) alive mode (ready|running)");
+  ASSERT_EQ(pids.size(), 5u) << status.out;
+  ASSERT_EQ(::kill(supervisor[0], SIGKILL), 0);
+  constexpr double kBound_s = 15.0;  // imp_run's stop sequence, each process's DDS teardown
+  const auto killed = std::chrono::steady_clock::now();
+  while (!OwnProcesses().empty() &&
+         std::chrono::steady_clock::now() - killed < std::chrono::duration<double>(kBound_s)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // poll /proc at 20 Hz
+  }
+  const double took =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  std::printf("supervisor killed: every process gone after %.1f s\n", took);
+  EXPECT_EQ(OwnProcesses(), std::vector<int>{}) << CommandLines(OwnProcesses());
+  const std::string joint_io = ReadFile(run + "/pd_joint_io.log");
+  EXPECT_NE(joint_io.find("stopped in mode"), std::string::npos) << joint_io;
+  EXPECT_EQ(Execute(ImpDeploy(state_) + " down").status, 0);  // the namespaces, the state file
+  EXPECT_TRUE(NoEmulatedHosts()) << Namespaces();
 }
 
 // The same with the discovery server and Cyclone components: the server and imp_bridge go too.

@@ -94,6 +94,23 @@ TEST(FaultJudge, ASimultaneousHoldIsJointIos) {
   EXPECT_EQ(JudgeFault(seen, FaultAt(4.99)).safe_by, "joint_io");
 }
 
+// The plant's amplifiers braking on their command watchdog are a safe reaction too (joint_io
+// frozen: nobody else can act on the arm).
+TEST(FaultJudge, ThePlantsAmplifierWatchdogCanBeTheFirstSafeReaction) {
+  Observations seen;
+  const std::string braked =
+      "safe stop at t=3.0400 s: amplifier command watchdog (no torque command for 40 ms)";
+  Saw(seen, "plant", 3, braked);
+  Saw(seen, "impedance_controller", 3, "safe stop at t=3.0500 s: JointState missing");
+  const FaultVerdict v = JudgeFault(seen, FaultAt(3.0));
+  EXPECT_EQ(v.safe_by, "plant");
+  EXPECT_NEAR(v.safe_after_s, 0.04, 1e-12);
+  EXPECT_EQ(v.plant_mode, 3);
+  EXPECT_EQ(v.plant_reason, braked);
+  Saw(seen, "joint_io", 3, "safe stop at t=3.0400 s (cycle 1216): y");  // a tie: joint_io's
+  EXPECT_EQ(JudgeFault(seen, FaultAt(3.0)).safe_by, "joint_io");
+}
+
 TEST(FaultJudge, TheFirstSafeStopCountsNotTheLatestReason) {
   Observations seen;
   Saw(seen, "joint_io", 3, "safe stop at t=3.0100 s: first");

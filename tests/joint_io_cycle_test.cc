@@ -1,6 +1,7 @@
 // joint_io's whole cycle without DDS, case by case: a valid answer applied (saturated,
 // rate-limited), a corrupt device sample, misses and refusals, the safe stop and its hold,
-// re-arm only on request, the controller's lost liveliness, a repeated device sample.
+// re-arm only on request, the controller's lost liveliness, a repeated device sample, a lost
+// device stream.
 
 #include "joint_io/joint_io_cycle.h"
 
@@ -234,6 +235,39 @@ TEST(JointIoCycle, ARepeatedDeviceSampleGetsNoNewTorque) {
   const JointIoAnswer a = cycle.Answer(in);
   EXPECT_EQ(a.tau_Nm, first);  // repeated, not ramped further
   EXPECT_FALSE(a.rate_limited);
+}
+
+// The device stream lost (the plant or encoder card gone): the same sample read for
+// missed_limit cycles after it first came means nothing new for missed_limit periods; the next
+// read enters the safe hold at once, on the last valid state, and gives no JointState.
+TEST(JointIoCycle, ALostDeviceStreamHoldsWithinMissedLimitPeriods) {
+  const JointIoCycleConfig c = Config();
+  JointIoCycle cycle(c, 0);
+  for (std::uint64_t k = 0; k < 3; ++k) Cycle(cycle, k, Command(k, Vec2(5, 1)));
+  const int limit = c.joint_io.safety.missed_limit;
+  for (int repeat = 1; repeat < limit; ++repeat) {  // late samples: still published
+    const JointIoReadout r = cycle.Read(Sample(2), static_cast<double>(2 + repeat) * kH);
+    EXPECT_TRUE(r.valid) << repeat;
+    EXPECT_FALSE(r.device_lost || r.stopped) << repeat;
+  }
+  const JointIoReadout lost = cycle.Read(Sample(2), static_cast<double>(2 + limit) * kH);
+  EXPECT_FALSE(lost.valid);
+  EXPECT_TRUE(lost.device_lost && lost.stopped && lost.safe_stopped);
+  EXPECT_EQ(lost.lost_periods, limit);
+  EXPECT_TRUE(cycle.safe_stopped());
+  EXPECT_EQ(lost.tau_applied_Nm, Hold(c, Sample(2).reading.q_rad, Vec2::Zero()));
+  const JointIoReadout again = cycle.Read(Sample(2), static_cast<double>(3 + limit) * kH);
+  EXPECT_FALSE(again.valid || again.stopped);  // reported once
+  // The stream back (a new sample): JointStates again, still held until a re-arm.
+  const JointIoReadout back = cycle.Read(Sample(3), static_cast<double>(4 + limit) * kH);
+  EXPECT_TRUE(back.valid && back.safe_stopped);
+}
+
+// Before the controller's first answer (start-up) a slow device is not a lost stream.
+TEST(JointIoCycle, ARepeatedSampleBeforeTheFirstAnswerIsNoFault) {
+  JointIoCycle cycle(Config(), 0);
+  for (int i = 0; i < 10; ++i) EXPECT_TRUE(cycle.Read(Sample(0), i * kH).valid);
+  EXPECT_FALSE(cycle.safe_stopped());
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // imp_record for real (label "system"): recordings of the paper's experiment made through
 // imp_run --record are read back by an independent MCAP implementation (@mcap/core, Node.js,
-// tests/mcap_interop) and by imp::mcap; the recorder is interrupted (SIGINT) and killed (SIGKILL)
-// mid-run; a wall-clock run reports its lost-sample count. DDS domains 160..179.
+// tests/mcap_interop) and by imp::mcap; the recorder is interrupted (SIGINT), killed (SIGKILL)
+// or runs out of disk mid-run, and the control run goes on unharmed; a wall-clock run reports
+// its lost-sample count. DDS domains 160..179.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -153,17 +154,23 @@ INSTANTIATE_TEST_SUITE_P(
 // --- signals mid-run
 // ------------------------------------------------------------------------------
 
-/// imp_run --record (lockstep, one law, uncompressed chunks) as a child of the test, and the pid
-/// of its imp_record child, found among imp_run's own children.
+/// imp_run --record (lockstep, one law, uncompressed chunks, --json) as a child of the test,
+/// through `wrapper` (e.g. prlimit), and the pid of its imp_record child, found among imp_run's
+/// own children.
 struct RunWithRecorder {
-  RunWithRecorder(const std::string& tag, int domain)
-      : file(Tmp(tag + ".mcap")), logs(LogDir(tag)) {
+  RunWithRecorder(const std::string& tag, int domain, std::vector<std::string> wrapper = {})
+      : file(Tmp(tag + ".mcap")),
+        logs(LogDir(tag)),
+        domain_(domain),
+        wrapper_(std::move(wrapper)) {}
+  /// Starts imp_run recording into `file`.
+  void Start() {
     std::remove(file.c_str());
-    run = std::make_unique<tools::ChildProcess>(
-        "imp_run",
-        std::vector<std::string>{Bin("imp_run"), "--law", "pd", "--domain", std::to_string(domain),
-                                 "--logs", logs, "--record", file, "--record-compression", "none"},
-        logs + "/imp_run.log");
+    std::vector<std::string> argv = wrapper_;
+    argv.insert(argv.end(),
+                {Bin("imp_run"), "--law", "pd", "--json", "--domain", std::to_string(domain_),
+                 "--logs", logs, "--record", file, "--record-compression", "none"});
+    run = std::make_unique<tools::ChildProcess>("imp_run", argv, logs + "/imp_run.log");
   }
   /// The recorder's pid (0 if imp_run has none running).
   pid_t RecorderPid() const {
@@ -181,24 +188,73 @@ struct RunWithRecorder {
   bool WaitMidRun(std::uint64_t bytes) {
     return WaitUntil([&] { return FileSize(file) >= bytes; }, 90s);
   }
-  /// Waits for imp_run to end (it does when its recorder ends early); its log.
+  /// Waits for imp_run to end; its log.
   std::string WaitRunEnd() {
     WaitUntil([&] { return run->Poll().has_value(); }, 90s);
     return ReadText(logs + "/imp_run.log");
   }
   std::string file, logs;
   std::unique_ptr<tools::ChildProcess> run;
+
+ private:
+  int domain_;
+  std::vector<std::string> wrapper_;
 };
+
+/// The recorder ended during the run (`how`, as imp_run reports it), and that harmed nothing:
+/// imp_run said so and went on to the task's end, every process of the system was stopped by
+/// the stop sequence (its log ends with the "stopped in mode" summary: no SIGKILL), the table
+/// and the JSON are printed with the recorder's end in "recorder_failure", and imp_run exits 1
+/// (the recording asked for is incomplete).
+void ExpectRunUnharmedByRecorderEnd(RunWithRecorder& r, const std::string& how) {
+  const std::string run_log = r.WaitRunEnd();
+  EXPECT_EQ(r.run->exit_status(), 1) << run_log;
+  EXPECT_NE(run_log.find("recorder ended early (" + how + ")"), std::string::npos) << run_log;
+  EXPECT_NE(run_log.find("the control run goes on without the recorder"), std::string::npos)
+      << run_log;
+  const Json j = LastJson(run_log);
+  ASSERT_TRUE(j.is_object()) << run_log;
+  EXPECT_EQ(j["received"], j["expected"]) << run_log;  // the whole task, every step
+  EXPECT_NE(j.value("recorder_failure", "").find("recorder ended early (" + how), std::string::npos)
+      << run_log;
+  EXPECT_NE(run_log.find("|xi|L2 [m]"), std::string::npos) << "no table: " << run_log;
+  for (const char* process :
+       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
+    const std::string log = ReadText(r.logs + "/pd_" + process + ".log");
+    EXPECT_NE(log.find(std::string(process) + ": stopped in mode"), std::string::npos)
+        << process << " was not stopped by the stop sequence:\n"
+        << log;
+  }
+  EXPECT_EQ(run_log.find("did not stop"), std::string::npos) << run_log;
+}
+
+/// The file a recorder left when it ended mid-run: `imp_mcap recover` rebuilds it with at
+/// least every message of its complete chunks (`min_messages` or more).
+void ExpectRecoverable(const std::string& file, std::size_t min_messages) {
+  const std::size_t in_chunks = MessagesInCompleteChunks(file);
+  EXPECT_GE(in_chunks, min_messages);
+  const std::string fixed = file + ".recovered.mcap";
+  const CommandResult recover = Execute(Bin("imp_mcap") + " recover " + file + " " + fixed);
+  ASSERT_EQ(recover.status, 0) << recover.out;
+  mcap::Reader reader(fixed);
+  EXPECT_TRUE(reader.finalised());
+  EXPECT_GE(reader.message_count(), in_chunks);
+  const CommandResult check = NodeCheck(fixed, "--no-gaps --topics 11");  // no gap before the cut
+  ASSERT_EQ(check.status, 0) << check.out;
+  EXPECT_GE(Count(check.out, "messages"), static_cast<long long>(in_chunks));
+  std::printf("recovered %zu messages (%zu in complete chunks): %s", reader.message_count(),
+              in_chunks, check.out.c_str());
+}
 
 TEST(RecorderSignals, SigintMidRunLeavesAValidCompleteFile) {
   RunWithRecorder r("sigint", 164);
+  r.Start();
   ASSERT_TRUE(r.WaitMidRun(600'000)) << ReadText(r.logs + "/pd_recorder.log");
   const pid_t recorder = r.RecorderPid();
   ASSERT_GT(recorder, 0);
   ASSERT_EQ(::kill(recorder, SIGINT), 0);
-  const std::string run_log = r.WaitRunEnd();
-  // imp_run notices its recorder ended during the run, and says how.
-  EXPECT_NE(run_log.find("recorder ended early (exit status 0)"), std::string::npos) << run_log;
+  // imp_run notices its recorder ended during the run, says how, and goes on.
+  ExpectRunUnharmedByRecorderEnd(r, "exit status 0");
   mcap::Reader reader(r.file);  // valid and finalised: throws otherwise
   EXPECT_TRUE(reader.finalised());
   EXPECT_GT(reader.message_count(), 3000u);
@@ -211,28 +267,39 @@ TEST(RecorderSignals, SigintMidRunLeavesAValidCompleteFile) {
 
 TEST(RecorderSignals, SigkillMidRunIsRecoveredUpToTheLastCompleteChunk) {
   RunWithRecorder r("sigkill", 165);
+  r.Start();
   ASSERT_TRUE(r.WaitMidRun(600'000)) << ReadText(r.logs + "/pd_recorder.log");
   const pid_t recorder = r.RecorderPid();
   ASSERT_GT(recorder, 0);
   ASSERT_EQ(::kill(recorder, SIGKILL), 0);
-  r.WaitRunEnd();
+  ExpectRunUnharmedByRecorderEnd(r, "killed by signal 9");
   EXPECT_THROW(mcap::Reader{r.file}, Error) << "a killed recording should need recovery";
-  const std::size_t in_chunks = MessagesInCompleteChunks(r.file);
-  EXPECT_GT(in_chunks, 3000u);
-  const std::string fixed = Tmp("sigkill_recovered.mcap");
-  const CommandResult recover = Execute(Bin("imp_mcap") + " recover " + r.file + " " + fixed);
-  ASSERT_EQ(recover.status, 0) << recover.out;
-  mcap::Reader reader(fixed);
-  EXPECT_TRUE(reader.finalised());
-  EXPECT_GE(reader.message_count(), in_chunks);
-  const CommandResult check = NodeCheck(fixed, "--no-gaps --topics 11");  // no gap before the cut
-  ASSERT_EQ(check.status, 0) << check.out;
-  EXPECT_GE(Count(check.out, "messages"), static_cast<long long>(in_chunks));
-  std::printf("recovered %zu messages (%zu in complete chunks): %s", reader.message_count(),
-              in_chunks, check.out.c_str());
-  const CommandResult info = Execute(Bin("imp_mcap") + " info " + fixed);
+  ExpectRecoverable(r.file, 3000);
+  const CommandResult info = Execute(Bin("imp_mcap") + " info " + r.file + ".recovered.mcap");
   EXPECT_EQ(info.status, 0) << info.out;
   EXPECT_NE(info.out.find("imp/controller_state"), std::string::npos) << info.out;
+}
+
+// Disk full: the recording goes to a 1 MiB tmpfs mounted for the test (without the right to
+// mount: a 1 MiB file size limit on the run, RLIMIT_FSIZE, which the logs stay far below). The
+// recorder's write beyond it fails mid-run; the control run is unharmed and the file written so
+// far is recoverable.
+TEST(RecorderSignals, DiskFullMidRunLeavesTheRunUnharmedAndTheFileRecoverable) {
+  const std::string disk = Tmp("full_disk");
+  Execute("mkdir -p " + disk);
+  const bool mounted = Execute("mount -t tmpfs -o size=1m imp_full " + disk).status == 0;
+  std::vector<std::string> wrapper;
+  if (!mounted) wrapper = {"/usr/bin/prlimit", "--fsize=1048576", "--"};
+  std::printf("disk full by %s\n", mounted ? "a 1 MiB tmpfs" : "RLIMIT_FSIZE 1 MiB");
+  {
+    RunWithRecorder r("full", 169, wrapper);
+    if (mounted) r.file = disk + "/full.mcap";  // the recorder is started with it below
+    r.Start();
+    ExpectRunUnharmedByRecorderEnd(r, "");
+    EXPECT_LE(FileSize(r.file), 1048576u);
+    ExpectRecoverable(r.file, 1000);
+  }
+  if (mounted) EXPECT_EQ(Execute("umount " + disk).status, 0);
 }
 
 // --- wall clock: the recorder beside the real-time loop

@@ -145,5 +145,20 @@ TEST(RunJson, FaultAndRecordingFields) {
   EXPECT_EQ(test::JsonNumber(line, "recording_gaps_before_fault"), 0);
 }
 
+// With --record: "recorder_failure", "" while it recorded to the end, else how it ended; without,
+// no such key. The plant's final mode and reason come with the other processes'.
+TEST(RunJson, RecorderFailureAndThePlantsReason) {
+  RunRecord r = Record();
+  EXPECT_FALSE(RunJson(r).contains("recorder_failure"));
+  r.recorder_failure = "";
+  EXPECT_EQ(RunJson(r).at("recorder_failure"), "");
+  r.recorder_failure = "recorder ended early (killed by signal 9); last lines of x:\n";
+  EXPECT_EQ(RunJson(r).at("recorder_failure"), *r.recorder_failure);
+  r.verdict.plant_mode = 3;
+  r.verdict.plant_reason = "safe stop at t=3.0400 s: amplifier command watchdog";
+  EXPECT_EQ(RunJson(r).at("plant_mode"), 3);
+  EXPECT_EQ(RunJson(r).at("plant_reason"), r.verdict.plant_reason);
+}
+
 }  // namespace
 }  // namespace imp::tools

@@ -5,6 +5,7 @@
 #include "run/run_options.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "imp/cli/app.h"
 #include "imp/error.h"
@@ -180,6 +181,34 @@ TEST(RunOptions, UnwritableFoldersAreRefusedBeforeAnythingStarts) {
             "--record /nonexistent/x.mcap: folder /nonexistent does not exist or is not writable");
   EXPECT_EQ(error({"--logs", "/nonexistent"}), "--logs /nonexistent: not a writable folder");
   EXPECT_EQ(error({"--record", ::testing::TempDir() + "/x.mcap"}), "");
+  // Addresses are checked here too, before any process (or participant) exists.
+  EXPECT_EQ(error({"--peer", "notanip"}),
+            "--peer: 'notanip' is not an IPv4 address (expected e.g. 10.0.0.2)");
+  EXPECT_EQ(error({"--peer", "10.0.0.2", "--peer", "10.0.0"}),
+            "--peer: '10.0.0' is not an IPv4 address (expected e.g. 10.0.0.2)");
+  EXPECT_EQ(error({"--interface", "999.1.1.1"}),
+            "--interface: '999.1.1.1' is not an IPv4 address (expected e.g. 10.0.0.2)");
+  EXPECT_EQ(error({"--interface", "10.0.0.1", "--peer", "10.0.0.2"}), "");
+}
+
+// Without --logs every run gets a fresh folder of its own (concurrent runs never share logs);
+// with it, the folder given.
+TEST(RunOptions, EachRunWithoutLogsGetsAFreshFolder) {
+  RunOptions a, b, given;
+  ASSERT_EQ(Parse({}, a), "");
+  ASSERT_EQ(Parse({}, b), "");
+  ASSERT_EQ(Parse({"--logs", ::testing::TempDir()}, given), "");
+  EXPECT_TRUE(a.logs.empty());
+  CreateLogFolder(a);
+  CreateLogFolder(b);
+  CreateLogFolder(given);
+  EXPECT_EQ(a.logs.rfind("/tmp/imp_run.", 0), 0u) << a.logs;
+  EXPECT_NE(a.logs, b.logs);
+  EXPECT_EQ(::access(a.logs.c_str(), W_OK | X_OK), 0) << a.logs;
+  EXPECT_EQ(::access(b.logs.c_str(), W_OK | X_OK), 0) << b.logs;
+  EXPECT_EQ(given.logs, ::testing::TempDir());
+  EXPECT_EQ(::rmdir(a.logs.c_str()), 0);
+  EXPECT_EQ(::rmdir(b.logs.c_str()), 0);
 }
 
 }  // namespace

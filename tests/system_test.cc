@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <thread>
 #include <vector>
@@ -390,6 +391,47 @@ TEST(Faults, TrajectoryGeneratorKilledInFreeMotion) {
 
 TEST(Faults, TrajectoryGeneratorKilledInContact) {
   ExpectControllerHold("--kill trajectory_generator@7", 184);
+}
+
+// The t of a "safe stop at t=… s" reason; NaN if it has none.
+double SafeStopT(const std::string& reason) {
+  const size_t at = reason.find("t=");
+  return at == std::string::npos ? NAN : std::strtod(reason.c_str() + at + 2, nullptr);
+}
+
+// joint_io frozen for 0.2 s (80 periods): no JointState and no torque command. The controller
+// notices the JointState stream's silence (max_age_periods = 8, checked every period, plus one
+// for the fault's instant: 10 periods) and reports it; the plant's amplifiers, which meanwhile
+// ran on their last torque, brake on their command watchdog (plant.command_watchdog_s = 40 ms =
+// 16 periods, ± 2 for the fault's instant and the last command's).
+TEST(Faults, JointIoFrozenIsReportedByTheControllerAndBrakedByTheAmplifiers) {
+  const std::string j =
+      ExpectHeldBy("--pause joint_io@3:0.2", 193, "impedance_controller", "JointState missing", 10);
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(Number(j, "controller_mode"), 3.0) << j;
+  EXPECT_EQ(Number(j, "plant_mode"), 3.0) << j;
+  const std::string braked = JsonText(j, "plant_reason");
+  EXPECT_NE(braked.find("amplifier command watchdog"), std::string::npos) << j;
+  const double brake_after_s = SafeStopT(braked) - Number(j, "fault_at_s");
+  std::printf("amplifiers braked %.1f ms after the fault\n", 1e3 * brake_after_s);
+  EXPECT_GE(brake_after_s, 0.04 - 2 * kH) << j;
+  EXPECT_LE(brake_after_s, 0.04 + 2 * kH) << j;
+}
+
+// The plant killed (encoders and amplifiers gone, wall mode): joint_io sees no new device sample
+// and holds within missed_limit + 1 = 5 periods (plus one for the fault's instant), publishing no
+// JointState on the frozen positions; the controller, instead of acting on them, reports them
+// missing and holds too.
+TEST(Faults, PlantKilledIsHeldByJointIoAndTheControllerStopsActing) {
+  const std::string j = ExpectHeldBy("--kill plant@3", 194, "joint_io", "encoder stream lost", 6);
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(Number(j, "joint_io_mode"), 3.0) << j;
+  EXPECT_EQ(Number(j, "controller_mode"), 3.0) << j;
+  EXPECT_NE(JsonText(j, "controller_reason").find("JointState missing"), std::string::npos) << j;
+  const double controller_after_s =
+      SafeStopT(JsonText(j, "controller_reason")) - Number(j, "fault_at_s");
+  std::printf("controller held %.1f ms after the fault\n", 1e3 * controller_after_s);
+  EXPECT_LE(controller_after_s, (6 + 9) * kH) << j;  // joint_io's bound, then its own
 }
 
 // Largest ‖ξ‖ of the fault-free in-process run from t0 on: what "tracks again" is judged by.

@@ -73,6 +73,15 @@ ControllerCycleOutput ControllerCycle::Update(const ControllerCycleInput& in) {
   return out;
 }
 
+bool ControllerCycle::CheckJointStateSilence(double age_periods) {
+  if (!answered_ || guard_.safe_stopped() ||
+      !(age_periods > config_.controller.guard.max_age_periods)) {
+    return false;
+  }
+  guard_.Trip(InputEvent::kJointStateMissing);
+  return true;
+}
+
 std::string ControllerRearmReason(double t_s) {
   return "re-armed at t=" + std::to_string(t_s) + " s";
 }

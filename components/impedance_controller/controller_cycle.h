@@ -58,6 +58,11 @@ class ControllerCycle {
   explicit ControllerCycle(const ControllerCycleConfig& config);
 
   ControllerCycleOutput Update(const ControllerCycleInput& in);
+  /// Wall, between cycles: `age_periods` since the last JointState arrived. Once answering, a
+  /// silence beyond the guard's max_age_periods means joint_io (or its encoder stream) is gone:
+  /// the safe reaction is latched (later JointStates get the hold until a re-arm). True: it
+  /// was entered now (reason kJointStateMissing).
+  bool CheckJointStateSilence(double age_periods);
 
   bool safe_stopped() const { return guard_.safe_stopped(); }
   const ControllerCycleConfig& config() const { return config_; }

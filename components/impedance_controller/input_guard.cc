@@ -22,6 +22,8 @@ const char* InputEventName(InputEvent e) {
       return "impedance error beyond its bound";
     case InputEvent::kNearSingular:
       return "near-singular Jacobian";
+    case InputEvent::kJointStateMissing:
+      return "JointState missing (joint_io silent)";
   }
   return "?";
 }
@@ -79,6 +81,12 @@ bool InputGuard::Record(InputEvent e) {
     reason_ = e;
   }
   return safe_stopped_;
+}
+
+void InputGuard::Trip(InputEvent reason) {
+  if (safe_stopped_) return;
+  safe_stopped_ = true;
+  reason_ = reason;
 }
 
 void InputGuard::Rearm() {

@@ -22,14 +22,17 @@ enum class InputEvent {
   kContactForce,       ///< ‖f_e‖ beyond max_contact_force_N.
   kImpedanceError,     ///< ‖ξ‖ beyond max_impedance_error_m.
   kNearSingular,       ///< σ_min(J) below the singularity threshold.
+  kJointStateMissing,  ///< Wall: no JointState for max_age_periods (joint_io silent).
 };
 const char* InputEventName(InputEvent e);
 
 struct InputGuardConfig {
   double max_contact_force_N = 80.0;
   double max_impedance_error_m = 0.5;
-  double max_age_periods = 8.0;  ///< Wall clock only; ages over 2 h are counted as misses anyway.
-  int event_limit = 3;           ///< Consecutive events before the safe reaction.
+  /// Wall clock only: oldest usable Wrench or setpoint, and longest silence of the JointState
+  /// stream once answering [periods]; ages over 2 h are counted as misses anyway.
+  double max_age_periods = 8.0;
+  int event_limit = 3;  ///< Consecutive events before the safe reaction.
   bool stop_near_singular = true;
 };
 
@@ -56,6 +59,8 @@ class InputGuard {
   InputEvent CheckOutcome(const Vec2& f_e_N, const Vec2& xi_m, bool near_singular) const;
   /// Records the cycle's worst event; true while the safe reaction must be (or stay) engaged.
   bool Record(InputEvent e);
+  /// Enters the safe reaction at once for `reason` (needs no confirmation); no effect if in it.
+  void Trip(InputEvent reason);
   void Rearm();
 
   bool safe_stopped() const { return safe_stopped_; }

@@ -7,8 +7,10 @@
 // Lockstep: cycle k runs once JointState, Wrench and CartesianSetpoint of step k are all in.
 // Wall: every new JointState runs a cycle, on the middleware thread that delivers it, with the
 // newest Wrench and CartesianSetpoint, whose ages the cycle checks (Fast DDS rounds deadline
-// timers to whole milliseconds). Diagnostics latency: the Wrench transport latency [us],
-// arrival here minus the force_sensor's stamp, each sample once (one clock: one machine).
+// timers to whole milliseconds); between cycles, every period, the JointState stream's silence
+// (joint_io frozen or gone, its encoder stream lost) is checked against the same age bound.
+// Diagnostics latency: the Wrench transport latency [us], arrival here minus the force_sensor's
+// stamp, each sample once (one clock: one machine).
 
 #include "impedance_controller/controller_cycle.h"
 #include "impedance_controller/controller_messages.h"
@@ -62,6 +64,26 @@ int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
   ControllerCycle cycle({config.nominal, config.controller, config.hold});
   const auto period_ns = static_cast<std::uint64_t>(ctx.timing.h_s * 1e9);
   std::uint64_t last_wrench_seq = ~std::uint64_t{0};
+  if (!lockstep) {
+    // joint_io frozen or gone, or its encoder stream lost: no JointState comes, so no cycle
+    // runs to notice. Checked every period between cycles: safe stop within max_age_periods + 1.
+    driver.CheckBetweenCycles(std::chrono::nanoseconds(period_ns), [&] {
+      if (component.finished()) return;  // the task is over: silence is expected
+      double t_last = 0, age = 0;
+      {
+        std::lock_guard<std::mutex> lock(notifier.mutex());
+        if (!joint.box().LatestLocked()) return;
+        t_last = joint.box().LatestLocked()->t_s;
+        age = static_cast<double>(runtime::MonotonicNs() - joint.box().ArrivalLocked()) /
+              static_cast<double>(period_ns);
+      }
+      if (cycle.CheckJointStateSilence(age)) {
+        component.SetModeAndLog(contract::Mode::kSafeStop,
+                                ControllerSafeStopReason(t_last + age * ctx.timing.h_s,
+                                                         InputEvent::kJointStateMissing));
+      }
+    });
+  }
   driver.RunOnInputs(
       [&](const msg::JointState& js, const runtime::Arrived<msg::Wrench>& w,
           const runtime::Arrived<msg::CartesianSetpoint>& sp) {

@@ -17,6 +17,22 @@ JointIoCycle::JointIoCycle(const JointIoCycleConfig& config, std::uint64_t livel
 
 JointIoReadout JointIoCycle::Read(const DeviceSample& sample, double t_s) {
   JointIoReadout r;
+  repeats_ = read_sample_ && *read_sample_ == sample.seq ? repeats_ + 1 : 0;
+  read_sample_ = sample.seq;
+  if (repeats_ >= safety_.config().missed_limit && commands_used_ > 0) {
+    // The device has sent nothing new for missed_limit periods (dead or stale stream): the arm
+    // is held on the last valid state, and no JointState repeats frozen positions.
+    r.device_lost = true;
+    r.lost_periods = repeats_;
+    if (!safety_.safe_stopped()) {
+      safety_.Trip(SafetyEvent::kDeviceLost);
+      r.stopped = true;
+      tau_applied_Nm_ = joint_io_.Write(safety_.SafeTorque(joint_.q_rad, joint_.qd_rad_s));
+    }
+    r.tau_applied_Nm = tau_applied_Nm_;
+    r.safe_stopped = true;
+    return r;
+  }
   r.tau_applied_Nm = tau_applied_Nm_;
   r.safe_stopped = safety_.safe_stopped();
   if (!sample.valid) {  // a corrupt encoder sample: never used, the last torque is held

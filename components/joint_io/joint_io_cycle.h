@@ -24,12 +24,17 @@ struct JointIoCycleConfig {
 
 /// What joint_io publishes for one device sample, or that the sample is refused.
 struct JointIoReadout {
-  bool valid = false;  ///< False: corrupt sample; apply tau_applied_Nm, no JointState.
-  JointSample joint;   ///< JointState payload.
+  /// False: a corrupt sample, or the same one again for missed_limit periods (the encoder
+  /// stream is lost: nothing new to publish); apply tau_applied_Nm, no JointState.
+  bool valid = false;
+  JointSample joint;                   ///< JointState payload.
   Vec2 tau_applied_Nm = Vec2::Zero();  ///< Torque last applied (JointState.tau_applied_Nm).
   bool safe_stopped = false;           ///< JointState.mode: safe stop (else running).
   std::uint64_t samples_rejected = 0;  ///< 1 for a corrupt sample.
   bool report = false;                 ///< Log the refusal: one of the first 20.
+  bool device_lost = false;            ///< The encoder stream is lost (kDeviceLost).
+  int lost_periods = 0;                ///< Periods since the last new device sample.
+  bool stopped = false;                ///< Entered the safe stop for kDeviceLost in this call.
 };
 
 /// The controller's JointCommand writers as the reader sees them.
@@ -71,7 +76,9 @@ class JointIoCycle {
   /// `liveliness_lost_at_start`: losses before the contract started are not faults.
   JointIoCycle(const JointIoCycleConfig& config, std::uint64_t liveliness_lost_at_start);
 
-  /// The read half for a device sample taken at `t_s`.
+  /// The read half for a device sample taken at `t_s`. Wall: the same device sample read for
+  /// more than missed_limit cycles in a row means the stream is lost: the safe reaction at
+  /// once (on the last valid sample's state) and no JointState on frozen positions.
   JointIoReadout Read(const DeviceSample& sample, double t_s);
   /// Wall: a JointCommand arriving while waiting. False: refused (stale, repeated, foreign) —
   /// count one rejected sample and wait on; true: it ends the wait (Answer judges it fully).
@@ -93,6 +100,8 @@ class JointIoCycle {
   JointSample joint_;  ///< The sample being answered.
   Vec2 tau_applied_Nm_ = Vec2::Zero();
   std::optional<std::uint64_t> applied_sample_;  ///< Device sample last given a torque.
+  std::optional<std::uint64_t> read_sample_;     ///< Device sample last read.
+  int repeats_ = 0;                              ///< Cycles it has been read again in a row.
   std::uint64_t commands_used_ = 0;              ///< Valid commands so far (the contract).
   std::uint64_t liveliness_lost_seen_;
   std::uint64_t rejected_ = 0, missed_ = 0, rate_limited_ = 0;  ///< Totals, for the logs.

@@ -7,7 +7,9 @@
 // Publishes   imp/joint_state (JointState, periodic QoS), imp/diagnostics (with loop latency
 //             JointState → JointCommand measured on this process's own clock).
 // Device      the simulated plant (sim/plant_joints, sim/actuator_command) — see joint_device.h;
-//             a non-finite or absurd encoder sample is refused (counted, last torque held).
+//             a non-finite or absurd encoder sample is refused (counted, last torque held);
+//             wall: no new sample for safety.missed_limit periods is a lost encoder stream
+//             (safe stop at once, no JointState on frozen positions).
 // Lockstep: one cycle per plant sample, waiting however long the controller takes. Wall:
 // clock_nanosleep ticks at timing.h_s; the controller has 80 % of the period to answer.
 
@@ -62,6 +64,10 @@ int Run(runtime::ProcessContext& ctx, const JointIoProcessConfig& config) {
     const std::uint64_t seq = driver.lockstep() ? sample->seq : n;
     const double t = driver.lockstep() ? sample->t_s : static_cast<double>(seq) * h;
     const JointIoReadout r = cycle.Read(*sample, t);
+    if (r.stopped)  // when it was noticed: the last sample's time plus the periods since
+      component.SetModeAndLog(
+          contract::Mode::kSafeStop,
+          JointIoSafeStopReason(t + r.lost_periods * h, seq, SafetyEvent::kDeviceLost));
     component.counters().samples_rejected += r.samples_rejected;
     if (r.report)
       runtime::Log(ctx.name, "device sample " + std::to_string(sample->seq) + ": invalid");

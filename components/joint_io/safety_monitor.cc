@@ -24,6 +24,8 @@ const char* SafetyEventName(SafetyEvent e) {
       return "commands missed their deadline";
     case SafetyEvent::kLivelinessLost:
       return "controller liveliness lost";
+    case SafetyEvent::kDeviceLost:
+      return "encoder stream lost (no new device sample)";
   }
   return "?";
 }

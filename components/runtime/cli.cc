@@ -1,5 +1,7 @@
 #include "runtime/cli.h"
 
+#include <arpa/inet.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -53,6 +55,12 @@ double ParseDoubleOption(const std::string& option, const std::string& text, dou
   const std::string problem = NumberProblem(text, lo, hi);
   if (!problem.empty()) throw Error(option + ": " + problem);
   return std::strtod(text.c_str(), nullptr);
+}
+
+void CheckIpv4Option(const std::string& option, const std::string& text) {
+  in_addr address{};
+  if (inet_pton(AF_INET, text.c_str(), &address) != 1)
+    throw Error(option + ": '" + text + "' is not an IPv4 address (expected e.g. 10.0.0.2)");
 }
 
 bool ParseOnOffOption(const std::string& option, const std::string& text) {

@@ -16,6 +16,9 @@ double ParseDoubleOption(const std::string& option, const std::string& text, dou
 /// true for "on", false for "off"; throws imp::Error naming `option` otherwise.
 bool ParseOnOffOption(const std::string& option, const std::string& text);
 
+/// Refuses `text` unless it is a dotted IPv4 address; throws imp::Error naming `option`.
+void CheckIpv4Option(const std::string& option, const std::string& text);
+
 /// A CLI11 validator: an integer in [lo, hi].
 CLI::Validator IntIn(long lo, long hi);
 /// A CLI11 validator: a finite number in [lo, hi].

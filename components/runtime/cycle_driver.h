@@ -168,10 +168,15 @@ class CycleDriver {
       std::lock_guard<std::mutex> lock(cycle_mutex);
       cycle(m);
     });
+    auto next_publish = std::chrono::steady_clock::now();
     while (!ctx_.stop->requested()) {
-      ctx_.stop->WaitFor(kPoll);
+      ctx_.stop->WaitFor(between_cycles_ ? between_every_ : kPoll);
       std::lock_guard<std::mutex> lock(cycle_mutex);
-      component_.MaybePublish();
+      if (between_cycles_) between_cycles_();
+      if (std::chrono::steady_clock::now() >= next_publish) {
+        component_.MaybePublish();
+        next_publish = std::chrono::steady_clock::now() + kPoll;
+      }
     }
     trigger.OnArrival(nullptr);
     component_.LogSummary();
@@ -219,6 +224,13 @@ class CycleDriver {
     return answer;
   }
 
+  /// Wall, on arrival: `check()` every `every` between cycles (never during one), e.g. to
+  /// notice that the triggering input has fallen silent. Before RunOnInputs.
+  void CheckBetweenCycles(std::chrono::nanoseconds every, std::function<void()> check) {
+    between_every_ = every;
+    between_cycles_ = std::move(check);
+  }
+
   /// Exit status after the peers did not match (0 if that was a stop request).
   int PeerFailureStatus() const { return ctx_.stop->requested() ? 0 : 1; }
 
@@ -227,6 +239,8 @@ class CycleDriver {
   ProcessContext& ctx_;
   Component& component_;
   Notifier& notifier_;
+  std::chrono::nanoseconds between_every_{kPoll};
+  std::function<void()> between_cycles_;
 };
 
 }  // namespace imp::runtime

@@ -59,6 +59,8 @@ void CheckCommonOptions(ProcessOptions& o) {
   if (o.multicast && !o.discovery_servers.empty()) {
     throw Error("--multicast and --discovery-server exclude each other");
   }
+  if (!o.interface_address.empty()) CheckIpv4Option("--interface", o.interface_address);
+  for (const std::string& peer : o.peers) CheckIpv4Option("--peer", peer);
   o.loopback_only = o.peers.empty() && o.interface_address.empty();
   if (o.qos_path.empty()) o.qos_path = DirectoryOf(o.config_path) + "/qos.yaml";
 }

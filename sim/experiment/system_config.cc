@@ -73,7 +73,8 @@ SystemConfig LoadSystemConfig(const SystemFile& file, const std::string& profile
   c.force_sensor = LoadForceSensorConfig(file);
 
   const ConfigNode plant = file.root()["plant"];
-  plant.AllowOnly({"profile", "substeps", "wall", "initial_offset_deg"});
+  // command_watchdog_s is the plant process's own (sim/plant_main.cc).
+  plant.AllowOnly({"profile", "substeps", "wall", "initial_offset_deg", "command_watchdog_s"});
   c.initial_offset_rad = plant.GetVec2("initial_offset_deg", Vec2::Zero()) * (M_PI / 180.0);
   const int substeps = plant.GetInt("substeps", 20);
   if (substeps < 1 || substeps > 10000) plant["substeps"].Fail("must be in [1, 10000]");

@@ -6,6 +6,8 @@
 // Publishes   nothing.
 // Stops on SIGINT/SIGTERM (or after --duration): the file is finalised and the exit status is 0.
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -136,6 +138,16 @@ int main(int argc, char** argv) {
   };
   spec.check = [&](const runtime::ProcessOptions&) {
     if (options.output.empty()) throw Error("--output FILE is required");
+    // Before the system starts (imp_run starts the recorder with it): a folder that cannot take
+    // the file is a usage error, not a failure halfway through a run.
+    const auto slash = options.output.find_last_of('/');
+    const std::string folder = slash == std::string::npos ? "."
+                               : slash == 0               ? "/"
+                                                          : options.output.substr(0, slash);
+    if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+      throw Error("--output " + options.output + ": folder " + folder +
+                  " does not exist or is not writable");
+    }
     options.topics = record::SelectTopics(allow, block);
   };
   return runtime::RunProcess(argc, argv, spec, [&](runtime::ProcessContext& ctx) -> int {

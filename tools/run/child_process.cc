@@ -2,10 +2,12 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <deque>
 #include <fstream>
@@ -24,12 +26,16 @@ ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& arg
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  const pid_t parent = getpid();
   pid_ = fork();
   if (pid_ < 0) {
     ::close(log);
     throw Error("cannot fork for " + name_ + ": " + std::strerror(errno));
   }
   if (pid_ == 0) {  // child: unblock the signals the parent's StopSignal blocked
+    setpgid(0, 0);
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(126);  // the parent died before the line above: no orphan
     sigset_t all;
     sigfillset(&all);
     pthread_sigmask(SIG_UNBLOCK, &all, nullptr);
@@ -45,11 +51,12 @@ ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& arg
 }
 
 ChildProcess::~ChildProcess() {
-  if (running_) {
-    kill(pid_, SIGKILL);
-    int ws = 0;
-    waitpid(pid_, &ws, 0);
-  }
+  if (!running_ || Stop(SIGTERM, kStopTimeout)) return;
+  std::fprintf(stderr, "imp_run: %s (pid %d) did not stop within %lld s of SIGTERM: killed\n",
+               name_.c_str(), static_cast<int>(pid_), static_cast<long long>(kStopTimeout.count()));
+  kill(pid_, SIGKILL);
+  int ws = 0;
+  waitpid(pid_, &ws, 0);
 }
 
 void ChildProcess::Record(int ws) {

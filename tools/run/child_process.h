@@ -1,5 +1,8 @@
 #pragma once
-// A child process started with fork/exec, its stdout and stderr going to a log file.
+// A child process started with fork/exec, its stdout and stderr going to a log file. It is
+// tied to its parent: in a process group of its own (a terminal's Ctrl-C reaches only the
+// parent, which stops its children in order) and with SIGTERM as its parent-death signal, so
+// that it stops as on the stop sequence's SIGTERM when the parent dies, even by SIGKILL.
 
 #include <sys/types.h>
 
@@ -14,7 +17,10 @@ class ChildProcess {
  public:
   /// Starts `argv[0]` with `argv`; throws imp::Error if it cannot be started.
   ChildProcess(std::string name, const std::vector<std::string>& argv, const std::string& log_path);
-  ~ChildProcess();  ///< Kills (SIGKILL) and reaps the child if it is still running.
+  /// A child still running is asked to stop (SIGTERM) and reaped; only one that has not
+  /// stopped after kStopTimeout is killed (SIGKILL), and that is said on stderr.
+  ~ChildProcess();
+  static constexpr std::chrono::seconds kStopTimeout{30};
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 

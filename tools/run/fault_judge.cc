@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 
 #include "wire/inbound.h"
 
@@ -36,16 +37,24 @@ FaultVerdict JudgeFault(const Observations& seen, const FaultRecord& fault) {
   FaultVerdict v;
   const Reported joint_io = ReportOf(seen, "joint_io");
   const Reported controller = ReportOf(seen, "impedance_controller");
+  const Reported plant = ReportOf(seen, "plant");
   v.joint_io_mode = joint_io.mode;
   v.joint_io_reason = joint_io.reason;
   v.controller_mode = controller.mode;
   v.controller_reason = controller.reason;
-  // The safe reaction's instant: whichever of joint_io and the controller held first.
-  const bool by_controller =
-      !std::isnan(controller.safe_t_s) &&
-      (std::isnan(joint_io.safe_t_s) || controller.safe_t_s < joint_io.safe_t_s);
-  const double safe_t = by_controller ? controller.safe_t_s : joint_io.safe_t_s;
-  if (!std::isnan(safe_t)) v.safe_by = by_controller ? "impedance_controller" : "joint_io";
+  v.plant_mode = plant.mode;
+  v.plant_reason = plant.reason;
+  // The safe reaction's instant: whichever held first (on a tie: joint_io, the controller, the
+  // plant's amplifiers, in that order).
+  double safe_t = NAN;
+  for (const auto& [name, r] :
+       {std::pair{"joint_io", &joint_io}, std::pair{"impedance_controller", &controller},
+        std::pair{"plant", &plant}}) {
+    if (!std::isnan(r->safe_t_s) && (std::isnan(safe_t) || r->safe_t_s < safe_t)) {
+      safe_t = r->safe_t_s;
+      v.safe_by = name;
+    }
+  }
 
   // Drop: from the fault (or, without one, the first safe stop) until the re-arm (after it the
   // arm follows its task again); |τ| over the whole run.

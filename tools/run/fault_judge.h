@@ -16,7 +16,10 @@ struct FaultVerdict {
   std::string joint_io_reason;
   int controller_mode = -1;
   std::string controller_reason;
-  /// "joint_io" or "impedance_controller": whichever reported its safe stop first; "" neither.
+  int plant_mode = -1;  ///< the plant's amplifiers: safe stop once their command watchdog braked
+  std::string plant_reason;
+  /// "joint_io", "impedance_controller" or "plant": whichever reported its safe stop first; ""
+  /// none.
   std::string safe_by;
   /// Largest fall of the tool's y [m] from the fault (without one, the first safe stop) until
   /// the re-arm; 0 if neither happened.

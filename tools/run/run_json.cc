@@ -12,6 +12,8 @@ void AddVerdict(Json& j, const FaultVerdict& v) {
   j["joint_io_reason"] = v.joint_io_reason;
   j["controller_mode"] = v.controller_mode;
   j["controller_reason"] = v.controller_reason;
+  j["plant_mode"] = v.plant_mode;
+  j["plant_reason"] = v.plant_reason;
   j["safe_by"] = v.safe_by;
   j["safe_drop_m"] = v.drop_m;
   j["truth_tau_max_Nm"] = v.tau_max_Nm;
@@ -64,6 +66,7 @@ Json RunJson(const RunRecord& r) {
     j[name + "_peak_rss_mib"] = u.peak_rss_mib;
   }
   AddVerdict(j, r.verdict);
+  if (r.recorder_failure) j["recorder_failure"] = *r.recorder_failure;
   if (r.recording) {
     j["recording_streams_before_fault"] = r.recording->streams;
     j["recording_states_before_fault"] = r.recording->states;

@@ -38,6 +38,8 @@ struct RunRecord {
   std::vector<std::pair<std::string, ChildProcess::Usage>> usage;  ///< per process, start order
   FaultVerdict verdict;
   std::optional<RecordingBeforeFault> recording;
+  /// With --record: how the recorder ended during the run ("" it recorded to the end).
+  std::optional<std::string> recorder_failure;
 };
 
 /// The JSON object of one run, keys in a fixed order ("law" first, the scores before "clock").

@@ -132,7 +132,9 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
                      "waiting for the final diagnostics");
   const std::string failures = children.Stop();
   const FaultRecord& fault = faults.record();
-  if (!record_file.empty() && fault.fault_log_ns > 0 && failures.empty()) {
+  if (!record_file.empty()) r.recorder_failure = children.recorder_failure();
+  if (!record_file.empty() && fault.fault_log_ns > 0 && failures.empty() &&
+      children.recorder_failure().empty()) {
     r.recording = CheckRecordingBeforeFault(record_file, fault.fault_log_ns, fault.fault_t_s,
                                             monitor.Snapshot().states);
   }
@@ -187,11 +189,15 @@ int main(int argc, char** argv) {
   }
   std::vector<RunSummary> runs;
   std::vector<std::string> json;
+  std::string recorder_failures;
   try {
+    CreateLogFolder(o);
     for (Law law : o.laws) {
       RunRecord r = RunLaw(o, config, plan, law, stop);
       r.idle_poll_cpus = idle_poll ? idle_poll->cpus() : 0;
       runs.push_back(r.summary);
+      if (r.recorder_failure && !r.recorder_failure->empty())
+        recorder_failures += std::string(LawName(law)) + ": " + *r.recorder_failure;
       json.push_back(RunJson(r).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     }
   } catch (const std::exception& e) {
@@ -201,6 +207,11 @@ int main(int argc, char** argv) {
   PrintTable(stdout, runs);
   if (o.json) {
     for (const std::string& j : json) std::printf("%s\n", j.c_str());
+  }
+  if (!recorder_failures.empty()) {  // the control run is complete, its recording is not
+    std::fflush(stdout);
+    std::fprintf(stderr, "imp_run: the recording is incomplete: %s", recorder_failures.c_str());
+    return cli::kExitFailure;
   }
   return cli::kExitOk;
 }

@@ -3,6 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <type_traits>
 
@@ -124,7 +128,8 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
   AddParsed(app, "--domain", "", "DDS domain id (default: 0)", [&o](V v) {
     o.domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));
   });
-  AddText(app, "--logs", "DIR", &o.logs, "one log per process and law (default: /tmp)");
+  AddText(app, "--logs", "DIR", &o.logs,
+          "one log per process and law (default: a fresh folder /tmp/imp_run.XXXXXX per run)");
   app.add_flag("--json", o.json, "also print one JSON object per run");
   AddParsed(app, "--timeout", "S", "give up on a run after S seconds (default: 600)",
             [&o](V v) { o.timeout_s = ParseDoubleOption("--timeout", v, 0.0, 1e6); });
@@ -179,11 +184,23 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
 
 void CheckRunOptions(RunOptions& o) {
   if (o.qos.empty()) o.qos = Directory(o.config) + "/qos.yaml";
-  if (::access(o.logs.c_str(), W_OK | X_OK) != 0)
+  if (!o.interface_address.empty()) runtime::CheckIpv4Option("--interface", o.interface_address);
+  for (const std::string& peer : o.peers) runtime::CheckIpv4Option("--peer", peer);
+  if (!o.logs.empty() && ::access(o.logs.c_str(), W_OK | X_OK) != 0)
     throw Error("--logs " + o.logs + ": not a writable folder");
   if (!o.record.empty() && ::access(Directory(o.record).c_str(), W_OK | X_OK) != 0) {
     throw Error("--record " + o.record + ": folder " + Directory(o.record) +
                 " does not exist or is not writable");
+  }
+}
+
+void CreateLogFolder(RunOptions& o) {
+  if (o.logs.empty()) {
+    char folder[] = "/tmp/imp_run.XXXXXX";
+    if (::mkdtemp(folder) == nullptr)
+      throw Error(std::string("cannot create a log folder under /tmp: ") + std::strerror(errno));
+    o.logs = folder;
+    std::fprintf(stderr, "imp_run: logs in %s\n", folder);
   }
 }
 

@@ -36,9 +36,9 @@ struct RunOptions {
   std::string default_vendor = "fastdds";      ///< --vendor
   std::map<std::string, std::string> vendors;  ///< --vendors NAME=VENDOR,...
   int domain = 0;                              ///< --domain
-  std::string logs = "/tmp";                   ///< --logs
-  bool json = false;                           ///< --json
-  double timeout_s = 600;                      ///< --timeout
+  std::string logs;        ///< --logs ("": CheckRunOptions makes a fresh /tmp/imp_run.XXXXXX)
+  bool json = false;       ///< --json
+  double timeout_s = 600;  ///< --timeout
   FaultOptions faults;
   std::string interface_address;               ///< --interface
   std::vector<std::string> peers;              ///< --peer
@@ -61,7 +61,13 @@ struct RunOptions {
 void AddRunOptions(CLI::App& app, RunOptions& o);
 
 /// The checks that need several options or the file system, after parsing: fills in the
-/// default --qos, and refuses an unwritable --logs or --record folder. Throws imp::Error.
+/// default --qos, refuses an unwritable --logs or --record folder and an address that is not
+/// IPv4. Throws imp::Error.
 void CheckRunOptions(RunOptions& o);
+
+/// Without --logs: creates a fresh folder /tmp/imp_run.XXXXXX into `o.logs` (concurrent runs
+/// never share or quote each other's logs) and says so on stderr. Called once every check has
+/// passed. Throws imp::Error.
+void CreateLogFolder(RunOptions& o);
 
 }  // namespace imp::tools

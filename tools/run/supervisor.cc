@@ -17,6 +17,15 @@ Supervisor::Supervisor(std::vector<ChildSpec> start_order, std::vector<std::stri
     children_.push_back(std::make_unique<ChildProcess>(s.name, s.argv, s.log_path));
 }
 
+Supervisor::~Supervisor() {
+  bool running = false;
+  for (auto& c : children_) running = running || (c->running() && !Gone(c->name()));
+  if (stopped_ || !running) return;
+  std::fprintf(stderr, "imp_run: stopping the processes in stop order\n");
+  const std::string failures = Stop();
+  if (!failures.empty()) std::fprintf(stderr, "imp_run: %s", failures.c_str());
+}
+
 void Supervisor::StartRecorder(const std::string& exe, const std::vector<std::string>& common,
                                const std::string& output, const std::string& compression,
                                const std::string& log_path) {
@@ -31,7 +40,16 @@ ChildProcess* Supervisor::Find(const std::string& name) {
 }
 
 void Supervisor::Check() {
-  if (recorder_) recorder_->Check();
+  if (recorder_ && recorder_failure_.empty()) {
+    try {
+      recorder_->Check();
+    } catch (const Error& e) {
+      if (!recorder_->Ready()) throw;  // before the run command: nothing has started yet
+      recorder_failure_ = e.what();
+      std::fprintf(stderr, "imp_run: %simp_run: the control run goes on without the recorder\n",
+                   e.what());
+    }
+  }
   for (auto& c : children_) {
     if (Gone(c->name())) continue;  // ended by the fault injection
     if (auto how = c->Poll()) {
@@ -79,6 +97,8 @@ std::vector<std::string> Supervisor::Running() const {
 }
 
 std::string Supervisor::Stop() {
+  if (stopped_) return "";
+  stopped_ = true;
   std::string failures;
   for (const std::string& name : stop_order_) {
     ChildProcess* c = Find(name);
@@ -91,13 +111,16 @@ std::string Supervisor::Stop() {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
     if (took > 2.0) std::fprintf(stderr, "imp_run: %s took %.1f s to stop\n", name.c_str(), took);
     if (!status) {
+      std::fprintf(stderr, "imp_run: %s did not stop within 30 s of SIGTERM: killed\n",
+                   name.c_str());
       c->Stop(SIGKILL, 5s);
       failures += name + " did not stop within 30 s of SIGTERM\n";
     } else if (*status != 0) {
       failures += name + " exited with status " + std::to_string(*status) + ":\n" + c->LogTail(8);
     }
   }
-  if (recorder_) failures += recorder_->Stop();  // after the processes: the whole run is recorded
+  // After the processes: the whole run is recorded. One that ended early was reported then.
+  if (recorder_ && recorder_failure_.empty()) failures += recorder_->Stop();
   return failures;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The children of one run: started in order, watched while the run lasts (a child that ends
 // unasked fails the run), signalled by the fault plan, and stopped in a fixed order with
-// SIGTERM, killed if they do not exit in time. --record's imp_record is one of them.
+// SIGTERM, killed if they do not exit in time — also when the run fails. --record's imp_record
+// is one of them, but only an observer: once the run has started, its end is reported and the
+// run goes on.
 
 #include <chrono>
 #include <functional>
@@ -29,15 +31,22 @@ class Supervisor {
   /// `stop` (SIGINT/SIGTERM of imp_run) interrupts every wait. Throws imp::Error.
   Supervisor(std::vector<ChildSpec> start_order, std::vector<std::string> stop_order,
              runtime::StopSignal& stop);
+  /// Children still running (the run failed) are stopped as Stop does, in stop order.
+  ~Supervisor();
+  Supervisor(const Supervisor&) = delete;
+  Supervisor& operator=(const Supervisor&) = delete;
 
   /// Starts imp_record (RecorderChild) beside the others; Check and Stop include it.
   void StartRecorder(const std::string& exe, const std::vector<std::string>& common,
                      const std::string& output, const std::string& compression,
                      const std::string& log_path);
   bool RecorderReady() const { return recorder_ && recorder_->Ready(); }
+  /// How the recorder ended once it was ready (killed, disk full, ...); "" while it records.
+  const std::string& recorder_failure() const { return recorder_failure_; }
 
-  /// Throws imp::Error with the end of its log if a child (or the recorder) has ended, except
-  /// one that Kill ended.
+  /// Throws imp::Error with the end of its log if a child has ended, except one that Kill
+  /// ended, or if the recorder ended before it was ready. A recorder that ends later is noted
+  /// in recorder_failure() and on stderr: the control run goes on without it.
   void Check();
   /// Calls `each_poll`, Check and `done` at 50 Hz until `done` holds. Throws imp::Error
   /// "timed out WHAT" after `timeout_s`, "interrupted" on a stop request, or Check's error.
@@ -55,8 +64,9 @@ class Supervisor {
   /// The names of the children not Gone, in start order.
   std::vector<std::string> Running() const;
 
-  /// SIGTERM to each child in stop order, 30 s each to exit 0 (then SIGKILL), then SIGINT to
-  /// the recorder. Returns a description of every failure ("" if none).
+  /// SIGTERM to each child in stop order, 30 s each to exit 0 (then SIGKILL, said on stderr),
+  /// then SIGINT to the recorder if it still runs. Returns a description of every failure
+  /// ("" if none); a second call does nothing.
   std::string Stop();
 
   const std::vector<std::unique_ptr<ChildProcess>>& children() const { return children_; }
@@ -71,6 +81,8 @@ class Supervisor {
   std::unique_ptr<RecorderChild> recorder_;
   std::set<std::string> gone_;
   std::function<void()> each_poll_;
+  std::string recorder_failure_;
+  bool stopped_ = false;
 };
 
 }  // namespace imp::tools
