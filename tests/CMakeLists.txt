@@ -120,7 +120,7 @@ if(IMP_BUILD_DDS)
   # imp_run as a supervisor: no orphans when it is killed, usage errors before anything starts.
   add_executable(supervise_test supervise_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
   target_include_directories(supervise_test PRIVATE ${PROJECT_SOURCE_DIR}/tools)
-  target_link_libraries(supervise_test PRIVATE Imp::json GTest::gtest GTest::gtest_main
+  target_link_libraries(supervise_test PRIVATE Imp::core Imp::json GTest::gtest GTest::gtest_main
                         Imp::warnings)
   target_compile_definitions(supervise_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>")
   add_dependencies(supervise_test imp_run imp_record imp_plant imp_force_sensor imp_joint_io

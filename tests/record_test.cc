@@ -228,12 +228,12 @@ void ExpectRunUnharmedByRecorderEnd(RunWithRecorder& r, const std::string& how) 
   EXPECT_EQ(run_log.find("did not stop"), std::string::npos) << run_log;
 }
 
-/// The file a recorder left when it ended mid-run: `imp_mcap recover` rebuilds it with at
-/// least every message of its complete chunks (`min_messages` or more).
-void ExpectRecoverable(const std::string& file, std::size_t min_messages) {
+/// The file a recorder left when it ended mid-run: `imp_mcap recover` rebuilds it into `fixed`
+/// with at least every message of its complete chunks (`min_messages` or more).
+void ExpectRecoverable(const std::string& file, const std::string& fixed,
+                       std::size_t min_messages) {
   const std::size_t in_chunks = MessagesInCompleteChunks(file);
   EXPECT_GE(in_chunks, min_messages);
-  const std::string fixed = file + ".recovered.mcap";
   const CommandResult recover = Execute(Bin("imp_mcap") + " recover " + file + " " + fixed);
   ASSERT_EQ(recover.status, 0) << recover.out;
   mcap::Reader reader(fixed);
@@ -274,8 +274,9 @@ TEST(RecorderSignals, SigkillMidRunIsRecoveredUpToTheLastCompleteChunk) {
   ASSERT_EQ(::kill(recorder, SIGKILL), 0);
   ExpectRunUnharmedByRecorderEnd(r, "killed by signal 9");
   EXPECT_THROW(mcap::Reader{r.file}, Error) << "a killed recording should need recovery";
-  ExpectRecoverable(r.file, 3000);
-  const CommandResult info = Execute(Bin("imp_mcap") + " info " + r.file + ".recovered.mcap");
+  const std::string fixed = Tmp("sigkill_recovered.mcap");
+  ExpectRecoverable(r.file, fixed, 3000);
+  const CommandResult info = Execute(Bin("imp_mcap") + " info " + fixed);
   EXPECT_EQ(info.status, 0) << info.out;
   EXPECT_NE(info.out.find("imp/controller_state"), std::string::npos) << info.out;
 }
@@ -295,11 +296,13 @@ TEST(RecorderSignals, DiskFullMidRunLeavesTheRunUnharmedAndTheFileRecoverable) {
     RunWithRecorder r("full", 169, wrapper);
     if (mounted) r.file = disk + "/full.mcap";  // the recorder is started with it below
     r.Start();
-    ExpectRunUnharmedByRecorderEnd(r, "");
+    ExpectRunUnharmedByRecorderEnd(r, mounted ? "exit status 1" : "killed by signal 25");
     EXPECT_LE(FileSize(r.file), 1048576u);
-    ExpectRecoverable(r.file, 1000);
+    ExpectRecoverable(r.file, Tmp("full_recovered.mcap"), 1000);
   }
-  if (mounted) EXPECT_EQ(Execute("umount " + disk).status, 0);
+  if (mounted) {
+    EXPECT_EQ(Execute("umount " + disk).status, 0);
+  }
 }
 
 // --- wall clock: the recorder beside the real-time loop

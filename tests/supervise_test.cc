@@ -49,7 +49,7 @@ bool WaitUntil(const std::function<bool()>& done, std::chrono::milliseconds time
 
 // Every child of a killed imp_run has ended within this bound [s]: SIGTERM on the parent's death,
 // then each process's own shutdown (DDS teardown included), as after the stop sequence's SIGTERM.
-constexpr double kOrphanBound_s = 5.0;
+constexpr double kOrphanBound_s = 2.0;
 
 /// imp_run (one law, `clock`) killed by SIGKILL once its run is under way; the orphans, which
 /// this test adopts as a subreaper, must all end within kOrphanBound_s, each stopped cleanly.

@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
       r.idle_poll_cpus = idle_poll ? idle_poll->cpus() : 0;
       runs.push_back(r.summary);
       if (r.recorder_failure && !r.recorder_failure->empty())
-        recorder_failures += std::string(LawName(law)) + ": " + *r.recorder_failure;
+        recorder_failures += std::string(LawName(law)) + ": " + *r.recorder_failure + "\n";
       json.push_back(RunJson(r).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     }
   } catch (const std::exception& e) {

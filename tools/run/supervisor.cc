@@ -44,8 +44,9 @@ void Supervisor::Check() {
     try {
       recorder_->Check();
     } catch (const Error& e) {
-      if (!recorder_->Ready()) throw;  // before the run command: nothing has started yet
-      recorder_failure_ = e.what();
+      if (!recorder_->Ready()) throw;     // before the run command: nothing has started yet
+      const std::string what = e.what();  // one line for the JSON: how, and where its log is
+      recorder_failure_ = what.substr(0, what.find(":\n"));
       std::fprintf(stderr, "imp_run: %simp_run: the control run goes on without the recorder\n",
                    e.what());
     }
