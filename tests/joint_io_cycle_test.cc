@@ -253,7 +253,6 @@ TEST(JointIoCycle, ALostDeviceStreamHoldsWithinMissedLimitPeriods) {
   const JointIoReadout lost = cycle.Read(Sample(2), static_cast<double>(2 + limit) * kH);
   EXPECT_FALSE(lost.valid);
   EXPECT_TRUE(lost.device_lost && lost.stopped && lost.safe_stopped);
-  EXPECT_EQ(lost.lost_periods, limit);
   EXPECT_TRUE(cycle.safe_stopped());
   EXPECT_EQ(lost.tau_applied_Nm, Hold(c, Sample(2).reading.q_rad, Vec2::Zero()));
   const JointIoReadout again = cycle.Read(Sample(2), static_cast<double>(3 + limit) * kH);

@@ -403,7 +403,7 @@ double SafeStopT(const std::string& reason) {
 // notices the JointState stream's silence (max_age_periods = 8, checked every period, plus one
 // for the fault's instant: 10 periods) and reports it; the plant's amplifiers, which meanwhile
 // ran on their last torque, brake on their command watchdog (plant.command_watchdog_s = 40 ms =
-// 16 periods, ± 2 for the fault's instant and the last command's).
+// 16 periods, + 2 for the fault's instant and the last command's).
 TEST(Faults, JointIoFrozenIsReportedByTheControllerAndBrakedByTheAmplifiers) {
   const std::string j =
       ExpectHeldBy("--pause joint_io@3:0.2", 193, "impedance_controller", "JointState missing", 10);
@@ -414,7 +414,10 @@ TEST(Faults, JointIoFrozenIsReportedByTheControllerAndBrakedByTheAmplifiers) {
   EXPECT_NE(braked.find("amplifier command watchdog"), std::string::npos) << j;
   const double brake_after_s = SafeStopT(braked) - Number(j, "fault_at_s");
   std::printf("amplifiers braked %.1f ms after the fault\n", 1e3 * brake_after_s);
-  EXPECT_GE(brake_after_s, 0.04 - 2 * kH) << j;
+  // Upper bound: the watchdog plus the fault's instant and the last command's. The brake's t is
+  // the plant's own step count, the fault's joint_io's cycle count, which runs ahead by every
+  // period the plant was late (seen: 2–3): hence only "well after the silence began" below.
+  EXPECT_GE(brake_after_s, 0.02) << j;
   EXPECT_LE(brake_after_s, 0.04 + 2 * kH) << j;
 }
 

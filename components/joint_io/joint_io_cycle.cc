@@ -23,7 +23,6 @@ JointIoReadout JointIoCycle::Read(const DeviceSample& sample, double t_s) {
     // The device has sent nothing new for missed_limit periods (dead or stale stream): the arm
     // is held on the last valid state, and no JointState repeats frozen positions.
     r.device_lost = true;
-    r.lost_periods = repeats_;
     if (!safety_.safe_stopped()) {
       safety_.Trip(SafetyEvent::kDeviceLost);
       r.stopped = true;

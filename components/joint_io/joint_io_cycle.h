@@ -33,7 +33,6 @@ struct JointIoReadout {
   std::uint64_t samples_rejected = 0;  ///< 1 for a corrupt sample.
   bool report = false;                 ///< Log the refusal: one of the first 20.
   bool device_lost = false;            ///< The encoder stream is lost (kDeviceLost).
-  int lost_periods = 0;                ///< Periods since the last new device sample.
   bool stopped = false;                ///< Entered the safe stop for kDeviceLost in this call.
 };
 

@@ -64,10 +64,9 @@ int Run(runtime::ProcessContext& ctx, const JointIoProcessConfig& config) {
     const std::uint64_t seq = driver.lockstep() ? sample->seq : n;
     const double t = driver.lockstep() ? sample->t_s : static_cast<double>(seq) * h;
     const JointIoReadout r = cycle.Read(*sample, t);
-    if (r.stopped)  // when it was noticed: the last sample's time plus the periods since
-      component.SetModeAndLog(
-          contract::Mode::kSafeStop,
-          JointIoSafeStopReason(t + r.lost_periods * h, seq, SafetyEvent::kDeviceLost));
+    if (r.stopped)  // t: this cycle's (wall: joint_io's own count, repeats included)
+      component.SetModeAndLog(contract::Mode::kSafeStop,
+                              JointIoSafeStopReason(t, seq, SafetyEvent::kDeviceLost));
     component.counters().samples_rejected += r.samples_rejected;
     if (r.report)
       runtime::Log(ctx.name, "device sample " + std::to_string(sample->seq) + ": invalid");
