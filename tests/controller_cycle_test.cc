@@ -221,12 +221,13 @@ TEST(ControllerCycle, ReportsOnlyTheFirstTwentyRejections) {
   EXPECT_EQ(reported, 20);
 }
 
-// joint_io silent (frozen, gone, its encoder stream lost): once answering, a JointState older
-// than max_age_periods latches the safe stop; the next JointStates get the hold until a re-arm.
+// joint_io silent (frozen, gone, its encoder stream lost): once answering, no JointState for more
+// than max_age_periods + event_limit (the stale-input rule's bound) latches the safe stop; the
+// next JointStates get the hold until a re-arm.
 TEST(ControllerCycle, ASilentJointStateStreamLatchesTheSafeStop) {
   const ControllerCycleConfig c = Config();
   ControllerCycle cycle(c);
-  const double limit = c.controller.guard.max_age_periods;
+  const double limit = c.controller.guard.max_age_periods + c.controller.guard.event_limit;
   EXPECT_FALSE(cycle.CheckJointStateSilence(limit + 5));  // not answering yet: start-up
   ASSERT_TRUE(cycle.Update(Good(0)).tau_Nm.has_value());
   EXPECT_FALSE(cycle.CheckJointStateSilence(limit));  // at the bound: not yet

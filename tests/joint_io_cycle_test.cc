@@ -237,14 +237,15 @@ TEST(JointIoCycle, ARepeatedDeviceSampleGetsNoNewTorque) {
   EXPECT_FALSE(a.rate_limited);
 }
 
-// The device stream lost (the plant or encoder card gone): the same sample read for
-// missed_limit cycles after it first came means nothing new for missed_limit periods; the next
-// read enters the safe hold at once, on the last valid state, and gives no JointState.
-TEST(JointIoCycle, ALostDeviceStreamHoldsWithinMissedLimitPeriods) {
+// The device stream lost (the plant or encoder card gone): the same sample read again for
+// device_lost_periods cycles means nothing new for that many periods: the safe hold at once, on
+// the last valid state, and no JointState. Fewer repeats are a late device, still published.
+TEST(JointIoCycle, ALostDeviceStreamHoldsWithinDeviceLostPeriods) {
   const JointIoCycleConfig c = Config();
   JointIoCycle cycle(c, 0);
   for (std::uint64_t k = 0; k < 3; ++k) Cycle(cycle, k, Command(k, Vec2(5, 1)));
-  const int limit = c.joint_io.safety.missed_limit;
+  const int limit = c.joint_io.safety.device_lost_periods;
+  EXPECT_GT(limit, c.joint_io.safety.missed_limit);
   for (int repeat = 1; repeat < limit; ++repeat) {  // late samples: still published
     const JointIoReadout r = cycle.Read(Sample(2), static_cast<double>(2 + repeat) * kH);
     EXPECT_TRUE(r.valid) << repeat;

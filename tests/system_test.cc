@@ -400,13 +400,14 @@ double SafeStopT(const std::string& reason) {
 }
 
 // joint_io frozen for 0.2 s (80 periods): no JointState and no torque command. The controller
-// notices the JointState stream's silence (max_age_periods = 8, checked every period, plus one
-// for the fault's instant: 10 periods) and reports it; the plant's amplifiers, which meanwhile
+// notices the JointState stream's silence (beyond max_age_periods + event_limit = 11, checked
+// every period, plus one for the fault's instant: 13 periods) and reports it; the plant's
+// amplifiers, which meanwhile
 // ran on their last torque, brake on their command watchdog (plant.command_watchdog_s = 40 ms =
 // 16 periods, + 2 for the fault's instant and the last command's).
 TEST(Faults, JointIoFrozenIsReportedByTheControllerAndBrakedByTheAmplifiers) {
   const std::string j =
-      ExpectHeldBy("--pause joint_io@3:0.2", 193, "impedance_controller", "JointState missing", 10);
+      ExpectHeldBy("--pause joint_io@3:0.2", 193, "impedance_controller", "JointState missing", 13);
   ASSERT_FALSE(j.empty());
   EXPECT_EQ(Number(j, "controller_mode"), 3.0) << j;
   EXPECT_EQ(Number(j, "plant_mode"), 3.0) << j;
@@ -422,9 +423,9 @@ TEST(Faults, JointIoFrozenIsReportedByTheControllerAndBrakedByTheAmplifiers) {
 }
 
 // The plant killed (encoders and amplifiers gone, wall mode): joint_io sees no new device sample
-// and holds within missed_limit + 1 = 5 periods (plus one for the fault's instant), publishing no
-// JointState on the frozen positions; the controller, instead of acting on them, reports them
-// missing and holds too.
+// and holds after device_lost_periods = 8 (plus one for the fault's instant, one for the last
+// sample's: 10 periods), publishing no JointState on the frozen positions; the controller,
+// instead of acting on them, reports them missing and holds too (its 13 periods after that).
 TEST(Faults, PlantKilledIsHeldByJointIoAndTheControllerStopsActing) {
   const std::string j = ExpectHeldBy("--kill plant@3", 194, "joint_io", "encoder stream lost", 6);
   ASSERT_FALSE(j.empty());
@@ -434,7 +435,7 @@ TEST(Faults, PlantKilledIsHeldByJointIoAndTheControllerStopsActing) {
   const double controller_after_s =
       SafeStopT(JsonText(j, "controller_reason")) - Number(j, "fault_at_s");
   std::printf("controller held %.1f ms after the fault\n", 1e3 * controller_after_s);
-  EXPECT_LE(controller_after_s, (6 + 9) * kH) << j;  // joint_io's bound, then its own
+  EXPECT_LE(controller_after_s, (10 + 13) * kH) << j;  // joint_io's bound, then its own
 }
 
 // Largest ‖ξ‖ of the fault-free in-process run from t0 on: what "tracks again" is judged by.

@@ -74,8 +74,9 @@ ControllerCycleOutput ControllerCycle::Update(const ControllerCycleInput& in) {
 }
 
 bool ControllerCycle::CheckJointStateSilence(double age_periods) {
-  if (!answered_ || guard_.safe_stopped() ||
-      !(age_periods > config_.controller.guard.max_age_periods)) {
+  const InputGuardConfig& g = config_.controller.guard;
+  // The stale-input rule's own bound: older than max_age_periods for event_limit more cycles.
+  if (!answered_ || guard_.safe_stopped() || !(age_periods > g.max_age_periods + g.event_limit)) {
     return false;
   }
   guard_.Trip(InputEvent::kJointStateMissing);

@@ -59,7 +59,8 @@ class ControllerCycle {
 
   ControllerCycleOutput Update(const ControllerCycleInput& in);
   /// Wall, between cycles: `age_periods` since the last JointState arrived. Once answering, a
-  /// silence beyond the guard's max_age_periods means joint_io (or its encoder stream) is gone:
+  /// silence beyond max_age_periods + event_limit (the bound of the stale-input rule: 11 periods)
+  /// means joint_io (or its encoder stream) is gone:
   /// the safe reaction is latched (later JointStates get the hold until a re-arm). True: it
   /// was entered now (reason kJointStateMissing).
   bool CheckJointStateSilence(double age_periods);

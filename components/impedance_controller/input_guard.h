@@ -22,15 +22,15 @@ enum class InputEvent {
   kContactForce,       ///< ‖f_e‖ beyond max_contact_force_N.
   kImpedanceError,     ///< ‖ξ‖ beyond max_impedance_error_m.
   kNearSingular,       ///< σ_min(J) below the singularity threshold.
-  kJointStateMissing,  ///< Wall: no JointState for max_age_periods (joint_io silent).
+  kJointStateMissing,  ///< Wall: no JointState for max_age + event_limit periods (joint_io silent).
 };
 const char* InputEventName(InputEvent e);
 
 struct InputGuardConfig {
   double max_contact_force_N = 80.0;
   double max_impedance_error_m = 0.5;
-  /// Wall clock only: oldest usable Wrench or setpoint, and longest silence of the JointState
-  /// stream once answering [periods]; ages over 2 h are counted as misses anyway.
+  /// Wall clock only: oldest usable Wrench or setpoint [periods] (with event_limit, also the
+  /// longest silence of the JointState stream once answering); over 2 h is a counted miss anyway.
   double max_age_periods = 8.0;
   int event_limit = 3;  ///< Consecutive events before the safe reaction.
   bool stop_near_singular = true;

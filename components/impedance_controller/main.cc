@@ -66,7 +66,8 @@ int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
   std::uint64_t last_wrench_seq = ~std::uint64_t{0};
   if (!lockstep) {
     // joint_io frozen or gone, or its encoder stream lost: no JointState comes, so no cycle
-    // runs to notice. Checked every period between cycles: safe stop within max_age_periods + 1.
+    // runs to notice. Checked every period between cycles: safe stop within max_age_periods +
+    // event_limit + 1 periods of the last one.
     driver.CheckBetweenCycles(std::chrono::nanoseconds(period_ns), [&] {
       if (component.finished()) return;  // the task is over: silence is expected
       double t_last = 0, age = 0;

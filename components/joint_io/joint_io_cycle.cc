@@ -19,8 +19,8 @@ JointIoReadout JointIoCycle::Read(const DeviceSample& sample, double t_s) {
   JointIoReadout r;
   repeats_ = read_sample_ && *read_sample_ == sample.seq ? repeats_ + 1 : 0;
   read_sample_ = sample.seq;
-  if (repeats_ >= safety_.config().missed_limit && commands_used_ > 0) {
-    // The device has sent nothing new for missed_limit periods (dead or stale stream): the arm
+  if (repeats_ >= safety_.config().device_lost_periods && commands_used_ > 0) {
+    // The device has sent nothing new for device_lost_periods (dead or stale stream): the arm
     // is held on the last valid state, and no JointState repeats frozen positions.
     r.device_lost = true;
     if (!safety_.safe_stopped()) {

@@ -24,7 +24,7 @@ struct JointIoCycleConfig {
 
 /// What joint_io publishes for one device sample, or that the sample is refused.
 struct JointIoReadout {
-  /// False: a corrupt sample, or the same one again for missed_limit periods (the encoder
+  /// False: a corrupt sample, or the same one again for device_lost_periods (the encoder
   /// stream is lost: nothing new to publish); apply tau_applied_Nm, no JointState.
   bool valid = false;
   JointSample joint;                   ///< JointState payload.

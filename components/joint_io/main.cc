@@ -8,7 +8,7 @@
 //             JointState → JointCommand measured on this process's own clock).
 // Device      the simulated plant (sim/plant_joints, sim/actuator_command) — see joint_device.h;
 //             a non-finite or absurd encoder sample is refused (counted, last torque held);
-//             wall: no new sample for safety.missed_limit periods is a lost encoder stream
+//             wall: no new sample for safety.device_lost_periods is a lost encoder stream
 //             (safe stop at once, no JointState on frozen positions).
 // Lockstep: one cycle per plant sample, waiting however long the controller takes. Wall:
 // clock_nanosleep ticks at timing.h_s; the controller has 80 % of the period to answer.

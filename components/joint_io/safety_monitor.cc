@@ -32,7 +32,7 @@ const char* SafetyEventName(SafetyEvent e) {
 
 SafetyConfig LoadSafetyConfig(const ConfigNode& n) {
   n.AllowOnly({"out_of_range_factor", "max_age_periods", "controller_source", "missed_limit",
-               "damping_Nms_rad", "max_torque_rate_Nm_s"});
+               "device_lost_periods", "damping_Nms_rad", "max_torque_rate_Nm_s"});
   SafetyConfig c;
   c.out_of_range_factor = n.GetDouble("out_of_range_factor", c.out_of_range_factor);
   if (c.out_of_range_factor < 1.0) n["out_of_range_factor"].Fail("must be >= 1");
@@ -43,6 +43,9 @@ SafetyConfig LoadSafetyConfig(const ConfigNode& n) {
   c.controller_source = n.GetString("controller_source", c.controller_source);
   c.missed_limit = n.GetInt("missed_limit", c.missed_limit);
   if (c.missed_limit < 1) n["missed_limit"].Fail("must be >= 1");
+  c.device_lost_periods = n.GetInt("device_lost_periods", c.device_lost_periods);
+  if (c.device_lost_periods < 2 || c.device_lost_periods > 400)
+    n["device_lost_periods"].Fail("must be in [2, 400] periods");
   c.damping_Nms_rad = LoadHoldDamping(n, c.damping_Nms_rad);
   c.max_torque_rate_Nm_s = n.GetVec2("max_torque_rate_Nm_s", c.max_torque_rate_Nm_s);
   if (!(c.max_torque_rate_Nm_s.array() > 0).all() || !c.max_torque_rate_Nm_s.allFinite())

@@ -23,7 +23,7 @@ enum class SafetyEvent {
   kWrongSource,        ///< Not from the configured controller.
   kMissed,             ///< No command within the period.
   kLivelinessLost,     ///< The controller's JointCommand writer lost its liveliness.
-  kDeviceLost,  ///< No new encoder sample for missed_limit periods (device stream lost/stale).
+  kDeviceLost,  ///< No new encoder sample for device_lost_periods (device stream lost/stale).
 };
 const char* SafetyEventName(SafetyEvent e);
 
@@ -31,9 +31,10 @@ struct SafetyConfig {
   double out_of_range_factor = 10.0;  ///< Beyond it a command is corrupt, not merely saturated.
   double max_age_periods = 2.0;       ///< Oldest acceptable answered stamp [periods].
   std::string controller_source = "impedance_controller";
-  /// Consecutive misses (or refusals) → safe stop; as many periods without a new encoder
-  /// sample (wall clock) → safe stop too.
-  int missed_limit = 4;
+  int missed_limit = 4;  ///< Consecutive misses (or refusals) → safe stop.
+  /// Wall clock: periods without a new encoder sample → safe stop (the device stream is lost).
+  /// Above missed_limit: a plant or card late by a few periods on a loaded machine is not lost.
+  int device_lost_periods = 8;
   Vec2 damping_Nms_rad = SafeHoldConfig{}.damping_Nms_rad;  ///< Safe reaction: τ = g(q) − D q̇.
   /// Torque-rate limit |dτ/dt| per joint [N·m/s]: the applied torque moves at most this × h per
   /// period, whatever is commanded. The paper's laws need up to 8,400 / 770 N·m/s (PD, Tanh-D)

@@ -53,6 +53,8 @@ joint_io:
     controller_source: impedance_controller
     missed_limit: 4             # consecutive missed/invalid commands before the safe reaction:
                                 # 4 periods = the 2 h deadline plus two periods
+    device_lost_periods: 8      # wall: no new encoder sample for 8 periods (20 ms): the device
+                                # stream is lost, safe reaction at once (docs/safety.md)
     damping_Nms_rad: [20.0, 2.0]  # safe reaction: tau = g(q) - D qd
     max_torque_rate_Nm_s: [60000.0, 2000.0]  # |dtau/dt| per joint [N.m/s]: the laws need up to
                                 # 24900 (Hogan's impact) / 770, so 2.4x / 2.6x margin
@@ -64,6 +66,7 @@ force_sensor:
 plant:
   profile: rig                  # sim/profiles/<name>.yaml: ideal or rig
   substeps: 20                  # RK4 steps per period (h/20 = 125 µs)
+  command_watchdog_s: 0.04      # wall: the amplifiers brake after 40 ms without a torque command
   wall:
     point_m: [0.98, 0.0]        # x_e
     normal: [1.0, 0.0]
