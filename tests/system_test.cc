@@ -427,7 +427,7 @@ TEST(Faults, JointIoFrozenIsReportedByTheControllerAndBrakedByTheAmplifiers) {
 // sample's: 10 periods), publishing no JointState on the frozen positions; the controller,
 // instead of acting on them, reports them missing and holds too (its 13 periods after that).
 TEST(Faults, PlantKilledIsHeldByJointIoAndTheControllerStopsActing) {
-  const std::string j = ExpectHeldBy("--kill plant@3", 194, "joint_io", "encoder stream lost", 6);
+  const std::string j = ExpectHeldBy("--kill plant@3", 194, "joint_io", "encoder stream lost", 10);
   ASSERT_FALSE(j.empty());
   EXPECT_EQ(Number(j, "joint_io_mode"), 3.0) << j;
   EXPECT_EQ(Number(j, "controller_mode"), 3.0) << j;
