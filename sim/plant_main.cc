@@ -10,7 +10,7 @@
 // lockstep that is simulated time, for timing.duration_s; in wall mode joint_io's real-time
 // clock paces it (one amplifier update per period), until stopped.
 // Wall: the amplifiers' command watchdog, as real drives have one. Once commanded, no torque
-// for plant.command_watchdog_s (default 0.04 s) brakes the arm: it moves on by its own clock,
+// for plant.command_watchdog_s (default 0.1 s) brakes the arm: it moves on by its own clock,
 // one period at a time, under τ = g(q) − D q̇ of the true arm (latched until the end; commands
 // are ignored), reported as a safe stop in Diagnostics.
 
@@ -39,7 +39,7 @@ constexpr const char* kUsage =
 /// The plant's configuration: the whole system's, and the amplifiers' command watchdog.
 struct PlantProcessConfig {
   SystemConfig system;
-  double command_watchdog_s = 0.04;  ///< `plant.command_watchdog_s`: 16 periods at h = 2.5 ms
+  double command_watchdog_s = 0.1;  ///< `plant.command_watchdog_s`: 40 periods at h = 2.5 ms
 };
 
 PlantProcessConfig LoadPlantProcessConfig(const SystemFile& file,

@@ -403,8 +403,8 @@ double SafeStopT(const std::string& reason) {
 // notices the JointState stream's silence (beyond max_age_periods + event_limit = 11, checked
 // every period, plus one for the fault's instant: 13 periods) and reports it; the plant's
 // amplifiers, which meanwhile
-// ran on their last torque, brake on their command watchdog (plant.command_watchdog_s = 40 ms =
-// 16 periods, + 2 for the fault's instant and the last command's).
+// ran on their last torque, brake on their command watchdog (plant.command_watchdog_s = 100 ms =
+// 40 periods, + 2 for the fault's instant and the last command's).
 TEST(Faults, JointIoFrozenIsReportedByTheControllerAndBrakedByTheAmplifiers) {
   const std::string j =
       ExpectHeldBy("--pause joint_io@3:0.2", 193, "impedance_controller", "JointState missing", 13);
@@ -418,8 +418,8 @@ TEST(Faults, JointIoFrozenIsReportedByTheControllerAndBrakedByTheAmplifiers) {
   // Upper bound: the watchdog plus the fault's instant and the last command's. The brake's t is
   // the plant's own step count, the fault's joint_io's cycle count, which runs ahead by every
   // period the plant was late (seen: 2–3): hence only "well after the silence began" below.
-  EXPECT_GE(brake_after_s, 0.02) << j;
-  EXPECT_LE(brake_after_s, 0.04 + 2 * kH) << j;
+  EXPECT_GE(brake_after_s, 0.08) << j;
+  EXPECT_LE(brake_after_s, 0.1 + 2 * kH) << j;
 }
 
 // The plant killed (encoders and amplifiers gone, wall mode): joint_io sees no new device sample

@@ -66,7 +66,8 @@ force_sensor:
 plant:
   profile: rig                  # sim/profiles/<name>.yaml: ideal or rig
   substeps: 20                  # RK4 steps per period (h/20 = 125 µs)
-  command_watchdog_s: 0.04      # wall: the amplifiers brake after 40 ms without a torque command
+  command_watchdog_s: 0.1       # wall: the amplifiers brake after 100 ms without a torque command
+                                # (40 ms braked spuriously at start-up on two emulated hosts here)
   wall:
     point_m: [0.98, 0.0]        # x_e
     normal: [1.0, 0.0]
