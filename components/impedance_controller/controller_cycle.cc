@@ -73,6 +73,16 @@ ControllerCycleOutput ControllerCycle::Update(const ControllerCycleInput& in) {
   return out;
 }
 
+bool ControllerCycle::CheckJointStateSilence(double age_periods) {
+  const InputGuardConfig& g = config_.controller.guard;
+  // The stale-input rule's own bound: older than max_age_periods for event_limit more cycles.
+  if (!answered_ || guard_.safe_stopped() || !(age_periods > g.max_age_periods + g.event_limit)) {
+    return false;
+  }
+  guard_.Trip(InputEvent::kJointStateMissing);
+  return true;
+}
+
 std::string ControllerRearmReason(double t_s) {
   return "re-armed at t=" + std::to_string(t_s) + " s";
 }

@@ -24,6 +24,8 @@ const char* InputEventName(InputEvent e) {
       return "impedance error beyond its bound";
     case InputEvent::kNearSingular:
       return "near-singular Jacobian";
+    case InputEvent::kJointStateMissing:
+      return "JointState missing (joint_io silent)";
   }
   return "?";
 }
@@ -85,6 +87,12 @@ bool InputGuard::Record(InputEvent e) {
     reason_ = e;
   }
   return safe_stopped_;
+}
+
+void InputGuard::Trip(InputEvent reason) {
+  if (safe_stopped_) return;
+  safe_stopped_ = true;
+  reason_ = reason;
 }
 
 void InputGuard::Rearm() {
