@@ -91,7 +91,8 @@ TEST(NetFt, PaperExperimentInWallTimeTracksLikeTheSimDevice) {
   ASSERT_EQ(runs.size(), 1u) << r.out;
   // The sim device in wall time tracks the lockstep reproduction within 25 % (system_test's
   // Wall tests); through the Net F/T driver it must too.
-  const double lockstep = RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), ParseLaw("pd")).xi_L2_m;
+  const double lockstep =
+      RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), ParseLaw("pd")).xi_L2_m;
   const double netft = Number(runs[0], "xi_L2_m");
   std::printf("xi_L2: netft (wall) %.6f m, lockstep reproduction %.6f m (%+.1f %%)\n", netft,
               lockstep, 100 * (netft / lockstep - 1));
