@@ -31,6 +31,8 @@ using namespace std::chrono_literals;
 
 using test::CommandResult;
 using test::Execute;
+using test::ReadText;
+using test::WaitUntil;
 
 std::string Bin(const std::string& exe) { return std::string(IMP_BIN_DIR) + "/" + exe; }
 
@@ -66,21 +68,6 @@ long long Count(const std::string& out, const std::string& key) {
 std::uint64_t FileSize(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0 ? static_cast<std::uint64_t>(st.st_size) : 0;
-}
-
-/// Polls `done` every 10 ms for at most `timeout` (a bounded wait on a condition).
-bool WaitUntil(const std::function<bool()>& done, std::chrono::seconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 /// A complete chunk of an MCAP file: where its record starts, its content length, its messages.

@@ -29,23 +29,10 @@ namespace {
 using namespace std::chrono_literals;
 using test::CommandResult;
 using test::Execute;
+using test::ReadText;
+using test::WaitUntil;
 
 std::string Bin(const std::string& exe) { return std::string(IMP_BIN_DIR) + "/" + exe; }
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-/// Polls `done` every 10 ms for at most `timeout` (a bounded wait on a condition).
-bool WaitUntil(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
-}
 
 // Every child of a killed imp_run has ended within this bound [s]: SIGTERM on the parent's death,
 // then each process's own shutdown (DDS teardown included), as after the stop sequence's SIGTERM.

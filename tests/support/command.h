@@ -6,14 +6,36 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iterator>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "imp/json/json.h"
 
 namespace imp::test {
+
+/// The whole text of the file at `path` ("" if it cannot be read).
+inline std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Polls `done` every 10 ms for at most `timeout` (a bounded wait on a condition, not a sleep
+/// standing in for one); true once it holds.
+inline bool WaitUntil(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
 
 /// Exit status (-1 if killed by a signal or not started) and combined stdout + stderr.
 struct CommandResult {

@@ -46,7 +46,6 @@ int RunCheck(const CheckOptions& o) {
 int main(int argc, char** argv) {
   auto app = imp::cli::MakeApp(
       "imp_design", "The design tool (section 3, Theorem 3.1): checks a potential and its gains.");
-  app->require_subcommand(1);
   CheckOptions check;
   CLI::App* check_cmd = app->add_subcommand(
       "check",
@@ -63,6 +62,10 @@ int main(int argc, char** argv) {
       ->type_name("NAME");
   check_cmd->add_flag("--json", check.json, "one JSON object instead of the table");
   if (const int status = imp::cli::Parse(*app, argc, argv); status >= 0) return status;
+  // Checked here, not by CLI11's require_subcommand, which would name the missing subcommand
+  // before an unknown option (as imp_mcap does).
+  if (!check_cmd->parsed())
+    return imp::cli::UsageError("imp_design", "a command is required: check");
   try {
     return RunCheck(check);
   } catch (const imp::Error& e) {
