@@ -1,5 +1,7 @@
 #include "imp/config_node.h"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -12,6 +14,37 @@ namespace imp {
 namespace {
 
 constexpr std::uint64_t kMaxFileBytes = 1 << 20;  ///< A configuration file is a few kB.
+
+/// Notes where each document of a YAML stream starts; ignores the rest of the events.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  YAML::Mark last;  ///< Where the latest document started.
+  void OnDocumentStart(const YAML::Mark& mark) override { last = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+/// The number of documents in `text`, counted up to two, and where the second starts. Not
+/// YAML::LoadAll: yaml-cpp 0.7's loop over documents never ends on some malformed tails
+/// (fuzz_system_config found three such files), and a second document is refused anyway.
+int CountDocumentsUpToTwo(const std::string& text, YAML::Mark* second) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  int count = 0;
+  while (count < 2 && parser.HandleNextDocument(starts)) ++count;
+  *second = starts.last;
+  return count;
+}
 
 std::string Location(const std::string& file, const YAML::Mark& mark) {
   std::ostringstream s;
@@ -59,23 +92,24 @@ ConfigNode ConfigNode::LoadFile(const std::string& path) {
 }
 
 ConfigNode ConfigNode::LoadString(const std::string& text, const std::string& name) {
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
+  YAML::Mark second;
+  int documents = 0;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    documents = CountDocumentsUpToTwo(text, &second);
   } catch (const YAML::Exception& e) {  // ParserException and the rarer others alike
     throw Error(Location(name, e.mark) + ": YAML syntax error: " + e.msg);
   }
   // A second document ("---" and more) would be silently ignored by a single-document load.
-  if (documents.size() > 1) {
+  if (documents > 1) {
     // At its "---" when it has one; yaml-cpp places an empty document after it.
     const int marker = SecondDocumentMarkerLine(text);
-    const YAML::Mark at = documents[1].Mark();
-    const std::string where = marker > 0     ? name + ":" + std::to_string(marker) + ":1"
-                              : at.line >= 0 ? Location(name, at)
-                                             : name;
+    const std::string where = marker > 0         ? name + ":" + std::to_string(marker) + ":1"
+                              : second.line >= 0 ? Location(name, second)
+                                                 : name;
     throw Error(where + ": a second YAML document: a configuration file holds exactly one");
   }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   ConfigNode n(root, std::make_shared<const std::string>(name), "");
   if (!root.IsMap()) {
     // An empty document has no position of its own: it is wrong from its first line.
