@@ -5,6 +5,7 @@
 
 add_library(imp_transport STATIC
   src/common.cc
+  src/status.cc
   src/factory.cc
   src/vendor.cc
   fastdds/cdr.cc

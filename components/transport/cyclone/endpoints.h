@@ -70,7 +70,7 @@ class CycloneReader final : public detail::ReaderImpl {
 
   bool TakeLatest(void* out) override {
     bool any = false;
-    ForEachSample(reader_, [&](const V& value) {
+    ForEachSample(reader_, nullptr, [&](const V& value, const SampleOrigin&) {
       *static_cast<V*>(out) = value;
       any = true;
     });
@@ -78,8 +78,9 @@ class CycloneReader final : public detail::ReaderImpl {
   }
 
  private:
+  // `writers`: where the writers' GUIDs are looked up (null: origins not wanted).
   template <class F>
-  static void ForEachSample(dds_entity_t reader, F&& f) {
+  static void ForEachSample(dds_entity_t reader, WriterGuids* writers, F&& f) {
     typename CTypes<V>::Data data{};
     void* samples[1] = {&data};
     dds_sample_info_t info;
@@ -87,18 +88,23 @@ class CycloneReader final : public detail::ReaderImpl {
       if (!info.valid_data) continue;
       V value;
       FromC(data, value);
-      f(value);
+      SampleOrigin origin;
+      if (writers != nullptr) origin.writer = writers->Of(reader, info.publication_handle);
+      f(value, origin);
     }
   }
 
   // Uses the reader handle passed in: the callback may run before dds_create_reader returns.
   static void OnData(dds_entity_t reader, void* arg) {
     auto* self = static_cast<CycloneReader*>(arg);
-    ForEachSample(reader, [self](const V& value) { self->on_data_(&value); });
+    ForEachSample(reader, &self->writers_, [self](const V& value, const SampleOrigin& origin) {
+      self->on_data_(&value, origin);
+    });
   }
 
   std::shared_ptr<CycloneCore> core_;
   detail::UntypedCallback on_data_;
+  WriterGuids writers_;  // used by the listener thread only
   dds_entity_t reader_ = 0;
 };
 

@@ -32,9 +32,15 @@ void OnOfferedIncompatibleQos(dds_entity_t, const dds_offered_incompatible_qos_s
   WriterBoard(arg).Update([&](WriterStatus& w) { w.incompatible_qos = s.total_count; });
 }
 
-void OnSubscriptionMatched(dds_entity_t, const dds_subscription_matched_status_t s, void* arg) {
-  ReaderBoard(arg).Update(
-      [&](ReaderStatus& r) { r.matched_writers = static_cast<int>(s.current_count); });
+void OnSubscriptionMatched(dds_entity_t reader, const dds_subscription_matched_status_t s,
+                           void* arg) {
+  Guid writer;
+  if (s.current_count_change > 0) writer = GuidOfPublication(reader, s.last_publication_handle);
+  ReaderBoard(arg).Update([&](ReaderStatus& r) {
+    r.matched_writers = static_cast<int>(s.current_count);
+    if (s.current_count_change > 0) r.ListWriter({writer, s.last_publication_handle});
+    if (s.current_count_change < 0) r.UnlistWriter(s.last_publication_handle);
+  });
 }
 
 void OnRequestedDeadlineMissed(dds_entity_t, const dds_requested_deadline_missed_status_t s,
@@ -64,6 +70,27 @@ void OnRequestedIncompatibleQos(dds_entity_t, const dds_requested_incompatible_q
 }
 
 }  // namespace
+
+Guid GuidOfPublication(dds_entity_t reader, dds_instance_handle_t handle) {
+  Guid guid;
+  dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(reader, handle);
+  if (endpoint == nullptr) return guid;
+  static_assert(sizeof(endpoint->key.v) == 16, "an RTPS GUID has 16 bytes");
+  for (std::size_t i = 0; i < guid.bytes.size(); ++i) guid.bytes[i] = endpoint->key.v[i];
+  dds_builtintopic_free_endpoint(endpoint);
+  return guid;
+}
+
+Guid WriterGuids::Of(dds_entity_t reader, dds_instance_handle_t handle) {
+  for (int i = 0; i < kSize; ++i) {
+    if (handles_[i] == handle && handle != 0) return guids_[i];
+  }
+  const Guid guid = GuidOfPublication(reader, handle);
+  handles_[next_] = handle;
+  guids_[next_] = guid;
+  next_ = (next_ + 1) % kSize;
+  return guid;
+}
 
 ListenerPtr MakeWriterListener(StatusBoard<WriterStatus>* board) {
   ListenerPtr listener(dds_create_listener(board));

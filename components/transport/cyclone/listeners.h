@@ -16,6 +16,21 @@ struct ListenerDeleter {
 };
 using ListenerPtr = std::unique_ptr<dds_listener_t, ListenerDeleter>;
 
+/// The GUID of the writer that `reader` knows by `handle` (zero if it is no longer matched).
+Guid GuidOfPublication(dds_entity_t reader, dds_instance_handle_t handle);
+
+/// A reader's last few writers by handle, so that a sample's origin costs no allocation.
+class WriterGuids {
+ public:
+  Guid Of(dds_entity_t reader, dds_instance_handle_t handle);
+
+ private:
+  static constexpr int kSize = 4;
+  dds_instance_handle_t handles_[kSize] = {};
+  Guid guids_[kSize];
+  int next_ = 0;
+};
+
 /// Listener whose callbacks update `board` (which must outlive the writer).
 ListenerPtr MakeWriterListener(StatusBoard<WriterStatus>* board);
 

@@ -68,7 +68,7 @@ class FastReader final : public detail::ReaderImpl {
 
   bool TakeLatest(void* out) override {
     bool any = false;
-    ForEachSample(reader_, [&](const V& value) {
+    ForEachSample(reader_, [&](const V& value, const SampleOrigin&) {
       *static_cast<V*>(out) = value;
       any = true;
     });
@@ -84,12 +84,13 @@ class FastReader final : public detail::ReaderImpl {
       if (!info.valid_data) continue;
       V value;
       FromDds(data, value);
-      f(value);
+      f(value, SampleOrigin{GuidOf(info.publication_handle)});
     }
   }
 
   void Dispatch(eprosima::fastdds::dds::DataReader* reader) {
-    ForEachSample(reader, [this](const V& value) { on_data_(&value); });
+    ForEachSample(reader,
+                  [this](const V& value, const SampleOrigin& origin) { on_data_(&value, origin); });
   }
 
   std::shared_ptr<FastCore> core_;

@@ -2,9 +2,29 @@
 
 #include "listeners.h"
 
+#include <cstring>
+
 namespace imp::transport::fastdds_backend {
 
 namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+// The reader's handle of a matched writer: any 8 bytes that differ between writers (the
+// entity id and the end of the prefix).
+std::uint64_t HandleOf(const Guid& guid) {
+  std::uint64_t h = 0;
+  std::memcpy(&h, guid.bytes.data() + 8, sizeof(h));
+  return h;
+}
+
+}  // namespace
+
+Guid GuidOf(const eprosima::fastrtps::rtps::InstanceHandle_t& handle) {
+  Guid guid;
+  std::memcpy(guid.bytes.data(), handle.value, guid.bytes.size());
+  return guid;
+}
 
 void WriterListener::on_publication_matched(dds::DataWriter*,
                                             const dds::PublicationMatchedStatus& s) {
@@ -31,7 +51,12 @@ void ReaderListener::on_data_available(dds::DataReader* reader) {
 
 void ReaderListener::on_subscription_matched(dds::DataReader*,
                                              const dds::SubscriptionMatchedStatus& s) {
-  board_.Update([&](ReaderStatus& r) { r.matched_writers = s.current_count; });
+  const Guid writer = GuidOf(s.last_publication_handle);
+  board_.Update([&](ReaderStatus& r) {
+    r.matched_writers = s.current_count;
+    if (s.current_count_change > 0) r.ListWriter({writer, HandleOf(writer)});
+    if (s.current_count_change < 0) r.UnlistWriter(HandleOf(writer));
+  });
 }
 
 void ReaderListener::on_requested_deadline_missed(dds::DataReader*,

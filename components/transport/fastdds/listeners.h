@@ -10,6 +10,9 @@
 
 namespace imp::transport::fastdds_backend {
 
+/// A writer's GUID from its instance handle (Fast DDS: the handle holds the GUID's 16 bytes).
+Guid GuidOf(const eprosima::fastrtps::rtps::InstanceHandle_t& handle);
+
 /// Records matches, offered-deadline misses, lost liveliness and QoS mismatches of a writer.
 class WriterListener final : public eprosima::fastdds::dds::DataWriterListener {
  public:

@@ -153,8 +153,22 @@ class Participant {
                          std::function<void(const T&)> on_data = {}) {
     detail::UntypedCallback untyped;
     if (on_data) {
-      untyped = [f = std::move(on_data)](const void* v) { f(*static_cast<const T*>(v)); };
+      untyped = [f = std::move(on_data)](const void* v, const SampleOrigin&) {
+        f(*static_cast<const T*>(v));
+      };
     }
+    return Reader<T>(
+        CreateReaderImpl(msg::MessageTraits<T>::kType, topic, qos, std::move(untyped)));
+  }
+  /// Creates a reader on `topic` that delivers every sample to `on_data` with its writer's GUID
+  /// (joint_io tells the controller's answers from another writer's by it).
+  template <class T>
+  Reader<T> CreateReaderWithOrigin(const std::string& topic, const contract::TopicQos& qos,
+                                   std::function<void(const T&, const SampleOrigin&)> on_data) {
+    detail::UntypedCallback untyped = [f = std::move(on_data)](const void* v,
+                                                               const SampleOrigin& origin) {
+      f(*static_cast<const T*>(v), origin);
+    };
     return Reader<T>(
         CreateReaderImpl(msg::MessageTraits<T>::kType, topic, qos, std::move(untyped)));
   }

@@ -9,8 +9,9 @@
 
 namespace imp::transport::detail {
 
-/// Called by a reader for every valid sample; the pointer refers to the value type of the reader.
-using UntypedCallback = std::function<void(const void*)>;
+/// Called by a reader for every valid sample, with its writer; the pointer refers to the value
+/// type of the reader.
+using UntypedCallback = std::function<void(const void*, const SampleOrigin&)>;
 
 /// A DDS data writer for one value type; `Write` receives a pointer to that value type.
 class WriterImpl {
