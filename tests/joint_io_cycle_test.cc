@@ -1,7 +1,7 @@
 // joint_io's whole cycle without DDS, case by case: a valid answer applied (saturated,
 // rate-limited), a corrupt device sample, misses and refusals, the safe stop and its hold,
 // re-arm only on request, the controller's lost liveliness, a repeated device sample, a lost
-// device stream.
+// device stream, conflicting answers.
 
 #include "joint_io/joint_io_cycle.h"
 
@@ -143,6 +143,36 @@ TEST(JointIoCycle, OneMissHoldsTheLastTorqueFourInARowStopWithTheSafeHold) {
   const JointIoAnswer held = cycle.Answer(Answer(5, Command(5, Vec2(10, 1))));
   EXPECT_FALSE(held.stopped);
   EXPECT_NE(held.tau_Nm, Vec2(10, 1));
+}
+
+TEST(JointIoCycle, ConflictingAnswersAreNeverAppliedAndFourInARowStop) {
+  const JointIoCycleConfig c = Config();
+  JointIoCycle cycle(c, 0);
+  const Vec2 applied = Cycle(cycle, 0, Command(0, Vec2(10, 1))).tau_Nm;
+  for (std::uint64_t k = 1; k <= 3; ++k) {
+    ASSERT_TRUE(cycle.Read(Sample(k), static_cast<double>(k) * kH).valid);
+    JointIoAnswerInput in = Answer(k, std::nullopt);
+    in.conflict = k != 2;
+    in.late_conflicts = k == 2 ? 1 : 0;  // a second answer to cycle 1 found afterwards
+    const JointIoAnswer a = cycle.Answer(in);
+    EXPECT_EQ(a.event, SafetyEvent::kConflictingAnswers);
+    EXPECT_EQ(a.conflicting_answers, 1u);
+    EXPECT_EQ(a.samples_rejected, 0u);
+    EXPECT_EQ(a.deadline_missed, 0u);
+    EXPECT_EQ(a.tau_Nm, applied) << "neither answer is applied: the last torque is held";
+    EXPECT_FALSE(a.stopped);
+  }
+  // A late conflict refuses even a valid answer of its own cycle.
+  const JointIoReadout r = cycle.Read(Sample(4), 4 * kH);
+  JointIoAnswerInput in = Answer(4, Command(4, Vec2(-40, 3)));
+  in.late_conflicts = 1;
+  const JointIoAnswer a = cycle.Answer(in);
+  EXPECT_TRUE(a.stopped);
+  EXPECT_EQ(a.stop_reason, SafetyEvent::kConflictingAnswers);
+  EXPECT_EQ(a.tau_Nm, Hold(c, r.joint.q_rad, r.joint.qd_rad_s));
+  EXPECT_EQ(JointIoSafeStopReason(0.01, 4, a.stop_reason),
+            "safe stop at t=0.0100 s (cycle 4): conflicting answers (two JointCommands for one "
+            "JointState)");
 }
 
 TEST(JointIoCycle, ReArmsOnlyOnAnExplicitRequest) {

@@ -473,32 +473,83 @@ TEST(Faults, ControllerRestartedAndRearmedTracksAgain) {
   EXPECT_LE(Number(j, "xi_max_after_rearm_m"), 2 * reference + 0.002) << j;
 }
 
-// A spoofed command that passes every check (right source, sequence and stamp, within Table 1)
-// but steps to the torque limits: only the torque-rate limit can act, and the plant must never
-// see a faster change than `joint_io.safety.max_torque_rate_Nm_s`.
-TEST(Faults, RogueTorqueStepIsRateLimited) {
-  const Vec2 limit = LoadSystemConfig(IMP_DEFAULT_CONFIG).joint_io.safety.max_torque_rate_Nm_s;
-  std::string run;
-  CommandResult r_run;
-  std::thread system([&] { r_run = ImpRun("--vendor fastdds --law pd --clock wall", 180); });
-  // The rogue must win the race against the real controller (SCHED_FIFO 50) for some periods:
-  // above it in priority, and 100 tries.
-  const CommandResult rogue = Execute("chrt -f 60 " + std::string(IMP_BIN_DIR) +
-                                      "/imp_rogue --domain 180 --kind step --count 100");
+// The attack of issue 13: a second writer answers JointStates in the controller's name with a
+// command that passes every check (right source, sequence and stamp, within Table 1) but steps
+// to the torque limits. joint_io applies neither answer to a JointState answered twice, names
+// both writers, and holds after safety.missed_limit such cycles; the plant's truth shows the
+// rogue's torque never reached the arm and the arm did not fall. Wall: the rogue runs above the
+// controller (SCHED_FIFO 60 against 50) so that it often answers first; lockstep: the run ends.
+void ExpectSecondAnswererRefused(const std::string& clock, int domain) {
+  SCOPED_TRACE(clock);
+  CommandResult run;
+  std::thread system([&] { run = ImpRun("--vendor fastdds --law pd --clock " + clock, domain); });
+  const CommandResult rogue =
+      Execute((clock == "wall" ? "chrt -f 60 " : "") + std::string(IMP_BIN_DIR) +
+              "/imp_rogue --domain " + std::to_string(domain) + " --kind step --count 100");
   system.join();
-  EXPECT_EQ(r_run.status, 0) << r_run.out;
+  EXPECT_EQ(run.status, 0) << run.out;
   ASSERT_EQ(rogue.status, 0) << rogue.out;
   const std::vector<std::string> report = JsonLines(rogue.out);
   ASSERT_EQ(report.size(), 1u) << rogue.out;
   const std::string& r = report[0];
-  std::printf("rogue step: %s\n", r.c_str());
+  std::printf("rogue step (%s): %s\n", clock.c_str(), r.c_str());
+  EXPECT_GE(Number(r, "joint_io_conflicting"), 1.0) << r;
+  EXPECT_EQ(Number(r, "joint_io_mode"), 3.0) << r;
+  EXPECT_NE(JsonText(r, "joint_io_reason").find("conflicting answers"), std::string::npos) << r;
+  // Both writers named by GUID (the controller's and the rogue's).
+  EXPECT_NE(JsonText(r, "joint_io_command_writers").find(' '), std::string::npos) << r;
+  // The rogue's (-150, -15) N·m never reached the plant: the controller's torques near the
+  // task's start and the hold's stay well inside Table 1; the arm neither fell nor swung.
+  EXPECT_LT(Number(r, "tau_max_Nm", 0), 100.0) << r;
+  EXPECT_LT(Number(r, "tau_max_Nm", 1), 10.0) << r;
+  EXPECT_LT(Number(r, "ee_drop_m"), 0.01) << r;
+  const std::string log = ReadLog("joint_io");
+  EXPECT_NE(log.find("more than one JointCommand writer matched"), std::string::npos) << log;
+  EXPECT_NE(log.find("neither applied"), std::string::npos) << log;
+  const std::vector<std::string> runs = JsonLines(run.out);
+  ASSERT_EQ(runs.size(), 1u) << run.out;
+  EXPECT_GE(Number(runs[0], "conflicting_answers"), 1.0) << runs[0];
+}
+
+TEST(Faults, ASecondAnswererIsRefusedAndTheArmHeldWall) {
+  ExpectSecondAnswererRefused("wall", 154);
+}
+
+TEST(Faults, ASecondAnswererIsRefusedAndTheArmHeldLockstep) {
+  ExpectSecondAnswererRefused("lockstep", 155);
+}
+
+// The torque-rate limit acts on the controller's own commands: with limits below what the PD law
+// asks for, the plant never sees a faster change than `joint_io.safety.max_torque_rate_Nm_s`
+// (imp_rogue only watches the plant's truth).
+TEST(Faults, TheTorqueRateLimitShapesTheControllersCommands) {
+  const Vec2 limit(3000.0, 300.0);
+  const std::string config = ::testing::TempDir() + "/rate_limited.yaml";
+  ASSERT_EQ(Execute("sed 's/max_torque_rate_Nm_s: \\[60000.0, 2000.0\\]/max_torque_rate_Nm_s: "
+                    "[3000.0, 300.0]/' " IMP_DEFAULT_CONFIG " > " +
+                    config)
+                .status,
+            0);
+  ASSERT_NE(test::ReadText(config).find("[3000.0, 300.0]"), std::string::npos);
+  CommandResult run;
+  std::thread system(
+      [&] { run = ImpRun("--vendor fastdds --law pd --clock lockstep --config " + config, 157); });
+  const CommandResult watch =
+      Execute(std::string(IMP_BIN_DIR) + "/imp_rogue --domain 157 --kind watch --count 2000");
+  system.join();
+  EXPECT_EQ(run.status, 0) << run.out;
+  ASSERT_EQ(watch.status, 0) << watch.out;
+  const std::vector<std::string> report = JsonLines(watch.out);
+  ASSERT_EQ(report.size(), 1u) << watch.out;
+  const std::string& r = report[0];
+  std::printf("watch: %s\n", r.c_str());
   EXPECT_GE(Number(r, "joint_io_rate_limited"), 1.0) << r;
+  EXPECT_EQ(Number(r, "joint_io_conflicting"), 0.0) << r;
+  EXPECT_EQ(JsonText(r, "joint_io_command_writers"), "") << "a watcher writes nothing";
   for (int i = 0; i < 2; ++i) {
     EXPECT_LE(Number(r, "tau_rate_max_Nm_s", i), limit(i) * (1 + 1e-6)) << r;
     EXPECT_GT(Number(r, "tau_rate_max_Nm_s", i), 0.5 * limit(i)) << "the limit never acted: " << r;
   }
-  EXPECT_LE(Number(r, "tau_max_Nm", 0), 150.0);
-  EXPECT_LE(Number(r, "tau_max_Nm", 1), 15.0);
   EXPECT_NE(ReadLog("joint_io").find("torque rate-limited"), std::string::npos);
 }
 

@@ -82,17 +82,25 @@ JointIoAnswer JointIoCycle::Answer(const JointIoAnswerInput& in) {
       a.latency_us = static_cast<double>(in.now_ns - in.command->answered_stamp_ns) / 1e3;
     }
   }
+  // Two answers to one JointState: whichever is the controller's, the other writer can command
+  // the arm, so neither is applied (nor the one of this cycle after a late second answer).
+  const bool conflict = in.conflict || in.late_conflicts > 0;
+  if (conflict) {
+    a.event = SafetyEvent::kConflictingAnswers;
+    a.conflicting_answers = (in.conflict ? 1 : 0) + in.late_conflicts;
+  }
   // The contract starts with the controller's first valid answer.
-  const bool contract = in.command.has_value() || commands_used_ > 0;
+  const bool contract = in.command.has_value() || conflict || commands_used_ > 0;
   if (in.command && a.event == SafetyEvent::kNone) ++commands_used_;
   if (a.event == SafetyEvent::kMissed && contract) {
     a.deadline_missed = 1;
     ++missed_;
   }
-  if (a.event != SafetyEvent::kNone && a.event != SafetyEvent::kMissed) {
+  if (a.event != SafetyEvent::kNone && a.event != SafetyEvent::kMissed && !conflict) {
     a.samples_rejected = 1;
     ++rejected_;
   }
+  if (conflict) ++rejected_;  // for the log's limit
   a.report_event = contract && a.event != SafetyEvent::kNone && rejected_ + missed_ <= kReported;
 
   const bool was_safe = safety_.safe_stopped();

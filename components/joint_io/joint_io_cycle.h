@@ -50,8 +50,13 @@ struct JointIoAnswerInput {
   std::uint64_t now_ns = 0;      ///< CLOCK_MONOTONIC now (wall); 0 in lockstep (no age check).
   std::uint64_t device_seq = 0;  ///< The device sample being answered.
   std::optional<CommandView> command;  ///< The JointCommand answering it; none: missed.
-  bool rearm_requested = false;        ///< An explicit re-arm since the last cycle.
-  CommandLiveliness liveliness;        ///< One snapshot per cycle.
+  /// Two different JointCommands answered it (then `command` is empty), or `late_conflicts`
+  /// earlier JointStates got a second, different answer after theirs was applied: neither is
+  /// used, the cycle counts as refused (AnswerBook).
+  bool conflict = false;
+  std::uint64_t late_conflicts = 0;
+  bool rearm_requested = false;  ///< An explicit re-arm since the last cycle.
+  CommandLiveliness liveliness;  ///< One snapshot per cycle.
 };
 
 /// What the answer half decided.
@@ -67,6 +72,7 @@ struct JointIoAnswer {
   std::optional<double> latency_us;  ///< Wall: JointState stamp → command use [µs].
   // Counters to add to the process's Diagnostics.
   std::uint64_t deadline_missed = 0, samples_rejected = 0, torque_rate_limited = 0;
+  std::uint64_t conflicting_answers = 0;
 };
 
 /// joint_io's cycle over a constant model; allocation-free.

@@ -13,6 +13,7 @@
 // Lockstep: one cycle per plant sample, waiting however long the controller takes. Wall:
 // clock_nanosleep ticks at timing.h_s; the controller has 80 % of the period to answer.
 
+#include "joint_io/answer_book.h"
 #include "joint_io/joint_io_cycle.h"
 #include "joint_io/joint_io_messages.h"
 #include "joint_io/plant_device.h"
@@ -28,34 +29,78 @@ namespace tp = imp::transport;
 
 constexpr const char* kUsage =
     "imp_joint_io: encoder sampling, velocity by differentiation, torque saturation (Table 1).";
+constexpr auto kPoll = 100ms;  // how late a stop may be noticed while waiting
+// Lockstep: after the first answer, how long a writer that answered recently is waited for (a
+// second answer is a conflict); wall mode waits until the answer deadline at most.
+constexpr std::uint64_t kLockstepGraceNs = 50'000'000;
+
+BookedAnswer Booked(const msg::JointCommand& c, const tp::SampleOrigin& origin) {
+  BookedAnswer a;
+  a.writer = origin.writer.bytes;
+  a.answered_seq = c.answered_seq;
+  a.answered_stamp_ns = c.answered_stamp_ns;
+  a.tau_Nm = Vec2(c.tau_Nm[0], c.tau_Nm[1]);
+  a.source = c.header.source;
+  return a;
+}
+
+std::string WriterName(const WriterId& id) { return tp::ToString(tp::Guid{id}); }
+
+// Every JointCommand writer by GUID when there are more than the controller's one.
+std::string CommandWriters(const tp::ReaderStatus& s) {
+  if (s.matched_writers <= 1) return "";
+  std::string text;
+  for (int i = 0; i < s.listed_writers; ++i) {
+    text += (i > 0 ? " " : "") + tp::ToString(s.writers[i].guid);
+  }
+  if (s.matched_writers > s.listed_writers)
+    text += " +" + std::to_string(s.matched_writers - s.listed_writers);
+  return text;
+}
 
 int Run(runtime::ProcessContext& ctx, const JointIoProcessConfig& config) {
   PlantJointDevice device(*ctx.participant, ctx.qos, ctx.name);
   runtime::Notifier notifier;
-  runtime::CycleInput<msg::JointCommand> command(ctx, notifier, contract::kJointCommand,
-                                                 ctx.qos.periodic);
+  AnswerBook book;  // every JointCommand with its writer, under notifier's lock
+  auto commands = ctx.participant->CreateReaderWithOrigin<msg::JointCommand>(
+      contract::kJointCommand, ctx.qos.periodic,
+      [&](const msg::JointCommand& c, const tp::SampleOrigin& origin) {
+        const BookedAnswer a = Booked(c, origin);
+        notifier.Update([&] { book.Record(a); });
+      });
   auto state_writer =
       ctx.participant->CreateWriter<msg::JointState>(contract::kJointState, ctx.qos.periodic);
-  runtime::Component component(ctx, {{"plant I/O (sim/plant_joints, sim/actuator_command)",
-                                      [&] { return device.Matched(); }},
-                                     {"JointState readers (controller, trajectory_generator)",
-                                      [&] { return state_writer.MatchedReaders() >= 2; }},
-                                     {"JointCommand writer (controller)",
-                                      [&] { return command.reader().MatchedWriters() >= 1; }}});
+  runtime::Component component(
+      ctx,
+      {{"plant I/O (sim/plant_joints, sim/actuator_command)", [&] { return device.Matched(); }},
+       {"JointState readers (controller, trajectory_generator)",
+        [&] { return state_writer.MatchedReaders() >= 2; }},
+       {"JointCommand writer (controller)", [&] { return commands.MatchedWriters() >= 1; }}});
+  std::string writers_reported;
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
-    c->deadline_missed = command.reader().RequestedDeadlineMissed() +
-                         state_writer.OfferedDeadlineMissed() + device.DeadlineMissed();
-    c->liveliness_lost = command.reader().LivelinessLost();
+    const tp::ReaderStatus s = commands.Status();
+    c->deadline_missed = s.requested_deadline_missed + state_writer.OfferedDeadlineMissed() +
+                         device.DeadlineMissed();
+    c->liveliness_lost = s.liveliness_lost;
+    // A second writer on imp/joint_command is named as soon as it matches (the contract has
+    // one: the controller); its answers are judged by the AnswerBook.
+    const std::string writers = CommandWriters(s);
+    if (writers != writers_reported && !writers.empty()) {
+      runtime::Log(runtime::LogLevel::kWarn, ctx.name,
+                   "more than one JointCommand writer matched: " + writers);
+    }
+    writers_reported = writers;
+    component.SetCommandWriters(writers);
   });
   runtime::CycleDriver driver(ctx, component, notifier);
   if (!component.AwaitPeers(30s)) return driver.PeerFailureStatus();
   if (!driver.lockstep() && !component.AwaitRun()) return 0;
 
-  JointIoCycle cycle({config.joint_io, config.nominal}, command.reader().LivelinessLost());
+  JointIoCycle cycle({config.joint_io, config.nominal}, commands.LivelinessLost());
   const double h = ctx.timing.h_s;
   const auto period_ns = static_cast<std::uint64_t>(h * 1e9);
   const auto liveliness = [&] {
-    const tp::ReaderStatus s = command.reader().Status();
+    const tp::ReaderStatus s = commands.Status();
     return CommandLiveliness{s.liveliness_lost, s.alive_writers};
   };
   std::optional<DeviceSample> sample;
@@ -76,25 +121,54 @@ int Run(runtime::ProcessContext& ctx, const JointIoProcessConfig& config) {
         driver.lockstep() ? wire::SimStampNs(seq, h) : runtime::MonotonicNs();
     state_writer.Write(wire::ToJointState(r, seq, stamp, ctx.name));
 
-    // The answer. Wall: every command that arrives is screened; one that does not answer this
-    // sample (stale, repeated, a rogue writer) is refused, and waiting goes on.
-    const std::optional<msg::JointCommand> cmd =
-        driver.lockstep()
-            ? driver.AwaitAnswer(
-                  command, 0, [&](const msg::JointCommand& c) { return c.answered_seq == seq; },
-                  [&] { return cycle.StopWaiting(liveliness()); })
-            : driver.AwaitAnswer(
-                  command, stamp + period_ns * 8 / 10,
-                  [&](const msg::JointCommand& c) {
-                    return cycle.Screen(wire::ToCommandView(c), seq, stamp, runtime::MonotonicNs());
-                  },
-                  [] { return false; });
+    // The answers. Every command that arrives is screened; one that does not answer this
+    // sample (stale, repeated, a rogue writer) is refused, and waiting goes on until an
+    // accepted answer is in and every writer that answered recently has answered (two
+    // different answers: a conflict). Wall: until the deadline at most; lockstep: however
+    // long the controller takes, then kLockstepGraceNs for the others.
+    const auto screen = [&](const CommandView& c) {
+      const bool ok = cycle.Screen(c, seq, stamp, driver.lockstep() ? 0 : runtime::MonotonicNs());
+      if (!ok) ++component.counters().samples_rejected;
+      return ok;
+    };
+    if (driver.lockstep()) {
+      std::uint64_t answered_at = 0;
+      const auto ready = [&] {
+        if (ctx.stop->requested() || book.Complete(seq, screen)) return true;
+        if (!book.Answered(seq)) return false;
+        if (answered_at == 0) answered_at = runtime::MonotonicNs();
+        return runtime::MonotonicNs() >= answered_at + kLockstepGraceNs;
+      };
+      while (!notifier.WaitFor(ready, answered_at ? std::chrono::nanoseconds(kLockstepGraceNs)
+                                                  : std::chrono::nanoseconds(kPoll)) &&
+             !cycle.StopWaiting(liveliness())) {
+        component.MaybePublish();
+      }
+    } else {
+      const std::uint64_t deadline = stamp + period_ns * 8 / 10, now = runtime::MonotonicNs();
+      if (now < deadline) {
+        notifier.WaitFor([&] { return ctx.stop->requested() || book.Complete(seq, screen); },
+                         std::chrono::nanoseconds(deadline - now));
+      }
+    }
     if (ctx.stop->requested()) return;
+    AnswersTo answers;
+    {
+      std::lock_guard<std::mutex> lock(notifier.mutex());
+      answers = book.Judge(seq);
+    }
 
-    const JointIoAnswer a =
-        cycle.Answer({seq, t, stamp, driver.lockstep() ? 0 : runtime::MonotonicNs(), sample->seq,
-                      cmd ? std::optional<CommandView>(wire::ToCommandView(*cmd)) : std::nullopt,
-                      component.TakeRearm(), liveliness()});
+    const JointIoAnswer a = cycle.Answer(
+        {seq, t, stamp, driver.lockstep() ? 0 : runtime::MonotonicNs(), sample->seq,
+         answers.answer ? std::optional<CommandView>(answers.answer->View()) : std::nullopt,
+         answers.conflict, answers.late_conflicts, component.TakeRearm(), liveliness()});
+    component.counters().conflicting_answers += a.conflicting_answers;
+    if (a.conflicting_answers > 0 && a.report_event) {
+      runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": " +
+                                 (answers.conflict ? "two answers" : "a late second answer") +
+                                 " from " + WriterName(answers.first) + " and " +
+                                 WriterName(answers.second) + ": neither applied");
+    }
     if (a.latency_us) component.latency().Add(*a.latency_us);
     component.counters().deadline_missed += a.deadline_missed;
     component.counters().samples_rejected += a.samples_rejected;

@@ -24,6 +24,7 @@ enum class SafetyEvent {
   kMissed,             ///< No command within the period.
   kLivelinessLost,     ///< The controller's JointCommand writer lost its liveliness.
   kDeviceLost,  ///< No new encoder sample for device_lost_periods (device stream lost/stale).
+  kConflictingAnswers,  ///< Two different JointCommands answered one JointState: neither used.
 };
 const char* SafetyEventName(SafetyEvent e);
 

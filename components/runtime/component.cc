@@ -137,6 +137,8 @@ void Component::Publish() {
   d.samples_rejected = r.samples_rejected;
   d.overruns = r.overruns;
   d.torque_rate_limited = r.torque_rate_limited;
+  d.conflicting_answers = r.conflicting_answers;
+  d.command_writers = command_writers_.substr(0, msg::Diagnostics::kCommandWritersMaxLength);
   const LatencySummary s = latency_.Summary();
   d.latency_p50_us = s.p50_us;
   d.latency_p99_us = s.p99_us;
@@ -151,13 +153,15 @@ void Component::LogSummary() const {
   std::snprintf(
       line, sizeof(line),
       "stopped in mode %s: cycles=%llu deadline_missed=%llu liveliness_lost=%llu "
-      "rejected=%llu overruns=%llu rate_limited=%llu latency_us p50=%.1f p99=%.1f max=%.1f",
+      "rejected=%llu overruns=%llu rate_limited=%llu conflicting=%llu latency_us p50=%.1f "
+      "p99=%.1f max=%.1f",
       contract::ModeName(mode_), static_cast<unsigned long long>(r.cycles),
       static_cast<unsigned long long>(r.deadline_missed),
       static_cast<unsigned long long>(r.liveliness_lost),
       static_cast<unsigned long long>(r.samples_rejected),
       static_cast<unsigned long long>(r.overruns),
-      static_cast<unsigned long long>(r.torque_rate_limited), s.p50_us, s.p99_us, s.max_us);
+      static_cast<unsigned long long>(r.torque_rate_limited),
+      static_cast<unsigned long long>(r.conflicting_answers), s.p50_us, s.p99_us, s.max_us);
   Log(ctx_.name, line);
 }
 

@@ -31,6 +31,7 @@ struct ComponentCounters {
   std::uint64_t samples_rejected = 0;
   std::uint64_t overruns = 0;
   std::uint64_t torque_rate_limited = 0;  ///< joint_io: torques cut by the rate limit.
+  std::uint64_t conflicting_answers = 0;  ///< joint_io: JointStates answered twice, differently.
 };
 
 class Component {
@@ -61,6 +62,8 @@ class Component {
   void SetModeAndLog(contract::Mode mode, const std::string& reason);
 
   ComponentCounters& counters() { return counters_; }
+  /// joint_io: the JointCommand writers' GUIDs when there is more than one (Diagnostics).
+  void SetCommandWriters(const std::string& writers) { command_writers_ = writers; }
   LatencyStats& latency() { return latency_; }
   /// Adds DDS status counts gathered by `poll` (called on every Publish()).
   void SetStatusPoll(std::function<void(ComponentCounters*)> poll) { poll_ = std::move(poll); }
@@ -80,6 +83,7 @@ class Component {
   transport::Reader<msg::ModeCommand> commands_;
   contract::Mode mode_ = contract::Mode::kStarting;
   std::string reason_ = "starting";
+  std::string command_writers_;
   void PollCommands();
   std::optional<msg::ModeCommand> TakeCommand();
   ComponentCounters Reported() const;

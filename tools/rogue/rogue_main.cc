@@ -1,15 +1,18 @@
 // imp_rogue: fault injection — a rogue publisher on imp/joint_command. Once the system is
 // running it answers JointStates with bad commands (NaN, huge torques, old stamps, a repeated
-// sequence number, or a step to Table 1's limits that is valid in every other respect), then
-// reports what joint_io made of them, the largest torque and torque rate the plant actually
-// received, as one JSON line.
+// sequence number, or a step to Table 1's limits that is valid in every other respect: a
+// second answer beside the controller's), then reports what joint_io made of them, the largest
+// torque and torque rate the plant actually received and how far the arm moved, as one JSON
+// line. `--kind watch` sends nothing and reports the same (the system's own torques).
 //
 // Subscribes  imp/joint_state, imp/diagnostics, sim/plant_truth.
 // Publishes   imp/joint_command (periodic QoS of the wall clock).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "imp/cli/app.h"
@@ -45,7 +48,7 @@ int main(int argc, char** argv) {
   const auto app = cli::MakeApp("imp_rogue", kDescription);
   app->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app->add_option("--domain", domain, "DDS domain id (required)")->check(runtime::IntIn(0, 230));
-  app->add_option("--kind", kind, "nan, huge, old, repeat or step (required)");
+  app->add_option("--kind", kind, "nan, huge, old, repeat, step or watch (required)");
   app->add_option("--count", count, "bad commands to send (default 40)")
       ->check(runtime::IntIn(1, 1000000));
   app->add_option("--source", source,
@@ -64,9 +67,10 @@ int main(int argc, char** argv) {
   const int parsed = cli::Parse(*app, argc, argv);
   if (parsed >= 0) return parsed;
   if (domain < 0) return cli::UsageError("imp_rogue", "--domain is required");
-  if (kind != "nan" && kind != "huge" && kind != "old" && kind != "repeat" && kind != "step") {
-    return cli::UsageError("imp_rogue",
-                           "--kind: expected nan, huge, old, repeat or step, got '" + kind + "'");
+  if (kind != "nan" && kind != "huge" && kind != "old" && kind != "repeat" && kind != "step" &&
+      kind != "watch") {
+    return cli::UsageError(
+        "imp_rogue", "--kind: expected nan, huge, old, repeat, step or watch, got '" + kind + "'");
   }
   // The QoS file is checked before any DDS entity exists: an error exits with 2.
   contract::QosProfile qos;
@@ -86,10 +90,14 @@ int main(int argc, char** argv) {
     rogue::RogueOutcome outcome;  // what the JSON line reports
     outcome.kind = kind;
     std::uint64_t& sent = outcome.sent;
-    double last_t = NAN, last_tau[2] = {0, 0};
+    double last_t = NAN, last_tau[2] = {0, 0}, x0[2] = {NAN, NAN};
     std::uint64_t seen = 0, first_seq = 0;
-    auto writer =
-        participant->CreateWriter<msg::JointCommand>(contract::kJointCommand, qos.periodic);
+    const bool watch = kind == "watch";  // no writer: the system alone
+    std::optional<tp::Writer<msg::JointCommand>> writer;
+    if (!watch) {
+      writer.emplace(
+          participant->CreateWriter<msg::JointCommand>(contract::kJointCommand, qos.periodic));
+    }
     auto diagnostics = participant->CreateReader<msg::Diagnostics>(
         contract::kDiagnostics, qos.diagnostics, [&](const msg::Diagnostics& d) {
           if (!wire::ValidDiagnostics(d)) return;  // malformed (another rogue): never used
@@ -110,6 +118,11 @@ int main(int argc, char** argv) {
             last_tau[i] = t.tau_Nm[i];
           }
           last_t = t.t_s;
+          if (first_seq == 0) return;
+          if (std::isnan(x0[0])) std::copy(t.x_m.begin(), t.x_m.end(), x0);
+          outcome.ee_drop_m = std::max(outcome.ee_drop_m, x0[1] - t.x_m[1]);
+          outcome.ee_shift_m =
+              std::max(outcome.ee_shift_m, std::hypot(t.x_m[0] - x0[0], t.x_m[1] - x0[1]));
         });
     auto states = participant->CreateReader<msg::JointState>(
         contract::kJointState, qos.periodic, [&](const msg::JointState& js) {
@@ -125,8 +138,8 @@ int main(int argc, char** argv) {
           if (kind == "huge") c.tau_Nm = {1e6, -1e6};
           if (kind == "old") c.answered_stamp_ns = js.header.stamp_ns - 50'000'000;  // 50 ms old
           if (kind == "repeat") c.answered_seq = first_seq;                          // and again
-          if (kind == "step") c.tau_Nm = {-150.0, -15.0};  // Table 1: only the rate limit acts
-          writer.Write(c);
+          if (kind == "step") c.tau_Nm = {-150.0, -15.0};  // Table 1: a valid second answer
+          if (writer) writer->Write(c);
           ++sent;
         });
     while (!stop.requested()) {

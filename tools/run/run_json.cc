@@ -53,6 +53,10 @@ Json RunJson(const RunRecord& r) {
   j["wrench_latency_p99_us"] = latency("impedance_controller", &D::latency_p99_us);
   for (const auto& [name, d] : r.diagnostics) j[name + "_deadline_missed"] = d.deadline_missed;
   for (const auto& [name, d] : r.diagnostics) j[name + "_samples_rejected"] = d.samples_rejected;
+  // A second JointCommand writer, and JointStates it answered differently (neither used).
+  const auto io = r.diagnostics.find("joint_io");
+  j["conflicting_answers"] = io == r.diagnostics.end() ? 0 : io->second.conflicting_answers;
+  j["command_writers"] = io == r.diagnostics.end() ? "" : io->second.command_writers;
   j["steps_per_s"] = r.steps_per_s;
   j["idle_poll_cpus"] = r.idle_poll_cpus;
   if (r.platform) {

@@ -1,0 +1,93 @@
+#pragma once
+// The JointCommands that answer joint_io's recent JointStates, with their writers. The contract
+// is one answer per JointState; two different answers to one JointState (two writers, or one
+// writer twice with other torques) are a conflict, and joint_io applies neither
+// (docs/safety.md, "Conflicting answers"). The book is filled on the middleware thread and read
+// by the cycle thread, both under the process's notifier lock; it has no DDS in it.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "joint_io/safety_monitor.h"
+
+namespace imp {
+
+/// A writer's RTPS GUID (16 bytes), as the transport reports it.
+using WriterId = std::array<std::uint8_t, 16>;
+
+/// One JointCommand as the book keeps it.
+struct BookedAnswer {
+  WriterId writer{};
+  std::uint64_t answered_seq = 0;
+  std::uint64_t answered_stamp_ns = 0;
+  Vec2 tau_Nm = Vec2::Zero();
+  std::string source;
+  CommandView View() const { return {answered_seq, answered_stamp_ns, tau_Nm, &source}; }
+  /// The same command (a duplicate delivery, or two writers in perfect agreement).
+  bool SameAs(const BookedAnswer& o) const;
+};
+
+/// What the book says about the answers to one JointState.
+struct AnswersTo {
+  std::optional<BookedAnswer> answer;  ///< The one accepted answer (none: missed or refused).
+  bool conflict = false;               ///< Two different accepted answers to this JointState.
+  /// Answers to earlier JointStates that differ from the one applied there (arrived too late to
+  /// be judged in their cycle): a conflict found afterwards.
+  std::uint64_t late_conflicts = 0;
+  WriterId first{}, second{};  ///< Conflict: the two writers (the same one if it answered twice).
+};
+
+/// Recent answers by writer; allocation-free once its strings have grown.
+class AnswerBook {
+ public:
+  static constexpr int kCapacity = 16;  ///< Answers kept (a few writers over a few cycles).
+  static constexpr int kWriters = 4;    ///< Writers whose last answer is remembered.
+  /// A writer that answered one of the last kActiveCycles JointStates is waited for.
+  static constexpr std::uint64_t kActiveCycles = 3;
+
+  /// Middleware thread: one arriving JointCommand.
+  void Record(const BookedAnswer& a);
+
+  /// Cycle thread, while waiting for the answers to JointState `seq`: screens each new answer
+  /// to it with `screen` (false: refused, as stale or foreign; it is not evidence of a conflict)
+  /// and says whether the wait may end: an accepted answer is in and every writer that answered
+  /// recently has answered `seq` too.
+  bool Complete(std::uint64_t seq, const std::function<bool(const CommandView&)>& screen);
+  /// True once an accepted answer to `seq` is in (the wait may end after a grace period).
+  bool Answered(std::uint64_t seq) const;
+
+  /// The verdict on JointState `seq` (after Complete or the deadline); records what is applied
+  /// (`applied`: the answer was used) so that a later, different answer counts as a conflict.
+  AnswersTo Judge(std::uint64_t seq);
+  void Applied(std::uint64_t seq, bool applied);
+
+ private:
+  struct Entry {
+    BookedAnswer answer;
+    bool used = false;      ///< Slot holds an answer.
+    bool judged = false;    ///< Screened (for its own JointState) or checked as a late one.
+    bool accepted = false;  ///< Passed the screen.
+  };
+  struct WriterSeen {
+    WriterId id{};
+    std::uint64_t last_seq = 0;
+    bool used = false;
+  };
+  void NoteWriter(const WriterId& id, std::uint64_t seq);
+  bool AnsweredBy(const WriterId& id, std::uint64_t seq) const;
+
+  std::array<Entry, kCapacity> entries_{};
+  int next_ = 0;
+  std::array<WriterSeen, kWriters> writers_{};
+  int next_writer_ = 0;
+  // The last JointState judged and what was applied to it, for late answers.
+  std::optional<std::uint64_t> judged_seq_;
+  std::optional<BookedAnswer> applied_;
+  std::uint64_t late_conflicts_ = 0;
+  WriterId late_first_{}, late_second_{};
+};
+
+}  // namespace imp
