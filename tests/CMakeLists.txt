@@ -130,6 +130,12 @@ if(IMP_BUILD_DDS)
   endforeach()
 endif()
 
+# imp_live's client-message parser (tools/live, no sockets or DDS): frames, upgrade, ops.
+add_executable(live_protocol_test live_protocol_test.cc)
+target_link_libraries(live_protocol_test PRIVATE imp_live_protocol GTest::gtest GTest::gtest_main
+                      Imp::warnings)
+gtest_discover_tests(live_protocol_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+
 # The recorder for real: imp_run --record, signals, recovery; read back by @mcap/core (Node.js,
 # packages installed by tools/install_deps.sh with npm ci into tests/mcap_interop).
 if(IMP_BUILD_DDS)
@@ -160,6 +166,16 @@ if(IMP_BUILD_DDS)
                    imp_joint_io imp_trajectory_generator imp_impedance_controller)
   gtest_discover_tests(record_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)
+
+  # imp_live with real clients during a wall-clock run: Foxglove's ws-protocol client decodes
+  # every channel, headless Chromium shows the page changing (tests/live_system_test.py; npm
+  # packages of tests/live_interop installed by tools/install_deps.sh).
+  find_program(IMP_CHROMIUM chromium REQUIRED)
+  add_test(NAME live_system
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/live_system_test.py
+                   --bin $<TARGET_FILE_DIR:imp_run> --interop ${CMAKE_CURRENT_SOURCE_DIR}/live_interop
+                   --chromium ${IMP_CHROMIUM} --node ${IMP_NODE})
+  set_tests_properties(live_system PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 150)
 
   # imp_run as a supervisor: no orphans when it is killed, usage errors before anything starts.
   add_executable(supervise_test supervise_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)

@@ -32,6 +32,7 @@ LAYERS = {
     "sim": 6,  # the plant and the whole system's composition
     "tools/netft_emulator": 6,  # the emulated Net F/T box (uses force_sensor's RDT codec)
     "tools/design": 6,  # imp_design: the design tool (check), over sim
+    "tools/live": 6,  # imp_live: Foxglove WebSocket server and page (uses the recorder's QoS)
     "tools/*": 6,
 }
 LAYER_NAMES = {0: "core", 1: "contract", 2: "transport", 3: "wire", 4: "runtime",

@@ -75,3 +75,7 @@ if(IMP_BUILD_DDS)
   add_executable(imp_bridge bridge/bridge_main.cc)
   target_link_libraries(imp_bridge PRIVATE imp_bridge_lib Imp::warnings)
 endif()
+
+# imp_live: the running system in Foxglove Studio and in a browser (uses the recorder's QoS and
+# topic selection).
+add_subdirectory(live)

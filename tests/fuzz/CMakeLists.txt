@@ -1,5 +1,5 @@
 # libFuzzer harnesses (IMP_BUILD_FUZZERS, clang): the configuration loaders, the checks on
-# every incoming message type, and the MCAP reader and recovery. tools/run_fuzzers.sh runs each
+# every incoming message type, the MCAP reader and recovery, and imp_live's client messages. tools/run_fuzzers.sh runs each
 # on its seed corpus in corpus/<name> for a fixed budget; docs/safety.md (Fuzzing) says how to
 # run them locally.
 # Tests read the source tree's configuration directly (the binaries find theirs beside them).
@@ -25,3 +25,7 @@ foreach(name fuzz_mcap_reader fuzz_mcap_recover)
   target_link_libraries(${name} PRIVATE Imp::mcap Imp::warnings)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# imp_live's client-message parser (tools/live): HTTP upgrade, WebSocket frames, Foxglove ops.
+add_executable(fuzz_live_protocol fuzz_live_protocol.cc)
+target_link_libraries(fuzz_live_protocol PRIVATE imp_live_protocol Imp::warnings)
+target_link_options(fuzz_live_protocol PRIVATE -fsanitize=fuzzer)

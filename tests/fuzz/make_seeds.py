@@ -213,6 +213,35 @@ def rdt_seeds():
     write("fuzz_rdt_record", "bad_lengths", bytes([0]) + stream(ok[0][:35], ok[1] + b"\0", b"", ok[2]))
 
 
+def ws_frame(opcode, payload, fin=True, key=b"\x37\xfa\x21\x3d"):
+    """A masked client frame (RFC 6455 §5.2)."""
+    n = len(payload)
+    head = bytes([(0x80 if fin else 0) | opcode])
+    if n < 126:
+        head += bytes([0x80 | n])
+    elif n <= 0xFFFF:
+        head += bytes([0x80 | 126]) + struct.pack(">H", n)
+    else:
+        head += bytes([0x80 | 127]) + struct.pack(">Q", n)
+    return head + key + bytes(b ^ key[i % 4] for i, b in enumerate(payload))
+
+
+def live_seeds():
+    upgrade = (b"GET / HTTP/1.1\r\nHost: 127.0.0.1:8765\r\nUpgrade: websocket\r\n"
+               b"Connection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
+               b"Sec-WebSocket-Version: 13\r\nSec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n")
+    sub = b'{"op":"subscribe","subscriptions":[{"id":1,"channelId":1},{"id":2,"channelId":5}]}'
+    unsub = b'{"op":"unsubscribe","subscriptionIds":[1]}'
+    write("fuzz_live_protocol", "session", upgrade + ws_frame(1, sub) + ws_frame(9, b"ping") +
+          ws_frame(1, unsub) + ws_frame(8, b"\x03\xe8bye"))
+    write("fuzz_live_protocol", "fragments", upgrade + ws_frame(1, sub[:10], fin=False) +
+          ws_frame(9, b"") + ws_frame(0, sub[10:]))
+    write("fuzz_live_protocol", "page_get", b"GET /live.js HTTP/1.1\r\nHost: x\r\n\r\n")
+    write("fuzz_live_protocol", "bad_op", upgrade + ws_frame(1, b'{"op":"advertise","channels":[]}'))
+    write("fuzz_live_protocol", "long_frame", upgrade + ws_frame(2, bytes(300)))
+    write("fuzz_live_protocol", "op_only", sub)
+
+
 if __name__ == "__main__":
     yaml_seeds()
     joint_command_seeds()
@@ -221,4 +250,5 @@ if __name__ == "__main__":
     mode_seeds()
     mcap_seeds()
     rdt_seeds()
+    live_seeds()
     print("seeds in", os.path.relpath(CORPUS, ROOT))

@@ -8,7 +8,7 @@ include(CMakePackageConfigHelpers)
 # The data every program looks up beside itself (imp/cli/data_dir.h), mirrored from the sources.
 # The build tree gets symbolic links, so a binary in build/bin reads the sources' files.
 set(IMP_DATA_DIR_NAME impedance_dds)
-set(IMP_DATA_FOLDERS deploy/config deploy/deployments sim/profiles idl)
+set(IMP_DATA_FOLDERS deploy/config deploy/deployments sim/profiles idl tools/live/web)
 set(IMP_BUILD_DATA_DIR ${CMAKE_BINARY_DIR}/share/${IMP_DATA_DIR_NAME})
 foreach(folder ${IMP_DATA_FOLDERS} tools/report)
   get_filename_component(parent ${IMP_BUILD_DATA_DIR}/${folder} DIRECTORY)

@@ -23,6 +23,7 @@
 #include "run/fault_judge.h"
 #include "run/fault_plan.h"
 #include "run/fault_runner.h"
+#include "run/live_child.h"
 #include "run/recording_check.h"
 #include "run/run_json.h"
 #include "run/run_options.h"
@@ -96,6 +97,14 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
                            prefix + "recorder.log");
     children.WaitUntil([&] { return children.RecorderReady(); }, 60,
                        "waiting for the recorder to match");
+  }
+  // The live view, like the recorder once the processes are ready; it only watches.
+  std::unique_ptr<LiveChild> live;
+  if (o.live) {
+    live = std::make_unique<LiveChild>(
+        bin + "/imp_live", RecorderOptions(o),
+        std::vector<std::string>{"--bind", o.live_bind, "--port", std::to_string(o.live_port)},
+        prefix + "live.log");
   }
   // Covers the run from its command to its end: a deadline missed while the machine itself
   // paused shows here as a late wake-up of a real-time thread.

@@ -173,6 +173,16 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
   AddText(app, "--record", "FILE", &o.record,
           "record every topic with imp_record into FILE (MCAP; with several laws "
           "FILE_<law>.mcap); the run starts once the recorder is ready");
+  app.add_flag("--live", o.live,
+               "start imp_live beside the run (Foxglove WebSocket server and web page on "
+               "--live-bind:--live-port; docs/live.md); its failure does not stop the run");
+  AddParsed(app, "--live-bind", "ADDR", "imp_live's IPv4 address (default 127.0.0.1)", [&o](V v) {
+    runtime::CheckIpv4Option("--live-bind", v);
+    o.live_bind = v;
+  });
+  AddParsed(app, "--live-port", "N", "imp_live's TCP port (default 8765)", [&o](V v) {
+    o.live_port = static_cast<int>(runtime::ParseIntOption("--live-port", v, 1, 65535));
+  });
   AddParsed(app, "--record-compression", "NAME", "none, zstd (default) or lz4", [&o](V v) {
     mcap::ParseCompression(v);
     o.record_compression = v;

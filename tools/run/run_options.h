@@ -51,6 +51,9 @@ struct RunOptions {
   std::string status_file;                     ///< --status-file
   std::string record;                          ///< --record FILE ("" none)
   std::string record_compression = "zstd";     ///< --record-compression
+  bool live = false;                           ///< --live: imp_live beside the run
+  std::string live_bind = "127.0.0.1";         ///< --live-bind
+  int live_port = 8765;                        ///< --live-port
   bool idle_poll = true;                       ///< --idle-poll (wall mode only)
   bool stall_probe = true;                     ///< --stall-probe (wall mode only)
   std::string device;                          ///< --device sim|netft ("" the configuration's)

@@ -1,0 +1,43 @@
+#pragma once
+// The DDS side of imp_live: one reader per topic of the contract's topic table (the recorder's
+// reader QoS, see record::RecorderQos), each sample serialised back to its CDR bytes and handed
+// to the LiveServer's bounded client queues from the middleware's callback. Nothing here waits.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "imp/contract/qos_profile.h"
+#include "imp/contract/topic_table.h"
+#include "imp/transport/transport.h"
+#include "live/foxglove_protocol.h"
+#include "live/live_server.h"
+
+namespace imp::live {
+
+/// The channels imp_live advertises for `topics`: ids 1, 2, ... in table order, the CDR of the
+/// contract and the whole IDL of the contract as each channel's omgidl schema (as imp_record
+/// writes them into MCAP).
+std::vector<Channel> ChannelsOf(const std::vector<contract::TopicInfo>& topics);
+
+/// Feeds `server` from `participant` while it exists: channel i + 1 is `topics[i]`.
+class DdsFeed {
+ public:
+  DdsFeed(transport::Participant& participant, const contract::QosProfile& qos,
+          const std::vector<contract::TopicInfo>& topics, LiveServer& server);
+  ~DdsFeed();
+  DdsFeed(const DdsFeed&) = delete;
+  DdsFeed& operator=(const DdsFeed&) = delete;
+
+  /// Samples received on all topics (whether or not a client wanted them).
+  std::uint64_t received() const { return received_; }
+
+ private:
+  struct TopicReader;
+  template <class T>
+  struct TypedReader;
+  std::vector<std::unique_ptr<TopicReader>> readers_;
+  std::atomic<std::uint64_t> received_{0};
+};
+
+}  // namespace imp::live
