@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """imp_live with real clients during a wall-clock run of imp_run (ctest label "system").
 
-Starts imp_live (port chosen by the kernel), then imp_run --clock wall; meanwhile Foxglove's own
+Starts imp_run --clock wall --live (imp_live on a free port); meanwhile Foxglove's own
 client (tests/live_interop/check_live.js: @foxglove/ws-protocol + @foxglove/omgidl-serialization)
 subscribes to every channel and checks the decoded messages, and headless Chromium
 (tests/live_interop/screenshots.js) loads imp_live's page and takes two screenshots at least
 GAP seconds of the run apart, which must differ in the arm and in each curve canvas. Then
-imp_run must succeed, imp_live must stop cleanly on SIGINT and log its totals.
+imp_run must succeed without reporting a failure of imp_live, which logs its totals at exit.
 
   live_system_test.py --bin DIR --interop DIR --chromium PATH [--vendor fastdds|cyclone]
 """
@@ -14,13 +14,14 @@ imp_run must succeed, imp_live must stop cleanly on SIGINT and log its totals.
 import argparse
 import json
 import os
-import signal
+import shutil
+import socket
 import subprocess
 import sys
 import tempfile
 import time
-
-import matplotlib.image
+import struct
+import zlib
 
 
 def fail(why, *logs):
@@ -32,27 +33,62 @@ def fail(why, *logs):
     sys.exit(1)
 
 
-def wait_for_file(path, proc, log, timeout_s):
-    """Waits for `path` to appear while `proc` runs (polled at 20 Hz); returns its text."""
-    until = time.monotonic() + timeout_s
-    while not os.path.exists(path):
-        if proc.poll() is not None:
-            fail(f"{proc.args[0]} exited with {proc.returncode} before creating {path}", log)
-        if time.monotonic() > until:
-            fail(f"no {path} after {timeout_s} s", log)
-        time.sleep(0.05)
-    with open(path) as f:
-        return f.read().strip()
+def read_png(path):
+    """(width, height, rows of RGB(A) bytes) of an 8-bit, non-interlaced RGB or RGBA PNG (what
+    Chromium writes), decoded here: the test needs no imaging package."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        fail(f"{path}: not a PNG")
+    at, idat = 8, b""
+    while at < len(data):
+        length, kind = struct.unpack(">I4s", data[at:at + 8])
+        body = data[at + 8:at + 8 + length]
+        if kind == b"IHDR":
+            width, height, depth, color, _, _, interlace = struct.unpack(">IIBBBBB", body)
+            if depth != 8 or color not in (2, 6) or interlace:
+                fail(f"{path}: PNG layout {depth}/{color}/{interlace} not read here")
+            bpp = 3 if color == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        at += 12 + length
+    raw = zlib.decompress(idat)
+    stride = width * bpp
+    rows, prev = [], bytearray(stride)
+    for y in range(height):
+        kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):  # the five filters of the PNG spec, §9.2
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if kind == 1:
+                line[i] = (line[i] + a) & 255
+            elif kind == 2:
+                line[i] = (line[i] + b) & 255
+            elif kind == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif kind == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(bytes(line))
+        prev = line
+    return width, height, bpp, rows
+
+
+def pixels(png, box, scale):
+    """The RGB triples of `box` (page coordinates) of a decoded PNG, row by row."""
+    width, height, bpp, rows = png
+    left, top, w, h = (int(round(v * scale)) for v in box)
+    if left < 0 or top < 0 or left + w > width or top + h > height or w <= 0 or h <= 0:
+        fail(f"region {box} outside the screenshot ({width}x{height})")
+    return [rows[y][x * bpp:x * bpp + 3] for y in range(top, top + h) for x in range(left, left + w)]
 
 
 def changed_fraction(a, b, box, scale):
-    """Fraction of pixels of `box` (page coordinates) that differ between screenshots a and b."""
-    left, top, width, height = (int(round(v * scale)) for v in box)
-    ra = a[top:top + height, left:left + width, :3]
-    rb = b[top:top + height, left:left + width, :3]
-    if ra.size == 0 or ra.shape != rb.shape:
-        fail(f"region {box} outside the screenshots {a.shape}")
-    return float((abs(ra - rb).max(axis=2) > 0.1).mean())
+    """Fraction of pixels of `box` that differ (by more than 25 of 255) between screenshots."""
+    pa, pb = pixels(a, box, scale), pixels(b, box, scale)
+    changed = sum(1 for x, y in zip(pa, pb) if max(abs(u - v) for u, v in zip(x, y)) > 25)
+    return changed / len(pa)
 
 
 def main():
@@ -64,43 +100,68 @@ def main():
     p.add_argument("--vendor", default="fastdds")
     p.add_argument("--domain", default="41")
     p.add_argument("--gap", default="1.5", help="run seconds between the two screenshots")
+    p.add_argument("--duration", default="20.0", help="run seconds (timing.duration_s)")
     a = p.parse_args()
 
     tmp = tempfile.mkdtemp(prefix="imp_live_test.")
-    common = ["--clock", "wall", "--vendor", a.vendor, "--domain", a.domain]
-    live_log, run_log = f"{tmp}/live.log", f"{tmp}/run.log"
-    ready = f"{tmp}/live.ready"
-    with open(live_log, "w") as out:
-        live = subprocess.Popen([f"{a.bin}/imp_live", *common, "--port", "0", "--ready-file", ready],
-                                stdout=out, stderr=subprocess.STDOUT)
+    os.mkdir(f"{tmp}/logs")
+    run_log, live_log = f"{tmp}/run.log", f"{tmp}/logs/pd_live.log"
+    node_log, shots_log = f"{tmp}/node.log", f"{tmp}/shots.log"
+    # A free port for imp_live; the clients start with imp_run and retry until imp_live, which
+    # imp_run starts once every process is ready, listens.
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = str(probe.getsockname()[1])
+    # The paper's experiment, slowed down (run and trajectory last --duration s, so the arm moves
+    # all along): on a loaded machine a browser takes seconds to start, load the page and connect.
+    config_dir = os.path.join(a.bin, "..", "share", "impedance_dds", "deploy", "config")
+    with open(os.path.join(config_dir, "paper_experiment.yaml")) as f:
+        config = f.read()
+    for text in ("  duration_s: 10.0", "tf_s: 10.0"):
+        if text not in config:
+            fail(f"paper_experiment.yaml has no '{text}' to lengthen")
+        config = config.replace(text, text.replace("10.0", a.duration))
+    with open(f"{tmp}/config.yaml", "w") as f:
+        f.write(config)
+    clients, run = [], None
     try:
-        port = wait_for_file(ready, live, live_log, 30)
-        # imp_live's participant exists once it listens: the system starts after it (two Fast DDS
-        # participants created at the same instant can pick the same participant index).
-        with open(run_log, "w") as out:
-            run = subprocess.Popen([f"{a.bin}/imp_run", *common, "--law", "pd", "--logs",
-                                    f"{tmp}/logs"], stdout=out, stderr=subprocess.STDOUT)
-        node_log, shots_log = f"{tmp}/node.log", f"{tmp}/shots.log"
-        with open(node_log, "w") as out:
-            node = subprocess.Popen([a.node, "check_live.js", f"ws://127.0.0.1:{port}", "40"],
-                                    cwd=a.interop, stdout=out, stderr=subprocess.STDOUT)
+        # Chromium first: on a loaded machine it takes seconds to start.
         with open(shots_log, "w") as out:
-            shots = subprocess.Popen([a.node, "screenshots.js", a.chromium,
-                                      f"http://127.0.0.1:{port}/", tmp, a.gap, "40"],
-                                     cwd=a.interop, stdout=out, stderr=subprocess.STDOUT)
-        if node.wait(timeout=60) != 0:
+            clients.append(subprocess.Popen(
+                [a.node, "screenshots.js", a.chromium, f"http://127.0.0.1:{port}/", tmp, a.gap,
+                 "90"], cwd=a.interop, stdout=out, stderr=subprocess.STDOUT))
+        until = time.monotonic() + 60
+        while True:
+            with open(shots_log) as f:
+                if "chromium listens" in f.read():
+                    break
+            if clients[0].poll() is not None or time.monotonic() > until:
+                fail("headless Chromium did not start", shots_log)
+            time.sleep(0.05)  # re-read its log at 20 Hz
+        with open(run_log, "w") as out:
+            run = subprocess.Popen([f"{a.bin}/imp_run", "--config", f"{tmp}/config.yaml", "--qos",
+                                    os.path.join(config_dir, "qos.yaml"), "--clock", "wall",
+                                    "--vendor", a.vendor,
+                                    "--domain", a.domain, "--law", "pd", "--logs",
+                                    f"{tmp}/logs", "--live", "--live-port", port],
+                                   stdout=out, stderr=subprocess.STDOUT)
+        with open(node_log, "w") as out:
+            clients.insert(0, subprocess.Popen(
+                [a.node, "check_live.js", f"ws://127.0.0.1:{port}", "60"], cwd=a.interop,
+                stdout=out, stderr=subprocess.STDOUT))
+        if clients[0].wait(timeout=90) != 0:
             fail("Foxglove client check failed", node_log, live_log, run_log)
-        if shots.wait(timeout=60) != 0:
+        if clients[1].wait(timeout=90) != 0:
             fail("page screenshots failed", shots_log, live_log, run_log)
         if run.wait(timeout=120) != 0:
             fail(f"imp_run exited with {run.returncode}", run_log)
-        live.send_signal(signal.SIGINT)
-        if live.wait(timeout=30) != 0:
-            fail(f"imp_live exited with {live.returncode} after SIGINT", live_log)
     finally:
-        for proc in [live]:
-            if proc.poll() is None:
+        for proc in [run, *clients]:
+            if proc is not None and proc.poll() is None:
                 proc.kill()
+    with open(run_log) as f:
+        if "without the live view" in f.read():
+            fail("imp_run reports a failure of imp_live", run_log, live_log)
     with open(node_log) as f:
         print("Foxglove client:", f.read().strip())
     with open(live_log) as f:
@@ -111,8 +172,8 @@ def main():
 
     with open(f"{tmp}/regions.json") as f:
         info = json.load(f)
-    shot_a = matplotlib.image.imread(f"{tmp}/A.png")
-    shot_b = matplotlib.image.imread(f"{tmp}/B.png")
+    shot_a = read_png(f"{tmp}/A.png")
+    shot_b = read_png(f"{tmp}/B.png")
     for name, box in info["regions"].items():
         changed = changed_fraction(shot_a, shot_b, box, info["scale"])
         print(f"page: {name} canvas {box}: {100 * changed:.2f} % of pixels changed between "
@@ -120,12 +181,12 @@ def main():
         if changed < 0.002:
             fail(f"the {name} canvas did not change between the screenshots ({tmp})")
     # The arm itself is drawn (its blue, #1f4e99), not only the wall.
-    left, top, width, height = (int(v * info["scale"]) for v in info["regions"]["arm"])
-    arm = shot_b[top:top + height, left:left + width, :3]
-    blue = ((abs(arm[:, :, 0] - 0x1f / 255) < 0.05) & (abs(arm[:, :, 2] - 0x99 / 255) < 0.05)).mean()
+    arm = pixels(shot_b, info["regions"]["arm"], info["scale"])
+    blue = sum(1 for r, g, b in arm if abs(r - 0x1f) < 12 and abs(b - 0x99) < 12) / len(arm)
     if blue < 0.002:
         fail(f"no arm drawn in the second screenshot ({tmp}/B.png)")
-    print(f"live_system_test: OK ({tmp})")
+    shutil.rmtree(tmp, ignore_errors=True)
+    print("live_system_test: OK")
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-// Connects to a running imp_live with Foxglove's own client (@foxglove/ws-protocol over the `ws`
+// Connects to imp_live (retrying until it listens) with Foxglove's own client (@foxglove/ws-protocol over the `ws`
 // package), subscribes to every advertised channel and decodes each message with the channel's
 // OMG IDL schema (@foxglove/omgidl-parser + @foxglove/omgidl-serialization).
 //
@@ -31,7 +31,6 @@ function fail(why) {
 }
 const header = (m) => m.header ?? m._header;
 
-const client = new FoxgloveClient({ ws: new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]) });
 const channels = new Map();  // subscription id -> {topic, reader}
 const counts = {};
 const joint = [];
@@ -40,35 +39,47 @@ const laws = new Set();
 let serverInfo = null;
 const statuses = [];
 
-client.on("error", (e) => fail(`client error: ${e.message ?? e}`));
-client.on("serverInfo", (info) => { serverInfo = info; });
-client.on("status", (s) => statuses.push(s));
-client.on("advertise", (list) => {
-  for (const c of list) {
-    if (c.encoding !== "cdr") fail(`${c.topic}: encoding ${c.encoding}`);
-    if (c.schemaEncoding !== "omgidl") fail(`${c.topic}: schemaEncoding ${c.schemaEncoding}`);
-    const reader = new MessageReader(c.schemaName, parseIDL(c.schema));
-    channels.set(client.subscribe(c.id), { topic: c.topic, reader });
-  }
-});
-client.on("message", ({ subscriptionId, timestamp, data }) => {
-  const ch = channels.get(subscriptionId);
-  if (!ch) fail(`message on unknown subscription ${subscriptionId}`);
-  const bytes = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
-  const msg = ch.reader.readMessage(bytes);
-  counts[ch.topic] = (counts[ch.topic] ?? 0) + 1;
-  const receiveMs = Number(timestamp / 1000000n);
-  if (Math.abs(receiveMs - Date.now()) > 60000) fail(`${ch.topic}: receive time ${timestamp} ns`);
-  const h = header(msg);
-  if (!h || typeof h.source !== "string") fail(`${ch.topic}: no header`);
-  if (ch.topic === "imp/joint_state") {
-    if (h.source !== "joint_io") fail(`JointState from '${h.source}'`);
-    if (!msg.q_rad.every(Number.isFinite)) fail(`JointState q_rad ${msg.q_rad}`);
-    joint.push({ seq: BigInt(h.seq), stamp: BigInt(h.stamp_ns), q: Array.from(msg.q_rad) });
-  }
-  if (ch.topic === "imp/controller_state") laws.add(msg.law);
-  if (ch.topic === "imp/diagnostics") diagnostics.add(msg.component ?? msg._component);
-});
+/** Connects, retrying every 100 ms while imp_live is not listening yet. */
+function connect() {
+  const client = new FoxgloveClient({
+    ws: new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]),
+  });
+  let open = false;
+  client.on("open", () => { open = true; });
+  client.on("error", (e) => { if (open) fail(`client error: ${e.message ?? e}`); });
+  client.on("close", () => { if (!open) setTimeout(connect, 100); });
+  client.on("serverInfo", (info) => { serverInfo = info; });
+  client.on("status", (s) => statuses.push(s));
+  client.on("advertise", (list) => {
+    for (const c of list) {
+      if (c.encoding !== "cdr") fail(`${c.topic}: encoding ${c.encoding}`);
+      if (c.schemaEncoding !== "omgidl") fail(`${c.topic}: schemaEncoding ${c.schemaEncoding}`);
+      const reader = new MessageReader(c.schemaName, parseIDL(c.schema));
+      channels.set(client.subscribe(c.id), { topic: c.topic, reader });
+    }
+  });
+  client.on("message", ({ subscriptionId, timestamp, data }) => {
+    const ch = channels.get(subscriptionId);
+    if (!ch) fail(`message on unknown subscription ${subscriptionId}`);
+    const bytes = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
+    const msg = ch.reader.readMessage(bytes);
+    counts[ch.topic] = (counts[ch.topic] ?? 0) + 1;
+    const receiveMs = Number(timestamp / 1000000n);
+    if (Math.abs(receiveMs - Date.now()) > 60000) fail(`${ch.topic}: receive time ${timestamp} ns`);
+    const h = header(msg);
+    if (!h || typeof h.source !== "string") fail(`${ch.topic}: no header`);
+    if (ch.topic === "imp/joint_state") {
+      if (h.source !== "joint_io") fail(`JointState from '${h.source}'`);
+      if (!msg.q_rad.every(Number.isFinite)) fail(`JointState q_rad ${msg.q_rad}`);
+      joint.push({ seq: BigInt(h.seq), stamp: BigInt(h.stamp_ns), t: msg.t_s,
+                   q: Array.from(msg.q_rad) });
+    }
+    if (ch.topic === "imp/controller_state") laws.add(msg.law);
+    if (ch.topic === "imp/diagnostics") diagnostics.add(msg.component ?? msg._component);
+  });
+  return client;
+}
+connect();
 
 /** The first check still failing, or null once everything holds. */
 function pending() {
@@ -85,7 +96,10 @@ function pending() {
   }
   const first = joint[0].q, last = joint[joint.length - 1].q;
   const moved = Math.hypot(last[0] - first[0], last[1] - first[1]);
-  if (!(moved > 1e-3)) return `q_rad did not change: ${first} -> ${last}`;
+  if (!(moved > 1e-3)) {
+    return `q_rad did not change in ${joint.length} JointStates, t = ${joint[0].t} .. ` +
+      `${joint[joint.length - 1].t} s: ${first} -> ${last}`;
+  }
   if (laws.size === 0) return "no ControllerState";
   if ([...laws].some((l) => !l)) fail(`ControllerState laws ${[...laws]}`);
   for (const p of ["joint_io", "impedance_controller"]) {
@@ -106,6 +120,5 @@ const timer = setInterval(() => {
     laws: [...laws], diagnostics: [...diagnostics].sort(), metadata: serverInfo.metadata,
     statuses: statuses.map((s) => s.message),
   }));
-  client.close();
   process.exit(0);
 }, 100);

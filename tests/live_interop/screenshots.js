@@ -1,4 +1,4 @@
-// Loads imp_live's page in headless Chromium (Debian's `chromium`) through the DevTools
+// Loads imp_live's page (retrying until imp_live listens) in headless Chromium (Debian's `chromium`) through the DevTools
 // protocol and takes two screenshots, the second once the page has shown at least GAP_S more
 // seconds of the run (JointState t_s); writes A.png, B.png and regions.json (the page
 // coordinates of the arm and curve canvases) into OUT_DIR for the pixel comparison.
@@ -8,7 +8,6 @@
 
 const { spawn } = require("child_process");
 const fs = require("fs");
-const os = require("os");
 const path = require("path");
 const WebSocket = require("ws");
 
@@ -21,18 +20,16 @@ function fail(why) {
   process.exit(1);
 }
 
-const profile = fs.mkdtempSync(path.join(os.tmpdir(), "imp_live_chromium."));
+const profile = path.join(outDir, "chromium-profile");  // the caller removes OUT_DIR
 const browser = spawn(chromium, [
   "--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-extensions",
-  "--remote-debugging-port=0", `--user-data-dir=${profile}`, "--window-size=1120,720",
+  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+  "--disable-dev-shm-usage", "--mute-audio", "--remote-debugging-port=0", `--user-data-dir=${profile}`, "--window-size=1200,1100",
   "about:blank",
 ], { stdio: ["ignore", "ignore", "pipe"] });
 let browserLog = "";
 browser.stderr.on("data", (d) => { browserLog += d; });
-process.on("exit", () => {
-  browser.kill("SIGKILL");
-  fs.rmSync(profile, { recursive: true, force: true });
-});
+process.on("exit", () => browser.kill("SIGKILL"));
 
 /** Chromium writes its DevTools port into the profile once it listens. */
 async function devToolsPort() {
@@ -48,8 +45,13 @@ async function devToolsPort() {
   }
 }
 
+const began = Date.now();
+const note = (what) =>
+  console.log(`screenshots: ${((Date.now() - began) / 1000).toFixed(2)} s: ${what}`);
+
 async function main() {
   const port = await devToolsPort();
+  note("chromium listens");  // the test starts the system once it reads this
   const targets = await (await fetch(`http://127.0.0.1:${port}/json/list`)).json();
   const page = targets.find((t) => t.type === "page");
   if (!page) fail("no page target");
@@ -79,7 +81,7 @@ async function main() {
     for (;;) {
       if (await evaluate(expression)) return;
       if (Date.now() > deadline) {
-        fail(`${what}; page status: ${await evaluate("document.getElementById('status')?.textContent")}`);
+        fail(`${what}; page ${await evaluate("location.href")}: ${await evaluate("document.getElementById('status')?.textContent")}`);
       }
       await new Promise((r) => setTimeout(r, 100));
     }
@@ -90,11 +92,21 @@ async function main() {
   };
   await call("Page.enable");
   await call("Runtime.enable");
-  await call("Page.navigate", { url });
+  // imp_live may not listen yet: load the page again (300 ms after each refusal) until its
+  // script runs.
+  for (;;) {
+    await call("Page.navigate", { url });
+    await until("document.readyState === 'complete'", "the page did not finish loading");
+    if (await evaluate("typeof state !== 'undefined'")) break;
+    if (Date.now() > deadline) fail(`the page did not load from ${url}`);
+    await new Promise((r) => setTimeout(r, 300));
+  }
+  note("page loaded");
   // state.drawnT: the JointState time of the last frame the page drew.
   await until("typeof state !== 'undefined' && state.drawnT !== null && state.history.length > 10",
               "the page shows no JointState and ControllerState");
   const t0 = await evaluate("state.drawnT");
+  note(`page shows t = ${t0} s`);
   await shot("A.png");
   await until(`state.drawnT >= ${t0 + gap}`, `the page did not draw ${gap} s past ${t0}`);
   await shot("B.png");

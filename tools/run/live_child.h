@@ -34,7 +34,7 @@ class LiveChild {
       return;
     }
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    while (child_->LogTail(20).find("imp_live: serving") == std::string::npos) {
+    while (child_->LogTail(50).find("imp_live: serving") == std::string::npos) {
       if (auto how = child_->Poll()) {
         Warn("imp_live ended at start (" + *how + "); last lines of " + log_path + ":\n" +
              child_->LogTail(8));
@@ -46,9 +46,10 @@ class LiveChild {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));  // re-check its log at 100 Hz
     }
-    std::string line = child_->LogTail(1);
-    while (!line.empty() && (line.back() == '\n' || line.back() == ' ')) line.pop_back();
-    std::fprintf(stderr, "imp_run: live view: %s\n", line.substr(line.find("serving")).c_str());
+    const std::string tail = child_->LogTail(50);  // clients may have connected already
+    const std::size_t from = tail.find("serving");
+    std::fprintf(stderr, "imp_run: live view: %s\n",
+                 tail.substr(from, tail.find('\n', from) - from).c_str());
   }
 
   /// SIGINT, up to 10 s for its exit; a failure is only reported.
