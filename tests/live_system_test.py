@@ -112,15 +112,16 @@ def main():
     with socket.socket() as probe:
         probe.bind(("127.0.0.1", 0))
         port = str(probe.getsockname()[1])
-    # The paper's experiment, slowed down (run and trajectory last --duration s, so the arm moves
-    # all along): on a loaded machine a browser takes seconds to start, load the page and connect.
+    # The paper's experiment, slowed down: the run lasts --duration s, its trajectory twice as
+    # long, so that the arm moves all along (on a loaded machine a browser takes seconds to start,
+    # load the page and connect).
     config_dir = os.path.join(a.bin, "..", "share", "impedance_dds", "deploy", "config")
     with open(os.path.join(config_dir, "paper_experiment.yaml")) as f:
         config = f.read()
-    for text in ("  duration_s: 10.0", "tf_s: 10.0"):
+    for text, value in (("  duration_s: 10.0", a.duration), ("tf_s: 10.0", 2 * float(a.duration))):
         if text not in config:
             fail(f"paper_experiment.yaml has no '{text}' to lengthen")
-        config = config.replace(text, text.replace("10.0", a.duration))
+        config = config.replace(text, text.replace("10.0", str(value)))
     with open(f"{tmp}/config.yaml", "w") as f:
         f.write(config)
     clients, run = [], None

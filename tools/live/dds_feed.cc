@@ -31,7 +31,8 @@ struct DdsFeed::TypedReader final : DdsFeed::TopicReader {
 };
 
 DdsFeed::DdsFeed(tp::Participant& participant, const contract::QosProfile& qos,
-                 const std::vector<contract::TopicInfo>& topics, LiveServer& server) {
+                 const std::vector<contract::TopicInfo>& topics, LiveServer& server)
+    : loss_(topics.size()) {
   for (std::size_t i = 0; i < topics.size(); ++i) {
     const contract::TopicInfo& topic = topics[i];
     const auto channel = static_cast<std::uint32_t>(i + 1);
@@ -42,8 +43,12 @@ DdsFeed::DdsFeed(tp::Participant& participant, const contract::QosProfile& qos,
     msg::VisitMessageType(topic.type, [&](auto tag) {
       using T = typename decltype(tag)::type;
       auto reader =
-          participant.CreateReader<T>(topic.name, mine, [this, channel, &server](const T& v) {
+          participant.CreateReader<T>(topic.name, mine, [this, i, channel, &server](const T& v) {
             ++received_;
+            {
+              std::lock_guard<std::mutex> lock(loss_mutex_);
+              loss_[i].Add(v.header.source, v.header.seq);
+            }
             if (!server.Wanted(channel)) return;
             const std::vector<std::uint8_t> cdr = tp::SerializeCdr(v);
             server.Publish(channel, runtime::RealtimeNs(), cdr.data(), cdr.size());
@@ -54,5 +59,12 @@ DdsFeed::DdsFeed(tp::Participant& participant, const contract::QosProfile& qos,
 }
 
 DdsFeed::~DdsFeed() { readers_.clear(); }  // no callback runs after this
+
+std::uint64_t DdsFeed::lost() const {
+  std::lock_guard<std::mutex> lock(loss_mutex_);
+  std::uint64_t total = 0;
+  for (const record::LossCounter& l : loss_) total += l.lost();
+  return total;
+}
 
 }  // namespace imp::live

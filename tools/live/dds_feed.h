@@ -3,8 +3,10 @@
 // reader QoS, see record::RecorderQos), each sample serialised back to its CDR bytes and handed
 // to the LiveServer's bounded client queues from the middleware's callback. Nothing here waits.
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "imp/contract/qos_profile.h"
@@ -12,6 +14,7 @@
 #include "imp/transport/transport.h"
 #include "live/foxglove_protocol.h"
 #include "live/live_server.h"
+#include "record/loss_counter.h"
 
 namespace imp::live {
 
@@ -31,6 +34,9 @@ class DdsFeed {
 
   /// Samples received on all topics (whether or not a client wanted them).
   std::uint64_t received() const { return received_; }
+  /// Samples that never reached imp_live (header.seq gaps, as the recorder counts them): lost
+  /// on the way (a best-effort topic, a receive buffer overrun), not dropped at a client queue.
+  std::uint64_t lost() const;
 
  private:
   struct TopicReader;
@@ -38,6 +44,8 @@ class DdsFeed {
   struct TypedReader;
   std::vector<std::unique_ptr<TopicReader>> readers_;
   std::atomic<std::uint64_t> received_{0};
+  mutable std::mutex loss_mutex_;
+  std::vector<record::LossCounter> loss_;  // per topic, under loss_mutex_
 };
 
 }  // namespace imp::live

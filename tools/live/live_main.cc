@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
   runtime::ProcessSpec spec("imp_live", "imp_live", kDescription);
   spec.footer = kFooter;
   spec.realtime_priority = 0;  // below everything of the control loop, always
+  // It receives every topic on one socket: a large buffer rides out a moment without CPU (as
+  // imp_record's).
+  spec.socket_receive_buffer_bytes = 4 << 20;
   spec.add_options = [&](CLI::App& app) {
     app.add_option_function<std::string>(
         "--bind",
@@ -135,11 +138,13 @@ int main(int argc, char** argv) {
           }
         }
         const live::LiveServerStats s = server.Stats();
-        char line[256];
+        char line[320];
         std::snprintf(line, sizeof line,
-                      "received %llu samples; %llu WebSocket clients in all, %llu page requests, "
+                      "received %llu samples (%llu lost on the way); %llu WebSocket clients in "
+                      "all, %llu page requests, "
                       "%llu refused; sent %llu messages, dropped %llu (full client queues)",
                       static_cast<unsigned long long>(feed.received()),
+                      static_cast<unsigned long long>(feed.lost()),
                       static_cast<unsigned long long>(s.connections),
                       static_cast<unsigned long long>(s.http_requests),
                       static_cast<unsigned long long>(s.rejected),

@@ -180,9 +180,10 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
     runtime::CheckIpv4Option("--live-bind", v);
     o.live_bind = v;
   });
-  AddParsed(app, "--live-port", "N", "imp_live's TCP port (default 8765; 0: any free one)", [&o](V v) {
-    o.live_port = static_cast<int>(runtime::ParseIntOption("--live-port", v, 0, 65535));
-  });
+  AddParsed(app, "--live-port", "N", "imp_live's TCP port (default 8765; 0: any free one)",
+            [&o](V v) {
+              o.live_port = static_cast<int>(runtime::ParseIntOption("--live-port", v, 0, 65535));
+            });
   AddParsed(app, "--record-compression", "NAME", "none, zstd (default) or lz4", [&o](V v) {
     mcap::ParseCompression(v);
     o.record_compression = v;
