@@ -30,7 +30,8 @@ add_subdirectory(design)
 # imp_record: the DDS recorder (needs the transport and the process shell).
 if(IMP_BUILD_DDS)
   add_library(imp_record_lib STATIC record/recorder.cc record/loss_counter.cc
-                                    record/topic_filter.cc record/recording_gaps.cc)
+                                    record/topic_filter.cc record/recording_gaps.cc
+                                    record/ready_file.cc)
   target_include_directories(imp_record_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(imp_record_lib PUBLIC Imp::runtime Imp::mcap PRIVATE Imp::warnings)
   add_executable(imp_record record/record_main.cc)

@@ -20,6 +20,7 @@
 #include "imp/error.h"
 #include "live/dds_feed.h"
 #include "live/live_server.h"
+#include "record/ready_file.h"
 #include "record/topic_filter.h"
 #include "runtime/cli.h"
 #include "runtime/process.h"
@@ -47,15 +48,6 @@ std::map<std::string, std::string> Geometry(const SystemConfig& c) {
           {"wall_point_m", num(c.plant.wall.point_m(0)) + "," + num(c.plant.wall.point_m(1))},
           {"wall_normal", num(c.plant.wall.normal(0)) + "," + num(c.plant.wall.normal(1))},
           {"h_s", num(c.h_s)}};
-}
-
-void WriteReadyFile(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  FILE* f = std::fopen(tmp.c_str(), "w");
-  if (f == nullptr) throw Error(path + ": cannot write the ready file");
-  std::fprintf(f, "%s\n", text.c_str());
-  std::fclose(f);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path + ": cannot rename");
 }
 
 }  // namespace
@@ -93,19 +85,7 @@ int main(int argc, char** argv) {
            [&](long v) { server_options.max_queue_bytes = static_cast<std::size_t>(v) << 10; },
            "KiB of messages waiting per client before new ones are dropped (default 4096)")
         ->check(runtime::IntIn(16, 1 << 20));
-    runtime::AddRepeatable(
-        app, "--allow",
-        [&](const std::string& v) {
-          for (auto& p : record::SplitPatterns(v, "--allow")) allow.push_back(p);
-        },
-        "only topics matching one of these patterns (comma-separated, '*' matches anything; "
-        "repeatable; default: every topic)");
-    runtime::AddRepeatable(
-        app, "--block",
-        [&](const std::string& v) {
-          for (auto& p : record::SplitPatterns(v, "--block")) block.push_back(p);
-        },
-        "never topics matching these patterns (repeatable)");
+    record::AddTopicOptions(app, allow, block);
     app.add_option("--ready-file", ready_file, "create PATH once the server listens");
     app.add_option_function<double>(
            "--duration", [&](double v) { duration_s = v; },
@@ -127,7 +107,7 @@ int main(int argc, char** argv) {
         const std::string where = server_options.bind_address + ":" + std::to_string(server.port());
         runtime::Log(ctx.name, "serving " + std::to_string(topics.size()) + " topics on ws://" +
                                    where + " (page: http://" + where + "/)");
-        if (!ready_file.empty()) WriteReadyFile(ready_file, std::to_string(server.port()));
+        if (!ready_file.empty()) record::WriteReadyFile(ready_file, std::to_string(server.port()));
         const auto start = std::chrono::steady_clock::now();
         while (!ctx.stop->requested()) {
           ctx.stop->WaitFor(100ms);

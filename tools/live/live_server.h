@@ -52,6 +52,7 @@ struct LiveServerStats {
   ClientCounters total;             ///< over every client, past and present
 };
 
+/// The listening socket, its connections and their queues; see the top of this file.
 class LiveServer {
  public:
   /// Binds and listens (throws imp::Error naming the address on failure) and starts the I/O

@@ -15,6 +15,7 @@
 
 #include "imp/error.h"
 #include "imp/mcap/mcap.h"
+#include "record/ready_file.h"
 #include "record/recorder.h"
 #include "record/topic_filter.h"
 #include "runtime/cli.h"
@@ -56,16 +57,6 @@ std::uint64_t ParseBytes(const std::string& option, const std::string& v) {
   return static_cast<std::uint64_t>(n * scale);
 }
 
-/// Creates `path` atomically (write + rename) with one line of text.
-void WriteReadyFile(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  FILE* f = std::fopen(tmp.c_str(), "w");
-  if (f == nullptr) throw Error(path + ": cannot write the ready file");
-  std::fprintf(f, "%s\n", text.c_str());
-  std::fclose(f);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path + ": cannot rename");
-}
-
 std::string Mib(std::uint64_t bytes) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f MiB", static_cast<double>(bytes) / (1 << 20));
@@ -90,19 +81,7 @@ int main(int argc, char** argv) {
   spec.add_options = [&](CLI::App& app) {
     app.add_option("--output", options.output,
                    "MCAP file to write (with splitting: FILE_000.mcap, FILE_001.mcap, ...)");
-    runtime::AddRepeatable(
-        app, "--allow",
-        [&](const std::string& v) {
-          for (auto& p : record::SplitPatterns(v, "--allow")) allow.push_back(p);
-        },
-        "only topics matching one of these patterns (comma-separated, '*' matches anything; "
-        "repeatable; default: every topic of the system)");
-    runtime::AddRepeatable(
-        app, "--block",
-        [&](const std::string& v) {
-          for (auto& p : record::SplitPatterns(v, "--block")) block.push_back(p);
-        },
-        "never topics matching these patterns (repeatable)");
+    record::AddTopicOptions(app, allow, block);
     app.add_option_function<std::string>(
         "--compression",
         [&](const std::string& v) { options.writer.compression = mcap::ParseCompression(v); },
@@ -173,7 +152,7 @@ int main(int argc, char** argv) {
       if (!ready && recorder.AllMatched()) {
         ready = true;
         runtime::Log(ctx.name, "ready: every topic has matched the system's writers");
-        if (!ready_file.empty()) WriteReadyFile(ready_file, "ready");
+        if (!ready_file.empty()) record::WriteReadyFile(ready_file, "ready");
       }
       if (now - last_report >= 1s) {
         const double dt = std::chrono::duration<double>(now - last_report).count();

@@ -1,6 +1,7 @@
 #include "record/topic_filter.h"
 
 #include "imp/error.h"
+#include "runtime/cli.h"
 
 namespace imp::record {
 
@@ -56,6 +57,23 @@ std::vector<contract::TopicInfo> SelectTopics(const std::vector<std::string>& al
   }
   if (out.empty()) throw Error("--allow/--block leave no topic to record");
   return out;
+}
+
+void AddTopicOptions(CLI::App& app, std::vector<std::string>& allow,
+                     std::vector<std::string>& block) {
+  runtime::AddRepeatable(
+      app, "--allow",
+      [&allow](const std::string& v) {
+        for (auto& p : SplitPatterns(v, "--allow")) allow.push_back(p);
+      },
+      "only topics matching one of these patterns (comma-separated, '*' matches anything; "
+      "repeatable; default: every topic of the system)");
+  runtime::AddRepeatable(
+      app, "--block",
+      [&block](const std::string& v) {
+        for (auto& p : SplitPatterns(v, "--block")) block.push_back(p);
+      },
+      "never topics matching these patterns (repeatable)");
 }
 
 }  // namespace imp::record

@@ -1,7 +1,8 @@
 #pragma once
-// Topic selection of imp_record: --allow and --block lists of patterns where '*' matches any
-// run of characters (including '/').
+// Topic selection of imp_record and imp_live: --allow and --block lists of patterns where '*'
+// matches any run of characters (including '/').
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
@@ -19,5 +20,10 @@ std::vector<std::string> SplitPatterns(const std::string& list, const std::strin
 /// block pattern. Throws imp::Error if an allow pattern matches no topic, or nothing is left.
 std::vector<contract::TopicInfo> SelectTopics(const std::vector<std::string>& allow,
                                               const std::vector<std::string>& block);
+
+/// Declares --allow and --block on `app` (repeatable, comma-separated): their patterns are
+/// appended to `allow` and `block` while parsing.
+void AddTopicOptions(CLI::App& app, std::vector<std::string>& allow,
+                     std::vector<std::string>& block);
 
 }  // namespace imp::record
