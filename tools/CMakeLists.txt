@@ -30,7 +30,8 @@ add_subdirectory(design)
 # imp_record: the DDS recorder (needs the transport and the process shell).
 if(IMP_BUILD_DDS)
   add_library(imp_record_lib STATIC record/recorder.cc record/loss_counter.cc
-                                    record/topic_filter.cc record/recording_gaps.cc)
+                                    record/topic_filter.cc record/recording_gaps.cc
+                                    record/ready_file.cc)
   target_include_directories(imp_record_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(imp_record_lib PUBLIC Imp::runtime Imp::mcap PRIVATE Imp::warnings)
   add_executable(imp_record record/record_main.cc)
@@ -75,3 +76,7 @@ if(IMP_BUILD_DDS)
   add_executable(imp_bridge bridge/bridge_main.cc)
   target_link_libraries(imp_bridge PRIVATE imp_bridge_lib Imp::warnings)
 endif()
+
+# imp_live: the running system in Foxglove Studio and in a browser (uses the recorder's QoS and
+# topic selection).
+add_subdirectory(live)
