@@ -163,13 +163,18 @@ std::vector<CheckRow> CheckDesign(const DesignCheckSetup& setup) {
   const Mat2 H = law.potential ? law.potential->Hessian(g.Kp, Vec2::Zero()) : Mat2::Zero();
   SampledLoopModel free_space = setup.loop;
   free_space.contact_stiffness_N_m.setZero();
+  free_space.contact_damping_Ns_m.setZero();
   std::vector<std::pair<std::string, SampledLoopModel>> cases = {{"free space", free_space}};
   if (!setup.loop.contact_stiffness_N_m.isZero()) {
     for (const ContactPose& p : setup.contact_poses) {
       SampledLoopModel m = setup.loop;
       m.task_mobility_1_kg = p.task_mobility_1_kg;
+      m.friction_plant_1_s = p.friction_plant_1_s;
+      m.friction_compensation_1_s = p.friction_compensation_1_s;
+      m.contact_damping_Ns_m = p.contact_damping_Ns_m;
+      if (!p.in_contact) m.contact_stiffness_N_m.setZero(), m.contact_damping_Ns_m.setZero();
       std::ostringstream name;
-      name << "in contact at t = " << p.t_s << " s";
+      name << (p.in_contact ? "in contact" : "free") << " at t = " << p.t_s << " s";
       cases.push_back({name.str(), m});
     }
   }

@@ -22,11 +22,12 @@ class LoopStep {
     for (int i = 0; i < 2; ++i) {
       filter_[i] = DiscretizeFilterAxis(g.Md(i, i), g.Bd(i, i), g.Kd(i, i), m.h_s);
     }
-    // The arm over one period, d/dt [x; v] = [[0, I], [−Λ⁻¹K_e, 0]] [x; v] + [0; I] u with
-    // u = a_k + Λ⁻¹ K_e x_k held: [[Φ, Γ], [0, I]] = exp([[A, G], [0, 0]] h).
+    // The arm over one period, d/dt [x; v] = [[0, I], [−Λ⁻¹K_e, −P − Λ⁻¹B_e]] [x; v] + [0; I] u
+    // with u = a_k + Λ⁻¹ f_k + C v̂_k held: [[Φ, Γ], [0, I]] = exp([[A, G], [0, 0]] h).
     Eigen::Matrix<double, 6, 6> aug = Eigen::Matrix<double, 6, 6>::Zero();
     aug.block<2, 2>(0, 2).setIdentity();
     aug.block<2, 2>(2, 0) = -m.task_mobility_1_kg * m.contact_stiffness_N_m;
+    aug.block<2, 2>(2, 2) = -m.friction_plant_1_s - m.task_mobility_1_kg * m.contact_damping_Ns_m;
     aug.block<2, 2>(2, 4).setIdentity();
     const Eigen::Matrix<double, 6, 6> e = (aug * m.h_s).exp();
     arm_phi_ = e.block<4, 4>(0, 0);
@@ -40,7 +41,7 @@ class LoopStep {
   VectorXd operator()(const VectorXd& s) const {
     const auto at = [&](Slot k) -> Vec2 { return s.segment<2>(2 * k); };
     const Vec2 x = at(kX), v = at(kV), xf = at(kXf), vf = at(kVf);
-    const Vec2 f = m_.contact_stiffness_N_m * x;  // f_e = K_e (x − x_e), as a deviation
+    const Vec2 f = m_.contact_stiffness_N_m * x + m_.contact_damping_Ns_m * v;  // (6), deviation
     Vec2 v_hat = v, w = Vec2::Zero();
     if (m_.velocity_differenced) {
       const Vec2 difference = (x - at(kXprev)) / m_.h_s;
@@ -55,7 +56,7 @@ class LoopStep {
       a = g_.Md.inverse() * (-g_.Kd * x - g_.Bd * v_hat - f);
     }
     VectorXd n = VectorXd::Zero(s.size());
-    const Vec2 u = a + m_.task_mobility_1_kg * m_.contact_stiffness_N_m * x;
+    const Vec2 u = a + m_.task_mobility_1_kg * f + m_.friction_compensation_1_s * v_hat;
     Eigen::Vector4d arm;
     arm << x, v;
     arm = arm_phi_ * arm + arm_gamma_ * u;

@@ -35,17 +35,23 @@ struct CheckRow {
   std::string note;  ///< Where the value was found (e.g. the worst ξ), or why the row is moot.
 };
 
-/// A configuration of the arm where the task touches the wall, for the loop in contact.
+/// An operating point of the arm on its path (where it really is: against the wall when the
+/// desired point is beyond it), which the sampled loop is linearised about.
 struct ContactPose {
-  double t_s = 0;           ///< When the desired motion is there.
+  double t_s = 0;           ///< When the arm is there.
+  bool in_contact = true;   ///< Touching the wall (its stiffness enters) or free.
   Mat2 task_mobility_1_kg;  ///< Λ⁻¹ = J M⁻¹ Jᵀ there.
+  /// Friction and wall damping at the state there, as in SampledLoopModel.
+  Mat2 friction_plant_1_s = Mat2::Zero(), friction_compensation_1_s = Mat2::Zero();
+  Mat2 contact_damping_Ns_m = Mat2::Zero();
 };
 
 /// Everything the check needs: the law, the gains, the loop around them and the task's size.
 struct DesignCheckSetup {
   Law law = ParseLaw("pd");
   ImpedanceGains gains;
-  SampledLoopModel loop;  ///< Free space is always checked; with a wall, also every pose below.
+  /// Free space is always checked with it; with a wall, also every operating point below.
+  SampledLoopModel loop;
   std::vector<ContactPose> contact_poses;
   /// Radius of the ball of ξ the potential is checked on [m]: 2 (l1 + l2), the distance of any
   /// two points of the workspace, covers every x_d − x (x_fe adds at most f/Kd, far less).
