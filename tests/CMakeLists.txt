@@ -44,6 +44,13 @@ add_executable(design_check_test design_check_test.cc)
 target_link_libraries(design_check_test PRIVATE imp_design_lib GTest::gtest GTest::gtest_main
                       Imp::warnings)
 gtest_discover_tests(design_check_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+# imp_design sweep: the study, its thread pool and its statistics (tools/design).
+foreach(test study_test paired_stats_test)
+  add_executable(${test} ${test}.cc)
+  target_link_libraries(${test} PRIVATE imp_design_lib GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  gtest_discover_tests(${test} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+endforeach()
 
 # The MCAP library (no DDS).
 add_executable(mcap_test mcap_test.cc)

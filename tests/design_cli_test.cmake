@@ -39,3 +39,22 @@ execute_process(COMMAND ${EXE} check ${OUT}/missing.yaml RESULT_VARIABLE rc ERRO
 if(NOT rc EQUAL 2 OR NOT err MATCHES "imp_design: ")
   message(FATAL_ERROR "missing file: expected exit 2, got ${rc}: ${err}")
 endif()
+
+# imp_design sweep: a short study writes its CSV, JSON and Pareto plot (exit 0); a bad study file
+# is refused at its line and column (exit 2).
+file(WRITE ${OUT}/study.yaml "config: ${CONFIG}\nduration_s: 1.0\ncheck: false\n"
+  "laws: [pd, tanhd]\ngains: {Kv: [40, 60]}\n")
+execute_process(COMMAND ${EXE} sweep ${OUT}/study.yaml --out ${OUT}/sweep --threads 2 --progress
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/sweep/sweep.csv OR NOT EXISTS ${OUT}/sweep/sweep.json
+   OR NOT EXISTS ${OUT}/sweep/pareto.png OR NOT err MATCHES "4/4 100 %")
+  message(FATAL_ERROR "sweep: expected exit 0, CSV, JSON, PNG and a progress bar, got ${rc}:\n"
+    "${out}${err}")
+endif()
+file(WRITE ${OUT}/bad_study.yaml "config: ${CONFIG}\nlaws: [pd]\nuncertain:\n"
+  "  wall_x_m: {uniform: [0.99, 0.97]}\n")
+execute_process(COMMAND ${EXE} sweep ${OUT}/bad_study.yaml --out ${OUT}/bad RESULT_VARIABLE rc
+  ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "bad_study.yaml:4:[0-9]+: .*wall_x_m.*low <= high")
+  message(FATAL_ERROR "bad study: expected exit 2 naming bad_study.yaml:4:col, got ${rc}: ${err}")
+endif()

@@ -68,6 +68,7 @@ DesignCheckSetup SystemDesignSetup(const SystemConfig& c, const ConfigurationRun
   // Linearised where the arm is (at the wall, not at the desired point beyond it), with the
   // friction's slope at its velocity: at rest f_c/ε dominates the loop in contact.
   for (const RunState& state : run.states) {
+    if (!state.q_rad.allFinite() || !state.qd_rad_s.allFinite()) continue;  // a diverged run
     const Mat2 J = Jacobian(c.nominal, state.q_rad);
     ContactPose p;
     p.t_s = state.t_s;

@@ -10,7 +10,7 @@ include(CMakePackageConfigHelpers)
 set(IMP_DATA_DIR_NAME impedance_dds)
 set(IMP_DATA_FOLDERS deploy/config deploy/deployments sim/profiles idl)
 set(IMP_BUILD_DATA_DIR ${CMAKE_BINARY_DIR}/share/${IMP_DATA_DIR_NAME})
-foreach(folder ${IMP_DATA_FOLDERS} tools/report)
+foreach(folder ${IMP_DATA_FOLDERS} tools/report tools/design)
   get_filename_component(parent ${IMP_BUILD_DATA_DIR}/${folder} DIRECTORY)
   file(MAKE_DIRECTORY ${parent})
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${IMP_BUILD_DATA_DIR}/${folder} SYMBOLIC)
@@ -24,6 +24,8 @@ foreach(folder ${IMP_DATA_FOLDERS})
 endforeach()
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/report/plot_report.py
         DESTINATION ${IMP_INSTALL_DATA_DIR}/tools/report)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/design/plot_pareto.py
+        DESTINATION ${IMP_INSTALL_DATA_DIR}/tools/design)
 
 # imp_deploy (Python) with its modules; bin/imp_deploy is a link to it.
 file(GLOB IMP_DEPLOY_MODULES ${PROJECT_SOURCE_DIR}/deploy/*.py)
