@@ -180,6 +180,8 @@ def launch_plan(d):
         lines.append("\t".join([name] + tokens))
         if comp.device == "netft":  # its box, on its host, with the same options
             lines.append("\t".join(["netft_emulator"] + tokens))
+        if comp.device == "udp_image":  # its I/O box, on its host, with the same options
+            lines.append("\t".join(["udp_image_emulator"] + tokens))
     return "\n".join(lines) + "\n"
 
 
@@ -196,6 +198,9 @@ def imp_run_argv(d, imp_run, run_dir, extra):
     device = d.components["force_sensor"].device
     if device is not None:
         argv += ["--device", device]
+    joint_device = d.components["joint_io"].device
+    if joint_device is not None:
+        argv += ["--joint-device", joint_device]
     return argv + _dds_options(d, d.launcher) + list(extra)
 
 

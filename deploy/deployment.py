@@ -142,10 +142,13 @@ def _components(c, doc, hosts, config):
         env.update(hosts[host].env)
         env.update(_env(spec["env"]))
         device = spec.get("device")
-        if device is not None and name != "force_sensor":
-            c.fail(key + ".device", "only force_sensor has an F/T device")
-        if device == "netft" and doc["clock"] != "wall":
-            c.fail(key + ".device", "netft streams in wall time: needs 'clock: wall'")
+        allowed = {"force_sensor": schema.FT_DEVICES, "joint_io": schema.JOINT_DEVICES}.get(name)
+        if device is not None and allowed is None:
+            c.fail(key + ".device", "only force_sensor and joint_io have a device")
+        if device is not None and device not in allowed:
+            c.fail(key + ".device", f"expected one of {', '.join(allowed)}, got '{device}'")
+        if device in ("netft", "udp_image") and doc["clock"] != "wall":
+            c.fail(key + ".device", f"{device} streams in wall time: needs 'clock: wall'")
         components[name] = Component(
             host=host, vendor=spec.get("vendor", hosts[host].vendor or doc["vendor"]),
             config=c.file(spec["config"], key + ".config") if "config" in spec else config,

@@ -57,8 +57,9 @@ class Host:
 @dataclass(frozen=True)
 class Component:
     """Where and how one process runs: its host's name, vendor, configuration file and the
-    merged environment; force_sensor's F/T device if the deployment names one (None: the
-    configuration's; "netft": the Net F/T driver with imp_netft_emulator on the same host)."""
+    merged environment; force_sensor's or joint_io's device if the deployment names one (None:
+    the configuration's; "netft": the Net F/T driver with imp_netft_emulator on the same host;
+    "udp_image": joint_io's UDP process image plug-in with imp_udp_image_emulator there)."""
     host: str
     vendor: str
     config: str

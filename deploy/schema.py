@@ -21,6 +21,9 @@ _STRING = {"type": "string", "minLength": 1}
 # force_sensor's F/T devices (force_sensor/process_config.h): the plant's sensor model, or the
 # ATI Net F/T driver, whose box imp_deploy then starts too (imp_netft_emulator, same host).
 FT_DEVICES = ("sim", "netft")
+# joint_io's devices (joint_io/process_config.h): the simulated plant's, or the udp_image plug-in,
+# whose I/O box imp_deploy then starts too (imp_udp_image_emulator, same host).
+JOINT_DEVICES = ("plant", "udp_image")
 _ENV = {"type": ["object", "null"], "default": None,
         "propertyNames": {"pattern": r"[A-Za-z_][A-Za-z0-9_]*",
                           "pattern_text": "an environment variable name"},
@@ -49,7 +52,8 @@ COMPONENT = {
         "config": _STRING,
         "env": _ENV,
         "domain": {"type": "integer"},  # must be the deployment's
-        "device": {"enum": list(FT_DEVICES)},  # force_sensor only (deployment.py)
+        # force_sensor: FT_DEVICES; joint_io: JOINT_DEVICES (deployment.py); no other component
+        "device": {"enum": list(FT_DEVICES) + list(JOINT_DEVICES)},
     },
 }
 

@@ -34,6 +34,29 @@ imp_add_test(ft_freshness_test)
 # The Net F/T driver against the emulated box over real UDP on loopback (no DDS).
 imp_add_test(netft_device_test)
 target_link_libraries(netft_device_test PRIVATE imp_netft_box_lib)
+# The joint device boundary: the plug-ins of joint_device_plugins/ (one per way one is refused).
+foreach(variant good other_version no_api_symbol missing_function failing_check)
+  add_library(imp_joint_device_test_${variant} MODULE joint_device_plugins/test_device.cc)
+  string(TOUPPER ${variant} variant_upper)
+  target_compile_definitions(imp_joint_device_test_${variant} PRIVATE
+    IMP_TEST_DEVICE_VARIANT=IMP_${variant_upper})
+  target_include_directories(imp_joint_device_test_${variant} PRIVATE
+    ${PROJECT_SOURCE_DIR}/components)
+  target_link_libraries(imp_joint_device_test_${variant} PRIVATE Imp::warnings)
+  set_target_properties(imp_joint_device_test_${variant} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins PREFIX "lib"
+    OUTPUT_NAME imp_joint_device_test_${variant} CXX_VISIBILITY_PRESET hidden)
+  list(APPEND IMP_TEST_DEVICE_PLUGINS imp_joint_device_test_${variant})
+endforeach()
+if(IMP_BUILD_DDS)
+  imp_add_test(joint_device_test)
+  add_dependencies(joint_device_test ${IMP_TEST_DEVICE_PLUGINS})
+  target_compile_definitions(joint_device_test PRIVATE
+    IMP_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
+endif()
+# The UDP process image: codec against byte vectors, the order of frames, the emulated box.
+imp_add_test(process_image_test)
+target_link_libraries(process_image_test PRIVATE imp_image_box_lib)
 # Potentials by name; support/quartic_potential.cc is the test tree's own (docs/design.md).
 add_executable(potential_test potential_test.cc support/quartic_potential.cc)
 target_link_libraries(potential_test PRIVATE Imp::sim Imp::wire Imp::runtime GTest::gtest
@@ -104,6 +127,20 @@ if(IMP_BUILD_DDS)
   gtest_discover_tests(system_test DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
 
+  # joint_io through the udp_image plug-in and imp_udp_image_emulator (UDP on loopback), and
+  # the refused plug-ins of joint_device_plugins/.
+  add_executable(joint_device_system_test joint_device_system_test.cc)
+  target_link_libraries(joint_device_system_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  target_compile_definitions(joint_device_system_test PRIVATE
+    IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
+    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml"
+    IMP_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
+  add_dependencies(joint_device_system_test imp_run imp_udp_image_emulator imp_plant
+                   imp_force_sensor imp_joint_io imp_trajectory_generator imp_impedance_controller
+                   imp_joint_device_udp_image ${IMP_TEST_DEVICE_PLUGINS})
+  gtest_discover_tests(joint_device_system_test DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300)
   # The simulated rig through the Net F/T driver and imp_netft_emulator (UDP on loopback).
   add_executable(netft_system_test netft_system_test.cc)
   target_link_libraries(netft_system_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main
@@ -223,7 +260,8 @@ if(IMP_BUILD_DDS)
     target_link_libraries(${test} PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
     target_compile_definitions(${test} PRIVATE
       IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_dependencies(${test} imp_run imp_reproduce imp_plant imp_force_sensor imp_netft_emulator imp_joint_io
+    add_dependencies(${test} imp_run imp_reproduce imp_plant imp_force_sensor imp_netft_emulator
+                     imp_udp_image_emulator imp_joint_io imp_joint_device_udp_image
                      imp_trajectory_generator imp_impedance_controller)
     gtest_discover_tests(${test} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
       PROPERTIES LABELS deploy RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_REQUIRED deploy_hosts

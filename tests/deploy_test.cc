@@ -55,6 +55,27 @@ TEST_F(DeployTest, TwoHostsThroughTheNetFtDriverTrackLikeTheSimDevice) {
   EXPECT_TRUE(NoEmulatedHosts()) << Namespaces();
 }
 
+// Both real driver paths: the sensor host as above, and the robot host's joint_io through the
+// udp_image plug-in and imp_udp_image_emulator (an I/O box on its loopback serving the plant's
+// encoders and amplifiers); it must track as the reproduction does within 25 %, never held.
+TEST_F(DeployTest, TwoHostsThroughBothDriversTrackLikeTheSimulatedDevices) {
+  const std::string json = Up(kDeployments + "two_hosts_drivers.yaml", "pd", 207);
+  ASSERT_FALSE(json.empty()) << last_.out;
+  const double lockstep =
+      imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::ParseLaw("pd")).xi_L2_m;
+  const double xi = Numbers(json, "xi_L2_m").at(0);
+  std::printf("two hosts through netft and udp_image: xi_L2 %.6f m (reproduction %.6f m)\n", xi,
+              lockstep);
+  EXPECT_NEAR(xi, lockstep, 0.25 * lockstep) << json;
+  EXPECT_EQ(Numbers(json, "joint_io_mode").at(0), 2.0) << json;
+  EXPECT_NE(
+      ReadFile(run_ + "/pd_joint_io.log").find("UDP process image at 127.0.0.1:34980: frames="),
+      std::string::npos);
+  EXPECT_NE(ReadFile(run_ + "/pd_udp_image_emulator.log").find("outputs="), std::string::npos);
+  EXPECT_NE(ReadFile(run_ + "/pd_netft_emulator.log").find("records="), std::string::npos);
+  EXPECT_TRUE(NoEmulatedHosts()) << Namespaces();
+}
+
 // Wall clock across routed hosts with 1 ms +- 0.2 ms on the link (deploy/link_relay.py), with
 // the periodic streams' deadline set by the deployment (qos_override).
 struct DeadlineCase {

@@ -1,7 +1,7 @@
 // joint_io's whole cycle without DDS, case by case: a valid answer applied (saturated,
 // rate-limited), a corrupt device sample, misses and refusals, the safe stop and its hold,
 // re-arm only on request, the controller's lost liveliness, a repeated device sample, a lost
-// device stream.
+// device stream, a fault the device reports.
 
 #include "joint_io/joint_io_cycle.h"
 
@@ -268,6 +268,45 @@ TEST(JointIoCycle, ARepeatedSampleBeforeTheFirstAnswerIsNoFault) {
   JointIoCycle cycle(Config(), 0);
   for (int i = 0; i < 10; ++i) EXPECT_TRUE(cycle.Read(Sample(0), i * kH).valid);
   EXPECT_FALSE(cycle.safe_stopped());
+}
+
+// A fault bit in a device sample (e-stop, amplifier): the safe hold at once, on that sample's
+// state (the encoders are fine), still published; it lasts, and a re-arm while the device
+// still reports the fault is undone by the next sample.
+TEST(JointIoCycle, ADeviceFaultHoldsAtOnce) {
+  const JointIoCycleConfig c = Config();
+  JointIoCycle cycle(c, 0);
+  for (std::uint64_t k = 0; k < 3; ++k) Cycle(cycle, k, Command(k, Vec2(5, 1)));
+  DeviceSample faulted = Sample(3);
+  faulted.faults = IMP_JOINT_FAULT_AMPLIFIER;
+  const JointIoReadout r = cycle.Read(faulted, 3 * kH);
+  EXPECT_TRUE(r.stopped && r.safe_stopped && r.valid);
+  EXPECT_EQ(r.stop_reason, SafetyEvent::kDeviceFault);
+  EXPECT_EQ(r.faults, IMP_JOINT_FAULT_AMPLIFIER);
+  const JointIoAnswer a = cycle.Answer(Answer(3, Command(3, Vec2(5, 1))));
+  EXPECT_EQ(a.tau_Nm, Hold(c, faulted.reading.q_rad, r.joint.qd_rad_s));  // not the command
+  JointIoAnswerInput rearm = Answer(4, Command(4, Vec2(5, 1)));
+  rearm.rearm_requested = true;
+  faulted.seq = 4;
+  EXPECT_FALSE(cycle.Read(faulted, 4 * kH).stopped);  // already held: reported once
+  EXPECT_TRUE(cycle.Answer(rearm).rearmed);
+  faulted.seq = 5;
+  const JointIoReadout again = cycle.Read(faulted, 5 * kH);
+  EXPECT_TRUE(again.stopped && again.safe_stopped);  // the fault is still there
+}
+
+// An encoder error: held at once, and the positions of that sample are not used.
+TEST(JointIoCycle, AnEncoderErrorHoldsOnTheLastGoodState) {
+  const JointIoCycleConfig c = Config();
+  JointIoCycle cycle(c, 0);
+  for (std::uint64_t k = 0; k < 3; ++k) Cycle(cycle, k, Command(k, Vec2(5, 1)));
+  DeviceSample broken = Sample(3);
+  broken.reading.q_rad = Vec2(3.0, 3.0);  // what a broken encoder might read
+  broken.faults = IMP_JOINT_FAULT_ENCODER;
+  const JointIoReadout r = cycle.Read(broken, 3 * kH);
+  EXPECT_TRUE(r.stopped && r.safe_stopped);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.tau_applied_Nm, Hold(c, Sample(2).reading.q_rad, Vec2::Zero()));
 }
 
 }  // namespace

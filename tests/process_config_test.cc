@@ -54,7 +54,7 @@ std::string ErrorOf(const std::string& path, Load load) {
 }
 
 const auto kForceSensor = [](const SystemFile& f) { LoadForceSensorConfig(f); };
-const auto kJointIo = [](const SystemFile& f) { LoadJointIoProcessConfig(f); };
+const auto kJointIo = [](const SystemFile& f) { LoadJointIoProcessConfig(f, "."); };
 const auto kTrajectory = [](const SystemFile& f) { LoadTrajectoryProcessConfig(f); };
 const auto kController = [](const SystemFile& f) { LoadControllerProcessConfig(f, ""); };
 
@@ -65,7 +65,7 @@ TEST(ProcessConfig, EachProcessLoadsWhatTheCompositionLoads) {
   EXPECT_EQ(file.timing().duration_s, all.duration_s);
   EXPECT_EQ(LoadForceSensorConfig(file).range, all.force_sensor.range);
   EXPECT_EQ(LoadForceSensorConfig(file).bias_samples, all.force_sensor.bias_samples);
-  const JointIoProcessConfig joint_io = LoadJointIoProcessConfig(file);
+  const JointIoProcessConfig joint_io = LoadJointIoProcessConfig(file, ".");
   EXPECT_EQ(joint_io.nominal.m1_kg, all.nominal.m1_kg);
   EXPECT_EQ(joint_io.joint_io.h_s, all.joint_io.h_s);
   EXPECT_EQ(joint_io.joint_io.tau_limit_Nm, all.joint_io.tau_limit_Nm);

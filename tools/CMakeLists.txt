@@ -24,6 +24,8 @@ add_subdirectory(mcap)
 
 # The emulated ATI Net F/T box (its logic without DDS; the process with DDS).
 add_subdirectory(netft_emulator)
+# The emulated I/O box of the UDP process image (joint_io's udp_image plug-in).
+add_subdirectory(udp_image_emulator)
 # The design tool (no DDS): imp_design check.
 add_subdirectory(design)
 

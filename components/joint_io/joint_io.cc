@@ -9,7 +9,8 @@
 namespace imp {
 
 JointIoConfig LoadJointIoConfig(const ConfigNode& n, double h_s) {
-  n.AllowOnly({"tau_limit_Nm", "velocity_cutoff_hz", "safety"});
+  n.AllowOnly(
+      {"tau_limit_Nm", "velocity_cutoff_hz", "safety", "device"});  // device: process_config.h
   JointIoConfig c;
   c.h_s = h_s;
   c.tau_limit_Nm = LoadTorqueLimits(n, c.tau_limit_Nm);

@@ -26,15 +26,26 @@ JointIoReadout JointIoCycle::Read(const DeviceSample& sample, double t_s) {
     if (!safety_.safe_stopped()) {
       safety_.Trip(SafetyEvent::kDeviceLost);
       r.stopped = true;
+      r.stop_reason = SafetyEvent::kDeviceLost;
       tau_applied_Nm_ = joint_io_.Write(safety_.SafeTorque(joint_.q_rad, joint_.qd_rad_s));
     }
     r.tau_applied_Nm = tau_applied_Nm_;
     r.safe_stopped = true;
     return r;
   }
+  r.faults = sample.faults;
+  if (sample.faults != 0 && !safety_.safe_stopped()) {
+    // The device's own alarm needs no confirmation: held at once, on the last state the
+    // encoders gave that can be trusted.
+    safety_.Trip(SafetyEvent::kDeviceFault);
+    r.stopped = true;
+    r.stop_reason = SafetyEvent::kDeviceFault;
+    tau_applied_Nm_ = joint_io_.Write(safety_.SafeTorque(joint_.q_rad, joint_.qd_rad_s));
+  }
   r.tau_applied_Nm = tau_applied_Nm_;
   r.safe_stopped = safety_.safe_stopped();
-  if (!sample.valid) {  // a corrupt encoder sample: never used, the last torque is held
+  if (!sample.valid || (sample.faults & IMP_JOINT_FAULT_ENCODER) !=
+                           0) {  // a corrupt encoder sample: never used, the last torque is held
     r.samples_rejected = 1;
     r.report = ++rejected_ <= kReported;
     return r;

@@ -33,7 +33,9 @@ struct JointIoReadout {
   std::uint64_t samples_rejected = 0;  ///< 1 for a corrupt sample.
   bool report = false;                 ///< Log the refusal: one of the first 20.
   bool device_lost = false;            ///< The encoder stream is lost (kDeviceLost).
-  bool stopped = false;                ///< Entered the safe stop for kDeviceLost in this call.
+  std::uint32_t faults = 0;            ///< The device's fault bits on this sample.
+  bool stopped = false;                ///< Entered the safe stop in this call; why: stop_reason.
+  SafetyEvent stop_reason = SafetyEvent::kNone;  ///< kDeviceLost or kDeviceFault.
 };
 
 /// The controller's JointCommand writers as the reader sees them.
@@ -77,7 +79,9 @@ class JointIoCycle {
 
   /// The read half for a device sample taken at `t_s`. Wall: the same device sample read for
   /// more than missed_limit cycles in a row means the stream is lost: the safe reaction at
-  /// once (on the last valid sample's state) and no JointState on frozen positions.
+  /// once (on the last valid sample's state) and no JointState on frozen positions. A sample
+  /// with a device fault enters the safe reaction at once (kDeviceFault; it lasts until a
+  /// re-arm with the fault gone); with an encoder error its positions are not used either.
   JointIoReadout Read(const DeviceSample& sample, double t_s);
   /// Wall: a JointCommand arriving while waiting. False: refused (stale, repeated, foreign) —
   /// count one rejected sample and wait on; true: it ends the wait (Answer judges it fully).

@@ -6,13 +6,19 @@
 // Subscribes  imp/joint_command (JointCommand, periodic QoS).
 // Publishes   imp/joint_state (JointState, periodic QoS), imp/diagnostics (with loop latency
 //             JointState → JointCommand measured on this process's own clock).
-// Device      the simulated plant (sim/plant_joints, sim/actuator_command) — see joint_device.h;
-//             a non-finite or absurd encoder sample is refused (counted, last torque held);
-//             wall: no new sample for safety.device_lost_periods is a lost encoder stream
-//             (safe stop at once, no JointState on frozen positions).
+// Device      joint_io.device through the C ABI of joint_device_abi.h: the simulated plant
+//             (sim/plant_joints, sim/actuator_command; the default) or a plug-in, loaded and
+//             self-checked before any DDS entity exists (refused: exit 2). A non-finite or
+//             absurd encoder sample is refused (counted, last torque held); a sample with a
+//             device fault (e-stop, amplifier, encoder) is the safe stop at once; wall: no new
+//             sample for safety.device_lost_periods is a lost encoder stream (safe stop at
+//             once, no JointState on frozen positions).
 // Lockstep: one cycle per plant sample, waiting however long the controller takes. Wall:
 // clock_nanosleep ticks at timing.h_s; the controller has 80 % of the period to answer.
 
+#include <memory>
+
+#include "joint_io/device_plugin.h"
 #include "joint_io/joint_io_cycle.h"
 #include "joint_io/joint_io_messages.h"
 #include "joint_io/plant_device.h"
@@ -29,27 +35,45 @@ namespace tp = imp::transport;
 constexpr const char* kUsage =
     "imp_joint_io: encoder sampling, velocity by differentiation, torque saturation (Table 1).";
 
-int Run(runtime::ProcessContext& ctx, const JointIoProcessConfig& config) {
-  PlantJointDevice device(*ctx.participant, ctx.qos, ctx.name);
+// The configuration with the plug-in device, if one is configured, opened and self-checked.
+struct JointIoSetup {
+  JointIoProcessConfig config;
+  std::shared_ptr<JointDevice> plugin_device;
+};
+
+void LogLine(void* name, const char* line) {
+  runtime::Log(*static_cast<const std::string*>(name), line);
+}
+
+int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
+  const JointIoProcessConfig& config = setup.config;
+  const PlantDeviceContext plant{ctx.participant.get(), &ctx.qos, ctx.name};
+  const ImpJointDeviceHost host{const_cast<PlantDeviceContext*>(&plant), LogLine, &ctx.name};
+  const std::shared_ptr<JointDevice> device =
+      setup.plugin_device ? setup.plugin_device
+                          : std::make_shared<JointDevice>(PlantDeviceApi(), host, DeviceParams{});
   runtime::Notifier notifier;
   runtime::CycleInput<msg::JointCommand> command(ctx, notifier, contract::kJointCommand,
                                                  ctx.qos.periodic);
   auto state_writer =
       ctx.participant->CreateWriter<msg::JointState>(contract::kJointState, ctx.qos.periodic);
-  runtime::Component component(ctx, {{"plant I/O (sim/plant_joints, sim/actuator_command)",
-                                      [&] { return device.Matched(); }},
+  runtime::Component component(ctx, {{device->Describe(), [&] { return device->Ready(); }},
                                      {"JointState readers (controller, trajectory_generator)",
                                       [&] { return state_writer.MatchedReaders() >= 2; }},
                                      {"JointCommand writer (controller)",
                                       [&] { return command.reader().MatchedWriters() >= 1; }}});
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
     c->deadline_missed = command.reader().RequestedDeadlineMissed() +
-                         state_writer.OfferedDeadlineMissed() + device.DeadlineMissed();
+                         state_writer.OfferedDeadlineMissed() + device->TransportMissed();
     c->liveliness_lost = command.reader().LivelinessLost();
   });
   runtime::CycleDriver driver(ctx, component, notifier);
   if (!component.AwaitPeers(30s)) return driver.PeerFailureStatus();
   if (!driver.lockstep() && !component.AwaitRun()) return 0;
+  if (!device->Enable(true)) {
+    runtime::Log(ctx.name, device->Describe() + ": the amplifiers refused to enable");
+    return 1;
+  }
 
   JointIoCycle cycle({config.joint_io, config.nominal}, command.reader().LivelinessLost());
   const double h = ctx.timing.h_s;
@@ -64,13 +88,16 @@ int Run(runtime::ProcessContext& ctx, const JointIoProcessConfig& config) {
     const std::uint64_t seq = driver.lockstep() ? sample->seq : n;
     const double t = driver.lockstep() ? sample->t_s : static_cast<double>(seq) * h;
     const JointIoReadout r = cycle.Read(*sample, t);
-    if (r.stopped)  // t: this cycle's (wall: joint_io's own count, repeats included)
+    if (r.stopped) {  // t: this cycle's (wall: joint_io's own count, repeats included)
+      if (r.faults != 0)
+        runtime::Log(ctx.name, device->Describe() + " reports: " + DeviceFaultNames(r.faults));
       component.SetModeAndLog(contract::Mode::kSafeStop,
-                              JointIoSafeStopReason(t, seq, SafetyEvent::kDeviceLost));
+                              JointIoSafeStopReason(t, seq, r.stop_reason));
+    }
     component.counters().samples_rejected += r.samples_rejected;
     if (r.report)
       runtime::Log(ctx.name, "device sample " + std::to_string(sample->seq) + ": invalid");
-    if (!r.valid) return device.Apply(sample->seq, r.tau_applied_Nm);
+    if (!r.valid) return device->Apply(sample->seq, r.tau_applied_Nm);
     n += driver.lockstep() ? 0 : 1;
     const std::uint64_t stamp =
         driver.lockstep() ? wire::SimStampNs(seq, h) : runtime::MonotonicNs();
@@ -106,21 +133,21 @@ int Run(runtime::ProcessContext& ctx, const JointIoProcessConfig& config) {
       component.SetModeAndLog(contract::Mode::kSafeStop,
                               JointIoSafeStopReason(t, seq, a.stop_reason));
     if (a.report_rate_limit) runtime::Log(ctx.name, JointIoRateLimitReport(seq, a.tau_Nm));
-    device.Apply(sample->seq, a.tau_Nm);  // the plant steps once per sample answered
+    device->Apply(sample->seq, a.tau_Nm);  // the plant steps once per sample answered
     ++component.counters().cycles;
   };
   if (driver.lockstep()) {
     std::uint64_t seen = 0;  // device samples consumed
     driver.RunEachStep(
         [&](std::chrono::nanoseconds timeout) {
-          sample = device.WaitNext(seen, timeout);
-          if (sample) seen = device.received();
+          sample = device->WaitNext(seen, timeout);
+          if (sample) seen = sample->received;
           return sample.has_value();
         },
         run_cycle);
   } else {
     driver.RunPeriodic(
-        period_ns, [&] { return (sample = device.Latest()).has_value(); }, run_cycle);
+        period_ns, [&] { return (sample = device->Latest()).has_value(); }, run_cycle);
   }
   return 0;
 }
@@ -128,10 +155,27 @@ int Run(runtime::ProcessContext& ctx, const JointIoProcessConfig& config) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::string device_override;
+  imp::runtime::ProcessSpec spec{"joint_io", "imp_joint_io", kUsage};
+  spec.add_options = [&](CLI::App& app) {
+    app.add_option("--device", device_override,
+                   "joint device: plant (the simulated plant's) or a plug-in NAME (found beside "
+                   "imp_joint_io) or PATH; default joint_io.device");
+  };
   return imp::runtime::RunProcess(
-      argc, argv, {"joint_io", "imp_joint_io", kUsage},
-      [](const imp::SystemFile& file, const imp::runtime::ProcessOptions&) {
-        return imp::LoadJointIoProcessConfig(file);
+      argc, argv, spec,
+      [&](const imp::SystemFile& file, const imp::runtime::ProcessOptions&) {
+        const std::string plugin_dir = imp::ExecutableDir();
+        JointIoSetup setup{imp::LoadJointIoProcessConfig(file, plugin_dir), nullptr};
+        setup.config.device = imp::OverrideDevice(setup.config.device, device_override, plugin_dir);
+        if (!setup.config.device.plugin.empty()) {  // before any DDS entity: refused, exit 2
+          static const std::string kName = "joint_io";
+          const ImpJointDeviceHost host{nullptr, LogLine, const_cast<std::string*>(&kName)};
+          setup.plugin_device = imp::OpenPluginDevice(setup.config.device, host);
+          imp::runtime::Log(kName, "device " + setup.plugin_device->Describe() + " (" +
+                                       setup.config.device.plugin_file + "): self-check passed");
+        }
+        return setup;
       },
       Run);
 }

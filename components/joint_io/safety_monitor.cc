@@ -27,6 +27,8 @@ const char* SafetyEventName(SafetyEvent e) {
       return "controller liveliness lost";
     case SafetyEvent::kDeviceLost:
       return "encoder stream lost (no new device sample)";
+    case SafetyEvent::kDeviceFault:
+      return "device fault";
   }
   return "?";
 }

@@ -23,7 +23,8 @@ enum class SafetyEvent {
   kWrongSource,        ///< Not from the configured controller.
   kMissed,             ///< No command within the period.
   kLivelinessLost,     ///< The controller's JointCommand writer lost its liveliness.
-  kDeviceLost,  ///< No new encoder sample for device_lost_periods (device stream lost/stale).
+  kDeviceLost,   ///< No new encoder sample for device_lost_periods (device stream lost/stale).
+  kDeviceFault,  ///< The device reports a fault (e-stop, amplifier, encoder, link).
 };
 const char* SafetyEventName(SafetyEvent e);
 

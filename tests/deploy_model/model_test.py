@@ -98,7 +98,7 @@ CASES = [
      "components.plant.hots: unknown key (expected one of config, device, domain, env, host, "
      "vendor)"),
     ("device_unknown", {"components.force_sensor.device": "ati"},
-     "components.force_sensor.device: 'ati': expected sim or netft"),
+     "components.force_sensor.device: 'ati': expected sim, netft, plant or udp_image"),
     ("link_negative", {"hosts": ROUTED, "link": {"delay_ms": -1}},
      "link.delay_ms: -1: expected a number >= 0"),
     ("link_loss", {"hosts": ROUTED, "link": {"loss": 1.5}},
@@ -127,7 +127,11 @@ CASES = [
      "qos_override.wall.periodic.liveliness: 'manual': expected automatic or manual_by_topic"),
     # Rules across keys and files (deploy/deployment.py).
     ("device_not_force_sensor", {"clock": "wall", "components.plant.device": "netft"},
-     "components.plant.device: only force_sensor has an F/T device"),
+     "components.plant.device: only force_sensor and joint_io have a device"),
+    ("device_wrong_kind", {"clock": "wall", "components.joint_io.device": "netft"},
+     "components.joint_io.device: expected one of plant, udp_image, got 'netft'"),
+    ("device_udp_image_lockstep", {"components.joint_io.device": "udp_image"},
+     "components.joint_io.device: udp_image streams in wall time: needs 'clock: wall'"),
     ("device_netft_lockstep", {"components.force_sensor.device": "netft"},
      "components.force_sensor.device: netft streams in wall time: needs 'clock: wall'"),
     ("config_file", {"config": "/nonexistent/c.yaml"},

@@ -1,5 +1,5 @@
 # libFuzzer harnesses (IMP_BUILD_FUZZERS, clang): the configuration loaders, the checks on
-# every incoming message type, and the MCAP reader and recovery. tools/run_fuzzers.sh runs each
+# every incoming message type, the MCAP reader and recovery, and the UDP process image frames. tools/run_fuzzers.sh runs each
 # on its seed corpus in corpus/<name> for a fixed budget; docs/safety.md (Fuzzing) says how to
 # run them locally.
 # Tests read the source tree's configuration directly (the binaries find theirs beside them).
@@ -19,6 +19,10 @@ foreach(name ${IMP_FUZZERS})
   target_link_libraries(${name} PRIVATE Imp::sim Imp::wire Imp::runtime Imp::warnings)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The UDP process image's frame parsers (joint_io's udp_image driver and the emulated box).
+add_executable(fuzz_process_image fuzz_process_image.cc)
+target_link_libraries(fuzz_process_image PRIVATE imp_image_box_lib Imp::warnings)
+target_link_options(fuzz_process_image PRIVATE -fsanitize=fuzzer)
 # The MCAP reader and recovery (tools/mcap) on arbitrary bytes.
 foreach(name fuzz_mcap_reader fuzz_mcap_recover)
   add_executable(${name} ${name}.cc)

@@ -213,6 +213,39 @@ def rdt_seeds():
     write("fuzz_rdt_record", "bad_lengths", bytes([0]) + stream(ok[0][:35], ok[1] + b"\0", b"", ok[2]))
 
 
+def crc_framed(body):
+    return body + struct.pack("<I", zlib.crc32(body))
+
+
+def image_input(seq, echo=0, status=0x0003, counts=(0, 0), velocities=(0, 0)):
+    return crc_framed(struct.pack("<HBBIIQiiiiHH", 0x4950, 1, 1, seq, echo, seq * 2500000,
+                                  *counts, *velocities, status, 0))
+
+
+def image_output(seq, echo, torques=(0, 0), control=1):
+    return crc_framed(struct.pack("<HBBIIiiHH", 0x4950, 1, 2, seq, echo, *torques, control, 0))
+
+
+def process_image_seeds():
+    """fuzz_process_image: (length byte, datagram) pairs, input and output frames mixed."""
+    def stream(*datagrams):
+        return b"".join(bytes([len(d)]) + d for d in datagrams)
+    ok = [image_input(i, i - 1, 0x0003, (1000 * i, -i)) for i in range(1, 7)]
+    write("fuzz_process_image", "ordered", stream(*ok))
+    write("fuzz_process_image", "answered", stream(
+        image_output(1, 0, control=3), ok[0], image_output(2, 1, (1500000, -250000)), ok[1],
+        image_output(3, 2, (2**31 - 1, -2**31))))
+    write("fuzz_process_image", "lost_late", stream(ok[0], ok[2], ok[2], ok[1], ok[5]))
+    write("fuzz_process_image", "wrap_restart", stream(
+        image_input(0xFFFFFFFE), image_input(0xFFFFFFFF), image_input(0), image_input(5000),
+        image_input(1)))
+    write("fuzz_process_image", "faults", stream(
+        image_input(1, status=0x0004), image_input(2, status=0x0008), image_input(3, status=0x0070),
+        image_input(4, status=0x0080, velocities=(-7, 7))))
+    write("fuzz_process_image", "bad", stream(ok[0][:43], ok[1] + b"\0", b"",
+                                              ok[2][:40] + b"\0\0\0\0"))
+
+
 if __name__ == "__main__":
     yaml_seeds()
     joint_command_seeds()
@@ -221,4 +254,5 @@ if __name__ == "__main__":
     mode_seeds()
     mcap_seeds()
     rdt_seeds()
+    process_image_seeds()
     print("seeds in", os.path.relpath(CORPUS, ROOT))

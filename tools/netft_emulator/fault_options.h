@@ -16,4 +16,12 @@ struct FaultTexts {
 
 BoxFaults ParseFaults(const FaultTexts& t, std::uint32_t seed);
 
+/// `text` as a number in [lo, hi]; throws imp::Error naming `option` (also
+/// imp_udp_image_emulator's).
+double ParseFaultNumber(const std::string& option, const std::string& text, double lo, double hi);
+/// "T[:MS]" → {T s, MS/1000 s or -1: until the end}.
+TimedFault ParseTimedFault(const std::string& option, const std::string& text);
+/// "MS@T" → {T s, MS/1000 s}.
+TimedFault ParseStallFault(const std::string& option, const std::string& text);
+
 }  // namespace imp::tools

@@ -133,7 +133,8 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   report(true);
   monitor.SendStop();
   std::vector<std::string> reporting = children.Running();  // those publishing Diagnostics
-  reporting.erase(std::remove(reporting.begin(), reporting.end(), kNetFtEmulator), reporting.end());
+  for (const std::string& box : {kNetFtEmulator, kUdpImageEmulator})
+    reporting.erase(std::remove(reporting.begin(), reporting.end(), box), reporting.end());
   children.WaitUntil([&] { return monitor.AllFinished(reporting); }, 30,
                      "waiting for the final diagnostics");
   const std::string failures = children.Stop();

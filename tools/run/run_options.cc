@@ -89,6 +89,21 @@ std::map<std::string, std::string> ParseVendors(const std::string& v) {
   return vendors;
 }
 
+// `text` split on spaces (an emulator's options).
+std::vector<std::string> Words(const std::string& text) {
+  std::vector<std::string> words;
+  std::string word;
+  for (const char c : text + " ") {
+    if (c != ' ') {
+      word += c;
+    } else if (!word.empty()) {
+      words.push_back(word);
+      word.clear();
+    }
+  }
+  return words;
+}
+
 }  // namespace
 
 const std::vector<std::string>& SystemComponents() {
@@ -163,7 +178,7 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
             "how to start each process (wrappers, extra options; see launch_plan.h)", [&o](V v) {
               o.plan = LoadLaunchPlan(v);
               for (const auto& [name, pattern] : o.plan) {
-                if (!IsComponent(name) && name != kNetFtEmulator) {
+                if (!IsComponent(name) && name != kNetFtEmulator && name != kUdpImageEmulator) {
                   throw Error(v + ": unknown process '" + name + "'");
                 }
               }
@@ -190,18 +205,21 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
   AddParsed(app, "--emulator", "ARGS",
             "with --device netft: options of imp_netft_emulator, e.g. \"--drop 5 --stall "
             "200@3\" (its faults; see imp_netft_emulator --help)",
+            [&o](V v) { o.emulator_args = Words(v); });
+  AddParsed(app, "--joint-device", "NAME",
+            "joint_io's device: plant (the simulated plant's) or udp_image (the UDP process "
+            "image plug-in, with imp_udp_image_emulator started as the I/O box; wall clock "
+            "only); default: the configuration's",
             [&o](V v) {
-              o.emulator_args.clear();
-              std::string word;
-              for (const char c : v + " ") {
-                if (c != ' ') {
-                  word += c;
-                } else if (!word.empty()) {
-                  o.emulator_args.push_back(word);
-                  word.clear();
-                }
+              if (v != "plant" && v != "udp_image") {
+                throw Error("unknown joint device '" + v + "' (expected plant or udp_image)");
               }
+              o.joint_device = v;
             });
+  AddParsed(app, "--joint-emulator", "ARGS",
+            "with --joint-device udp_image: options of imp_udp_image_emulator, e.g. "
+            "\"--amp-fault 1.0\" (its faults; see imp_udp_image_emulator --help)",
+            [&o](V v) { o.joint_emulator_args = Words(v); });
   AddParsed(app, "--idle-poll", "on|off",
             "wall mode: keep every CPU out of its idle halt during the run with one SCHED_IDLE "
             "spinning thread per CPU, like the kernel's idle=poll (default: on; docs/qos.md)",
@@ -219,6 +237,11 @@ void CheckRunOptions(RunOptions& o) {
     throw Error("--device netft: the Net F/T streams in wall time; add --clock wall");
   }
   if (!o.emulator_args.empty() && !o.netft()) throw Error("--emulator: needs --device netft");
+  if (o.udp_image() && !o.wall()) {
+    throw Error("--joint-device udp_image: the I/O box cycles in wall time; add --clock wall");
+  }
+  if (!o.joint_emulator_args.empty() && !o.udp_image())
+    throw Error("--joint-emulator: needs --joint-device udp_image");
   if (!o.interface_address.empty()) runtime::CheckIpv4Option("--interface", o.interface_address);
   for (const std::string& peer : o.peers) runtime::CheckIpv4Option("--peer", peer);
   if (!o.logs.empty() && ::access(o.logs.c_str(), W_OK | X_OK) != 0)

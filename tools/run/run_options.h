@@ -18,6 +18,8 @@ namespace imp::tools {
 const std::vector<std::string>& SystemComponents();
 /// The emulated Net F/T box that imp_run starts with --device netft (no DDS Diagnostics).
 inline const std::string kNetFtEmulator = "netft_emulator";
+/// The emulated I/O box that imp_run starts with --joint-device udp_image (no DDS Diagnostics).
+inline const std::string kUdpImageEmulator = "udp_image_emulator";
 
 /// The fault-injection options as given; ParseFaultPlan turns them into timed actions.
 struct FaultOptions {
@@ -55,9 +57,12 @@ struct RunOptions {
   bool stall_probe = true;                     ///< --stall-probe (wall mode only)
   std::string device;                          ///< --device sim|netft ("" the configuration's)
   std::vector<std::string> emulator_args;      ///< --emulator "ARGS" (netft only), split on spaces
+  std::string joint_device;  ///< --joint-device plant|udp_image ("" the configuration's)
+  std::vector<std::string> joint_emulator_args;  ///< --joint-emulator "ARGS" (udp_image only)
 
   bool wall() const { return clock == "wall"; }
   bool netft() const { return device == "netft"; }
+  bool udp_image() const { return joint_device == "udp_image"; }
   /// The vendor of process `name` (--vendors, else --vendor).
   const std::string& VendorOf(const std::string& name) const;
 };

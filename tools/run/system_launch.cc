@@ -41,11 +41,18 @@ std::vector<ChildSpec> SystemProcesses(const RunOptions& o, const Law& law,
     if (!o.profile.empty()) argv.insert(argv.end(), {"--profile", o.profile});
     if (name == "force_sensor" && !o.device.empty())
       argv.insert(argv.end(), {"--device", o.device});
+    if (name == "joint_io" && !o.joint_device.empty())
+      argv.insert(argv.end(), {"--device", o.joint_device});
     specs.push_back(Launched(o, law, name, argv));
     if (name == "plant" && o.netft()) {  // the box, before its client, on its host's vendor
       std::vector<std::string> box = Common(o, bin_dir, kNetFtEmulator, o.VendorOf("force_sensor"));
       box.insert(box.end(), o.emulator_args.begin(), o.emulator_args.end());
       specs.push_back(Launched(o, law, kNetFtEmulator, box));
+    }
+    if (name == "plant" && o.udp_image()) {  // the I/O box before joint_io, its client
+      std::vector<std::string> box = Common(o, bin_dir, kUdpImageEmulator, o.VendorOf("joint_io"));
+      box.insert(box.end(), o.joint_emulator_args.begin(), o.joint_emulator_args.end());
+      specs.push_back(Launched(o, law, kUdpImageEmulator, box));
     }
   }
   return specs;
@@ -53,7 +60,8 @@ std::vector<ChildSpec> SystemProcesses(const RunOptions& o, const Law& law,
 
 std::vector<std::string> StopOrder() {
   return {"joint_io",     "impedance_controller", "trajectory_generator",
-          "force_sensor", kNetFtEmulator,         "plant"};
+          "force_sensor", kNetFtEmulator,         kUdpImageEmulator,
+          "plant"};
 }
 
 std::vector<std::string> RecorderOptions(const RunOptions& o) {

@@ -1,0 +1,200 @@
+// imp_udp_image_emulator: an I/O box speaking the UDP process image of docs/hardware.md
+// (joint_io/udp_image/process_image.h), whose encoders and amplifiers are the simulated
+// plant's: each PlantJoints sample becomes one input frame to the host that last sent an
+// output frame, and each output frame answering the newest input frame becomes the
+// ActuatorCommand of that plant sample, so the simulated rig runs through joint_io's udp_image
+// plug-in over real UDP. Before the plant's first sample it sends a status-only frame every
+// 100 ms (what the driver's self-check reads). Faults from the command line, at T s of wall
+// time since the plant's first sample (imp_run's run command, within a period).
+//
+// Subscribes  sim/plant_joints (PlantJoints, periodic QoS).
+// Publishes   sim/actuator_command (ActuatorCommand, periodic QoS).
+// UDP         binds joint_io.device.params address:port of the configuration (--bind, --port).
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+
+#include "imp/contract/topics.h"
+#include "joint_io/process_config.h"
+#include "runtime/cli.h"
+#include "runtime/periodic_clock.h"
+#include "runtime/process.h"
+#include "udp_image_emulator/image_faults.h"
+#include "wire/convert.h"
+
+namespace {
+
+using namespace imp;
+
+constexpr const char* kUsage =
+    "imp_udp_image_emulator: an I/O box (UDP process image) whose encoders and amplifiers are\n"
+    "the simulated plant's, with injectable faults. Fault times T are seconds of wall time since\n"
+    "the plant's first sample (in a run of imp_run: its run command, within a period).";
+
+struct EmulatorOptions {
+  std::string bind;  ///< "" joint_io.device.params.address (default 127.0.0.1)
+  int port = 0;      ///< 0 joint_io.device.params.port (default 34980)
+  int seed = 1;
+  double watchdog_ms = 50;
+  tools::ImageFaultTexts faults;
+};
+
+struct EmulatorConfig {
+  tools::ImageBoxConfig box;
+  std::string address;
+  int port = 0;
+};
+
+int BindSocket(const std::string& address, int port) {
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  if (inet_pton(AF_INET, address.c_str(), &a.sin_addr) != 1) {
+    throw Error("--bind: '" + address + "' is not an IPv4 address");
+  }
+  const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) throw Error(std::string("socket: ") + std::strerror(errno));
+  if (bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof(a)) != 0) {
+    const std::string why = std::strerror(errno);
+    close(fd);
+    throw Error("cannot bind " + address + ":" + std::to_string(port) + ": " + why);
+  }
+  return fd;
+}
+
+int Run(runtime::ProcessContext& ctx, const EmulatorOptions& o, const EmulatorConfig& config) {
+  const int fd = BindSocket(config.address, config.port);
+  std::mutex mutex;
+  tools::ImageBox box(config.box);
+  sockaddr_in host{};
+  bool have_host = false;
+  std::uint64_t first_ns = 0;  // the plant's first sample: the faults' time 0
+  const auto box_t_s = [&] {
+    return first_ns == 0 ? 0.0 : static_cast<double>(runtime::MonotonicNs() - first_ns) * 1e-9;
+  };
+  const auto send = [&](const tools::ImageBox::Input& frame) {
+    sendto(fd, frame.data(), frame.size(), MSG_NOSIGNAL, reinterpret_cast<const sockaddr*>(&host),
+           sizeof(host));
+  };
+  auto writer = ctx.participant->CreateWriter<msg::ActuatorCommand>(contract::kActuatorCommand,
+                                                                    ctx.qos.periodic);
+  auto reader = ctx.participant->CreateReader<msg::PlantJoints>(
+      contract::kPlantJoints, ctx.qos.periodic, [&](const msg::PlantJoints& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (first_ns == 0) first_ns = runtime::MonotonicNs();
+        const auto frame = box.OnSample(box_t_s(), m.header.seq, wire::FromMessage(m));
+        if (frame && have_host) send(*frame);
+      });
+  runtime::Log(ctx.name, "process image box on " + config.address + ":" +
+                             std::to_string(config.port) + " (seed " + std::to_string(o.seed) +
+                             ")");
+  std::uint8_t buffer[64];
+  std::uint64_t last_status_ns = 0;
+  while (!ctx.stop->requested()) {
+    pollfd p{fd, POLLIN, 0};
+    const bool readable = poll(&p, 1, 5) > 0;
+    std::lock_guard<std::mutex> lock(mutex);
+    box.Tick(box_t_s());
+    const std::uint64_t now = runtime::MonotonicNs();
+    if (first_ns == 0 && have_host && now - last_status_ns > 100'000'000) {
+      send(box.StatusFrame(0.0));  // the cycle has not started: status only
+      last_status_ns = now;
+    }
+    if (!readable) continue;
+    sockaddr_in from{};
+    socklen_t len = sizeof(from);
+    const ssize_t n = recvfrom(fd, buffer, sizeof(buffer), MSG_TRUNC | MSG_DONTWAIT,
+                               reinterpret_cast<sockaddr*>(&from), &len);
+    if (n < 0) continue;
+    const std::size_t size = static_cast<std::size_t>(n);
+    const auto torque = box.OnOutput(buffer, size <= sizeof(buffer) ? size : 0, box_t_s());
+    if (box.counters().outputs > 0) {
+      host = from;  // the box answers whoever drives it
+      have_host = true;
+    }
+    if (!torque) continue;
+    msg::ActuatorCommand c;
+    c.header = wire::MakeHeader(torque->plant_seq, 0, ctx.name);
+    c.answered_seq = torque->plant_seq;
+    c.tau_Nm = wire::ToArray(torque->tau_Nm);
+    writer.Write(c);
+  }
+  const tools::ImageBoxCounters c = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return box.counters();
+  }();
+  char line[320];
+  std::snprintf(
+      line, sizeof(line),
+      "samples=%llu sent=%llu dropped=%llu stalled=%llu status_frames=%llu "
+      "outputs=%llu bad_outputs=%llu stale_outputs=%llu watchdog_trips=%llu",
+      static_cast<unsigned long long>(c.samples), static_cast<unsigned long long>(c.sent),
+      static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.stalled),
+      static_cast<unsigned long long>(c.status_frames), static_cast<unsigned long long>(c.outputs),
+      static_cast<unsigned long long>(c.bad_outputs),
+      static_cast<unsigned long long>(c.stale_outputs),
+      static_cast<unsigned long long>(c.watchdog_trips));
+  runtime::Log(ctx.name, line);
+  close(fd);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  EmulatorOptions o;
+  tools::ImageFaults faults;
+  runtime::ProcessSpec spec{"udp_image_emulator", "imp_udp_image_emulator", kUsage};
+  spec.add_options = [&](CLI::App& app) {
+    app.add_option("--bind", o.bind,
+                   "IPv4 address to serve on (default joint_io.device.params.address)");
+    app.add_option("--port", o.port, "UDP port (default joint_io.device.params.port)")
+        ->check(runtime::IntIn(1, 65535));
+    app.add_option("--seed", o.seed, "random seed of --drop (default 1)")
+        ->check(runtime::IntIn(0, 2147483647));
+    app.add_option("--watchdog-ms", o.watchdog_ms,
+                   "enabled and no output frame for MS ms: amplifiers off (default 50)")
+        ->check(CLI::Range(1.0, 10000.0));
+    app.add_option("--drop", o.faults.drop, "lose each input frame with probability P [%]");
+    app.add_option("--stall", o.faults.stall, "MS@T: send no input frame for MS ms from T s on");
+    app.add_option("--estop", o.faults.estop, "T[:MS]: the e-stop chain open from T s (for MS ms)");
+    app.add_option("--amp-fault", o.faults.amp_fault,
+                   "T[:MS]: an amplifier fault from T s (for MS ms; latched until a fault reset)");
+    app.add_option("--encoder-error", o.faults.encoder_error,
+                   "T[:MS]: encoder 1 reports an error from T s (for MS ms; latched)");
+  };
+  spec.check = [&](const runtime::ProcessOptions&) {
+    faults = tools::ParseImageFaults(o.faults, static_cast<std::uint32_t>(o.seed));
+  };
+  return runtime::RunProcess(
+      argc, argv, spec,
+      [&](const SystemFile& file, const runtime::ProcessOptions&) {
+        const JointDeviceConfig device = LoadJointIoProcessConfig(file, ".").device;
+        EmulatorConfig c;
+        c.address = "127.0.0.1";
+        c.port = 34980;
+        double counts_per_rev = 1048576;
+        if (device.params) {  // the plug-in's own params, read as it reads them
+          c.address = device.params->GetString("address", c.address);
+          c.port = device.params->GetInt("port", c.port);
+          counts_per_rev = device.params->GetDouble("counts_per_rev", counts_per_rev);
+        }
+        if (!o.bind.empty()) c.address = o.bind;
+        if (o.port != 0) c.port = o.port;
+        c.box.counts_per_rad = counts_per_rev / (2 * M_PI);
+        c.box.watchdog_s = o.watchdog_ms * 1e-3;
+        c.box.faults = faults;
+        return c;
+      },
+      [&](runtime::ProcessContext& ctx, const EmulatorConfig& config) {
+        return Run(ctx, o, config);
+      });
+}
