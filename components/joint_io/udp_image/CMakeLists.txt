@@ -7,9 +7,8 @@ target_include_directories(imp_udp_image_lib PUBLIC ${PROJECT_SOURCE_DIR}/compon
 set_target_properties(imp_udp_image_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(imp_udp_image_lib PRIVATE Imp::warnings)
 
-find_package(Threads REQUIRED)
 add_library(imp_joint_device_udp_image MODULE udp_image_device.cc)
-target_link_libraries(imp_joint_device_udp_image PRIVATE imp_udp_image_lib Threads::Threads
+target_link_libraries(imp_joint_device_udp_image PRIVATE imp_udp_image_lib
                       Imp::warnings)
 set_target_properties(imp_joint_device_udp_image PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin PREFIX "lib" CXX_VISIBILITY_PRESET hidden)

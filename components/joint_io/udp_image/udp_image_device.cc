@@ -1,7 +1,8 @@
 // libimp_joint_device_udp_image.so: the joint device plug-in for an I/O box speaking the UDP
 // process image of docs/hardware.md (process_image.h), through the C ABI of
-// joint_io/joint_device_abi.h. A receive thread takes the box's input frames (one per box
-// cycle); each torque joint_io writes goes back at once as an output frame answering it.
+// joint_io/joint_device_abi.h. No thread of its own: each call drains the socket of the box's
+// input frames (one per box cycle) on joint_io's real-time thread, and each torque joint_io
+// writes goes back at once as an output frame answering the newest one.
 //
 // Params (joint_io.device.params): address (the box, IPv4; default 127.0.0.1), port (its UDP
 // port; default 34980), counts_per_rev (encoder counts per joint revolution; default 1048576),
@@ -13,18 +14,15 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <atomic>
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "joint_io/joint_device_abi.h"
 #include "joint_io/udp_image/process_image.h"
@@ -40,8 +38,6 @@ struct ImpJointDevice {
   double counts_per_rad = 0;
   int check_timeout_ms = 1000;
 
-  std::mutex mutex;
-  std::condition_variable arrived;
   bool any_frame = false;  // a frame of the box came (cyclic or status-only)
   std::uint16_t last_status = 0;
   std::optional<pi::InputFrame> latest;  // newest cyclic frame
@@ -52,8 +48,6 @@ struct ImpJointDevice {
 
   std::uint32_t out_seq = 0;
   std::uint16_t control = 0;
-  std::atomic<bool> stop{false};
-  std::thread receiver;
 };
 
 namespace {
@@ -76,16 +70,14 @@ void Send(Device& d, std::uint32_t echo, const double tau_Nm[2]) {
          sizeof(d.box));
 }
 
-void Receive(Device* d) {
+// Takes every datagram waiting on the socket (none: returns at once).
+void Drain(Device* d) {
   std::uint8_t buffer[128];
-  while (!d->stop.load()) {
-    pollfd p{d->fd, POLLIN, 0};
-    if (poll(&p, 1, 20) <= 0) continue;
+  for (;;) {
     const ssize_t n = recv(d->fd, buffer, sizeof(buffer), MSG_TRUNC | MSG_DONTWAIT);
-    if (n < 0) continue;
+    if (n < 0) return;
     const std::size_t size = static_cast<std::size_t>(n);
     const auto frame = pi::DecodeInput(buffer, size <= sizeof(buffer) ? size : 0);
-    std::lock_guard<std::mutex> lock(d->mutex);
     if (!frame) {
       ++d->malformed;
       continue;
@@ -99,7 +91,22 @@ void Receive(Device* d) {
       d->latest_seq = *seq;
       ++d->received;
     }
-    d->arrived.notify_all();
+  }
+}
+
+// Drains the socket until `done()` or `deadline` (waiting in poll between datagrams).
+template <typename Done>
+bool DrainUntil(Device* d, std::chrono::steady_clock::time_point deadline, Done done) {
+  for (;;) {
+    Drain(d);
+    if (done()) return true;
+    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    pollfd p{d->fd, POLLIN, 0};
+    const timespec wait{static_cast<time_t>(left.count() / 1000000),
+                        static_cast<long>(left.count() % 1000000) * 1000};
+    ppoll(&p, 1, &wait, nullptr);
   }
 }
 
@@ -112,7 +119,7 @@ std::uint32_t Faults(std::uint16_t status) {
   return f;
 }
 
-// The newest cyclic frame as a sample; the lock is held.
+// The newest cyclic frame as a sample.
 void ToSample(const Device& d, ImpJointSample* out) {
   const pi::InputFrame& f = *d.latest;
   out->seq = d.latest_seq;
@@ -177,13 +184,10 @@ Device* Create(const ImpJointDeviceHost* host, const ImpJointDeviceParam* params
     delete d;
     return nullptr;
   }
-  d->receiver = std::thread(Receive, d);
   return d;
 }
 
 void Destroy(Device* d) {
-  d->stop = true;
-  d->receiver.join();
   char line[256];
   std::snprintf(line, sizeof(line),
                 "%s: frames=%llu lost=%llu late=%llu malformed=%llu status_frames=%llu "
@@ -200,18 +204,18 @@ void Destroy(Device* d) {
 
 int SelfCheck(Device* d, char* error, std::size_t error_size) {
   const double zero[2] = {0, 0};
-  std::unique_lock<std::mutex> lock(d->mutex);
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::milliseconds(d->check_timeout_ms);
   // A hello (amplifiers off, no setpoint) every 100 ms tells the box where to send.
   while (!d->any_frame) {
     Send(*d, 0, zero);
+    const auto next = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+    if (DrainUntil(d, std::min(next, deadline), [&] { return d->any_frame; })) break;
     if (std::chrono::steady_clock::now() >= deadline) {
       std::snprintf(error, error_size, "%s: no frame from the box in %d ms", d->describe.c_str(),
                     d->check_timeout_ms);
       return 1;
     }
-    d->arrived.wait_for(lock, std::chrono::milliseconds(100));
   }
   const std::uint32_t faults = Faults(d->last_status);
   if (faults != 0) {
@@ -227,13 +231,12 @@ int SelfCheck(Device* d, char* error, std::size_t error_size) {
 }
 
 int Ready(Device* d) {
-  std::lock_guard<std::mutex> lock(d->mutex);
+  Drain(d);
   return d->any_frame ? 1 : 0;
 }
 
 int Enable(Device* d, int on) {
   const double zero[2] = {0, 0};
-  std::lock_guard<std::mutex> lock(d->mutex);
   // Enabling also resets faults whose cause is gone (the reset is an edge: sent once).
   d->control = on != 0 ? (pi::kEnable | pi::kFaultReset) : 0;
   Send(*d, 0, zero);
@@ -242,30 +245,24 @@ int Enable(Device* d, int on) {
 }
 
 int Latest(Device* d, ImpJointSample* out) {
-  std::lock_guard<std::mutex> lock(d->mutex);
+  Drain(d);
   if (!d->latest) return 0;
   ToSample(*d, out);
   return 1;
 }
 
 int WaitNext(Device* d, std::uint64_t seen, std::int64_t timeout_ns, ImpJointSample* out) {
-  std::unique_lock<std::mutex> lock(d->mutex);
-  if (!d->arrived.wait_for(lock, std::chrono::nanoseconds(timeout_ns),
-                           [&] { return d->received > seen; }))
-    return 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::nanoseconds(timeout_ns);
+  if (!DrainUntil(d, deadline, [&] { return d->received > seen; })) return 0;
   ToSample(*d, out);
   return 1;
 }
 
 void WriteTorque(Device* d, std::uint64_t seq, const double tau_Nm[2]) {
-  std::lock_guard<std::mutex> lock(d->mutex);
   Send(*d, static_cast<std::uint32_t>(seq), tau_Nm);  // the box's own 32-bit sequence
 }
 
-std::uint64_t TransportMissed(Device* d) {
-  std::lock_guard<std::mutex> lock(d->mutex);
-  return d->window.lost();
-}
+std::uint64_t TransportMissed(Device* d) { return d->window.lost(); }
 
 void Describe(Device* d, char* text, std::size_t size) {
   std::snprintf(text, size, "%s", d->describe.c_str());
