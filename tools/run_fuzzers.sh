@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses of tests/fuzz with clang into build-fuzz/ (or $1) and runs each
 # on its committed seed corpus (tests/fuzz/corpus/<harness>) for a fixed budget: FUZZ_SECONDS
-# seconds each (default 15; 10 harnesses ≈ 2.5 min). New inputs go to a scratch corpus, not the
+# seconds each (default 15; 11 harnesses ≈ 2.75 min). New inputs go to a scratch corpus, not the
 # repository; a crash, a broken invariant, a leak or a timeout fails with the reproducer saved
 # under <build>/fuzz-artifacts/ (see docs/safety.md, Fuzzing).
 set -euo pipefail
