@@ -38,6 +38,8 @@ install(CODE "file(MAKE_DIRECTORY \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMA
 set(IMP_PROGRAMS "")
 imp_collect_programs(${PROJECT_SOURCE_DIR} IMP_PROGRAMS)
 install(TARGETS ${IMP_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# joint_io's example plug-in, beside imp_joint_io where a plug-in NAME is looked for.
+install(TARGETS imp_joint_device_udp_image LIBRARY DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The libraries a downstream project builds against, as Imp::core and Imp::contract.
 set(IMP_EXPORTED imp_core)
