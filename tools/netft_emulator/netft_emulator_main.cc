@@ -22,6 +22,7 @@
 #include "force_sensor/process_config.h"
 #include "imp/contract/topics.h"
 #include "netft_emulator/fault_options.h"
+#include "netft_emulator/udp_socket.h"
 #include "runtime/cli.h"
 #include "runtime/periodic_clock.h"
 #include "runtime/process.h"
@@ -43,27 +44,9 @@ struct EmulatorOptions {
   tools::FaultTexts faults;
 };
 
-// A UDP socket bound to address:port; throws imp::Error.
-int BindSocket(const std::string& address, int port) {
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  if (inet_pton(AF_INET, address.c_str(), &a.sin_addr) != 1) {
-    throw Error("--bind: '" + address + "' is not an IPv4 address");
-  }
-  const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  if (fd < 0) throw Error(std::string("socket: ") + std::strerror(errno));
-  if (bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof(a)) != 0) {
-    const std::string why = std::strerror(errno);
-    close(fd);
-    throw Error("cannot bind " + address + ":" + std::to_string(port) + ": " + why);
-  }
-  return fd;
-}
-
 int Run(runtime::ProcessContext& ctx, const EmulatorOptions& o, const tools::BoxConfig& box_config,
         const std::string& address, int port) {
-  const int fd = BindSocket(address, port);
+  const int fd = tools::BindUdpSocket(address, port);
   std::mutex mutex;
   tools::NetFtBox box(box_config);
   sockaddr_in client{};
