@@ -29,6 +29,8 @@ const char* SafetyEventName(SafetyEvent e) {
       return "encoder stream lost (no new device sample)";
     case SafetyEvent::kConflictingAnswers:
       return "conflicting answers (two JointCommands for one JointState)";
+    case SafetyEvent::kDeviceFault:
+      return "device fault";
   }
   return "?";
 }
