@@ -183,6 +183,11 @@ def launch_plan(d):
     return "\n".join(lines) + "\n"
 
 
+def security_keys(d, run_dir):
+    """The identities' folder of a secure run: the deployment's `keys:`, else run_dir/keys."""
+    return d.keys or os.path.join(run_dir, "keys")
+
+
 def imp_run_argv(d, imp_run, run_dir, extra):
     """Command line of imp_run on the launcher host."""
     vendors = ",".join(f"{n}={c.vendor}" for n, c in d.components.items())
@@ -196,6 +201,8 @@ def imp_run_argv(d, imp_run, run_dir, extra):
     device = d.components["force_sensor"].device
     if device is not None:
         argv += ["--device", device]
+    if d.security:
+        argv += ["--security", security_keys(d, run_dir)]
     return argv + _dds_options(d, d.launcher) + list(extra)
 
 

@@ -176,7 +176,43 @@ def load(path):
         discovery_server=_discovery_server(c, doc, hosts, components, launcher),
         vendor=doc["vendor"], config=config, qos=qos,
         qos_override=_qos_override(c, doc["qos_override"], qos), profile=doc["profile"],
-        launcher=launcher, hosts=frozen(hosts), components=frozen(components))
+        launcher=launcher, hosts=frozen(hosts), components=frozen(components),
+        security=_security(c, doc, hosts, components), keys=_keys(c, doc))
+
+
+def _security(c, doc, hosts, components):
+    """security: on by default for more than one host. What the secure run cannot honour is
+    refused here, before anything starts (docs/security.md, "Mixed vendors")."""
+    on = len(hosts) > 1 if doc["security"] is None else doc["security"]
+    if not on:
+        return False
+    if doc["discovery"] == "server":
+        c.fail("security", "a secure run cannot use 'discovery: server' (the discovery server "
+                           "has no identity of its own); use 'discovery: unicast' or 'security: off'")
+    for reason in security_refusals({n: comp.vendor for n, comp in components.items()},
+                                    doc["vendor"]):
+        c.fail("security", reason)
+    return True
+
+
+# Vendor pairs whose secure handshake fails with this machine's packages: {(a, b): why}.
+SECURE_PAIRS_REFUSED = {}
+
+
+def security_refusals(vendors, launcher_vendor):
+    """Why a secure run of these vendors ({component: vendor}, imp_run's own) cannot work."""
+    used = set(vendors.values()) | {launcher_vendor}
+    return [f"{why} ({a} and {b} both used)" for (a, b), why in SECURE_PAIRS_REFUSED.items()
+            if a in used and b in used]
+
+
+def _keys(c, doc):
+    if doc["keys"] is None:
+        return None
+    full = os.path.normpath(os.path.join(c.base, doc["keys"]))
+    if not os.path.isdir(full):
+        c.fail("keys", f"folder '{full}' does not exist (make it with imp_deploy keys)")
+    return full
 
 
 def _discovery_server(c, doc, hosts, components, launcher):

@@ -142,6 +142,8 @@ class Deployment:
     launcher: str
     hosts: Mapping[str, Host]
     components: Mapping[str, Component]
+    security: bool = False      # DDS Security on every participant of the run
+    keys: Optional[str] = None  # imp_deploy keys' folder; None: fresh keys in the run folder
 
     def plan(self):
         """The deployment as plain data (mappings, lists, scalars), in the order printed."""
@@ -152,6 +154,7 @@ class Deployment:
                 "discovery_server": opt(self.discovery_server), "vendor": self.vendor,
                 "config": self.config, "qos": self.qos, "qos_override": opt(self.qos_override),
                 "profile": self.profile, "launcher": self.launcher,
+                "security": self.security, "keys": self.keys,
                 "hosts": {n: h.plan() for n, h in self.hosts.items()},
                 "components": {n: c.plan() for n, c in self.components.items()}}
 

@@ -73,6 +73,10 @@ DEPLOYMENT = {
         "qos_override": {"type": ["object", "null"], "default": None,
                          "additionalProperties": {}},  # keys: qos_override(QoS file), below
         "vendor": {"enum": list(VENDORS), "default": "fastdds"},
+        # DDS Security (docs/security.md); YAML reads on/off as booleans. Default: on with
+        # more than one host.
+        "security": {"type": ["boolean", "null"], "default": None},
+        "keys": {"type": ["string", "null"], "minLength": 1, "default": None},
         "profile": {"type": ["string", "null"], "minLength": 1, "default": None},
         "launcher": _STRING,
         "env": _ENV,

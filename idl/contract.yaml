@@ -34,3 +34,23 @@ modes: {0: starting, 1: ready, 2: running, 3: safe-stop, 4: fault}
 
 # ModeCommand.command values.
 commands: {1: run, 2: stop}
+
+# DDS Security: what each identity may publish and subscribe (`imp_deploy keys` writes one signed
+# permissions document per identity from this table; everything else is denied). The five
+# components, the operator (imp_run and imp_deploy: readiness, run/stop, scoring) and the tools.
+# Every component also publishes imp/diagnostics and subscribes imp/mode_command (`all`).
+access:
+  all:                  {publish: [imp/diagnostics], subscribe: [imp/mode_command]}
+  plant:                {publish: [sim/plant_joints, sim/plant_wrench, sim/plant_truth],
+                         subscribe: [sim/actuator_command]}
+  force_sensor:         {publish: [imp/wrench], subscribe: [sim/plant_wrench]}
+  joint_io:             {publish: [imp/joint_state, sim/actuator_command],
+                         subscribe: [imp/joint_command, sim/plant_joints]}
+  trajectory_generator: {publish: [imp/cartesian_setpoint], subscribe: [imp/joint_state]}
+  impedance_controller: {publish: [imp/joint_command, imp/controller_state],
+                         subscribe: [imp/joint_state, imp/wrench, imp/cartesian_setpoint]}
+  # The operator reads the plant's ground truth only to score a simulated run.
+  operator:             {publish: [imp/mode_command],
+                         subscribe: [imp/controller_state, imp/diagnostics, sim/plant_truth]}
+  recorder:             {publish: [], subscribe: ["imp/*"]}
+  netft_emulator:       {publish: [imp/diagnostics], subscribe: [sim/plant_wrench, imp/mode_command]}

@@ -5,6 +5,7 @@
 #include "imp/error.h"
 #include "imp/impedance_law.h"
 #include "imp/potential_registry.h"
+#include "imp/transport/security.h"
 #include "runtime/cli.h"
 #include "runtime/periodic_clock.h"
 
@@ -49,6 +50,9 @@ void AddCommonOptions(CLI::App& app, ProcessOptions& o) {
       app, "--discovery-server", [&o](const std::string& v) { o.discovery_servers.push_back(v); },
       "IPV4:PORT: discover only through this discovery server (repeatable; server ids 0, 1, ... "
       "in order), instead of peers or multicast; not every vendor has it");
+  app.add_option("--security", o.security_folder,
+                 "DDS Security with the identity in DIR (made by imp_deploy keys; default: none)")
+      ->type_name("DIR");
   app.add_option("--profile", o.profile, "plant profile override (ideal, rig or a path)");
   app.add_option("--law", o.law, "control law override (" + LawNameList() + ")")
       ->check(cli::ParsedBy([](const std::string& v) { ParseLaw(v); }, "LAW"));
@@ -93,6 +97,9 @@ int RunProcess(int argc, char** argv, const ProcessSpec& spec,
     ctx.timing = file.timing();
     if (spec.load_config) spec.load_config(file, ctx.options);  // before the QoS file, as ever
     ctx.qos = contract::LoadQosProfile(ctx.options.qos_path, ctx.options.clock, ctx.timing.h_s);
+    if (!ctx.options.security_folder.empty()) {  // a bad identity is a configuration error
+      transport::CheckSecurityFiles(transport::SecurityFilesIn(ctx.options.security_folder));
+    }
   } catch (const std::exception& e) {  // imp::Error, and anything a library throws alike
     Log(ctx.name, e.what());
     return cli::kExitUsage;
@@ -122,6 +129,7 @@ int RunProcess(int argc, char** argv, const ProcessSpec& spec,
     pc.discovery_servers = ctx.options.discovery_servers;
     pc.name = ctx.name;
     pc.socket_receive_buffer_bytes = spec.socket_receive_buffer_bytes;
+    pc.security_folder = ctx.options.security_folder;
     ctx.participant = transport::CreateParticipant(pc);
     const int status = body(ctx);
     ctx.participant.reset();

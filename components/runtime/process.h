@@ -37,6 +37,7 @@ struct ProcessOptions {
   /// --discovery-server: discover only through these servers ("IPv4:PORT"), as their client.
   std::vector<std::string> discovery_servers;
   bool loopback_only = true;
+  std::string security_folder;  ///< --security: this process's identity folder; empty: none
 };
 
 /// Everything a process body needs, built and validated by RunProcess. The process's own

@@ -6,6 +6,7 @@
 add_library(imp_transport STATIC
   src/common.cc
   src/factory.cc
+  src/security.cc
   src/vendor.cc
   fastdds/cdr.cc
   fastdds/core.cc
@@ -30,6 +31,13 @@ target_include_directories(imp_transport PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imp_transport
   PUBLIC Imp::contract PRIVATE imp_idl_fastdds imp_idl_cyclone Imp::warnings)
 target_compile_features(imp_transport PUBLIC cxx_std_17)
+# DDS Security: libcrypto checks the identity's files; Cyclone loads its plugins by path.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+target_link_libraries(imp_transport PRIVATE OpenSSL::Crypto)
+set(IMP_CYCLONE_PLUGIN_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian" CACHE PATH
+    "folder of Cyclone DDS's libdds_security_{auth,ac,crypto}.so")
+target_compile_definitions(imp_transport PRIVATE
+  IMP_CYCLONE_PLUGIN_DIR="${IMP_CYCLONE_PLUGIN_DIR}")
 add_library(Imp::transport ALIAS imp_transport)
 
 if(IMP_BUILD_TESTS)

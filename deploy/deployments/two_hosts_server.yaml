@@ -8,6 +8,7 @@ domain: 0
 clock: lockstep
 discovery: server           # unicast | multicast | server
 discovery_server: {host: robot, port: 11811}
+security: off               # `fastdds discovery` has no identity of its own (docs/security.md)
 config: ../config/paper_experiment.yaml
 launcher: robot
 hosts:

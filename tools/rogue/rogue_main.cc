@@ -61,6 +61,10 @@ int main(int argc, char** argv) {
           },
           "NAME"));
   app->add_option("--qos", qos_path, "QoS file (default deploy/config/qos.yaml)");
+  std::string security;
+  app->add_option("--security", security,
+                  "DDS Security with the identity in DIR (an intruder holding some identity)")
+      ->type_name("DIR");
   const int parsed = cli::Parse(*app, argc, argv);
   if (parsed >= 0) return parsed;
   if (domain < 0) return cli::UsageError("imp_rogue", "--domain is required");
@@ -81,6 +85,7 @@ int main(int argc, char** argv) {
     pc.vendor = tp::ParseVendor(vendor);
     pc.domain_id = domain;
     pc.name = "imp_rogue";
+    pc.security_folder = security;
     auto participant = tp::CreateParticipant(pc);
     std::mutex mutex;
     rogue::RogueOutcome outcome;  // what the JSON line reports

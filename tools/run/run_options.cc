@@ -14,6 +14,7 @@
 #include "imp/error.h"
 #include "imp/mcap/mcap.h"
 #include "imp/potential_registry.h"
+#include "imp/transport/security.h"
 #include "imp/transport/transport.h"
 #include "runtime/cli.h"
 
@@ -97,6 +98,10 @@ const std::vector<std::string>& SystemComponents() {
   return names;
 }
 
+std::string SecurityFolder(const RunOptions& o, const std::string& identity) {
+  return o.security.empty() ? std::string() : o.security + "/" + identity;
+}
+
 const std::string& RunOptions::VendorOf(const std::string& name) const {
   const auto v = vendors.find(name);
   return v == vendors.end() ? default_vendor : v->second;
@@ -168,6 +173,9 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
                 }
               }
             });
+  AddText(app, "--security", "DIR", &o.security,
+          "DDS Security: DIR holds one identity folder per process, operator and recorder "
+          "(imp_deploy keys makes them; default: none)");
   AddText(app, "--status-file", "PATH", &o.status_file,
           "keep the state of the run (phase, each process's mode) in PATH");
   AddText(app, "--record", "FILE", &o.record,
@@ -221,6 +229,13 @@ void CheckRunOptions(RunOptions& o) {
   if (!o.emulator_args.empty() && !o.netft()) throw Error("--emulator: needs --device netft");
   if (!o.interface_address.empty()) runtime::CheckIpv4Option("--interface", o.interface_address);
   for (const std::string& peer : o.peers) runtime::CheckIpv4Option("--peer", peer);
+  if (!o.security.empty()) {  // imp_run's own identity, checked before any process starts
+    try {
+      transport::CheckSecurityFiles(transport::SecurityFilesIn(SecurityFolder(o, "operator")));
+    } catch (const transport::TransportError& e) {
+      throw Error(std::string("--security: ") + e.what());
+    }
+  }
   if (!o.logs.empty() && ::access(o.logs.c_str(), W_OK | X_OK) != 0)
     throw Error("--logs " + o.logs + ": not a writable folder");
   if (!o.record.empty() && ::access(Directory(o.record).c_str(), W_OK | X_OK) != 0) {

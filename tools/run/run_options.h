@@ -50,6 +50,9 @@ struct RunOptions {
   LaunchPlan plan;                             ///< --launch
   std::string status_file;                     ///< --status-file
   std::string record;                          ///< --record FILE ("" none)
+  /// --security DIR (made by imp_deploy keys): each process uses DIR/<its name>, imp_run itself
+  /// DIR/operator and the recorder DIR/recorder. Empty: no DDS Security.
+  std::string security;
   std::string record_compression = "zstd";     ///< --record-compression
   bool idle_poll = true;                       ///< --idle-poll (wall mode only)
   bool stall_probe = true;                     ///< --stall-probe (wall mode only)
@@ -61,6 +64,9 @@ struct RunOptions {
   /// The vendor of process `name` (--vendors, else --vendor).
   const std::string& VendorOf(const std::string& name) const;
 };
+
+/// The identity folder of `identity` under --security (DIR/identity); empty without security.
+std::string SecurityFolder(const RunOptions& o, const std::string& identity);
 
 /// Declares every option of imp_run on `app`, each writing into `o`. A value that does not
 /// parse (a range, an unknown name, a launch plan that does not load) is a CLI11 usage error.

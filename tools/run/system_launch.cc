@@ -9,17 +9,19 @@ namespace {
 // The options every process of the run shares: binary, configuration, QoS, clock, vendor, domain.
 std::vector<std::string> Common(const RunOptions& o, const std::string& bin_dir,
                                 const std::string& name, const std::string& vendor) {
-  return {bin_dir + "/imp_" + name,
-          "--config",
-          o.config,
-          "--qos",
-          o.qos,
-          "--clock",
-          o.clock,
-          "--vendor",
-          vendor,
-          "--domain",
-          std::to_string(o.domain)};
+  std::vector<std::string> argv = {bin_dir + "/imp_" + name,
+                                   "--config",
+                                   o.config,
+                                   "--qos",
+                                   o.qos,
+                                   "--clock",
+                                   o.clock,
+                                   "--vendor",
+                                   vendor,
+                                   "--domain",
+                                   std::to_string(o.domain)};
+  if (!o.security.empty()) argv.insert(argv.end(), {"--security", SecurityFolder(o, name)});
+  return argv;
 }
 
 // Process `name` with its own command line `argv`, through the launch plan's wrapper if any.
@@ -60,6 +62,9 @@ std::vector<std::string> RecorderOptions(const RunOptions& o) {
   std::vector<std::string> common = {
       "--config", o.config,   "--qos",          o.qos,      "--clock",
       o.clock,    "--vendor", o.default_vendor, "--domain", std::to_string(o.domain)};
+  if (!o.security.empty()) {
+    common.insert(common.end(), {"--security", SecurityFolder(o, "recorder")});
+  }
   if (!o.interface_address.empty())
     common.insert(common.end(), {"--interface", o.interface_address});
   for (const std::string& peer : o.peers) common.insert(common.end(), {"--peer", peer});

@@ -23,6 +23,7 @@ std::unique_ptr<tp::Participant> Join(const RunOptions& o) {
   pc.unicast_peers = o.peers;
   if (!pc.unicast_peers.empty()) pc.loopback_only = false;
   pc.discovery_servers = o.discovery_servers;
+  pc.security_folder = SecurityFolder(o, "operator");
   return tp::CreateParticipant(pc);
 }
 

@@ -4,7 +4,15 @@
 
 #include <sstream>
 
+#include "imp/transport/security.h"
+
 namespace imp::transport::cyclone_backend {
+namespace {
+
+// Where Debian's libddsc0debian keeps the security plugins (CMake: IMP_CYCLONE_PLUGIN_DIR).
+constexpr const char* kCyclonePluginDir = IMP_CYCLONE_PLUGIN_DIR "/";
+
+}  // namespace
 
 std::string MakeDomainXml(const ParticipantConfig& config) {
   if (!config.discovery_servers.empty()) {
@@ -33,6 +41,33 @@ std::string MakeDomainXml(const ParticipantConfig& config) {
   }
   xml << "</Domain></CycloneDDS>";
   return xml.str();
+}
+
+QosPtr MakeParticipantQos(const ParticipantConfig& config) {
+  QosPtr qos(dds_create_qos());
+  if (config.security_folder.empty()) return qos;
+  const SecurityFiles files = SecurityFilesIn(config.security_folder);
+  const auto add = [&qos](const std::string& name, const std::string& value) {
+    dds_qset_prop(qos.get(), name.c_str(), value.c_str());
+  };
+  // Each plugin: its library (Debian installs them outside the linker's search path) and its
+  // entry points, then its documents as file: URIs.
+  const auto plugin = [&add](const std::string& kind, const std::string& library,
+                             const std::string& entry) {
+    add("dds.sec." + kind + ".library.path", kCyclonePluginDir + library);
+    add("dds.sec." + kind + ".library.init", "init_" + entry);
+    add("dds.sec." + kind + ".library.finalize", "finalize_" + entry);
+  };
+  plugin("auth", "libdds_security_auth.so", "authentication");
+  add("dds.sec.auth.identity_ca", "file:" + files.identity_ca);
+  add("dds.sec.auth.identity_certificate", "file:" + files.certificate);
+  add("dds.sec.auth.private_key", "file:" + files.private_key);
+  plugin("access", "libdds_security_ac.so", "access_control");
+  add("dds.sec.access.permissions_ca", "file:" + files.permissions_ca);
+  add("dds.sec.access.governance", "file:" + files.governance);
+  add("dds.sec.access.permissions", "file:" + files.permissions);
+  plugin("crypto", "libdds_security_crypto.so", "crypto");
+  return qos;
 }
 
 QosPtr MakeEndpointQos(const contract::TopicQos& qos) {

@@ -24,6 +24,10 @@ struct QosDeleter {
 };
 using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
 
+/// The participant's QoS: with a security folder, the DDS Security properties that load
+/// Cyclone's builtin plugins (from Debian's plugin directory) with the identity's files.
+QosPtr MakeParticipantQos(const ParticipantConfig& config);
+
 /// Same QoS for writers and readers (Cyclone uses one QoS type for both).
 QosPtr MakeEndpointQos(const contract::TopicQos& qos);
 

@@ -8,8 +8,9 @@ namespace imp::transport::cyclone_backend {
 
 CycloneCore::CycloneCore(const ParticipantConfig& config)
     : config_(config), domain_(config.domain_id, MakeDomainXml(config)) {
+  const QosPtr qos = MakeParticipantQos(config);
   participant_ =
-      dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), nullptr, nullptr);
+      dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), qos.get(), nullptr);
   if (participant_ < 0) {
     throw TransportError("cannot create Cyclone participant '" + config.name + "' on domain " +
                          std::to_string(config.domain_id) + ": " + dds_strretcode(participant_));

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "../src/common.h"
+#include "imp/transport/security.h"
 
 namespace imp::transport::fastdds_backend {
 namespace {
@@ -100,6 +101,25 @@ void MakeDiscoveryClient(const ParticipantConfig& config, const std::string& bou
   }
 }
 
+// The builtin plugins of DDS Security with the identity's files (file: URIs).
+void AddSecurity(const SecurityFiles& files, dds::DomainParticipantQos& qos) {
+  auto& properties = qos.properties().properties();
+  const auto add = [&properties](const std::string& name, const std::string& value) {
+    properties.emplace_back(name, value);
+  };
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+  add("dds.sec.auth.plugin", "builtin.PKI-DH");
+  add(auth + "identity_ca", "file:" + files.identity_ca);
+  add(auth + "identity_certificate", "file:" + files.certificate);
+  add(auth + "private_key", "file:" + files.private_key);
+  add("dds.sec.access.plugin", "builtin.Access-Permissions");
+  add(access + "permissions_ca", "file:" + files.permissions_ca);
+  add(access + "governance", "file:" + files.governance);
+  add(access + "permissions", "file:" + files.permissions);
+  add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 }  // namespace
 
 dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config, int participant_id) {
@@ -107,6 +127,7 @@ dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config, in
   qos.name(config.name);
   qos.wire_protocol().participant_id = participant_id;
   qos.transport().use_builtin_transports = false;
+  if (!config.security_folder.empty()) AddSecurity(SecurityFilesIn(config.security_folder), qos);
 
   // One address for every socket: loopback, or the chosen interface.
   const std::string bound = config.loopback_only ? kLoopback : config.interface_address;

@@ -61,6 +61,9 @@ struct ParticipantConfig {
   /// UDP receive buffer [bytes] to ask the kernel for (capped by net.core.rmem_max); 0: the
   /// vendor's default. A participant that receives every topic (the recorder) needs more.
   int socket_receive_buffer_bytes = 0;
+  /// When not empty: DDS Security with the identity in this folder (security.h: the files,
+  /// made by `imp_deploy keys`); CreateParticipant checks them first. Empty: no security.
+  std::string security_folder;
 };
 
 /// Typed data writer. It keeps its participant's DDS entity alive, so it may outlive the
