@@ -181,9 +181,11 @@ def load(path):
 
 
 def _security(c, doc, hosts, components):
-    """security: on by default for more than one host. What the secure run cannot honour is
-    refused here, before anything starts (docs/security.md, "Mixed vendors")."""
-    on = len(hosts) > 1 if doc["security"] is None else doc["security"]
+    """security: on by default for more than one host (but the discovery server, which has no
+    identity, stays unsecured unless asked). What the secure run cannot honour is refused here,
+    before anything starts (docs/security.md, "Mixed vendors")."""
+    default = len(hosts) > 1 and doc["discovery"] != "server"
+    on = default if doc["security"] is None else doc["security"]
     if not on:
         return False
     if doc["discovery"] == "server":

@@ -63,12 +63,14 @@ def utc(text):
         raise KeysError(f"not a date: '{text}' (expected YYYY-MM-DD[THH:MM:SS])") from e
 
 
-def make_ca(folder, name):
-    """A self-signed EC CA (10 years): FOLDER/NAME.pem and FOLDER/NAME.key."""
+def make_ca(folder, name, generation):
+    """A self-signed EC CA (10 years): FOLDER/NAME.pem and FOLDER/NAME.key. Its subject names the
+    key set's `generation`, so that two sets' CAs are told apart (rotation, error messages)."""
     key, cert = os.path.join(folder, name + ".key"), os.path.join(folder, name + ".pem")
     openssl("ecparam", "-name", "prime256v1", "-genkey", "-noout", "-out", key, what=key)
     openssl("req", "-new", "-x509", "-key", key, "-out", cert, "-days", "3650", "-sha256",
-            "-subj", f"/O={SUBJECT_ORG}/CN={name}", "-addext", "basicConstraints=critical,CA:TRUE",
+            "-subj", f"/O={SUBJECT_ORG}/CN={name} {generation}",
+            "-addext", "basicConstraints=critical,CA:TRUE",
             what=cert)
     return cert, key
 
@@ -201,8 +203,9 @@ def make(identities, outdir, protection="encrypt", not_before=None, not_after=No
     ca_dir = os.path.join(outdir, "ca")
     os.makedirs(ca_dir, exist_ok=True)
     os.chmod(ca_dir, 0o700)
-    id_cert, id_key = make_ca(ca_dir, "identity_ca")
-    perm_cert, perm_key = make_ca(ca_dir, "permissions_ca")
+    generation = now.strftime("%Y%m%dT%H%M%SZ") + "-" + os.urandom(4).hex()
+    id_cert, id_key = make_ca(ca_dir, "identity_ca", generation)
+    perm_cert, perm_key = make_ca(ca_dir, "permissions_ca", generation)
     governance = os.path.join(ca_dir, "governance.p7s")
     sign(governance_xml(protection), governance, perm_cert, perm_key)
     for identity in identities:

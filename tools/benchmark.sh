@@ -11,11 +11,21 @@ logs="$(mktemp -d)"
 echo "== the platform: wake-up lateness of a SCHED_FIFO 99 thread, 10 s, idle poll off / on"
 "$bin/imp_wake_probe" --seconds 10 --idle-poll off
 "$bin/imp_wake_probe" --seconds 10 --idle-poll on
+# DDS Security (docs/security.md): off, sign (periodic streams signed, commands encrypted) and
+# encrypt (everything encrypted), each with keys of its own.
+for protection in sign encrypt; do
+  "$root/deploy/imp_deploy" keys "$root/deploy/deployments/one_host.yaml" "$logs/keys_$protection" \
+    --protection "$protection" >/dev/null
+done
 for clock in lockstep wall; do
   for vendor in fastdds cyclone; do
-    echo "== $clock, $vendor"
-    "$bin/imp_run" --law pd --clock "$clock" --vendor "$vendor" --domain 150 --logs "$logs" --json \
-      2>&1 | grep -E 'imp_run: |^\{' | sed -E 's/^\{.*"deadline_missed":([0-9]+),"latency_p50_us":([0-9.]+),"latency_p99_us":([0-9.]+),"latency_max_us":([0-9.]+).*/deadline misses \1, latency p50 \2 us, p99 \3 us, max \4 us/'
+    for security in off sign encrypt; do
+      echo "== $clock, $vendor, security $security"
+      secure=()
+      [ "$security" = off ] || secure=(--security "$logs/keys_$security")
+      "$bin/imp_run" --law pd --clock "$clock" --vendor "$vendor" --domain 150 --logs "$logs" --json \
+        "${secure[@]}" 2>&1 | grep -E 'imp_run: |^\{' | sed -E 's/^\{.*"deadline_missed":([0-9]+),"latency_p50_us":([0-9.]+),"latency_p99_us":([0-9.]+),"latency_max_us":([0-9.]+).*/deadline misses \1, latency p50 \2 us, p99 \3 us, max \4 us/'
+    done
   done
 done
 echo "== recorder: messages/s without loss (record_bench), file size of the paper's experiment"

@@ -9,6 +9,7 @@ packages=(
   libzstd-dev liblz4-dev zlib1g-dev fastdds-tools tcpdump openssh-server openssh-client ccache
   clang libclang-rt-14-dev strace
   libcli11-dev nlohmann-json3-dev libspdlog-dev
+  openssl libssl-dev   # DDS Security: imp_deploy keys, the identity checks (docs/security.md)
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi

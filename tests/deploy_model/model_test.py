@@ -35,7 +35,7 @@ ROUTED = {"robot": {"reach": "netns robot", "address": "10.77.1.2"},
 SSH = {"robot": {"reach": "local", "address": "192.168.1.10"},
        "sensor": {"reach": "ssh imp@box", "address": "192.168.1.11"}}
 KEYS = "clock, components, config, description, discovery, discovery_server, domain, env, hosts, " \
-       "launcher, link, name, profile, qos, qos_override, vendor"
+       "keys, launcher, link, name, profile, qos, qos_override, security, vendor"
 
 
 def edited(changes):

@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
       "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>9"
       "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
       "</Domain></CycloneDDS>";
-  const dds_entity_t domain_handle = dds_create_domain(static_cast<dds_domainid_t>(domain), xml.c_str());
+  const dds_entity_t domain_handle =
+      dds_create_domain(static_cast<dds_domainid_t>(domain), xml.c_str());
   const dds_entity_t participant =
       dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
   if (domain_handle < 0 || participant < 0) return 1;
@@ -67,8 +68,8 @@ int main(int argc, char** argv) {
   dds_publication_matched_status_t pub{};
   dds_get_subscription_matched_status(reader, &sub);
   dds_get_publication_matched_status(writer, &pub);
-  std::printf("matched_writers=%u matched_readers=%u samples=%d\n", sub.total_count, pub.total_count,
-              samples);
+  std::printf("matched_writers=%u matched_readers=%u samples=%d\n", sub.total_count,
+              pub.total_count, samples);
   dds_delete(participant);
   dds_delete(domain_handle);
   return 0;

@@ -5,6 +5,14 @@
 //
 // Usage: plain_fastdds_probe DOMAIN DURATION_S
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -13,13 +21,6 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
-
-#include <atomic>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <thread>
 
@@ -34,7 +35,8 @@ namespace {
 /// Counts matched writers and received JointStates.
 class StateListener : public fdds::DataReaderListener {
  public:
-  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
+  void on_subscription_matched(fdds::DataReader*,
+                               const fdds::SubscriptionMatchedStatus& s) override {
     if (s.current_count_change > 0) ++matched;
   }
   void on_data_available(fdds::DataReader* reader) override {
@@ -87,8 +89,8 @@ int main(int argc, char** argv) {
   fdds::TypeSupport command_type(new imp_msgs::JointCommandPubSubType());
   state_type.register_type(participant);
   command_type.register_type(participant);
-  fdds::Topic* state_topic =
-      participant->create_topic("imp/joint_state", state_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::Topic* state_topic = participant->create_topic(
+      "imp/joint_state", state_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   fdds::Topic* command_topic = participant->create_topic(
       "imp/joint_command", command_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
 

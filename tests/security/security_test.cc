@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "experiment/experiment.h"
 #include "support/command.h"
@@ -25,9 +27,8 @@ const std::string kBin = IMP_BIN_DIR;
 std::string Keys(const std::string& name, const std::string& options = "") {
   const std::string dir = ::testing::TempDir() + "/security_" + name;
   if (!std::ifstream(dir + "/operator/cert.pem")) {
-    const CommandResult r =
-        Execute(std::string(IMP_DEPLOY) + " keys " + IMP_SOURCE_DIR +
-                "/deploy/deployments/one_host.yaml " + dir + " " + options);
+    const CommandResult r = Execute(std::string(IMP_DEPLOY) + " keys " + IMP_SOURCE_DIR +
+                                    "/deploy/deployments/one_host.yaml " + dir + " " + options);
     EXPECT_EQ(r.status, 0) << r.out;
   }
   return dir;
@@ -65,9 +66,11 @@ std::string StartProbes(int domain, double seconds) {
   std::remove((file + ".fastdds").c_str());
   std::remove((file + ".cyclone").c_str());
   for (const char* vendor : {"fastdds", "cyclone"}) {
-    Execute(std::string(IMP_PROBE_DIR) + "/plain_" + vendor + "_probe " + std::to_string(domain) +
-            " " + std::to_string(seconds) + " > " + file + "." + vendor + ".tmp && mv " + file +
-            "." + vendor + ".tmp " + file + "." + vendor + " &");
+    // In the background, its output not on Execute's pipe; renamed once complete.
+    Execute("(" + std::string(IMP_PROBE_DIR) + "/plain_" + vendor + "_probe " +
+            std::to_string(domain) + " " + std::to_string(seconds) + " > " + file + "." + vendor +
+            ".tmp && mv " + file + "." + vendor + ".tmp " + file + "." + vendor +
+            ") > /dev/null 2>&1 &");
   }
   return file;
 }
@@ -123,6 +126,97 @@ TEST(SecureLockstep, CycloneEqualsInProcessAndPlainParticipantsSeeNothing) {
   ExpectSecureRunUnseen("cyclone", 212);
 }
 
+// The secure run beside an intruder `rogue_args` of imp_rogue (answering every JointState with
+// a huge torque, stopped after 20 s at the latest); returns the rogue's result.
+CommandResult SecureRunWithRogue(const std::string& vendor, const std::string& rogue_args,
+                                 int domain) {
+  CommandResult run;
+  std::thread system(
+      [&] { run = ImpRun("--vendor " + vendor + " --law pd --security " + Keys("a"), domain); });
+  const CommandResult rogue =
+      Execute("timeout -s TERM 20 " + kBin + "/imp_rogue --vendor " + vendor + " --domain " +
+              std::to_string(domain) + " --kind huge --count 40 " + rogue_args);
+  system.join();
+  ExpectSameAsInProcess(run, "pd");  // the arm never saw the intruder
+  return rogue;
+}
+
+// A valid identity without the permission (the recorder's: it may only subscribe): its own
+// access control refuses to create the writer.
+TEST(Permissions, AnIdentityWithoutPermissionCannotPublishJointCommand) {
+  for (const char* vendor : {"fastdds", "cyclone"}) {
+    SCOPED_TRACE(vendor);
+    const CommandResult rogue =
+        SecureRunWithRogue(vendor, "--security " + Keys("a") + "/recorder", 214);
+    EXPECT_EQ(rogue.status, 1) << rogue.out;
+    EXPECT_NE(rogue.out.find("imp/joint_command"), std::string::npos) << rogue.out;
+  }
+}
+
+// A valid identity (the recorder's certificate) with permissions it signed itself (another
+// permissions CA) that grant imp/joint_command: it creates its writer, but the system's
+// participants refuse its permissions at the handshake, so it never even sees a JointState.
+TEST(Permissions, SelfSignedPermissionsAreRefusedAtMatchTime) {
+  const std::string dir = CopyIdentity(Keys("a"), "recorder", "forged");
+  const std::string other = Keys("b") + "/ca";
+  Execute(
+      "sed 's|<allow_rule>|<allow_rule><domains><id_range><min>0</min><max>230</max>"
+      "</id_range></domains><publish><topics><topic>imp/joint_command</topic></topics>"
+      "</publish></allow_rule><allow_rule>|' " +
+      dir + "/permissions.xml > " + dir + "/forged.xml && openssl smime -sign -text -in " + dir +
+      "/forged.xml -out " + dir + "/permissions.p7s -signer " + other +
+      "/permissions_ca.pem -inkey " + other + "/permissions_ca.key && cp " + other +
+      "/permissions_ca.pem " + other + "/governance.p7s " + dir);
+  for (const char* vendor : {"fastdds", "cyclone"}) {
+    SCOPED_TRACE(vendor);
+    const CommandResult rogue = SecureRunWithRogue(vendor, "--security " + dir, 215);
+    EXPECT_EQ(rogue.status, 0) << rogue.out;  // stopped by the timeout, having sent nothing
+    ASSERT_EQ(test::JsonLines(rogue.out).size(), 1u) << rogue.out;
+    EXPECT_EQ(Number(test::JsonLines(rogue.out)[0], "sent"), 0.0) << rogue.out;
+  }
+}
+
+// Every byte tcpdump saw on lo during one lockstep run of `args` (the test runs in its own
+// network namespace, so this is the run's traffic alone).
+std::string CapturedRun(const std::string& args, int domain) {
+  const std::string pcap = ::testing::TempDir() + "/capture_" + std::to_string(domain) + ".pcap";
+  std::remove(pcap.c_str());
+  Execute("tcpdump -i lo -U -s 0 -w " + pcap + " udp > " + pcap + ".log 2>&1 & echo $! > " + pcap +
+          ".pid");
+  // tcpdump prints "listening on" once its socket is open.
+  EXPECT_TRUE(test::WaitUntil(
+      [&] { return test::ReadText(pcap + ".log").find("listening on") != std::string::npos; },
+      std::chrono::seconds(10)));
+  const CommandResult r = ImpRun("--vendor fastdds --law pd " + args, domain);
+  EXPECT_EQ(r.status, 0) << r.out;
+  Execute("kill $(cat " + pcap + ".pid)");
+  test::WaitUntil(
+      [&] { return test::ReadText(pcap + ".log").find("packets captured") != std::string::npos; },
+      std::chrono::seconds(10));
+  return test::ReadText(pcap);
+}
+
+// JointState.t_s of step k (the plant's k * h, the same double in every payload that carries it).
+bool HoldsTimeOfStep(const std::string& capture, int k) {
+  const double t = static_cast<double>(k) * 0.0025;
+  char bytes[sizeof t];
+  std::memcpy(bytes, &t, sizeof t);  // CDR little endian, as this machine
+  return capture.find(std::string(bytes, sizeof t)) != std::string::npos;
+}
+
+// The known values (the stamps of three steps) are in a plain run's capture and in none of an
+// encrypted run's.
+TEST(Capture, EncryptedRunCarriesNoPlaintextPayload) {
+  const std::string plain = CapturedRun("", 216);
+  const std::string secure = CapturedRun("--security " + Keys("a"), 217);
+  ASSERT_GT(secure.size(), 100000u);  // the run's traffic was captured
+  for (const int k : {1234, 2345, 3456}) {
+    SCOPED_TRACE(k);
+    EXPECT_TRUE(HoldsTimeOfStep(plain, k));
+    EXPECT_FALSE(HoldsTimeOfStep(secure, k));
+  }
+}
+
 // A copy of identity `identity` of key set `keys` in a fresh folder NAME, for spoiling.
 std::string CopyIdentity(const std::string& keys, const std::string& identity,
                          const std::string& name) {
@@ -135,8 +229,8 @@ std::string CopyIdentity(const std::string& keys, const std::string& identity,
 // it creates any DDS entity (no "DDS error", no participant).
 void ExpectRefused(const std::string& folder, const std::string& file, const std::string& why) {
   for (const char* vendor : {"fastdds", "cyclone"}) {
-    const CommandResult r = Execute(kBin + "/imp_joint_io --vendor " + vendor +
-                                    " --domain 213 --security " + folder);
+    const CommandResult r =
+        Execute(kBin + "/imp_joint_io --vendor " + vendor + " --domain 213 --security " + folder);
     SCOPED_TRACE(vendor);
     EXPECT_EQ(r.status, 2) << r.out;
     EXPECT_NE(r.out.find(folder + "/" + file), std::string::npos) << r.out;

@@ -53,11 +53,11 @@ struct RunOptions {
   /// --security DIR (made by imp_deploy keys): each process uses DIR/<its name>, imp_run itself
   /// DIR/operator and the recorder DIR/recorder. Empty: no DDS Security.
   std::string security;
-  std::string record_compression = "zstd";     ///< --record-compression
-  bool idle_poll = true;                       ///< --idle-poll (wall mode only)
-  bool stall_probe = true;                     ///< --stall-probe (wall mode only)
-  std::string device;                          ///< --device sim|netft ("" the configuration's)
-  std::vector<std::string> emulator_args;      ///< --emulator "ARGS" (netft only), split on spaces
+  std::string record_compression = "zstd";  ///< --record-compression
+  bool idle_poll = true;                    ///< --idle-poll (wall mode only)
+  bool stall_probe = true;                  ///< --stall-probe (wall mode only)
+  std::string device;                       ///< --device sim|netft ("" the configuration's)
+  std::vector<std::string> emulator_args;   ///< --emulator "ARGS" (netft only), split on spaces
 
   bool wall() const { return clock == "wall"; }
   bool netft() const { return device == "netft"; }

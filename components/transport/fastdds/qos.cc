@@ -101,7 +101,8 @@ void MakeDiscoveryClient(const ParticipantConfig& config, const std::string& bou
   }
 }
 
-// The builtin plugins of DDS Security with the identity's files (file: URIs).
+// The builtin plugins of DDS Security with the identity's files (Fast DDS reads "file://PATH"
+// URIs only, where Cyclone also takes "file:PATH").
 void AddSecurity(const SecurityFiles& files, dds::DomainParticipantQos& qos) {
   auto& properties = qos.properties().properties();
   const auto add = [&properties](const std::string& name, const std::string& value) {
@@ -110,13 +111,13 @@ void AddSecurity(const SecurityFiles& files, dds::DomainParticipantQos& qos) {
   const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
   const std::string access = "dds.sec.access.builtin.Access-Permissions.";
   add("dds.sec.auth.plugin", "builtin.PKI-DH");
-  add(auth + "identity_ca", "file:" + files.identity_ca);
-  add(auth + "identity_certificate", "file:" + files.certificate);
-  add(auth + "private_key", "file:" + files.private_key);
+  add(auth + "identity_ca", "file://" + files.identity_ca);
+  add(auth + "identity_certificate", "file://" + files.certificate);
+  add(auth + "private_key", "file://" + files.private_key);
   add("dds.sec.access.plugin", "builtin.Access-Permissions");
-  add(access + "permissions_ca", "file:" + files.permissions_ca);
-  add(access + "governance", "file:" + files.governance);
-  add(access + "permissions", "file:" + files.permissions);
+  add(access + "permissions_ca", "file://" + files.permissions_ca);
+  add(access + "governance", "file://" + files.governance);
+  add(access + "permissions", "file://" + files.permissions);
   add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 

@@ -66,8 +66,8 @@ void VerifyCertificate(const std::string& path, X509* cert, X509* ca, const std:
   }
   if (X509_verify_cert(ctx.get()) != 1) {
     const int error = X509_STORE_CTX_get_error(ctx.get());
-    Fail(path, std::string(X509_verify_cert_error_string(error)) + " (checked against " + ca_path +
-                   ")");
+    Fail(path,
+         std::string(X509_verify_cert_error_string(error)) + " (checked against " + ca_path + ")");
   }
 }
 
@@ -110,7 +110,8 @@ void CheckSecurityFiles(const SecurityFiles& files) {
   {
     Bio bio = OpenFile(files.private_key);
     const Key key(PEM_read_bio_PrivateKey(bio.get(), nullptr, nullptr, nullptr));
-    if (!key) Fail(files.private_key, "not an unencrypted PEM private key (" + OpensslError() + ")");
+    if (!key)
+      Fail(files.private_key, "not an unencrypted PEM private key (" + OpensslError() + ")");
     if (X509_check_private_key(cert.get(), key.get()) != 1) {
       ERR_clear_error();
       Fail(files.private_key, "is not the key of " + files.certificate);
