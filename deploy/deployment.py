@@ -197,8 +197,15 @@ def _security(c, doc, hosts, components):
     return True
 
 
-# Vendor pairs whose secure handshake fails with this machine's packages: {(a, b): why}.
-SECURE_PAIRS_REFUSED = {}
+# Vendor pairs whose secure handshake fails with this machine's packages: {(a, b): why}
+# (measured; docs/security.md, "Mixed vendors").
+SECURE_PAIRS_REFUSED = {
+    ("fastdds", "cyclone"):
+        "Fast DDS 2.9 and Cyclone DDS 0.10 cannot complete the secure handshake: Fast DDS "
+        "begins it with DH+MODP-2048-256 and sends its public key as raw bytes, which Cyclone "
+        "cannot read as the ASN.1 integer it expects ('Failed to convert octet sequence to "
+        "ASN1 integer'); use one vendor for every component, or 'security: off'",
+}
 
 
 def security_refusals(vendors, launcher_vendor):

@@ -229,6 +229,14 @@ void CheckRunOptions(RunOptions& o) {
   if (!o.emulator_args.empty() && !o.netft()) throw Error("--emulator: needs --device netft");
   if (!o.interface_address.empty()) runtime::CheckIpv4Option("--interface", o.interface_address);
   for (const std::string& peer : o.peers) runtime::CheckIpv4Option("--peer", peer);
+  for (const auto& [name, vendor] : o.vendors) {
+    if (!o.security.empty() && vendor != o.default_vendor) {  // docs/security.md, mixed vendors
+      throw Error("--security with --vendors " + name + "=" + vendor + " beside " +
+                  o.default_vendor +
+                  ": Fast DDS 2.9 and Cyclone DDS 0.10 cannot complete the secure handshake "
+                  "(Cyclone cannot read Fast DDS's DH public key); use one vendor");
+    }
+  }
   if (!o.security.empty()) {  // imp_run's own identity, checked before any process starts
     try {
       transport::CheckSecurityFiles(transport::SecurityFilesIn(SecurityFolder(o, "operator")));

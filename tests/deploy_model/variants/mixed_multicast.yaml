@@ -5,6 +5,7 @@ name: mixed_multicast
 domain: 3
 clock: lockstep
 discovery: multicast
+security: off       # mixed vendors cannot run secure (docs/security.md, "Mixed vendors")
 config: ../../../deploy/config/paper_experiment.yaml
 launcher: robot
 profile: nominal

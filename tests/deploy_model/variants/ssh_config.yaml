@@ -2,6 +2,7 @@
 # that host. (The plan only names the file, so any existing file stands for it.)
 name: ssh_config
 clock: wall
+security: off       # mixed vendors cannot run secure (docs/security.md, "Mixed vendors")
 config: ../../../deploy/config/paper_experiment.yaml
 launcher: robot
 hosts:
