@@ -52,5 +52,6 @@ access:
   # The operator reads the plant's ground truth only to score a simulated run.
   operator:             {publish: [imp/mode_command],
                          subscribe: [imp/controller_state, imp/diagnostics, sim/plant_truth]}
-  recorder:             {publish: [], subscribe: ["imp/*"]}
+  # The recorder reads every topic (the simulated hardware's too) and may write none.
+  recorder:             {publish: [], subscribe: ["*"]}
   netft_emulator:       {publish: [imp/diagnostics], subscribe: [sim/plant_wrench, imp/mode_command]}

@@ -168,6 +168,7 @@ if(IMP_BUILD_DDS)
   add_executable(plain_cyclone_probe security/plain_cyclone_probe.cc)
   target_link_libraries(plain_cyclone_probe PRIVATE imp_idl_cyclone Imp::warnings)
   add_executable(security_test security/security_test.cc)
+  target_include_directories(security_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(security_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
   target_compile_definitions(security_test PRIVATE
     IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>" IMP_DEPLOY="${PROJECT_SOURCE_DIR}/deploy/imp_deploy"

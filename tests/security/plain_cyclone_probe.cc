@@ -1,8 +1,8 @@
 // A participant an intruder could write from idl/impedance.idl alone, on Cyclone DDS's own C API
 // (no code of this project's transport): it joins the domain over loopback without
 // certificates, subscribes imp/joint_state, offers imp/joint_command and, for DURATION_S seconds,
-// counts what matches and what it receives. Prints "matched_writers=N matched_readers=M
-// samples=K".
+// counts what matches and what it receives. Prints {"matched_writers": N, "matched_readers": M,
+// "samples": K}.
 //
 // Usage: plain_cyclone_probe DOMAIN DURATION_S
 
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   dds_publication_matched_status_t pub{};
   dds_get_subscription_matched_status(reader, &sub);
   dds_get_publication_matched_status(writer, &pub);
-  std::printf("matched_writers=%u matched_readers=%u samples=%d\n", sub.total_count,
+  std::printf("{\"matched_writers\":%u,\"matched_readers\":%u,\"samples\":%d}\n", sub.total_count,
               pub.total_count, samples);
   dds_delete(participant);
   dds_delete(domain_handle);

@@ -1,7 +1,7 @@
 // A participant an intruder could write from idl/impedance.idl alone, on Fast DDS's own API (no
 // code of this project's transport): it joins the domain over loopback without certificates,
 // subscribes imp/joint_state, offers imp/joint_command and, for DURATION_S seconds, counts what
-// matches and what it receives. Prints "matched_writers=N matched_readers=M samples=K".
+// matches and what it receives. Prints {"matched_writers": N, "matched_readers": M, "samples": K}.
 //
 // Usage: plain_fastdds_probe DOMAIN DURATION_S
 
@@ -116,8 +116,8 @@ int main(int argc, char** argv) {
   if (reader == nullptr || writer == nullptr) return 1;
 
   std::this_thread::sleep_for(std::chrono::duration<double>(duration_s));  // the observation
-  std::printf("matched_writers=%d matched_readers=%d samples=%d\n", states.matched.load(),
-              commands.matched.load(), states.samples.load());
+  std::printf("{\"matched_writers\":%d,\"matched_readers\":%d,\"samples\":%d}\n",
+              states.matched.load(), commands.matched.load(), states.samples.load());
   participant->delete_contained_entities();
   factory->delete_participant(participant);
   return 0;

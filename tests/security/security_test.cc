@@ -34,6 +34,14 @@ std::string Keys(const std::string& name, const std::string& options = "") {
   return dir;
 }
 
+// A copy of identity `identity` of key set `keys` in a fresh folder NAME, for spoiling.
+std::string CopyIdentity(const std::string& keys, const std::string& identity,
+                         const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/identity_" + name;
+  Execute("rm -rf " + dir + " && cp -r " + keys + "/" + identity + " " + dir);
+  return dir;
+}
+
 CommandResult ImpRun(const std::string& args, int domain) {
   return Execute(kBin + "/imp_run --json --logs " + ::testing::TempDir() + " --domain " +
                  std::to_string(domain) + " " + args);
@@ -95,7 +103,7 @@ TEST(PlainProbes, SeeAnUnsecuredRun) {
   for (const char* vendor : {"fastdds", "cyclone"}) {
     const std::string report = ProbeReport(probes + "." + vendor, 20);
     SCOPED_TRACE(vendor);
-    EXPECT_NE(report.find("matched_writers="), std::string::npos) << report;
+    EXPECT_NE(report.find("\"matched_writers\":"), std::string::npos) << report;
     EXPECT_GE(Number(report, "matched_writers"), 1.0) << report;
     EXPECT_GE(Number(report, "matched_readers"), 1.0) << report;
     EXPECT_GT(Number(report, "samples"), 0.0) << report;
@@ -105,13 +113,13 @@ TEST(PlainProbes, SeeAnUnsecuredRun) {
 // With security the same probes match nothing and receive nothing, and the run's numbers are
 // those of the in-process reproduction to the last bit.
 void ExpectSecureRunUnseen(const std::string& vendor, int domain) {
-  const std::string probes = StartProbes(domain, 12);
+  const std::string probes = StartProbes(domain, 20);
   ExpectSameAsInProcess(ImpRun("--vendor " + vendor + " --law pd --security " + Keys("a"), domain),
                         "pd");
   for (const char* probe : {"fastdds", "cyclone"}) {
-    const std::string report = ProbeReport(probes + "." + probe, 20);
+    const std::string report = ProbeReport(probes + "." + probe, 30);
     SCOPED_TRACE(probe);
-    ASSERT_NE(report.find("matched_writers="), std::string::npos) << report;
+    ASSERT_NE(report.find("\"matched_writers\":"), std::string::npos) << report;
     EXPECT_EQ(Number(report, "matched_writers"), 0.0) << report;
     EXPECT_EQ(Number(report, "matched_readers"), 0.0) << report;
     EXPECT_EQ(Number(report, "samples"), 0.0) << report;
@@ -187,7 +195,7 @@ std::string CapturedRun(const std::string& args, int domain) {
   EXPECT_TRUE(test::WaitUntil(
       [&] { return test::ReadText(pcap + ".log").find("listening on") != std::string::npos; },
       std::chrono::seconds(10)));
-  const CommandResult r = ImpRun("--vendor fastdds --law pd " + args, domain);
+  const CommandResult r = ImpRun("--vendor cyclone --law pd " + args, domain);
   EXPECT_EQ(r.status, 0) << r.out;
   Execute("kill $(cat " + pcap + ".pid)");
   test::WaitUntil(
@@ -215,14 +223,6 @@ TEST(Capture, EncryptedRunCarriesNoPlaintextPayload) {
     EXPECT_TRUE(HoldsTimeOfStep(plain, k));
     EXPECT_FALSE(HoldsTimeOfStep(secure, k));
   }
-}
-
-// A copy of identity `identity` of key set `keys` in a fresh folder NAME, for spoiling.
-std::string CopyIdentity(const std::string& keys, const std::string& identity,
-                         const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/identity_" + name;
-  Execute("rm -rf " + dir + " && cp -r " + keys + "/" + identity + " " + dir);
-  return dir;
 }
 
 // A system process started with a bad identity exits 2 naming the file and the fault, before
