@@ -23,11 +23,12 @@ TEST_F(DeployTest, TwoEmulatedHostsGiveTheSameNumbersAsOneHost) {
   ExpectSameNumbers(one, two);
 }
 
-// Cyclone on the sensor host, Fast DDS on the robot host, multicast discovery.
+// Cyclone on the sensor host, Fast DDS on the robot host, multicast discovery (security off: the
+// two vendors cannot complete the secure handshake, docs/security.md).
 TEST_F(DeployTest, MixedVendorsWithMulticastDiscoveryGiveTheSameNumbers) {
   const std::string file = DeploymentVariant(
       "two_hosts_netns.yaml", TempDir("mixed"),
-      {{"discovery: unicast", "discovery: multicast"},
+      {{"discovery: unicast", "discovery: multicast\nsecurity: off"},  // mixed: not secure
        {"force_sensor: {host: sensor}", "force_sensor: {host: sensor, vendor: cyclone}"}});
   const std::string one = Up(kDeployments + "one_host.yaml", "tanhd", 202);
   const std::string two = Up(file, "tanhd", 203);
