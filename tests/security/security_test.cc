@@ -178,9 +178,15 @@ TEST(Permissions, SelfSignedPermissionsAreRefusedAtMatchTime) {
   for (const char* vendor : {"fastdds", "cyclone"}) {
     SCOPED_TRACE(vendor);
     const CommandResult rogue = SecureRunWithRogue(vendor, "--security " + dir, 215);
-    EXPECT_EQ(rogue.status, 0) << rogue.out;  // stopped by the timeout, having sent nothing
+    EXPECT_EQ(rogue.status, 124) << rogue.out;  // still waiting when `timeout` stopped it
     ASSERT_EQ(test::JsonLines(rogue.out).size(), 1u) << rogue.out;
     EXPECT_EQ(Number(test::JsonLines(rogue.out)[0], "sent"), 0.0) << rogue.out;
+    // joint_io's log names the refusal, in its vendor's words.
+    const std::string log = test::ReadText(::testing::TempDir() + "/pd_joint_io.log");
+    EXPECT_NE(log.find(vendor == std::string("fastdds") ? "PermissionsCA differs"
+                                                        : "permissions from plugin"),
+              std::string::npos)
+        << log;
   }
 }
 
