@@ -9,7 +9,7 @@ packages=(
   libzstd-dev liblz4-dev zlib1g-dev fastdds-tools tcpdump openssh-server openssh-client ccache
   clang libclang-rt-14-dev strace
   libcli11-dev nlohmann-json3-dev libspdlog-dev
-  libssl-dev chromium
+  openssl libssl-dev chromium  # DDS Security (docs/security.md), imp_live's handshake, its page test
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi

@@ -52,14 +52,17 @@ struct RunOptions {
   LaunchPlan plan;                             ///< --launch
   std::string status_file;                     ///< --status-file
   std::string record;                          ///< --record FILE ("" none)
-  std::string record_compression = "zstd";     ///< --record-compression
-  bool live = false;                           ///< --live: imp_live beside the run
-  std::string live_bind = "127.0.0.1";         ///< --live-bind
-  int live_port = 8765;                        ///< --live-port
-  bool idle_poll = true;                       ///< --idle-poll (wall mode only)
-  bool stall_probe = true;                     ///< --stall-probe (wall mode only)
-  std::string device;                          ///< --device sim|netft ("" the configuration's)
-  std::vector<std::string> emulator_args;      ///< --emulator "ARGS" (netft only), split on spaces
+  /// --security DIR (made by imp_deploy keys): each process uses DIR/<its name>, imp_run itself
+  /// DIR/operator and the recorder DIR/recorder. Empty: no DDS Security.
+  std::string security;
+  std::string record_compression = "zstd";  ///< --record-compression
+  bool live = false;                        ///< --live: imp_live beside the run
+  std::string live_bind = "127.0.0.1";      ///< --live-bind
+  int live_port = 8765;                     ///< --live-port
+  bool idle_poll = true;                    ///< --idle-poll (wall mode only)
+  bool stall_probe = true;                  ///< --stall-probe (wall mode only)
+  std::string device;                       ///< --device sim|netft ("" the configuration's)
+  std::vector<std::string> emulator_args;   ///< --emulator "ARGS" (netft only), split on spaces
   std::string joint_device;  ///< --joint-device plant|udp_image ("" the configuration's)
   std::vector<std::string> joint_emulator_args;  ///< --joint-emulator "ARGS" (udp_image only)
 
@@ -69,6 +72,9 @@ struct RunOptions {
   /// The vendor of process `name` (--vendors, else --vendor).
   const std::string& VendorOf(const std::string& name) const;
 };
+
+/// The identity folder of `identity` under --security (DIR/identity); empty without security.
+std::string SecurityFolder(const RunOptions& o, const std::string& identity);
 
 /// Declares every option of imp_run on `app`, each writing into `o`. A value that does not
 /// parse (a range, an unknown name, a launch plan that does not load) is a CLI11 usage error.
