@@ -215,7 +215,12 @@ if(IMP_BUILD_DDS)
   # imp_live with real clients during a wall-clock run: Foxglove's ws-protocol client decodes
   # every channel, headless Chromium shows the page changing (tests/live_system_test.py; npm
   # packages of tests/live_interop installed by tools/install_deps.sh).
-  find_program(IMP_CHROMIUM chromium REQUIRED)
+  # Without Chromium the build still configures; the test then fails, naming what is missing.
+  find_program(IMP_CHROMIUM chromium)
+  if(NOT IMP_CHROMIUM)
+    message(WARNING "chromium not found: test live_system will fail (tools/install_deps.sh)")
+    set(IMP_CHROMIUM chromium-not-installed)
+  endif()
   add_test(NAME live_system
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/live_system_test.py
                    --bin $<TARGET_FILE_DIR:imp_run> --interop ${CMAKE_CURRENT_SOURCE_DIR}/live_interop

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace imp {
 namespace {
 
@@ -25,6 +27,9 @@ BookedAnswer From(const WriterId& writer, std::uint64_t seq, double tau0,
 }
 
 const auto kAcceptAll = [](const CommandView&) { return true; };
+const auto kLateAll = [](const CommandView& c, std::uint64_t, std::uint64_t) {
+  return c.tau_Nm.allFinite();
+};
 const auto kFromController = [](const CommandView& c) {
   return *c.source == "impedance_controller";
 };
@@ -34,7 +39,7 @@ TEST(AnswerBook, OneAnswerIsCompleteAndJudgedAsThatAnswer) {
   EXPECT_FALSE(book.Complete(7, kAcceptAll));
   book.Record(From(kController, 7, 3.0));
   EXPECT_TRUE(book.Complete(7, kAcceptAll));
-  const AnswersTo v = book.Judge(7);
+  const AnswersTo v = book.Judge(7, kLateAll);
   ASSERT_TRUE(v.answer);
   EXPECT_EQ(v.answer->tau_Nm(0), 3.0);
   EXPECT_FALSE(v.conflict);
@@ -46,12 +51,12 @@ TEST(AnswerBook, ADuplicateIsOneAnswerTwoDifferentOnesAConflict) {
   book.Record(From(kController, 1, 3.0));
   book.Record(From(kController, 1, 3.0));  // delivered twice
   ASSERT_TRUE(book.Complete(1, kAcceptAll));
-  EXPECT_FALSE(book.Judge(1).conflict);
+  EXPECT_FALSE(book.Judge(1, kLateAll).conflict);
 
   book.Record(From(kController, 2, 3.0));
   book.Record(From(kIntruder, 2, -150.0));
   ASSERT_TRUE(book.Complete(2, kAcceptAll));
-  const AnswersTo v = book.Judge(2);
+  const AnswersTo v = book.Judge(2, kLateAll);
   EXPECT_TRUE(v.conflict);
   EXPECT_FALSE(v.answer) << "neither answer is offered for use";
   EXPECT_EQ(v.first, kController);
@@ -61,7 +66,7 @@ TEST(AnswerBook, ADuplicateIsOneAnswerTwoDifferentOnesAConflict) {
   alone.Record(From(kController, 3, 3.0));
   alone.Record(From(kController, 3, 4.0));
   ASSERT_TRUE(alone.Complete(3, kAcceptAll));
-  const AnswersTo twice = alone.Judge(3);
+  const AnswersTo twice = alone.Judge(3, kLateAll);
   EXPECT_TRUE(twice.conflict);
   EXPECT_EQ(twice.first, twice.second);
 }
@@ -72,7 +77,7 @@ TEST(AnswerBook, ARefusedAnswerIsNoEvidenceOfAConflict) {
   EXPECT_FALSE(book.Complete(5, kFromController));
   book.Record(From(kController, 5, 3.0));
   ASSERT_TRUE(book.Complete(5, kFromController));
-  const AnswersTo v = book.Judge(5);
+  const AnswersTo v = book.Judge(5, kLateAll);
   EXPECT_FALSE(v.conflict);
   ASSERT_TRUE(v.answer);
   EXPECT_EQ(v.answer->writer, kController);
@@ -83,13 +88,13 @@ TEST(AnswerBook, AWriterThatAnsweredRecentlyIsWaitedFor) {
   book.Record(From(kController, 1, 3.0));
   book.Record(From(kIntruder, 1, 3.0));  // agrees: no conflict, but now a known answerer
   ASSERT_TRUE(book.Complete(1, kAcceptAll));
-  EXPECT_FALSE(book.Judge(1).conflict);
+  EXPECT_FALSE(book.Judge(1, kLateAll).conflict);
   book.Record(From(kController, 2, 3.5));
   EXPECT_FALSE(book.Complete(2, kAcceptAll)) << "the other writer answered cycle 1";
   EXPECT_TRUE(book.Answered(2));
   book.Record(From(kIntruder, 2, -150.0));
   ASSERT_TRUE(book.Complete(2, kAcceptAll));
-  EXPECT_TRUE(book.Judge(2).conflict);
+  EXPECT_TRUE(book.Judge(2, kLateAll).conflict);
   // Silent for kActiveCycles JointStates: no longer waited for.
   const std::uint64_t later = 2 + AnswerBook::kActiveCycles + 1;
   book.Record(From(kController, later, 3.0));
@@ -100,17 +105,24 @@ TEST(AnswerBook, ADifferentAnswerAfterTheVerdictIsALateConflict) {
   AnswerBook book;
   book.Record(From(kController, 9, 3.0));
   ASSERT_TRUE(book.Complete(9, kAcceptAll));
-  ASSERT_TRUE(book.Judge(9).answer);
+  ASSERT_TRUE(book.Judge(9, kLateAll).answer);
   book.Record(From(kController, 9, 3.0));   // a duplicate: nothing
   book.Record(From(kIntruder, 9, -150.0));  // too late for cycle 9
   book.Record(From(kController, 10, 3.1));
   ASSERT_TRUE(book.Complete(10, kAcceptAll));
-  const AnswersTo v = book.Judge(10);
+  const AnswersTo v = book.Judge(10, kLateAll);
   EXPECT_FALSE(v.conflict);
   EXPECT_EQ(v.late_conflicts, 1u);
   EXPECT_EQ(v.first, kController);
   EXPECT_EQ(v.second, kIntruder);
-  EXPECT_EQ(book.Judge(11).late_conflicts, 0u) << "counted once";
+  book.Record(From(kController, 11, 3.2));
+  ASSERT_TRUE(book.Complete(11, kAcceptAll));
+  EXPECT_EQ(book.Judge(11, kLateAll).late_conflicts, 0u) << "counted once";
+  // A late answer that fails the screen (here: NaN) is refused, not a conflict.
+  book.Record(From(kIntruder, 11, NAN));
+  const AnswersTo refused = book.Judge(12, kLateAll);
+  EXPECT_EQ(refused.late_conflicts, 0u);
+  EXPECT_EQ(refused.late_refused, 1u);
 }
 
 }  // namespace

@@ -26,7 +26,10 @@ SystemFile WithDevice(const std::string& device) {
   std::ifstream in(IMP_DEFAULT_CONFIG);
   std::string text(std::istreambuf_iterator<char>(in), {});
   text = std::regex_replace(text, std::regex("\njoint_io:\n"), "\njoint_io:\n  device:\n" + device);
-  const std::string path = ::testing::TempDir() + "/joint_device.yaml";
+  // One file per test: ctest runs this binary's tests in parallel processes.
+  const std::string path = ::testing::TempDir() + "/joint_device_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                           ".yaml";
   std::ofstream(path) << text;
   return SystemFile::Load(path);
 }
@@ -108,17 +111,17 @@ TEST(JointDevice, ConfigurationErrorsNameTheirPlaceInTheSystemFile) {
   EXPECT_EQ(OpenError(plugin + "    params: {gain: 3}\n"), "");
   // The device's own error about a param is reported at that param.
   const std::string bad_gain = OpenError(plugin + "    params:\n      gain: -1\n");
-  EXPECT_NE(bad_gain.find("joint_device.yaml:51:13"), std::string::npos) << bad_gain;
+  EXPECT_NE(bad_gain.find(".yaml:51:13"), std::string::npos) << bad_gain;
   EXPECT_NE(bad_gain.find("must be positive"), std::string::npos) << bad_gain;
   // A key the plug-in does not declare.
   const std::string unknown = OpenError(plugin + "    params: {gian: 3}\n");
-  EXPECT_NE(unknown.find("joint_device.yaml:50:"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find(".yaml:50:"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("it takes: gain"), std::string::npos) << unknown;
   // The refused plug-ins, at `plugin`.
   const std::string version = OpenError("    plugin: " + Plugin("other_version") + "\n");
-  EXPECT_NE(version.find("joint_device.yaml:49:13"), std::string::npos) << version;
+  EXPECT_NE(version.find(".yaml:49:13"), std::string::npos) << version;
   const std::string check = OpenError("    plugin: " + Plugin("failing_check") + "\n");
-  EXPECT_NE(check.find("joint_device.yaml:49:13"), std::string::npos) << check;
+  EXPECT_NE(check.find(".yaml:49:13"), std::string::npos) << check;
   EXPECT_NE(check.find("self-check failed: amplifier 2 does not answer"), std::string::npos)
       << check;
   const std::string missing = OpenError("    plugin: nonexistent\n");

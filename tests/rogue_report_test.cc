@@ -23,9 +23,11 @@ TEST(RogueReport, EveryFieldUnderItsKeyInOrder) {
   const Json j = Json::parse(DumpJson(RogueReportJson(o)));
   std::vector<std::string> keys;
   for (const auto& item : j.items()) keys.push_back(item.key());
-  EXPECT_EQ(keys, (std::vector<std::string>{"kind", "sent", "joint_io_rejected", "joint_io_mode",
-                                            "joint_io_reason", "tau_max_Nm",
-                                            "joint_io_rate_limited", "tau_rate_max_Nm_s"}));
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"kind", "sent", "joint_io_rejected", "joint_io_mode",
+                                      "joint_io_reason", "tau_max_Nm", "joint_io_rate_limited",
+                                      "tau_rate_max_Nm_s", "joint_io_conflicting",
+                                      "joint_io_command_writers", "ee_drop_m", "ee_shift_m"}));
   EXPECT_EQ(j["kind"], "step");
   EXPECT_EQ(j["sent"], 40);
   EXPECT_EQ(j["joint_io_rejected"], 3);

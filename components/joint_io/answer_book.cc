@@ -14,24 +14,16 @@ void AnswerBook::Record(const BookedAnswer& a) {
   e.used = true;
   e.judged = false;
   e.accepted = false;
-  // Too late for its cycle: an answer to the JointState last judged that differs from what was
-  // applied there, in the applied one's name, is a second answer all the same.
-  if (judged_seq_ && a.answered_seq == *judged_seq_) {
-    e.judged = true;
-    if (applied_ && a.source == applied_->source && !a.SameAs(*applied_)) {
-      ++late_conflicts_;
-      late_first_ = applied_->writer;
-      late_second_ = a.writer;
-    }
-  }
+  // Too late for its cycle: judged with the next verdict, against what was applied.
+  e.late = judged_seq_ && a.answered_seq == *judged_seq_;
 }
 
 bool AnswerBook::Complete(std::uint64_t seq,
                           const std::function<bool(const CommandView&)>& screen) {
   for (Entry& e : entries_) {
-    if (!e.used || e.judged || e.answer.answered_seq != seq) continue;
+    if (!e.used || e.judged || e.late) continue;
     e.judged = true;
-    e.accepted = screen(e.answer.View());
+    e.accepted = screen(e.answer.View()) && e.answer.answered_seq == seq;
     if (e.accepted) NoteWriter(e.answer.writer, seq);
   }
   if (!Answered(seq)) return false;
@@ -48,8 +40,22 @@ bool AnswerBook::Answered(std::uint64_t seq) const {
   return false;
 }
 
-AnswersTo AnswerBook::Judge(std::uint64_t seq) {
+AnswersTo AnswerBook::Judge(std::uint64_t seq, const LateScreen& late_screen) {
   AnswersTo r;
+  std::optional<WriterId> late_writer;
+  for (Entry& e : entries_) {
+    if (!e.used || !e.late || e.judged) continue;
+    e.judged = true;
+    // A second answer to the JointState judged before, in the applied answer's name: refused
+    // like any other if it fails the screen, else a conflict found afterwards.
+    if (!applied_ || e.answer.SameAs(*applied_)) continue;
+    if (!late_screen(e.answer.View(), applied_->answered_seq, applied_->answered_stamp_ns)) {
+      ++r.late_refused;
+    } else {
+      ++r.late_conflicts;
+      late_writer = e.answer.writer;
+    }
+  }
   for (const Entry& e : entries_) {
     if (!e.used || !e.accepted || e.answer.answered_seq != seq) continue;
     if (!r.answer) {
@@ -60,13 +66,11 @@ AnswersTo AnswerBook::Judge(std::uint64_t seq) {
       r.second = e.answer.writer;
     }
   }
-  if (r.conflict) r.answer.reset();
-  r.late_conflicts = late_conflicts_;
-  if (late_conflicts_ > 0 && !r.conflict) {
-    r.first = late_first_;
-    r.second = late_second_;
+  if (late_writer && !r.conflict) {
+    r.first = applied_->writer;
+    r.second = *late_writer;
   }
-  late_conflicts_ = 0;
+  if (r.conflict) r.answer.reset();
   judged_seq_ = seq;
   applied_ = r.answer;
   return r;

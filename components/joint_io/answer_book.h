@@ -37,6 +37,7 @@ struct AnswersTo {
   /// Answers to earlier JointStates that differ from the one applied there (arrived too late to
   /// be judged in their cycle): a conflict found afterwards.
   std::uint64_t late_conflicts = 0;
+  std::uint64_t late_refused = 0;  ///< Late answers refused by the screen.
   WriterId first{}, second{};  ///< Conflict: the two writers (the same one if it answered twice).
 };
 
@@ -52,17 +53,21 @@ class AnswerBook {
   void Record(const BookedAnswer& a);
 
   /// Cycle thread, while waiting for the answers to JointState `seq`: screens each new answer
-  /// to it with `screen` (false: refused, as stale or foreign; it is not evidence of a conflict)
-  /// and says whether the wait may end: an accepted answer is in and every writer that answered
-  /// recently has answered `seq` too.
+  /// with `screen` (false: refused, as stale or foreign — an answer to another JointState is
+  /// stale; a refused one is no evidence of a conflict) and says whether the wait may end: an
+  /// accepted answer is in and every writer that answered recently has answered `seq` too.
   bool Complete(std::uint64_t seq, const std::function<bool(const CommandView&)>& screen);
   /// True once an accepted answer to `seq` is in (the wait may end after a grace period).
   bool Answered(std::uint64_t seq) const;
 
-  /// The verdict on JointState `seq` (after Complete or the deadline); records what is applied
-  /// (`applied`: the answer was used) so that a later, different answer counts as a conflict.
-  AnswersTo Judge(std::uint64_t seq);
-  void Applied(std::uint64_t seq, bool applied);
+  /// Screens an answer that came after its JointState (seq, stamp) was judged.
+  using LateScreen =
+      std::function<bool(const CommandView&, std::uint64_t seq, std::uint64_t stamp)>;
+  /// The verdict on JointState `seq` (after Complete or the deadline); first the answers to the
+  /// JointState judged before it that came too late: one that passes `late_screen` and differs
+  /// from what was applied there is a late conflict, one that does not is refused (counted in
+  /// late_refused). Remembers what it offers for use, for the next verdict.
+  AnswersTo Judge(std::uint64_t seq, const LateScreen& late_screen);
 
  private:
   struct Entry {
@@ -70,6 +75,7 @@ class AnswerBook {
     bool used = false;      ///< Slot holds an answer.
     bool judged = false;    ///< Screened (for its own JointState) or checked as a late one.
     bool accepted = false;  ///< Passed the screen.
+    bool late = false;      ///< Answers the JointState already judged when it came.
   };
   struct WriterSeen {
     WriterId id{};
@@ -86,8 +92,6 @@ class AnswerBook {
   // The last JointState judged and what was applied to it, for late answers.
   std::optional<std::uint64_t> judged_seq_;
   std::optional<BookedAnswer> applied_;
-  std::uint64_t late_conflicts_ = 0;
-  WriterId late_first_{}, late_second_{};
 };
 
 }  // namespace imp

@@ -92,11 +92,10 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
   auto state_writer =
       ctx.participant->CreateWriter<msg::JointState>(contract::kJointState, ctx.qos.periodic);
   runtime::Component component(
-      ctx,
-      {{device->Describe(), [&] { return device->Ready(); }},
-       {"JointState readers (controller, trajectory_generator)",
-        [&] { return state_writer.MatchedReaders() >= 2; }},
-       {"JointCommand writer (controller)", [&] { return commands.MatchedWriters() >= 1; }}});
+      ctx, {{device->Describe(), [&] { return device->Ready(); }},
+            {"JointState readers (controller, trajectory_generator)",
+             [&] { return state_writer.MatchedReaders() >= 2; }},
+            {"JointCommand writer (controller)", [&] { return commands.MatchedWriters() >= 1; }}});
   std::string writers_reported;
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
     const tp::ReaderStatus s = commands.Status();
@@ -183,8 +182,11 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
     AnswersTo answers;
     {
       std::lock_guard<std::mutex> lock(notifier.mutex());
-      answers = book.Judge(seq);
+      answers = book.Judge(seq, [&](const CommandView& c, std::uint64_t s, std::uint64_t st) {
+        return cycle.Screen(c, s, st, 0);  // late by construction: no age check
+      });
     }
+    component.counters().samples_rejected += answers.late_refused;
 
     const JointIoAnswer a = cycle.Answer(
         {seq, t, stamp, driver.lockstep() ? 0 : runtime::MonotonicNs(), sample->seq,

@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
     std::uint64_t& sent = outcome.sent;
     double last_t = NAN, last_tau[2] = {0, 0}, x0[2] = {NAN, NAN};
     std::uint64_t seen = 0, first_seq = 0;
-    const bool watch = kind == "watch";  // no writer: the system alone
+    std::chrono::steady_clock::time_point last_state;  // the newest JointState's arrival
+    const bool watch = kind == "watch";                // no writer: the system alone
     std::optional<tp::Writer<msg::JointCommand>> writer;
     if (!watch) {
       writer.emplace(
@@ -132,6 +133,7 @@ int main(int argc, char** argv) {
     auto states = participant->CreateReader<msg::JointState>(
         contract::kJointState, qos.periodic, [&](const msg::JointState& js) {
           std::lock_guard<std::mutex> lock(mutex);
+          last_state = std::chrono::steady_clock::now();
           if (++seen < 400 || sent >= static_cast<std::uint64_t>(count)) return;  // let it run 1 s
           if (first_seq == 0) first_seq = js.header.seq;
           msg::JointCommand c;
@@ -151,6 +153,8 @@ int main(int argc, char** argv) {
       {
         std::lock_guard<std::mutex> lock(mutex);
         if (sent >= static_cast<std::uint64_t>(count)) break;
+        // The run ended before `count` JointStates (2 s without one): report what was seen.
+        if (seen > 0 && std::chrono::steady_clock::now() - last_state > 2s) break;
       }
       stop.WaitFor(50ms);
     }
