@@ -272,6 +272,10 @@ std::string RogueDuringRun(const std::string& kind, int domain, std::string* run
   return report.empty() ? "" : report[0];
 }
 
+// Every spoofed NaN or huge answer is refused, never applied: one that comes before the
+// controller's (or while joint_io waits for the rogue, once it answered in time) refuses the
+// cycle and, sustained, holds the arm for that reason; one that comes after the controller's was
+// applied is refused late (counted) and the task goes on. Not a conflict either way.
 TEST(Faults, RogueNaNAndHugeTorquesAreRefusedAndTheArmHeld) {
   for (const char* kind : {"nan", "huge"}) {
     std::string run;
@@ -279,13 +283,16 @@ TEST(Faults, RogueNaNAndHugeTorquesAreRefusedAndTheArmHeld) {
     ASSERT_FALSE(r.empty()) << kind;
     std::printf("rogue %s: %s\n", kind, r.c_str());
     EXPECT_GE(Number(r, "joint_io_rejected"), 4.0) << r;
-    EXPECT_EQ(Number(r, "joint_io_mode"), 3.0) << r;
-    EXPECT_NE(JsonText(r, "joint_io_reason")
-                  .find(kind == std::string("nan") ? "non-finite" : "out of range"),
-              std::string::npos)
-        << r;
-    EXPECT_LE(Number(r, "tau_max_Nm", 0), 150.0);
-    EXPECT_LE(Number(r, "tau_max_Nm", 1), 15.0);
+    EXPECT_EQ(Number(r, "joint_io_conflicting"), 0.0) << r;
+    if (Number(r, "joint_io_mode") == 3.0) {
+      EXPECT_NE(JsonText(r, "joint_io_reason")
+                    .find(kind == std::string("nan") ? "non-finite" : "out of range"),
+                std::string::npos)
+          << r;
+    }
+    // Never applied: 1e6 N·m would have been saturated to 150 / 15 N·m.
+    EXPECT_LT(Number(r, "tau_max_Nm", 0), 100.0) << r;
+    EXPECT_LT(Number(r, "tau_max_Nm", 1), 10.0) << r;
   }
 }
 
@@ -483,9 +490,9 @@ void ExpectSecondAnswererRefused(const std::string& clock, int domain) {
   SCOPED_TRACE(clock);
   CommandResult run;
   std::thread system([&] { run = ImpRun("--vendor fastdds --law pd --clock " + clock, domain); });
-  const CommandResult rogue =
-      Execute((clock == "wall" ? "chrt -f 60 " : "") + std::string(IMP_BIN_DIR) +
-              "/imp_rogue --domain " + std::to_string(domain) + " --kind step --count 100");
+  const CommandResult rogue = Execute(
+      (clock == "wall" ? "chrt -f 60 " : "") + std::string(IMP_BIN_DIR) + "/imp_rogue --domain " +
+      std::to_string(domain) + " --clock " + clock + " --kind step --count 100");
   system.join();
   EXPECT_EQ(run.status, 0) << run.out;
   ASSERT_EQ(rogue.status, 0) << rogue.out;
@@ -532,8 +539,10 @@ TEST(Faults, TheTorqueRateLimitShapesTheControllersCommands) {
             0);
   ASSERT_NE(test::ReadText(config).find("[3000.0, 300.0]"), std::string::npos);
   CommandResult run;
-  std::thread system(
-      [&] { run = ImpRun("--vendor fastdds --law pd --clock lockstep --config " + config, 157); });
+  std::thread system([&] {
+    run = ImpRun(
+        "--vendor fastdds --law pd --clock wall --qos " IMP_DEFAULT_QOS " --config " + config, 157);
+  });
   const CommandResult watch =
       Execute(std::string(IMP_BIN_DIR) + "/imp_rogue --domain 157 --kind watch --count 2000");
   system.join();

@@ -18,12 +18,13 @@ void AnswerBook::Record(const BookedAnswer& a) {
   e.late = judged_seq_ && a.answered_seq == *judged_seq_;
 }
 
-bool AnswerBook::Complete(std::uint64_t seq,
-                          const std::function<bool(const CommandView&)>& screen) {
+bool AnswerBook::Complete(std::uint64_t seq, const std::function<int(const CommandView&)>& screen) {
   for (Entry& e : entries_) {
     if (!e.used || e.judged || e.late) continue;
     e.judged = true;
-    e.accepted = screen(e.answer.View()) && e.answer.answered_seq == seq;
+    const int verdict = screen(e.answer.View());
+    e.accepted = verdict != 0 && e.answer.answered_seq == seq;
+    e.invalid = verdict == 2;
     if (e.accepted) NoteWriter(e.answer.writer, seq);
   }
   if (!Answered(seq)) return false;
@@ -64,6 +65,14 @@ AnswersTo AnswerBook::Judge(std::uint64_t seq, const LateScreen& late_screen) {
       r.conflict = true;
       r.first = r.answer->writer;
       r.second = e.answer.writer;
+    }
+  }
+  // An invalid answer is refused for what it is (non-finite, out of range), whatever else came.
+  for (const Entry& e : entries_) {
+    if (e.used && e.accepted && e.invalid && e.answer.answered_seq == seq) {
+      r.answer = e.answer;
+      r.conflict = false;
+      break;
     }
   }
   if (late_writer && !r.conflict) {

@@ -56,7 +56,10 @@ class AnswerBook {
   /// with `screen` (false: refused, as stale or foreign — an answer to another JointState is
   /// stale; a refused one is no evidence of a conflict) and says whether the wait may end: an
   /// accepted answer is in and every writer that answered recently has answered `seq` too.
-  bool Complete(std::uint64_t seq, const std::function<bool(const CommandView&)>& screen);
+  /// `screen` returns 0 (refused), 1 (accepted) or 2 (accepted but invalid — non-finite or out
+  /// of range —, which JointIoCycle::Answer refuses with its own reason: it is offered for use,
+  /// not counted as a conflict).
+  bool Complete(std::uint64_t seq, const std::function<int(const CommandView&)>& screen);
   /// True once an accepted answer to `seq` is in (the wait may end after a grace period).
   bool Answered(std::uint64_t seq) const;
 
@@ -76,6 +79,7 @@ class AnswerBook {
     bool judged = false;    ///< Screened (for its own JointState) or checked as a late one.
     bool accepted = false;  ///< Passed the screen.
     bool late = false;      ///< Answers the JointState already judged when it came.
+    bool invalid = false;   ///< Accepted, but Answer will refuse it (non-finite, out of range).
   };
   struct WriterSeen {
     WriterId id{};

@@ -93,6 +93,10 @@ class JointIoCycle {
   /// count one rejected sample and wait on; true: it ends the wait (Answer judges it fully).
   bool Screen(const CommandView& c, std::uint64_t seq, std::uint64_t stamp_ns,
               std::uint64_t now_ns);
+  /// False for a command Answer would refuse whatever it answers (non-finite, out of range).
+  bool Usable(const CommandView& c) const {
+    return safety_.Check(c, c.answered_seq, c.answered_stamp_ns, 0) == SafetyEvent::kNone;
+  }
   /// Lockstep: waiting for an answer ends once the controller is gone (its liveliness lost
   /// with no JointCommand writer alive) or the arm is already held for that reason.
   bool StopWaiting(const CommandLiveliness& l) const;

@@ -154,9 +154,11 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
     // different answers: a conflict). Wall: until the deadline at most; lockstep: however
     // long the controller takes, then kLockstepGraceNs for the others.
     const auto screen = [&](const CommandView& c) {
-      const bool ok = cycle.Screen(c, seq, stamp, driver.lockstep() ? 0 : runtime::MonotonicNs());
-      if (!ok) ++component.counters().samples_rejected;
-      return ok;
+      if (!cycle.Screen(c, seq, stamp, driver.lockstep() ? 0 : runtime::MonotonicNs())) {
+        ++component.counters().samples_rejected;
+        return 0;
+      }
+      return cycle.Usable(c) ? 1 : 2;
     };
     if (driver.lockstep()) {
       std::uint64_t answered_at = 0;
@@ -183,7 +185,7 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
     {
       std::lock_guard<std::mutex> lock(notifier.mutex());
       answers = book.Judge(seq, [&](const CommandView& c, std::uint64_t s, std::uint64_t st) {
-        return cycle.Screen(c, s, st, 0);  // late by construction: no age check
+        return cycle.Screen(c, s, st, 0) && cycle.Usable(c);  // late by construction: no age
       });
     }
     component.counters().samples_rejected += answers.late_refused;

@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
           },
           "NAME"));
   app->add_option("--qos", qos_path, "QoS file (default deploy/config/qos.yaml)");
+  std::string clock = "wall";
+  app->add_option("--clock", clock, "the run's clock: wall (default) or lockstep (its QoS)")
+      ->check(CLI::IsMember({"wall", "lockstep"}));
   std::string security;
   app->add_option("--security", security,
                   "DDS Security with the identity in DIR (an intruder holding some identity)")
@@ -79,7 +82,9 @@ int main(int argc, char** argv) {
   // The QoS file is checked before any DDS entity exists: an error exits with 2.
   contract::QosProfile qos;
   try {
-    qos = contract::LoadQosProfile(qos_path, contract::ClockMode::kWall, 0.0025);
+    qos = contract::LoadQosProfile(
+        qos_path, clock == "wall" ? contract::ClockMode::kWall : contract::ClockMode::kLockstep,
+        0.0025);
   } catch (const Error& e) {
     std::fprintf(stderr, "imp_rogue: %s\n", e.what());
     return cli::kExitUsage;
@@ -98,7 +103,8 @@ int main(int argc, char** argv) {
     double last_t = NAN, last_tau[2] = {0, 0}, x0[2] = {NAN, NAN};
     std::uint64_t seen = 0, first_seq = 0;
     std::chrono::steady_clock::time_point last_state;  // the newest JointState's arrival
-    const bool watch = kind == "watch";                // no writer: the system alone
+    const auto started = std::chrono::steady_clock::now();
+    const bool watch = kind == "watch";  // no writer: the system alone
     std::optional<tp::Writer<msg::JointCommand>> writer;
     if (!watch) {
       writer.emplace(
@@ -155,6 +161,10 @@ int main(int argc, char** argv) {
         if (sent >= static_cast<std::uint64_t>(count)) break;
         // The run ended before `count` JointStates (2 s without one): report what was seen.
         if (seen > 0 && std::chrono::steady_clock::now() - last_state > 2s) break;
+        if (seen == 0 && std::chrono::steady_clock::now() - started > 60s) {
+          std::fprintf(stderr, "imp_rogue: no JointState on domain %d within 60 s\n", domain);
+          return cli::kExitFailure;
+        }
       }
       stop.WaitFor(50ms);
     }
