@@ -365,7 +365,8 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
       {{"--domain", "216", "--kind", "nan", "--bogus"}, "argument was not expected: --bogus"},
       {{"--domain", "many", "--kind", "nan"}, "--domain: expected an integer in 0..230"},
       {{"--domain", "216", "--kind", "nan", "--count", "-3"}, "--count: expected an integer"},
-      {{"--domain", "216", "--kind", "gentle"}, "--kind: expected nan, huge, old, repeat or step"},
+      {{"--domain", "216", "--kind", "gentle"},
+       "--kind: expected nan, huge, old, repeat, step or watch"},
       {{"--domain", "216", "--kind", "nan", "--vendor", "rti"}, "--vendor: unknown vendor"},
       {{"--kind", "nan"}, "--domain is required"},
   };
