@@ -1,4 +1,13 @@
 cmake_minimum_required(VERSION 3.22)
+# The default build keeps line tables only (-g1): backtraces and sanitizer reports still name
+# file:line, and a fresh build takes about a third less time than with full -g (docs/install.md).
+# Set before project() so that a cache value given on the command line still wins.
+foreach(lang C CXX)
+  if(NOT DEFINED CACHE{CMAKE_${lang}_FLAGS_RELWITHDEBINFO})
+    set(CMAKE_${lang}_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING
+        "Flags of the RelWithDebInfo build (line tables only)")
+  endif()
+endforeach()
 project(impedance_dds VERSION 0.1.0 LANGUAGES C CXX)
 
 # Impedance control of a 2-DOF direct-drive arm (Mendoza et al., Kybernetika 2012) as a set of

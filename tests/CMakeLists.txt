@@ -28,6 +28,7 @@ imp_add_test(input_guard_test)
 imp_add_test(controller_cycle_test)
 imp_add_test(joint_io_cycle_test)
 imp_add_test(answer_book_test)
+imp_add_test(periodic_clock_test)
 imp_add_test(torque_rate_limit_test)
 imp_add_test(rdt_test)
 imp_add_test(rdt_stream_test)
@@ -129,8 +130,9 @@ if(IMP_BUILD_DDS)
   target_link_libraries(system_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
   target_compile_definitions(system_test PRIVATE
     IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
+    IMP_HOST_STALL_EXE="$<TARGET_FILE:imp_host_stall>"
     IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
-  add_dependencies(system_test imp_run imp_rogue imp_plant imp_force_sensor imp_joint_io
+  add_dependencies(system_test imp_run imp_rogue imp_host_stall imp_plant imp_force_sensor imp_joint_io
                    imp_trajectory_generator imp_impedance_controller)
   gtest_discover_tests(system_test DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)

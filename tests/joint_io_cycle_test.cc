@@ -253,6 +253,39 @@ TEST(JointIoCycle, ALostWriterWhileAnotherLivesIsNoFault) {
   EXPECT_FALSE(cycle.StopWaiting({1, 0}));  // that loss is already accounted for
 }
 
+// After a host pause longer than the lease the middleware reports the controller's liveliness
+// lost while its answer to this very JointState is in: that answer proves it alive.
+TEST(JointIoCycle, ALossReportedWithAValidAnswerIsNoFault) {
+  JointIoCycle cycle(Config(), 0);
+  Cycle(cycle, 0, Command(0, Vec2(10, 1)));
+  cycle.Read(Sample(1), kH);
+  JointIoAnswerInput in = Answer(1, Command(1, Vec2(10, 1)));
+  in.liveliness = {1, 0};
+  EXPECT_FALSE(cycle.Answer(in).stopped);
+  EXPECT_FALSE(cycle.StopWaiting({1, 0}));  // accounted for
+  cycle.Read(Sample(2), 2 * kH);
+  JointIoAnswerInput silent = Answer(2, std::nullopt);
+  silent.liveliness = {2, 0};  // lost again, and this time no answer: gone
+  const JointIoAnswer a = cycle.Answer(silent);
+  EXPECT_TRUE(a.stopped);
+  EXPECT_EQ(a.stop_reason, SafetyEvent::kLivelinessLost);
+}
+
+// Right after joint_io's own ticks were skipped (a host pause), a loss without an answer is not
+// taken as the controller's end either: the miss rule judges the next cycles.
+TEST(JointIoCycle, ALossRightAfterOwnPauseIsLeftToTheMissRule) {
+  JointIoCycle cycle(Config(), 0);
+  Cycle(cycle, 0, Command(0, Vec2(10, 1)));
+  cycle.Read(Sample(1), kH);
+  JointIoAnswerInput in = Answer(1, std::nullopt);
+  in.liveliness = {1, 0};
+  in.paused_within_lease = true;
+  const JointIoAnswer a = cycle.Answer(in);
+  EXPECT_FALSE(a.stopped);
+  EXPECT_EQ(a.event, SafetyEvent::kMissed);  // counted as a miss, the torque held
+  EXPECT_FALSE(cycle.StopWaiting({1, 0}));
+}
+
 TEST(JointIoCycle, ARepeatedDeviceSampleGetsNoNewTorque) {
   JointIoCycleConfig c = Config();
   c.joint_io.safety.max_torque_rate_Nm_s = Vec2(4000, 400);

@@ -562,5 +562,59 @@ TEST(Faults, TheTorqueRateLimitShapesTheControllersCommands) {
   EXPECT_NE(ReadLog("joint_io").find("torque rate-limited"), std::string::npos);
 }
 
+// A host pause (imp_host_stall: a SCHED_FIFO 99 busy thread on every CPU for 30 ms at t = 3 s,
+// the 29.5 ms pause once seen in CI) freezes every process alike. Afterwards the loop is back on
+// time: joint_io's clock counts the periods the pause covered as skipped ticks (about T / h =
+// 12) and replays none, nobody mistakes the pause for a silent peer (each process's ages are
+// counted from its own resumption, CycleDriver::paused_until_ns), the task ends normally and the
+// arm tracks like a run without the pause (the plant's ground truth: ‖ξ‖L2, no drop).
+void ExpectHostPauseRecovered(const std::string& vendor, int domain) {
+  constexpr double kPauseMs = 30;
+  const CommandResult r =
+      ImpRun(vendor + " --law pd --clock wall --at '3:" IMP_HOST_STALL_EXE " --ms " +
+                 std::to_string(kPauseMs) + "'",
+             domain);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::string j;
+  for (const std::string& line : JsonLines(r.out)) {
+    if (line.find("\"deadline_missed\"") != std::string::npos) j = line;
+  }
+  ASSERT_FALSE(j.empty()) << r.out;
+  const std::size_t at = r.out.find("imp_run: at ");
+  ASSERT_NE(at, std::string::npos) << "the pause was not made: " << r.out;
+  std::printf("%s\n", r.out.substr(at, r.out.find('\n', at) - at).c_str());
+  // A much longer pause of the machine itself (seen on this loaded VM: 207 ms) may rightly end
+  // in a hold: the arm ran open-loop all that time. Then only the counting is judged.
+  const double host_late_ms = Number(j, "host_late_max_us") / 1e3;
+  if (host_late_ms < 1.5 * kPauseMs + 5) {
+    EXPECT_EQ(JsonText(j, "safe_by"), "") << "a host pause is not a fault: " << j;
+  } else {
+    std::printf("holding not judged: the machine itself paused %.1f ms\n", host_late_ms);
+  }
+  const double skipped = Number(j, "joint_io_overruns");
+  const double pause_periods = kPauseMs * 1e-3 / kH;
+  std::printf(
+      "%s: host pause of %.0f ms (%.0f periods): %g ticks skipped by joint_io, %g "
+      "commands missed, %g deadline misses in all\n",
+      vendor.c_str(), kPauseMs, pause_periods, skipped, Number(j, "joint_io_deadline_missed"),
+      Number(j, "deadline_missed"));
+  EXPECT_GE(skipped, pause_periods - 2) << j;  // the pause's periods are counted, not hidden
+  EXPECT_LT(Number(j, "joint_io_deadline_missed"), 0.10 * Number(j, "expected")) << j;
+  if (host_late_ms < 1.5 * kPauseMs + 5) {
+    const double lockstep =
+        RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), ParseLaw("pd")).xi_L2_m;
+    EXPECT_NEAR(Number(j, "xi_L2_m"), lockstep, 0.25 * lockstep) << j;
+    EXPECT_LT(Number(j, "fault_drop_m"), 1e-3) << j;
+  }
+}
+
+TEST(Stalls, AHostPauseOf30msIsCountedAndTheLoopRecoversFastDds) {
+  ExpectHostPauseRecovered("--vendor fastdds", 46);
+}
+
+TEST(Stalls, AHostPauseOf30msIsCountedAndTheLoopRecoversCyclone) {
+  ExpectHostPauseRecovered("--vendor cyclone", 47);
+}
+
 }  // namespace
 }  // namespace imp

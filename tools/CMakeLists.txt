@@ -10,6 +10,9 @@ if(IMP_BUILD_DDS)
   # The platform's wake-up latency (the floor under any deadline; docs/qos.md).
   add_executable(imp_wake_probe probe/wake_probe_main.cc)
   target_link_libraries(imp_wake_probe PRIVATE Imp::runtime Imp::json Imp::warnings)
+  # A host pause on demand (SCHED_FIFO busy threads on every CPU): the stall-recovery tests.
+  add_executable(imp_host_stall probe/host_stall_main.cc)
+  target_link_libraries(imp_host_stall PRIVATE Imp::runtime Imp::json Imp::warnings)
 
   # Fault injection: bad JointCommands, and the JSON line of what joint_io made of them.
   add_library(imp_rogue_lib STATIC rogue/rogue_report.cc)
@@ -82,3 +85,8 @@ endif()
 # imp_live: the running system in Foxglove Studio and in a browser (uses the recorder's QoS and
 # topic selection).
 add_subdirectory(live)
+
+# imp_dds_pingpong: each vendor's own round trip, the floor under the loop latency (benchmark).
+if(IMP_BUILD_DDS)
+  add_subdirectory(pingpong)
+endif()

@@ -4,10 +4,31 @@
 # fixed budget (tools/run_fuzzers.sh), and a formatting check.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
+# Each stage's wall time, printed at the end (a developer runs this often: see where it goes).
+stage_names=() stage_seconds=() stage_started=$SECONDS stage_current=""
+stage() {
+  if [ -n "$stage_current" ]; then
+    stage_names+=("$stage_current") stage_seconds+=($((SECONDS - stage_started)))
+  fi
+  stage_current="$1" stage_started=$SECONDS
+  [ -z "$1" ] || echo "== $1"
+}
+# Printed on every exit, a failed stage's time included.
+print_stages() {
+  stage ""
+  echo "== time per stage"
+  for i in "${!stage_names[@]}"; do
+    printf '  %5d s  %s\n' "${stage_seconds[$i]}" "${stage_names[$i]}"
+  done
+  printf '  %5d s  in all\n' "$SECONDS"
+}
+trap print_stages EXIT
+stage "install dependencies"
 bash "$root/tools/install_deps.sh"
 
-echo "== build (RelWithDebInfo) and all tests"
+stage "build (RelWithDebInfo, -O2 -g1)"
 bash "$root/tools/build.sh" "$root/build"
+stage "unit tests"
 # Unit tests in parallel; the rest (DDS timing, real processes) one at a time, so that no test's
 # deadlines are judged on a machine that other tests are loading.
 ctest --test-dir "$root/build" -j "$(nproc)" -L unit --output-on-failure
@@ -16,18 +37,23 @@ ctest --test-dir "$root/build" -j "$(nproc)" -L unit --output-on-failure
 # tests gets up to three attempts, and every failed attempt stays in the log.
 # Every attempt is logged; the tests that needed more than one are listed at the end of the run.
 system_log="$root/build/system_tests.log"
+stage "system tests (DDS, real processes, one at a time)"
 ctest --test-dir "$root/build" -LE unit --output-on-failure --repeat until-pass:3 2>&1 | tee "$system_log"
 
-echo "== unit tests under ASan + UBSan"
+# Optimised (-O1) with assertions on (no NDEBUG): the experiment-length unit tests run in
+# minutes instead of the quarter of an hour they took at -O0, and every assert still fires.
+stage "build for ASan + UBSan (-O1, assertions on)"
 bash "$root/tools/build.sh" "$root/build-asan" -DIMP_SANITIZE=ON -DIMP_BUILD_BENCHMARKS=OFF -DIMP_BUILD_DDS=OFF \
-  -DCMAKE_BUILD_TYPE=Debug
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
+stage "unit tests under ASan + UBSan"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-asan" -j "$(nproc)" -L unit --output-on-failure
 
-echo "== libFuzzer harnesses (clang, ASan + UBSan), ${FUZZ_SECONDS:-15} s each on the committed corpus"
+stage "libFuzzer harnesses (clang, ASan + UBSan), ${FUZZ_SECONDS:-15} s each on the committed corpus"
 bash "$root/tools/run_fuzzers.sh" "$root/build-fuzz"
 
-echo "== clang-format check"
+stage "clang-format check"
 bash "$root/tools/check_format.sh"
 
 # A test that passed only on a later attempt is a finding, not a pass: name each one.

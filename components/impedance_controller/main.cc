@@ -75,8 +75,9 @@ int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
         std::lock_guard<std::mutex> lock(notifier.mutex());
         if (!joint.box().LatestLocked()) return;
         t_last = joint.box().LatestLocked()->t_s;
-        age = static_cast<double>(runtime::MonotonicNs() - joint.box().ArrivalLocked()) /
-              static_cast<double>(period_ns);
+        const runtime::Arrived<msg::JointState> last{*joint.box().LatestLocked(),
+                                                     joint.box().ArrivalLocked()};
+        age = last.AgePeriods(runtime::MonotonicNs(), period_ns, driver.paused_until_ns());
       }
       if (cycle.CheckJointStateSilence(age)) {
         component.SetModeAndLog(contract::Mode::kSafeStop,
@@ -91,8 +92,8 @@ int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
         const std::uint64_t now = runtime::MonotonicNs();
         ControllerCycleInput in = wire::ToControllerCycleInput(js, w.sample, sp.sample);
         if (!lockstep) {
-          in.wrench_age_periods = w.AgePeriods(now, period_ns);
-          in.setpoint_age_periods = sp.AgePeriods(now, period_ns);
+          in.wrench_age_periods = w.AgePeriods(now, period_ns, driver.paused_until_ns());
+          in.setpoint_age_periods = sp.AgePeriods(now, period_ns, driver.paused_until_ns());
           if (w.sample.header.seq != last_wrench_seq) {  // transport latency, each Wrench once
             last_wrench_seq = w.sample.header.seq;
             component.latency().Add((static_cast<double>(w.arrival_ns) -

@@ -119,11 +119,16 @@ JointIoAnswer JointIoCycle::Answer(const JointIoAnswerInput& in) {
     safety_.Rearm();
     a.rearmed = true;
   }
-  if (contract && ControllerGone(in.liveliness)) {
+  // A valid answer in this very cycle proves the controller is there: a loss reported with it
+  // is old news (seen: a host pause longer than the lease, after which the middleware reports
+  // the loss before the controller's next write restores its liveliness).
+  const bool answered_now = in.command.has_value() && a.event == SafetyEvent::kNone;
+  const bool not_evidence = answered_now || in.paused_within_lease;
+  if (contract && ControllerGone(in.liveliness) && !not_evidence) {
     liveliness_lost_seen_ = in.liveliness.liveliness_lost;
     safety_.Trip(SafetyEvent::kLivelinessLost);
-  } else if (in.liveliness.alive_writers > 0) {
-    liveliness_lost_seen_ = in.liveliness.liveliness_lost;  // lost ones, others still alive
+  } else if (in.liveliness.alive_writers > 0 || not_evidence) {
+    liveliness_lost_seen_ = in.liveliness.liveliness_lost;  // accounted for: not a fault
   }
 
   // One missed or refused command holds the last torque; `safety.missed_limit` in a row engage

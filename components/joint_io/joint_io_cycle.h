@@ -59,6 +59,10 @@ struct JointIoAnswerInput {
   std::uint64_t late_conflicts = 0;
   bool rearm_requested = false;  ///< An explicit re-arm since the last cycle.
   CommandLiveliness liveliness;  ///< One snapshot per cycle.
+  /// Wall: joint_io itself skipped ticks within the last lease (the host or it paused), so a
+  /// liveliness loss now may be the pause's rather than the controller's; the miss rule still
+  /// holds the arm if the controller does not answer.
+  bool paused_within_lease = false;
 };
 
 /// What the answer half decided.

@@ -129,6 +129,11 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
   };
   std::optional<DeviceSample> sample;
   std::uint64_t n = 0;  // wall: own cycle count
+  // Wall: the cycle count up to which a liveliness loss may be a pause's (ticks skipped then).
+  const std::uint64_t lease_periods = ctx.qos.periodic.liveliness_lease
+                                          ? ctx.qos.periodic.liveliness_lease->count() / period_ns
+                                          : 0;
+  std::uint64_t overruns_seen = 0, pause_grace_until = 0;
   const auto run_cycle = [&] {
     const std::uint64_t seq = driver.lockstep() ? sample->seq : n;
     const double t = driver.lockstep() ? sample->t_s : static_cast<double>(seq) * h;
@@ -144,6 +149,10 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
       runtime::Log(ctx.name, "device sample " + std::to_string(sample->seq) + ": invalid");
     if (!r.valid) return device->Apply(sample->seq, r.tau_applied_Nm);
     n += driver.lockstep() ? 0 : 1;
+    if (component.counters().overruns != overruns_seen) {  // wall: ticks were just skipped
+      overruns_seen = component.counters().overruns;
+      pause_grace_until = n + 2 * lease_periods;  // the middleware's lease timer runs late too
+    }
     const std::uint64_t stamp =
         driver.lockstep() ? wire::SimStampNs(seq, h) : runtime::MonotonicNs();
     state_writer.Write(wire::ToJointState(r, seq, stamp, ctx.name));
@@ -193,7 +202,8 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
     const JointIoAnswer a = cycle.Answer(
         {seq, t, stamp, driver.lockstep() ? 0 : runtime::MonotonicNs(), sample->seq,
          answers.answer ? std::optional<CommandView>(answers.answer->View()) : std::nullopt,
-         answers.conflict, answers.late_conflicts, component.TakeRearm(), liveliness()});
+         answers.conflict, answers.late_conflicts, component.TakeRearm(), liveliness(),
+         n < pause_grace_until});
     component.counters().conflicting_answers += a.conflicting_answers;
     if (a.conflicting_answers > 0 && a.report_event) {
       runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": " +

@@ -5,6 +5,8 @@
 // through the Component between cycles and returns on the stop signal. A process main
 // declares its inputs (CycleInput) and writers, builds its pure cycle and hands both here.
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -54,9 +56,12 @@ template <class T>
 struct Arrived {
   T sample;
   std::uint64_t arrival_ns = 0;
-  /// Time since arrival at `now_ns` in periods of `period_ns`.
-  double AgePeriods(std::uint64_t now_ns, std::uint64_t period_ns) const {
-    return static_cast<double>(now_ns - arrival_ns) / static_cast<double>(period_ns);
+  /// Time since arrival at `now_ns` in periods of `period_ns`, counted from no earlier than
+  /// `not_before_ns` (CycleDriver::paused_until_ns(): a pause of this process is no age).
+  double AgePeriods(std::uint64_t now_ns, std::uint64_t period_ns,
+                    std::uint64_t not_before_ns = 0) const {
+    const std::uint64_t from = std::max(arrival_ns, std::min(not_before_ns, now_ns));
+    return static_cast<double>(now_ns - from) / static_cast<double>(period_ns);
   }
 };
 
@@ -140,14 +145,21 @@ class CycleDriver {
   }
 
   /// Wall, periodic: one tick every `period_ns` (clock_nanosleep TIMER_ABSTIME; an overrun
-  /// skips a tick, counted); `take()` copies the newest inputs (false: none yet, no cycle).
+  /// or a pause skips the ticks it covered, each counted, none replayed); `take()` copies the
+  /// newest inputs (false: none yet, no cycle).
   template <class Take, class Cycle>
   void RunPeriodic(std::uint64_t period_ns, Take&& take, Cycle&& cycle) {
     PeriodicClock clock(period_ns);
-    std::uint64_t ticks = 0;
+    std::uint64_t ticks = 0, overrun_events = 0;
     while (!ctx_.stop->requested()) {
-      if (!clock.WaitNext() && ++component_.counters().overruns <= 20) {
-        Log(ctx_.name, "cycle " + std::to_string(ticks) + ": period overrun (tick skipped)");
+      const std::uint64_t skipped_before = clock.overruns();
+      if (!clock.WaitNext()) {
+        const std::uint64_t skipped = clock.overruns() - skipped_before;
+        component_.counters().overruns += skipped;
+        if (++overrun_events <= 20) {
+          Log(ctx_.name, "cycle " + std::to_string(ticks) + ": period overrun (" +
+                             std::to_string(skipped) + " tick(s) skipped)");
+        }
       }
       ++ticks;
       component_.MaybePublish();
@@ -170,7 +182,13 @@ class CycleDriver {
     });
     auto next_publish = std::chrono::steady_clock::now();
     while (!ctx_.stop->requested()) {
-      ctx_.stop->WaitFor(between_cycles_ ? between_every_ : kPoll);
+      const auto every = between_cycles_ ? between_every_ : kPoll;
+      const std::uint64_t due_ns = MonotonicNs() + static_cast<std::uint64_t>(every.count());
+      ctx_.stop->WaitFor(every);
+      // Woken a whole interval late: this process (or the host) was paused, so any silence of
+      // the inputs up to now says nothing about their writers (see paused_until_ns()).
+      const std::uint64_t woke_ns = MonotonicNs();
+      if (woke_ns > due_ns + static_cast<std::uint64_t>(every.count())) paused_until_ns_ = woke_ns;
       std::lock_guard<std::mutex> lock(cycle_mutex);
       if (between_cycles_) between_cycles_();
       if (std::chrono::steady_clock::now() >= next_publish) {
@@ -231,6 +249,12 @@ class CycleDriver {
     between_cycles_ = std::move(check);
   }
 
+  /// Wall, on arrival: when this process last resumed from a pause (its between-cycles thread
+  /// woke a whole interval late: SIGSTOP, or a host pause that froze every process alike), 0 if
+  /// never. Ages of inputs are counted from no earlier than this, so that a host pause of T ms
+  /// is not taken for T ms of silence of a writer that was paused too (docs/safety.md).
+  std::uint64_t paused_until_ns() const { return paused_until_ns_.load(); }
+
   /// Exit status after the peers did not match (0 if that was a stop request).
   int PeerFailureStatus() const { return ctx_.stop->requested() ? 0 : 1; }
 
@@ -241,6 +265,7 @@ class CycleDriver {
   Notifier& notifier_;
   std::chrono::nanoseconds between_every_{kPoll};
   std::function<void()> between_cycles_;
+  std::atomic<std::uint64_t> paused_until_ns_{0};
 };
 
 }  // namespace imp::runtime

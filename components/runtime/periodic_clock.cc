@@ -36,8 +36,8 @@ PeriodicClock::PeriodicClock(std::uint64_t period_ns)
 
 bool PeriodicClock::WaitNext() {
   const std::uint64_t now = MonotonicNs();
-  if (now > next_ns_ + period_ns_ / 2) {  // more than half a period late: skip, re-phase
-    ++overruns_;
+  if (now > next_ns_ + period_ns_ / 2) {             // more than half a period late: skip, re-phase
+    overruns_ += (now - next_ns_) / period_ns_ + 1;  // every boundary that passed unserved
     next_ns_ = now + period_ns_;
     return false;
   }

@@ -16,8 +16,10 @@ class PeriodicClock {
  public:
   explicit PeriodicClock(std::uint64_t period_ns);
   /// Sleeps until the next period boundary. If that boundary has already passed (the cycle
-  /// overran) it is skipped, counted, and the clock re-phases to now; returns false then.
+  /// overran, or the process was paused) it is skipped, every boundary that passed unserved is
+  /// counted, and the clock re-phases to now (no backlog is replayed); returns false then.
   bool WaitNext();
+  /// Period boundaries skipped so far (a pause of T s counts about T / period).
   std::uint64_t overruns() const { return overruns_; }
   std::uint64_t period_ns() const { return period_ns_; }
   /// Start of the current period [ns, CLOCK_MONOTONIC].

@@ -53,6 +53,8 @@ Json RunJson(const RunRecord& r) {
   j["wrench_latency_p99_us"] = latency("impedance_controller", &D::latency_p99_us);
   for (const auto& [name, d] : r.diagnostics) j[name + "_deadline_missed"] = d.deadline_missed;
   for (const auto& [name, d] : r.diagnostics) j[name + "_samples_rejected"] = d.samples_rejected;
+  // Periods skipped by each clock-driven process (wall: the host or the process paused).
+  for (const auto& [name, d] : r.diagnostics) j[name + "_overruns"] = d.overruns;
   // A second JointCommand writer, and JointStates it answered differently (neither used).
   const auto io = r.diagnostics.find("joint_io");
   j["conflicting_answers"] = io == r.diagnostics.end() ? 0 : io->second.conflicting_answers;
