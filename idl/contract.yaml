@@ -54,4 +54,7 @@ access:
                          subscribe: [imp/controller_state, imp/diagnostics, sim/plant_truth]}
   # The recorder reads every topic (the simulated hardware's too) and may write none.
   recorder:             {publish: [], subscribe: ["*"]}
+  # The emulated boxes stand in for hardware: each is the plant's side of its device.
   netft_emulator:       {publish: [imp/diagnostics], subscribe: [sim/plant_wrench, imp/mode_command]}
+  udp_image_emulator:   {publish: [imp/diagnostics, sim/actuator_command],
+                         subscribe: [sim/plant_joints, imp/mode_command]}

@@ -9,9 +9,6 @@ name: two_hosts_drivers
 domain: 0
 clock: wall
 discovery: unicast          # unicast (initial peers, no multicast) | multicast
-# Off until imp_deploy keys makes an identity for imp_udp_image_emulator (a DDS participant: the
-# plant's side of the box); with it on, the emulator cannot start (seen in the local CI).
-security: off
 config: ../config/paper_experiment.yaml
 launcher: robot             # where imp_run (readiness, run command, scoring) joins the domain
 hosts:
