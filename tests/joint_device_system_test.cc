@@ -7,66 +7,40 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <regex>
 #include <string>
 
 #include "experiment/experiment.h"
-#include "support/command.h"
+#include "support/device_run.h"
 
 namespace imp {
 namespace {
 
 using test::CommandResult;
 using test::Execute;
+using test::RunNumber;
 
-std::string Logs(int domain) {
-  return ::testing::TempDir() + "/udp_image_" + std::to_string(domain);
-}
-
-CommandResult ImpRun(const std::string& args, int domain) {
-  Execute("mkdir -p " + Logs(domain));
-  return Execute(std::string(IMP_RUN_EXE) + " --json --clock wall --law pd --vendor fastdds " +
-                 "--joint-device udp_image --logs " + Logs(domain) + " --domain " +
-                 std::to_string(domain) + " " + args);
-}
-
-double Number(const std::string& json, const std::string& key, int index = -1) {
-  const double v = index < 0 ? test::JsonNumber(json, key) : test::JsonNumber(json, key, index);
-  if (std::isnan(v)) ADD_FAILURE() << "no " << key << " in " << json;
-  return v;
-}
-
-std::string ReadLog(int domain, const std::string& name) {
-  std::ifstream in(Logs(domain) + "/pd_" + name + ".log");
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+const test::DeviceRuns kRuns("udp_image", "--joint-device udp_image");
 
 // The count `key=N` in the driver's summary line of joint_io's log.
 double DriverCount(const std::string& log, const std::string& key) {
-  std::smatch m;
-  if (!std::regex_search(log, m, std::regex("UDP process image at [^\n]* " + key + "=([0-9]+)"))) {
-    ADD_FAILURE() << "no " << key << " in the driver's summary of:\n" << log;
-    return -1;
-  }
-  return std::stod(m[1]);
+  return test::SummaryCount(log, "UDP process image at ", key);
 }
 
-// The shipped configuration with a task of `duration_s`.
-std::string ShortConfig(double duration_s) {
-  std::ifstream in(IMP_DEFAULT_CONFIG);
-  std::string text(std::istreambuf_iterator<char>(in), {});
-  text = std::regex_replace(text, std::regex("duration_s: [0-9.]+"),
-                            "duration_s: " + std::to_string(duration_s));
-  const std::string path = ::testing::TempDir() + "/udp_image_short.yaml";
-  std::ofstream(path) << text;
-  return path + " --qos " + IMP_DEFAULT_QOS;
+// … and of the box's ("samples=…").
+double BoxCount(const std::string& log, const std::string& key) {
+  return test::SummaryCount(log, "samples=", key);
+}
+
+// One short run with the box's `faults` (from `at_s` on, if >= 0) and imp_run's `more`
+// options; its JSON line.
+std::string FaultRun(const std::string& faults, int domain, double at_s = -1,
+                     const std::string& more = "", double duration_s = 2.0) {
+  return kRuns.FaultRun("--joint-emulator \"" + faults + "\" " + more, domain, at_s, duration_s);
 }
 
 TEST(UdpImage, PaperExperimentInWallTimeTracksLikeThePlantDevice) {
-  const CommandResult r = ImpRun("", 200);
+  const CommandResult r = kRuns.Run("", 200);
   ASSERT_EQ(r.status, 0) << r.out;
   const auto runs = test::JsonLines(r.out);
   ASSERT_EQ(runs.size(), 1u) << r.out;
@@ -74,45 +48,32 @@ TEST(UdpImage, PaperExperimentInWallTimeTracksLikeThePlantDevice) {
   // Wall tests); through the plug-in and the box it must too.
   const double lockstep =
       RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), ParseLaw("pd")).xi_L2_m;
-  const double udp = Number(runs[0], "xi_L2_m");
+  const double udp = RunNumber(runs[0], "xi_L2_m");
   std::printf("xi_L2: udp_image (wall) %.6f m, lockstep reproduction %.6f m (%+.1f %%)\n", udp,
               lockstep, 100 * (udp / lockstep - 1));
   EXPECT_NEAR(udp, lockstep, 0.25 * lockstep);
-  EXPECT_EQ(Number(runs[0], "joint_io_mode"), 2.0) << runs[0];  // never held
-  EXPECT_EQ(Number(runs[0], "controller_mode"), 2.0) << runs[0];
-  const std::string log = ReadLog(200, "joint_io");
+  EXPECT_EQ(RunNumber(runs[0], "joint_io_mode"), 2.0) << runs[0];  // never held
+  EXPECT_EQ(RunNumber(runs[0], "controller_mode"), 2.0) << runs[0];
+  const std::string log = kRuns.ReadLog(200, "joint_io");
   EXPECT_NE(log.find("self-check passed"), std::string::npos) << log;
   EXPECT_GT(DriverCount(log, "frames"), 3000.0) << log;
   std::printf("driver: frames %g lost %g late %g malformed %g\n", DriverCount(log, "frames"),
               DriverCount(log, "lost"), DriverCount(log, "late"), DriverCount(log, "malformed"));
   EXPECT_EQ(DriverCount(log, "malformed"), 0.0);
-  EXPECT_NE(ReadLog(200, "udp_image_emulator").find("outputs="), std::string::npos);
+  EXPECT_NE(kRuns.ReadLog(200, "udp_image_emulator").find("outputs="), std::string::npos);
 }
 
-// The box reports `fault` from 1.0 s on (imp_run's judge marks the instant with a no-op --at):
-// joint_io holds the arm (τ = g(q) − D q̇) at the first frame that carries it, within a period or
-// two of the box's time base plus imp_run's 20 ms marker slack; the plant's ground truth: the
-// tool drops < 1 cm, |τ| within Table 1.
-void ExpectJointIoHeld(const std::string& fault, int domain, const std::string& named) {
-  const CommandResult r = ImpRun(
-      "--config " + ShortConfig(2.0) + " --joint-emulator \"" + fault + "\" --at 1.0:true", domain);
-  ASSERT_EQ(r.status, 0) << r.out;
-  const auto runs = test::JsonLines(r.out);
-  ASSERT_EQ(runs.size(), 1u) << r.out;
-  const std::string& j = runs[0];
-  std::printf("%s: held %.1f ms after the fault, drop %.2f mm, |tau| max %.1f / %.1f N·m\n",
-              fault.c_str(), 1e3 * Number(j, "fault_safe_after_s"), 1e3 * Number(j, "fault_drop_m"),
-              Number(j, "fault_tau_max_Nm", 0), Number(j, "fault_tau_max_Nm", 1));
-  EXPECT_EQ(test::JsonText(j, "safe_by"), "joint_io") << j;
-  EXPECT_EQ(Number(j, "joint_io_mode"), 3.0) << j;  // safe stop, and still so: no re-arm
-  EXPECT_NE(test::JsonText(j, "joint_io_reason").find("device fault"), std::string::npos) << j;
-  EXPECT_GE(Number(j, "fault_safe_after_s"), -0.020) << j;
-  EXPECT_LE(Number(j, "fault_safe_after_s"), 3 * 0.0025) << j;
-  EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
-  EXPECT_LE(Number(j, "fault_tau_max_Nm", 0), 150.0);
-  EXPECT_LE(Number(j, "fault_tau_max_Nm", 1), 15.0);
-  const std::string log = ReadLog(domain, "joint_io");
+// The box reports `fault` from 1.0 s on: joint_io holds the arm (τ = g(q) − D q̇) at the first
+// frame that carries it, within a period or two of the box's time base (the plant's first
+// sample) plus imp_run's 20 ms marker slack, judged by the plant's ground truth; the arm is
+// still held at the end (no re-arm) and joint_io's log names what the box reported.
+std::string ExpectJointIoHeld(const std::string& fault, int domain, const std::string& named) {
+  const std::string j = FaultRun(fault, domain, 1.0);
+  test::ExpectHeldByGroundTruth(j, "joint_io", "joint_io_reason", "device fault", 3);
+  EXPECT_EQ(RunNumber(j, "joint_io_mode"), 3.0) << j;  // safe stop, and still so
+  const std::string log = kRuns.ReadLog(domain, "joint_io");
   EXPECT_NE(log.find("reports: " + named), std::string::npos) << log;
+  return j;
 }
 
 TEST(UdpImage, AnAmplifierFaultEndsInJointIosHold) {
@@ -121,6 +82,77 @@ TEST(UdpImage, AnAmplifierFaultEndsInJointIosHold) {
 
 TEST(UdpImage, AnOpenEstopChainEndsInJointIosHold) {
   ExpectJointIoHeld("--estop 1.0:50", 202, "e-stop");
+}
+
+// An encoder error: its samples are never used (no JointState on them, counted as rejected:
+// 1 s of them after the fault, 400 periods).
+TEST(UdpImage, AnEncoderErrorEndsInJointIosHold) {
+  const std::string j = ExpectJointIoHeld("--encoder-error 1.0", 80, "encoder error");
+  EXPECT_GE(RunNumber(j, "joint_io_samples_rejected"), 300.0) << j;
+}
+
+// 5 % of the input frames lost: each is a period on the last encoder reading (no new torque
+// for it), never eight in a row (device_lost_periods): the task goes on, and the losses are
+// counted in joint_io's Diagnostics (deadline_missed: the driver's transport misses).
+TEST(UdpImage, DroppedFramesAreCountedAndTheTaskGoesOn) {
+  const std::string j = FaultRun("--drop 5 --seed 3", 81);
+  const std::string log = kRuns.ReadLog(81, "joint_io"),
+                    box = kRuns.ReadLog(81, "udp_image_emulator");
+  const double lost = DriverCount(log, "lost"), dropped = BoxCount(box, "dropped");
+  std::printf(
+      "driver: frames %g lost %g; box: sent %g dropped %g; Diagnostics: deadline_missed %g\n",
+      DriverCount(log, "frames"), lost, BoxCount(box, "sent"), dropped,
+      RunNumber(j, "joint_io_deadline_missed"));
+  EXPECT_GT(lost, 10.0);  // 2 s at 5 %: ~40
+  EXPECT_LE(lost, dropped);
+  // Diagnostics freeze at the end of the task, a little before the last frames.
+  EXPECT_GE(RunNumber(j, "joint_io_deadline_missed"), 0.75 * lost) << j;
+  EXPECT_EQ(RunNumber(j, "joint_io_mode"), 2.0) << j;  // never held
+  EXPECT_EQ(RunNumber(j, "controller_mode"), 2.0) << j;
+}
+
+// A box that sends nothing for 200 ms (frozen, or its cable pulled): after device_lost_periods
+// (8) cycles on the same sample joint_io holds the arm on the last state it had, plus one period
+// for the fault's instant and one for the box's time base; its torques still reach the
+// amplifiers (the box's watchdog never trips), and it stays held when the frames come back.
+TEST(UdpImage, AStalledBoxIsALostStreamAndJointIoHolds) {
+  const std::string j = FaultRun("--stall 200@1.0", 82, 1.0);
+  test::ExpectHeldByGroundTruth(j, "joint_io", "joint_io_reason", "encoder stream lost", 12);
+  EXPECT_EQ(RunNumber(j, "joint_io_mode"), 3.0) << j;
+  const std::string log = kRuns.ReadLog(82, "joint_io"),
+                    box = kRuns.ReadLog(82, "udp_image_emulator");
+  EXPECT_GE(DriverCount(log, "lost"), 60.0) << log;  // 200 ms = 80 frames
+  EXPECT_GE(RunNumber(j, "joint_io_deadline_missed"), 60.0) << j;
+  EXPECT_EQ(BoxCount(box, "watchdog_trips"), 0.0) << box;
+}
+
+// A re-arm after an amplifier fault that is gone (100 ms, latched by the box): joint_io resets
+// the box's faults and re-arms at the first frame without one; the task goes on.
+TEST(UdpImage, AReArmAfterAGoneAmplifierFaultResetsTheBox) {
+  const std::string j = FaultRun("--amp-fault 1.0:100", 83, 1.0, "--rearm 1.5", 2.5);
+  const double rearm = RunNumber(j, "rearm_at_s"), rearmed = RunNumber(j, "joint_io_rearmed_at_s");
+  std::printf("re-arm sent at %.3f s, joint_io re-armed at %.3f s\n", rearm, rearmed);
+  EXPECT_EQ(RunNumber(j, "joint_io_mode_before_rearm"), 3.0) << j;
+  EXPECT_GE(rearmed, rearm - 0.0025) << j;
+  EXPECT_LE(rearmed, rearm + 0.5) << j;  // Diagnostics: joint_io polls commands at 10 Hz
+  EXPECT_EQ(RunNumber(j, "joint_io_mode"), 2.0) << j;
+  EXPECT_LT(RunNumber(j, "fault_drop_m"), 0.01) << j;  // until the re-arm
+  const std::string log = kRuns.ReadLog(83, "joint_io");
+  EXPECT_NE(log.find("resetting the faults of UDP process image"), std::string::npos) << log;
+  EXPECT_NE(log.find("re-armed at t="), std::string::npos) << log;
+}
+
+// A re-arm while the e-stop chain is still open: the reset clears nothing, joint_io refuses the
+// re-arm after device_lost_periods frames that still report it, and the arm stays held.
+TEST(UdpImage, AReArmIsRefusedWhileTheEstopChainIsOpen) {
+  const std::string j = FaultRun("--estop 1.0", 84, 1.0, "--rearm 1.5", 2.5);
+  EXPECT_EQ(RunNumber(j, "joint_io_mode"), 3.0) << j;
+  EXPECT_NE(test::JsonText(j, "joint_io_reason").find("re-arm refused"), std::string::npos) << j;
+  EXPECT_NE(test::JsonText(j, "joint_io_reason").find("still reports: e-stop"), std::string::npos)
+      << j;
+  EXPECT_LT(RunNumber(j, "fault_drop_m"), 0.01) << j;
+  EXPECT_LE(RunNumber(j, "fault_tau_max_Nm", 0), 150.0) << j;
+  EXPECT_LE(RunNumber(j, "fault_tau_max_Nm", 1), 15.0) << j;
 }
 
 // joint_io alone, refused while loading its configuration: exit 2, the reason, and nothing of

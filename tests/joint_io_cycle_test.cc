@@ -1,7 +1,8 @@
 // joint_io's whole cycle without DDS, case by case: a valid answer applied (saturated,
 // rate-limited), a corrupt device sample, misses and refusals, the safe stop and its hold,
 // re-arm only on request, the controller's lost liveliness, a repeated device sample, a lost
-// device stream, a fault the device reports, conflicting answers.
+// device stream, a fault the device reports (and a re-arm after it: reset, then re-armed or
+// refused), conflicting answers.
 
 #include "joint_io/joint_io_cycle.h"
 
@@ -301,8 +302,7 @@ TEST(JointIoCycle, ARepeatedSampleBeforeTheFirstAnswerIsNoFault) {
 }
 
 // A fault bit in a device sample (e-stop, amplifier): the safe hold at once, on that sample's
-// state (the encoders are fine), still published; it lasts, and a re-arm while the device
-// still reports the fault is undone by the next sample.
+// state (the encoders are fine), still published; it lasts until a re-arm.
 TEST(JointIoCycle, ADeviceFaultHoldsAtOnce) {
   const JointIoCycleConfig c = Config();
   JointIoCycle cycle(c, 0);
@@ -315,14 +315,65 @@ TEST(JointIoCycle, ADeviceFaultHoldsAtOnce) {
   EXPECT_EQ(r.faults, IMP_JOINT_FAULT_AMPLIFIER);
   const JointIoAnswer a = cycle.Answer(Answer(3, Command(3, Vec2(5, 1))));
   EXPECT_EQ(a.tau_Nm, Hold(c, faulted.reading.q_rad, r.joint.qd_rad_s));  // not the command
-  JointIoAnswerInput rearm = Answer(4, Command(4, Vec2(5, 1)));
-  rearm.rearm_requested = true;
   faulted.seq = 4;
   EXPECT_FALSE(cycle.Read(faulted, 4 * kH).stopped);  // already held: reported once
-  EXPECT_TRUE(cycle.Answer(rearm).rearmed);
-  faulted.seq = 5;
-  const JointIoReadout again = cycle.Read(faulted, 5 * kH);
-  EXPECT_TRUE(again.stopped && again.safe_stopped);  // the fault is still there
+  EXPECT_FALSE(cycle.Answer(Answer(4, Command(4, Vec2(5, 1)))).rearmed);
+  EXPECT_TRUE(cycle.safe_stopped());
+}
+
+// Three answered cycles, then device sample 3 with `faults` read (the hold) and answered with a
+// re-arm request: the device is to be reset. Returns that sample.
+DeviceSample HeldAndReArmed(JointIoCycle& cycle, std::uint32_t faults) {
+  for (std::uint64_t k = 0; k < 3; ++k) Cycle(cycle, k, Command(k, Vec2(5, 1)));
+  DeviceSample faulted = Sample(3);
+  faulted.faults = faults;
+  EXPECT_TRUE(cycle.Read(faulted, 3 * kH).stopped);
+  JointIoAnswerInput rearm = Answer(3, Command(3, Vec2(5, 1)));
+  rearm.rearm_requested = true;
+  const JointIoAnswer reset = cycle.Answer(rearm);
+  EXPECT_TRUE(reset.reset_device);
+  EXPECT_FALSE(reset.rearmed || reset.rearm_refused);
+  EXPECT_NE(reset.tau_Nm, Vec2(5, 1));
+  return faulted;
+}
+
+// A re-arm after a device fault asks the device to reset its faults first, and re-arms at the
+// first sample that reports none (the cause was gone: the reset cleared the latch); until then
+// the arm stays held, never given the controller's torque.
+TEST(JointIoCycle, AReArmAfterADeviceFaultResetsTheDeviceThenReArms) {
+  JointIoCycle cycle(Config(), 0);
+  DeviceSample faulted = HeldAndReArmed(cycle, IMP_JOINT_FAULT_AMPLIFIER);
+  faulted.seq = 4;  // sent before the box saw the reset
+  cycle.Read(faulted, 4 * kH);
+  const JointIoAnswer still = cycle.Answer(Answer(4, Command(4, Vec2(5, 1))));
+  EXPECT_FALSE(still.rearmed || still.rearm_refused);
+  EXPECT_NE(still.tau_Nm, Vec2(5, 1));
+  const JointIoAnswer rearmed = Cycle(cycle, 5, Command(5, Vec2(5, 1)));  // healthy
+  EXPECT_TRUE(rearmed.rearmed);
+  EXPECT_FALSE(rearmed.reset_device || rearmed.rearm_refused);
+  EXPECT_EQ(rearmed.tau_Nm, Vec2(5, 1));
+  EXPECT_FALSE(cycle.safe_stopped());
+}
+
+// The device still reports the fault after the reset (an e-stop chain still open): after
+// device_lost_periods samples the re-arm is refused and the arm stays held.
+TEST(JointIoCycle, AReArmIsRefusedWhileTheDeviceStillReportsTheFault) {
+  const JointIoCycleConfig c = Config();
+  JointIoCycle cycle(c, 0);
+  DeviceSample faulted = HeldAndReArmed(cycle, IMP_JOINT_FAULT_ESTOP);
+  const int wait = c.joint_io.safety.device_lost_periods;
+  for (int i = 1; i <= wait; ++i) {
+    faulted.seq = 3 + i;
+    cycle.Read(faulted, faulted.seq * kH);
+    const JointIoAnswer a = cycle.Answer(Answer(faulted.seq, Command(faulted.seq, Vec2(5, 1))));
+    EXPECT_FALSE(a.rearmed) << i;
+    EXPECT_NE(a.tau_Nm, Vec2(5, 1)) << i;
+    EXPECT_EQ(a.rearm_refused, i == wait) << i;
+    if (a.rearm_refused) EXPECT_EQ(a.refused_faults, IMP_JOINT_FAULT_ESTOP);
+  }
+  EXPECT_TRUE(cycle.safe_stopped());
+  EXPECT_EQ(JointIoRearmRefusedReason(0.03, 12, IMP_JOINT_FAULT_ESTOP),
+            "re-arm refused at t=0.0300 s (cycle 12): the device still reports: e-stop");
 }
 
 // An encoder error: held at once, and the positions of that sample are not used.
@@ -337,6 +388,15 @@ TEST(JointIoCycle, AnEncoderErrorHoldsOnTheLastGoodState) {
   EXPECT_TRUE(r.stopped && r.safe_stopped);
   EXPECT_FALSE(r.valid);
   EXPECT_EQ(r.tau_applied_Nm, Hold(c, Sample(2).reading.q_rad, Vec2::Zero()));
+  // Such a sample gets no JointState and no answer: the process steps the re-arm alone, which
+  // resets the device; the first healthy sample's answer re-arms.
+  EXPECT_TRUE(cycle.device_faulted());
+  EXPECT_TRUE(cycle.StepRearm(true).reset_device);
+  broken.seq = 4;
+  cycle.Read(broken, 4 * kH);
+  EXPECT_FALSE(cycle.StepRearm(false).rearmed);
+  EXPECT_TRUE(Cycle(cycle, 5, Command(5, Vec2(5, 1))).rearmed);
+  EXPECT_FALSE(cycle.device_faulted() || cycle.safe_stopped());
 }
 
 }  // namespace

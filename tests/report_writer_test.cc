@@ -1,6 +1,6 @@
 // imp_report's summary.json (tools/report/report_writer.h), which plot_report.py reads: the
-// documented keys, and a recording path with quotes, backslashes and a newline read back
-// unchanged.
+// documented keys, a recording path with quotes, backslashes and a newline read back
+// unchanged, and runs grouped per recording (--by-recording).
 
 #include "report/report_writer.h"
 
@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "imp/json/json.h"
 
@@ -62,6 +63,34 @@ TEST(ReportWriter, SummaryJsonKeepsOddRecordingPathsAndItsKeys) {
   for (const char* key : {"xi_dot_L2_m_s", "J_mean", "paper_xi_L2_m", "paper_xi_dot_L2_m_s"}) {
     EXPECT_TRUE(j["laws"][1].contains(key)) << key;
   }
+}
+
+// imp_report --by-recording: the runs of one law from two set-ups (the sim devices and the real
+// driver path) are combined per group and listed side by side, each with the paper's values.
+TEST(ReportWriter, GroupedRunsOfOneLawStandSideBySide) {
+  const std::string dir = ::testing::TempDir() + "/report_writer_groups";
+  std::filesystem::remove_all(dir);
+  std::vector<ReportRun> runs = {ScoredRunOf("pd", "/r/sim.mcap", 0.005),
+                                 ScoredRunOf("pd", "/r/drivers.mcap", 0.006),
+                                 ScoredRunOf("pd", "/r/sim.mcap", 0.007)};
+  runs[0].group = runs[2].group = "sim";
+  runs[1].group = "drivers";
+  const std::vector<LawSummary> laws = SummariseByLaw(runs);
+  ASSERT_EQ(laws.size(), 2u);
+  EXPECT_EQ(laws[0].key, "pd@sim");
+  EXPECT_EQ(laws[0].runs, 2);
+  EXPECT_DOUBLE_EQ(laws[0].xi_L2_m, std::sqrt((0.005 * 0.005 + 0.007 * 0.007) / 2));
+  EXPECT_EQ(laws[1].key, "pd@drivers");
+  EXPECT_EQ(laws[1].runs, 1);
+  EXPECT_EQ(laws[1].xi_L2_m, 0.006);
+  EXPECT_EQ(laws[1].label.rfind("drivers: ", 0), 0u) << laws[1].label;
+  WriteReport(dir, LoadSystemConfig(IMP_DEFAULT_CONFIG, "ideal"), runs);
+  const Json j = ReadJson(dir + "/summary.json");
+  EXPECT_EQ(j["runs"][1]["law"], "pd@drivers");  // what plot_report.py matches laws by
+  EXPECT_EQ(j["runs"][2]["csv"], "runs/pd@sim_2.csv");
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/runs/pd@drivers_1.csv"));
+  EXPECT_EQ(j["laws"][1]["law"], "pd@drivers");
+  EXPECT_EQ(j["laws"][1]["paper_xi_L2_m"], j["laws"][0]["paper_xi_L2_m"]);  // PD's, for both
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ JointIoReadout JointIoCycle::Read(const DeviceSample& sample, double t_s) {
     r.safe_stopped = true;
     return r;
   }
-  r.faults = sample.faults;
+  r.faults = read_faults_ = sample.faults;
   if (sample.faults != 0 && !safety_.safe_stopped()) {
     // The device's own alarm needs no confirmation: held at once, on the last state the
     // encoders gave that can be trusted.
@@ -115,10 +115,11 @@ JointIoAnswer JointIoCycle::Answer(const JointIoAnswerInput& in) {
   a.report_event = contract && a.event != SafetyEvent::kNone && rejected_ + missed_ <= kReported;
 
   const bool was_safe = safety_.safe_stopped();
-  if (in.rearm_requested && was_safe) {
-    safety_.Rearm();
-    a.rearmed = true;
-  }
+  const JointIoRearm rearm = StepRearm(in.rearm_requested);
+  a.rearmed = rearm.rearmed;
+  a.reset_device = rearm.reset_device;
+  a.rearm_refused = rearm.refused;
+  a.refused_faults = rearm.faults;
   if (contract && ControllerGone(in.liveliness)) {
     liveliness_lost_seen_ = in.liveliness.liveliness_lost;
     safety_.Trip(SafetyEvent::kLivelinessLost);
@@ -152,6 +153,27 @@ JointIoAnswer JointIoCycle::Answer(const JointIoAnswerInput& in) {
   return a;
 }
 
+JointIoRearm JointIoCycle::StepRearm(bool requested) {
+  JointIoRearm r;
+  if (!safety_.safe_stopped()) {
+    rearm_wait_ = 0;
+  } else if (requested && device_faulted()) {
+    r.reset_device = true;  // a latched fault whose cause is gone is cleared by the device
+    rearm_wait_ = safety_.config().device_lost_periods;
+  } else if (requested) {
+    safety_.Rearm();
+    r.rearmed = true;
+  } else if (rearm_wait_ > 0 && read_faults_ == 0) {
+    rearm_wait_ = 0;  // the reset took: this sample is healthy
+    safety_.Rearm();
+    r.rearmed = true;
+  } else if (rearm_wait_ > 0 && --rearm_wait_ == 0) {
+    r.refused = true;
+    r.faults = read_faults_;
+  }
+  return r;
+}
+
 std::string JointIoRearmReason(double t_s, std::uint64_t seq) {
   char why[96];  // same time base as "safe stop at t=…"
   std::snprintf(why, sizeof(why), "re-armed at t=%.4f s (cycle %llu)", t_s,
@@ -163,6 +185,14 @@ std::string JointIoSafeStopReason(double t_s, std::uint64_t seq, SafetyEvent rea
   char why[160];  // t: the JointState time base, which ControllerState.t_s shares
   std::snprintf(why, sizeof(why), "safe stop at t=%.4f s (cycle %llu): %s", t_s,
                 static_cast<unsigned long long>(seq), SafetyEventName(reason));
+  return why;
+}
+
+std::string JointIoRearmRefusedReason(double t_s, std::uint64_t seq, std::uint32_t faults) {
+  char why[192];  // same time base as "safe stop at t=…"
+  std::snprintf(why, sizeof(why),
+                "re-arm refused at t=%.4f s (cycle %llu): the device still reports: %s", t_s,
+                static_cast<unsigned long long>(seq), DeviceFaultNames(faults).c_str());
   return why;
 }
 

@@ -38,6 +38,17 @@ struct JointIoReadout {
   SafetyEvent stop_reason = SafetyEvent::kNone;  ///< kDeviceLost or kDeviceFault.
 };
 
+/// What the re-arm step decided in one cycle.
+struct JointIoRearm {
+  bool rearmed = false;  ///< Left the safe stop.
+  /// A re-arm requested after a device fault: reset the device's faults (JointDevice::Enable)
+  /// now; the re-arm follows at the first sample without a fault (device_lost_periods at most).
+  bool reset_device = false;
+  /// No sample without a fault came in that time: the re-arm is refused, the arm stays held.
+  bool refused = false;
+  std::uint32_t faults = 0;  ///< The faults still reported when refused (IMP_JOINT_FAULT_*).
+};
+
 /// The controller's JointCommand writers as the reader sees them.
 struct CommandLiveliness {
   std::uint64_t liveliness_lost = 0;  ///< Cumulative liveliness losses.
@@ -64,10 +75,12 @@ struct JointIoAnswerInput {
 /// What the answer half decided.
 struct JointIoAnswer {
   Vec2 tau_Nm = Vec2::Zero();  ///< To apply to the device sample (the last torque if held).
-  SafetyEvent event = SafetyEvent::kNone;  ///< kMissed: no command in time.
-  bool report_event = false;               ///< Log `event`: one of the first 20.
-  bool rearmed = false;                    ///< A requested re-arm left the safe stop.
-  bool stopped = false;                    ///< Entered the safe stop; why: stop_reason.
+  SafetyEvent event = SafetyEvent::kNone;            ///< kMissed: no command in time.
+  bool report_event = false;                         ///< Log `event`: one of the first 20.
+  bool rearmed = false;                              ///< A requested re-arm left the safe stop.
+  bool reset_device = false, rearm_refused = false;  ///< As JointIoRearm's.
+  std::uint32_t refused_faults = 0;
+  bool stopped = false;  ///< Entered the safe stop; why: stop_reason.
   SafetyEvent stop_reason = SafetyEvent::kNone;
   bool rate_limited = false;         ///< The torque-rate limit cut tau_Nm.
   bool report_rate_limit = false;    ///< Log it: one of the first 20.
@@ -100,10 +113,21 @@ class JointIoCycle {
   /// Lockstep: waiting for an answer ends once the controller is gone (its liveliness lost
   /// with no JointCommand writer alive) or the arm is already held for that reason.
   bool StopWaiting(const CommandLiveliness& l) const;
-  /// The answer half: the command answering `in.seq` (or none) → the torque to apply.
+  /// The answer half: the command answering `in.seq` (or none) → the torque to apply. A re-arm
+  /// after a device fault is two-step (reset_device, then rearmed or rearm_refused): what a
+  /// drive wants, no torque from the controller while the device still reports the fault.
   JointIoAnswer Answer(const JointIoAnswerInput& in);
 
+  /// The re-arm step (Answer's first): `requested` an explicit re-arm since the last cycle. The
+  /// process calls it alone for a cycle whose sample cannot be answered while device_faulted()
+  /// (an encoder error: no JointState), so that such a fault can be reset too.
+  JointIoRearm StepRearm(bool requested);
+
   bool safe_stopped() const { return safety_.safe_stopped(); }
+  /// Held for a fault the device reported (kDeviceFault).
+  bool device_faulted() const {
+    return safety_.safe_stopped() && safety_.reason() == SafetyEvent::kDeviceFault;
+  }
 
  private:
   bool ControllerGone(const CommandLiveliness& l) const;
@@ -114,8 +138,10 @@ class JointIoCycle {
   Vec2 tau_applied_Nm_ = Vec2::Zero();
   std::optional<std::uint64_t> applied_sample_;  ///< Device sample last given a torque.
   std::optional<std::uint64_t> read_sample_;     ///< Device sample last read.
-  int repeats_ = 0;                              ///< Cycles it has been read again in a row.
-  std::uint64_t commands_used_ = 0;              ///< Valid commands so far (the contract).
+  std::uint32_t read_faults_ = 0;                ///< Its fault bits.
+  int rearm_wait_ = 0;  ///< Cycles left for a sample without a fault after a device reset.
+  int repeats_ = 0;     ///< Cycles it has been read again in a row.
+  std::uint64_t commands_used_ = 0;  ///< Valid commands so far (the contract).
   std::uint64_t liveliness_lost_seen_;
   std::uint64_t rejected_ = 0, missed_ = 0, rate_limited_ = 0;  ///< Totals, for the logs.
 };
@@ -123,6 +149,8 @@ class JointIoCycle {
 /// Mode-change reasons as Diagnostics carry them ("re-armed at t=…", "safe stop at t=…").
 std::string JointIoRearmReason(double t_s, std::uint64_t seq);
 std::string JointIoSafeStopReason(double t_s, std::uint64_t seq, SafetyEvent reason);
+/// "re-arm refused at t=… (cycle …): the device still reports: amplifier fault".
+std::string JointIoRearmRefusedReason(double t_s, std::uint64_t seq, std::uint32_t faults);
 /// The log line of a torque cut by the rate limit.
 std::string JointIoRateLimitReport(std::uint64_t seq, const Vec2& tau_Nm);
 

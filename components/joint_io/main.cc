@@ -10,9 +10,10 @@
 //             (sim/plant_joints, sim/actuator_command; the default) or a plug-in, loaded and
 //             self-checked before any DDS entity exists (refused: exit 2). A non-finite or
 //             absurd encoder sample is refused (counted, last torque held); a sample with a
-//             device fault (e-stop, amplifier, encoder) is the safe stop at once; wall: no new
-//             sample for safety.device_lost_periods is a lost encoder stream (safe stop at
-//             once, no JointState on frozen positions).
+//             device fault (e-stop, amplifier, encoder) is the safe stop at once, and a re-arm
+//             after it first resets the device's faults (Enable) and is refused while the
+//             samples still report one; wall: no new sample for safety.device_lost_periods is
+//             a lost encoder stream (safe stop at once, no JointState on frozen positions).
 // Lockstep: one cycle per plant sample, waiting however long the controller takes. Wall:
 // clock_nanosleep ticks at timing.h_s; the controller has 80 % of the period to answer.
 
@@ -127,6 +128,19 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
     const tp::ReaderStatus s = commands.Status();
     return CommandLiveliness{s.liveliness_lost, s.alive_writers};
   };
+  // A re-arm step's outcome, before the cycle's torque goes out (the device sees a reset first).
+  const auto report_rearm = [&](const JointIoRearm& r, double t, std::uint64_t seq) {
+    if (r.reset_device) {
+      runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": re-arm after a device fault: " +
+                                 "resetting the faults of " + device->Describe());
+      if (!device->Enable(true))
+        runtime::Log(runtime::LogLevel::kWarn, ctx.name, "the device refused the fault reset");
+    }
+    if (r.refused)
+      component.SetModeAndLog(contract::Mode::kSafeStop,
+                              JointIoRearmRefusedReason(t, seq, r.faults));
+    if (r.rearmed) component.SetModeAndLog(contract::Mode::kRunning, JointIoRearmReason(t, seq));
+  };
   std::optional<DeviceSample> sample;
   std::uint64_t n = 0;  // wall: own cycle count
   const auto run_cycle = [&] {
@@ -142,7 +156,10 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
     component.counters().samples_rejected += r.samples_rejected;
     if (r.report)
       runtime::Log(ctx.name, "device sample " + std::to_string(sample->seq) + ": invalid");
-    if (!r.valid) return device->Apply(sample->seq, r.tau_applied_Nm);
+    if (!r.valid) {  // no JointState, no answer; a device fault can still be reset
+      if (cycle.device_faulted()) report_rearm(cycle.StepRearm(component.TakeRearm()), t, seq);
+      return device->Apply(sample->seq, r.tau_applied_Nm);
+    }
     n += driver.lockstep() ? 0 : 1;
     const std::uint64_t stamp =
         driver.lockstep() ? wire::SimStampNs(seq, h) : runtime::MonotonicNs();
@@ -207,7 +224,7 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
     component.counters().torque_rate_limited += a.torque_rate_limited;
     if (a.report_event)
       runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": " + SafetyEventName(a.event));
-    if (a.rearmed) component.SetModeAndLog(contract::Mode::kRunning, JointIoRearmReason(t, seq));
+    report_rearm({a.rearmed, a.reset_device, a.rearm_refused, a.refused_faults}, t, seq);
     if (a.stopped)
       component.SetModeAndLog(contract::Mode::kSafeStop,
                               JointIoSafeStopReason(t, seq, a.stop_reason));

@@ -8,9 +8,7 @@
 // Subscribes  sim/plant_wrench (PlantWrench, periodic QoS).
 // UDP         binds force_sensor.netft.address:port of the configuration (--bind, --port).
 
-#include <arpa/inet.h>
 #include <netinet/in.h>
-#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -21,6 +19,7 @@
 
 #include "force_sensor/process_config.h"
 #include "imp/contract/topics.h"
+#include "netft_emulator/emulator_shell.h"
 #include "netft_emulator/fault_options.h"
 #include "netft_emulator/udp_socket.h"
 #include "runtime/cli.h"
@@ -38,9 +37,7 @@ constexpr const char* kUsage =
     "sample (in a run of imp_run: its run command, within a period).";
 
 struct EmulatorOptions {
-  std::string bind;  ///< "" force_sensor.netft.address
-  int port = 0;      ///< 0 force_sensor.netft.port
-  int seed = 1;
+  tools::BoxOptions box;
   tools::FaultTexts faults;
 };
 
@@ -51,16 +48,13 @@ int Run(runtime::ProcessContext& ctx, const EmulatorOptions& o, const tools::Box
   tools::NetFtBox box(box_config);
   sockaddr_in client{};
   bool have_client = false;
-  std::uint64_t first_ns = 0;  // the plant's first sample: the faults' time 0
-  const auto box_t_s = [&] {
-    return first_ns == 0 ? 0.0 : static_cast<double>(runtime::MonotonicNs() - first_ns) * 1e-9;
-  };
+  tools::BoxClock clock;  // the plant's first sample: the faults' time 0
   std::vector<tools::NetFtBox::Datagram> out;
   auto reader = ctx.participant->CreateReader<msg::PlantWrench>(
       contract::kPlantWrench, ctx.qos.periodic, [&](const msg::PlantWrench& m) {
         std::lock_guard<std::mutex> lock(mutex);
-        if (first_ns == 0) first_ns = runtime::MonotonicNs();
-        box.OnSample(box_t_s(), wire::FromMessage(m), &out);
+        clock.Start();
+        box.OnSample(clock.t_s(), wire::FromMessage(m), &out);
         if (!have_client) return;
         for (const auto& d : out) {
           sendto(fd, d.data(), d.size(), MSG_NOSIGNAL, reinterpret_cast<const sockaddr*>(&client),
@@ -68,19 +62,14 @@ int Run(runtime::ProcessContext& ctx, const EmulatorOptions& o, const tools::Box
         }
       });
   runtime::Log(ctx.name, "Net F/T box on " + address + ":" + std::to_string(port) + " (seed " +
-                             std::to_string(o.seed) + ")");
+                             std::to_string(o.box.seed) + ")");
   std::uint8_t buffer[64];
   while (!ctx.stop->requested()) {
-    pollfd p{fd, POLLIN, 0};
-    if (poll(&p, 1, 50) <= 0) continue;
     sockaddr_in from{};
-    socklen_t len = sizeof(from);
-    const ssize_t n = recvfrom(fd, buffer, sizeof(buffer), MSG_TRUNC | MSG_DONTWAIT,
-                               reinterpret_cast<sockaddr*>(&from), &len);
-    if (n < 0) continue;
+    const auto size = tools::ReceiveDatagram(fd, buffer, sizeof(buffer), 50, &from);
+    if (!size) continue;
     std::lock_guard<std::mutex> lock(mutex);
-    const std::size_t size = static_cast<std::size_t>(n);
-    if (box.OnRequest(buffer, std::min(size, sizeof(buffer)) == size ? size : 0, box_t_s())) {
+    if (box.OnRequest(buffer, *size, clock.t_s())) {
       client = from;  // a box streams to whoever asked last
       have_client = true;
     }
@@ -111,12 +100,7 @@ int main(int argc, char** argv) {
   tools::BoxFaults faults;
   runtime::ProcessSpec spec{"netft_emulator", "imp_netft_emulator", kUsage};
   spec.add_options = [&](CLI::App& app) {
-    app.add_option("--bind", o.bind,
-                   "IPv4 address to serve on (default force_sensor.netft.address)");
-    app.add_option("--port", o.port, "UDP port (default force_sensor.netft.port)")
-        ->check(runtime::IntIn(1, 65535));
-    app.add_option("--seed", o.seed, "random seed of the probabilistic faults (default 1)")
-        ->check(runtime::IntIn(0, 2147483647));
+    tools::AddBoxOptions(app, o.box, "force_sensor.netft");
     app.add_option("--drop", o.faults.drop, "lose each record with probability P [%]");
     app.add_option("--duplicate", o.faults.duplicate,
                    "send each record twice with probability P [%]");
@@ -132,7 +116,7 @@ int main(int argc, char** argv) {
                    "only when asked again");
   };
   spec.check = [&](const runtime::ProcessOptions&) {
-    faults = tools::ParseFaults(o.faults, static_cast<std::uint32_t>(o.seed));
+    faults = tools::ParseFaults(o.faults, static_cast<std::uint32_t>(o.box.seed));
   };
   return runtime::RunProcess(
       argc, argv, spec,
@@ -142,8 +126,8 @@ int main(int argc, char** argv) {
         box.calibration = c.device.netft.calibration;
         box.full_scale = c.sensor.range;
         box.faults = faults;
-        return std::make_tuple(box, o.bind.empty() ? c.device.netft.address : o.bind,
-                               o.port == 0 ? c.device.netft.port : o.port);
+        return std::make_tuple(box, o.box.bind.empty() ? c.device.netft.address : o.box.bind,
+                               o.box.port == 0 ? c.device.netft.port : o.box.port);
       },
       [&](runtime::ProcessContext& ctx,
           const std::tuple<tools::BoxConfig, std::string, int>& config) {

@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -27,6 +28,18 @@ int BindUdpSocket(const std::string& address, int port) {
     throw Error("cannot bind " + address + ":" + std::to_string(port) + ": " + why);
   }
   return fd;
+}
+
+std::optional<std::size_t> ReceiveDatagram(int fd, std::uint8_t* buffer, std::size_t size,
+                                           int timeout_ms, sockaddr_in* from) {
+  pollfd p{fd, POLLIN, 0};
+  if (poll(&p, 1, timeout_ms) <= 0) return std::nullopt;
+  socklen_t len = sizeof(*from);
+  const ssize_t n =
+      recvfrom(fd, buffer, size, MSG_TRUNC | MSG_DONTWAIT, reinterpret_cast<sockaddr*>(from), &len);
+  if (n < 0) return std::nullopt;
+  const auto got = static_cast<std::size_t>(n);
+  return got <= size ? got : 0;
 }
 
 }  // namespace imp::tools

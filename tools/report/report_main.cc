@@ -27,6 +27,7 @@ struct Options {
   std::vector<std::string> recordings;
   std::string out, config = cli::DefaultConfigPath(), profile, python = "/usr/bin/python3";
   bool figures = true;
+  bool by_recording = false;  ///< each recording's runs apart from the others' (side by side)
 };
 
 // Runs the plotting script on `dir`; throws imp::Error if it fails or a figure is missing.
@@ -76,6 +77,9 @@ int main(int argc, char** argv) {
                   "configuration's)")
       ->type_name("NAME");
   app->add_flag("--no-figures{false}", o.figures, "write the table and the CSV series only");
+  app->add_flag("--by-recording", o.by_recording,
+                "combine a law's runs per recording, listed as LAW@NAME (NAME: the file's name "
+                "without .mcap), to set runs of different set-ups side by side");
   app->add_option("--python", o.python,
                   "Python with matplotlib for the figures (Debian's, where python3-matplotlib "
                   "lives)")
@@ -101,7 +105,8 @@ int main(int argc, char** argv) {
     for (const std::string& file : files) {
       for (tools::RecordedRun& r : tools::ReadRecordedRuns(file)) {
         tools::ReportRun run{r.source, r.law,
-                             tools::ScoreControllerStates(config, std::move(r.states), true), 0};
+                             tools::ScoreControllerStates(config, std::move(r.states), true), 0,
+                             o.by_recording ? std::filesystem::path(file).stem().string() : ""};
         double J_sum = 0;
         for (const tools::ScoredSample& s : run.scored.series) J_sum += s.J;
         run.J_mean = J_sum / static_cast<double>(run.scored.series.size());
@@ -111,7 +116,7 @@ int main(int argc, char** argv) {
     tools::WriteReport(o.out, config, runs);
     if (o.figures) RenderFigures(o.python, o.out);
     for (const tools::LawSummary& l : tools::SummariseByLaw(runs)) {
-      std::printf("%-6s runs %d  |xi|L2 %.6f m  |xi'|L2 %.6f m/s  mean J %.4g\n", l.law.c_str(),
+      std::printf("%-6s runs %d  |xi|L2 %.6f m  |xi'|L2 %.6f m/s  mean J %.4g\n", l.key.c_str(),
                   l.runs, l.xi_L2_m, l.xi_dot_L2_m_s, l.J_mean);
     }
     std::printf("report: %s/report.md (and report.html, %s)\n", o.out.c_str(),

@@ -33,7 +33,7 @@ void Close(File f, const std::string& path) {
 }
 
 std::string CsvName(const ReportRun& run, int n) {
-  return std::string("runs/") + run.law + "_" + std::to_string(n) + ".csv";
+  return "runs/" + RunKey(run.law, run.group) + "_" + std::to_string(n) + ".csv";
 }
 
 void WriteRunCsv(const std::string& path, const ScoredRun& run) {
@@ -62,9 +62,9 @@ void WriteSummaryJson(const std::string& path, const SystemConfig& config,
   for (const ReportRun& r : runs) {
     const RunMetrics& m = r.scored.metrics;
     Json run;
-    run["law"] = r.law;
+    run["law"] = RunKey(r.law, r.group);
     run["source"] = r.source;
-    run["csv"] = CsvName(r, ++count[r.law]);
+    run["csv"] = CsvName(r, ++count[RunKey(r.law, r.group)]);
     run["xi_L2_m"] = m.xi_L2_m;
     run["xi_dot_L2_m_s"] = m.xi_dot_L2_m_s;
     run["J_mean"] = r.J_mean;
@@ -75,7 +75,7 @@ void WriteSummaryJson(const std::string& path, const SystemConfig& config,
   for (const LawSummary& l : laws) {
     const PaperValues p = PaperResult(l.law);
     Json law;
-    law["law"] = l.law;
+    law["law"] = l.key;
     law["label"] = l.label;
     law["runs"] = l.runs;
     law["xi_L2_m"] = l.xi_L2_m;
@@ -100,7 +100,7 @@ std::vector<Row> TableRows(const std::vector<LawSummary>& laws) {
   char b[9][64];
   for (const LawSummary& l : laws) {
     const PaperValues p = PaperResult(l.law);
-    std::snprintf(b[0], 64, "%s", l.law.c_str());
+    std::snprintf(b[0], 64, "%s", l.key.c_str());
     std::snprintf(b[1], 64, "%d", l.runs);
     std::snprintf(b[2], 64, "%.4f", l.xi_L2_m);
     std::snprintf(b[3], 64, "%.4f", p.xi_L2_m);
@@ -186,21 +186,35 @@ const std::vector<std::string>& FigureFiles() {
   return files;
 }
 
+std::string RunKey(const std::string& law, const std::string& group) {
+  return group.empty() ? law : law + "@" + group;
+}
+
 std::vector<LawSummary> SummariseByLaw(const std::vector<ReportRun>& runs) {
-  std::vector<LawSummary> laws;
-  std::vector<std::string> order;
-  for (const LawEntry& e : RegisteredLaws()) order.push_back(e.name);
+  std::vector<std::string> laws_seen;
+  for (const LawEntry& e : RegisteredLaws()) laws_seen.push_back(e.name);
   for (const ReportRun& r : runs) {
-    if (std::find(order.begin(), order.end(), r.law) == order.end()) order.push_back(r.law);
+    if (std::find(laws_seen.begin(), laws_seen.end(), r.law) == laws_seen.end())
+      laws_seen.push_back(r.law);
   }
-  for (const std::string& law : order) {
+  std::vector<const ReportRun*> order;  // the first run of each key, in the table's order
+  for (const std::string& law : laws_seen) {
+    for (const ReportRun& r : runs) {
+      const auto same = [&](const ReportRun* o) { return o->law == law && o->group == r.group; };
+      if (r.law == law && std::none_of(order.begin(), order.end(), same)) order.push_back(&r);
+    }
+  }
+  std::vector<LawSummary> laws;
+  for (const ReportRun* first : order) {
     LawSummary s;
-    s.law = law;
-    const LawEntry* entry = FindLaw(law);
-    s.label = entry != nullptr ? entry->label : law;
+    s.law = first->law;
+    s.group = first->group;
+    s.key = RunKey(s.law, s.group);
+    const LawEntry* entry = FindLaw(s.law);
+    s.label = (s.group.empty() ? "" : s.group + ": ") + (entry != nullptr ? entry->label : s.law);
     double xi_sq = 0, xi_dot_sq = 0;
     for (const ReportRun& r : runs) {
-      if (r.law != law) continue;
+      if (r.law != s.law || r.group != s.group) continue;
       const RunMetrics& m = r.scored.metrics;
       ++s.runs;
       xi_sq += m.xi_L2_m * m.xi_L2_m;
@@ -209,7 +223,6 @@ std::vector<LawSummary> SummariseByLaw(const std::vector<ReportRun>& runs) {
       s.f_max_N = std::max(s.f_max_N, m.f_max_N);
       s.tau_peak_Nm = s.tau_peak_Nm.cwiseMax(m.tau_peak_Nm);
     }
-    if (s.runs == 0) continue;
     s.xi_L2_m = std::sqrt(xi_sq / s.runs);
     s.xi_dot_L2_m_s = std::sqrt(xi_dot_sq / s.runs);
     s.J_mean /= s.runs;
@@ -224,7 +237,8 @@ void WriteReport(const std::string& dir, const SystemConfig& config,
   std::filesystem::create_directories(dir + "/runs", ec);
   if (ec) throw Error(dir + "/runs: cannot create: " + ec.message());
   std::map<std::string, int> count;
-  for (const ReportRun& r : runs) WriteRunCsv(dir + "/" + CsvName(r, ++count[r.law]), r.scored);
+  for (const ReportRun& r : runs)
+    WriteRunCsv(dir + "/" + CsvName(r, ++count[RunKey(r.law, r.group)]), r.scored);
   const std::vector<LawSummary> laws = SummariseByLaw(runs);
   WriteSummaryJson(dir + "/summary.json", config, runs, laws);
   WriteMarkdown(dir + "/report.md", laws, runs.size());

@@ -17,12 +17,21 @@ struct ReportRun {
   std::string law;  ///< Registry name of the law (as recorded).
   ScoredRun scored;
   double J_mean = 0;  ///< Time mean of J (31) over the run.
+  /// "": combined with every run of its law; else only with those of the same group (imp_report
+  /// --by-recording: the recording's name, to set runs of one law side by side).
+  std::string group;
 };
+
+/// The name runs are combined and listed under: the law's, or "LAW@GROUP" for a group.
+std::string RunKey(const std::string& law, const std::string& group);
 
 /// The five-run figures of one law (§4.3: "the RMS average of the impedance errors of five runs").
 struct LawSummary {
   std::string law;    ///< Registry name.
-  std::string label;  ///< The registry's label ("Tanh-D (24)"), or the name if not registered.
+  std::string group;  ///< The runs' group ("": all runs of the law).
+  std::string key;    ///< RunKey(law, group): the table's and the summary's name of it.
+  /// The registry's label ("Tanh-D (24)"), or the name if not registered; "GROUP: " before it.
+  std::string label;
   int runs = 0;
   double xi_L2_m = 0, xi_dot_L2_m_s = 0;  ///< RMS average over the runs of (29), (30).
   double J_mean = 0;                      ///< Mean over the runs of the time mean of (31).
@@ -30,7 +39,8 @@ struct LawSummary {
   Vec2 tau_peak_Nm = Vec2::Zero();        ///< Largest applied torque over the runs.
 };
 
-/// Groups runs by law: registered laws in the registry's order, then any other in order seen.
+/// Groups runs by law (and group): registered laws in the registry's order, then any other in
+/// order seen; the groups of one law in order seen.
 std::vector<LawSummary> SummariseByLaw(const std::vector<ReportRun>& runs);
 
 /// Writes `dir`/runs/<law>_<n>.csv, summary.json, report.md and report.html (figures referenced

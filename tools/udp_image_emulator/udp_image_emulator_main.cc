@@ -11,9 +11,7 @@
 // Publishes   sim/actuator_command (ActuatorCommand, periodic QoS).
 // UDP         binds joint_io.device.params address:port of the configuration (--bind, --port).
 
-#include <arpa/inet.h>
 #include <netinet/in.h>
-#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -24,6 +22,7 @@
 
 #include "imp/contract/topics.h"
 #include "joint_io/process_config.h"
+#include "netft_emulator/emulator_shell.h"
 #include "netft_emulator/udp_socket.h"
 #include "runtime/cli.h"
 #include "runtime/periodic_clock.h"
@@ -41,9 +40,7 @@ constexpr const char* kUsage =
     "the plant's first sample (in a run of imp_run: its run command, within a period).";
 
 struct EmulatorOptions {
-  std::string bind;  ///< "" joint_io.device.params.address (default 127.0.0.1)
-  int port = 0;      ///< 0 joint_io.device.params.port (default 34980)
-  int seed = 1;
+  tools::BoxOptions box;  ///< Defaults: joint_io.device.params (127.0.0.1, 34980).
   double watchdog_ms = 50;
   tools::ImageFaultTexts faults;
 };
@@ -60,10 +57,7 @@ int Run(runtime::ProcessContext& ctx, const EmulatorOptions& o, const EmulatorCo
   tools::ImageBox box(config.box);
   sockaddr_in host{};
   bool have_host = false;
-  std::uint64_t first_ns = 0;  // the plant's first sample: the faults' time 0
-  const auto box_t_s = [&] {
-    return first_ns == 0 ? 0.0 : static_cast<double>(runtime::MonotonicNs() - first_ns) * 1e-9;
-  };
+  tools::BoxClock clock;  // the plant's first sample: the faults' time 0
   const auto send = [&](const tools::ImageBox::Input& frame) {
     sendto(fd, frame.data(), frame.size(), MSG_NOSIGNAL, reinterpret_cast<const sockaddr*>(&host),
            sizeof(host));
@@ -73,33 +67,27 @@ int Run(runtime::ProcessContext& ctx, const EmulatorOptions& o, const EmulatorCo
   auto reader = ctx.participant->CreateReader<msg::PlantJoints>(
       contract::kPlantJoints, ctx.qos.periodic, [&](const msg::PlantJoints& m) {
         std::lock_guard<std::mutex> lock(mutex);
-        if (first_ns == 0) first_ns = runtime::MonotonicNs();
-        const auto frame = box.OnSample(box_t_s(), m.header.seq, wire::FromMessage(m));
+        clock.Start();
+        const auto frame = box.OnSample(clock.t_s(), m.header.seq, wire::FromMessage(m));
         if (frame && have_host) send(*frame);
       });
   runtime::Log(ctx.name, "process image box on " + config.address + ":" +
-                             std::to_string(config.port) + " (seed " + std::to_string(o.seed) +
+                             std::to_string(config.port) + " (seed " + std::to_string(o.box.seed) +
                              ")");
   std::uint8_t buffer[64];
   std::uint64_t last_status_ns = 0;
   while (!ctx.stop->requested()) {
-    pollfd p{fd, POLLIN, 0};
-    const bool readable = poll(&p, 1, 5) > 0;
+    sockaddr_in from{};
+    const auto size = tools::ReceiveDatagram(fd, buffer, sizeof(buffer), 5, &from);
     std::lock_guard<std::mutex> lock(mutex);
-    box.Tick(box_t_s());
+    box.Tick(clock.t_s());
     const std::uint64_t now = runtime::MonotonicNs();
-    if (first_ns == 0 && have_host && now - last_status_ns > 100'000'000) {
+    if (!clock.started() && have_host && now - last_status_ns > 100'000'000) {
       send(box.StatusFrame(0.0));  // the cycle has not started: status only
       last_status_ns = now;
     }
-    if (!readable) continue;
-    sockaddr_in from{};
-    socklen_t len = sizeof(from);
-    const ssize_t n = recvfrom(fd, buffer, sizeof(buffer), MSG_TRUNC | MSG_DONTWAIT,
-                               reinterpret_cast<sockaddr*>(&from), &len);
-    if (n < 0) continue;
-    const std::size_t size = static_cast<std::size_t>(n);
-    const auto torque = box.OnOutput(buffer, size <= sizeof(buffer) ? size : 0, box_t_s());
+    if (!size) continue;
+    const auto torque = box.OnOutput(buffer, *size, clock.t_s());
     if (box.counters().outputs > 0) {
       host = from;  // the box answers whoever drives it
       have_host = true;
@@ -138,12 +126,7 @@ int main(int argc, char** argv) {
   tools::ImageFaults faults;
   runtime::ProcessSpec spec{"udp_image_emulator", "imp_udp_image_emulator", kUsage};
   spec.add_options = [&](CLI::App& app) {
-    app.add_option("--bind", o.bind,
-                   "IPv4 address to serve on (default joint_io.device.params.address)");
-    app.add_option("--port", o.port, "UDP port (default joint_io.device.params.port)")
-        ->check(runtime::IntIn(1, 65535));
-    app.add_option("--seed", o.seed, "random seed of --drop (default 1)")
-        ->check(runtime::IntIn(0, 2147483647));
+    tools::AddBoxOptions(app, o.box, "joint_io.device.params");
     app.add_option("--watchdog-ms", o.watchdog_ms,
                    "enabled and no output frame for MS ms: amplifiers off (default 50)")
         ->check(CLI::Range(1.0, 10000.0));
@@ -156,7 +139,7 @@ int main(int argc, char** argv) {
                    "T[:MS]: encoder 1 reports an error from T s (for MS ms; latched)");
   };
   spec.check = [&](const runtime::ProcessOptions&) {
-    faults = tools::ParseImageFaults(o.faults, static_cast<std::uint32_t>(o.seed));
+    faults = tools::ParseImageFaults(o.faults, static_cast<std::uint32_t>(o.box.seed));
   };
   return runtime::RunProcess(
       argc, argv, spec,
@@ -171,8 +154,8 @@ int main(int argc, char** argv) {
           c.port = device.params->GetInt("port", c.port);
           counts_per_rev = device.params->GetDouble("counts_per_rev", counts_per_rev);
         }
-        if (!o.bind.empty()) c.address = o.bind;
-        if (o.port != 0) c.port = o.port;
+        if (!o.box.bind.empty()) c.address = o.box.bind;
+        if (o.box.port != 0) c.port = o.box.port;
         c.box.counts_per_rad = counts_per_rev / (2 * M_PI);
         c.box.watchdog_s = o.watchdog_ms * 1e-3;
         c.box.faults = faults;
