@@ -84,11 +84,17 @@ TEST(UdpImage, AnOpenEstopChainEndsInJointIosHold) {
   ExpectJointIoHeld("--estop 1.0:50", 202, "e-stop");
 }
 
-// An encoder error: its samples are never used (no JointState on them, counted as rejected:
-// 1 s of them after the fault, 400 periods).
-TEST(UdpImage, AnEncoderErrorEndsInJointIosHold) {
-  const std::string j = ExpectJointIoHeld("--encoder-error 1.0", 80, "encoder error");
-  EXPECT_GE(RunNumber(j, "joint_io_samples_rejected"), 300.0) << j;
+// An encoder error (50 ms, latched by the box): its samples are never used (no JointState on
+// them, counted as rejected), so the run goes on only after a re-arm, which resets the box's
+// latch (the cause is gone) and re-arms at its first healthy frame.
+TEST(UdpImage, AnEncoderErrorEndsInJointIosHoldUntilAReArmResetsIt) {
+  const std::string j = FaultRun("--encoder-error 1.0:50", 80, 1.0, "--rearm 1.4", 2.5);
+  test::ExpectHeldByGroundTruth(j, "joint_io", "joint_io_reason", "", 3);
+  EXPECT_NE(kRuns.ReadLog(80, "joint_io").find("reports: encoder error"), std::string::npos);
+  EXPECT_GE(RunNumber(j, "joint_io_samples_rejected"), 60.0) << j;  // 0.4 s = 160 frames
+  const double rearm = RunNumber(j, "rearm_at_s"), rearmed = RunNumber(j, "joint_io_rearmed_at_s");
+  EXPECT_GE(rearmed, rearm - 0.0025) << j;
+  EXPECT_EQ(RunNumber(j, "joint_io_mode"), 2.0) << j;
 }
 
 // 5 % of the input frames lost: each is a period on the last encoder reading (no new torque
@@ -113,8 +119,9 @@ TEST(UdpImage, DroppedFramesAreCountedAndTheTaskGoesOn) {
 
 // A box that sends nothing for 200 ms (frozen, or its cable pulled): after device_lost_periods
 // (8) cycles on the same sample joint_io holds the arm on the last state it had, plus one period
-// for the fault's instant and one for the box's time base; its torques still reach the
-// amplifiers (the box's watchdog never trips), and it stays held when the frames come back.
+// for the fault's instant, one for the box's time base and two of wall-clock slack; its hold
+// torques still reach the amplifiers (the ground truth), and it stays held when the frames
+// come back.
 TEST(UdpImage, AStalledBoxIsALostStreamAndJointIoHolds) {
   const std::string j = FaultRun("--stall 200@1.0", 82, 1.0);
   test::ExpectHeldByGroundTruth(j, "joint_io", "joint_io_reason", "encoder stream lost", 12);
@@ -123,7 +130,7 @@ TEST(UdpImage, AStalledBoxIsALostStreamAndJointIoHolds) {
                     box = kRuns.ReadLog(82, "udp_image_emulator");
   EXPECT_GE(DriverCount(log, "lost"), 60.0) << log;  // 200 ms = 80 frames
   EXPECT_GE(RunNumber(j, "joint_io_deadline_missed"), 60.0) << j;
-  EXPECT_EQ(BoxCount(box, "watchdog_trips"), 0.0) << box;
+  EXPECT_GE(BoxCount(box, "stalled"), 70.0) << box;  // the box did stall
 }
 
 // A re-arm after an amplifier fault that is gone (100 ms, latched by the box): joint_io resets

@@ -369,7 +369,9 @@ TEST(JointIoCycle, AReArmIsRefusedWhileTheDeviceStillReportsTheFault) {
     EXPECT_FALSE(a.rearmed) << i;
     EXPECT_NE(a.tau_Nm, Vec2(5, 1)) << i;
     EXPECT_EQ(a.rearm_refused, i == wait) << i;
-    if (a.rearm_refused) EXPECT_EQ(a.refused_faults, IMP_JOINT_FAULT_ESTOP);
+    if (a.rearm_refused) {
+      EXPECT_EQ(a.refused_faults, IMP_JOINT_FAULT_ESTOP);
+    }
   }
   EXPECT_TRUE(cycle.safe_stopped());
   EXPECT_EQ(JointIoRearmRefusedReason(0.03, 12, IMP_JOINT_FAULT_ESTOP),
