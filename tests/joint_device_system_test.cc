@@ -92,8 +92,10 @@ TEST(UdpImage, AnEncoderErrorEndsInJointIosHoldUntilAReArmResetsIt) {
   test::ExpectHeldByGroundTruth(j, "joint_io", "joint_io_reason", "", 3);
   EXPECT_NE(kRuns.ReadLog(80, "joint_io").find("reports: encoder error"), std::string::npos);
   EXPECT_GE(RunNumber(j, "joint_io_samples_rejected"), 60.0) << j;  // 0.4 s = 160 frames
-  const double rearm = RunNumber(j, "rearm_at_s"), rearmed = RunNumber(j, "joint_io_rearmed_at_s");
-  EXPECT_GE(rearmed, rearm - 0.0025) << j;
+  // (joint_io's re-arm time is on its own count of JointStates, which the refused frames do not
+  // advance: not comparable with imp_run's.)
+  EXPECT_EQ(RunNumber(j, "joint_io_mode_before_rearm"), 3.0) << j;
+  EXPECT_NE(test::JsonText(j, "joint_io_reason").find("re-armed at t="), std::string::npos) << j;
   EXPECT_EQ(RunNumber(j, "joint_io_mode"), 2.0) << j;
 }
 
