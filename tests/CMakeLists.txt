@@ -226,6 +226,12 @@ if(IMP_BUILD_DDS)
                    --bin $<TARGET_FILE_DIR:imp_run> --interop ${CMAKE_CURRENT_SOURCE_DIR}/live_interop
                    --chromium ${IMP_CHROMIUM} --node ${IMP_NODE})
   set_tests_properties(live_system PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 150)
+  # The same with imp_live joining the (Fast DDS) system through Cyclone DDS (--vendors live=).
+  add_test(NAME live_system_cyclone
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/live_system_test.py
+                   --bin $<TARGET_FILE_DIR:imp_run> --interop ${CMAKE_CURRENT_SOURCE_DIR}/live_interop
+                   --chromium ${IMP_CHROMIUM} --node ${IMP_NODE} --live-vendor cyclone --domain 91)
+  set_tests_properties(live_system_cyclone PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 150)
 
   # DDS Security on both vendors (docs/security.md): keys made by imp_deploy keys in a temporary
   # folder; plain participants written on each vendor's own API try to join a secure run.

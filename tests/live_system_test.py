@@ -9,6 +9,10 @@ GAP seconds of the run apart, which must differ in the arm and in each curve can
 imp_run must succeed without reporting a failure of imp_live, which logs its totals at exit.
 
   live_system_test.py --bin DIR --interop DIR --chromium PATH [--vendor fastdds|cyclone]
+                      [--live-vendor fastdds|cyclone] [--domain N]
+
+--live-vendor runs imp_live on another vendor than the system (imp_run --vendors live=...): the
+ctest variant live_system_cyclone has it join a Fast DDS system through Cyclone DDS.
 """
 
 import argparse
@@ -98,6 +102,7 @@ def main():
     p.add_argument("--chromium", required=True)
     p.add_argument("--node", default="node")
     p.add_argument("--vendor", default="fastdds")
+    p.add_argument("--live-vendor", default="", help="imp_live's vendor (default: --vendor)")
     p.add_argument("--domain", default="41")
     p.add_argument("--gap", default="1.5", help="run seconds between the two screenshots")
     p.add_argument("--duration", default="20.0", help="run seconds (timing.duration_s)")
@@ -143,6 +148,8 @@ def main():
             run = subprocess.Popen([f"{a.bin}/imp_run", "--config", f"{tmp}/config.yaml", "--qos",
                                     os.path.join(config_dir, "qos.yaml"), "--clock", "wall",
                                     "--vendor", a.vendor,
+                                    *(["--vendors", f"live={a.live_vendor}"] if a.live_vendor
+                                      else []),
                                     "--domain", a.domain, "--law", "pd", "--logs",
                                     f"{tmp}/logs", "--live", "--live-port", port],
                                    stdout=out, stderr=subprocess.STDOUT)

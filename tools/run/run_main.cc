@@ -91,7 +91,7 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   // starts only when it has matched every writer, so nothing of the run is missed.
   const std::string record_file = o.record.empty() ? "" : RecordingFile(o, law);
   if (!record_file.empty()) {
-    std::vector<std::string> recorder_options = RecorderOptions(o);
+    std::vector<std::string> recorder_options = RecorderOptions(o, "recorder");
     recorder_options.insert(recorder_options.end(), {"--law", LawName(law)});  // its metadata
     children.StartRecorder(bin + "/imp_record", recorder_options, record_file, o.record_compression,
                            prefix + "recorder.log");
@@ -102,7 +102,7 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   std::unique_ptr<LiveChild> live;
   if (o.live) {
     live = std::make_unique<LiveChild>(
-        bin + "/imp_live", RecorderOptions(o),
+        bin + "/imp_live", RecorderOptions(o, "live"),
         std::vector<std::string>{"--bind", o.live_bind, "--port", std::to_string(o.live_port)},
         prefix + "live.log");
   }

@@ -77,7 +77,8 @@ std::map<std::string, std::string> ParseVendors(const std::string& v) {
     const size_t eq = item.find('=');
     if (eq == std::string::npos) throw Error("expected NAME=VENDOR, got '" + item + "'");
     const std::string name = item.substr(0, eq);
-    if (!IsComponent(name)) throw Error("unknown process '" + name + "'");
+    if (!IsComponent(name) && name != "recorder" && name != "live")
+      throw Error("unknown process '" + name + "' (a process of the system, recorder or live)");
     try {
       CheckVendor(item.substr(eq + 1));
     } catch (const Error& e) {
@@ -147,7 +148,7 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
     CheckVendor(v);
     o.default_vendor = v;
   });
-  AddParsed(app, "--vendors", "LIST", "per process, e.g. plant=cyclone,force_sensor=cyclone",
+  AddParsed(app, "--vendors", "LIST", "per process, e.g. plant=cyclone,force_sensor=cyclone (also recorder=, live=)",
             [&o](V v) { o.vendors = ParseVendors(v); });
   AddParsed(app, "--domain", "", "DDS domain id (default: 0)", [&o](V v) {
     o.domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));

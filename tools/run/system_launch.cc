@@ -66,10 +66,11 @@ std::vector<std::string> StopOrder() {
           "plant"};
 }
 
-std::vector<std::string> RecorderOptions(const RunOptions& o) {
+std::vector<std::string> RecorderOptions(const RunOptions& o, const std::string& tool) {
   std::vector<std::string> common = {
-      "--config", o.config,   "--qos",          o.qos,      "--clock",
-      o.clock,    "--vendor", o.default_vendor, "--domain", std::to_string(o.domain)};
+      "--config", o.config,         "--qos",    o.qos,
+      "--clock",  o.clock,          "--vendor", o.VendorOf(tool),
+      "--domain", std::to_string(o.domain)};
   if (!o.security.empty()) {
     common.insert(common.end(), {"--security", SecurityFolder(o, "recorder")});
   }
@@ -81,8 +82,8 @@ std::vector<std::string> RecorderOptions(const RunOptions& o) {
   }
   // With a discovery server, the processes of another vendor publish through imp_bridge.
   int bridged = 0;
-  for (const auto& [name, vendor] : o.vendors) {
-    bridged += !o.discovery_servers.empty() && vendor != o.default_vendor ? 1 : 0;
+  for (const std::string& name : SystemComponents()) {
+    bridged += !o.discovery_servers.empty() && o.VendorOf(name) != o.default_vendor ? 1 : 0;
   }
   if (bridged > 0) common.insert(common.end(), {"--bridged", std::to_string(bridged)});
   return common;

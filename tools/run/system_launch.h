@@ -21,9 +21,10 @@ std::vector<ChildSpec> SystemProcesses(const RunOptions& o, const Law& law,
 /// hardware last.
 std::vector<std::string> StopOrder();
 
-/// imp_record's options shared with the system (config, qos, clock, vendor, domain, network,
-/// --bridged N with a discovery server and processes of another vendor).
-std::vector<std::string> RecorderOptions(const RunOptions& o);
+/// The options of imp_record (`tool` "recorder") or imp_live ("live") shared with the system
+/// (config, qos, clock, domain, network, --bridged N with a discovery server and processes of
+/// another vendor) and the tool's own vendor (--vendors recorder=..., live=..., else --vendor).
+std::vector<std::string> RecorderOptions(const RunOptions& o, const std::string& tool);
 
 /// The recording of `law`: --record FILE, or FILE_<law>.ext with --law all.
 std::string RecordingFile(const RunOptions& o, const Law& law);
