@@ -548,7 +548,20 @@ def emit_topics_h(contract, sources):
     return "".join(out)
 
 
+def viewer_idl(idl_text):
+    """The IDL text with its escaped identifiers written plainly (`_header` -> `header`): OMG IDL
+    4.2 §7.2.3.1 drops the leading underscore, fastddsgen and idlc do, but Foxglove's omgidl
+    parser keeps it. Comments are left as written; a first comment says what was done."""
+    out = ["// idl/impedance.idl as recorded and served (schema version 2): escaped identifiers\n"
+           "// (_header, _component) are written without their underscore, as IDL defines them.\n"]
+    for line in idl_text.splitlines(keepends=True):
+        code, sep, comment = line.partition("//")
+        out.append(re.sub(r"(?<![A-Za-z0-9_])_([A-Za-z]\w*)", r"\1", code) + sep + comment)
+    return "".join(out)
+
+
 def emit_idl_text(idl_text, sources):
+    idl_text = viewer_idl(idl_text)
     delim = "imp_idl"
     while f"){delim}\"" in idl_text:
         delim += "_"

@@ -340,6 +340,13 @@ if(IMP_BUILD_DDS)
   # One ctest test for the whole binary: its tests share one recording (SetUpTestSuite).
   add_test(NAME replay_report COMMAND replay_report_test)
   set_tests_properties(replay_report PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+  # imp_report on a 2 s wall-clock recording (plant on Cyclone): every figure drawn, the
+  # provenance the run's, the recording read by @mcap/core (tests/report_system_test.py).
+  add_test(NAME report_wall
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_system_test.py
+                   --bin $<TARGET_FILE_DIR:imp_run> --interop ${CMAKE_CURRENT_SOURCE_DIR}/mcap_interop
+                   --node ${IMP_NODE} --domain 92)
+  set_tests_properties(report_wall PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300)
 endif()
 
 # imp_bridge's forwarding between vendors (two DDS domains per test, 153..156), label "dds".

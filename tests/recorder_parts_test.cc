@@ -130,5 +130,50 @@ TEST(RecordingGapsTest, CountsMissingSamplesOfCountedStreamsBeforeTheCutOff) {
   std::remove(path.c_str());
 }
 
+// Schema version 2: the log time is the sample's stamp, the receive time is the publish time,
+// and the cut-off before a fault is on the receive time.
+TEST(RecordingGapsTest, SchemaVersion2CutsOnThePublishTime) {
+  const std::string path =
+      ::testing::TempDir() + "/gaps_v2_" + std::to_string(::getpid()) + ".mcap";
+  {
+    mcap::Writer w(path, {});
+    const std::uint16_t js = w.AddChannel(0, "imp/joint_state", "cdr", {});
+    w.AddMetadata("recording", {{"schema_version", "2"}});
+    for (std::uint64_t k = 0; k < 4; ++k) {
+      msg::JointState s;
+      s.header = {k * 2'500'000, k, "joint_io"};
+      const auto bytes = transport::SerializeCdr(s);
+      w.Write(js, static_cast<std::uint32_t>(k), s.header.stamp_ns, 1000 + 10 * k, bytes.data(),
+              bytes.size());
+    }
+    w.Close();
+  }
+  const std::vector<StreamGaps> gaps = RecordingGapsBefore(path, 1025);  // receive times 1000..1020
+  ASSERT_EQ(gaps.size(), 1u);
+  EXPECT_EQ(gaps[0].messages, 3u);
+  EXPECT_EQ(gaps[0].last_seq, 2u);
+  std::remove(path.c_str());
+}
+
+TEST(RunClockTest, LockstepLogsSimulatedTimeAndUnstampedSamplesAtTheNewest) {
+  RunClock clock(/*lockstep=*/true);
+  using T = msg::MessageType;
+  EXPECT_EQ(clock.LogTime(T::kModeCommand, 0), 0u);  // before any stamp
+  EXPECT_EQ(clock.LogTime(T::kJointState, 2'500'000), 2'500'000u);
+  EXPECT_EQ(clock.LogTime(T::kWrench, 5'000'000), 5'000'000u);
+  EXPECT_EQ(clock.LogTime(T::kJointCommand, 2'500'000), 2'500'000u);  // late: its own stamp
+  // Diagnostics are stamped on the wall clock even in lockstep: the newest simulated time.
+  EXPECT_EQ(clock.LogTime(T::kDiagnostics, 987'654'321'000), 5'000'000u);
+  EXPECT_EQ(clock.LogTime(T::kActuatorCommand, 0), 5'000'000u);
+}
+
+TEST(RunClockTest, WallClockLogsEveryStampAsIs) {
+  RunClock clock(/*lockstep=*/false);
+  using T = msg::MessageType;
+  EXPECT_EQ(clock.LogTime(T::kDiagnostics, 7'000'000'000), 7'000'000'000u);
+  EXPECT_EQ(clock.LogTime(T::kModeCommand, 0), 7'000'000'000u);  // imp_run's carries no stamp
+  EXPECT_EQ(clock.LogTime(T::kJointState, 7'002'500'000), 7'002'500'000u);
+}
+
 }  // namespace
 }  // namespace imp::record

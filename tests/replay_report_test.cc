@@ -84,7 +84,8 @@ TEST_F(RecordingTest, ReportHasEveryFigureAndTheTableWithTheRunsFigures) {
   const test::CommandResult r = Execute(Bin("imp_report") + " --out " + out + " " + dir_ + "/rec");
   ASSERT_EQ(r.status, 0) << r.out;
   for (const char* fig : {"fig2_xy.png", "fig3_impedance_error.png", "fig4_forces.png",
-                          "fig5_torques.png", "fig6_index.png"}) {
+                          "fig5_torques.png", "fig6_index.png", "fig2_contact_zoom.png",
+                          "fig_per_law.png", "fig_lyapunov.png", "fig_joints.png"}) {
     std::ifstream png(out + "/" + fig, std::ios::binary);
     ASSERT_TRUE(png) << fig;
     std::string magic(8, '\0');
@@ -109,6 +110,10 @@ TEST_F(RecordingTest, ReportHasEveryFigureAndTheTableWithTheRunsFigures) {
     EXPECT_NEAR(of_law->at("xi_L2_m").get<double>(), live, 1e-8 * live) << law;
   }
   EXPECT_NE(table.find("0.0054"), std::string::npos) << "paper's PD value missing: " << table;
+  // A lockstep run has no latency or deadline-miss figure (tests/report_system_test.py: wall).
+  EXPECT_EQ(table.find("fig_latency_cdf.png"), std::string::npos) << table;
+  EXPECT_NE(table.find("| paper_pd.mcap | pd |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| lockstep |"), std::string::npos) << table;
 }
 
 TEST_F(RecordingTest, ReportRefusesWhatIsNotARecording) {

@@ -31,11 +31,17 @@ add_subdirectory(design)
 
 # imp_record: the DDS recorder (needs the transport and the process shell).
 if(IMP_BUILD_DDS)
+  # SHA-256 of the configuration and the date, for the provenance (imp_record, imp_report).
+  find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+  add_library(imp_digest STATIC record/file_digest.cc)
+  target_include_directories(imp_digest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(imp_digest PUBLIC Imp::core PRIVATE OpenSSL::Crypto Imp::warnings)
   add_library(imp_record_lib STATIC record/recorder.cc record/loss_counter.cc
                                     record/topic_filter.cc record/recording_gaps.cc
                                     record/ready_file.cc)
   target_include_directories(imp_record_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(imp_record_lib PUBLIC Imp::runtime Imp::mcap PRIVATE Imp::warnings)
+  target_link_libraries(imp_record_lib PUBLIC Imp::runtime Imp::mcap imp_digest
+                        PRIVATE Imp::warnings)
   add_executable(imp_record record/record_main.cc)
   target_link_libraries(imp_record PRIVATE imp_record_lib Imp::warnings)
 
@@ -57,7 +63,8 @@ endif()
 if(IMP_BUILD_DDS)
   add_library(imp_report_lib STATIC report/recorded_runs.cc report/report_writer.cc)
   target_include_directories(imp_report_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(imp_report_lib PUBLIC Imp::score Imp::mcap Imp::json PRIVATE Imp::warnings)
+  target_link_libraries(imp_report_lib PUBLIC Imp::score Imp::mcap Imp::json imp_digest
+                        PRIVATE Imp::warnings)
   add_executable(imp_report report/report_main.cc)
   target_link_libraries(imp_report PRIVATE imp_report_lib Imp::cli Imp::warnings)
 endif()

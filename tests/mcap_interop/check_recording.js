@@ -4,7 +4,11 @@
 // chunk and message indexes), decodes every payload with its schema (OMG IDL text, XCDR1) and
 // checks: both passes agree with the statistics record; each (topic, header.source) has strictly
 // increasing header.seq in file order and, for reliable channels with --no-gaps, exactly
-// max - min + 1 messages; MCAP sequence and publish time equal header.seq and header.stamp_ns;
+// max - min + 1 messages; MCAP sequence equals header.seq; by the recording's schema version
+// (docs/recording.md): 1 (no "schema_version"): publish time = header.stamp_ns; 2: the schema
+// names the member `header` (not `_header`), the log time is header.stamp_ns wherever the stamp
+// is on the run's clock, every message has a publish time (system clock) and the "recording"
+// metadata holds the provenance (date_utc, commit, config_sha256, h_s);
 // ControllerState values are finite. Prints one JSON summary line; exit status 1 on a failure.
 "use strict";
 
@@ -97,6 +101,15 @@ async function main() {
     fail(`indexed reader found ${indexedCount} messages, the stream reader ${messages.length}`);
   }
 
+  const recording = metadata.recording ?? {};
+  const version = Number(recording.schema_version ?? 1);
+  if (version >= 2) {
+    for (const key of ["date_utc", "commit", "config_sha256", "h_s", "clock", "vendor"]) {
+      if (!recording[key]) fail(`schema version ${version}: "recording" metadata has no ${key}`);
+    }
+  }
+  const lockstep = recording.clock === "lockstep";
+  const wallStamped = new Set(["imp/diagnostics", "imp/mode_command"]);
   // Decoders from the schemas (encoding omgidl, data = IDL text).
   const readers = new Map();
   for (const [id, ch] of channels) {
@@ -122,8 +135,18 @@ async function main() {
     if (BigInt(m.sequence) !== (seq & 0xffffffffn)) {
       fail(`${ch.topic}: MCAP sequence ${m.sequence} != header.seq ${seq}`);
     }
-    if (m.publishTime !== BigInt(h.stamp_ns)) {
+    if (version < 2 && m.publishTime !== BigInt(h.stamp_ns)) {
       fail(`${ch.topic}: publish time ${m.publishTime} != header.stamp_ns ${h.stamp_ns}`);
+    }
+    if (version >= 2) {
+      if (msg.header === undefined) fail(`${ch.topic}: schema version 2 without a member 'header'`);
+      if (m.publishTime < 1600000000n * 1000000000n) {
+        fail(`${ch.topic}: publish time ${m.publishTime} is not a system-clock time`);
+      }
+      const onRunClock = BigInt(h.stamp_ns) !== 0n && !(lockstep && wallStamped.has(ch.topic));
+      if (onRunClock && m.logTime !== BigInt(h.stamp_ns)) {
+        fail(`${ch.topic}: log time ${m.logTime} != header.stamp_ns ${h.stamp_ns}`);
+      }
     }
     const key = `${ch.topic}@${h.source}`;
     const s = streams.get(key) ?? { topic: ch.topic, min: seq, max: seq, count: 0n, last: -1n };
@@ -171,6 +194,7 @@ async function main() {
       per_topic: perTopic,
       gaps,
       lost_samples_metadata: metadata.lost_samples ?? null,
+      schema_version: version,
     }),
   );
 }

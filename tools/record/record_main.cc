@@ -13,8 +13,11 @@
 #include <cstdlib>
 #include <string>
 
+#include "imp/cli/version.h"
+#include "imp/contract/idl_text.h"
 #include "imp/error.h"
 #include "imp/mcap/mcap.h"
+#include "record/file_digest.h"
 #include "record/ready_file.h"
 #include "record/recorder.h"
 #include "record/topic_filter.h"
@@ -70,6 +73,7 @@ int main(int argc, char** argv) {
   options.writer.compression = mcap::Compression::kZstd;
   std::vector<std::string> allow, block;
   std::string ready_file;
+  std::vector<std::string> extra_info;
   double duration_s = 0;
   runtime::ProcessSpec spec("imp_record", "imp_record", kDescription);
   spec.footer = kFooter;
@@ -105,6 +109,10 @@ int main(int argc, char** argv) {
         "S: start a new file after S seconds of recording (default: never)");
     app.add_flag("--best-effort", options.best_effort,
                  "best-effort readers even where the writers are reliable");
+    app.add_option("--info", extra_info,
+                   "KEY=VALUE: one more entry of the \"recording\" metadata (imp_run gives "
+                   "vendors, profile; repeatable)")
+        ->type_name("KEY=VALUE");
     app.add_option("--ready-file", ready_file,
                    "create PATH once every topic has matched the system's writers");
     app.add_option_function<std::string>(
@@ -128,6 +136,12 @@ int main(int argc, char** argv) {
                   " does not exist or is not writable");
     }
     options.topics = record::SelectTopics(allow, block);
+    for (const std::string& item : extra_info) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw Error("--info: expected KEY=VALUE, got '" + item + "'");
+      }
+    }
   };
   return runtime::RunProcess(argc, argv, spec, [&](runtime::ProcessContext& ctx) -> int {
     options.writer.profile = "";
@@ -139,6 +153,19 @@ int main(int argc, char** argv) {
                     {"compression", std::string(mcap::ToString(options.writer.compression))},
                     {"best_effort", options.best_effort ? "true" : "false"}};
     if (!ctx.options.law.empty()) options.info["law"] = ctx.options.law;  // the law recorded
+    // How the run was made (imp_report's provenance; docs/recording.md).
+    char h[32];
+    std::snprintf(h, sizeof h, "%.9g", ctx.timing.h_s);
+    options.info["schema_version"] = std::to_string(contract::kSchemaVersion);
+    options.info["date_utc"] = record::UtcNow();
+    options.info["commit"] = GitCommit();
+    options.info["version"] = ProjectVersion();
+    options.info["config_sha256"] = record::Sha256OfFile(ctx.options.config_path);
+    options.info["h_s"] = h;
+    for (const std::string& item : extra_info) {
+      options.info[item.substr(0, item.find('='))] = item.substr(item.find('=') + 1);
+    }
+    options.lockstep = ctx.options.clock == contract::ClockMode::kLockstep;
     record::Recorder recorder(*ctx.participant, ctx.qos, options);
     runtime::Log(ctx.name, "recording " + std::to_string(options.topics.size()) + " topics to " +
                                options.output);

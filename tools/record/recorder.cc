@@ -63,9 +63,21 @@ struct Recorder::TypedReader final : Recorder::TopicReader {
   tp::Reader<T> reader;
 };
 
+std::uint64_t RunClock::LogTime(msg::MessageType type, std::uint64_t stamp_ns) {
+  const bool wall_stamped =
+      type == msg::MessageType::kDiagnostics || type == msg::MessageType::kModeCommand;
+  if (stamp_ns != 0 && !(lockstep_ && wall_stamped)) {
+    newest_ns_ = std::max(newest_ns_, stamp_ns);
+    return stamp_ns;
+  }
+  return newest_ns_;
+}
+
 Recorder::Recorder(tp::Participant& participant, const contract::QosProfile& qos,
                    RecorderOptions options)
-    : options_(std::move(options)), writer_(options_.output, options_.writer) {
+    : options_(std::move(options)),
+      writer_(options_.output, options_.writer),
+      run_clock_(options_.lockstep) {
   std::map<msg::MessageType, std::uint16_t> schemas;
   for (const contract::TopicInfo& topic : options_.topics) {
     if (schemas.count(topic.type) == 0) {
@@ -99,11 +111,19 @@ Recorder::Recorder(tp::Participant& participant, const contract::QosProfile& qos
         RecorderQos(contract::QosOf(qos, topic.qos_class), options_.best_effort);
     msg::VisitMessageType(topic.type, [&](auto tag) {
       using T = typename decltype(tag)::type;
-      auto reader = participant.CreateReader<T>(topic.name, mine, [this, channel](const T& v) {
-        Sample s{channel,           v.header.seq,    runtime::RealtimeNs(),
-                 v.header.stamp_ns, v.header.source, tp::SerializeCdr(v)};
-        Enqueue(std::move(s));
-      });
+      const msg::MessageType type = topic.type;
+      auto reader =
+          participant.CreateReader<T>(topic.name, mine, [this, channel, type](const T& v) {
+            Sample s{channel,
+                     v.header.seq,
+                     0,
+                     type,
+                     v.header.stamp_ns,
+                     runtime::RealtimeNs(),
+                     v.header.source,
+                     tp::SerializeCdr(v)};
+            Enqueue(std::move(s));
+          });
       readers_.push_back(std::make_unique<TypedReader<T>>(std::move(reader)));
     });
   }
@@ -125,6 +145,7 @@ void Recorder::Enqueue(Sample sample) {
       return;
     }
     queue_bytes_ += sample.data.size();
+    sample.log_time_ns = run_clock_.LogTime(sample.type, sample.stamp_ns);
     queue_.push_back(std::move(sample));
   }
   queued_.notify_one();
@@ -138,7 +159,7 @@ std::size_t Recorder::WriteQueued() {
     queue_bytes_ = 0;
   }
   for (const Sample& s : batch) {
-    writer_.Write(s.channel, static_cast<std::uint32_t>(s.seq), s.log_time_ns, s.publish_time_ns,
+    writer_.Write(s.channel, static_cast<std::uint32_t>(s.seq), s.log_time_ns, s.receive_time_ns,
                   s.data.data(), s.data.size());
     TopicStats& stats = stats_[s.channel];
     ++stats.messages;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "imp/contract/messages.h"
 #include "imp/contract/qos_profile.h"
 #include "imp/contract/topic_table.h"
 #include "imp/mcap/writer.h"
@@ -29,6 +30,7 @@ struct RecorderOptions {
   bool best_effort = false;                    ///< best-effort readers even for reliable writers
   std::uint64_t max_queue_bytes = 256u << 20;  ///< beyond this, samples are dropped and counted
   std::map<std::string, std::string> info;     ///< written as the "recording" metadata record
+  bool lockstep = false;                       ///< the run's clock is simulated time (see RunClock)
   /// How many of the system's processes reach this participant through imp_bridge: the
   /// bridge's one writer per topic stands for all of them (ready sooner, see AllMatched).
   int bridged_processes = 0;
@@ -41,6 +43,21 @@ contract::TopicQos RecorderQos(const contract::TopicQos& writer_qos, bool best_e
 
 /// "reliable,keep_last=1,transient_local,deadline=0.005s,lease=0.025s" and the like.
 std::string DescribeQos(const contract::TopicQos& qos);
+
+/// The MCAP log time of each recorded sample (schema version 2): its header stamp, the run's
+/// time [ns] (simulated in lockstep, CLOCK_MONOTONIC in wall mode). Samples without a stamp on
+/// that clock (ModeCommand and ActuatorCommand carry 0; Diagnostics and ModeCommand are stamped
+/// on the wall clock even in lockstep) take the newest run time seen so far. Not thread-safe.
+class RunClock {
+ public:
+  explicit RunClock(bool lockstep) : lockstep_(lockstep) {}
+  /// The log time of a sample of `type` stamped `stamp_ns`.
+  std::uint64_t LogTime(msg::MessageType type, std::uint64_t stamp_ns);
+
+ private:
+  bool lockstep_;
+  std::uint64_t newest_ns_ = 0;
+};
 
 /// Counters of one recorded topic.
 struct TopicStats {
@@ -83,8 +100,10 @@ class Recorder {
   struct Sample {
     std::uint16_t channel;
     std::uint64_t seq;
-    std::uint64_t log_time_ns;
-    std::uint64_t publish_time_ns;
+    std::uint64_t log_time_ns;  ///< set by Enqueue (RunClock)
+    msg::MessageType type;
+    std::uint64_t stamp_ns;         ///< header.stamp_ns
+    std::uint64_t receive_time_ns;  ///< system clock, ns since the epoch: the publish time
     std::string source;
     std::vector<std::uint8_t> data;
   };
@@ -102,6 +121,7 @@ class Recorder {
   std::condition_variable queued_;
   std::deque<Sample> queue_;
   std::uint64_t queue_bytes_ = 0;
+  RunClock run_clock_;  // under mutex_, in arrival order
   std::uint64_t dropped_ = 0;
   std::uint64_t messages_ = 0;
   std::uint64_t bytes_ = 0;

@@ -26,11 +26,14 @@ std::optional<msg::MessageType> TypeOf(const std::string& topic) {
   return std::nullopt;
 }
 
-// Calls `f(topic, header, log_time_ns)` for every message of `topics` in the file.
+// Calls `f(topic, header, receive_ns)` for every message of `topics` in the file, with the
+// time imp_record received it (system clock): the publish time from schema version 2 on, the
+// log time before (docs/recording.md, "Schema versions").
 void ForEachHeader(
     const std::string& path, const std::vector<std::string>& topics,
     const std::function<void(const std::string&, const msg::Header&, std::uint64_t)>& f) {
   mcap::Reader reader(path);
+  const bool v2 = mcap::RecordingSchemaVersion(reader.metadata()) >= 2;
   std::map<std::uint16_t, std::pair<std::string, msg::MessageType>> channels;
   for (const auto& [id, channel] : reader.channels()) {
     const auto type = TypeOf(channel.topic);
@@ -53,7 +56,7 @@ void ForEachHeader(
       throw Error(path + ": " + topic + " message at log time " + std::to_string(m.log_time_ns) +
                   " ns does not decode: " + e.what());
     }
-    f(topic, header, m.log_time_ns);
+    f(topic, header, v2 ? m.publish_time_ns : m.log_time_ns);
   }
 }
 

@@ -24,7 +24,8 @@ struct StreamGaps {
 const std::vector<std::string>& CountedStreams();
 
 /// For every counted stream and every writer on it, the samples missing among those the recorder
-/// logged before `before_log_ns` (MCAP log time: CLOCK_REALTIME at reception, ns). Repeated
+/// received before `before_log_ns` (CLOCK_REALTIME at reception, ns: the publish time, or the
+/// log time of a schema-1 recording). Repeated
 /// sequence numbers count once. Samples lost after a writer's last logged one before the cut-off
 /// are not seen (nothing tells that they were published before it). Throws imp::Error naming the
 /// file if it cannot be read or a payload does not decode.

@@ -213,7 +213,12 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
 
   ReplayResult result;
   const Clock::time_point start = Clock::now();
-  const std::uint64_t t0 = items.empty() ? 0 : items.front().log_time_ns;
+  // The earliest log time: file order is arrival order, and a schema-2 recording logs a sample
+  // that came before any stamp (a ModeCommand) at 0, which is not paced.
+  std::uint64_t t0 = 0;
+  for (const Item& item : items) {
+    if (item.log_time_ns > 0 && (t0 == 0 || item.log_time_ns < t0)) t0 = item.log_time_ns;
+  }
   const auto answer_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(o.answer_timeout_s));
   bool step_has_joint_state = false;

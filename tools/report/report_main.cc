@@ -14,6 +14,7 @@
 #include "imp/cli/app.h"
 #include "imp/cli/data_dir.h"
 #include "imp/error.h"
+#include "record/file_digest.h"
 #include "report/recorded_runs.h"
 #include "report/report_writer.h"
 
@@ -30,7 +31,8 @@ struct Options {
 };
 
 // Runs the plotting script on `dir`; throws imp::Error if it fails or a figure is missing.
-void RenderFigures(const std::string& python, const std::string& dir) {
+void RenderFigures(const std::string& python, const std::string& dir,
+                   const std::vector<tools::Figure>& figures) {
   const std::string script = cli::DataPath("tools/report/plot_report.py");
   std::vector<std::string> args = {python, script, dir};
   std::vector<char*> argv;
@@ -44,9 +46,9 @@ void RenderFigures(const std::string& python, const std::string& dir) {
   if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw Error(script + " failed (is python3-matplotlib installed?)");
   }
-  for (const std::string& fig : tools::FigureFiles()) {
-    if (!std::filesystem::is_regular_file(dir + "/" + fig)) {
-      throw Error(dir + "/" + fig + ": figure was not written");
+  for (const tools::Figure& fig : figures) {
+    if (!std::filesystem::is_regular_file(dir + "/" + fig.file)) {
+      throw Error(dir + "/" + fig.file + ": figure was not written");
     }
   }
 }
@@ -58,8 +60,10 @@ int main(int argc, char** argv) {
   auto app = cli::MakeApp(
       "imp_report",
       "Renders the paper's Figs. 2-6 and its table of |xi|L2, |xi'|L2 (29-30) and J (31) from "
-      "MCAP recordings of the ControllerState stream. Writes DIR/report.md, DIR/report.html, "
-      "DIR/summary.json, DIR/runs/<law>_<n>.csv and DIR/fig2_xy.png ... DIR/fig6_index.png. "
+      "MCAP recordings of the ControllerState stream, with how each run was made and more "
+      "figures (V(t), contact zoom, per-law panels, joint space; latency and deadline misses of "
+      "wall runs). Writes DIR/report.md, DIR/report.html, DIR/summary.json, "
+      "DIR/runs/<law>_<n>.csv and DIR/fig*.png. "
       "Exit status 2 on bad arguments, 1 on failure.");
   app->add_option("RECORDING", o.recordings,
                   "an MCAP file written by imp_record, or a directory of them");
@@ -100,22 +104,30 @@ int main(int argc, char** argv) {
     std::vector<tools::ReportRun> runs;
     for (const std::string& file : files) {
       for (tools::RecordedRun& r : tools::ReadRecordedRuns(file)) {
-        tools::ReportRun run{r.source, r.law,
-                             tools::ScoreControllerStates(config, std::move(r.states), true), 0};
+        tools::ReportRun run{r.source,
+                             r.law,
+                             tools::ScoreControllerStates(config, std::move(r.states), true),
+                             0,
+                             std::move(r.provenance),
+                             std::move(r.rates_hz),
+                             std::move(r.joints),
+                             std::move(r.latency_us),
+                             std::move(r.deadlines)};
         double J_sum = 0;
         for (const tools::ScoredSample& s : run.scored.series) J_sum += s.J;
         run.J_mean = J_sum / static_cast<double>(run.scored.series.size());
         runs.push_back(std::move(run));
       }
     }
-    tools::WriteReport(o.out, config, runs);
-    if (o.figures) RenderFigures(o.python, o.out);
+    tools::WriteReport(o.out, config, runs, record::Sha256OfFile(o.config));
+    const std::vector<tools::Figure> figures = tools::Figures(runs);
+    if (o.figures) RenderFigures(o.python, o.out, figures);
     for (const tools::LawSummary& l : tools::SummariseByLaw(runs)) {
       std::printf("%-6s runs %d  |xi|L2 %.6f m  |xi'|L2 %.6f m/s  mean J %.4g\n", l.law.c_str(),
                   l.runs, l.xi_L2_m, l.xi_dot_L2_m_s, l.J_mean);
     }
     std::printf("report: %s/report.md (and report.html, %s)\n", o.out.c_str(),
-                o.figures ? "5 figures" : "no figures");
+                o.figures ? (std::to_string(figures.size()) + " figures").c_str() : "no figures");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imp_report: %s\n", e.what());
     return 1;

@@ -3,10 +3,12 @@
 // summary for the plotting script (JSON), and the table of ‖ξ‖L2, ‖ξ̇‖L2 (29–30) and J (31) per
 // law next to the paper's values (Markdown and HTML).
 
+#include <map>
 #include <string>
 #include <vector>
 
 #include "experiment/system_config.h"
+#include "report/recorded_runs.h"
 #include "score/state_score.h"
 
 namespace imp::tools {
@@ -17,6 +19,17 @@ struct ReportRun {
   std::string law;  ///< Registry name of the law (as recorded).
   ScoredRun scored;
   double J_mean = 0;  ///< Time mean of J (31) over the run.
+  /// How it was made and what else was recorded (RecordedRun's fields; empty when not recorded).
+  std::map<std::string, std::string> provenance;
+  std::map<std::string, double> rates_hz;
+  std::vector<msg::JointState> joints;
+  std::vector<double> latency_us;
+  std::vector<DeadlinePoint> deadlines;
+};
+
+/// One figure of the report: its file in the report folder and its caption.
+struct Figure {
+  std::string file, caption;
 };
 
 /// The five-run figures of one law (§4.3: "the RMS average of the impedance errors of five runs").
@@ -33,12 +46,21 @@ struct LawSummary {
 /// Groups runs by law: registered laws in the registry's order, then any other in order seen.
 std::vector<LawSummary> SummariseByLaw(const std::vector<ReportRun>& runs);
 
-/// Writes `dir`/runs/<law>_<n>.csv, summary.json, report.md and report.html (figures referenced
-/// as fig2_xy.png … fig6_index.png). Throws imp::Error naming the file that cannot be written.
+/// Writes `dir`/runs/<law>_<n>.csv (and _latency.csv, _deadlines.csv for wall runs),
+/// summary.json, report.md and report.html (with the provenance of each recording and every
+/// figure of Figures(runs)). `config_sha256` is that of the configuration given to imp_report
+/// (compared with the recorded one; "" skips the comparison). Throws imp::Error naming the file
+/// that cannot be written.
 void WriteReport(const std::string& dir, const SystemConfig& config,
-                 const std::vector<ReportRun>& runs);
+                 const std::vector<ReportRun>& runs, const std::string& config_sha256 = "");
 
-/// File names of the figures the plotting script renders, in the paper's order (Figs. 2–6).
-const std::vector<std::string>& FigureFiles();
+/// The figures the plotting script renders for `runs`: the paper's Figs. 2–6, then the contact
+/// zoom, per-law panels, V(t) and V̇(t), joint space and, if some run was made on the wall clock,
+/// the latency CDF and the deadline-miss timeline.
+std::vector<Figure> Figures(const std::vector<ReportRun>& runs);
+
+/// "ideal", "rig": why the figures differ from the paper's, in one or two sentences
+/// (docs/profiles.md); a pointer to docs/profiles.md for any other profile.
+std::string DeviationNote(const std::string& profile);
 
 }  // namespace imp::tools

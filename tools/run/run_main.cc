@@ -93,6 +93,14 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   if (!record_file.empty()) {
     std::vector<std::string> recorder_options = RecorderOptions(o, "recorder");
     recorder_options.insert(recorder_options.end(), {"--law", LawName(law)});  // its metadata
+    std::string vendors;  // the provenance only imp_run knows (docs/recording.md)
+    for (const std::string& name : SystemComponents()) {
+      vendors += (vendors.empty() ? "" : ",") + name + "=" + o.VendorOf(name);
+    }
+    recorder_options.insert(
+        recorder_options.end(),
+        {"--info", "vendors=" + vendors, "--info", "profile=" + config.profile.name, "--info",
+         "plant_substeps=" + std::to_string(config.plant.substeps)});
     children.StartRecorder(bin + "/imp_record", recorder_options, record_file, o.record_compression,
                            prefix + "recorder.log");
     children.WaitUntil([&] { return children.RecorderReady(); }, 60,

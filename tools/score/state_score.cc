@@ -26,6 +26,9 @@ ScoredRun ScoreControllerStates(const SystemConfig& config,
     p.f_e_N = wire::ToVec2(s.f_e_N);
     p.tau_Nm = saturation.Write(wire::ToVec2(s.tau_Nm));
     p.mode = s.mode;
+    p.V = s.V;
+    p.V_dot = s.V_dot;
+    p.answered_seq = s.answered_seq;
     metrics.Add({p.xi_m, p.xi_dot_m_s, p.x_m, p.f_e_N, p.tau_Nm});
     if (keep_series) run.series.push_back(p);
   }

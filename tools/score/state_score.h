@@ -3,6 +3,7 @@
 // reproduction scores it: samples in the order of the JointState they answered, τ through
 // joint_io's saturation (Table 1). Shared by imp_run (live) and imp_report (recordings).
 
+#include <cstdint>
 #include <vector>
 
 #include "experiment/system_config.h"
@@ -17,6 +18,8 @@ struct ScoredSample {
   double t_s = 0;
   Vec2 x_m, x_d_m, x_fe_m, xi_m, xi_dot_m_s, f_e_N, tau_Nm;
   double J = 0;
+  double V = 0, V_dot = 0;  ///< Lyapunov function (17) and its derivative (20), as published.
+  std::uint64_t answered_seq = 0;  ///< The JointState it answered.
   unsigned mode = 0;
 };
 

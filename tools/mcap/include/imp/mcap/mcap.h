@@ -5,6 +5,7 @@
 // recorder uses the system clock, Unix epoch).
 
 #include <cstdint>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <string_view>
@@ -50,5 +51,15 @@ struct Message {
 
 /// A metadata record: a name and string key/value pairs.
 using MetadataRecord = std::pair<std::string, std::map<std::string, std::string>>;
+
+/// The "schema_version" of imp_record's "recording" metadata record (contract::kSchemaVersion
+/// when written; 1 for recordings older than the key, and for files of other writers).
+inline int RecordingSchemaVersion(const std::vector<MetadataRecord>& metadata) {
+  for (const auto& [name, entries] : metadata) {
+    const auto v = entries.find("schema_version");
+    if (name == "recording" && v != entries.end()) return std::atoi(v->second.c_str());
+  }
+  return 1;
+}
 
 }  // namespace imp::mcap
