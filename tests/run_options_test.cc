@@ -152,7 +152,8 @@ TEST(RunOptions, BadValuesAreUsageErrorsNamingTheOption) {
   EXPECT_EQ(error({"--clock", "sundial"}).rfind("--clock: unknown clock 'sundial'", 0), 0u);
   EXPECT_EQ(error({"--vendor", "rti"}),
             "--vendor: unknown vendor 'rti' (expected fastdds or cyclone)");
-  EXPECT_EQ(error({"--vendors", "robot=cyclone"}), "--vendors: unknown process 'robot' (a process of the system, recorder or live)");
+  EXPECT_EQ(error({"--vendors", "robot=cyclone"}),
+            "--vendors: unknown process 'robot' (a process of the system, recorder or live)");
   EXPECT_EQ(error({"--vendors", "plant"}), "--vendors: expected NAME=VENDOR, got 'plant'");
   EXPECT_EQ(error({"--vendors", "plant=rti"}),
             "--vendors: plant: unknown vendor 'rti' (expected fastdds or cyclone)");

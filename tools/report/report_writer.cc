@@ -201,8 +201,7 @@ std::vector<std::vector<std::string>> ProvenanceRows(const std::vector<ReportRun
     seen.push_back(r.source);
     const auto& p = r.provenance;
     std::string vendors = Value(p, "vendors");
-    if (vendors == "—" && p.count("vendor") != 0) vendors = "all " + p.at("vendor") + "?";
-    vendors += "; recorder=" + Value(p, "vendor");
+    vendors += "; recorder=" + Value(p, "vendor");  // "—": not recorded (schema version 1)
     const std::string sha = Value(p, "config_sha256");
     std::string rate = "—";
     if (p.count("h_s") != 0) {

@@ -148,7 +148,8 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
     CheckVendor(v);
     o.default_vendor = v;
   });
-  AddParsed(app, "--vendors", "LIST", "per process, e.g. plant=cyclone,force_sensor=cyclone (also recorder=, live=)",
+  AddParsed(app, "--vendors", "LIST",
+            "per process, e.g. plant=cyclone,force_sensor=cyclone (also recorder=, live=)",
             [&o](V v) { o.vendors = ParseVendors(v); });
   AddParsed(app, "--domain", "", "DDS domain id (default: 0)", [&o](V v) {
     o.domain = static_cast<int>(runtime::ParseIntOption("--domain", v, 0, 230));

@@ -68,9 +68,8 @@ std::vector<std::string> StopOrder() {
 
 std::vector<std::string> RecorderOptions(const RunOptions& o, const std::string& tool) {
   std::vector<std::string> common = {
-      "--config", o.config,         "--qos",    o.qos,
-      "--clock",  o.clock,          "--vendor", o.VendorOf(tool),
-      "--domain", std::to_string(o.domain)};
+      "--config", o.config,   "--qos",          o.qos,      "--clock",
+      o.clock,    "--vendor", o.VendorOf(tool), "--domain", std::to_string(o.domain)};
   if (!o.security.empty()) {
     common.insert(common.end(), {"--security", SecurityFolder(o, "recorder")});
   }
