@@ -91,8 +91,16 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   // starts only when it has matched every writer, so nothing of the run is missed.
   const std::string record_file = o.record.empty() ? "" : RecordingFile(o, law);
   if (!record_file.empty()) {
-    std::vector<std::string> recorder_options = RecorderOptions(o);
+    std::vector<std::string> recorder_options = RecorderOptions(o, "recorder");
     recorder_options.insert(recorder_options.end(), {"--law", LawName(law)});  // its metadata
+    std::string vendors;  // the provenance only imp_run knows (docs/recording.md)
+    for (const std::string& name : SystemComponents()) {
+      vendors += (vendors.empty() ? "" : ",") + name + "=" + o.VendorOf(name);
+    }
+    recorder_options.insert(
+        recorder_options.end(),
+        {"--info", "vendors=" + vendors, "--info", "profile=" + config.profile.name, "--info",
+         "plant_substeps=" + std::to_string(config.plant.substeps)});
     children.StartRecorder(bin + "/imp_record", recorder_options, record_file, o.record_compression,
                            prefix + "recorder.log");
     children.WaitUntil([&] { return children.RecorderReady(); }, 60,
@@ -102,7 +110,7 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   std::unique_ptr<LiveChild> live;
   if (o.live) {
     live = std::make_unique<LiveChild>(
-        bin + "/imp_live", RecorderOptions(o),
+        bin + "/imp_live", RecorderOptions(o, "live"),
         std::vector<std::string>{"--bind", o.live_bind, "--port", std::to_string(o.live_port)},
         prefix + "live.log");
   }
