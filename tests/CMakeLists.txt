@@ -69,7 +69,7 @@ target_link_libraries(design_check_test PRIVATE imp_design_lib GTest::gtest GTes
                       Imp::warnings)
 gtest_discover_tests(design_check_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 # imp_design sweep: the study, its thread pool and its statistics (tools/design).
-foreach(test study_test paired_stats_test)
+foreach(test study_test paired_stats_test run_files_test)
   add_executable(${test} ${test}.cc)
   target_link_libraries(${test} PRIVATE imp_design_lib GTest::gtest GTest::gtest_main
                         Imp::warnings)
@@ -135,6 +135,18 @@ if(IMP_BUILD_DDS)
   gtest_discover_tests(system_test DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
 
+  # imp_run --study: a Monte Carlo study confirmed across processes (about 30 s).
+  add_executable(study_runs_system_test study_runs_system_test.cc)
+  target_link_libraries(study_runs_system_test PRIVATE imp_design_lib GTest::gtest
+                        GTest::gtest_main Imp::warnings)
+  target_compile_definitions(study_runs_system_test PRIVATE
+    IMP_RUN_EXE="$<TARGET_FILE:imp_run>"
+    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
+  add_dependencies(study_runs_system_test imp_run imp_plant imp_force_sensor imp_joint_io
+                   imp_trajectory_generator imp_impedance_controller)
+  gtest_discover_tests(study_runs_system_test DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300)
+
   # joint_io through the udp_image plug-in and imp_udp_image_emulator (UDP on loopback), and
   # the refused plug-ins of joint_device_plugins/.
   add_executable(joint_device_system_test joint_device_system_test.cc)
@@ -166,7 +178,7 @@ endif()
 # status file.
 if(IMP_BUILD_DDS)
   foreach(test run_options_test fault_plan_test fault_judge_test run_json_test
-               status_file_test launch_plan_test)
+               status_file_test launch_plan_test study_runs_test)
     add_executable(${test} ${test}.cc)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${test} PRIVATE imp_run_lib GTest::gtest GTest::gtest_main

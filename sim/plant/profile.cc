@@ -1,5 +1,7 @@
 #include "plant/profile.h"
 
+#include <cmath>
+
 #include "imp/config_range.h"
 
 namespace imp {
@@ -66,7 +68,13 @@ PlantProfile LoadPlantProfile(const ConfigNode& n, const std::string& name) {
     f->AllowOnly({"noise_std", "offset", "seed"});
     p.ft.noise_std = GetVec6(*f, "noise_std", p.ft.noise_std);
     p.ft.offset = GetVec6(*f, "offset", p.ft.offset);
-    p.ft.seed = static_cast<unsigned>(f->GetInt("seed", 1));
+    p.ft.seed = 1;
+    if (const auto seed = f->Find("seed")) {  // any 32-bit seed (imp_run --study draws them)
+      const double v = seed->AsDouble();
+      if (v < 0 || v > 4294967295.0 || v != std::floor(v))
+        seed->Fail("must be an integer in [0, 4294967295]");
+      p.ft.seed = static_cast<unsigned>(v);
+    }
     if ((p.ft.noise_std.array() < 0).any()) (*f)["noise_std"].Fail("must be >= 0");
   }
   if (auto w = n.Find("wall")) {

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include <yaml-cpp/yaml.h>
+
 #include "imp/cli/data_dir.h"
 #include "imp/error.h"
 
@@ -91,6 +93,13 @@ Study LoadStudy(const std::string& path) {
   const ConfigNode laws = root["laws"];
   if (!laws.IsSequence() || laws.size() == 0) laws.Fail("expected a list of laws");
   for (size_t i = 0; i < laws.size(); ++i) s.laws.push_back(LoadLaw(laws.At(i)));
+  // The entries as written, for the files of imp_run --study (design/run_files.h).
+  const YAML::Node raw = YAML::LoadFile(path)["laws"];
+  for (size_t i = 0; i < laws.size(); ++i) {
+    YAML::Emitter e;
+    e << YAML::Flow << raw[i];
+    s.law_yaml.push_back(e.c_str());
+  }
   s.gains.resize(std::size(kGainNames));
   if (const auto g = root.Find("gains")) {
     g->AllowOnly({"Kp", "Kv", "Kd", "Bd", "Md"});
@@ -98,6 +107,8 @@ Study LoadStudy(const std::string& path) {
       if (const auto v = g->Find(kGainNames[i])) s.gains[i] = LoadGainValues(*v);
   }
   if (const auto u = root.Find("uncertain")) s.uncertainty = LoadUncertainty(*u);
+  const Uncertainty& u = s.uncertainty;
+  s.has_uncertainty = u.coulomb || u.inertia || u.wall || u.sensor_seed;
   s.check = root.GetBool("check", true);
   return s;
 }

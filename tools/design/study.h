@@ -29,9 +29,11 @@ struct Study {
   std::string path;
   SystemConfig base;                     ///< The system file (with its profile) it starts from.
   std::vector<Law> laws;                 ///< At least one.
+  std::vector<std::string> law_yaml;     ///< Per law: its entry of `laws:` as YAML (flow style).
   std::vector<std::vector<Vec2>> gains;  ///< Per gain of kGainNames: values (empty: the base's).
   Uncertainty uncertainty;
   bool check = true;  ///< `check:` run imp_design check per design (false: verdict "skipped").
+  bool has_uncertainty = false;  ///< `uncertain:` draws at least one quantity.
 };
 
 /// Kp, Kv, Kd, Bd, Md: the order of Study::gains and of the CSV columns.

@@ -40,13 +40,6 @@ Json SummaryJson(const SampleSummary& s) {
   return {{"n", s.n}, {"mean", s.mean}, {"std", s.std}, {"ci95", {s.ci_low, s.ci_high}}};
 }
 
-Json FiguresJson(const RunFigures& f) {
-  Json j;
-  j["ran"] = f.ran;
-  for (const Metric& m : kMetrics) j[m.name] = f.*m.field;
-  return j;
-}
-
 }  // namespace
 
 std::string DesignLabel(const Design& d) {
@@ -118,17 +111,22 @@ Json StudyJson(const StudyResult& result, int runs, unsigned long long seed) {
                   {"failed", result.verdicts[d].failed},
                   {"h_max_s", result.verdicts[d].h_max_s}};
     e["nominal"] = FiguresJson(result.nominal[d]);
-    if (!result.draws.empty()) {
-      Json mc;
-      mc["all_finite"] = AllFinite(result.runs[d]);
-      for (const Metric& m : kMetrics)
-        mc[m.name] = SummaryJson(Summarize(Values(result.runs[d], m.field)));
-      e["monte_carlo"] = mc;
-    }
+    if (!result.draws.empty()) e["monte_carlo"] = MonteCarloJson(result.runs[d]);
     j["designs"].push_back(e);
   }
-  j["pairs"] = Json::array();
-  if (result.draws.empty()) return j;
+  j["pairs"] = result.draws.empty() ? Json::array() : PairsJson(result);
+  return j;
+}
+
+Json MonteCarloJson(const std::vector<RunFigures>& runs) {
+  Json mc;
+  mc["all_finite"] = AllFinite(runs);
+  for (const Metric& m : kMetrics) mc[m.name] = SummaryJson(Summarize(Values(runs, m.field)));
+  return mc;
+}
+
+Json PairsJson(const StudyResult& result) {
+  Json pairs = Json::array();
   for (size_t a = 0; a < result.designs.size(); ++a) {
     for (size_t b = a + 1; b < result.designs.size(); ++b) {
       Json p;
@@ -138,10 +136,23 @@ Json StudyJson(const StudyResult& result, int runs, unsigned long long seed) {
         p["difference"][m.name] = SummaryJson(SummarizePairedDifference(
             Values(result.runs[a], m.field), Values(result.runs[b], m.field)));
       }
-      j["pairs"].push_back(p);
+      pairs.push_back(p);
     }
   }
+  return pairs;
+}
+
+Json FiguresJson(const RunFigures& f) {
+  Json j;
+  j["ran"] = f.ran;
+  for (const Metric& m : kMetrics) j[m.name] = f.*m.field;
   return j;
+}
+
+std::vector<double RunFigures::*> SummarizedFigures() {
+  std::vector<double RunFigures::*> fields;
+  for (const Metric& m : kMetrics) fields.push_back(m.field);
+  return fields;
 }
 
 void PrintStudyTable(std::FILE* out, const StudyResult& result) {
@@ -157,7 +168,12 @@ void PrintStudyTable(std::FILE* out, const StudyResult& result) {
                  f.xi_L2_m, f.xi_dot_L2_m_s, f.f_max_N, f.tau_peak_ratio, f.J_mean, f.saturation_s);
   }
   if (result.draws.empty()) return;
-  std::fprintf(out, "\nMonte Carlo, %zu runs (mean, std, 95 %% CI of the mean):\n",
+  std::fprintf(out, "\n");
+  PrintMonteCarloTable(out, result);
+}
+
+void PrintMonteCarloTable(std::FILE* out, const StudyResult& result) {
+  std::fprintf(out, "Monte Carlo, %zu runs (mean, std, 95 %% CI of the mean):\n",
                result.draws.size());
   const Metric shown[] = {kMetrics[0], kMetrics[1], kMetrics[4]};
   for (size_t d = 0; d < result.designs.size(); ++d) {

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "design/study_runner.h"
 #include "imp/json/json.h"
@@ -24,5 +25,22 @@ Json StudyJson(const StudyResult& result, int runs, unsigned long long seed);
 
 /// The designs' figures; with runs, mean, std and 95 % CI per design and per pair.
 void PrintStudyTable(std::FILE* out, const StudyResult& result);
+
+/// The Monte Carlo part of the table (result.draws not empty): the designs, their mean, std and
+/// 95 % CI, and the paired differences. imp_run --study prints it for the distributed runs.
+void PrintMonteCarloTable(std::FILE* out, const StudyResult& result);
+
+/// {"all_finite", metric: {"n", "mean", "std", "ci95"}} of one design's runs.
+Json MonteCarloJson(const std::vector<RunFigures>& runs);
+
+/// [{"a", "b", "difference": {metric: summary of a − b}}] for every pair of designs.
+Json PairsJson(const StudyResult& result);
+
+/// {"ran", metric: value} of one experiment.
+Json FiguresJson(const RunFigures& f);
+
+/// The figures summarised and compared (xi_L2_m, xi_dot_L2_m_s, f_max_N, tau_peak_ratio, J_mean,
+/// saturation_s), in that order.
+std::vector<double RunFigures::*> SummarizedFigures();
 
 }  // namespace imp::tools

@@ -30,36 +30,17 @@ double Sample(const Distribution& d, std::mt19937_64& g) {
 
 // One experiment's figures; `recorder` (if given) collects what the design check needs.
 RunFigures Measure(const SystemConfig& c, ConfigurationRunRecorder* recorder) {
-  RunFigures f;
-  double xi_ratio_sum = 0, f_sq_sum = 0, saturated = 0, tau_ratio = 0;
-  long n = 0;
+  FiguresAccumulator figures(c.h_s, c.joint_io.tau_limit_Nm);
   RunMetrics m;
   try {
     m = RunExperiment(c, c.controller.law, [&](const CycleRecord& r) {
       if (recorder != nullptr) recorder->Add(r);
-      const Vec2 x_r = r.x_d_m - r.x_fe_m;  // (31)
-      if (x_r.squaredNorm() > 0) xi_ratio_sum += r.xi_m.squaredNorm() / x_r.squaredNorm();
-      f_sq_sum += r.f_e_N.squaredNorm();
-      const double ratio =
-          r.tau_cmd_Nm.cwiseAbs().cwiseQuotient(c.joint_io.tau_limit_Nm).maxCoeff();
-      tau_ratio = std::isfinite(ratio) ? std::max(tau_ratio, ratio) : INFINITY;
-      if (!(ratio <= 1.0)) saturated += c.h_s;
-      ++n;
+      figures.Add(r.xi_m, r.x_d_m - r.x_fe_m, r.f_e_N, r.tau_cmd_Nm);
     });
   } catch (const Error&) {
-    return f;  // the controller refused the gains (33): no run
+    return RunFigures{};  // the controller refused the gains (33): no run
   }
-  f.ran = true;
-  f.xi_L2_m = m.xi_L2_m;
-  f.xi_dot_L2_m_s = m.xi_dot_L2_m_s;
-  f.f_max_N = m.f_max_N;
-  f.tau_peak_ratio = tau_ratio;
-  const double f_max_sq = m.f_max_N * m.f_max_N;
-  f.J_mean = n == 0 ? 0.0 : (xi_ratio_sum + (f_max_sq > 0 ? f_sq_sum / f_max_sq : 0.0)) / n;
-  f.saturation_s = saturated;
-  f.finite = std::isfinite(f.xi_L2_m) && std::isfinite(f.xi_dot_L2_m_s) &&
-             std::isfinite(f.f_max_N) && std::isfinite(f.tau_peak_ratio) && std::isfinite(f.J_mean);
-  return f;
+  return figures.Result(m);
 }
 
 Verdict Check(const SystemConfig& c, const ConfigurationRun& run) {
@@ -76,9 +57,37 @@ Verdict Check(const SystemConfig& c, const ConfigurationRun& run) {
 
 }  // namespace
 
+void FiguresAccumulator::Add(const Vec2& xi_m, const Vec2& x_r_m, const Vec2& f_e_N,
+                             const Vec2& tau_cmd_Nm) {
+  if (x_r_m.squaredNorm() > 0) xi_ratio_sum_ += xi_m.squaredNorm() / x_r_m.squaredNorm();  // (31)
+  f_sq_sum_ += f_e_N.squaredNorm();
+  const double ratio = tau_cmd_Nm.cwiseAbs().cwiseQuotient(limit_).maxCoeff();
+  tau_ratio_ = std::isfinite(ratio) ? std::max(tau_ratio_, ratio) : INFINITY;
+  if (!(ratio <= 1.0)) saturated_s_ += h_s_;
+  ++n_;
+}
+
+RunFigures FiguresAccumulator::Result(const RunMetrics& m) const {
+  RunFigures f;
+  f.ran = true;
+  f.xi_L2_m = m.xi_L2_m;
+  f.xi_dot_L2_m_s = m.xi_dot_L2_m_s;
+  f.f_max_N = m.f_max_N;
+  f.tau_peak_ratio = tau_ratio_;
+  const double f_max_sq = m.f_max_N * m.f_max_N;
+  f.J_mean = n_ == 0 ? 0.0 : (xi_ratio_sum_ + (f_max_sq > 0 ? f_sq_sum_ / f_max_sq : 0.0)) / n_;
+  f.saturation_s = saturated_s_;
+  f.finite = std::isfinite(f.xi_L2_m) && std::isfinite(f.xi_dot_L2_m_s) &&
+             std::isfinite(f.f_max_N) && std::isfinite(f.tau_peak_ratio) && std::isfinite(f.J_mean);
+  return f;
+}
+
+RunFigures MeasureRun(const SystemConfig& c) { return Measure(c, nullptr); }
+
 std::vector<Design> ExpandDesigns(const Study& study) {
   std::vector<Design> designs;
-  for (const Law& law : study.laws) designs.push_back({law, study.base.controller.gains});
+  for (size_t i = 0; i < study.laws.size(); ++i)
+    designs.push_back({study.laws[i], study.base.controller.gains, i});
   Mat2 ImpedanceGains::*const members[] = {&ImpedanceGains::Kp, &ImpedanceGains::Kv,
                                            &ImpedanceGains::Kd, &ImpedanceGains::Bd,
                                            &ImpedanceGains::Md};

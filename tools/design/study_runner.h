@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "design/study.h"
+#include "imp/metrics.h"
 
 namespace imp::tools {
 
@@ -18,6 +19,7 @@ namespace imp::tools {
 struct Design {
   Law law;
   ImpedanceGains gains;
+  size_t law_index = 0;  ///< Its entry in Study::laws (and Study::law_yaml).
 };
 
 /// The quantities drawn for one Monte Carlo run (the profile's values where nothing is drawn).
@@ -37,6 +39,28 @@ struct RunFigures {
   double saturation_s = NAN;                  ///< Time any |τ_cmd,i| exceeded its limit.
   bool finite = false;                        ///< Every figure finite (a diverged run is not).
 };
+
+/// The figures of RunFigures that need more than RunMetrics, from the run's periods in order:
+/// the in-process simulation and imp_run --study (from the ControllerStates) feed it alike.
+class FiguresAccumulator {
+ public:
+  /// `h_s`: the period [s]; `tau_limit_Nm`: joint_io's limits of Table 1.
+  FiguresAccumulator(double h_s, const Vec2& tau_limit_Nm) : h_s_(h_s), limit_(tau_limit_Nm) {}
+  /// One period: ξ, x_d − x_fe, f_e (base frame) [m, N] and the commanded, unsaturated τ [N·m].
+  void Add(const Vec2& xi_m, const Vec2& x_r_m, const Vec2& f_e_N, const Vec2& tau_cmd_Nm);
+  /// The run's figures with the scores (29–30) and f_max of `m`.
+  RunFigures Result(const RunMetrics& m) const;
+
+ private:
+  double h_s_;
+  Vec2 limit_;
+  double xi_ratio_sum_ = 0, f_sq_sum_ = 0, saturated_s_ = 0, tau_ratio_ = 0;
+  long n_ = 0;
+};
+
+/// One experiment over the in-process simulation with `c` as is (ran = false if the controller
+/// refuses its gains): what imp_design sweep computes per run.
+RunFigures MeasureRun(const SystemConfig& c);
 
 /// A design's verdict from imp_design check on its nominal run.
 struct Verdict {

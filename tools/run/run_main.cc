@@ -4,21 +4,26 @@
 // the fault plan, judges and scores the run, stops them, and prints the same table and JSON as
 // imp_reproduce. Its parts: run_options (the command line), supervisor (the children),
 // system_monitor (its DDS participant), fault_plan / fault_runner (the timed actions),
-// fault_judge (the verdict), run_json (the report).
+// fault_judge (the verdict), run_json (the report), study_runs (--study: a Monte Carlo study of
+// imp_design sweep run across processes and compared with the in-process runs).
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "design/run_files.h"
+#include "design/study_output.h"
 #include "experiment/run_report.h"
 #include "experiment/system_config.h"
 #include "imp/cli/app.h"
 #include "imp/cli/data_dir.h"
 #include "imp/contract/qos_profile.h"
+#include "imp/design_check.h"
 #include "imp/error.h"
 #include "run/fault_judge.h"
 #include "run/fault_plan.h"
@@ -28,6 +33,7 @@
 #include "run/run_json.h"
 #include "run/run_options.h"
 #include "run/status_file.h"
+#include "run/study_runs.h"
 #include "run/supervisor.h"
 #include "run/system_launch.h"
 #include "run/system_monitor.h"
@@ -66,9 +72,10 @@ void MeasureCosts(runtime::StallProbe* stall_probe, const Supervisor& children, 
 }
 
 /// One law from start to stop; throws imp::Error with the reason (and the failing process's
-/// log) on failure.
+/// log) on failure. `states` (if given) receives the run's ControllerStates.
 RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPlan& plan, Law law,
-                 runtime::StopSignal& stop) {
+                 runtime::StopSignal& stop,
+                 std::vector<msg::ControllerState>* states = nullptr) {
   const contract::QosProfile qos =
       contract::LoadQosProfile(o.qos, contract::ParseClockMode(o.clock), config.h_s);
   const auto steps = static_cast<std::uint64_t>(std::llround(config.duration_s / config.h_s));
@@ -166,7 +173,58 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   r.expected = steps;
   r.diagnostics = seen.diagnostics;
   r.steps_per_s = static_cast<double>(steps) / run_s;
+  if (states != nullptr) *states = seen.states;
   return r;
+}
+
+/// imp_run --study: every design of the study under each of the --runs draws (design/run_files.h
+/// writes what the processes read into LOGS/run_NNN/<design>_<law>/), each run's figures beside
+/// the in-process run of the same draw, and the paired statistics of the distributed runs.
+int RunStudyAcrossProcesses(const RunOptions& o, const Study& study, runtime::StopSignal& stop) {
+  const std::vector<Design> designs = ExpandDesigns(study);
+  StudyRuns s = MakeStudyRuns(designs, DrawRuns(study, o.runs, o.seed), o.clock);
+  for (size_t r = 0; r < s.distributed.draws.size(); ++r) {
+    const auto started = std::chrono::steady_clock::now();
+    for (size_t d = 0; d < designs.size(); ++d) {
+      const Draw& draw = s.distributed.draws[r];
+      char folder[64];
+      std::snprintf(folder, sizeof folder, "/run_%03zu/%zu_", r, d);
+      RunOptions ro = o;
+      ro.logs = o.logs + folder + LawName(designs[d].law);
+      std::filesystem::create_directories(ro.logs);
+      const RunFiles files = WriteRunFiles(study, designs[d], draw, static_cast<int>(r), ro.logs);
+      ro.config = files.config;
+      ro.laws = {designs[d].law};
+      ro.all_laws = false;
+      const SystemConfig config = LoadSystemConfig(files.config, "", LawName(designs[d].law));
+      std::vector<msg::ControllerState> states;
+      RunLaw(ro, config, FaultPlan{}, designs[d].law, stop, &states);
+      s.distributed.runs[d][r] = FiguresFromStates(config, std::move(states));
+      s.in_process[d][r] = MeasureRun(ConfigFor(study, designs[d], &draw));
+      std::fprintf(stderr, "imp_run: run %zu/%zu %s: xi_L2 %.9g m, in-process %.9g m (%s)\n",
+                   r + 1, s.distributed.draws.size(), LawName(designs[d].law),
+                   s.distributed.runs[d][r].xi_L2_m, s.in_process[d][r].xi_L2_m,
+                   FiguresDifference(s.distributed.runs[d][r], s.in_process[d][r]) <=
+                           kIdenticalTolerance
+                       ? "identical"
+                       : "different");
+    }
+    s.seconds[r] = SecondsSince(started);
+  }
+  for (size_t d = 0; d < designs.size(); ++d)
+    std::printf("%-4zu %s\n", d, DesignLabel(designs[d]).c_str());
+  PrintMonteCarloTable(stdout, s.distributed);
+  const std::string confirmation = ConfirmationLine(s);
+  double total = 0;
+  for (double t : s.seconds) total += t;
+  std::printf("%s\n%zu runs x %zu designs across processes (%s) in %.1f s (%.1f s per run)\n",
+              confirmation.c_str(), s.distributed.draws.size(), designs.size(), o.clock.c_str(),
+              total, total / static_cast<double>(s.distributed.draws.size()));
+  if (o.json) std::printf("%s\n", DumpJson(StudyRunsJson(s, o.study, o.seed)).c_str());
+  const bool confirmed =
+      o.clock != "lockstep" || IdenticalRuns(s) == static_cast<int>(s.distributed.draws.size());
+  if (!confirmed) std::fprintf(stderr, "imp_run: %s\n", confirmation.c_str());
+  return confirmed ? cli::kExitOk : cli::kExitFailure;
 }
 
 }  // namespace
@@ -182,7 +240,21 @@ int main(int argc, char** argv) {
   AddRunOptions(*app, o);
   if (const int status = cli::Parse(*app, argc, argv); status >= 0) return status;
   FaultPlan plan;
+  Study study;
   try {
+    if (!o.study.empty()) {  // its configuration, before the default --qos is taken beside it
+      study = LoadStudy(o.study);
+      if (!study.has_uncertainty)
+        throw Error(o.study + ": no uncertain: block drawing a quantity (coulomb_scale, "
+                              "inertia_scale, wall_x_m, sensor_seed): nothing to draw per run");
+      o.config = study.base.source;
+      for (const Design& d : ExpandDesigns(study)) {
+        const DesignViolation v = FindDesignViolation(d.law, d.gains);
+        if (v.gain != nullptr)
+          throw Error(o.study + ": design " + DesignLabel(d) + ": " + v.gain + v.problem +
+                      " (the controller would refuse it)");
+      }
+    }
     CheckRunOptions(o);
     plan = ParseFaultPlan(o.faults);
   } catch (const Error& e) {
@@ -191,7 +263,11 @@ int main(int argc, char** argv) {
   SystemConfig config;
   try {
     // Every law that will run is checked against the gains (eq. 33), as each process will.
-    for (Law law : o.laws) config = LoadSystemConfig(o.config, o.profile, LawName(law));
+    if (o.study.empty()) {
+      for (Law law : o.laws) config = LoadSystemConfig(o.config, o.profile, LawName(law));
+    } else {
+      config = study.base;
+    }
     contract::LoadQosProfile(o.qos, contract::ParseClockMode(o.clock), config.h_s);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imp_run: %s\n", e.what());
@@ -208,6 +284,7 @@ int main(int argc, char** argv) {
   std::string recorder_failures;
   try {
     CreateLogFolder(o);
+    if (!o.study.empty()) return RunStudyAcrossProcesses(o, study, stop);
     for (Law law : o.laws) {
       RunRecord r = RunLaw(o, config, plan, law, stop);
       r.idle_poll_cpus = idle_poll ? idle_poll->cpus() : 0;

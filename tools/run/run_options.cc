@@ -248,6 +248,26 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
             "thread on each CPU (every 0.5 ms), reported as host_late_* in the JSON: the "
             "platform's share of any deadline miss (default: on)",
             [&o](V v) { o.stall_probe = runtime::ParseOnOffOption("--stall-probe", v); });
+  CLI::Option* study =
+      app.add_option("--study", o.study,
+                     "a Monte Carlo study of imp_design sweep (docs/design.md) run across "
+                     "processes: --runs N draws of its uncertain: block (--seed S, the same "
+                     "draws as imp_design sweep), each law of the study per draw, compared paired "
+                     "and with the in-process run of the same draw")
+          ->type_name("FILE");
+  CLI::Option* runs = app.add_option("--runs", o.runs, "with --study: Monte Carlo runs (>= 1)")
+                          ->type_name("N")
+                          ->check(CLI::Range(1, 100000));
+  CLI::Option* seed =
+      app.add_option("--seed", o.seed, "with --study: seed of the draws (default: 1)")
+          ->type_name("S");
+  study->needs(runs);
+  runs->needs(study);
+  seed->needs(study);
+  // The study names its configuration, profile and laws; faults and recordings are per run.
+  for (const char* other : {"--config", "--profile", "--law", "--pause", "--kill", "--restart",
+                            "--rearm", "--at", "--record"})
+    study->excludes(app.get_option(other));
 }
 
 void CheckRunOptions(RunOptions& o) {
