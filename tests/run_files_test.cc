@@ -2,23 +2,21 @@
 // for one Monte Carlo run, loaded as the processes load them, are the configuration imp_design
 // sweep runs in-process for that draw, and run the same experiment bit for bit.
 
+#include "design/run_files.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include "design/run_files.h"
 #include "imp/error.h"
+#include "support/study_file.h"
 
 namespace imp::tools {
 namespace {
 
-std::string WriteStudy(const std::string& name, const std::string& body) {
-  const std::string path = ::testing::TempDir() + "/" + name + ".yaml";
-  std::ofstream(path) << "config: " << IMP_DEFAULT_CONFIG << "\n" << body;
-  return path;
-}
+using test::WriteStudy;
 
 std::string Folder(const std::string& name) {
   const std::string dir = ::testing::TempDir() + "/" + name;

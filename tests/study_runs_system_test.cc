@@ -12,18 +12,15 @@
 
 #include "design/study_output.h"
 #include "support/command.h"
+#include "support/study_file.h"
 
 namespace imp::tools {
 namespace {
 
+using test::WriteStudy;
+
 using test::CommandResult;
 using test::Execute;
-
-std::string WriteStudy(const std::string& name, const std::string& body) {
-  const std::string path = ::testing::TempDir() + "/" + name + ".yaml";
-  std::ofstream(path) << "config: " << IMP_DEFAULT_CONFIG << "\n" << body;
-  return path;
-}
 
 constexpr const char* kStudy =
     "profile: rig\nduration_s: 1.0\nlaws: [pd, tanhd]\n"
@@ -34,8 +31,8 @@ constexpr const char* kStudy =
     "  sensor_seed: true\n";
 
 CommandResult ImpRun(const std::string& logs, const std::string& args) {
-  return Execute(std::string(IMP_RUN_EXE) + " --qos " + IMP_DEFAULT_QOS + " --logs " + logs +
-                 " " + args);
+  return Execute(std::string(IMP_RUN_EXE) + " --qos " + IMP_DEFAULT_QOS + " --logs " + logs + " " +
+                 args);
 }
 
 void ExpectSame(const Json& a, const Json& b, const std::string& what) {
@@ -96,7 +93,8 @@ TEST(StudyRunsSystem, ThreeDrawsAcrossProcessesAreTheInProcessStudy) {
                         "design " + std::to_string(d));
   }
   ASSERT_EQ(j["pairs"].size(), 1u);
-  ExpectSameSummaries(j["pairs"][0]["difference"], expected["pairs"][0]["difference"], "pd - tanhd");
+  ExpectSameSummaries(j["pairs"][0]["difference"], expected["pairs"][0]["difference"],
+                      "pd - tanhd");
   // The draws differ, so the spread is not zero: the test compares statistics, not constants.
   EXPECT_GT(j["designs"][0]["monte_carlo"]["xi_L2_m"]["std"].get<double>(), 0.0);
   // What the processes read is in each run's folder.

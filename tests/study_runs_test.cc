@@ -2,6 +2,8 @@
 // order, give the figures the in-process sweep gives; the comparison counts identical runs; the
 // summary says whether the study is confirmed.
 
+#include "run/study_runs.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +12,6 @@
 #include <random>
 
 #include "experiment/experiment.h"
-#include "run/study_runs.h"
 
 namespace imp::tools {
 namespace {

@@ -9,16 +9,12 @@
 #include "design/paired_stats.h"
 #include "design/study_output.h"
 #include "imp/error.h"
+#include "support/study_file.h"
 
 namespace imp::tools {
 namespace {
 
-// A study file in the test's temporary folder, starting from the shipped configuration.
-std::string WriteStudy(const std::string& name, const std::string& body) {
-  const std::string path = ::testing::TempDir() + "/" + name + ".yaml";
-  std::ofstream(path) << "config: " << IMP_DEFAULT_CONFIG << "\n" << body;
-  return path;
-}
+using test::WriteStudy;
 
 std::vector<double> Column(const StudyResult& r, size_t design) {
   std::vector<double> v;

@@ -81,8 +81,7 @@ RunFiles WriteRunFiles(const Study& study, const Design& design, const Draw& dra
   YAML::Emitter out;
   out << root;
   Write(files.config, std::string("# ") + study.path + ", run " + std::to_string(run) + ", " +
-                          design.law.name + " (written by imp_run --study)\n" + out.c_str() +
-                          "\n");
+                          design.law.name + " (written by imp_run --study)\n" + out.c_str() + "\n");
   return files;
 }
 

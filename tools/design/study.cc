@@ -1,8 +1,8 @@
 #include "design/study.h"
 
-#include <filesystem>
-
 #include <yaml-cpp/yaml.h>
+
+#include <filesystem>
 
 #include "imp/cli/data_dir.h"
 #include "imp/error.h"

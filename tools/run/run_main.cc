@@ -74,8 +74,7 @@ void MeasureCosts(runtime::StallProbe* stall_probe, const Supervisor& children, 
 /// One law from start to stop; throws imp::Error with the reason (and the failing process's
 /// log) on failure. `states` (if given) receives the run's ControllerStates.
 RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPlan& plan, Law law,
-                 runtime::StopSignal& stop,
-                 std::vector<msg::ControllerState>* states = nullptr) {
+                 runtime::StopSignal& stop, std::vector<msg::ControllerState>* states = nullptr) {
   const contract::QosProfile qos =
       contract::LoadQosProfile(o.qos, contract::ParseClockMode(o.clock), config.h_s);
   const auto steps = static_cast<std::uint64_t>(std::llround(config.duration_s / config.h_s));
@@ -201,13 +200,13 @@ int RunStudyAcrossProcesses(const RunOptions& o, const Study& study, runtime::St
       RunLaw(ro, config, FaultPlan{}, designs[d].law, stop, &states);
       s.distributed.runs[d][r] = FiguresFromStates(config, std::move(states));
       s.in_process[d][r] = MeasureRun(ConfigFor(study, designs[d], &draw));
-      std::fprintf(stderr, "imp_run: run %zu/%zu %s: xi_L2 %.9g m, in-process %.9g m (%s)\n",
-                   r + 1, s.distributed.draws.size(), LawName(designs[d].law),
-                   s.distributed.runs[d][r].xi_L2_m, s.in_process[d][r].xi_L2_m,
-                   FiguresDifference(s.distributed.runs[d][r], s.in_process[d][r]) <=
-                           kIdenticalTolerance
-                       ? "identical"
-                       : "different");
+      std::fprintf(
+          stderr, "imp_run: run %zu/%zu %s: xi_L2 %.9g m, in-process %.9g m (%s)\n", r + 1,
+          s.distributed.draws.size(), LawName(designs[d].law), s.distributed.runs[d][r].xi_L2_m,
+          s.in_process[d][r].xi_L2_m,
+          FiguresDifference(s.distributed.runs[d][r], s.in_process[d][r]) <= kIdenticalTolerance
+              ? "identical"
+              : "different");
     }
     s.seconds[r] = SecondsSince(started);
   }
@@ -245,8 +244,9 @@ int main(int argc, char** argv) {
     if (!o.study.empty()) {  // its configuration, before the default --qos is taken beside it
       study = LoadStudy(o.study);
       if (!study.has_uncertainty)
-        throw Error(o.study + ": no uncertain: block drawing a quantity (coulomb_scale, "
-                              "inertia_scale, wall_x_m, sensor_seed): nothing to draw per run");
+        throw Error(o.study +
+                    ": no uncertain: block drawing a quantity (coulomb_scale, "
+                    "inertia_scale, wall_x_m, sensor_seed): nothing to draw per run");
       o.config = study.base.source;
       for (const Design& d : ExpandDesigns(study)) {
         const DesignViolation v = FindDesignViolation(d.law, d.gains);

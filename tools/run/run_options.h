@@ -65,9 +65,9 @@ struct RunOptions {
   std::vector<std::string> emulator_args;   ///< --emulator "ARGS" (netft only), split on spaces
   std::string joint_device;  ///< --joint-device plant|udp_image ("" the configuration's)
   std::vector<std::string> joint_emulator_args;  ///< --joint-emulator "ARGS" (udp_image only)
-  std::string study;             ///< --study FILE: a Monte Carlo study (design/study.h); "" none
-  int runs = 0;                  ///< --runs N (with --study)
-  unsigned long long seed = 1;   ///< --seed S (with --study): imp_design sweep's seed
+  std::string study;            ///< --study FILE: a Monte Carlo study (design/study.h); "" none
+  int runs = 0;                 ///< --runs N (with --study)
+  unsigned long long seed = 1;  ///< --seed S (with --study): imp_design sweep's seed
 
   bool wall() const { return clock == "wall"; }
   bool netft() const { return device == "netft"; }

@@ -53,8 +53,8 @@ int IdenticalRuns(const StudyRuns& s) {
   for (size_t r = 0; r < s.distributed.draws.size(); ++r) {
     bool same = true;
     for (size_t d = 0; d < s.distributed.designs.size(); ++d)
-      same = same && FiguresDifference(s.distributed.runs[d][r], s.in_process[d][r]) <=
-                         kIdenticalTolerance;
+      same = same &&
+             FiguresDifference(s.distributed.runs[d][r], s.in_process[d][r]) <= kIdenticalTolerance;
     identical += same ? 1 : 0;
   }
   return identical;
@@ -105,11 +105,12 @@ Json StudyRunsJson(const StudyRuns& s, const std::string& study, unsigned long l
   }
   j["pairs"] = PairsJson(r);
   const int same = IdenticalRuns(s);
-  j["in_process"] = {{"identical_runs", same},
-                     {"runs", r.draws.size()},
-                     {"largest_difference", LargestDifference(s)},
-                     {"tolerance", kIdenticalTolerance},
-                     {"confirmed", s.clock == "lockstep" && same == static_cast<int>(r.draws.size())}};
+  j["in_process"] = {
+      {"identical_runs", same},
+      {"runs", r.draws.size()},
+      {"largest_difference", LargestDifference(s)},
+      {"tolerance", kIdenticalTolerance},
+      {"confirmed", s.clock == "lockstep" && same == static_cast<int>(r.draws.size())}};
   j["per_run"] = Json::array();
   double total = 0;
   for (size_t k = 0; k < r.draws.size(); ++k) {
@@ -124,9 +125,10 @@ Json StudyRunsJson(const StudyRuns& s, const std::string& study, unsigned long l
     total += s.seconds[k];
     run["designs"] = Json::array();
     for (size_t d = 0; d < r.designs.size(); ++d) {
-      run["designs"].push_back({{"distributed", FiguresJson(r.runs[d][k])},
-                                {"in_process", FiguresJson(s.in_process[d][k])},
-                                {"difference", FiguresDifference(r.runs[d][k], s.in_process[d][k])}});
+      run["designs"].push_back(
+          {{"distributed", FiguresJson(r.runs[d][k])},
+           {"in_process", FiguresJson(s.in_process[d][k])},
+           {"difference", FiguresDifference(r.runs[d][k], s.in_process[d][k])}});
     }
     j["per_run"].push_back(run);
   }
