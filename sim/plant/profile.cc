@@ -33,7 +33,6 @@ void CheckProfileRanges(const ConfigNode& n, const PlantProfile& p) {
   if (const auto f = n.Find("ft")) {
     CheckRange(*f, "noise_std", p.ft.noise_std, {0, 1000, "N or N·m"});
     CheckRange(*f, "offset", p.ft.offset, {-1000, 1000, "N or N·m"});
-    CheckRange(*f, "seed", f->GetInt("seed", 1), {0, 2147483647, ""});
   }
   if (const auto w = n.Find("wall")) {
     CheckRange(*w, "mu", p.wall_mu, {0, 10, ""});

@@ -146,6 +146,7 @@ SystemConfig ConfigFor(const Study& study, const Design& design, const Draw* dra
     Wall wall = c.plant.wall;
     wall.point_m += (draw->wall_x_m - wall.normal.dot(wall.point_m)) * wall.normal;
     c.plant = MakePlantConfig(c.nominal, wall, p, c.plant.tau_limit_Nm, c.plant.substeps);
+    c.profile = p;  // what the plant is built from (design/run_files.h writes it out)
   }
   return c;
 }
