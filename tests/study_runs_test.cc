@@ -82,7 +82,7 @@ TEST(StudyRuns, ConfirmedOnlyWhenEveryRunOfEveryDesignIsIdentical) {
   Json j = StudyRunsJson(s, "confirm.yaml", 1);
   EXPECT_TRUE(j["in_process"]["confirmed"].get<bool>());
   EXPECT_NEAR(j["pairs"][0]["difference"]["xi_L2_m"]["mean"].get<double>(), -0.01, 1e-15);
-  EXPECT_EQ(j["pairs"][0]["difference"]["xi_L2_m"]["std"].get<double>(), 0.0);
+  EXPECT_NEAR(j["pairs"][0]["difference"]["xi_L2_m"]["std"].get<double>(), 0.0, 1e-15);
   s.distributed.runs[1][2].J_mean *= 1 + 1e-6;  // one design of one run differs
   EXPECT_EQ(IdenticalRuns(s), 2);
   EXPECT_EQ(ConfirmationLine(s).rfind("NOT confirmed: 2 of 3", 0), 0u) << ConfirmationLine(s);
