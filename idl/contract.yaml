@@ -49,8 +49,9 @@ access:
   trajectory_generator: {publish: [imp/cartesian_setpoint], subscribe: [imp/joint_state]}
   impedance_controller: {publish: [imp/joint_command, imp/controller_state],
                          subscribe: [imp/joint_state, imp/wrench, imp/cartesian_setpoint]}
-  # The operator reads the plant's ground truth only to score a simulated run.
-  operator:             {publish: [imp/mode_command],
+  # The operator reads the plant's ground truth only to score a simulated run; it publishes
+  # Diagnostics only about an observer (recorder, live view, bridge) that failed.
+  operator:             {publish: [imp/mode_command, imp/diagnostics],
                          subscribe: [imp/controller_state, imp/diagnostics, sim/plant_truth]}
   # The recorder reads every topic (the simulated hardware's too) and may write none.
   recorder:             {publish: [], subscribe: ["*"]}

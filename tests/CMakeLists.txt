@@ -207,7 +207,7 @@ if(IMP_BUILD_DDS)
   target_compile_definitions(record_test PRIVATE
     IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>" IMP_NODE="${IMP_NODE}"
     IMP_INTEROP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mcap_interop")
-  add_dependencies(record_test imp_run imp_record imp_mcap imp_plant imp_force_sensor
+  add_dependencies(record_test imp_run imp_record imp_mcap imp_live imp_plant imp_force_sensor
                    imp_joint_io imp_trajectory_generator imp_impedance_controller)
   gtest_discover_tests(record_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)

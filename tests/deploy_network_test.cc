@@ -8,8 +8,11 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
+#include <memory>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "deploy_support.h"
@@ -170,64 +173,136 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 // The sensor host reached over ssh: sshd in the emulated host, keys made for this test only.
-TEST_F(DeployTest, SshHostRunsItsComponentAndStopsCleanly) {
-  if (!Installed("/usr/sbin/sshd") || !Installed("/usr/bin/ssh-keygen")) {
-    GTEST_SKIP() << "openssh-server / openssh-client are not installed";
+class SshDeployTest : public DeployTest {
+ protected:
+  // Creates the sensor host, starts sshd in it and writes the deployment that reaches it over
+  // ssh into file_ (skips without openssh).
+  void StartSshSensor(const std::string& tag) {
+    if (!Installed("/usr/sbin/sshd") || !Installed("/usr/bin/ssh-keygen")) {
+      GTEST_SKIP() << "openssh-server / openssh-client are not installed";
+    }
+    dir_ = TempDir(tag);
+    ASSERT_EQ(
+        Execute("ssh-keygen -q -t ed25519 -N '' -f " + dir_ +
+                "/client_key && ssh-keygen -q -t ed25519 -N '' -f " + dir_ + "/host_key && cp " +
+                dir_ + "/client_key.pub " + dir_ + "/authorized_keys && mkdir -p /run/sshd")
+            .status,
+        0);
+    std::ofstream(dir_ + "/ssh_config") << "Host sensorbox\n  HostName 10.77.0.3\n  User root\n"
+                                        << "  IdentityFile " << dir_ << "/client_key\n"
+                                        << "  IdentitiesOnly yes\n  UserKnownHostsFile " << dir_
+                                        << "/known_hosts\n  StrictHostKeyChecking no\n";
+    ASSERT_EQ(Execute(kSource + "/deploy/hosts.sh create sensor=10.77.0.3").status, 0);
+    expect_hosts_gone_ = false;  // the ssh host is this test's, not the deployment's
+    sshd_ = std::make_unique<Background>(
+        std::vector<std::string>{"/usr/sbin/ip",
+                                 "netns",
+                                 "exec",
+                                 Netns("sensor"),
+                                 "/usr/sbin/sshd",
+                                 "-D",
+                                 "-e",
+                                 "-f",
+                                 "/dev/null",
+                                 "-o",
+                                 "ListenAddress=10.77.0.3",
+                                 "-o",
+                                 "HostKey=" + dir_ + "/host_key",
+                                 "-o",
+                                 "AuthorizedKeysFile=" + dir_ + "/authorized_keys",
+                                 "-o",
+                                 "StrictModes=no",
+                                 "-o",
+                                 "UsePAM=no",
+                                 "-o",
+                                 "PermitRootLogin=prohibit-password",
+                                 "-o",
+                                 "PidFile=none"},
+        dir_ + "/sshd.log");
+    ASSERT_TRUE(sshd_->WaitForLog("Server listening on 10.77.0.3", std::chrono::seconds(10)))
+        << ReadFile(dir_ + "/sshd.log");
+    file_ = DeploymentVariant(
+        "two_hosts_netns.yaml", dir_,
+        {{"    reach: netns sensor\n",
+          "    reach: ssh root@sensorbox\n    ssh_config: " + dir_ + "/ssh_config\n"}});
   }
-  const std::string dir = TempDir("ssh");
-  ASSERT_EQ(Execute("ssh-keygen -q -t ed25519 -N '' -f " + dir + "/client_key && ssh-keygen -q " +
-                    "-t ed25519 -N '' -f " + dir + "/host_key && cp " + dir + "/client_key.pub " +
-                    dir + "/authorized_keys && mkdir -p /run/sshd")
-                .status,
-            0);
-  std::ofstream(dir + "/ssh_config") << "Host sensorbox\n  HostName 10.77.0.3\n  User root\n"
-                                     << "  IdentityFile " << dir << "/client_key\n"
-                                     << "  IdentitiesOnly yes\n  UserKnownHostsFile " << dir
-                                     << "/known_hosts\n  StrictHostKeyChecking no\n";
-  ASSERT_EQ(Execute(kSource + "/deploy/hosts.sh create sensor=10.77.0.3").status, 0);
-  expect_hosts_gone_ = false;  // the ssh host is this test's, not the deployment's
-  Background sshd({"/usr/sbin/ip",
-                   "netns",
-                   "exec",
-                   Netns("sensor"),
-                   "/usr/sbin/sshd",
-                   "-D",
-                   "-e",
-                   "-f",
-                   "/dev/null",
-                   "-o",
-                   "ListenAddress=10.77.0.3",
-                   "-o",
-                   "HostKey=" + dir + "/host_key",
-                   "-o",
-                   "AuthorizedKeysFile=" + dir + "/authorized_keys",
-                   "-o",
-                   "StrictModes=no",
-                   "-o",
-                   "UsePAM=no",
-                   "-o",
-                   "PermitRootLogin=prohibit-password",
-                   "-o",
-                   "PidFile=none"},
-                  dir + "/sshd.log");
-  ASSERT_TRUE(sshd.WaitForLog("Server listening on 10.77.0.3", std::chrono::seconds(10)))
-      << ReadFile(dir + "/sshd.log");
-  const std::string file = DeploymentVariant(
-      "two_hosts_netns.yaml", dir,
-      {{"    reach: netns sensor\n",
-        "    reach: ssh root@sensorbox\n    ssh_config: " + dir + "/ssh_config\n"}});
+  // The processes in the sensor host other than sshd's (the component, its shell wrapper).
+  std::vector<std::string> RemoteProcesses() const {
+    std::vector<std::string> left;
+    std::istringstream pids(Execute("ip netns pids " + Netns("sensor")).out);
+    for (std::string pid; pids >> pid;) {
+      std::string cmdline = ReadFile("/proc/" + pid + "/cmdline");
+      std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+      if (!cmdline.empty() && cmdline.rfind("sshd", 0) != 0 &&
+          cmdline.rfind("/usr/sbin/sshd", 0) != 0)
+        left.push_back(pid + ": " + cmdline.substr(0, 120));
+    }
+    return left;
+  }
+  std::string dir_, file_;
+  std::unique_ptr<Background> sshd_;
+};
 
+TEST_F(SshDeployTest, SshHostRunsItsComponentAndStopsCleanly) {
+  StartSshSensor("ssh");
+  if (HasFatalFailure() || IsSkipped()) return;
   const std::string one = InProcess("pd");
-  const std::string two = Up(file, "pd", 214);
+  const std::string two = Up(file_, "pd", 214);
   ExpectSameNumbers(one, two);
-  EXPECT_NE(ReadFile(dir + "/sshd.log").find("Accepted publickey for root"), std::string::npos)
-      << ReadFile(dir + "/sshd.log");
+  EXPECT_NE(ReadFile(dir_ + "/sshd.log").find("Accepted publickey for root"), std::string::npos)
+      << ReadFile(dir_ + "/sshd.log");
   // Stopped through its SIGTERM path (its summary line), nothing left on the ssh host but sshd.
   EXPECT_NE(ReadFile(run_ + "/pd_force_sensor.log").find("stopped in mode"), std::string::npos)
       << ReadFile(run_ + "/pd_force_sensor.log");
   const CommandResult pids = Execute("ip netns pids " + Netns("sensor"));
   EXPECT_EQ(std::count(pids.out.begin(), pids.out.end(), '\n'), 1) << pids.out;
-  sshd.Stop();
+  sshd_->Stop();
+}
+
+// A silently dead link to the ssh host (its link down: packets dropped, no FIN on either side,
+// wall mode): the remote wrapper misses deploy/ssh_run.py's heartbeat (a line every 0.5 s) and
+// stops the component after 3 s without one; nothing but sshd is left there within the bound.
+// Meanwhile the robot host holds the arm (the controller on the stale Wrench), and this side's
+// ssh gives up (ServerAlive 3 x 1 s): imp_run fails the run and stops the rest in stop order.
+TEST_F(SshDeployTest, ASilentlyDeadLinkStopsTheRemoteSideWithinTheHeartbeatBound) {
+  StartSshSensor("ssh_dead_link");
+  if (HasFatalFailure() || IsSkipped()) return;
+  const std::string run = TempDir("run_dead_link");
+  run_ = run;
+  std::thread up([&] {
+    last_ = Execute(ImpDeploy(state_) + " up " + file_ + " --law pd --run-dir " + run +
+                    " -- --domain 72 --clock wall --timeout 120");
+  });
+  const bool running = test::WaitUntil(
+      [&] {
+        const Json s = test::ParseJson(ReadFile(run + "/status.json"));
+        return s.is_object() && s.value("phase", "") == "running";
+      },
+      std::chrono::seconds(90));
+  EXPECT_TRUE(running) << ReadFile(run + "/imp_run.log");
+  if (running) {
+    std::this_thread::sleep_for(std::chrono::seconds(1));  // into the task: every stream flowing
+    EXPECT_FALSE(RemoteProcesses().empty());
+    EXPECT_EQ(Execute(kSource + "/deploy/hosts.sh link sensor down").status, 0);
+    const auto cut = std::chrono::steady_clock::now();
+    constexpr double kBound_s = 3.0 + 0.5 + 2.0;  // silence, a heartbeat period, its stop
+    test::WaitUntil([&] { return RemoteProcesses().empty(); },
+                    std::chrono::milliseconds(static_cast<int>(kBound_s * 1000) + 5000));
+    const double took =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
+    std::printf("link dead: every remote process gone %.2f s after the cut\n", took);
+    EXPECT_EQ(RemoteProcesses(), std::vector<std::string>{});
+    EXPECT_LE(took, kBound_s);
+  }
+  up.join();
+  EXPECT_EQ(last_.status, 1) << last_.out;
+  EXPECT_NE(last_.out.find("force_sensor ended early"), std::string::npos) << last_.out;
+  const std::string controller = ReadFile(run + "/pd_impedance_controller.log");
+  EXPECT_NE(controller.find("safe stop at t="), std::string::npos) << controller;
+  const std::string joint_io = ReadFile(run + "/pd_joint_io.log");
+  EXPECT_NE(joint_io.find("stopped in mode"), std::string::npos) << joint_io;
+  Execute(kSource + "/deploy/hosts.sh link sensor up");
+  sshd_->Stop();
 }
 
 }  // namespace

@@ -238,6 +238,57 @@ TEST_F(DeployTest, DownAlsoStopsTheDiscoveryServerAndTheBridge) {
   EXPECT_EQ(Execute("ls /dev/shm | grep -ci fastrtps").out, "0\n");
 }
 
+// imp_bridge killed by SIGKILL mid-run (discovery server, a Cyclone force sensor behind the
+// bridge, wall mode): an observer for imp_run (imp_deploy passes --observe bridge=PID). The run
+// goes on to its end — the controller holds on the stale Wrench it no longer gets — and its stop
+// order; the bridge's end is in the log, the JSON ("bridge_failure") and Diagnostics, and the
+// deployment exits 1.
+TEST_F(DeployTest, AKilledBridgeIsReportedAndTheRunGoesOnToItsEnd) {
+  const std::string run = TempDir("bridge_killed");
+  const std::string file = DeploymentVariant(
+      "two_hosts_server.yaml", run,
+      {{"force_sensor: {host: sensor}", "force_sensor: {host: sensor, vendor: cyclone}"}});
+  CommandResult up;
+  std::thread deployment([&] {
+    up = Execute(ImpDeploy(state_) + " up " + file + " --law pd --run-dir " + run +
+                 " -- --domain 73 --clock wall --timeout 120");
+  });
+  test::WaitUntil(
+      [&] {
+        const Json s = test::ParseJson(ReadFile(run + "/status.json"));
+        return s.is_object() && s.value("phase", "") == "running";
+      },
+      std::chrono::seconds(90));
+  const std::vector<int> bridge =
+      AlivePids(Execute(ImpDeploy(state_) + " status").out, "(imp_bridge) +pid +([0-9]+) alive");
+  EXPECT_EQ(bridge.size(), 1u) << ReadFile(run + "/imp_run.log");
+  if (bridge.size() == 1) {
+    std::this_thread::sleep_for(std::chrono::seconds(1));  // into the task
+    EXPECT_EQ(::kill(bridge[0], SIGKILL), 0);
+  }
+  deployment.join();
+  EXPECT_EQ(up.status, 1) << up.out;
+  const std::string how =
+      "bridge (pid " + std::to_string(bridge.empty() ? 0 : bridge[0]) + ") ended during the run";
+  EXPECT_NE(up.out.find("imp_run: " + how), std::string::npos) << up.out;
+  EXPECT_NE(up.out.find("the control run goes on without the bridge"), std::string::npos) << up.out;
+  const std::string j = JsonLine(up.out);
+  ASSERT_FALSE(j.empty()) << up.out;
+  const Json run_json = test::ParseJson(j);
+  EXPECT_EQ(run_json["received"], run_json["expected"]) << j;
+  EXPECT_NE(run_json.value("bridge_failure", "").find(how), std::string::npos) << j;
+  EXPECT_NE(
+      run_json.value("observers_in_diagnostics", Json::object()).value("bridge", "").find(how),
+      std::string::npos)
+      << j;
+  EXPECT_EQ(run_json.value("controller_mode", -1), 3) << j;  // held: no Wrench after the kill
+  for (const char* c :
+       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
+    const std::string log = ReadFile(run + "/pd_" + std::string(c) + ".log");
+    EXPECT_NE(log.find("stopped in mode"), std::string::npos) << c << ":\n" << log;
+  }
+}
+
 // A failure at any step of `up` (IMP_DEPLOY_FAIL_AFTER=STEP, deploy/resources.py) undoes exactly
 // what was made: exit 1, and no process of this test, emulated host, Fast DDS shared-memory file
 // or state record is left. `made` is what the output shows the step had made before it failed.

@@ -293,6 +293,28 @@ TEST(JointIoCycle, ALostDeviceStreamHoldsWithinDeviceLostPeriods) {
   EXPECT_TRUE(back.valid && back.safe_stopped);
 }
 
+// Lockstep: the device silent beyond its wall-clock bound (main.cc times it) holds at once on
+// the last state, once; the hold stays when the stream comes back. Before the contract has
+// started (no valid command yet) silence is no fault.
+TEST(JointIoCycle, ASilentDeviceInLockstepHoldsAtOnce) {
+  const JointIoCycleConfig c = Config();
+  JointIoCycle early(c, 0);
+  early.Read(Sample(0), 0);
+  EXPECT_FALSE(early.DeviceSilent());
+  EXPECT_FALSE(early.safe_stopped());
+
+  JointIoCycle cycle(c, 0);
+  for (std::uint64_t k = 0; k < 3; ++k) Cycle(cycle, k, Command(k, Vec2(5, 1)));
+  EXPECT_TRUE(cycle.DeviceSilent());
+  EXPECT_TRUE(cycle.safe_stopped());
+  EXPECT_FALSE(cycle.DeviceSilent());  // entered once
+  const JointIoReadout back = cycle.Read(Sample(3), 3 * kH);
+  EXPECT_TRUE(back.valid && back.safe_stopped);
+  EXPECT_EQ(back.tau_applied_Nm, Hold(c, Sample(2).reading.q_rad, Vec2::Zero()));
+  const JointIoAnswer held = cycle.Answer(Answer(3, Command(3, Vec2(5, 1))));
+  EXPECT_NE(held.tau_Nm, Vec2(5, 1));  // valid commands do not resume it: re-arm only
+}
+
 // Before the controller's first answer (start-up) a slow device is not a lost stream.
 TEST(JointIoCycle, ARepeatedSampleBeforeTheFirstAnswerIsNoFault) {
   JointIoCycle cycle(Config(), 0);

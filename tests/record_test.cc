@@ -1,8 +1,9 @@
 // imp_record for real (label "system"): recordings of the paper's experiment made through
 // imp_run --record are read back by an independent MCAP implementation (@mcap/core, Node.js,
 // tests/mcap_interop) and by imp::mcap; the recorder is interrupted (SIGINT), killed (SIGKILL)
-// or runs out of disk mid-run, and the control run goes on unharmed; a wall-clock run reports
-// its lost-sample count. DDS domains 160..179.
+// or runs out of disk mid-run, and the control run goes on unharmed (the failure reported in
+// the JSON, the log and Diagnostics); the live view, another observer, killed mid-run likewise;
+// a wall-clock run reports its lost-sample count. DDS domains 160..179, 70.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -188,11 +189,13 @@ INSTANTIATE_TEST_SUITE_P(
 /// through `wrapper` (e.g. prlimit), and the pid of its imp_record child, found among imp_run's
 /// own children.
 struct RunWithRecorder {
-  RunWithRecorder(const std::string& tag, int domain, std::vector<std::string> wrapper = {})
+  RunWithRecorder(const std::string& tag, int domain, std::vector<std::string> wrapper = {},
+                  std::vector<std::string> extra = {})
       : file(Tmp(tag + ".mcap")),
         logs(LogDir(tag)),
         domain_(domain),
-        wrapper_(std::move(wrapper)) {}
+        wrapper_(std::move(wrapper)),
+        extra_(std::move(extra)) {}
   /// Starts imp_run recording into `file`.
   void Start() {
     std::remove(file.c_str());
@@ -200,15 +203,17 @@ struct RunWithRecorder {
     argv.insert(argv.end(),
                 {Bin("imp_run"), "--law", "pd", "--json", "--domain", std::to_string(domain_),
                  "--logs", logs, "--record", file, "--record-compression", "none"});
+    argv.insert(argv.end(), extra_.begin(), extra_.end());
     run = std::make_unique<tools::ChildProcess>("imp_run", argv, logs + "/imp_run.log");
   }
   /// The recorder's pid (0 if imp_run has none running).
-  pid_t RecorderPid() const {
+  pid_t RecorderPid() const { return ChildPid("imp_record"); }
+  /// The pid of imp_run's child running `exe` (0 if none).
+  pid_t ChildPid(const std::string& exe) const {
     const std::string self = std::to_string(run->pid());
     std::istringstream children(ReadText("/proc/" + self + "/task/" + self + "/children"));
     for (pid_t pid; children >> pid;) {
-      if (ReadText("/proc/" + std::to_string(pid) + "/cmdline").find("imp_record") !=
-          std::string::npos) {
+      if (ReadText("/proc/" + std::to_string(pid) + "/cmdline").find(exe) != std::string::npos) {
         return pid;
       }
     }
@@ -228,7 +233,7 @@ struct RunWithRecorder {
 
  private:
   int domain_;
-  std::vector<std::string> wrapper_;
+  std::vector<std::string> wrapper_, extra_;
 };
 
 /// The recorder ended during the run (`how`, as imp_run reports it), and that harmed nothing:
@@ -246,6 +251,13 @@ void ExpectRunUnharmedByRecorderEnd(RunWithRecorder& r, const std::string& how) 
   ASSERT_TRUE(j.is_object()) << run_log;
   EXPECT_EQ(j["received"], j["expected"]) << run_log;  // the whole task, every step
   EXPECT_NE(j.value("recorder_failure", "").find("recorder ended early (" + how), std::string::npos)
+      << run_log;
+  // In Diagnostics too: imp_run publishes it (component "recorder", mode fault), as its own
+  // reader received it back.
+  EXPECT_NE(j.value("observers_in_diagnostics", Json::object())
+                .value("recorder", "")
+                .find("observer failed: recorder ended early (" + how),
+            std::string::npos)
       << run_log;
   EXPECT_NE(run_log.find("|xi|L2 [m]"), std::string::npos) << "no table: " << run_log;
   for (const char* process :
@@ -333,6 +345,59 @@ TEST(RecorderSignals, DiskFullMidRunLeavesTheRunUnharmedAndTheFileRecoverable) {
   if (mounted) {
     EXPECT_EQ(Execute("umount " + disk).status, 0);
   }
+}
+
+// The live view (imp_run --live), an observer like the recorder, killed by SIGKILL mid-run:
+// the run goes on to its end and its stop order, the failure is in the log, the JSON
+// ("live_failure") and in Diagnostics — published by imp_run and found in the recording made
+// meanwhile — and imp_run exits 1. Lockstep, the 10 s task (about 3 s here).
+TEST(Observers, LiveViewKilledMidRunLeavesTheRunUnharmedAndIsReported) {
+  RunWithRecorder r("live_killed", 70, {}, {"--live", "--live-port", "0"});
+  r.Start();
+  ASSERT_TRUE(r.WaitMidRun(600'000)) << ReadText(r.logs + "/pd_recorder.log");
+  const pid_t live = r.ChildPid("imp_live");
+  ASSERT_GT(live, 0) << ReadText(r.logs + "/imp_run.log");
+  ASSERT_EQ(::kill(live, SIGKILL), 0);
+  const std::string run_log = r.WaitRunEnd();
+  EXPECT_EQ(r.run->exit_status(), 1) << run_log;
+  const std::string how = "live view ended during the run (killed by signal 9)";
+  EXPECT_NE(run_log.find(how), std::string::npos) << run_log;
+  EXPECT_NE(run_log.find("the control run goes on without the live view"), std::string::npos)
+      << run_log;
+  EXPECT_NE(run_log.find("imp_run: an observer failed: pd: " + how), std::string::npos) << run_log;
+  const Json j = LastJson(run_log);
+  ASSERT_TRUE(j.is_object()) << run_log;
+  EXPECT_EQ(j["received"], j["expected"]) << run_log;
+  EXPECT_NE(j.value("live_failure", "").find(how), std::string::npos) << run_log;
+  EXPECT_EQ(j.count("recorder_failure") ? j["recorder_failure"].get<std::string>() : "?", "")
+      << run_log;
+  EXPECT_NE(j.value("observers_in_diagnostics", Json::object()).value("live", "").find(how),
+            std::string::npos)
+      << run_log;
+  for (const char* process :
+       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
+    const std::string log = ReadText(r.logs + "/pd_" + process + ".log");
+    EXPECT_NE(log.find(std::string(process) + ": stopped in mode"), std::string::npos)
+        << process << ":\n"
+        << log;
+  }
+  // Another process saw the Diagnostics: the recorder, on imp/diagnostics (the reason's bytes
+  // are a CDR string inside the payload).
+  mcap::Reader reader(r.file);
+  std::uint16_t diagnostics = 0xffff;
+  for (const auto& [id, channel] : reader.channels()) {
+    if (channel.topic == "imp/diagnostics") diagnostics = id;
+  }
+  const std::string reported = "observer failed: " + how;
+  std::size_t found = 0;
+  mcap::Message m;
+  while (reader.Next(&m)) {
+    if (m.channel_id != diagnostics) continue;
+    const std::string payload(m.data.begin(), m.data.end());
+    found += payload.find(reported) != std::string::npos ? 1 : 0;
+  }
+  std::printf("Diagnostics reporting the live view's end in the recording: %zu\n", found);
+  EXPECT_GE(found, 1u);
 }
 
 // --- wall clock: the recorder beside the real-time loop

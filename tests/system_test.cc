@@ -447,6 +447,33 @@ TEST(Faults, PlantKilledIsHeldByJointIoAndTheControllerStopsActing) {
   EXPECT_LE(controller_after_s, (10 + 13) * kH) << j;  // joint_io's bound, then its own
 }
 
+// The plant killed in lockstep (encoders and amplifiers gone): joint_io used to wait for its
+// next sample for ever. Now the device's silence on wall-clock time — no new sample within the
+// periodic lease (shortened to 0.5 s here, 10 s by default) after a torque, before the task's
+// last sample — is the encoder stream lost: joint_io holds, says so in Diagnostics and its log,
+// and the run ends in order with the fault in the JSON.
+TEST(Faults, PlantKilledInLockstepIsHeldByJointIoInsteadOfAHang) {
+  const std::string qos = ::testing::TempDir() + "/qos_short_lease_plant.yaml";
+  ASSERT_EQ(Execute("sed 's/lease_s: 10.0/lease_s: 0.5/' " IMP_DEFAULT_QOS " > " + qos).status, 0);
+  const CommandResult r = ImpRun("--vendor fastdds --law pd --qos " + qos + " --kill plant@1", 71);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::vector<std::string> runs = JsonLines(r.out);
+  ASSERT_EQ(runs.size(), 1u) << r.out;
+  const std::string& j = runs[0];
+  std::printf("lockstep plant kill: %s (safe by %s), drop %.2f mm\n",
+              JsonText(j, "joint_io_reason").c_str(), JsonText(j, "safe_by").c_str(),
+              1e3 * Number(j, "fault_drop_m"));
+  EXPECT_EQ(JsonText(j, "safe_by"), "joint_io") << j;
+  EXPECT_EQ(Number(j, "joint_io_mode"), 3.0) << j;
+  const std::string why = JsonText(j, "joint_io_reason");
+  EXPECT_NE(why.find("encoder stream lost"), std::string::npos) << j;
+  const std::string log = ReadLog("joint_io");
+  EXPECT_NE(log.find(why), std::string::npos) << log;
+  EXPECT_NE(log.find("no new sample for 500 ms of wall time"), std::string::npos) << log;
+  EXPECT_GE(Number(j, "fault_safe_after_s"), 0.0) << j;
+  EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
+}
+
 // Largest ‖ξ‖ of the fault-free in-process run from t0 on: what "tracks again" is judged by.
 double XiMaxFrom(double t0) {
   double xi_max = 0;

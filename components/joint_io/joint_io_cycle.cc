@@ -55,6 +55,13 @@ JointIoReadout JointIoCycle::Read(const DeviceSample& sample, double t_s) {
   return r;
 }
 
+bool JointIoCycle::DeviceSilent() {
+  if (commands_used_ == 0 || safety_.safe_stopped()) return false;
+  safety_.Trip(SafetyEvent::kDeviceLost);
+  tau_applied_Nm_ = joint_io_.Write(safety_.SafeTorque(joint_.q_rad, joint_.qd_rad_s));
+  return true;
+}
+
 bool JointIoCycle::Screen(const CommandView& c, std::uint64_t seq, std::uint64_t stamp_ns,
                           std::uint64_t now_ns) {
   const SafetyEvent e = safety_.Check(c, seq, stamp_ns, now_ns);

@@ -97,6 +97,11 @@ class JointIoCycle {
   bool Usable(const CommandView& c) const {
     return safety_.Check(c, c.answered_seq, c.answered_stamp_ns, 0) == SafetyEvent::kNone;
   }
+  /// Lockstep: the device has sent no new sample within its bound of wall time after the last
+  /// torque (the plant or its link dead; main.cc keeps the time): the safe reaction at once
+  /// (kDeviceLost) on the last valid state. True if this call entered it; false if the arm was
+  /// held already or the contract has not started (no valid command yet).
+  bool DeviceSilent();
   /// Lockstep: waiting for an answer ends once the controller is gone (its liveliness lost
   /// with no JointCommand writer alive) or the arm is already held for that reason.
   bool StopWaiting(const CommandLiveliness& l) const;

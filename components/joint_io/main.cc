@@ -12,10 +12,13 @@
 //             absurd encoder sample is refused (counted, last torque held); a sample with a
 //             device fault (e-stop, amplifier, encoder) is the safe stop at once; wall: no new
 //             sample for safety.device_lost_periods is a lost encoder stream (safe stop at
-//             once, no JointState on frozen positions).
+//             once, no JointState on frozen positions); lockstep: no new sample within the
+//             periodic stream's lease (10 s) of wall time after a torque, before the task's
+//             last sample, is the same (the plant killed: no wait for ever).
 // Lockstep: one cycle per plant sample, waiting however long the controller takes. Wall:
 // clock_nanosleep ticks at timing.h_s; the controller has 80 % of the period to answer.
 
+#include <cmath>
 #include <memory>
 
 #include "joint_io/answer_book.h"
@@ -216,12 +219,39 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
     ++component.counters().cycles;
   };
   if (driver.lockstep()) {
-    std::uint64_t seen = 0;  // device samples consumed
+    // The device's silence on wall-clock time: no sample within the periodic stream's lease
+    // (the bound the controller's liveliness has) after a torque was applied, while the task
+    // has samples to come, is the encoder stream lost (the plant killed or its link gone).
+    const auto silence_ns = static_cast<std::uint64_t>(
+        ctx.qos.periodic.liveliness_lease.value_or(std::chrono::seconds(10)).count());
+    const auto steps = static_cast<std::uint64_t>(std::llround(ctx.timing.duration_s / h));
+    std::uint64_t seen = 0;              // device samples consumed
+    std::uint64_t waiting_since_ns = 0;  // since the last sample's cycle ended; 0: none yet
+    bool silence_reported = false;
+    std::optional<DeviceSample> last;
     driver.RunEachStep(
         [&](std::chrono::nanoseconds timeout) {
+          if (last && waiting_since_ns == 0) waiting_since_ns = runtime::MonotonicNs();
           sample = device->WaitNext(seen, timeout);
-          if (sample) seen = sample->received;
-          return sample.has_value();
+          if (sample) {
+            seen = sample->received;
+            last = sample;
+            waiting_since_ns = 0;
+            return true;
+          }
+          if (last && !silence_reported && !component.finished() && last->seq + 1 < steps &&
+              runtime::MonotonicNs() - waiting_since_ns >= silence_ns) {
+            silence_reported = true;
+            runtime::Log(ctx.name, device->Describe() + ": no new sample for " +
+                                       std::to_string(silence_ns / 1'000'000) +
+                                       " ms of wall time after sample " +
+                                       std::to_string(last->seq));
+            if (cycle.DeviceSilent())
+              component.SetModeAndLog(
+                  contract::Mode::kSafeStop,
+                  JointIoSafeStopReason(last->t_s, last->seq, SafetyEvent::kDeviceLost));
+          }
+          return false;
         },
         run_cycle);
   } else {

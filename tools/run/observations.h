@@ -16,6 +16,8 @@ struct Observations {
   std::map<std::string, msg::Diagnostics> diagnostics;  ///< the latest, per component
   std::map<std::string, std::string> first_safe_stop;   ///< first "safe stop at t=…" reason
   std::vector<msg::PlantTruth> truth;                   ///< the plant's ground truth
+  /// imp_run's own Diagnostics about failed observers, as received back: component → reason.
+  std::map<std::string, std::string> observer_reports;
 };
 
 /// What the fault plan did, in plant time (the t_s of the streams) [s].

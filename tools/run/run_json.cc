@@ -72,6 +72,10 @@ Json RunJson(const RunRecord& r) {
   }
   AddVerdict(j, r.verdict);
   if (r.recorder_failure) j["recorder_failure"] = *r.recorder_failure;
+  for (const auto& [name, what] : r.observer_failures) {
+    if (name != "recorder") j[name + "_failure"] = what;
+  }
+  if (!r.observer_reports.empty()) j["observers_in_diagnostics"] = r.observer_reports;
   if (r.recording) {
     j["recording_streams_before_fault"] = r.recording->streams;
     j["recording_states_before_fault"] = r.recording->states;

@@ -40,6 +40,10 @@ struct RunRecord {
   std::optional<RecordingBeforeFault> recording;
   /// With --record: how the recorder ended during the run ("" it recorded to the end).
   std::optional<std::string> recorder_failure;
+  /// Every observer that failed (recorder, live, bridge): (name, how).
+  std::vector<std::pair<std::string, std::string>> observer_failures;
+  /// imp_run's Diagnostics about them as its own reader received them: component → reason.
+  std::map<std::string, std::string> observer_reports;
 };
 
 /// The JSON object of one run, keys in a fixed order ("law" first, the scores before "clock").

@@ -23,7 +23,6 @@
 #include "run/fault_judge.h"
 #include "run/fault_plan.h"
 #include "run/fault_runner.h"
-#include "run/live_child.h"
 #include "run/recording_check.h"
 #include "run/run_json.h"
 #include "run/run_options.h"
@@ -80,7 +79,11 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   const auto report = [&](bool force) {
     status.Update(phase, LawName(law), children.children(), monitor.Diagnostics(), force);
   };
-  children.OnPoll([&] { report(false); });
+  children.OnPoll([&] {
+    report(false);
+    monitor.ReportObservers(children.observer_failures());
+  });
+  for (const auto& [name, pid] : o.observed) children.WatchExternal(name, pid);
 
   // Start-up: every process has matched its peers (Diagnostics mode >= ready).
   children.WaitUntil([&] { return monitor.AllReady(SystemComponents()); }, 60,
@@ -99,9 +102,8 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
                        "waiting for the recorder to match");
   }
   // The live view, like the recorder once the processes are ready; it only watches.
-  std::unique_ptr<LiveChild> live;
   if (o.live) {
-    live = std::make_unique<LiveChild>(
+    children.StartLive(
         bin + "/imp_live", RecorderOptions(o),
         std::vector<std::string>{"--bind", o.live_bind, "--port", std::to_string(o.live_port)},
         prefix + "live.log");
@@ -144,11 +146,18 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   std::vector<std::string> reporting = children.Running();  // those publishing Diagnostics
   for (const std::string& box : {kNetFtEmulator, kUdpImageEmulator})
     reporting.erase(std::remove(reporting.begin(), reporting.end(), box), reporting.end());
+  if (!children.ObserverFailure("bridge").empty()) {  // those behind it cannot be heard
+    reporting.erase(std::remove_if(reporting.begin(), reporting.end(),
+                                   [&](const std::string& name) { return Bridged(o, name); }),
+                    reporting.end());
+  }
   children.WaitUntil([&] { return monitor.AllFinished(reporting); }, 30,
                      "waiting for the final diagnostics");
   const std::string failures = children.Stop();
   const FaultRecord& fault = faults.record();
   if (!record_file.empty()) r.recorder_failure = children.recorder_failure();
+  r.observer_failures = children.observer_failures();
+  r.observer_reports = monitor.Snapshot().observer_reports;
   if (!record_file.empty() && fault.fault_log_ns > 0 && failures.empty() &&
       children.recorder_failure().empty()) {
     r.recording = CheckRecordingBeforeFault(record_file, fault.fault_log_ns, fault.fault_t_s,
@@ -205,7 +214,7 @@ int main(int argc, char** argv) {
   }
   std::vector<RunSummary> runs;
   std::vector<std::string> json;
-  std::string recorder_failures;
+  std::string recorder_failures, observer_failures;
   try {
     CreateLogFolder(o);
     for (Law law : o.laws) {
@@ -214,6 +223,9 @@ int main(int argc, char** argv) {
       runs.push_back(r.summary);
       if (r.recorder_failure && !r.recorder_failure->empty())
         recorder_failures += std::string(LawName(law)) + ": " + *r.recorder_failure + "\n";
+      for (const auto& [name, what] : r.observer_failures) {
+        if (name != "recorder") observer_failures += std::string(LawName(law)) + ": " + what + "\n";
+      }
       json.push_back(RunJson(r).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     }
   } catch (const std::exception& e) {
@@ -224,9 +236,13 @@ int main(int argc, char** argv) {
   if (o.json) {
     for (const std::string& j : json) std::printf("%s\n", j.c_str());
   }
-  if (!recorder_failures.empty()) {  // the control run is complete, its recording is not
+  // The control run is complete; what observed it (recording, live view, bridge) is not.
+  if (!recorder_failures.empty() || !observer_failures.empty()) {
     std::fflush(stdout);
-    std::fprintf(stderr, "imp_run: the recording is incomplete: %s", recorder_failures.c_str());
+    if (!recorder_failures.empty())
+      std::fprintf(stderr, "imp_run: the recording is incomplete: %s", recorder_failures.c_str());
+    if (!observer_failures.empty())
+      std::fprintf(stderr, "imp_run: an observer failed: %s", observer_failures.c_str());
     return cli::kExitFailure;
   }
   return cli::kExitOk;

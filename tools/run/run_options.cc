@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <type_traits>
 
 #include "imp/contract/qos_profile.h"
@@ -199,6 +200,9 @@ void AddRunOptions(CLI::App& app, RunOptions& o) {
   app.add_flag("--live", o.live,
                "start imp_live beside the run (Foxglove WebSocket server and web page on "
                "--live-bind:--live-port; docs/live.md); its failure does not stop the run");
+  AddText(app, "--observe", "NAME=PID", &o.observe,
+          "watch process PID (not started by imp_run, e.g. imp_deploy's imp_bridge) as an "
+          "observer NAME: its end is reported, the run goes on (repeatable)");
   AddParsed(app, "--live-bind", "ADDR", "imp_live's IPv4 address (default 127.0.0.1)", [&o](V v) {
     runtime::CheckIpv4Option("--live-bind", v);
     o.live_bind = v;
@@ -277,6 +281,17 @@ void CheckRunOptions(RunOptions& o) {
     } catch (const transport::TransportError& e) {
       throw Error(std::string("--security: ") + e.what());
     }
+  }
+  o.observed.clear();
+  for (const std::string& spec : o.observe) {
+    const std::size_t eq = spec.find('=');
+    const std::string name = spec.substr(0, eq);
+    if (eq == std::string::npos || name.empty() ||
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") != std::string::npos)
+      throw Error("--observe " + spec + ": expected NAME=PID, NAME in lowercase letters and '_'");
+    o.observed.emplace_back(
+        name, static_cast<int>(runtime::ParseIntOption("--observe " + name, spec.substr(eq + 1), 1,
+                                                       std::numeric_limits<int>::max())));
   }
   if (!o.logs.empty() && ::access(o.logs.c_str(), W_OK | X_OK) != 0)
     throw Error("--logs " + o.logs + ": not a writable folder");

@@ -59,10 +59,14 @@ struct RunOptions {
   bool live = false;                        ///< --live: imp_live beside the run
   std::string live_bind = "127.0.0.1";      ///< --live-bind
   int live_port = 8765;                     ///< --live-port
-  bool idle_poll = true;                    ///< --idle-poll (wall mode only)
-  bool stall_probe = true;                  ///< --stall-probe (wall mode only)
-  std::string device;                       ///< --device sim|netft ("" the configuration's)
-  std::vector<std::string> emulator_args;   ///< --emulator "ARGS" (netft only), split on spaces
+  /// --observe NAME=PID: processes imp_run did not start that it watches as observers
+  /// (imp_deploy's imp_bridge); NAME is lowercase letters and '_'.
+  std::vector<std::string> observe;
+  std::vector<std::pair<std::string, int>> observed;  ///< --observe parsed by CheckRunOptions
+  bool idle_poll = true;                              ///< --idle-poll (wall mode only)
+  bool stall_probe = true;                            ///< --stall-probe (wall mode only)
+  std::string device;                      ///< --device sim|netft ("" the configuration's)
+  std::vector<std::string> emulator_args;  ///< --emulator "ARGS" (netft only), split on spaces
   std::string joint_device;  ///< --joint-device plant|udp_image ("" the configuration's)
   std::vector<std::string> joint_emulator_args;  ///< --joint-emulator "ARGS" (udp_image only)
 

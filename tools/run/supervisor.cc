@@ -3,12 +3,33 @@
 #include <signal.h>
 
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
 #include "imp/error.h"
 
 namespace imp::tools {
 
 using namespace std::chrono_literals;
+
+namespace {
+
+// Field 22 of /proc/PID/stat (the start time in clock ticks); "" if the process is gone or a
+// zombie (its parent has not reaped it yet: it has ended all the same).
+std::string StartTimeOf(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t name_end = stat.rfind(") ");
+  if (name_end == std::string::npos) return "";
+  std::istringstream fields(stat.substr(name_end + 2));
+  std::string field, state;
+  fields >> state;  // field 3
+  if (state == "Z" || state == "X") return "";
+  for (int i = 4; i <= 22 && fields >> field; ++i) continue;  // to field 22
+  return field;
+}
+
+}  // namespace
 
 Supervisor::Supervisor(std::vector<ChildSpec> start_order, std::vector<std::string> stop_order,
                        runtime::StopSignal& stop)
@@ -32,6 +53,35 @@ void Supervisor::StartRecorder(const std::string& exe, const std::vector<std::st
   recorder_ = std::make_unique<RecorderChild>(exe, common, output, compression, log_path);
 }
 
+void Supervisor::StartLive(const std::string& exe, const std::vector<std::string>& common,
+                           const std::vector<std::string>& own, const std::string& log_path) {
+  live_ = std::make_unique<LiveChild>(exe, common, own, log_path);
+  if (!live_->failure().empty()) NoteObserverFailure("live", live_->failure());
+}
+
+void Supervisor::WatchExternal(const std::string& name, pid_t pid) {
+  const std::string start = StartTimeOf(pid);
+  if (start.empty()) {
+    NoteObserverFailure(name, name + " (pid " + std::to_string(pid) + ") is not running");
+    return;
+  }
+  external_.push_back({name, pid, start});
+}
+
+std::string Supervisor::ObserverFailure(const std::string& name) const {
+  for (const auto& [who, what] : observer_failures_) {
+    if (who == name) return what;
+  }
+  return "";
+}
+
+void Supervisor::NoteObserverFailure(const std::string& name, const std::string& what) {
+  if (!ObserverFailure(name).empty()) return;  // the first one counts
+  observer_failures_.emplace_back(name, what);
+  std::fprintf(stderr, "imp_run: %s\nimp_run: the control run goes on without the %s\n",
+               what.c_str(), name == "live" ? "live view" : name.c_str());
+}
+
 ChildProcess* Supervisor::Find(const std::string& name) {
   for (auto& c : children_) {
     if (c->name() == name) return c.get();
@@ -40,16 +90,21 @@ ChildProcess* Supervisor::Find(const std::string& name) {
 }
 
 void Supervisor::Check() {
-  if (recorder_ && recorder_failure_.empty()) {
+  if (recorder_ && recorder_failure().empty()) {
     try {
       recorder_->Check();
     } catch (const Error& e) {
       if (!recorder_->Ready()) throw;     // before the run command: nothing has started yet
       const std::string what = e.what();  // one line for the JSON: how, and where its log is
-      recorder_failure_ = what.substr(0, what.find(":\n"));
-      std::fprintf(stderr, "imp_run: %simp_run: the control run goes on without the recorder\n",
-                   e.what());
+      std::fprintf(stderr, "imp_run: %s", e.what());
+      NoteObserverFailure("recorder", what.substr(0, what.find(":\n")));
     }
+  }
+  if (live_ && live_->Check()) NoteObserverFailure("live", live_->failure());
+  for (const External& e : external_) {
+    if (ObserverFailure(e.name).empty() && StartTimeOf(e.pid) != e.start_time)
+      NoteObserverFailure(e.name,
+                          e.name + " (pid " + std::to_string(e.pid) + ") ended during the run");
   }
   for (auto& c : children_) {
     if (Gone(c->name())) continue;  // ended by the fault injection
@@ -121,7 +176,11 @@ std::string Supervisor::Stop() {
     }
   }
   // After the processes: the whole run is recorded. One that ended early was reported then.
-  if (recorder_ && recorder_failure_.empty()) failures += recorder_->Stop();
+  if (recorder_ && recorder_failure().empty()) failures += recorder_->Stop();
+  if (live_) {
+    live_->Stop();
+    if (!live_->failure().empty()) NoteObserverFailure("live", live_->failure());
+  }
   return failures;
 }
 

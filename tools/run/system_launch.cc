@@ -81,11 +81,13 @@ std::vector<std::string> RecorderOptions(const RunOptions& o) {
   }
   // With a discovery server, the processes of another vendor publish through imp_bridge.
   int bridged = 0;
-  for (const auto& [name, vendor] : o.vendors) {
-    bridged += !o.discovery_servers.empty() && vendor != o.default_vendor ? 1 : 0;
-  }
+  for (const auto& [name, vendor] : o.vendors) bridged += Bridged(o, name) ? 1 : 0;
   if (bridged > 0) common.insert(common.end(), {"--bridged", std::to_string(bridged)});
   return common;
+}
+
+bool Bridged(const RunOptions& o, const std::string& name) {
+  return !o.discovery_servers.empty() && o.VendorOf(name) != o.default_vendor;
 }
 
 std::string RecordingFile(const RunOptions& o, const Law& law) {

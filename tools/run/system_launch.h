@@ -25,6 +25,10 @@ std::vector<std::string> StopOrder();
 /// --bridged N with a discovery server and processes of another vendor).
 std::vector<std::string> RecorderOptions(const RunOptions& o);
 
+/// Whether process `name` reaches the others only through imp_bridge (a discovery server and
+/// a vendor other than --vendor).
+bool Bridged(const RunOptions& o, const std::string& name);
+
 /// The recording of `law`: --record FILE, or FILE_<law>.ext with --law all.
 std::string RecordingFile(const RunOptions& o, const Law& law);
 

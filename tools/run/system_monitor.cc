@@ -46,6 +46,10 @@ SystemMonitor::SystemMonitor(const RunOptions& o, const contract::QosProfile& qo
           [this](const msg::Diagnostics& d) {
             if (!wire::ValidDiagnostics(d)) return;  // malformed (a rogue writer): never used
             std::lock_guard<std::mutex> lock(mutex_);
+            if (d.header.source == "imp_run") {  // its own report of a failed observer
+              seen_.observer_reports[d.component] = d.reason;
+              return;
+            }
             seen_.diagnostics[d.component] = d;
             if (d.reason.rfind("safe stop at t=", 0) == 0)
               seen_.first_safe_stop.emplace(d.component, d.reason);  // kept only the first time
@@ -56,7 +60,9 @@ SystemMonitor::SystemMonitor(const RunOptions& o, const contract::QosProfile& qo
                                                            if (seen_.truth.size() < truth_limit_)
                                                              seen_.truth.push_back(t);
                                                          })),
-      commands_(participant_->CreateWriter<msg::ModeCommand>(contract::kModeCommand, qos.command)) {
+      commands_(participant_->CreateWriter<msg::ModeCommand>(contract::kModeCommand, qos.command)),
+      observer_reports_(
+          participant_->CreateWriter<msg::Diagnostics>(contract::kDiagnostics, qos.diagnostics)) {
   std::lock_guard<std::mutex> lock(mutex_);
   seen_.states.reserve(steps_);
   seen_.truth.reserve(truth_limit_);
@@ -139,6 +145,24 @@ void SystemMonitor::SendStop() {
   finish.header.seq = 1;
   finish.command = static_cast<std::uint8_t>(contract::Command::kStop);
   commands_.Write(finish);
+}
+
+void SystemMonitor::ReportObservers(
+    const std::vector<std::pair<std::string, std::string>>& failures) {
+  const std::uint64_t now = runtime::MonotonicNs();
+  if (failures.empty() ||
+      (failures.size() == observers_reported_ && now < next_observer_report_ns_))
+    return;
+  observers_reported_ = failures.size();
+  next_observer_report_ns_ = now + 500'000'000;
+  for (const auto& [name, what] : failures) {
+    msg::Diagnostics d;
+    d.header = wire::MakeHeader(observer_report_seq_++, now, "imp_run");
+    d.component = name.substr(0, msg::Diagnostics::kComponentMaxLength);
+    d.mode = static_cast<std::uint8_t>(contract::Mode::kFault);
+    d.reason = ("observer failed: " + what).substr(0, msg::Diagnostics::kReasonMaxLength);
+    observer_reports_.Write(d);
+  }
 }
 
 Observations SystemMonitor::Snapshot() const {

@@ -1,16 +1,18 @@
 #pragma once
 // imp_run's own DDS participant: it receives the ControllerState, Diagnostics and plant-truth
-// streams of the running system into Observations and sends the ModeCommands (run, re-arm,
-// stop).
+// streams of the running system into Observations, sends the ModeCommands (run, re-arm,
+// stop) and reports its observers' failures in Diagnostics.
 //
 // Subscribes  imp/controller_state (ControllerState), imp/diagnostics (Diagnostics),
 //             sim/plant_truth (PlantTruth).
-// Publishes   imp/mode_command (ModeCommand kRun / kStop to "*").
+// Publishes   imp/mode_command (ModeCommand kRun / kStop to "*"), imp/diagnostics (a failed
+//             observer: component "recorder", "live" or "bridge", mode fault, source imp_run).
 
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "imp/contract/qos_profile.h"
@@ -47,6 +49,10 @@ class SystemMonitor {
   void SendRun();    ///< ModeCommand run to "*" (seq 0)
   void SendRearm();  ///< the run command again with seq 2: an explicit re-arm
   void SendStop();   ///< ModeCommand stop to "*" (seq 1)
+  /// Publishes one Diagnostics per failed observer (component: its name, mode fault, reason:
+  /// "observer failed: …", source imp_run): at once for a new one, then all again every
+  /// 0.5 s, as Diagnostics are best effort. Call at every poll.
+  void ReportObservers(const std::vector<std::pair<std::string, std::string>>& failures);
 
   /// A copy of everything received so far.
   Observations Snapshot() const;
@@ -67,6 +73,9 @@ class SystemMonitor {
   transport::Reader<msg::Diagnostics> diagnostics_;
   transport::Reader<msg::PlantTruth> truth_;
   transport::Writer<msg::ModeCommand> commands_;
+  transport::Writer<msg::Diagnostics> observer_reports_;
+  std::size_t observers_reported_ = 0;
+  std::uint64_t observer_report_seq_ = 0, next_observer_report_ns_ = 0;
 };
 
 }  // namespace imp::tools
