@@ -63,7 +63,7 @@ def main(argv):
     ssh_args, command = argv[:split], argv[split + 1:]
     remote = " ".join(shlex.quote(w) for w in ["sh", "-c", REMOTE, "sh", *command])
     procs = []
-    lock = threading.Lock()
+    lock = threading.RLock()  # the signal handler may interrupt this thread holding it
     stopped = threading.Event()
 
     def close(proc):

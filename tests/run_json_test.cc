@@ -156,6 +156,17 @@ TEST(RunJson, RecorderFailureAndThePlantsReason) {
   EXPECT_EQ(RunJson(r).at("recorder_failure"), "");
   r.recorder_failure = "recorder ended early (killed by signal 9); last lines of x:\n";
   EXPECT_EQ(RunJson(r).at("recorder_failure"), *r.recorder_failure);
+  // Every other failed observer under NAME_failure (the recorder's stays recorder_failure), and
+  // imp_run's Diagnostics about them as received back.
+  EXPECT_FALSE(RunJson(r).contains("observers_in_diagnostics"));
+  r.observer_failures = {{"recorder", "recorder ended early (killed by signal 9)"},
+                         {"live", "live view ended during the run (killed by signal 9); see y"},
+                         {"bridge", "bridge (pid 7) ended during the run"}};
+  r.observer_reports = {{"live", "observer failed: live view ended during the run"}};
+  EXPECT_EQ(RunJson(r).at("live_failure"), r.observer_failures[1].second);
+  EXPECT_EQ(RunJson(r).at("bridge_failure"), r.observer_failures[2].second);
+  EXPECT_EQ(RunJson(r).at("recorder_failure"), *r.recorder_failure);
+  EXPECT_EQ(RunJson(r).at("observers_in_diagnostics").at("live"), r.observer_reports["live"]);
   r.verdict.plant_mode = 3;
   r.verdict.plant_reason = "safe stop at t=3.0400 s: amplifier command watchdog";
   EXPECT_EQ(RunJson(r).at("plant_mode"), 3);

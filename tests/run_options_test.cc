@@ -189,6 +189,21 @@ TEST(RunOptions, UnwritableFoldersAreRefusedBeforeAnythingStarts) {
   EXPECT_EQ(error({"--interface", "999.1.1.1"}),
             "--interface: '999.1.1.1' is not an IPv4 address (expected e.g. 10.0.0.2)");
   EXPECT_EQ(error({"--interface", "10.0.0.1", "--peer", "10.0.0.2"}), "");
+  // --observe NAME=PID (imp_deploy's imp_bridge): a Diagnostics name and a pid.
+  EXPECT_EQ(error({"--observe", "bridge=12"}), "");
+  EXPECT_EQ(error({"--observe", "bridge"}),
+            "--observe bridge: expected NAME=PID, NAME in lowercase letters and '_'");
+  EXPECT_EQ(error({"--observe", "Bridge-1=12"}),
+            "--observe Bridge-1=12: expected NAME=PID, NAME in lowercase letters and '_'");
+  EXPECT_NE(error({"--observe", "bridge=0"}).find("--observe bridge: expected an integer"),
+            std::string::npos);
+}
+
+TEST(RunOptions, ObserveIsRepeatable) {
+  RunOptions o;
+  ASSERT_EQ(Parse({"--observe", "bridge=12", "--observe", "relay=34"}, o), "");
+  CheckRunOptions(o);
+  EXPECT_EQ(o.observed, (std::vector<std::pair<std::string, int>>{{"bridge", 12}, {"relay", 34}}));
 }
 
 // Without --logs every run gets a fresh folder of its own (concurrent runs never share logs);

@@ -119,12 +119,23 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   const auto started = std::chrono::steady_clock::now();
   FaultRunner faults(plan, children, monitor,
                      [&](const std::string& name) { return prefix + name + "_restarted.log"; });
+  // After a kill the run lasts duration_s of wall time: judged by ground truth. In lockstep
+  // also until the killed process can have been noticed: by its liveliness or its silence,
+  // both bounded by the periodic stream's lease (+ 1 s for the checks' own polling).
+  double killed_run_s = config.duration_s;
+  for (const FaultAction& a : plan.actions) {
+    if (a.kind == FaultAction::Kind::kKill && !o.wall()) {
+      const double lease_s = std::chrono::duration<double>(
+                                 qos.periodic.liveliness_lease.value_or(std::chrono::seconds(10)))
+                                 .count();
+      killed_run_s = std::max(killed_run_s, a.at_s + lease_s + 1.0);
+    }
+  }
   children.WaitUntil(
       [&] {
         const double t = SecondsSince(started);
         faults.Step(t);
-        // After a kill the run lasts duration_s of wall time: judged by ground truth.
-        if (!plan.killed.empty()) return faults.Killed() && t >= config.duration_s;
+        if (!plan.killed.empty()) return faults.Killed() && t >= killed_run_s;
         return faults.Done() && monitor.states_received() >= steps;
       },
       o.timeout_s + config.duration_s, "waiting for the task to finish");
