@@ -236,6 +236,20 @@ struct RunWithRecorder {
   std::vector<std::string> wrapper_, extra_;
 };
 
+/// Every process of the system was stopped by the stop sequence: its log in `logs` ends with
+/// the "stopped in mode" summary (no SIGKILL), and imp_run's log `run_log` names none that
+/// did not stop.
+void ExpectStoppedByTheStopSequence(const std::string& logs, const std::string& run_log) {
+  for (const char* process :
+       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
+    const std::string log = ReadText(logs + "/pd_" + process + ".log");
+    EXPECT_NE(log.find(std::string(process) + ": stopped in mode"), std::string::npos)
+        << process << " was not stopped by the stop sequence:\n"
+        << log;
+  }
+  EXPECT_EQ(run_log.find("did not stop"), std::string::npos) << run_log;
+}
+
 /// The recorder ended during the run (`how`, as imp_run reports it), and that harmed nothing:
 /// imp_run said so and went on to the task's end, every process of the system was stopped by
 /// the stop sequence (its log ends with the "stopped in mode" summary: no SIGKILL), the table
@@ -260,14 +274,7 @@ void ExpectRunUnharmedByRecorderEnd(RunWithRecorder& r, const std::string& how) 
             std::string::npos)
       << run_log;
   EXPECT_NE(run_log.find("|xi|L2 [m]"), std::string::npos) << "no table: " << run_log;
-  for (const char* process :
-       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
-    const std::string log = ReadText(r.logs + "/pd_" + process + ".log");
-    EXPECT_NE(log.find(std::string(process) + ": stopped in mode"), std::string::npos)
-        << process << " was not stopped by the stop sequence:\n"
-        << log;
-  }
-  EXPECT_EQ(run_log.find("did not stop"), std::string::npos) << run_log;
+  ExpectStoppedByTheStopSequence(r.logs, run_log);
 }
 
 /// The file a recorder left when it ended mid-run: `imp_mcap recover` rebuilds it into `fixed`
@@ -374,13 +381,7 @@ TEST(Observers, LiveViewKilledMidRunLeavesTheRunUnharmedAndIsReported) {
   EXPECT_NE(j.value("observers_in_diagnostics", Json::object()).value("live", "").find(how),
             std::string::npos)
       << run_log;
-  for (const char* process :
-       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
-    const std::string log = ReadText(r.logs + "/pd_" + process + ".log");
-    EXPECT_NE(log.find(std::string(process) + ": stopped in mode"), std::string::npos)
-        << process << ":\n"
-        << log;
-  }
+  ExpectStoppedByTheStopSequence(r.logs, run_log);
   // Another process saw the Diagnostics: the recorder, on imp/diagnostics (the reason's bytes
   // are a CDR string inside the payload).
   mcap::Reader reader(r.file);

@@ -30,7 +30,9 @@ struct FaultAction {
 /// is carried out), and what they mean for the run as a whole.
 struct FaultPlan {
   std::vector<FaultAction> actions;
-  std::string killed;     ///< the --kill process ("": none); the run then lasts duration_s
+  /// The --kill process ("": none); the run then lasts duration_s (lockstep: and the lease
+  /// after the kill, run_main.cc).
+  std::string killed;
   std::string restarted;  ///< the --restart process ("": none); the re-arm waits for it
 };
 
