@@ -273,9 +273,9 @@ TEST_F(SshDeployTest, ASilentlyDeadLinkStopsTheRemoteSideWithinTheHeartbeatBound
     last_ = Execute(ImpDeploy(state_) + " up " + file_ + " --law pd --run-dir " + run +
                     " -- --domain 72 --clock wall --timeout 120");
   });
-  const bool running = test::WaitUntil(
+  const bool running = imp::test::WaitUntil(
       [&] {
-        const Json s = test::ParseJson(ReadFile(run + "/status.json"));
+        const imp::Json s = imp::test::ParseJson(ReadFile(run + "/status.json"));
         return s.is_object() && s.value("phase", "") == "running";
       },
       std::chrono::seconds(90));
@@ -286,8 +286,8 @@ TEST_F(SshDeployTest, ASilentlyDeadLinkStopsTheRemoteSideWithinTheHeartbeatBound
     EXPECT_EQ(Execute(kSource + "/deploy/hosts.sh link sensor down").status, 0);
     const auto cut = std::chrono::steady_clock::now();
     constexpr double kBound_s = 3.0 + 0.5 + 2.0;  // silence, a heartbeat period, its stop
-    test::WaitUntil([&] { return RemoteProcesses().empty(); },
-                    std::chrono::milliseconds(static_cast<int>(kBound_s * 1000) + 5000));
+    imp::test::WaitUntil([&] { return RemoteProcesses().empty(); },
+                         std::chrono::milliseconds(static_cast<int>(kBound_s * 1000) + 5000));
     const double took =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
     std::printf("link dead: every remote process gone %.2f s after the cut\n", took);

@@ -253,9 +253,9 @@ TEST_F(DeployTest, AKilledBridgeIsReportedAndTheRunGoesOnToItsEnd) {
     up = Execute(ImpDeploy(state_) + " up " + file + " --law pd --run-dir " + run +
                  " -- --domain 73 --clock wall --timeout 120");
   });
-  test::WaitUntil(
+  imp::test::WaitUntil(
       [&] {
-        const Json s = test::ParseJson(ReadFile(run + "/status.json"));
+        const imp::Json s = imp::test::ParseJson(ReadFile(run + "/status.json"));
         return s.is_object() && s.value("phase", "") == "running";
       },
       std::chrono::seconds(90));
@@ -274,11 +274,11 @@ TEST_F(DeployTest, AKilledBridgeIsReportedAndTheRunGoesOnToItsEnd) {
   EXPECT_NE(up.out.find("the control run goes on without the bridge"), std::string::npos) << up.out;
   const std::string j = JsonLine(up.out);
   ASSERT_FALSE(j.empty()) << up.out;
-  const Json run_json = test::ParseJson(j);
+  const imp::Json run_json = imp::test::ParseJson(j);
   EXPECT_EQ(run_json["received"], run_json["expected"]) << j;
   EXPECT_NE(run_json.value("bridge_failure", "").find(how), std::string::npos) << j;
   EXPECT_NE(
-      run_json.value("observers_in_diagnostics", Json::object()).value("bridge", "").find(how),
+      run_json.value("observers_in_diagnostics", imp::Json::object()).value("bridge", "").find(how),
       std::string::npos)
       << j;
   EXPECT_EQ(run_json.value("controller_mode", -1), 3) << j;  // held: no Wrench after the kill
