@@ -81,11 +81,13 @@ std::vector<std::string> RecorderOptions(const RunOptions& o, const std::string&
   }
   // With a discovery server, the processes of another vendor publish through imp_bridge.
   int bridged = 0;
-  for (const std::string& name : SystemComponents()) {
-    bridged += !o.discovery_servers.empty() && o.VendorOf(name) != o.default_vendor ? 1 : 0;
-  }
+  for (const std::string& name : SystemComponents()) bridged += Bridged(o, name) ? 1 : 0;
   if (bridged > 0) common.insert(common.end(), {"--bridged", std::to_string(bridged)});
   return common;
+}
+
+bool Bridged(const RunOptions& o, const std::string& name) {
+  return !o.discovery_servers.empty() && o.VendorOf(name) != o.default_vendor;
 }
 
 std::string RecordingFile(const RunOptions& o, const Law& law) {

@@ -26,6 +26,10 @@ std::vector<std::string> StopOrder();
 /// another vendor) and the tool's own vendor (--vendors recorder=..., live=..., else --vendor).
 std::vector<std::string> RecorderOptions(const RunOptions& o, const std::string& tool);
 
+/// Whether process `name` reaches the others only through imp_bridge (a discovery server and
+/// a vendor other than --vendor).
+bool Bridged(const RunOptions& o, const std::string& name);
+
 /// The recording of `law`: --record FILE, or FILE_<law>.ext with --law all.
 std::string RecordingFile(const RunOptions& o, const Law& law);
 
