@@ -3,8 +3,10 @@
 OUTDIR/ca/ holds the two CAs (identity and permissions; their private keys belong on the
 operator's machine, never on the robot) and the unsigned documents; OUTDIR/<identity>/ holds
 what one participant needs (transport/security.h): identity_ca.pem, cert.pem, key.pem,
-permissions_ca.pem, governance.p7s, permissions.p7s. Identities: the deployment's components,
-the operator (imp_run) and the recorder, named by idl/contract.yaml's `access:` table.
+permissions_ca.pem, governance.p7s, permissions.p7s and identity_crl.pem (the identity CA's
+revocation list: both vendors' PKI-DH plugins refuse a participant whose certificate it lists;
+`revoke` adds one). Identities: the deployment's components, the operator (imp_run), the
+recorder, imp_bridge and imp_replay, named by idl/contract.yaml's `access:` table.
 Keys are ECDSA P-256: with EC identities both vendors choose ECDH key agreement (docs/security.md).
 """
 
@@ -112,6 +114,68 @@ def make_identity(ca_dir, ca_cert, ca_key, identity, folder, not_before, not_aft
                 "-enddate", not_after.strftime(stamp), what=cert)
 
 
+CRL_CONFIG = """[ca]
+default_ca = imp
+[imp]
+database = {dir}/index.txt
+crlnumber = {dir}/crlnumber
+default_md = sha256
+default_crl_days = {days}
+"""
+
+
+def crl_config(ca_dir):
+    """The identity CA's revocation database under ca/crl/ (made on first use): its config file."""
+    folder = os.path.join(ca_dir, "crl")
+    config = os.path.join(folder, "ca.cnf")
+    if not os.path.exists(config):
+        os.makedirs(folder, exist_ok=True)
+        with open(os.path.join(folder, "index.txt"), "w", encoding="utf-8"):
+            pass
+        with open(os.path.join(folder, "crlnumber"), "w", encoding="utf-8") as f:
+            f.write("01\n")
+        with open(os.path.join(ca_dir, "crl_days"), encoding="utf-8") as f:
+            days = int(f.read())
+        with open(config, "w", encoding="utf-8") as f:
+            f.write(CRL_CONFIG.format(dir=folder, days=days))
+    return config
+
+
+def write_crl(outdir):
+    """Signs the identity CA's revocation list (ca/identity_crl.pem) and copies it into every
+    identity folder of `outdir` as identity_crl.pem; returns those identities."""
+    ca_dir = os.path.join(outdir, "ca")
+    crl = os.path.join(ca_dir, "identity_crl.pem")
+    openssl("ca", "-gencrl", "-config", crl_config(ca_dir), "-cert",
+            os.path.join(ca_dir, "identity_ca.pem"), "-keyfile",
+            os.path.join(ca_dir, "identity_ca.key"), "-out", crl, what=crl)
+    folders = sorted(n for n in os.listdir(outdir)
+                     if os.path.exists(os.path.join(outdir, n, "cert.pem")))
+    for name in folders:
+        shutil.copy(crl, os.path.join(outdir, name, "identity_crl.pem"))
+    return folders
+
+
+def revoke(outdir, identities):
+    """Revokes the certificates of `identities` in the key set `outdir` (made by make(): its ca/
+    with the CA's private key is needed) and rewrites every folder's identity_crl.pem. The
+    revoked folders stay (a process started with one is refused); copy the new identity_crl.pem
+    to every host. Returns the identities whose folders got the new list."""
+    ca_dir = os.path.join(outdir, "ca")
+    if not os.path.exists(os.path.join(ca_dir, "identity_ca.key")):
+        raise KeysError(f"{ca_dir}: no identity CA private key (not a key set of imp_deploy keys, "
+                        "or its ca/ was moved off this machine)")
+    for identity in identities:
+        cert = os.path.join(outdir, identity, "cert.pem")
+        if not os.path.exists(cert):
+            raise KeysError(f"no identity '{identity}' in {outdir} (no {cert})")
+        openssl("ca", "-config", crl_config(ca_dir), "-cert",
+                os.path.join(ca_dir, "identity_ca.pem"), "-keyfile",
+                os.path.join(ca_dir, "identity_ca.key"), "-revoke", cert,
+                "-crl_reason", "keyCompromise", what=f"the revocation of {cert}")
+    return write_crl(outdir)
+
+
 def governance_xml(protection):
     """The domain's rules: authenticated participants only, join access control, discovery and
     liveliness encrypted, each topic signed or encrypted (ALWAYS_ENCRYPTED, `protection`)."""
@@ -203,9 +267,13 @@ def make(identities, outdir, protection="encrypt", not_before=None, not_after=No
     ca_dir = os.path.join(outdir, "ca")
     os.makedirs(ca_dir, exist_ok=True)
     os.chmod(ca_dir, 0o700)
+    shutil.rmtree(os.path.join(ca_dir, "crl"), ignore_errors=True)  # a former set's revocations
     generation = now.strftime("%Y%m%dT%H%M%SZ") + "-" + os.urandom(4).hex()
     id_cert, id_key = make_ca(ca_dir, "identity_ca", generation)
     perm_cert, perm_key = make_ca(ca_dir, "permissions_ca", generation)
+    with open(os.path.join(ca_dir, "crl_days"), "w", encoding="utf-8") as f:
+        # The revocation list is valid as long as the identities (a stale list refuses everyone).
+        f.write(str(max(1, (not_after - now).days + 1)) + "\n")
     governance = os.path.join(ca_dir, "governance.p7s")
     sign(governance_xml(protection), governance, perm_cert, perm_key)
     for identity in identities:
@@ -218,4 +286,5 @@ def make(identities, outdir, protection="encrypt", not_before=None, not_after=No
         publish, subscribe = table[identity]
         sign(permissions_xml(identity, publish, subscribe, not_before, not_after),
              os.path.join(folder, "permissions.p7s"), perm_cert, perm_key)
+    write_crl(outdir)
     return identities

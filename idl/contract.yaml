@@ -55,3 +55,10 @@ access:
   # The recorder reads every topic (the simulated hardware's too) and may write none.
   recorder:             {publish: [], subscribe: ["*"]}
   netft_emulator:       {publish: [imp/diagnostics], subscribe: [sim/plant_wrench, imp/mode_command]}
+  # imp_bridge forwards every topic each way between its two participants (same identity on both).
+  bridge:               {publish: ["*"], subscribe: ["*"]}
+  # imp_replay feeds a recording's sensor, setpoint and mode streams to a fresh controller and
+  # reads its answers; it may never command the arm (no imp/joint_command, no sim/*).
+  replay:               {publish: [imp/joint_state, imp/wrench, imp/cartesian_setpoint,
+                                   imp/mode_command, imp/diagnostics],
+                         subscribe: [imp/joint_command, imp/controller_state]}

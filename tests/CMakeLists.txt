@@ -233,15 +233,18 @@ if(IMP_BUILD_DDS)
   target_link_libraries(plain_fastdds_probe PRIVATE imp_idl_fastdds Imp::warnings)
   add_executable(plain_cyclone_probe security/plain_cyclone_probe.cc)
   target_link_libraries(plain_cyclone_probe PRIVATE imp_idl_cyclone Imp::warnings)
-  add_executable(security_test security/security_test.cc)
-  target_include_directories(security_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_executable(security_test security/security_test.cc
+                 ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
+  target_include_directories(security_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                             ${PROJECT_SOURCE_DIR}/tools)
   target_link_libraries(security_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
   target_compile_definitions(security_test PRIVATE
     IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>" IMP_DEPLOY="${PROJECT_SOURCE_DIR}/deploy/imp_deploy"
-    IMP_PROBE_DIR="$<TARGET_FILE_DIR:plain_fastdds_probe>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    IMP_PROBE_DIR="$<TARGET_FILE_DIR:plain_fastdds_probe>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    IMP_NODE="${IMP_NODE}" IMP_INTEROP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mcap_interop")
   add_dependencies(security_test imp_run imp_rogue imp_plant imp_force_sensor imp_joint_io
                    imp_trajectory_generator imp_impedance_controller plain_fastdds_probe
-                   plain_cyclone_probe)
+                   plain_cyclone_probe imp_record imp_replay imp_mcap)
   gtest_discover_tests(security_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300)
 

@@ -40,6 +40,7 @@ RunRecord Record() {
   r.diagnostics = {{"joint_io", jio}, {"impedance_controller", ctl}};
   r.steps_per_s = 399.87;
   r.idle_poll_cpus = 2;
+  r.refused_participants = 5;
   r.usage = {{"plant", {1.5, 20.25}}, {"joint_io", {0.75, 18}}};
   r.verdict.joint_io_mode = 3;
   r.verdict.joint_io_reason = R"(safe stop at t=3.0 s: "quoted" and C:\path)";
@@ -86,6 +87,7 @@ TEST(RunJson, TransportPlatformAndProcessFigures) {
   EXPECT_EQ(test::JsonNumber(line, "wrench_latency_p50_us"), 120);
   EXPECT_EQ(test::JsonNumber(line, "steps_per_s"), 399.87);
   EXPECT_EQ(test::JsonNumber(line, "idle_poll_cpus"), 2);
+  EXPECT_EQ(test::JsonNumber(line, "refused_participants"), 5);
   EXPECT_EQ(test::JsonNumber(line, "host_late_over_1ms"), 7);
   EXPECT_EQ(test::JsonNumber(line, "host_late_max_us"), 1234.5);
   EXPECT_NE(line.find("\"host_probe_realtime\":true"), std::string::npos) << line;

@@ -7,6 +7,7 @@ add_library(imp_transport STATIC
   src/common.cc
   src/status.cc
   src/factory.cc
+  src/refusals.cc
   src/security.cc
   src/vendor.cc
   fastdds/cdr.cc

@@ -1,18 +1,24 @@
 // DDS Security for real (docs/security.md): keys made by `imp_deploy keys` in a temporary folder,
 // a secure lockstep run on each vendor equal to the in-process reproduction, plain participants
 // (written on each vendor's own API) that see nothing of it, an identity without the permission
-// to command the arm, and bad identities refused before any DDS entity exists.
+// to command the arm, bad identities refused before any DDS entity exists, a revoked identity
+// refused by the running system, and a secure run recorded and replayed with the recorder's and
+// imp_replay's own identities. DDS domains 210-217, 228, 229.
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <thread>
 
 #include "experiment/experiment.h"
+#include "run/child_process.h"
 #include "support/command.h"
 
 namespace imp {
@@ -23,9 +29,11 @@ using test::Execute;
 
 const std::string kBin = IMP_BIN_DIR;
 
-// The keys of one CA for the whole suite (made once: a few hundred ms of openssl per identity).
-std::string Keys(const std::string& name, const std::string& options = "") {
+// The keys of one CA for the whole suite (made once: a few hundred ms of openssl per identity);
+// `fresh`: made anew (a test that changes them).
+std::string Keys(const std::string& name, const std::string& options = "", bool fresh = false) {
   const std::string dir = ::testing::TempDir() + "/security_" + name;
+  if (fresh) Execute("rm -rf " + dir);
   if (!std::ifstream(dir + "/operator/cert.pem")) {
     const CommandResult r = Execute(std::string(IMP_DEPLOY) + " keys " + IMP_SOURCE_DIR +
                                     "/deploy/deployments/one_host.yaml " + dir + " " + options);
@@ -134,19 +142,30 @@ TEST(SecureLockstep, CycloneEqualsInProcessAndPlainParticipantsSeeNothing) {
   ExpectSecureRunUnseen("cyclone", 212);
 }
 
-// The secure run beside an intruder `rogue_args` of imp_rogue (answering every JointState with
-// a huge torque, stopped after 20 s at the latest); returns the rogue's result.
-CommandResult SecureRunWithRogue(const std::string& vendor, const std::string& rogue_args,
-                                 int domain) {
-  CommandResult run;
+// What imp_run and an imp_rogue beside it printed.
+struct RunAndRogue {
+  CommandResult run, rogue;
+};
+
+// The secure run (keys `keys`) beside an intruder `rogue_args` of imp_rogue (by default
+// answering every JointState with a huge torque), stopped after 20 s at the latest; the run's
+// numbers are the in-process ones.
+RunAndRogue SecureRunWithRogue(const std::string& vendor, const std::string& rogue_args,
+                               int domain, const std::string& keys = Keys("a")) {
+  RunAndRogue r;
   std::thread system(
-      [&] { run = ImpRun("--vendor " + vendor + " --law pd --security " + Keys("a"), domain); });
-  const CommandResult rogue =
-      Execute("timeout -s TERM 20 " + kBin + "/imp_rogue --vendor " + vendor + " --domain " +
-              std::to_string(domain) + " --kind huge --count 40 " + rogue_args);
+      [&] { r.run = ImpRun("--vendor " + vendor + " --law pd --security " + keys, domain); });
+  r.rogue = Execute("timeout -s TERM 20 " + kBin + "/imp_rogue --vendor " + vendor + " --domain " +
+                    std::to_string(domain) + " --kind huge --count 40 " + rogue_args);
   system.join();
-  ExpectSameAsInProcess(run, "pd");  // the arm never saw the intruder
-  return rogue;
+  ExpectSameAsInProcess(r.run, "pd");  // the arm never saw the intruder
+  return r;
+}
+
+// Refused participants that imp_run's own participant counted (run JSON).
+double RefusedByImpRun(const CommandResult& run) {
+  const std::vector<std::string> lines = test::JsonLines(run.out);
+  return lines.empty() ? -1 : Number(lines.back(), "refused_participants");
 }
 
 // A valid identity without the permission (the recorder's: it may only subscribe): its own
@@ -155,7 +174,7 @@ TEST(Permissions, AnIdentityWithoutPermissionCannotPublishJointCommand) {
   for (const char* vendor : {"fastdds", "cyclone"}) {
     SCOPED_TRACE(vendor);
     const CommandResult rogue =
-        SecureRunWithRogue(vendor, "--security " + Keys("a") + "/recorder", 214);
+        SecureRunWithRogue(vendor, "--security " + Keys("a") + "/recorder", 214).rogue;
     EXPECT_EQ(rogue.status, 1) << rogue.out;
     EXPECT_NE(rogue.out.find("imp/joint_command"), std::string::npos) << rogue.out;
   }
@@ -164,6 +183,7 @@ TEST(Permissions, AnIdentityWithoutPermissionCannotPublishJointCommand) {
 // A valid identity (the recorder's certificate) with permissions it signed itself (another
 // permissions CA) that grant imp/joint_command: it creates its writer, but the system's
 // participants refuse its permissions at the handshake, so it never even sees a JointState.
+// Fast DDS reports each refusal: imp_run counts them in its JSON, every process logs them.
 TEST(Permissions, SelfSignedPermissionsAreRefusedAtMatchTime) {
   const std::string dir = CopyIdentity(Keys("a"), "recorder", "forged");
   const std::string other = Keys("b") + "/ca";
@@ -177,7 +197,8 @@ TEST(Permissions, SelfSignedPermissionsAreRefusedAtMatchTime) {
       "/permissions_ca.pem " + other + "/governance.p7s " + dir);
   for (const char* vendor : {"fastdds", "cyclone"}) {
     SCOPED_TRACE(vendor);
-    const CommandResult rogue = SecureRunWithRogue(vendor, "--security " + dir, 215);
+    const RunAndRogue r = SecureRunWithRogue(vendor, "--security " + dir, 215);
+    const CommandResult& rogue = r.rogue;
     EXPECT_EQ(rogue.status, 124) << rogue.out;  // still waiting when `timeout` stopped it
     ASSERT_EQ(test::JsonLines(rogue.out).size(), 1u) << rogue.out;
     EXPECT_EQ(Number(test::JsonLines(rogue.out)[0], "sent"), 0.0) << rogue.out;
@@ -187,6 +208,10 @@ TEST(Permissions, SelfSignedPermissionsAreRefusedAtMatchTime) {
                                                         : "permissions from plugin"),
               std::string::npos)
         << log;
+    if (vendor == std::string("fastdds")) {  // Cyclone 0.10 has no callback for it
+      EXPECT_GE(RefusedByImpRun(r.run), 1.0) << r.run.out;
+      EXPECT_NE(log.find("DDS Security: refused remote participant"), std::string::npos) << log;
+    }
   }
 }
 
@@ -274,6 +299,206 @@ TEST(BadIdentity, ImpRunWithABadOperatorIdentityStartsNothing) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find(keys + "/operator/cert.pem"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("started"), std::string::npos) << r.out;
+}
+
+// A revoked identity (imp_deploy revoke: the CA's revocation list in every folder) is refused:
+// its own folder no longer starts a process (exit 2, before DDS), and a copy taken before the
+// revocation (a stolen key, without the new list) is refused by the running system on both
+// vendors, while a valid identity beside it (imp_bridge's, which may read everything) sees the
+// run. About 35 s.
+TEST(Revocation, ARevokedIdentityIsRefused) {
+  const std::string keys = Keys("revoked", "", true);
+  const std::string stolen = CopyIdentity(keys, "recorder", "stolen");
+  const CommandResult revoke = Execute(std::string(IMP_DEPLOY) + " revoke " + keys + " recorder");
+  ASSERT_EQ(revoke.status, 0) << revoke.out;
+  ExpectRefused(keys + "/recorder", "cert.pem", "certificate revoked");
+  for (const char* vendor : {"fastdds", "cyclone"}) {
+    SCOPED_TRACE(vendor);
+    CommandResult valid;
+    std::thread watcher([&] {
+      valid = Execute("timeout -s TERM 40 " + kBin + "/imp_rogue --vendor " + vendor +
+                      " --domain 228 --kind watch --security " + keys + "/bridge");
+    });
+    const RunAndRogue r =
+        SecureRunWithRogue(vendor, "--kind watch --security " + stolen, 228, keys);
+    watcher.join();
+    EXPECT_EQ(r.rogue.status, 124) << r.rogue.out;  // never saw a JointState
+    ASSERT_EQ(test::JsonLines(r.rogue.out).size(), 1u) << r.rogue.out;
+    EXPECT_EQ(Number(test::JsonLines(r.rogue.out)[0], "tau_max_Nm", 0), 0.0) << r.rogue.out;
+    ASSERT_EQ(valid.status, 0) << valid.out;
+    EXPECT_GT(Number(test::JsonLines(valid.out)[0], "tau_max_Nm", 0), 1.0) << valid.out;
+    if (vendor == std::string("fastdds")) EXPECT_GE(RefusedByImpRun(r.run), 1.0) << r.run.out;
+  }
+}
+
+// The folder of the secure recording (made once by SecureRecording.*) and its JointCommands.
+const std::string kRecordingDir = ::testing::TempDir() + "/secure_recording";
+
+// imp_replay (identity `replay`, Fast DDS, domain 229) of the secure recording's sensor and
+// setpoint streams, paced by the answers of a fresh controller and compared with the recorded
+// JointCommands: every one of the 4000 must come back bit for bit.
+void ExpectReplayReproducesTheRecording() {
+  const CommandResult replay = Execute(
+      kBin + "/imp_replay --domain 229 --security " + Keys("a") + "/replay --input " +
+      kRecordingDir +
+      "/secure.mcap --allow imp/joint_state,imp/wrench,imp/cartesian_setpoint --lockstep --arm "
+      "--compare");
+  EXPECT_EQ(replay.status, 0) << replay.out;
+  EXPECT_NE(replay.out.find("compared 4000 JointCommands: 4000 identical, 0 never answered"),
+            std::string::npos)
+      << replay.out;
+}
+
+// A fresh secure lockstep PD controller of `vendor` on `domain`.
+std::unique_ptr<tools::ChildProcess> SecureController(const std::string& vendor, int domain) {
+  return std::make_unique<tools::ChildProcess>(
+      "controller",
+      std::vector<std::string>{kBin + "/imp_impedance_controller", "--vendor", vendor, "--clock",
+                               "lockstep", "--law", "pd", "--domain", std::to_string(domain),
+                               "--security", Keys("a") + "/impedance_controller"},
+      kRecordingDir + "/controller_" + vendor + ".log");
+}
+
+// A secure run recorded by imp_run --record (the recorder with its own, read-only identity) is
+// complete (every stream, no gap) and readable by @mcap/core and imp_mcap, while an imp_record
+// without keys beside it records nothing; replayed by imp_replay with its own identity into a
+// fresh secure controller, every recorded JointCommand comes back bit for bit. About 30 s.
+TEST(SecureRecording, IsCompleteAndReplaysWhileAnUnkeyedRecorderGetsNothing) {
+  using namespace std::chrono_literals;
+  const std::string& dir = kRecordingDir;
+  Execute("rm -rf " + dir + " && mkdir -p " + dir);
+  tools::ChildProcess plain("imp_record",
+                            {kBin + "/imp_record", "--domain", "229", "--output",
+                             dir + "/plain.mcap", "--ready-file", dir + "/plain.ready"},
+                            dir + "/plain.log");
+  ASSERT_TRUE(test::WaitUntil([&] { return std::ifstream(dir + "/plain.ready").good(); }, 30s))
+      << plain.LogTail(10);
+  ExpectSameAsInProcess(
+      ImpRun("--law pd --security " + Keys("a") + " --record " + dir + "/secure.mcap", 229), "pd");
+  EXPECT_EQ(plain.Stop(SIGINT, 30s), 0) << plain.LogTail(10);
+
+  // 4000 steps of 2.5 ms, 11 topics, no gap: the decrypted CDR, as in an unsecured recording.
+  const CommandResult check = Execute(std::string(IMP_NODE) + " " + IMP_INTEROP_DIR +
+                                      "/check_recording.js " + dir +
+                                      "/secure.mcap --no-gaps --min-messages 36000 --topics 11");
+  EXPECT_EQ(check.status, 0) << check.out;
+  const CommandResult info = Execute(kBin + "/imp_mcap info " + dir + "/secure.mcap");
+  EXPECT_EQ(info.status, 0) << info.out;
+  EXPECT_NE(info.out.find("channels:  11"), std::string::npos) << info.out;
+  const CommandResult nothing = Execute(kBin + "/imp_mcap info " + dir + "/plain.mcap");
+  EXPECT_EQ(nothing.status, 0) << nothing.out;
+  EXPECT_NE(nothing.out.find("messages:  0 in"), std::string::npos) << nothing.out;
+
+  const auto controller = SecureController("fastdds", 229);
+  ExpectReplayReproducesTheRecording();
+  EXPECT_EQ(controller->Stop(SIGINT, 30s), 0) << controller->LogTail(10);
+}
+
+// imp_bridge with its own identity joins two secure domains of different vendors (each side
+// talks only to its own vendor, so the mixed-vendor handshake never happens): the recording
+// replayed on Fast DDS (domain 229) into a Cyclone controller (domain 228) behind the bridge
+// comes back bit for bit. Uses SecureRecording.*'s recording (made here if absent). About 20 s.
+TEST(SecureBridge, ReplaysIntoACycloneControllerBehindTheBridge) {
+  using namespace std::chrono_literals;
+  if (!std::ifstream(kRecordingDir + "/secure.mcap")) {  // SecureRecording.* did not run
+    Execute("mkdir -p " + kRecordingDir);
+    ExpectSameAsInProcess(ImpRun("--law pd --security " + Keys("a") + " --record " +
+                                     kRecordingDir + "/secure.mcap",
+                                 229),
+                          "pd");
+  }
+  tools::ChildProcess bridge(
+      "imp_bridge",
+      {kBin + "/imp_bridge", "--vendor", "fastdds", "--domain", "229", "--clock", "lockstep",
+       "--security", Keys("a") + "/bridge", "--b-vendor", "cyclone", "--b-domain", "228",
+       "--b-sources", "impedance_controller"},
+      kRecordingDir + "/bridge.log");
+  ASSERT_TRUE(test::WaitUntil(
+      [&] {
+        return test::ReadText(kRecordingDir + "/bridge.log").find("ready") != std::string::npos;
+      },
+      30s))
+      << bridge.LogTail(10);
+  const auto controller = SecureController("cyclone", 228);
+  ExpectReplayReproducesTheRecording();
+  EXPECT_EQ(controller->Stop(SIGINT, 30s), 0) << controller->LogTail(10);
+  EXPECT_EQ(bridge.Stop(SIGINT, 30s), 0) << bridge.LogTail(10);
+}
+
+// A revoked identity (imp_deploy revoke: the CA's revocation list in every folder) is refused:
+// its own folder no longer starts a process (exit 2, before DDS), and a copy taken before the
+// revocation (a stolen key, without the new list) is refused by the running system on both
+// vendors, while a valid identity beside it (imp_bridge's, which may read everything) sees the
+// run. About 35 s.
+TEST(Revocation, ARevokedIdentityIsRefused) {
+  const std::string keys = Keys("revoked", "", true);
+  const std::string stolen = CopyIdentity(keys, "recorder", "stolen");
+  const CommandResult revoke = Execute(std::string(IMP_DEPLOY) + " revoke " + keys + " recorder");
+  ASSERT_EQ(revoke.status, 0) << revoke.out;
+  ExpectRefused(keys + "/recorder", "cert.pem", "certificate revoked");
+  for (const char* vendor : {"fastdds", "cyclone"}) {
+    SCOPED_TRACE(vendor);
+    CommandResult valid;
+    std::thread watcher([&] {
+      valid = Execute("timeout -s TERM 40 " + kBin + "/imp_rogue --vendor " + vendor +
+                      " --domain 228 --kind watch --security " + keys + "/bridge");
+    });
+    const RunAndRogue r =
+        SecureRunWithRogue(vendor, "--kind watch --security " + stolen, 228, keys);
+    watcher.join();
+    EXPECT_EQ(r.rogue.status, 124) << r.rogue.out;  // never saw a JointState
+    ASSERT_EQ(test::JsonLines(r.rogue.out).size(), 1u) << r.rogue.out;
+    EXPECT_EQ(Number(test::JsonLines(r.rogue.out)[0], "tau_max_Nm", 0), 0.0) << r.rogue.out;
+    ASSERT_EQ(valid.status, 0) << valid.out;
+    EXPECT_GT(Number(test::JsonLines(valid.out)[0], "tau_max_Nm", 0), 1.0) << valid.out;
+    if (vendor == std::string("fastdds")) EXPECT_GE(RefusedByImpRun(r.run), 1.0) << r.run.out;
+  }
+}
+
+// A secure run recorded by imp_run --record (the recorder with its own, read-only identity) is
+// complete (every stream, no gap) and readable by @mcap/core and imp_mcap, while an imp_record
+// without keys beside it records nothing; replayed by imp_replay with its own identity into a
+// fresh secure controller, every recorded JointCommand comes back bit for bit. About 30 s.
+TEST(SecureRecording, IsCompleteAndReplaysWhileAnUnkeyedRecorderGetsNothing) {
+  using namespace std::chrono_literals;
+  const std::string dir = ::testing::TempDir() + "/secure_recording";
+  Execute("rm -rf " + dir + " && mkdir -p " + dir);
+  tools::ChildProcess plain("imp_record",
+                            {kBin + "/imp_record", "--domain", "229", "--output",
+                             dir + "/plain.mcap", "--ready-file", dir + "/plain.ready"},
+                            dir + "/plain.log");
+  ASSERT_TRUE(test::WaitUntil([&] { return std::ifstream(dir + "/plain.ready").good(); }, 30s))
+      << plain.LogTail(10);
+  ExpectSameAsInProcess(
+      ImpRun("--law pd --security " + Keys("a") + " --record " + dir + "/secure.mcap", 229), "pd");
+  EXPECT_EQ(plain.Stop(SIGINT, 30s), 0) << plain.LogTail(10);
+
+  // 4000 steps of 2.5 ms, 11 topics, no gap: the decrypted CDR, as in an unsecured recording.
+  const CommandResult check = Execute(std::string(IMP_NODE) + " " + IMP_INTEROP_DIR +
+                                      "/check_recording.js " + dir +
+                                      "/secure.mcap --no-gaps --min-messages 36000 --topics 11");
+  EXPECT_EQ(check.status, 0) << check.out;
+  const CommandResult info = Execute(kBin + "/imp_mcap info " + dir + "/secure.mcap");
+  EXPECT_EQ(info.status, 0) << info.out;
+  EXPECT_NE(info.out.find("channels:  11"), std::string::npos) << info.out;
+  const CommandResult nothing = Execute(kBin + "/imp_mcap info " + dir + "/plain.mcap");
+  EXPECT_EQ(nothing.status, 0) << nothing.out;
+  EXPECT_NE(nothing.out.find("messages:  0 in"), std::string::npos) << nothing.out;
+
+  tools::ChildProcess controller(
+      "controller",
+      {kBin + "/imp_impedance_controller", "--clock", "lockstep", "--law", "pd", "--domain", "229",
+       "--security", Keys("a") + "/impedance_controller"},
+      dir + "/controller.log");
+  const CommandResult replay =
+      Execute(kBin + "/imp_replay --domain 229 --security " + Keys("a") + "/replay --input " + dir +
+              "/secure.mcap --allow imp/joint_state,imp/wrench,imp/cartesian_setpoint --lockstep "
+              "--arm --compare");
+  EXPECT_EQ(replay.status, 0) << replay.out;
+  EXPECT_NE(replay.out.find("compared 4000 JointCommands: 4000 identical, 0 never answered"),
+            std::string::npos)
+      << replay.out;
+  EXPECT_EQ(controller.Stop(SIGINT, 30s), 0) << controller.LogTail(10);
 }
 
 }  // namespace

@@ -4,7 +4,9 @@
 // Side A is the process's common options (--vendor, --domain, --interface, --discovery-server);
 // side B is a participant of --b-vendor on --b-domain that discovers --b-peer by unicast, on the
 // same interface. Subscribes and publishes every topic of
-// components/contract/include/imp/contract/topics.h on both sides. Prints "ready" on stdout once
+// components/contract/include/imp/contract/topics.h on both sides. With --security DIR both
+// sides hold that one identity (imp_deploy keys: `bridge`, which may read and write every topic),
+// so each side's vendor talks securely to its own side (docs/security.md). Prints "ready" on stdout once
 // every entity exists. Stops on SIGINT/SIGTERM with exit status 0.
 
 #include <chrono>
@@ -88,6 +90,7 @@ int main(int argc, char** argv) {
     b.unicast_peers = b_peers;
     b.name = "imp_bridge_b";
     b.socket_receive_buffer_bytes = spec.socket_receive_buffer_bytes;
+    b.security_folder = ctx.options.security_folder;  // checked before side A was created
     const auto side_b = tp::CreateParticipant(b);
     std::string sources;
     for (const std::string& s : options.b_sources) sources += (sources.empty() ? "" : ",") + s;

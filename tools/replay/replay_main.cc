@@ -4,6 +4,9 @@
 //             with --arm also imp/mode_command (ModeCommand kRun to "*").
 // Subscribes  with --lockstep or --compare: imp/joint_command (JointCommand) and
 //             imp/controller_state (ControllerState), to pace on and judge a fresh controller.
+// With --security DIR (imp_deploy keys: `replay`) it may publish only imp/joint_state,
+//             imp/wrench, imp/cartesian_setpoint, imp/mode_command and imp/diagnostics: select
+//             them with --allow (another recorded topic's writer is refused, exit 1).
 // Exit status 0 when done (and, with --compare, every answer identical to the recording), 1 on
 // failure or a difference, 2 on bad arguments.
 

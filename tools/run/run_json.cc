@@ -57,6 +57,7 @@ Json RunJson(const RunRecord& r) {
   const auto io = r.diagnostics.find("joint_io");
   j["conflicting_answers"] = io == r.diagnostics.end() ? 0 : io->second.conflicting_answers;
   j["command_writers"] = io == r.diagnostics.end() ? "" : io->second.command_writers;
+  j["refused_participants"] = r.refused_participants;
   j["steps_per_s"] = r.steps_per_s;
   j["idle_poll_cpus"] = r.idle_poll_cpus;
   if (r.platform) {

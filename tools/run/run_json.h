@@ -34,6 +34,9 @@ struct RunRecord {
   std::map<std::string, msg::Diagnostics> diagnostics;  ///< the final ones
   double steps_per_s = 0;
   int idle_poll_cpus = 0;
+  /// Remote participants imp_run's own participant has refused so far (DDS Security,
+  /// imp/transport/refusals.h: counted on Fast DDS; Cyclone 0.10 reports none).
+  std::uint64_t refused_participants = 0;
   std::optional<runtime::StallSummary> platform;  ///< the stall probe's (wall mode)
   std::vector<std::pair<std::string, ChildProcess::Usage>> usage;  ///< per process, start order
   FaultVerdict verdict;

@@ -20,6 +20,7 @@
 #include "imp/cli/data_dir.h"
 #include "imp/contract/qos_profile.h"
 #include "imp/error.h"
+#include "imp/transport/refusals.h"
 #include "run/fault_judge.h"
 #include "run/fault_plan.h"
 #include "run/fault_runner.h"
@@ -166,6 +167,7 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   r.expected = steps;
   r.diagnostics = seen.diagnostics;
   r.steps_per_s = static_cast<double>(steps) / run_s;
+  r.refused_participants = transport::RefusedParticipants().count;
   return r;
 }
 

@@ -62,6 +62,9 @@ QosPtr MakeParticipantQos(const ParticipantConfig& config) {
   add("dds.sec.auth.identity_ca", "file:" + files.identity_ca);
   add("dds.sec.auth.identity_certificate", "file:" + files.certificate);
   add("dds.sec.auth.private_key", "file:" + files.private_key);
+  if (!files.identity_crl.empty()) {  // Cyclone's own name for the PKI-DH revocation list
+    add("org.eclipse.cyclonedds.sec.auth.crl", "file:" + files.identity_crl);
+  }
   plugin("access", "libdds_security_ac.so", "access_control");
   add("dds.sec.access.permissions_ca", "file:" + files.permissions_ca);
   add("dds.sec.access.governance", "file:" + files.governance);

@@ -2,8 +2,12 @@
 
 #include "core.h"
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <cstring>
 
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+
+#include "imp/transport/refusals.h"
 #include "qos.h"
 
 namespace imp::transport::fastdds_backend {
@@ -17,11 +21,27 @@ std::string Where(const ParticipantConfig& config) {
 
 }  // namespace
 
+void SecurityListener::onParticipantAuthentication(
+    dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  if (info.status != eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::
+                         UNAUTHORIZED_PARTICIPANT) {
+    return;
+  }
+  Guid guid;
+  std::memcpy(guid.bytes.data(), info.guid.guidPrefix.value, 12);
+  std::memcpy(guid.bytes.data() + 12, info.guid.entityId.value, 4);
+  detail::CountRefusal(name_, ToString(guid));
+}
+
 FastCore::FastCore(const ParticipantConfig& config)
     : config_(config), id_(config.domain_id, config.max_participants_per_host) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
+  // The security callbacks only: StatusMask::none() leaves every DDS status to the endpoints'
+  // own listeners (Fast DDS calls onParticipantAuthentication whatever the mask).
+  if (!config.security_folder.empty()) listener_ = std::make_unique<SecurityListener>(config.name);
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id),
-                                             MakeParticipantQos(config, id_.id()));
+                                             MakeParticipantQos(config, id_.id()), listener_.get(),
+                                             dds::StatusMask::none());
   if (participant_ == nullptr) throw TransportError("cannot create " + Where(config));
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);

@@ -4,10 +4,12 @@
 // the participant object and every endpoint, and deletes all DDS entities when the last owner goes.
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -15,6 +17,19 @@
 #include "participant_id.h"
 
 namespace imp::transport::fastdds_backend {
+
+/// The participant's listener for what DDS Security reports: a remote participant that failed
+/// authentication or whose permissions did not validate is counted (refusals.h) and logged.
+class SecurityListener final : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  explicit SecurityListener(std::string name) : name_(std::move(name)) {}
+  void onParticipantAuthentication(
+      eprosima::fastdds::dds::DomainParticipant* participant,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+
+ private:
+  std::string name_;
+};
 
 /// Shared owner of a Fast DDS participant, its single publisher and subscriber, and its topics.
 class FastCore {
@@ -38,6 +53,7 @@ class FastCore {
   ParticipantConfig config_;
   ParticipantIdLease id_;
   std::mutex mutex_;
+  std::unique_ptr<SecurityListener> listener_;  ///< with security only; outlives participant_
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -114,6 +114,7 @@ void AddSecurity(const SecurityFiles& files, dds::DomainParticipantQos& qos) {
   add(auth + "identity_ca", "file://" + files.identity_ca);
   add(auth + "identity_certificate", "file://" + files.certificate);
   add(auth + "private_key", "file://" + files.private_key);
+  if (!files.identity_crl.empty()) add(auth + "identity_crl", "file://" + files.identity_crl);
   add("dds.sec.access.plugin", "builtin.Access-Permissions");
   add(access + "permissions_ca", "file://" + files.permissions_ca);
   add(access + "governance", "file://" + files.governance);

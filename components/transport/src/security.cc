@@ -10,6 +10,7 @@
 #include <openssl/x509.h>
 #include <openssl/x509_vfy.h>
 
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -28,6 +29,7 @@ using Key = std::unique_ptr<EVP_PKEY, Deleter<EVP_PKEY, EVP_PKEY_free>>;
 using Store = std::unique_ptr<X509_STORE, Deleter<X509_STORE, X509_STORE_free>>;
 using StoreContext = std::unique_ptr<X509_STORE_CTX, Deleter<X509_STORE_CTX, X509_STORE_CTX_free>>;
 using Pkcs7 = std::unique_ptr<PKCS7, Deleter<PKCS7, PKCS7_free>>;
+using Crl = std::unique_ptr<X509_CRL, Deleter<X509_CRL, X509_CRL_free>>;
 
 // The last OpenSSL error as text (and the queue cleared), for a message.
 std::string OpensslError() {
@@ -56,11 +58,28 @@ Cert ReadCertificate(const std::string& path) {
   return cert;
 }
 
-// Verifies `cert` against the one trusted `ca`, validity period included.
-void VerifyCertificate(const std::string& path, X509* cert, X509* ca, const std::string& ca_path) {
+// The revocation list at `path`, its signature verified with `ca`'s key.
+Crl ReadCrl(const std::string& path, X509* ca, const std::string& ca_path) {
+  Bio bio = OpenFile(path);
+  Crl crl(PEM_read_bio_X509_CRL(bio.get(), nullptr, nullptr, nullptr));
+  if (!crl) Fail(path, "not a PEM revocation list (" + OpensslError() + ")");
+  EVP_PKEY* key = X509_get0_pubkey(ca);
+  if (key == nullptr || X509_CRL_verify(crl.get(), key) != 1) {
+    ERR_clear_error();
+    Fail(path, "not signed by " + ca_path);
+  }
+  return crl;
+}
+
+// Verifies `cert` against the one trusted `ca`, validity period included, and against the CA's
+// revocation list `crl` when there is one.
+void VerifyCertificate(const std::string& path, X509* cert, X509* ca, const std::string& ca_path,
+                       X509_CRL* crl) {
   Store store(X509_STORE_new());
   StoreContext ctx(X509_STORE_CTX_new());
   if (!store || !ctx || X509_STORE_add_cert(store.get(), ca) != 1 ||
+      (crl != nullptr && (X509_STORE_add_crl(store.get(), crl) != 1 ||
+                          X509_STORE_set_flags(store.get(), X509_V_FLAG_CRL_CHECK) != 1)) ||
       X509_STORE_CTX_init(ctx.get(), store.get(), cert, nullptr) != 1) {
     Fail(path, "cannot be verified (" + OpensslError() + ")");
   }
@@ -99,14 +118,20 @@ std::string CommonName(X509* cert) {
 
 SecurityFiles SecurityFilesIn(const std::string& folder) {
   const std::string dir = folder.empty() || folder.back() == '/' ? folder : folder + "/";
-  return {dir + "identity_ca.pem",    dir + "cert.pem",       dir + "key.pem",
-          dir + "permissions_ca.pem", dir + "governance.p7s", dir + "permissions.p7s"};
+  const std::string crl = dir + "identity_crl.pem";
+  return {dir + "identity_ca.pem",    dir + "cert.pem",        dir + "key.pem",
+          dir + "permissions_ca.pem", dir + "governance.p7s",  dir + "permissions.p7s",
+          std::ifstream(crl) ? crl : std::string()};
 }
 
 void CheckSecurityFiles(const SecurityFiles& files) {
   const Cert identity_ca = ReadCertificate(files.identity_ca);
   const Cert cert = ReadCertificate(files.certificate);
-  VerifyCertificate(files.certificate, cert.get(), identity_ca.get(), files.identity_ca);
+  const Crl crl = files.identity_crl.empty()
+                      ? Crl()
+                      : ReadCrl(files.identity_crl, identity_ca.get(), files.identity_ca);
+  VerifyCertificate(files.certificate, cert.get(), identity_ca.get(), files.identity_ca,
+                    crl.get());
   {
     Bio bio = OpenFile(files.private_key);
     const Key key(PEM_read_bio_PrivateKey(bio.get(), nullptr, nullptr, nullptr));
