@@ -150,8 +150,8 @@ struct RunAndRogue {
 // The secure run (keys `keys`) beside an intruder `rogue_args` of imp_rogue (by default
 // answering every JointState with a huge torque), stopped after 20 s at the latest; the run's
 // numbers are the in-process ones.
-RunAndRogue SecureRunWithRogue(const std::string& vendor, const std::string& rogue_args,
-                               int domain, const std::string& keys = Keys("a")) {
+RunAndRogue SecureRunWithRogue(const std::string& vendor, const std::string& rogue_args, int domain,
+                               const std::string& keys = Keys("a")) {
   RunAndRogue r;
   std::thread system(
       [&] { r.run = ImpRun("--vendor " + vendor + " --law pd --security " + keys, domain); });
@@ -367,20 +367,26 @@ TEST(SecureRecording, IsCompleteAndReplaysWhileAnUnkeyedRecorderGetsNothing) {
   using namespace std::chrono_literals;
   const std::string& dir = kRecordingDir;
   Execute("rm -rf " + dir + " && mkdir -p " + dir);
-  tools::ChildProcess plain("imp_record",
-                            {kBin + "/imp_record", "--domain", "229", "--output",
-                             dir + "/plain.mcap", "--ready-file", dir + "/plain.ready"},
-                            dir + "/plain.log");
-  ASSERT_TRUE(test::WaitUntil([&] { return std::ifstream(dir + "/plain.ready").good(); }, 30s))
+  tools::ChildProcess plain(
+      "imp_record", {kBin + "/imp_record", "--domain", "229", "--output", dir + "/plain.mcap"},
+      dir + "/plain.log");
+  // Its readers exist (it will never be "ready": it matches nothing).
+  ASSERT_TRUE(test::WaitUntil(
+      [&] {
+        return test::ReadText(dir + "/plain.log").find("recording 11 topics") != std::string::npos;
+      },
+      30s))
       << plain.LogTail(10);
   ExpectSameAsInProcess(
       ImpRun("--law pd --security " + Keys("a") + " --record " + dir + "/secure.mcap", 229), "pd");
   EXPECT_EQ(plain.Stop(SIGINT, 30s), 0) << plain.LogTail(10);
+  EXPECT_EQ(test::ReadText(dir + "/plain.log").find("ready:"), std::string::npos)
+      << plain.LogTail(10);
 
   // 4000 steps of 2.5 ms, 11 topics, no gap: the decrypted CDR, as in an unsecured recording.
-  const CommandResult check = Execute(std::string(IMP_NODE) + " " + IMP_INTEROP_DIR +
-                                      "/check_recording.js " + dir +
-                                      "/secure.mcap --no-gaps --min-messages 36000 --topics 11");
+  const CommandResult check =
+      Execute(std::string(IMP_NODE) + " " + IMP_INTEROP_DIR + "/check_recording.js " + dir +
+              "/secure.mcap --no-gaps --min-messages 36000 --topics 11");
   EXPECT_EQ(check.status, 0) << check.out;
   const CommandResult info = Execute(kBin + "/imp_mcap info " + dir + "/secure.mcap");
   EXPECT_EQ(info.status, 0) << info.out;
@@ -402,10 +408,10 @@ TEST(SecureBridge, ReplaysIntoACycloneControllerBehindTheBridge) {
   using namespace std::chrono_literals;
   if (!std::ifstream(kRecordingDir + "/secure.mcap")) {  // SecureRecording.* did not run
     Execute("mkdir -p " + kRecordingDir);
-    ExpectSameAsInProcess(ImpRun("--law pd --security " + Keys("a") + " --record " +
-                                     kRecordingDir + "/secure.mcap",
-                                 229),
-                          "pd");
+    ExpectSameAsInProcess(
+        ImpRun("--law pd --security " + Keys("a") + " --record " + kRecordingDir + "/secure.mcap",
+               229),
+        "pd");
   }
   tools::ChildProcess bridge(
       "imp_bridge",
@@ -463,20 +469,26 @@ TEST(SecureRecording, IsCompleteAndReplaysWhileAnUnkeyedRecorderGetsNothing) {
   using namespace std::chrono_literals;
   const std::string dir = ::testing::TempDir() + "/secure_recording";
   Execute("rm -rf " + dir + " && mkdir -p " + dir);
-  tools::ChildProcess plain("imp_record",
-                            {kBin + "/imp_record", "--domain", "229", "--output",
-                             dir + "/plain.mcap", "--ready-file", dir + "/plain.ready"},
-                            dir + "/plain.log");
-  ASSERT_TRUE(test::WaitUntil([&] { return std::ifstream(dir + "/plain.ready").good(); }, 30s))
+  tools::ChildProcess plain(
+      "imp_record", {kBin + "/imp_record", "--domain", "229", "--output", dir + "/plain.mcap"},
+      dir + "/plain.log");
+  // Its readers exist (it will never be "ready": it matches nothing).
+  ASSERT_TRUE(test::WaitUntil(
+      [&] {
+        return test::ReadText(dir + "/plain.log").find("recording 11 topics") != std::string::npos;
+      },
+      30s))
       << plain.LogTail(10);
   ExpectSameAsInProcess(
       ImpRun("--law pd --security " + Keys("a") + " --record " + dir + "/secure.mcap", 229), "pd");
   EXPECT_EQ(plain.Stop(SIGINT, 30s), 0) << plain.LogTail(10);
+  EXPECT_EQ(test::ReadText(dir + "/plain.log").find("ready:"), std::string::npos)
+      << plain.LogTail(10);
 
   // 4000 steps of 2.5 ms, 11 topics, no gap: the decrypted CDR, as in an unsecured recording.
-  const CommandResult check = Execute(std::string(IMP_NODE) + " " + IMP_INTEROP_DIR +
-                                      "/check_recording.js " + dir +
-                                      "/secure.mcap --no-gaps --min-messages 36000 --topics 11");
+  const CommandResult check =
+      Execute(std::string(IMP_NODE) + " " + IMP_INTEROP_DIR + "/check_recording.js " + dir +
+              "/secure.mcap --no-gaps --min-messages 36000 --topics 11");
   EXPECT_EQ(check.status, 0) << check.out;
   const CommandResult info = Execute(kBin + "/imp_mcap info " + dir + "/secure.mcap");
   EXPECT_EQ(info.status, 0) << info.out;

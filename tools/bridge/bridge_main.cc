@@ -6,8 +6,8 @@
 // same interface. Subscribes and publishes every topic of
 // components/contract/include/imp/contract/topics.h on both sides. With --security DIR both
 // sides hold that one identity (imp_deploy keys: `bridge`, which may read and write every topic),
-// so each side's vendor talks securely to its own side (docs/security.md). Prints "ready" on stdout once
-// every entity exists. Stops on SIGINT/SIGTERM with exit status 0.
+// so each side's vendor talks securely to its own side (docs/security.md). Prints "ready" on
+// stdout once every entity exists. Stops on SIGINT/SIGTERM with exit status 0.
 
 #include <chrono>
 #include <cstdio>

@@ -2,10 +2,10 @@
 
 #include "core.h"
 
-#include <cstring>
-
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+
+#include <cstring>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "imp/transport/refusals.h"
 #include "qos.h"
@@ -23,8 +23,8 @@ std::string Where(const ParticipantConfig& config) {
 
 void SecurityListener::onParticipantAuthentication(
     dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
-  if (info.status != eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::
-                         UNAUTHORIZED_PARTICIPANT) {
+  if (info.status !=
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) {
     return;
   }
   Guid guid;

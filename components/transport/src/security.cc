@@ -119,8 +119,12 @@ std::string CommonName(X509* cert) {
 SecurityFiles SecurityFilesIn(const std::string& folder) {
   const std::string dir = folder.empty() || folder.back() == '/' ? folder : folder + "/";
   const std::string crl = dir + "identity_crl.pem";
-  return {dir + "identity_ca.pem",    dir + "cert.pem",        dir + "key.pem",
-          dir + "permissions_ca.pem", dir + "governance.p7s",  dir + "permissions.p7s",
+  return {dir + "identity_ca.pem",
+          dir + "cert.pem",
+          dir + "key.pem",
+          dir + "permissions_ca.pem",
+          dir + "governance.p7s",
+          dir + "permissions.p7s",
           std::ifstream(crl) ? crl : std::string()};
 }
 
@@ -130,8 +134,7 @@ void CheckSecurityFiles(const SecurityFiles& files) {
   const Crl crl = files.identity_crl.empty()
                       ? Crl()
                       : ReadCrl(files.identity_crl, identity_ca.get(), files.identity_ca);
-  VerifyCertificate(files.certificate, cert.get(), identity_ca.get(), files.identity_ca,
-                    crl.get());
+  VerifyCertificate(files.certificate, cert.get(), identity_ca.get(), files.identity_ca, crl.get());
   {
     Bio bio = OpenFile(files.private_key);
     const Key key(PEM_read_bio_PrivateKey(bio.get(), nullptr, nullptr, nullptr));
