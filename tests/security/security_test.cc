@@ -327,7 +327,9 @@ TEST(Revocation, ARevokedIdentityIsRefused) {
     EXPECT_EQ(Number(test::JsonLines(r.rogue.out)[0], "tau_max_Nm", 0), 0.0) << r.rogue.out;
     ASSERT_EQ(valid.status, 0) << valid.out;
     EXPECT_GT(Number(test::JsonLines(valid.out)[0], "tau_max_Nm", 0), 1.0) << valid.out;
-    if (vendor == std::string("fastdds")) EXPECT_GE(RefusedByImpRun(r.run), 1.0) << r.run.out;
+    if (vendor == std::string("fastdds")) {
+      EXPECT_GE(RefusedByImpRun(r.run), 1.0) << r.run.out;
+    }
   }
 }
 
@@ -429,88 +431,6 @@ TEST(SecureBridge, ReplaysIntoACycloneControllerBehindTheBridge) {
   ExpectReplayReproducesTheRecording();
   EXPECT_EQ(controller->Stop(SIGINT, 30s), 0) << controller->LogTail(10);
   EXPECT_EQ(bridge.Stop(SIGINT, 30s), 0) << bridge.LogTail(10);
-}
-
-// A revoked identity (imp_deploy revoke: the CA's revocation list in every folder) is refused:
-// its own folder no longer starts a process (exit 2, before DDS), and a copy taken before the
-// revocation (a stolen key, without the new list) is refused by the running system on both
-// vendors, while a valid identity beside it (imp_bridge's, which may read everything) sees the
-// run. About 35 s.
-TEST(Revocation, ARevokedIdentityIsRefused) {
-  const std::string keys = Keys("revoked", "", true);
-  const std::string stolen = CopyIdentity(keys, "recorder", "stolen");
-  const CommandResult revoke = Execute(std::string(IMP_DEPLOY) + " revoke " + keys + " recorder");
-  ASSERT_EQ(revoke.status, 0) << revoke.out;
-  ExpectRefused(keys + "/recorder", "cert.pem", "certificate revoked");
-  for (const char* vendor : {"fastdds", "cyclone"}) {
-    SCOPED_TRACE(vendor);
-    CommandResult valid;
-    std::thread watcher([&] {
-      valid = Execute("timeout -s TERM 40 " + kBin + "/imp_rogue --vendor " + vendor +
-                      " --domain 228 --kind watch --security " + keys + "/bridge");
-    });
-    const RunAndRogue r =
-        SecureRunWithRogue(vendor, "--kind watch --security " + stolen, 228, keys);
-    watcher.join();
-    EXPECT_EQ(r.rogue.status, 124) << r.rogue.out;  // never saw a JointState
-    ASSERT_EQ(test::JsonLines(r.rogue.out).size(), 1u) << r.rogue.out;
-    EXPECT_EQ(Number(test::JsonLines(r.rogue.out)[0], "tau_max_Nm", 0), 0.0) << r.rogue.out;
-    ASSERT_EQ(valid.status, 0) << valid.out;
-    EXPECT_GT(Number(test::JsonLines(valid.out)[0], "tau_max_Nm", 0), 1.0) << valid.out;
-    if (vendor == std::string("fastdds")) EXPECT_GE(RefusedByImpRun(r.run), 1.0) << r.run.out;
-  }
-}
-
-// A secure run recorded by imp_run --record (the recorder with its own, read-only identity) is
-// complete (every stream, no gap) and readable by @mcap/core and imp_mcap, while an imp_record
-// without keys beside it records nothing; replayed by imp_replay with its own identity into a
-// fresh secure controller, every recorded JointCommand comes back bit for bit. About 30 s.
-TEST(SecureRecording, IsCompleteAndReplaysWhileAnUnkeyedRecorderGetsNothing) {
-  using namespace std::chrono_literals;
-  const std::string dir = ::testing::TempDir() + "/secure_recording";
-  Execute("rm -rf " + dir + " && mkdir -p " + dir);
-  tools::ChildProcess plain(
-      "imp_record", {kBin + "/imp_record", "--domain", "229", "--output", dir + "/plain.mcap"},
-      dir + "/plain.log");
-  // Its readers exist (it will never be "ready": it matches nothing).
-  ASSERT_TRUE(test::WaitUntil(
-      [&] {
-        return test::ReadText(dir + "/plain.log").find("recording 11 topics") != std::string::npos;
-      },
-      30s))
-      << plain.LogTail(10);
-  ExpectSameAsInProcess(
-      ImpRun("--law pd --security " + Keys("a") + " --record " + dir + "/secure.mcap", 229), "pd");
-  EXPECT_EQ(plain.Stop(SIGINT, 30s), 0) << plain.LogTail(10);
-  EXPECT_EQ(test::ReadText(dir + "/plain.log").find("ready:"), std::string::npos)
-      << plain.LogTail(10);
-
-  // 4000 steps of 2.5 ms, 11 topics, no gap: the decrypted CDR, as in an unsecured recording.
-  const CommandResult check =
-      Execute(std::string(IMP_NODE) + " " + IMP_INTEROP_DIR + "/check_recording.js " + dir +
-              "/secure.mcap --no-gaps --min-messages 36000 --topics 11");
-  EXPECT_EQ(check.status, 0) << check.out;
-  const CommandResult info = Execute(kBin + "/imp_mcap info " + dir + "/secure.mcap");
-  EXPECT_EQ(info.status, 0) << info.out;
-  EXPECT_NE(info.out.find("channels:  11"), std::string::npos) << info.out;
-  const CommandResult nothing = Execute(kBin + "/imp_mcap info " + dir + "/plain.mcap");
-  EXPECT_EQ(nothing.status, 0) << nothing.out;
-  EXPECT_NE(nothing.out.find("messages:  0 in"), std::string::npos) << nothing.out;
-
-  tools::ChildProcess controller(
-      "controller",
-      {kBin + "/imp_impedance_controller", "--clock", "lockstep", "--law", "pd", "--domain", "229",
-       "--security", Keys("a") + "/impedance_controller"},
-      dir + "/controller.log");
-  const CommandResult replay =
-      Execute(kBin + "/imp_replay --domain 229 --security " + Keys("a") + "/replay --input " + dir +
-              "/secure.mcap --allow imp/joint_state,imp/wrench,imp/cartesian_setpoint --lockstep "
-              "--arm --compare");
-  EXPECT_EQ(replay.status, 0) << replay.out;
-  EXPECT_NE(replay.out.find("compared 4000 JointCommands: 4000 identical, 0 never answered"),
-            std::string::npos)
-      << replay.out;
-  EXPECT_EQ(controller.Stop(SIGINT, 30s), 0) << controller.LogTail(10);
 }
 
 }  // namespace
