@@ -61,6 +61,12 @@ double Number(const std::string& json, const std::string& key, int index = -1) {
   return v;
 }
 
+// Refused participants that imp_run's own participant counted (run JSON).
+double RefusedByImpRun(const CommandResult& run) {
+  const std::vector<std::string> lines = test::JsonLines(run.out);
+  return lines.empty() ? -1 : Number(lines.back(), "refused_participants");
+}
+
 // One law's run equals RunExperiment to the last bit (the scores printed with 17 digits).
 void ExpectSameAsInProcess(const CommandResult& r, const std::string& law) {
   ASSERT_EQ(r.status, 0) << r.out;
@@ -122,8 +128,11 @@ TEST(PlainProbes, SeeAnUnsecuredRun) {
 // those of the in-process reproduction to the last bit.
 void ExpectSecureRunUnseen(const std::string& vendor, int domain) {
   const std::string probes = StartProbes(domain, 20);
-  ExpectSameAsInProcess(ImpRun("--vendor " + vendor + " --law pd --security " + Keys("a"), domain),
-                        "pd");
+  const CommandResult run =
+      ImpRun("--vendor " + vendor + " --law pd --security " + Keys("a"), domain);
+  ExpectSameAsInProcess(run, "pd");
+  // Fast DDS reports the unauthenticated probes to imp_run's participant (refusals.h).
+  if (vendor == "fastdds") EXPECT_GE(RefusedByImpRun(run), 1.0) << run.out;
   for (const char* probe : {"fastdds", "cyclone"}) {
     const std::string report = ProbeReport(probes + "." + probe, 30);
     SCOPED_TRACE(probe);
@@ -160,12 +169,6 @@ RunAndRogue SecureRunWithRogue(const std::string& vendor, const std::string& rog
   system.join();
   ExpectSameAsInProcess(r.run, "pd");  // the arm never saw the intruder
   return r;
-}
-
-// Refused participants that imp_run's own participant counted (run JSON).
-double RefusedByImpRun(const CommandResult& run) {
-  const std::vector<std::string> lines = test::JsonLines(run.out);
-  return lines.empty() ? -1 : Number(lines.back(), "refused_participants");
 }
 
 // A valid identity without the permission (the recorder's: it may only subscribe): its own
