@@ -132,7 +132,9 @@ void ExpectSecureRunUnseen(const std::string& vendor, int domain) {
       ImpRun("--vendor " + vendor + " --law pd --security " + Keys("a"), domain);
   ExpectSameAsInProcess(run, "pd");
   // Fast DDS reports the unauthenticated probes to imp_run's participant (refusals.h).
-  if (vendor == "fastdds") EXPECT_GE(RefusedByImpRun(run), 1.0) << run.out;
+  if (vendor == "fastdds") {
+    EXPECT_GE(RefusedByImpRun(run), 1.0) << run.out;
+  }
   for (const char* probe : {"fastdds", "cyclone"}) {
     const std::string report = ProbeReport(probes + "." + probe, 30);
     SCOPED_TRACE(probe);
