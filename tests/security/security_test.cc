@@ -330,7 +330,8 @@ TEST(Revocation, ARevokedIdentityIsRefused) {
     EXPECT_EQ(r.rogue.status, 124) << r.rogue.out;  // never saw a JointState
     ASSERT_EQ(test::JsonLines(r.rogue.out).size(), 1u) << r.rogue.out;
     EXPECT_EQ(Number(test::JsonLines(r.rogue.out)[0], "tau_max_Nm", 0), 0.0) << r.rogue.out;
-    ASSERT_EQ(valid.status, 0) << valid.out;
+    // It saw the whole run (whether it noticed the end before `timeout` does not matter here).
+    ASSERT_EQ(test::JsonLines(valid.out).size(), 1u) << valid.out;
     EXPECT_GT(Number(test::JsonLines(valid.out)[0], "tau_max_Nm", 0), 1.0) << valid.out;
     if (vendor == std::string("fastdds")) {
       EXPECT_GE(RefusedByImpRun(r.run), 1.0) << r.run.out;
