@@ -188,7 +188,7 @@ TEST(Permissions, AnIdentityWithoutPermissionCannotPublishJointCommand) {
 // A valid identity (the recorder's certificate) with permissions it signed itself (another
 // permissions CA) that grant imp/joint_command: it creates its writer, but the system's
 // participants refuse its permissions at the handshake, so it never even sees a JointState.
-// Fast DDS reports each refusal: imp_run counts them in its JSON, every process logs them.
+// (Neither vendor reports this refusal to the application: docs/security.md.)
 TEST(Permissions, SelfSignedPermissionsAreRefusedAtMatchTime) {
   const std::string dir = CopyIdentity(Keys("a"), "recorder", "forged");
   const std::string other = Keys("b") + "/ca";
@@ -213,10 +213,6 @@ TEST(Permissions, SelfSignedPermissionsAreRefusedAtMatchTime) {
                                                         : "permissions from plugin"),
               std::string::npos)
         << log;
-    if (vendor == std::string("fastdds")) {  // Cyclone 0.10 has no callback for it
-      EXPECT_GE(RefusedByImpRun(r.run), 1.0) << r.run.out;
-      EXPECT_NE(log.find("DDS Security: refused remote participant"), std::string::npos) << log;
-    }
   }
 }
 
