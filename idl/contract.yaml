@@ -59,3 +59,10 @@ access:
   netft_emulator:       {publish: [imp/diagnostics], subscribe: [sim/plant_wrench, imp/mode_command]}
   udp_image_emulator:   {publish: [imp/diagnostics, sim/actuator_command],
                          subscribe: [sim/plant_joints, imp/mode_command]}
+  # imp_bridge forwards every topic each way between its two participants (same identity on both).
+  bridge:               {publish: ["*"], subscribe: ["*"]}
+  # imp_replay feeds a recording's sensor, setpoint and mode streams to a fresh controller and
+  # reads its answers; it may never command the arm (no imp/joint_command, no sim/*).
+  replay:               {publish: [imp/joint_state, imp/wrench, imp/cartesian_setpoint,
+                                   imp/mode_command, imp/diagnostics],
+                         subscribe: [imp/joint_command, imp/controller_state]}

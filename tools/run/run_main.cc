@@ -25,6 +25,7 @@
 #include "imp/contract/qos_profile.h"
 #include "imp/design_check.h"
 #include "imp/error.h"
+#include "imp/transport/refusals.h"
 #include "run/fault_judge.h"
 #include "run/fault_plan.h"
 #include "run/fault_runner.h"
@@ -201,6 +202,7 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   r.diagnostics = seen.diagnostics;
   r.steps_per_s = static_cast<double>(steps) / run_s;
   if (states != nullptr) *states = seen.states;
+  r.refused_participants = transport::RefusedParticipants().count;
   return r;
 }
 
