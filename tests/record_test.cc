@@ -196,13 +196,18 @@ struct RunWithRecorder {
         domain_(domain),
         wrapper_(std::move(wrapper)),
         extra_(std::move(extra)) {}
+  /// Every participant's vendor (the kill -9 tests take one each). Before the lockstep state
+  /// class kept the last 1,000 samples instead of all, a killed reader stalled the ControllerState
+  /// writer on both vendors: Cyclone's write timed out (the controller exited with an error),
+  /// Fast DDS livelocked at the stop (the controller or plant stuck 30 s, then SIGKILLed).
+  std::string vendor = "fastdds";
   /// Starts imp_run recording into `file`.
   void Start() {
     std::remove(file.c_str());
     std::vector<std::string> argv = wrapper_;
-    argv.insert(argv.end(),
-                {Bin("imp_run"), "--law", "pd", "--json", "--domain", std::to_string(domain_),
-                 "--logs", logs, "--record", file, "--record-compression", "none"});
+    argv.insert(argv.end(), {Bin("imp_run"), "--law", "pd", "--json", "--domain",
+                             std::to_string(domain_), "--vendor", vendor, "--logs", logs,
+                             "--record", file, "--record-compression", "none"});
     argv.insert(argv.end(), extra_.begin(), extra_.end());
     run = std::make_unique<tools::ChildProcess>("imp_run", argv, logs + "/imp_run.log");
   }
@@ -316,6 +321,7 @@ TEST(RecorderSignals, SigintMidRunLeavesAValidCompleteFile) {
 
 TEST(RecorderSignals, SigkillMidRunIsRecoveredUpToTheLastCompleteChunk) {
   RunWithRecorder r("sigkill", 165);
+  r.vendor = "fastdds";
   r.Start();
   ASSERT_TRUE(r.WaitMidRun(600'000)) << ReadText(r.logs + "/pd_recorder.log");
   const pid_t recorder = r.RecorderPid();
@@ -360,6 +366,7 @@ TEST(RecorderSignals, DiskFullMidRunLeavesTheRunUnharmedAndTheFileRecoverable) {
 // meanwhile — and imp_run exits 1. Lockstep, the 10 s task (about 3 s here).
 TEST(Observers, LiveViewKilledMidRunLeavesTheRunUnharmedAndIsReported) {
   RunWithRecorder r("live_killed", 70, {}, {"--live", "--live-port", "0"});
+  r.vendor = "cyclone";  // the recorder's kill above is Fast DDS's
   r.Start();
   ASSERT_TRUE(r.WaitMidRun(600'000)) << ReadText(r.logs + "/pd_recorder.log");
   const pid_t live = r.ChildPid("imp_live");

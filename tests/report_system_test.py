@@ -80,7 +80,7 @@ def main():
          "--vendors", "plant=cyclone", "--domain", a.domain, "--logs", f"{tmp}/logs",
          "--record", f"{tmp}/rec/wall.mcap"], "imp_run")
     day_after = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
-    checked = json.loads(run([a.node, "check_recording.js", f"{tmp}/rec/wall.mcap",
+    checked = json.loads(run([a.node, os.path.join(a.interop, "check_recording.js"), f"{tmp}/rec/wall.mcap",
                               "--min-messages", "100"], "check_recording.js (@mcap/core)")
                          .strip().splitlines()[-1])
     if checked["schema_version"] != 2:

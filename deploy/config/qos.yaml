@@ -19,8 +19,12 @@ lockstep:
   periodic:
     {reliable: true, history: 1, transient_local: true, deadline_s: 2.0, lease_s: 10.0,
      liveliness: manual_by_topic}
-  state:        # keep all: the scorer must see every ControllerState
-    {reliable: true, history: 0, transient_local: true}
+  # The scorer must see every ControllerState: reliable, and the last 1,000 kept (0.1-0.5 s of
+  # lockstep; it keeps up step by step). Not keep-all: a reader killed mid-run (the recorder, the
+  # live view) never acknowledges, and a keep-all writer then stalls (Cyclone: its writes time
+  # out and the controller exits; Fast DDS 2.9: the stop livelocks in the writer's gap filling).
+  state:
+    {reliable: true, history: 1000, transient_local: true}
   diagnostics:
     {reliable: false, history: 1}
   command:

@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -31,9 +32,23 @@ const std::string kBin = IMP_BIN_DIR;
 
 // The keys of one CA for the whole suite (made once: a few hundred ms of openssl per identity);
 // `fresh`: made anew (a test that changes them).
+// Keys older than the access table or the key maker (left by an earlier build in the shared
+// temporary folder) are made anew too: their permissions may lack a topic granted since.
+bool OlderThanTheirMakers(const std::string& cert) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto made = fs::last_write_time(cert, ec);
+  if (ec) return true;
+  for (const char* maker : {"/idl/contract.yaml", "/deploy/keys.py", "/deploy/imp_deploy"}) {
+    const auto changed = fs::last_write_time(std::string(IMP_SOURCE_DIR) + maker, ec);
+    if (!ec && changed > made) return true;
+  }
+  return false;
+}
+
 std::string Keys(const std::string& name, const std::string& options = "", bool fresh = false) {
   const std::string dir = ::testing::TempDir() + "/security_" + name;
-  if (fresh) Execute("rm -rf " + dir);
+  if (fresh || OlderThanTheirMakers(dir + "/operator/cert.pem")) Execute("rm -rf " + dir);
   if (!std::ifstream(dir + "/operator/cert.pem")) {
     const CommandResult r = Execute(std::string(IMP_DEPLOY) + " keys " + IMP_SOURCE_DIR +
                                     "/deploy/deployments/one_host.yaml " + dir + " " + options);
