@@ -40,6 +40,15 @@ if [ "$mode" = security ]; then
   exit 0
 fi
 "$bin/control_cycle_bench" --benchmark_min_time=0.2 2>/dev/null | grep -E '^(BM_|Benchmark)'
+echo "== the design tool (issue 14): imp_design check's run time, sweep throughput on 1 and all cores"
+TIMEFORMAT="imp_design check: %R s"
+time "$bin/imp_design" check "$root/deploy/config/paper_experiment.yaml" >/dev/null
+for threads in 1 "$(nproc)"; do
+  "$bin/imp_design" sweep "$root/tools/design/studies/gains.yaml" --threads "$threads" --no-plot \
+    --out "$logs/sweep_$threads" 2>/dev/null | grep -E "experiments/s"
+done
+echo "== the middleware's floor beside the system's loop (tools/loop_floor.sh)"
+bash "$root/tools/loop_floor.sh" "$bin"
 echo "== the platform: wake-up lateness of a SCHED_FIFO 99 thread, 10 s, idle poll off / on"
 "$bin/imp_wake_probe" --seconds 10 --idle-poll off
 "$bin/imp_wake_probe" --seconds 10 --idle-poll on
