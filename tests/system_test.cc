@@ -470,7 +470,9 @@ TEST(Faults, PlantKilledInLockstepIsHeldByJointIoInsteadOfAHang) {
   const std::string log = ReadLog("joint_io");
   EXPECT_NE(log.find(why), std::string::npos) << log;
   EXPECT_NE(log.find("no new sample for 500 ms of wall time"), std::string::npos) << log;
-  EXPECT_GE(Number(j, "fault_safe_after_s"), 0.0) << j;
+  // Simulated times: the hold is stamped with the last sample's instant, which is the fault's
+  // (seen: -4.4e-16 s, one rounding below it).
+  EXPECT_GE(Number(j, "fault_safe_after_s"), -1e-9) << j;
   EXPECT_LT(Number(j, "fault_drop_m"), 0.01) << j;
 }
 
