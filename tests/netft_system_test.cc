@@ -71,12 +71,14 @@ TEST(NetFt, LostDuplicatedAndReorderedDatagramsAreCountedAndTheTaskGoesOn) {
       BoxCount(box, "reordered"), RunNumber(j, "force_sensor_deadline_missed"),
       RunNumber(j, "force_sensor_samples_rejected"));
   // What the driver saw is what the box did (the box streams a little longer: it stops last).
+  // A record the box held back that had not arrived when the driver stopped is a gap the driver
+  // counts as lost and the box as reordered (seen once in CI: lost 44, dropped 43).
   EXPECT_GT(lost, 10.0);
-  EXPECT_LE(lost, BoxCount(box, "dropped"));
-  EXPECT_GT(duplicated, 10.0);
-  EXPECT_LE(duplicated, BoxCount(box, "duplicated"));
   EXPECT_GT(reordered, 10.0);
   EXPECT_LE(reordered, BoxCount(box, "reordered"));
+  EXPECT_LE(lost, BoxCount(box, "dropped") + (BoxCount(box, "reordered") - reordered));
+  EXPECT_GT(duplicated, 10.0);
+  EXPECT_LE(duplicated, BoxCount(box, "duplicated"));
   // Diagnostics freeze at the end of the task, before the last records: 2 s at 5 % each.
   EXPECT_GE(RunNumber(j, "force_sensor_deadline_missed"), 10.0) << j;
   EXPECT_GE(RunNumber(j, "force_sensor_samples_rejected"), 20.0) << j;

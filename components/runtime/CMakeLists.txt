@@ -1,8 +1,17 @@
 # Imp::runtime — the process shell every process shares: command line, QoS file, logs, signals,
 # clocks, readiness and diagnostics over the vendor-neutral transport. Without DDS only its
-# DDS-free part (command-line values, logs) is built, for the fuzzers.
+# DDS-free part (command-line values, logs, clocks, CPUs, signals) is built, for the fuzzers and
+# the sanitizer build of the unit tests.
 find_package(spdlog REQUIRED)
-add_library(imp_runtime_lib STATIC cli.cc log.cc)
+add_library(imp_runtime_lib STATIC
+  cli.cc
+  cpu_idle_poll.cc
+  cpus.cc
+  latency_stats.cc
+  log.cc
+  periodic_clock.cc
+  stall_probe.cc
+  stop_signal.cc)
 add_library(Imp::runtime ALIAS imp_runtime_lib)
 target_include_directories(imp_runtime_lib PUBLIC ${PROJECT_SOURCE_DIR}/components)
 target_link_libraries(imp_runtime_lib PUBLIC Imp::wire Imp::cli Threads::Threads
@@ -10,12 +19,6 @@ target_link_libraries(imp_runtime_lib PUBLIC Imp::wire Imp::cli Threads::Threads
 if(IMP_BUILD_DDS)
   target_sources(imp_runtime_lib PRIVATE
     component.cc
-    cpu_idle_poll.cc
-    cpus.cc
-    latency_stats.cc
-    periodic_clock.cc
-    process.cc
-    stall_probe.cc
-    stop_signal.cc)
+    process.cc)
   target_link_libraries(imp_runtime_lib PUBLIC Imp::transport)
 endif()
