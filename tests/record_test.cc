@@ -228,6 +228,11 @@ struct RunWithRecorder {
   bool WaitMidRun(std::uint64_t bytes) {
     return WaitUntil([&] { return FileSize(file) >= bytes; }, 90s);
   }
+  /// Waits until the file's complete chunks hold at least `messages` (a byte count is not
+  /// enough: the recorder writes a chunk in several writes, so a size may end inside one).
+  bool WaitCompleteMessages(std::size_t messages) {
+    return WaitUntil([&] { return MessagesInCompleteChunks(file) >= messages; }, 90s);
+  }
   /// Waits for imp_run to end; its log.
   std::string WaitRunEnd() {
     WaitUntil([&] { return run->Poll().has_value(); }, 90s);
@@ -323,7 +328,7 @@ TEST(RecorderSignals, SigkillMidRunIsRecoveredUpToTheLastCompleteChunk) {
   RunWithRecorder r("sigkill", 165);
   r.vendor = "fastdds";
   r.Start();
-  ASSERT_TRUE(r.WaitMidRun(600'000)) << ReadText(r.logs + "/pd_recorder.log");
+  ASSERT_TRUE(r.WaitCompleteMessages(3000)) << ReadText(r.logs + "/pd_recorder.log");
   const pid_t recorder = r.RecorderPid();
   ASSERT_GT(recorder, 0);
   ASSERT_EQ(::kill(recorder, SIGKILL), 0);

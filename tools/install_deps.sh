@@ -7,7 +7,7 @@ packages=(
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools
   python3 python3-yaml python3-matplotlib iproute2
   libzstd-dev liblz4-dev zlib1g-dev fastdds-tools tcpdump openssh-server openssh-client ccache
-  clang libclang-rt-14-dev strace
+  clang libclang-rt-14-dev strace gdb  # gdb: imp_run logs the stacks of a process that will not stop
   libcli11-dev nlohmann-json3-dev libspdlog-dev
   openssl libssl-dev chromium  # DDS Security (docs/security.md), imp_live's handshake, its page test
 )

@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <fstream>
@@ -54,9 +55,23 @@ ChildProcess::~ChildProcess() {
   if (!running_ || Stop(SIGTERM, kStopTimeout)) return;
   std::fprintf(stderr, "imp_run: %s (pid %d) did not stop within %lld s of SIGTERM: killed\n",
                name_.c_str(), static_cast<int>(pid_), static_cast<long long>(kStopTimeout.count()));
+  DumpStacks();
   kill(pid_, SIGKILL);
   int ws = 0;
   waitpid(pid_, &ws, 0);
+}
+
+bool ChildProcess::DumpStacks() const {
+  if (!running_) return false;
+  // gdb, not a signal: a process stuck in a library's teardown may not run a handler.
+  const std::string command = "command -v gdb >/dev/null 2>&1 && timeout 20 gdb -p " +
+                              std::to_string(pid_) +
+                              " -batch -nx -ex 'thread apply all bt 30' >>'" + log_path_ +
+                              "' 2>&1 </dev/null";
+  std::fprintf(stderr, "imp_run: %s: stacks of its threads %s %s\n", name_.c_str(),
+               std::system(command.c_str()) == 0 ? "appended to" : "could not be written to",
+               log_path_.c_str());
+  return true;
 }
 
 void ChildProcess::Record(int ws) {

@@ -42,6 +42,9 @@ class ChildProcess {
   bool running() const { return running_; }
   const std::string& name() const { return name_; }
   const std::string& log_path() const { return log_path_; }
+  /// Before a stuck child is killed: its threads' stacks, appended to its log by gdb if gdb is
+  /// on PATH (bounded to 20 s), so that a hang leaves the place it hung. True if written.
+  bool DumpStacks() const;
   /// Last `lines` lines of the log, for error reports.
   std::string LogTail(int lines) const;
 

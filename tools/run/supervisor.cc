@@ -169,8 +169,11 @@ std::string Supervisor::Stop() {
     if (!status) {
       std::fprintf(stderr, "imp_run: %s did not stop within 30 s of SIGTERM: killed\n",
                    name.c_str());
+      // gdb lists the main thread last: the log's tail shows where the stop hung.
+      const bool dumped = c->DumpStacks();
       c->Stop(SIGKILL, 5s);
       failures += name + " did not stop within 30 s of SIGTERM\n";
+      if (dumped) failures += c->LogTail(40);
     } else if (*status != 0) {
       failures += name + " exited with status " + std::to_string(*status) + ":\n" + c->LogTail(8);
     }
