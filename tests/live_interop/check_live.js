@@ -6,7 +6,7 @@
 //
 // Checks, until all hold (or fails after TIMEOUT_S): serverInfo and one advertise of every topic
 // with encoding cdr / schemaEncoding omgidl; JointState from joint_io with header.seq increasing,
-// stamps and receive times plausible, q_rad changing and finite; ControllerState with a law
+// each one's message time its stamp, q_rad changing and finite; ControllerState with a law
 // name; Diagnostics from the system's processes. Prints a JSON summary; exit 1 with the reason on the first failure.
 "use strict";
 
@@ -64,10 +64,12 @@ function connect() {
     const bytes = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
     const msg = ch.reader.readMessage(bytes);
     counts[ch.topic] = (counts[ch.topic] ?? 0) + 1;
-    const receiveMs = Number(timestamp / 1000000n);
-    if (Math.abs(receiveMs - Date.now()) > 60000) fail(`${ch.topic}: receive time ${timestamp} ns`);
     const h = header(msg);
     if (!h || typeof h.source !== "string") fail(`${ch.topic}: no header`);
+    // The message time is the recorder's log time: a stamped sample's own stamp (run time).
+    if (ch.topic === "imp/joint_state" && timestamp !== BigInt(h.stamp_ns)) {
+      fail(`JointState message time ${timestamp} ns is not its stamp ${h.stamp_ns} ns`);
+    }
     if (ch.topic === "imp/joint_state") {
       if (h.source !== "joint_io") fail(`JointState from '${h.source}'`);
       if (!msg.q_rad.every(Number.isFinite)) fail(`JointState q_rad ${msg.q_rad}`);

@@ -4,7 +4,6 @@
 #include "imp/contract/messages.h"
 #include "imp/transport/cdr.h"
 #include "record/recorder.h"
-#include "runtime/periodic_clock.h"
 
 namespace imp::live {
 
@@ -31,8 +30,9 @@ struct DdsFeed::TypedReader final : DdsFeed::TopicReader {
 };
 
 DdsFeed::DdsFeed(tp::Participant& participant, const contract::QosProfile& qos,
-                 const std::vector<contract::TopicInfo>& topics, LiveServer& server)
-    : loss_(topics.size()) {
+                 const std::vector<contract::TopicInfo>& topics, LiveServer& server,
+                 bool lockstep)
+    : loss_(topics.size()), run_clock_(lockstep) {
   for (std::size_t i = 0; i < topics.size(); ++i) {
     const contract::TopicInfo& topic = topics[i];
     const auto channel = static_cast<std::uint32_t>(i + 1);
@@ -42,16 +42,19 @@ DdsFeed::DdsFeed(tp::Participant& participant, const contract::QosProfile& qos,
         record::RecorderQos(contract::QosOf(qos, topic.qos_class), /*best_effort=*/false);
     msg::VisitMessageType(topic.type, [&](auto tag) {
       using T = typename decltype(tag)::type;
-      auto reader =
-          participant.CreateReader<T>(topic.name, mine, [this, i, channel, &server](const T& v) {
+      const msg::MessageType type = topic.type;
+      auto reader = participant.CreateReader<T>(
+          topic.name, mine, [this, i, channel, type, &server](const T& v) {
             ++received_;
+            std::uint64_t log_time_ns = 0;
             {
-              std::lock_guard<std::mutex> lock(loss_mutex_);
+              std::lock_guard<std::mutex> lock(mutex_);
               loss_[i].Add(v.header.source, v.header.seq);
+              log_time_ns = run_clock_.LogTime(type, v.header.stamp_ns);
             }
             if (!server.Wanted(channel)) return;
             const std::vector<std::uint8_t> cdr = tp::SerializeCdr(v);
-            server.Publish(channel, runtime::RealtimeNs(), cdr.data(), cdr.size());
+            server.Publish(channel, log_time_ns, cdr.data(), cdr.size());
           });
       readers_.push_back(std::make_unique<TypedReader<T>>(std::move(reader)));
     });
@@ -61,7 +64,7 @@ DdsFeed::DdsFeed(tp::Participant& participant, const contract::QosProfile& qos,
 DdsFeed::~DdsFeed() { readers_.clear(); }  // no callback runs after this
 
 std::uint64_t DdsFeed::lost() const {
-  std::lock_guard<std::mutex> lock(loss_mutex_);
+  std::lock_guard<std::mutex> lock(mutex_);
   std::uint64_t total = 0;
   for (const record::LossCounter& l : loss_) total += l.lost();
   return total;

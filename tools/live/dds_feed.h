@@ -2,6 +2,8 @@
 // The DDS side of imp_live: one reader per topic of the contract's topic table (the recorder's
 // reader QoS, see record::RecorderQos), each sample serialised back to its CDR bytes and handed
 // to the LiveServer's bounded client queues from the middleware's callback. Nothing here waits.
+// Each message goes out at the recorder's log time (record::RunClock: its stamp, the run's
+// time), so that the live view and a recording of the same run share one time axis.
 
 #include <atomic>
 #include <cstdint>
@@ -15,6 +17,7 @@
 #include "live/foxglove_protocol.h"
 #include "live/live_server.h"
 #include "record/loss_counter.h"
+#include "record/recorder.h"
 
 namespace imp::live {
 
@@ -23,11 +26,12 @@ namespace imp::live {
 /// writes them into MCAP).
 std::vector<Channel> ChannelsOf(const std::vector<contract::TopicInfo>& topics);
 
-/// Feeds `server` from `participant` while it exists: channel i + 1 is `topics[i]`.
+/// Feeds `server` from `participant` while it exists: channel i + 1 is `topics[i]`. `lockstep`:
+/// the run's time is simulated (see record::RunClock).
 class DdsFeed {
  public:
   DdsFeed(transport::Participant& participant, const contract::QosProfile& qos,
-          const std::vector<contract::TopicInfo>& topics, LiveServer& server);
+          const std::vector<contract::TopicInfo>& topics, LiveServer& server, bool lockstep);
   ~DdsFeed();
   DdsFeed(const DdsFeed&) = delete;
   DdsFeed& operator=(const DdsFeed&) = delete;
@@ -44,8 +48,9 @@ class DdsFeed {
   struct TypedReader;
   std::vector<std::unique_ptr<TopicReader>> readers_;
   std::atomic<std::uint64_t> received_{0};
-  mutable std::mutex loss_mutex_;
-  std::vector<record::LossCounter> loss_;  // per topic, under loss_mutex_
+  mutable std::mutex mutex_;
+  std::vector<record::LossCounter> loss_;  // per topic, under mutex_
+  record::RunClock run_clock_;             // under mutex_
 };
 
 }  // namespace imp::live

@@ -103,7 +103,8 @@ int main(int argc, char** argv) {
         server_options.metadata["clock"] = contract::ClockModeName(ctx.options.clock);
         server_options.metadata["config"] = ctx.options.config_path;
         live::LiveServer server(live::ChannelsOf(topics), server_options);
-        live::DdsFeed feed(*ctx.participant, ctx.qos, topics, server);
+        live::DdsFeed feed(*ctx.participant, ctx.qos, topics, server,
+                           ctx.options.clock == contract::ClockMode::kLockstep);
         const std::string where = server_options.bind_address + ":" + std::to_string(server.port());
         runtime::Log(ctx.name, "serving " + std::to_string(topics.size()) + " topics on ws://" +
                                    where + " (page: http://" + where + "/)");
