@@ -30,8 +30,7 @@ struct DdsFeed::TypedReader final : DdsFeed::TopicReader {
 };
 
 DdsFeed::DdsFeed(tp::Participant& participant, const contract::QosProfile& qos,
-                 const std::vector<contract::TopicInfo>& topics, LiveServer& server,
-                 bool lockstep)
+                 const std::vector<contract::TopicInfo>& topics, LiveServer& server, bool lockstep)
     : loss_(topics.size()), run_clock_(lockstep) {
   for (std::size_t i = 0; i < topics.size(); ++i) {
     const contract::TopicInfo& topic = topics[i];

@@ -64,10 +64,9 @@ ChildProcess::~ChildProcess() {
 bool ChildProcess::DumpStacks() const {
   if (!running_) return false;
   // gdb, not a signal: a process stuck in a library's teardown may not run a handler.
-  const std::string command = "command -v gdb >/dev/null 2>&1 && timeout 20 gdb -p " +
-                              std::to_string(pid_) +
-                              " -batch -nx -ex 'thread apply all bt 30' >>'" + log_path_ +
-                              "' 2>&1 </dev/null";
+  const std::string command =
+      "command -v gdb >/dev/null 2>&1 && timeout 20 gdb -p " + std::to_string(pid_) +
+      " -batch -nx -ex 'thread apply all bt 30' >>'" + log_path_ + "' 2>&1 </dev/null";
   std::fprintf(stderr, "imp_run: %s: stacks of its threads %s %s\n", name_.c_str(),
                std::system(command.c_str()) == 0 ? "appended to" : "could not be written to",
                log_path_.c_str());
