@@ -229,9 +229,12 @@ struct RunWithRecorder {
     return WaitUntil([&] { return FileSize(file) >= bytes; }, 90s);
   }
   /// Waits until the file's complete chunks hold at least `messages` (a byte count is not
-  /// enough: the recorder writes a chunk in several writes, so a size may end inside one).
+  /// enough: the recorder writes a chunk in several writes, so a size may end inside one);
+  /// false if imp_run ended first.
   bool WaitCompleteMessages(std::size_t messages) {
-    return WaitUntil([&] { return MessagesInCompleteChunks(file) >= messages; }, 90s);
+    WaitUntil([&] { return MessagesInCompleteChunks(file) >= messages || run->Poll().has_value(); },
+              90s);
+    return !run->Poll().has_value() && MessagesInCompleteChunks(file) >= messages;
   }
   /// Waits for imp_run to end; its log.
   std::string WaitRunEnd() {
