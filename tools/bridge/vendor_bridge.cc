@@ -1,6 +1,10 @@
 #include "bridge/vendor_bridge.h"
 
+#include <condition_variable>
+#include <deque>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <utility>
 
 #include "imp/contract/messages.h"
@@ -17,6 +21,72 @@ struct VendorBridge::Link {
   virtual BridgeTopicStats Stats() const = 0;
 };
 
+/// One direction of one topic: samples queued by a reader's callback, written in order by a
+/// thread of its own. A middleware callback must not call into the other vendor: Cyclone delivers
+/// a write to a local reader within dds_write, serialising listeners per reader, and Fast DDS
+/// calls a listener holding its reader's lock, so a Cyclone callback writing to Fast DDS while a
+/// Fast DDS callback writes to Cyclone (both bridge readers also see the bridge's own writes)
+/// would wait on each other for ever.
+namespace {
+
+template <class T>
+class Forwarder {
+ public:
+  Forwarder(tp::Writer<T>& to, std::atomic<std::uint64_t>& count,
+            std::atomic<std::uint64_t>& write_errors)
+      : to_(to), count_(count), write_errors_(write_errors), thread_([this] { Run(); }) {}
+  /// Writes what is queued, then stops.
+  ~Forwarder() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_one();
+    thread_.join();
+  }
+  Forwarder(const Forwarder&) = delete;
+  Forwarder& operator=(const Forwarder&) = delete;
+
+  /// Queues `v` for writing; called on a middleware thread, returns without blocking on DDS.
+  void Push(const T& v) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      queue_.push_back(v);
+    }
+    changed_.notify_one();
+  }
+
+ private:
+  void Run() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      changed_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // stop_ and nothing left
+      T v = std::move(queue_.front());
+      queue_.pop_front();
+      lock.unlock();  // the write may deliver to a local reader, whose callback may Push
+      try {
+        to_.Write(v);
+        ++count_;
+      } catch (const tp::TransportError&) {
+        ++write_errors_;
+      }
+      lock.lock();
+    }
+  }
+
+  tp::Writer<T>& to_;
+  std::atomic<std::uint64_t>& count_;
+  std::atomic<std::uint64_t>& write_errors_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<T> queue_;
+  bool stop_ = false;
+  std::thread thread_;  // last: starts once the rest exists
+};
+
+}  // namespace
+
 template <class T>
 struct VendorBridge::TypedLink final : VendorBridge::Link {
   TypedLink(tp::Participant& a, tp::Participant& b, const contract::TopicInfo& topic,
@@ -26,28 +96,22 @@ struct VendorBridge::TypedLink final : VendorBridge::Link {
     const contract::TopicQos reader_qos = record::RecorderQos(offered, /*best_effort=*/false);
     to_a.emplace(a.CreateWriter<T>(name, offered));
     to_b.emplace(b.CreateWriter<T>(name, offered));
+    a_forwarder.emplace(*to_b, a_to_b, write_errors);
+    b_forwarder.emplace(*to_a, b_to_a, write_errors);
     // A sample whose source lives on the far side is one this bridge wrote there itself (or a
     // far-side writer seen twice): forwarding it back would loop.
     from_a.emplace(a.CreateReader<T>(name, reader_qos, [this](const T& v) {
-      if (this->b_sources.count(v.header.source) == 0) Forward(*to_b, v, a_to_b);
+      if (this->b_sources.count(v.header.source) == 0) a_forwarder->Push(v);
     }));
     from_b.emplace(b.CreateReader<T>(name, reader_qos, [this](const T& v) {
-      if (this->b_sources.count(v.header.source) != 0) Forward(*to_a, v, b_to_a);
+      if (this->b_sources.count(v.header.source) != 0) b_forwarder->Push(v);
     }));
   }
   ~TypedLink() override {
     from_a.reset();  // no callback runs once the readers are gone
     from_b.reset();
-  }
-
-  // Runs on a middleware thread: an exception must not escape into the vendor's code.
-  void Forward(tp::Writer<T>& to, const T& v, std::atomic<std::uint64_t>& count) {
-    try {
-      to.Write(v);
-      ++count;
-    } catch (const tp::TransportError&) {
-      ++write_errors;
-    }
+    a_forwarder.reset();  // then what they queued is written
+    b_forwarder.reset();
   }
 
   BridgeTopicStats Stats() const override { return {name, a_to_b, b_to_a, write_errors}; }
@@ -55,8 +119,9 @@ struct VendorBridge::TypedLink final : VendorBridge::Link {
   std::string name;
   std::set<std::string> b_sources;
   std::atomic<std::uint64_t> a_to_b{0}, b_to_a{0}, write_errors{0};
-  std::optional<tp::Writer<T>> to_a, to_b;      // declared before the readers that use them
-  std::optional<tp::Reader<T>> from_a, from_b;  // and so destroyed after them
+  std::optional<tp::Writer<T>> to_a, to_b;            // declared before the forwarders
+  std::optional<Forwarder<T>> a_forwarder, b_forwarder;  // that write to them, and those
+  std::optional<tp::Reader<T>> from_a, from_b;        // before the readers that queue to them
 };
 
 VendorBridge::VendorBridge(tp::Participant& a, tp::Participant& b, const contract::QosProfile& qos,

@@ -41,7 +41,8 @@ struct BridgeTopicStats {
 /// side's writer offers the topic's QoS class of `qos` (deadline and liveliness included, so a
 /// reader behind the bridge still sees its writer fall silent); each side's reader is the
 /// recorder's (same reliability and durability, deep history, no deadline: matches any writer).
-/// Samples are forwarded in the middleware's callback, without a queue.
+/// A reader's callback only queues the sample; one thread per topic and direction writes the
+/// queue in order, so no middleware callback ever waits on the other vendor's locks.
 class VendorBridge {
  public:
   /// Creates every writer, then every reader; throws transport::TransportError.
