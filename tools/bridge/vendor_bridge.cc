@@ -119,9 +119,9 @@ struct VendorBridge::TypedLink final : VendorBridge::Link {
   std::string name;
   std::set<std::string> b_sources;
   std::atomic<std::uint64_t> a_to_b{0}, b_to_a{0}, write_errors{0};
-  std::optional<tp::Writer<T>> to_a, to_b;            // declared before the forwarders
+  std::optional<tp::Writer<T>> to_a, to_b;               // declared before the forwarders
   std::optional<Forwarder<T>> a_forwarder, b_forwarder;  // that write to them, and those
-  std::optional<tp::Reader<T>> from_a, from_b;        // before the readers that queue to them
+  std::optional<tp::Reader<T>> from_a, from_b;           // before the readers that queue to them
 };
 
 VendorBridge::VendorBridge(tp::Participant& a, tp::Participant& b, const contract::QosProfile& qos,
