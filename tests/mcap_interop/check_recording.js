@@ -3,7 +3,7 @@
 // Reads the file twice (stream reader with CRC checks, and indexed reader through the summary,
 // chunk and message indexes), decodes every payload with its schema (OMG IDL text, XCDR1) and
 // checks: both passes agree with the statistics record; each (topic, header.source) has strictly
-// increasing header.seq in file order and, for reliable channels with --no-gaps, exactly
+// increasing header.seq in file order (non-decreasing on the streams that echo the seq answered) and, for reliable channels with --no-gaps, exactly
 // max - min + 1 messages; MCAP sequence equals header.seq; by the recording's schema version
 // (docs/recording.md): 1 (no "schema_version"): publish time = header.stamp_ns; 2: the schema
 // names the member `header` (not `_header`), the log time is header.stamp_ns wherever the stamp
@@ -110,6 +110,9 @@ async function main() {
   }
   const lockstep = recording.clock === "lockstep";
   const wallStamped = new Set(["imp/diagnostics", "imp/mode_command"]);
+  // header.seq echoes the JointState (or plant sample) answered (tools/record/recording_gaps.h).
+  const echoTopics = new Set(["imp/joint_command", "imp/controller_state",
+                              "imp/cartesian_setpoint", "sim/actuator_command"]);
   // Decoders from the schemas (encoding omgidl, data = IDL text).
   const readers = new Map();
   for (const [id, ch] of channels) {
@@ -150,11 +153,14 @@ async function main() {
     }
     const key = `${ch.topic}@${h.source}`;
     const s = streams.get(key) ?? { topic: ch.topic, min: seq, max: seq, count: 0n, last: -1n };
-    if (seq <= s.last) fail(`${key}: header.seq ${seq} after ${s.last} (file order)`);
+    // Echo streams repeat the seq they answer when a wall-clock writer answers one sample twice
+    // (joint_io ticking again before the plant's next sample); a repeat counts once.
+    const repeat = echoTopics.has(ch.topic) && seq === s.last;
+    if (seq <= s.last && !repeat) fail(`${key}: header.seq ${seq} after ${s.last} (file order)`);
     s.last = seq;
     s.min = seq < s.min ? seq : s.min;
     s.max = seq > s.max ? seq : s.max;
-    s.count += 1n;
+    if (!repeat) s.count += 1n;
     streams.set(key, s);
     perTopic[ch.topic] = (perTopic[ch.topic] ?? 0) + 1;
     if (ch.topic === "imp/controller_state") {
