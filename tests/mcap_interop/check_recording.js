@@ -3,13 +3,14 @@
 // Reads the file twice (stream reader with CRC checks, and indexed reader through the summary,
 // chunk and message indexes), decodes every payload with its schema (OMG IDL text, XCDR1) and
 // checks: both passes agree with the statistics record; each (topic, header.source) has strictly
-// increasing header.seq in file order (non-decreasing on the streams that echo the seq answered) and, for reliable channels with --no-gaps, exactly
-// max - min + 1 messages; MCAP sequence equals header.seq; by the recording's schema version
-// (docs/recording.md): 1 (no "schema_version"): publish time = header.stamp_ns; 2: the schema
-// names the member `header` (not `_header`), the log time is header.stamp_ns wherever the stamp
-// is on the run's clock, every message has a publish time (system clock) and the "recording"
-// metadata holds the provenance (date_utc, commit, config_sha256, h_s);
-// ControllerState values are finite. Prints one JSON summary line; exit status 1 on a failure.
+// increasing header.seq in file order (non-decreasing on the streams that echo the seq they answer)
+// and, for reliable channels with --no-gaps, exactly max - min + 1 distinct seqs; MCAP sequence
+// equals header.seq; by the recording's schema version (docs/recording.md): 1 (no
+// "schema_version"): publish time = header.stamp_ns; 2: the schema names the member `header` (not
+// `_header`), the log time is header.stamp_ns wherever the stamp is on the run's clock, every
+// message has a publish time (system clock) and the "recording" metadata holds the provenance
+// (date_utc, commit, config_sha256, h_s); ControllerState values are finite. Prints one JSON
+// summary line; exit status 1 on a failure.
 "use strict";
 
 const fs = require("fs");
