@@ -94,7 +94,8 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
 
   // Start-up: every process has matched its peers (Diagnostics mode >= ready).
   children.WaitUntil([&] { return monitor.AllReady(SystemComponents()); }, 60,
-                     "waiting for every process to match its peers");
+                     "waiting for every process to match its peers",
+                     [&] { return monitor.WhyNotReady(SystemComponents()); });
   // The recorder joins once the processes are ready, not before: its readers would otherwise
   // count as the peers a process waits for (the plant's "F/T reader" matched by the recorder
   // while the force sensor's is still being discovered, seen over a lossy link), and the run

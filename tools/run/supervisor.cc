@@ -116,13 +116,14 @@ void Supervisor::Check() {
 }
 
 void Supervisor::WaitUntil(const std::function<bool()>& done, double timeout_s,
-                           const std::string& what) {
+                           const std::string& what, const std::function<std::string()>& why) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (!done()) {
     if (each_poll_) each_poll_();
     Check();
     if (stop_.requested()) throw Error("interrupted");
-    if (std::chrono::steady_clock::now() > until) throw Error("timed out " + what);
+    if (std::chrono::steady_clock::now() > until)
+      throw Error("timed out " + what + (why ? why() : std::string()));
     stop_.WaitFor(20ms);  // children report through DDS and waitpid; re-check at 50 Hz
   }
 }

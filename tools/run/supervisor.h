@@ -66,8 +66,10 @@ class Supervisor {
   /// in observer_failures() and on stderr: the control run goes on without it.
   void Check();
   /// Calls `each_poll`, Check and `done` at 50 Hz until `done` holds. Throws imp::Error
-  /// "timed out WHAT" after `timeout_s`, "interrupted" on a stop request, or Check's error.
-  void WaitUntil(const std::function<bool()>& done, double timeout_s, const std::string& what);
+  /// "timed out WHAT" (followed by `why()` if given) after `timeout_s`, "interrupted" on a stop
+  /// request, or Check's error.
+  void WaitUntil(const std::function<bool()>& done, double timeout_s, const std::string& what,
+                 const std::function<std::string()>& why = nullptr);
   /// Called at every poll of WaitUntil (e.g. to keep a status file).
   void OnPoll(std::function<void()> each_poll) { each_poll_ = std::move(each_poll); }
 

@@ -89,6 +89,28 @@ bool SystemMonitor::AllReady(const std::vector<std::string>& names) const {
   return states_.MatchedWriters() >= 1;
 }
 
+std::string SystemMonitor::WhyNotReady(const std::vector<std::string>& names) const {
+  std::string out;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const std::string& name : names) {
+      if (ReadyLocked(name)) continue;
+      const auto d = seen_.diagnostics.find(name);
+      out += "\n    " + name + ": ";
+      if (d == seen_.diagnostics.end()) {
+        out += "no Diagnostics received (not discovered by imp_run, or not authenticated)";
+      } else {
+        out += std::string("mode ") +
+               contract::ModeName(static_cast<contract::Mode>(d->second.mode)) + " (" +
+               d->second.reason + ")";
+      }
+    }
+  }
+  return out + "\n    imp_run matched " + std::to_string(diagnostics_.MatchedWriters()) +
+         " Diagnostics writers and " + std::to_string(states_.MatchedWriters()) +
+         " ControllerState writers";
+}
+
 bool SystemMonitor::AllFinished(const std::vector<std::string>& names) const {
   std::lock_guard<std::mutex> lock(mutex_);
   for (const std::string& name : names) {

@@ -33,6 +33,10 @@ class SystemMonitor {
   bool AllReady(const std::vector<std::string>& names) const;
   /// `name` has reported mode ready or later.
   bool Ready(const std::string& name) const;
+  /// Why AllReady(names) is false, for the start-up timeout's message: each component not
+  /// ready with its last mode and reason (or that none of its Diagnostics arrived), and how
+  /// many Diagnostics and ControllerState writers this participant has matched.
+  std::string WhyNotReady(const std::vector<std::string>& names) const;
   /// Every component in `names` has reported "task finished".
   bool AllFinished(const std::vector<std::string>& names) const;
   /// Latest Diagnostics mode of `name`; -1 if none was received.

@@ -42,6 +42,7 @@ FastCore::FastCore(const ParticipantConfig& config)
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id),
                                              MakeParticipantQos(config, id_.id()), listener_.get(),
                                              dds::StatusMask::none());
+  id_.Bound();  // its sockets are bound (or it failed): the next process may probe
   if (participant_ == nullptr) throw TransportError("cannot create " + Where(config));
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);

@@ -11,7 +11,8 @@ add_executable(imp_transport_tests
   interface_test.cc
   cdr_test.cc
   liveliness_test.cc
-  origin_test.cc)
+  origin_test.cc
+  participant_id_test.cc)
 target_link_libraries(imp_transport_tests PRIVATE Imp::transport Imp::warnings GTest::gtest_main
   imp_idl_cyclone)
 # liveliness_test kills writers in processes of their own.
