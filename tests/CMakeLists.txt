@@ -23,6 +23,9 @@ imp_add_test(plant_test)
 imp_add_test(steps_test)
 imp_add_test(experiment_test)
 imp_add_test(allocation_test)
+# Its replaced global operator new/delete are malloc/free; optimised, GCC pairs an inlined new
+# with the free inside the replaced delete and warns (a false positive for replaced operators).
+target_compile_options(allocation_test PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-mismatched-new-delete>)
 imp_add_test(safety_monitor_test)
 imp_add_test(input_guard_test)
 imp_add_test(controller_cycle_test)

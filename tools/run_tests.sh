@@ -40,11 +40,11 @@ system_log="$root/build/system_tests.log"
 stage "system tests (DDS, real processes, one at a time)"
 ctest --test-dir "$root/build" -LE unit --output-on-failure --repeat until-pass:3 2>&1 | tee "$system_log"
 
-# Debug (-O0, assertions on). An -O1 build was tried: GCC's -Wmismatched-new-delete then fires
-# on allocation_test's replaced operator new/delete (malloc/free), so it stays at -O0 for now.
-stage "build for ASan + UBSan (Debug)"
+# Assertions on, at -O1: at -O0 the Eigen-heavy design checks ran 300 times slower than in the
+# release build (18 min for one test) and the stage alone neared CI's limit.
+stage "build for ASan + UBSan (-O1, assertions on)"
 bash "$root/tools/build.sh" "$root/build-asan" -DIMP_SANITIZE=ON -DIMP_BUILD_BENCHMARKS=OFF -DIMP_BUILD_DDS=OFF \
-  -DCMAKE_BUILD_TYPE=Debug
+  -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1"
 stage "unit tests under ASan + UBSan"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-asan" -j "$(nproc)" -L unit --output-on-failure
