@@ -34,6 +34,17 @@ int ThreadsWithPolicy(int policy) {
   return n;
 }
 
+// True once no thread of this process has `policy` (within 2 s). A joined thread may still be
+// listed in /proc/self/task for a moment: the kernel wakes the joiner before it reaps the task.
+bool NoThreadsWithPolicy(int policy) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (ThreadsWithPolicy(policy) != 0) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
+
 TEST(CpuIdlePoller, OneIdleThreadPerAllowedCpuWhileAlive) {
   cpu_set_t allowed;
   ASSERT_EQ(sched_getaffinity(0, sizeof(allowed), &allowed), 0);
@@ -45,7 +56,7 @@ TEST(CpuIdlePoller, OneIdleThreadPerAllowedCpuWhileAlive) {
     EXPECT_EQ(ThreadsWithPolicy(SCHED_IDLE), cpus);  // the constructor waited for them
     EXPECT_EQ(ThreadsWithPolicy(SCHED_FIFO), 0);     // never above normal threads
   }
-  EXPECT_EQ(ThreadsWithPolicy(SCHED_IDLE), 0);  // joined
+  EXPECT_TRUE(NoThreadsWithPolicy(SCHED_IDLE));  // joined
 }
 
 TEST(StallProbe, OneRealtimeThreadPerCpuCountsItsWakeups) {
@@ -66,8 +77,8 @@ TEST(StallProbe, OneRealtimeThreadPerCpuCountsItsWakeups) {
   EXPECT_GT(s.late_p50_us, 0.0);  // upper bucket edge: at least 10 us
   EXPECT_LE(s.late_p50_us, s.late_p99_us);
   EXPECT_LE(s.late_p99_us, s.late_max_us + 10.0);
-  EXPECT_EQ(ThreadsWithPolicy(SCHED_FIFO), 0);  // joined
-  EXPECT_EQ(probe.Stop().wakeups, s.wakeups);   // once
+  EXPECT_TRUE(NoThreadsWithPolicy(SCHED_FIFO));  // joined (seen listed once right after)
+  EXPECT_EQ(probe.Stop().wakeups, s.wakeups);    // once
 }
 
 TEST(StallProbe, RejectsABadPeriodOrPriority) {
