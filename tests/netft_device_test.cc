@@ -12,7 +12,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <optional>
+#include <thread>
 
 #include "imp/error.h"
 #include "netft_emulator/netft_box.h"
@@ -153,6 +155,12 @@ TEST(NetFtDevice, DuplicatesAreRefusedAndCounted) {
   ASSERT_TRUE(end.Request());
   end.Samples(120);
   ASSERT_TRUE(AwaitSamples(device, 120));
+  // The last record's copy may still be on its way when the record itself has been delivered.
+  const auto until = std::chrono::steady_clock::now() + 5s;
+  while (device.Status().duplicated < end.box().counters().duplicated &&
+         std::chrono::steady_clock::now() < until) {
+    std::this_thread::yield();
+  }
   const FtDeviceStatus s = device.Status();
   EXPECT_GT(s.duplicated, 10u);
   EXPECT_EQ(s.duplicated, end.box().counters().duplicated);
