@@ -67,10 +67,10 @@ bool ChildProcess::DumpStacks() const {
   const std::string command =
       "command -v gdb >/dev/null 2>&1 && timeout 20 gdb -p " + std::to_string(pid_) +
       " -batch -nx -ex 'thread apply all bt 30' >>'" + log_path_ + "' 2>&1 </dev/null";
+  const bool written = std::system(command.c_str()) == 0;
   std::fprintf(stderr, "imp_run: %s: stacks of its threads %s %s\n", name_.c_str(),
-               std::system(command.c_str()) == 0 ? "appended to" : "could not be written to",
-               log_path_.c_str());
-  return true;
+               written ? "appended to" : "could not be written to", log_path_.c_str());
+  return written;
 }
 
 void ChildProcess::Record(int ws) {
