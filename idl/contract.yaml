@@ -1,6 +1,7 @@
 # The system's contract besides the message types of impedance.idl: the processes, the topics
 # (name, message type, QoS class of deploy/config/qos.yaml, writers in the paper's system), the
-# QoS keys of one stream class, the process modes and the run commands.
+# QoS keys of one stream class and who may publish and subscribe what (the process modes and
+# the run commands are enums of impedance.idl).
 # One source for C++ (headers generated at build time by idl/generate.py) and for Python
 # (deploy/, which reads this file).
 
@@ -28,12 +29,6 @@ topics:
   - {name: sim/plant_wrench,       type: PlantWrench,       qos: periodic,    writers: 1}
   - {name: sim/actuator_command,   type: ActuatorCommand,   qos: periodic,    writers: 1}
   - {name: sim/plant_truth,        type: PlantTruth,        qos: state,       writers: 1}
-
-# Process modes as carried in Diagnostics.mode and JointState.mode (value: name).
-modes: {0: starting, 1: ready, 2: running, 3: safe-stop, 4: fault}
-
-# ModeCommand.command values.
-commands: {1: run, 2: stop}
 
 # DDS Security: what each identity may publish and subscribe (`imp_deploy keys` writes one signed
 # permissions document per identity from this table; everything else is denied). The five

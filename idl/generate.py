@@ -7,14 +7,15 @@ tree only. It writes, under --out:
   include/imp/contract/messages.h  value structs (imp::msg), MessageType, MessageTraits,
                                    StructTraits (field names, member pointers, string bounds),
                                    the X-macro IMP_MSG_FOR_EACH_MESSAGE and VisitMessageType
-  include/imp/contract/topics.h    topic names and table, QoS classes, modes, commands, components
+  include/imp/contract/topics.h    topic names and table, QoS classes, components
   src/idl_text.cc                  the IDL text (MCAP "omgidl" schema data)
   transport/fastdds_convert.cc     value struct <-> fastddsgen class, for every message
   transport/cyclone_convert.cc     value struct <-> idlc C struct, for every message
 
-Only the IDL subset both vendors agree on is accepted: one module of @final structs whose members
-are primitive types, fixed-size arrays of primitives, bounded strings and earlier structs. Anything
-else is an error "FILE:LINE: error: WHAT" (exit status 2), like a compiler's.
+Only the IDL subset both vendors agree on is accepted: one module of enums (enumerators prefixed
+with the enum's name, values from 0 in order) and @final structs whose members are primitive types,
+fixed-size arrays of primitives, bounded strings, earlier enums and earlier structs. Anything else
+is an error "FILE:LINE: error: WHAT" (exit status 2), like a compiler's.
 """
 
 import argparse
@@ -53,7 +54,6 @@ UNSUPPORTED = {
     "sequence": "sequences are not supported (use a fixed-size array)",
     "wstring": "wide strings are not supported (use string<N>)",
     "union": "unions are not supported",
-    "enum": "enums are not supported (use an unsigned integer and document its values)",
     "typedef": "typedefs are not supported",
     "const": "constants are not supported",
     "map": "maps are not supported",
@@ -117,10 +117,11 @@ class Field:
     def __init__(self, idl_name, type_name, line):
         self.idl_name = idl_name
         self.name = idl_name[1:] if idl_name.startswith("_") else idl_name
-        self.type = type_name  # a PRIMITIVES key, "string" or a struct name
+        self.type = type_name  # a PRIMITIVES key, "string", an enum or a struct name
         self.line = line
         self.array = None  # length of a fixed-size array
         self.bound = None  # bound of a string<N>
+        self.enum = False  # the type is an enum
         self.doc = []
 
 
@@ -131,13 +132,33 @@ class Struct:
         self.nested = False  # used as a member of another struct: not a message
 
 
+class Enum:
+    """An IDL enum: its name, enumerators (IDL names, value = position) and their comments."""
+
+    def __init__(self, name, line, doc):
+        self.name, self.line, self.doc = name, line, doc
+        self.enumerators = []  # (IDL name, comment lines)
+
+    def prefix(self):
+        """'Mode' -> 'MODE_', 'SafetyEvent' -> 'SAFETY_EVENT_'."""
+        return re.sub(r"(?<=[a-z0-9])(?=[A-Z])", "_", self.name).upper() + "_"
+
+    def short(self, enumerator):
+        """'MODE_SAFE_STOP' -> 'safe_stop': the text name (logs, JSON, the law registry)."""
+        return enumerator[len(self.prefix()):].lower()
+
+
 class Module:
     def __init__(self, name):
         self.name = name
         self.structs = []
+        self.enums = []
 
     def struct(self, name):
         return next((s for s in self.structs if s.name == name), None)
+
+    def enum(self, name):
+        return next((e for e in self.enums if e.name == name), None)
 
     def messages(self):
         return [s for s in self.structs if not s.nested]
@@ -206,7 +227,10 @@ class Parser:
                 raise GenerateError(self.path, self.last_line(), "unexpected end of file, expected '}'")
             if t.text == "}":
                 break
-            module.structs.append(self.parse_struct(module))
+            if t.text == "enum":
+                module.enums.append(self.parse_enum(module))
+            else:
+                module.structs.append(self.parse_struct(module))
         self.expect("}")
         self.expect(";")
         if self.peek() is not None:
@@ -219,6 +243,36 @@ class Parser:
         if t.text in UNSUPPORTED:
             return self.error(UNSUPPORTED[t.text], t)
         return self.error(f"expected 'module', got '{t.text}'", t)
+
+    def parse_enum(self, module):
+        first = self.expect("enum")
+        name = self.identifier("an enum name")
+        if module.enum(name.text) or module.struct(name.text):
+            raise self.error(f"type {name.text} is declared twice", name)
+        enum = Enum(name.text, name.line, self.comments_before(first.line))
+        self.expect("{")
+        while True:
+            t = self.next("an enumerator")
+            if t.kind == "ann":
+                raise self.error(f"annotation {t.text} is not supported (enumerators take the "
+                                 "values 0, 1, ... in order)", t)
+            if t.kind != "id":
+                raise self.error(f"expected an enumerator, got '{t.text}'", t)
+            if not t.text.startswith(enum.prefix()) or len(t.text) == len(enum.prefix()):
+                raise self.error(f"enumerator {t.text} of {enum.name} must start with "
+                                 f"{enum.prefix()} (IDL puts enumerators in the module's scope)", t)
+            if not re.fullmatch(r"[A-Z][A-Z0-9_]*", t.text):
+                raise self.error(f"enumerator {t.text}: expected UPPER_CASE", t)
+            if any(e == t.text for e, _ in enum.enumerators):
+                raise self.error(f"enumerator {t.text} is declared twice", t)
+            enum.enumerators.append((t.text, self.comments_before(t.line) + self.comment_on(t.line)))
+            sep = self.next("',' or '}'")
+            if sep.text == "}":
+                break
+            if sep.text != ",":
+                raise self.error(f"expected ',' or '}}', got '{sep.text}'", sep)
+        self.expect(";")
+        return enum
 
     def parse_struct(self, module):
         annotations = []
@@ -238,8 +292,8 @@ class Parser:
         if "@final" not in names:
             raise self.error(f"struct {name.text} must be @final (Fast DDS and Cyclone DDS then "
                              "agree on the XCDR1 layout)", name)
-        if module.struct(name.text):
-            raise self.error(f"struct {name.text} is declared twice", name)
+        if module.struct(name.text) or module.enum(name.text):
+            raise self.error(f"type {name.text} is declared twice", name)
         struct = Struct(name.text, name.line, self.comments_before(first.line))
         self.expect("{")
         while self.peek() is not None and self.peek().text != "}":
@@ -270,12 +324,14 @@ class Parser:
             if t.kind != "id":
                 raise self.error(f"expected a member type, got '{t.text}'", t)
             nested = module.struct(t.text)
-            if nested is None:
+            if nested is None and module.enum(t.text) is None:
                 raise self.error(f"unknown type '{t.text}'", t)
-            nested.nested = True
+            if nested is not None:
+                nested.nested = True
         name = self.identifier("a member name")
         field = Field(name.text, t.text, t.line)
         field.bound = bound
+        field.enum = module.enum(t.text) is not None
         if any(f.name.lower() == field.name.lower() for f in struct.fields):
             raise self.error(f"member {field.name} is declared twice in {struct.name}", name)
         if self.peek() is not None and self.peek().text == "[":
@@ -350,8 +406,6 @@ def load_contract(path, module):
         "qos_classes": need("qos_classes", list),
         "qos_keys": need("qos_keys", list),
         "topics": need("topics", list),
-        "modes": need("modes", dict),
-        "commands": need("commands", dict),
     }
     messages = {s.name for s in module.messages()}
     names = set()
@@ -373,10 +427,9 @@ def load_contract(path, module):
             raise GenerateError(path, tl, f"topic {t['name']}: a second topic named {constant}")
         names.add(constant)
     for key in ("modes", "commands"):
-        for value in contract[key]:
-            if value != "__line__" and (not isinstance(value, int) or not 0 <= value <= 255):
-                raise GenerateError(path, contract[key].get("__line__", line),
-                                    f"{key}: {value!r} is not a value in [0, 255]")
+        if key in doc:
+            raise GenerateError(path, line, f"'{key}' is declared in the IDL now (enum "
+                                f"{'Mode' if key == 'modes' else 'Command'})")
     return contract
 
 
@@ -394,7 +447,7 @@ def cxx_type(field):
 
 
 def cxx_default(field):
-    if field.array:
+    if field.array or field.enum:
         return "{}"
     if field.type in PRIMITIVES:
         return PRIMITIVES[field.type][2]
@@ -416,6 +469,7 @@ def emit_messages_h(module, sources):
     out.append("#include <array>\n#include <cstddef>\n#include <cstdint>\n#include <optional>\n"
                "#include <string>\n#include <string_view>\n#include <tuple>\n\n"
                "#include \"imp/error.h\"\n\nnamespace imp::msg {\n\n")
+    out.append(emit_enums(module))
     for s in module.structs:
         out.append(doc_lines(s.doc))
         out.append(f"struct {s.name} {{\n")
@@ -483,10 +537,41 @@ def emit_messages_h(module, sources):
     return "".join(out)
 
 
+def emit_enums(module):
+    """The enums as `enum class E : std::uint32_t` (the wire's 4 bytes), with EnumTraits: IDL
+    name, the text name of each value ("safe_stop"), and lookups by value and by name."""
+    out = ["/// The IDL name and the text names (the enumerator without its prefix, lower case) of\n"
+           "/// an enum; specialised for every enum of the IDL.\ntemplate <class E>\nstruct EnumTraits;\n\n"]
+    for e in module.enums:
+        out.append(doc_lines(e.doc))
+        out.append(f"enum class {e.name} : std::uint32_t {{\n")
+        for value, (enumerator, doc) in enumerate(e.enumerators):
+            note = f"  ///< {enumerator}" + (f": {' '.join(doc)}" if doc else "")
+            out.append(f"  k{camel(e.short(enumerator))} = {value},{note}\n")
+        out.append("};\n\n")
+        names = ", ".join(f'"{e.short(n)}"' for n, _ in e.enumerators)
+        out.append(f"template <>\nstruct EnumTraits<{e.name}> {{\n"
+                   f"  static constexpr const char* kTypeName = \"{module.name}::{e.name}\";\n"
+                   f"  static constexpr std::array<const char*, {len(e.enumerators)}> kNames = {{{names}}};\n"
+                   "};\n\n")
+    out.append("/// Whether `value` is one of E's enumerators (a received value may be any 32-bit number).\n"
+               "template <class E>\nconstexpr bool IsValid(E value) {\n"
+               "  return static_cast<std::size_t>(value) < EnumTraits<E>::kNames.size();\n}\n\n"
+               "/// The text name of `value` (\"safe_stop\"); \"?\" for a value outside the enum.\n"
+               "template <class E>\nconstexpr const char* EnumName(E value) {\n"
+               "  return IsValid(value) ? EnumTraits<E>::kNames[static_cast<std::size_t>(value)] : \"?\";\n}\n\n"
+               "/// The value whose text name is `name`; nullopt if none.\n"
+               "template <class E>\nconstexpr std::optional<E> EnumFromName(std::string_view name) {\n"
+               "  for (std::size_t i = 0; i < EnumTraits<E>::kNames.size(); ++i) {\n"
+               "    if (name == EnumTraits<E>::kNames[i]) return static_cast<E>(i);\n  }\n"
+               "  return std::nullopt;\n}\n\n")
+    return "".join(out)
+
+
 def emit_topics_h(contract, sources):
     out = [BANNER.format(sources=sources), "#pragma once\n\n"]
     out.append("// The topics of the system (name, message type, QoS class, writers), the QoS classes\n"
-               "// of qos.yaml, the process modes, the run commands and the component names.\n\n")
+               "// of qos.yaml and the component names (modes and commands: enums of messages.h).\n\n")
     out.append("#include <array>\n#include <cstddef>\n\n#include \"imp/contract/messages.h\"\n\n"
                "namespace imp::contract {\n\n")
     topics = contract["topics"]
@@ -521,25 +606,6 @@ def emit_topics_h(contract, sources):
         out.append(f"    {{\"{t['name']}\", msg::MessageType::k{t['type']}, "
                    f"QosClass::k{camel(t['qos'])}, {t['writers']}}},\n")
     out.append("}};\n\n")
-    modes = {k: v for k, v in contract["modes"].items() if k != "__line__"}
-    out.append("/// Process modes as carried in Diagnostics.mode and JointState.mode.\n"
-               "enum class Mode : unsigned char {\n")
-    out.extend(f"  k{camel(name)} = {value},\n" for value, name in sorted(modes.items()))
-    out.append("};\n\n")
-    out.append("/// \"starting\", \"ready\", ...; \"?\" for a value outside the enum.\n"
-               "constexpr const char* ModeName(Mode mode) {\n  switch (mode) {\n")
-    for value, name in sorted(modes.items()):
-        out.append(f"    case Mode::k{camel(name)}:\n      return \"{name}\";\n")
-    out.append("  }\n  return \"?\";\n}\n\n")
-    commands = {k: v for k, v in contract["commands"].items() if k != "__line__"}
-    out.append("/// ModeCommand.command values.\nenum class Command : unsigned char {\n")
-    out.extend(f"  k{camel(name)} = {value},\n" for value, name in sorted(commands.items()))
-    out.append("};\n\n")
-    out.append("/// \"run\", \"stop\", ...; \"?\" for a value outside the enum.\n"
-               "constexpr const char* CommandName(Command command) {\n  switch (command) {\n")
-    for value, name in sorted(commands.items()):
-        out.append(f"    case Command::k{camel(name)}:\n      return \"{name}\";\n")
-    out.append("  }\n  return \"?\";\n}\n\n")
     comps = contract["components"]
     out.append(f"/// The processes of the system (Diagnostics.component, the system YAML's sections).\n"
                f"inline constexpr std::array<const char*, {len(comps)}> kComponents = {{\n")
@@ -552,7 +618,7 @@ def viewer_idl(idl_text):
     """The IDL text with its escaped identifiers written plainly (`_header` -> `header`): OMG IDL
     4.2 §7.2.3.1 drops the leading underscore, fastddsgen and idlc do, but Foxglove's omgidl
     parser keeps it. Comments are left as written; a first comment says what was done."""
-    out = ["// idl/impedance.idl as recorded and served (schema version 2): escaped identifiers\n"
+    out = ["// idl/impedance.idl as recorded and served (schema version 3): escaped identifiers\n"
            "// (_header, _component) are written without their underscore, as IDL defines them.\n"]
     for line in idl_text.splitlines(keepends=True):
         code, sep, comment = line.partition("//")
@@ -596,11 +662,15 @@ def emit_fastdds(module, sources):
                 owner = module.struct(leaf_owner(module, m, path))
                 out.append(f"  detail::CheckLength({value}, msg::{owner.name}::{bound_constant(f)}, "
                            f"\"{'.'.join(path)}\");\n")
+            if f.enum:
+                value = f"static_cast<::{module.name}::{f.type}>({value})"
             out.append(f"  {target}({value});\n")
         out.append("}\n\n")
         out.append(f"void FromDds(const ::{module.name}::{m.name}& in, msg::{m.name}& out) {{\n")
         for path, f in leaves(module, m):
             value = "in." + "().".join(path) + "()"
+            if f.enum:
+                value = f"static_cast<msg::{f.type}>({value})"
             suffix = ".to_string()" if f.bound is not None else ""
             out.append(f"  out.{'.'.join(path)} = {value}{suffix};\n")
         out.append("}\n\n")
@@ -631,6 +701,8 @@ def emit_cyclone(module, sources):
                 out.append(f"  CopyString({value}, {target}, \"{'.'.join(path)}\");\n")
             elif f.array:
                 out.append(f"  CopyArray({value}, {target});\n")
+            elif f.enum:
+                out.append(f"  {target} = static_cast<::{module.name}_{f.type}>({value});\n")
             else:
                 out.append(f"  {target} = {value};\n")
         out.append("}\n\n")
@@ -641,6 +713,8 @@ def emit_cyclone(module, sources):
                 out.append(f"  {target} = ReadString({value});\n")
             elif f.array:
                 out.append(f"  {target} = ReadArray({value});\n")
+            elif f.enum:
+                out.append(f"  {target} = static_cast<msg::{f.type}>({value});\n")
             else:
                 out.append(f"  {target} = {value};\n")
         out.append("}\n\n")

@@ -95,7 +95,7 @@ int Run(runtime::ProcessContext& ctx, const PlantProcessConfig& process) {
   // over, idle until stopped.
   const auto write_sensors = [&] {
     if (driver.lockstep() && k >= steps) {
-      component.SetMode(contract::Mode::kReady, "task finished");
+      component.SetMode(msg::Mode::kReady, "task finished");
       while (!ctx.stop->WaitFor(500ms)) component.Publish();
       return;
     }
@@ -178,7 +178,7 @@ int Run(runtime::ProcessContext& ctx, const PlantProcessConfig& process) {
         if (component.finished()) {
           runtime::Log(ctx.name, "after the task: " + why.substr(why.find(": ") + 2));
         } else {
-          component.SetModeAndLog(contract::Mode::kSafeStop, why);
+          component.SetModeAndLog(msg::Mode::kSafeStop, why);
         }
         return true;
       },

@@ -216,6 +216,13 @@ if(IMP_BUILD_DDS)
                         Imp::warnings)
   gtest_discover_tests(report_writer_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 
+  # A recording of schema version 2 (tests/data) read through today's types.
+  add_executable(schema_versions_test schema_versions_test.cc)
+  target_link_libraries(schema_versions_test PRIVATE imp_report_lib GTest::gtest GTest::gtest_main
+                        Imp::warnings)
+  target_compile_definitions(schema_versions_test PRIVATE IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(schema_versions_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+
   find_program(IMP_NODE node REQUIRED)
   add_executable(record_test record_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
   target_include_directories(record_test PRIVATE ${PROJECT_SOURCE_DIR}/tools)

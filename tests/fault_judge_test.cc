@@ -19,7 +19,7 @@ msg::PlantTruth Truth(double t_s, double y_m, double tau1 = 0, double tau2 = 0) 
 msg::Diagnostics Report(const std::string& component, int mode, const std::string& reason) {
   msg::Diagnostics d;
   d.component = component;
-  d.mode = static_cast<std::uint8_t>(mode);
+  d.mode = static_cast<msg::Mode>(mode);
   d.reason = reason;
   return d;
 }

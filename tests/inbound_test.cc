@@ -60,7 +60,7 @@ TEST(Inbound, ActuatorCommandMustBeFinite) {
 TEST(Inbound, MalformedDiagnosticsAreRefused) {
   msg::Diagnostics d;
   d.component = "joint_io";
-  d.mode = static_cast<std::uint8_t>(contract::Mode::kSafeStop);
+  d.mode = msg::Mode::kSafeStop;
   d.reason = "safe stop at t=3.0000 s (cycle 1200): commands missed their deadline";
   EXPECT_TRUE(ValidDiagnostics(d));
   auto bad = d;
@@ -70,7 +70,7 @@ TEST(Inbound, MalformedDiagnosticsAreRefused) {
   bad.reason = std::string(msg::Diagnostics::kReasonMaxLength + 1, 'x');
   EXPECT_FALSE(ValidDiagnostics(bad));
   bad = d;
-  bad.mode = 5;
+  bad.mode = static_cast<msg::Mode>(5);  // a Fast DDS reader delivers any 32-bit value
   EXPECT_FALSE(ValidDiagnostics(bad));
   bad = d;
   bad.latency_p99_us = NAN;
@@ -87,7 +87,7 @@ TEST(Inbound, MalformedDiagnosticsAreRefused) {
 TEST(Inbound, DiagnosticsWithAnyReasonTextAreTakenAndSurviveJson) {
   msg::Diagnostics d;
   d.component = "joint_io";
-  d.mode = static_cast<std::uint8_t>(contract::Mode::kSafeStop);
+  d.mode = msg::Mode::kSafeStop;
   for (const std::string& reason :
        {std::string("say \"stop\", then \\ and \\\" and a \"quoted\\\\path\""),
         std::string("line one\nline two\ttab\r\x01\x1f end"),
@@ -99,7 +99,7 @@ TEST(Inbound, DiagnosticsWithAnyReasonTextAreTakenAndSurviveJson) {
     EXPECT_EQ(line.find('\n'), std::string::npos) << line;  // still one line
     const Json back = Json::parse(line);
     EXPECT_EQ(back.at("joint_io_reason").get<std::string>(), reason) << line;
-    EXPECT_EQ(back.at("mode").get<int>(), static_cast<int>(contract::Mode::kSafeStop));
+    EXPECT_EQ(back.at("mode").get<int>(), static_cast<int>(msg::Mode::kSafeStop));
   }
   // Bytes that are not UTF-8 (a corrupt or hostile writer) still give valid JSON.
   d.reason = "bad \xff\xfe byte";
@@ -118,13 +118,13 @@ TEST(Inbound, SafeStopTimeIsParsedWithoutExceptions) {
 TEST(Inbound, ModeCommandRunsOrStopsOnlyItsTarget) {
   msg::ModeCommand c;
   c.target = "*";
-  c.command = static_cast<std::uint8_t>(contract::Command::kRun);
+  c.command = msg::Command::kRun;
   EXPECT_EQ(ClassifyModeCommand(c, "joint_io"), ModeRequest::kRun);
   c.target = "joint_io";
-  c.command = static_cast<std::uint8_t>(contract::Command::kStop);
+  c.command = msg::Command::kStop;
   EXPECT_EQ(ClassifyModeCommand(c, "joint_io"), ModeRequest::kStop);
   EXPECT_EQ(ClassifyModeCommand(c, "plant"), ModeRequest::kNone);
-  c.command = 7;
+  c.command = static_cast<msg::Command>(7);
   EXPECT_EQ(ClassifyModeCommand(c, "joint_io"), ModeRequest::kNone);
 }
 

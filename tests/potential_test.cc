@@ -173,6 +173,22 @@ TEST(Potentials, APeriodBeyondTheSampledLimitFailsThoseRows) {
 }
 
 // The test tree's potential, end to end: configuration, the in-process run, the message.
+// ControllerState.law: every shipped law has its enumerator in the IDL and every enumerator but
+// LAW_OTHER names a shipped law (the test tree's quartic is the LAW_OTHER case).
+TEST(Potentials, TheIdlEnumListsTheShippedLaws) {
+  for (const LawEntry& law : RegisteredLaws()) {
+    if (law.name == "quartic") continue;
+    EXPECT_TRUE(msg::EnumFromName<msg::Law>(law.name).has_value())
+        << law.name << " has no enumerator LAW_... in idl/impedance.idl";
+  }
+  for (const char* name : msg::EnumTraits<msg::Law>::kNames) {
+    if (std::string(name) != "other") {
+      EXPECT_NE(FindLaw(name), nullptr) << name;
+    }
+  }
+  EXPECT_EQ(FindLaw("other"), nullptr);  // would be ambiguous with LAW_OTHER
+}
+
 TEST(Potentials, APotentialAddedInTheTestTreeRuns) {
   std::ifstream in(IMP_DEFAULT_CONFIG);
   std::stringstream text;
@@ -189,7 +205,10 @@ TEST(Potentials, APotentialAddedInTheTestTreeRuns) {
   EXPECT_LT(m.xi_L2_m, 1e-3);  // like every law under the ideal profile
   EXPECT_GT(m.f_max_N, 1.0);
   ControllerOutput out;
-  EXPECT_EQ(wire::ToMessage(out, c.controller.law, 0.0).law, "quartic");
+  // A law registered outside the IDL's enum: LAW_OTHER on the wire, named by law_name.
+  const msg::ControllerState state = wire::ToMessage(out, c.controller.law, 0.0);
+  EXPECT_EQ(state.law, msg::Law::kOther);
+  EXPECT_EQ(state.law_name, "quartic");
 }
 
 }  // namespace

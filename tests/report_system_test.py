@@ -3,7 +3,7 @@
 
 Records a 2 s wall-clock run of the PD law (imp_run --record, the plant on Cyclone DDS, the rest
 on Fast DDS), checks the recording with @mcap/core and Foxglove's omgidl decoder
-(tests/mcap_interop/check_recording.js: schema version 2, log time = stamp, publish time on every
+(tests/mcap_interop/check_recording.js: schema version 3, enums, log time = stamp, publish time on every
 message), renders the report and checks that it stands alone:
   - every figure summary.json lists exists, is a PNG and is not blank (pixels read back with
     the PNG decoder of live_system_test.py), including the latency CDF and the deadline-miss
@@ -83,9 +83,12 @@ def main():
     checked = json.loads(run([a.node, os.path.join(a.interop, "check_recording.js"), f"{tmp}/rec/wall.mcap",
                               "--min-messages", "100"], "check_recording.js (@mcap/core)")
                          .strip().splitlines()[-1])
-    if checked["schema_version"] != 2:
+    if checked["schema_version"] != 3:
         fail(f"recording has schema version {checked['schema_version']}")
-    print("@mcap/core:", json.dumps({k: checked[k] for k in ("messages", "schema_version")}))
+    if checked["enum_values_checked"] < 100:
+        fail(f"only {checked['enum_values_checked']} enum values were checked")
+    print("@mcap/core:", json.dumps({k: checked[k] for k in ("messages", "schema_version",
+                                                            "enum_values_checked")}))
     out = f"{tmp}/report"
     print(run([f"{a.bin}/imp_report", "--config", config_path, "--out", out, f"{tmp}/rec"],
               "imp_report").strip())
@@ -120,7 +123,7 @@ def main():
     prov = summary["runs"][0]["provenance"]
     expected = {"commit": commit, "clock": "wall", "profile": "rig", "config": config_path,
                 "config_sha256": config_sha, "h_s": "0.0025", "law": "pd", "vendor": "fastdds",
-                "schema_version": "2",
+                "schema_version": "3",
                 "vendors": "plant=cyclone,force_sensor=fastdds,joint_io=fastdds,"
                            "trajectory_generator=fastdds,impedance_controller=fastdds"}
     for key, value in expected.items():

@@ -16,7 +16,7 @@ TEST(RogueReport, EveryFieldUnderItsKeyInOrder) {
   o.kind = "step";
   o.sent = 40;
   o.joint_io.samples_rejected = 3;
-  o.joint_io.mode = 2;
+  o.joint_io.mode = msg::Mode::kRunning;
   o.joint_io.torque_rate_limited = 17;
   o.tau_max_Nm = {150.0, 15.0};
   o.tau_rate_max_Nm_s = {12000.5, 1200.25};

@@ -31,7 +31,7 @@ TEST(StatusFile, EachProcessWithItsModeAndEscapedLogPath) {
   children.push_back(
       std::make_unique<ChildProcess>("plant", std::vector<std::string>{"/bin/sleep", "30"}, log));
   msg::Diagnostics d;
-  d.mode = 3;
+  d.mode = msg::Mode::kSafeStop;
   d.deadline_missed = 5;
   d.liveliness_lost = 1;
   StatusFile status(path);
@@ -45,7 +45,7 @@ TEST(StatusFile, EachProcessWithItsModeAndEscapedLogPath) {
   EXPECT_EQ(jio["alive"], true);
   EXPECT_EQ(jio["exit_status"], -1);
   EXPECT_EQ(jio["log"], log);
-  EXPECT_EQ(jio["mode"], "safe-stop");
+  EXPECT_EQ(jio["mode"], "safe_stop");
   EXPECT_EQ(jio["deadline_missed"], 5);
   EXPECT_EQ(jio["liveliness_lost"], 1);
   EXPECT_FALSE(s["processes"]["plant"].contains("mode"));  // no Diagnostics from it yet

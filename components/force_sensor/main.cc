@@ -80,7 +80,7 @@ int Run(runtime::ProcessContext& ctx, const ForceSensorProcessConfig& config) {
       if (ctx.stop->requested()) return 0;
       component.MaybePublish();
     }
-    component.SetMode(contract::Mode::kRunning, "F/T device streaming");
+    component.SetMode(msg::Mode::kRunning, "F/T device streaming");
   }
 
   ForceSensorProcessor sensor(config.sensor);

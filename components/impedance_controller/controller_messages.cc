@@ -18,7 +18,9 @@ msg::ControllerState ToMessage(const ControllerOutput& out, const Law& law, doub
   m.V_dot = out.V_dot;
   m.tau_Nm = ToArray(out.tau_Nm);
   m.near_singular = out.near_singular;
-  m.law = law.name;
+  // A law registered outside the IDL's enum is LAW_OTHER; law_name names every law.
+  m.law = msg::EnumFromName<msg::Law>(law.name).value_or(msg::Law::kOther);
+  m.law_name = law.name;
   return m;
 }
 
@@ -49,8 +51,7 @@ msg::ControllerState ToControllerState(const ControllerCycleOutput& out, const L
   state.header = cmd.header;
   state.answered_seq = js.header.seq;
   state.tau_Nm = cmd.tau_Nm;
-  state.mode = static_cast<std::uint8_t>(out.safe_stopped ? contract::Mode::kSafeStop
-                                                          : contract::Mode::kRunning);
+  state.mode = out.safe_stopped ? msg::Mode::kSafeStop : msg::Mode::kRunning;
   return state;
 }
 

@@ -80,7 +80,7 @@ int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
         age = last.AgePeriods(runtime::MonotonicNs(), period_ns, driver.paused_until_ns());
       }
       if (cycle.CheckJointStateSilence(age)) {
-        component.SetModeAndLog(contract::Mode::kSafeStop,
+        component.SetModeAndLog(msg::Mode::kSafeStop,
                                 ControllerSafeStopReason(t_last + age * ctx.timing.h_s,
                                                          InputEvent::kJointStateMissing));
       }
@@ -106,16 +106,16 @@ int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
         component.counters().samples_rejected += out.samples_rejected;
         component.counters().deadline_missed += out.deadline_missed;
         if (out.started && !component.finished()) {
-          component.SetMode(contract::Mode::kRunning, "answering JointStates");
+          component.SetMode(msg::Mode::kRunning, "answering JointStates");
         }
         if (out.rearmed)
-          component.SetModeAndLog(contract::Mode::kRunning, ControllerRearmReason(js.t_s));
+          component.SetModeAndLog(msg::Mode::kRunning, ControllerRearmReason(js.t_s));
         if (out.report_event) {
           runtime::Log(ctx.name,
                        "cycle " + std::to_string(js.header.seq) + ": " + InputEventName(out.event));
         }
         if (out.stopped) {
-          component.SetModeAndLog(contract::Mode::kSafeStop,
+          component.SetModeAndLog(msg::Mode::kSafeStop,
                                   ControllerSafeStopReason(js.t_s, out.stop_reason));
         }
         if (!out.tau_Nm) return;  // refused: no answer, joint_io holds

@@ -9,8 +9,7 @@ msg::JointState ToJointState(const JointIoReadout& r, std::uint64_t seq, std::ui
                              const std::string& source) {
   msg::JointState m = ToMessage(r.joint, r.tau_applied_Nm);
   m.header = MakeHeader(seq, stamp_ns, source);
-  m.mode = static_cast<std::uint32_t>(r.safe_stopped ? contract::Mode::kSafeStop
-                                                     : contract::Mode::kRunning);
+  m.mode = r.safe_stopped ? msg::Mode::kSafeStop : msg::Mode::kRunning;
   return m;
 }
 

@@ -141,9 +141,8 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
         runtime::Log(runtime::LogLevel::kWarn, ctx.name, "the device refused the fault reset");
     }
     if (r.refused)
-      component.SetModeAndLog(contract::Mode::kSafeStop,
-                              JointIoRearmRefusedReason(t, seq, r.faults));
-    if (r.rearmed) component.SetModeAndLog(contract::Mode::kRunning, JointIoRearmReason(t, seq));
+      component.SetModeAndLog(msg::Mode::kSafeStop, JointIoRearmRefusedReason(t, seq, r.faults));
+    if (r.rearmed) component.SetModeAndLog(msg::Mode::kRunning, JointIoRearmReason(t, seq));
   };
   std::optional<DeviceSample> sample;
   std::uint64_t n = 0;  // wall: own cycle count
@@ -159,8 +158,7 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
     if (r.stopped) {  // t: this cycle's (wall: joint_io's own count, repeats included)
       if (r.faults != 0)
         runtime::Log(ctx.name, device->Describe() + " reports: " + DeviceFaultNames(r.faults));
-      component.SetModeAndLog(contract::Mode::kSafeStop,
-                              JointIoSafeStopReason(t, seq, r.stop_reason));
+      component.SetModeAndLog(msg::Mode::kSafeStop, JointIoSafeStopReason(t, seq, r.stop_reason));
     }
     component.counters().samples_rejected += r.samples_rejected;
     if (r.report)
@@ -240,8 +238,7 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
       runtime::Log(ctx.name, "cycle " + std::to_string(seq) + ": " + SafetyEventName(a.event));
     report_rearm({a.rearmed, a.reset_device, a.rearm_refused, a.refused_faults}, t, seq);
     if (a.stopped)
-      component.SetModeAndLog(contract::Mode::kSafeStop,
-                              JointIoSafeStopReason(t, seq, a.stop_reason));
+      component.SetModeAndLog(msg::Mode::kSafeStop, JointIoSafeStopReason(t, seq, a.stop_reason));
     if (a.report_rate_limit) runtime::Log(ctx.name, JointIoRateLimitReport(seq, a.tau_Nm));
     device->Apply(sample->seq, a.tau_Nm);  // the plant steps once per sample answered
     ++component.counters().cycles;
@@ -276,7 +273,7 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
                                        std::to_string(last->seq));
             if (cycle.DeviceSilent())
               component.SetModeAndLog(
-                  contract::Mode::kSafeStop,
+                  msg::Mode::kSafeStop,
                   JointIoSafeStopReason(last->t_s, last->seq, SafetyEvent::kDeviceLost));
           }
           return false;

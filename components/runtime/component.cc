@@ -33,7 +33,7 @@ bool Component::AwaitPeers(std::chrono::seconds timeout) {
     bool all = true;
     for (const PeerRequirement& p : peers_) all = all && p.met();
     if (all) {
-      SetMode(contract::Mode::kReady, "all peers matched");
+      SetMode(msg::Mode::kReady, "all peers matched");
       return true;
     }
     if (MonotonicNs() > deadline) {
@@ -53,7 +53,7 @@ bool Component::AwaitRun() {
   while (!ctx_.stop->requested()) {
     MaybePublish();  // PollCommands takes a kRun addressed to this component: armed_once_
     if (armed_once_) {
-      SetMode(contract::Mode::kRunning, "run command received");
+      SetMode(msg::Mode::kRunning, "run command received");
       return true;
     }
     // Wakes on a command's arrival; the timeout only bounds how late a stop is noticed.
@@ -62,13 +62,13 @@ bool Component::AwaitRun() {
   return false;
 }
 
-void Component::SetMode(contract::Mode mode, const std::string& reason) {
+void Component::SetMode(msg::Mode mode, const std::string& reason) {
   mode_ = mode;
   reason_ = reason;
   Publish();
 }
 
-void Component::SetModeAndLog(contract::Mode mode, const std::string& reason) {
+void Component::SetModeAndLog(msg::Mode mode, const std::string& reason) {
   SetMode(mode, reason);
   Log(ctx_.name, reason);
 }
@@ -86,7 +86,7 @@ void Component::PollCommands() {
       Publish();  // final counts
       frozen_ = Reported();
       finished_ = true;
-      SetMode(contract::Mode::kReady, "task finished");
+      SetMode(msg::Mode::kReady, "task finished");
     }
   }
 }
@@ -129,7 +129,7 @@ void Component::Publish() {
   msg::Diagnostics d;
   d.header = wire::MakeHeader(seq_++, last_publish_ns_, ctx_.name);
   d.component = ctx_.name;
-  d.mode = static_cast<std::uint8_t>(mode_);
+  d.mode = mode_;
   d.reason = reason_.substr(0, msg::Diagnostics::kReasonMaxLength);
   const ComponentCounters r = Reported();
   d.deadline_missed = r.deadline_missed;
@@ -155,7 +155,7 @@ void Component::LogSummary() const {
       "stopped in mode %s: cycles=%llu deadline_missed=%llu liveliness_lost=%llu "
       "rejected=%llu overruns=%llu rate_limited=%llu conflicting=%llu latency_us p50=%.1f "
       "p99=%.1f max=%.1f",
-      contract::ModeName(mode_), static_cast<unsigned long long>(r.cycles),
+      msg::EnumName(mode_), static_cast<unsigned long long>(r.cycles),
       static_cast<unsigned long long>(r.deadline_missed),
       static_cast<unsigned long long>(r.liveliness_lost),
       static_cast<unsigned long long>(r.samples_rejected),

@@ -55,11 +55,11 @@ class Component {
   /// True once a kStop command has frozen the counters.
   bool finished() const { return finished_; }
   /// The mode last set (published in Diagnostics).
-  contract::Mode mode() const { return mode_; }
+  msg::Mode mode() const { return mode_; }
   void Publish();
-  void SetMode(contract::Mode mode, const std::string& reason);
+  void SetMode(msg::Mode mode, const std::string& reason);
   /// SetMode, and the reason in the process log (a safe stop, a re-arm).
-  void SetModeAndLog(contract::Mode mode, const std::string& reason);
+  void SetModeAndLog(msg::Mode mode, const std::string& reason);
 
   ComponentCounters& counters() { return counters_; }
   /// joint_io: the JointCommand writers' GUIDs when there is more than one (Diagnostics).
@@ -81,7 +81,7 @@ class Component {
   Mailbox<msg::ModeCommand> command_box_{&command_notifier_};
   std::uint64_t commands_taken_ = 0;
   transport::Reader<msg::ModeCommand> commands_;
-  contract::Mode mode_ = contract::Mode::kStarting;
+  msg::Mode mode_ = msg::Mode::kStarting;
   std::string reason_ = "starting";
   std::string command_writers_;
   void PollCommands();

@@ -16,6 +16,7 @@ add_library(imp_transport STATIC
   fastdds/participant.cc
   fastdds/participant_id.cc
   fastdds/qos.cc
+  fastdds/recorded_cdr.cc
   ${IMP_FASTDDS_CONVERT_CC}
   cyclone/config.cc
   cyclone/core.cc

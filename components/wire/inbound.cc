@@ -42,7 +42,7 @@ bool ValidDiagnostics(const msg::Diagnostics& d) {
   for (char ch : d.component) {
     if (!((ch >= 'a' && ch <= 'z') || ch == '_')) return false;
   }
-  if (d.mode > static_cast<std::uint8_t>(contract::Mode::kFault)) return false;
+  if (!msg::IsValid(d.mode)) return false;
   if (d.reason.size() > msg::Diagnostics::kReasonMaxLength) return false;
   for (double v : {d.latency_p50_us, d.latency_p99_us, d.latency_max_us}) {
     if (!std::isfinite(v) || v < 0) return false;
@@ -52,8 +52,8 @@ bool ValidDiagnostics(const msg::Diagnostics& d) {
 
 ModeRequest ClassifyModeCommand(const msg::ModeCommand& c, const std::string& self) {
   if (c.target != self && c.target != "*") return ModeRequest::kNone;
-  if (c.command == static_cast<std::uint8_t>(contract::Command::kRun)) return ModeRequest::kRun;
-  if (c.command == static_cast<std::uint8_t>(contract::Command::kStop)) return ModeRequest::kStop;
+  if (c.command == msg::Command::kRun) return ModeRequest::kRun;
+  if (c.command == msg::Command::kStop) return ModeRequest::kStop;
   return ModeRequest::kNone;
 }
 

@@ -20,7 +20,7 @@ bool ValidPlantJoints(const msg::PlantJoints& m);
 bool ValidActuatorCommand(const msg::ActuatorCommand& m);
 
 /// Diagnostics as imp_run and imp_rogue take them: a component name of [a-z_] (1..32), a mode
-/// of contract::Mode, a reason of at most 128 bytes (any text: the JSON writers escape it), finite
+/// of msg::Mode, a reason of at most 128 bytes (any text: the JSON writers escape it), finite
 /// non-negative latencies.
 bool ValidDiagnostics(const msg::Diagnostics& d);
 

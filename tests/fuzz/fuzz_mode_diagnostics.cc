@@ -26,26 +26,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::string& field : f) std::getline(text, field);
   msg::ModeCommand m;
   m.target = f[0];
-  m.command = static_cast<std::uint8_t>(std::strtol(f[1].c_str(), nullptr, 10));
+  // Any 32-bit value: what a Fast DDS reader delivers.
+  m.command = static_cast<msg::Command>(std::strtoul(f[1].c_str(), nullptr, 10));
   const std::string& self = f[2];
   const wire::ModeRequest r = wire::ClassifyModeCommand(m, self);
   const bool mine = m.target == self || m.target == "*";
-  fuzz::Check(r != wire::ModeRequest::kRun || (mine && m.command == 1), "ran on a foreign command");
-  fuzz::Check(r != wire::ModeRequest::kStop || (mine && m.command == 2),
+  fuzz::Check(r != wire::ModeRequest::kRun || (mine && m.command == msg::Command::kRun),
+              "ran on a foreign command");
+  fuzz::Check(r != wire::ModeRequest::kStop || (mine && m.command == msg::Command::kStop),
               "stopped on a foreign one");
-  fuzz::Check(!mine || (m.command != 1 && m.command != 2) || r != wire::ModeRequest::kNone,
+  fuzz::Check(!mine || (m.command != msg::Command::kRun && m.command != msg::Command::kStop) ||
+                  r != wire::ModeRequest::kNone,
               "ignored a command addressed to it");
 
   msg::Diagnostics d;
   d.component = f[3];
-  d.mode = static_cast<std::uint8_t>(std::strtol(f[4].c_str(), nullptr, 10));
+  d.mode = static_cast<msg::Mode>(std::strtoul(f[4].c_str(), nullptr, 10));
   d.reason = f[5];
   d.latency_p50_us = std::strtod(f[6].c_str(), nullptr);
   d.latency_p99_us = std::strtod(f[7].c_str(), nullptr);
   d.latency_max_us = std::strtod(f[8].c_str(), nullptr);
   if (wire::ValidDiagnostics(d)) {
-    fuzz::Check(d.mode <= static_cast<std::uint8_t>(contract::Mode::kFault),
-                "unknown mode accepted");
+    fuzz::Check(msg::IsValid(d.mode), "unknown mode accepted");
     for (char ch : d.component) fuzz::Check((ch >= 'a' && ch <= 'z') || ch == '_', "bad name");
     const Json line = {{"component", d.component}, {"reason", d.reason}};
     const Json back = Json::parse(DumpJson(line));  // throws (a crash) on invalid JSON

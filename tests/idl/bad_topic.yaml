@@ -4,5 +4,3 @@ qos_classes: [periodic]
 qos_keys: [reliable]
 topics:
   - {name: imp/pose, type: Pose, qos: periodic, writers: 1}
-modes: {0: starting}
-commands: {1: run}

@@ -9,8 +9,9 @@
 // "schema_version"): publish time = header.stamp_ns; 2: the schema names the member `header` (not
 // `_header`), the log time is header.stamp_ns wherever the stamp is on the run's clock, every
 // message has a publish time (system clock) and the "recording" metadata holds the provenance
-// (date_utc, commit, config_sha256, h_s); ControllerState values are finite. Prints one JSON
-// summary line; exit status 1 on a failure.
+// (date_utc, commit, config_sha256, h_s); 3: also every member `mode`, `command` and `law` is an
+// IDL enum and every recorded enum value is one of its enumerators; ControllerState values are
+// finite. Prints one JSON summary line; exit status 1 on a failure.
 "use strict";
 
 const fs = require("fs");
@@ -114,8 +115,10 @@ async function main() {
   // header.seq echoes the JointState (or plant sample) answered (tools/record/recording_gaps.h).
   const echoTopics = new Set(["imp/joint_command", "imp/controller_state",
                               "imp/cartesian_setpoint", "sim/actuator_command"]);
-  // Decoders from the schemas (encoding omgidl, data = IDL text).
+  // Decoders from the schemas (encoding omgidl, data = IDL text); per channel, its enum members
+  // (name -> the enum's values) from schema version 3 on.
   const readers = new Map();
+  const enumMembers = new Map();
   for (const [id, ch] of channels) {
     const schema = schemas.get(ch.schemaId);
     if (!schema) fail(`channel ${ch.topic} has no schema`);
@@ -123,8 +126,24 @@ async function main() {
       fail(`channel ${ch.topic}: encodings ${schema.encoding}/${ch.messageEncoding}`);
     }
     const idl = new TextDecoder().decode(schema.data);
-    readers.set(id, new MessageReader(schema.name, parseIDL(idl)));
+    const definitions = parseIDL(idl);
+    readers.set(id, new MessageReader(schema.name, definitions));
+    if (version >= 3) {
+      const struct = definitions.find((d) => d.name === schema.name);
+      const members = new Map();
+      for (const f of struct.definitions) {
+        if (["mode", "command", "law"].includes(f.name) && !f.enumType) {
+          fail(`${ch.topic}: schema version ${version}: ${schema.name}.${f.name} is not an enum`);
+        }
+        if (!f.enumType) continue;
+        const e = definitions.find((d) => d.name === f.enumType);
+        if (!e) fail(`${ch.topic}: enum ${f.enumType} is not in the schema`);
+        members.set(f.name, new Set(e.definitions.map((c) => c.value)));
+      }
+      enumMembers.set(id, members);
+    }
   }
+  let enumValues = 0;
 
   // Per (topic, source): seq strictly increasing in file order, and the span.
   const streams = new Map();
@@ -151,6 +170,10 @@ async function main() {
       if (onRunClock && m.logTime !== BigInt(h.stamp_ns)) {
         fail(`${ch.topic}: log time ${m.logTime} != header.stamp_ns ${h.stamp_ns}`);
       }
+    }
+    for (const [name, values] of enumMembers.get(m.channelId) ?? []) {
+      if (!values.has(msg[name])) fail(`${ch.topic}: ${name} = ${msg[name]} is not an enumerator`);
+      ++enumValues;
     }
     const key = `${ch.topic}@${h.source}`;
     const s = streams.get(key) ?? { topic: ch.topic, min: seq, max: seq, count: 0n, last: -1n };
@@ -202,6 +225,7 @@ async function main() {
       gaps,
       lost_samples_metadata: metadata.lost_samples ?? null,
       schema_version: version,
+      enum_values_checked: enumValues,
     }),
   );
 }

@@ -13,6 +13,7 @@
 #include "imp/error.h"
 #include "imp/mcap/reader.h"
 #include "imp/transport/cdr.h"
+#include "imp/transport/recorded_cdr.h"
 
 namespace imp::record {
 namespace {
@@ -33,7 +34,7 @@ void ForEachHeader(
     const std::string& path, const std::vector<std::string>& topics,
     const std::function<void(const std::string&, const msg::Header&, std::uint64_t)>& f) {
   mcap::Reader reader(path);
-  const bool v2 = mcap::RecordingSchemaVersion(reader.metadata()) >= 2;
+  const int version = mcap::RecordingSchemaVersion(reader.metadata());
   std::map<std::uint16_t, std::pair<std::string, msg::MessageType>> channels;
   for (const auto& [id, channel] : reader.channels()) {
     const auto type = TypeOf(channel.topic);
@@ -50,13 +51,13 @@ void ForEachHeader(
     try {
       header = msg::VisitMessageType(type, [&](auto tag) {
         using T = typename decltype(tag)::type;
-        return tp::DeserializeCdr<T>(m.data.data(), m.data.size()).header;
+        return tp::DeserializeRecordedCdr<T>(m.data.data(), m.data.size(), version).header;
       });
     } catch (const std::exception& e) {
       throw Error(path + ": " + topic + " message at log time " + std::to_string(m.log_time_ns) +
                   " ns does not decode: " + e.what());
     }
-    f(topic, header, v2 ? m.publish_time_ns : m.log_time_ns);
+    f(topic, header, version >= 2 ? m.publish_time_ns : m.log_time_ns);
   }
 }
 

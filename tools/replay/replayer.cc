@@ -16,6 +16,7 @@
 #include "imp/error.h"
 #include "imp/mcap/reader.h"
 #include "imp/transport/cdr.h"
+#include "imp/transport/recorded_cdr.h"
 #include "record/topic_filter.h"
 
 namespace imp::replay {
@@ -24,7 +25,8 @@ namespace {
 namespace tp = imp::transport;
 using Clock = std::chrono::steady_clock;
 
-/// A writer of one replayed topic that takes recorded CDR payloads.
+/// A writer of one replayed topic that takes recorded CDR payloads (of the recording's schema
+/// version: a recording made before the IDL enums is replayed as today's messages).
 class CdrWriter {
  public:
   virtual ~CdrWriter() = default;
@@ -38,18 +40,22 @@ class CdrWriter {
 template <class T>
 class TypedCdrWriter final : public CdrWriter {
  public:
-  TypedCdrWriter(tp::Participant& p, const std::string& topic, const contract::TopicQos& qos)
-      : writer_(p.CreateWriter<T>(topic, qos)) {}
-  void Write(const std::vector<std::uint8_t>& cdr) override {
-    writer_.Write(tp::DeserializeCdr<T>(cdr.data(), cdr.size()));
-  }
+  TypedCdrWriter(tp::Participant& p, const std::string& topic, const contract::TopicQos& qos,
+                 int schema_version)
+      : writer_(p.CreateWriter<T>(topic, qos)), schema_version_(schema_version) {}
+  void Write(const std::vector<std::uint8_t>& cdr) override { writer_.Write(Decode(cdr)); }
   std::uint64_t Seq(const std::vector<std::uint8_t>& cdr) const override {
-    return tp::DeserializeCdr<T>(cdr.data(), cdr.size()).header.seq;
+    return Decode(cdr).header.seq;
   }
   bool Matched() const override { return writer_.MatchedReaders() >= 1; }
 
  private:
+  T Decode(const std::vector<std::uint8_t>& cdr) const {
+    return tp::DeserializeRecordedCdr<T>(cdr.data(), cdr.size(), schema_version_);
+  }
+
   tp::Writer<T> writer_;
+  int schema_version_;
 };
 
 /// One recorded message to publish.
@@ -113,6 +119,7 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
                     const contract::QosProfile& qos, runtime::StopSignal& stop) {
   if (!(o.rate > 0)) throw Error("--rate: expected a factor > 0");
   mcap::Reader reader(o.recording);
+  const int schema_version = mcap::RecordingSchemaVersion(reader.metadata());
   const std::vector<contract::TopicInfo> selected = record::SelectTopics(o.allow, o.block);
 
   // One writer per selected topic that the recording has; channel id → writer.
@@ -137,8 +144,8 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
     if (!w) {
       w = msg::VisitMessageType(info->type, [&](auto tag) -> std::unique_ptr<CdrWriter> {
         using T = typename decltype(tag)::type;
-        return std::make_unique<TypedCdrWriter<T>>(participant, channel.topic,
-                                                   contract::QosOf(qos, info->qos_class));
+        return std::make_unique<TypedCdrWriter<T>>(
+            participant, channel.topic, contract::QosOf(qos, info->qos_class), schema_version);
       });
     }
     by_channel[id] = w.get();
@@ -159,7 +166,8 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
     const std::string& topic = reader.channels().at(m.channel_id).topic;
     try {
       if (has_command_channel && m.channel_id == command_channel && o.compare) {
-        const auto c = tp::DeserializeCdr<msg::JointCommand>(m.data.data(), m.data.size());
+        const auto c = tp::DeserializeRecordedCdr<msg::JointCommand>(m.data.data(), m.data.size(),
+                                                                     schema_version);
         recorded_commands[c.answered_seq] = c.tau_Nm;
       }
       const auto w = by_channel.find(m.channel_id);
@@ -207,7 +215,7 @@ ReplayResult Replay(const ReplayOptions& o, tp::Participant& participant,
     run.header.source = "replay";
     run.header.seq = 1;
     run.target = "*";
-    run.command = static_cast<std::uint8_t>(contract::Command::kRun);
+    run.command = msg::Command::kRun;
     mode_writer->Write(run);
   }
 

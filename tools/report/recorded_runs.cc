@@ -10,6 +10,7 @@
 #include "imp/mcap/reader.h"
 #include "imp/regular_file.h"
 #include "imp/transport/cdr.h"
+#include "imp/transport/recorded_cdr.h"
 
 namespace imp::tools {
 namespace {
@@ -43,7 +44,8 @@ std::vector<RecordedRun> ReadRecordedRuns(const std::string& path) {
   for (const auto& [name, entries] : reader.metadata()) {
     if (name == "recording") provenance = entries;
   }
-  provenance["schema_version"] = std::to_string(mcap::RecordingSchemaVersion(reader.metadata()));
+  const int schema_version = mcap::RecordingSchemaVersion(reader.metadata());
+  provenance["schema_version"] = std::to_string(schema_version);
   const bool wall = provenance.count("clock") != 0 && provenance.at("clock") == "wall";
   struct Span {
     std::uint64_t count = 0, first = 0, last = 0;
@@ -62,7 +64,8 @@ std::vector<RecordedRun> ReadRecordedRuns(const std::string& path) {
     const auto decode = [&](auto tag) {
       using T = typename decltype(tag)::type;
       try {
-        return transport::DeserializeCdr<T>(message.data.data(), message.data.size());
+        return transport::DeserializeRecordedCdr<T>(message.data.data(), message.data.size(),
+                                                    schema_version);
       } catch (const std::exception& e) {
         throw Error(path + ": " + topic + " at log time " + std::to_string(message.log_time_ns) +
                     " ns does not decode: " + e.what());
@@ -92,11 +95,11 @@ std::vector<RecordedRun> ReadRecordedRuns(const std::string& path) {
     }
     if (topic != contract::kControllerState) continue;
     msg::ControllerState s = decode(Tag<msg::ControllerState>{});
-    if (s.law.empty()) {
+    if (s.law_name.empty()) {
       throw Error(path + ": ControllerState at log time " + std::to_string(message.log_time_ns) +
                   " ns names no law");
     }
-    const std::string& law = s.law;
+    const std::string& law = s.law_name;
     const bool restart = !runs.empty() && !runs.back().states.empty() &&
                          s.answered_seq + kRestartDrop < runs.back().states.back().answered_seq;
     if (runs.empty() || runs.back().law != law || restart) {

@@ -22,7 +22,7 @@ Reported ReportOf(const Observations& seen, const std::string& name) {
   Reported r;
   const auto d = seen.diagnostics.find(name);
   if (d != seen.diagnostics.end()) {
-    r.mode = d->second.mode;
+    r.mode = static_cast<int>(d->second.mode);
     r.reason = d->second.reason;
   }
   const auto first = seen.first_safe_stop.find(name);

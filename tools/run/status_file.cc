@@ -24,7 +24,7 @@ void StatusFile::Update(const std::string& phase, const std::string& law,
                                 {"log", c->log_path()}};
     const auto d = diagnostics.find(c->name());
     if (d != diagnostics.end()) {
-      p["mode"] = contract::ModeName(static_cast<contract::Mode>(d->second.mode));
+      p["mode"] = msg::EnumName(d->second.mode);
       p["deadline_missed"] = d->second.deadline_missed;
       p["liveliness_lost"] = d->second.liveliness_lost;
     }

@@ -70,8 +70,7 @@ SystemMonitor::SystemMonitor(const RunOptions& o, const contract::QosProfile& qo
 
 bool SystemMonitor::ReadyLocked(const std::string& name) const {
   const auto d = seen_.diagnostics.find(name);
-  return d != seen_.diagnostics.end() &&
-         d->second.mode >= static_cast<std::uint8_t>(contract::Mode::kReady);
+  return d != seen_.diagnostics.end() && d->second.mode >= msg::Mode::kReady;
 }
 
 bool SystemMonitor::Ready(const std::string& name) const {
@@ -100,9 +99,7 @@ std::string SystemMonitor::WhyNotReady(const std::vector<std::string>& names) co
       if (d == seen_.diagnostics.end()) {
         out += "no Diagnostics received (not discovered by imp_run, or not authenticated)";
       } else {
-        out += std::string("mode ") +
-               contract::ModeName(static_cast<contract::Mode>(d->second.mode)) + " (" +
-               d->second.reason + ")";
+        out += std::string("mode ") + msg::EnumName(d->second.mode) + " (" + d->second.reason + ")";
       }
     }
   }
@@ -123,7 +120,7 @@ bool SystemMonitor::AllFinished(const std::vector<std::string>& names) const {
 int SystemMonitor::Mode(const std::string& name) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto d = seen_.diagnostics.find(name);
-  return d == seen_.diagnostics.end() ? -1 : d->second.mode;
+  return d == seen_.diagnostics.end() ? -1 : static_cast<int>(d->second.mode);
 }
 
 void SystemMonitor::Forget(const std::string& name) {
@@ -152,7 +149,7 @@ double SystemMonitor::PlantNow() const {
 void SystemMonitor::SendRun() {
   run_.header = wire::MakeHeader(0, 0, "imp_run");
   run_.target = "*";
-  run_.command = static_cast<std::uint8_t>(contract::Command::kRun);
+  run_.command = msg::Command::kRun;
   commands_.Write(run_);
 }
 
@@ -165,7 +162,7 @@ void SystemMonitor::SendRearm() {
 void SystemMonitor::SendStop() {
   msg::ModeCommand finish = run_;
   finish.header.seq = 1;
-  finish.command = static_cast<std::uint8_t>(contract::Command::kStop);
+  finish.command = msg::Command::kStop;
   commands_.Write(finish);
 }
 
@@ -181,7 +178,7 @@ void SystemMonitor::ReportObservers(
     msg::Diagnostics d;
     d.header = wire::MakeHeader(observer_report_seq_++, now, "imp_run");
     d.component = name.substr(0, msg::Diagnostics::kComponentMaxLength);
-    d.mode = static_cast<std::uint8_t>(contract::Mode::kFault);
+    d.mode = msg::Mode::kFault;
     d.reason = ("observer failed: " + what).substr(0, msg::Diagnostics::kReasonMaxLength);
     observer_reports_.Write(d);
   }

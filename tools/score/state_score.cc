@@ -25,7 +25,7 @@ ScoredRun ScoreControllerStates(const SystemConfig& config,
     p.xi_dot_m_s = wire::ToVec2(s.xi_dot_m_s);
     p.f_e_N = wire::ToVec2(s.f_e_N);
     p.tau_Nm = saturation.Write(wire::ToVec2(s.tau_Nm));
-    p.mode = s.mode;
+    p.mode = static_cast<unsigned>(s.mode);
     p.V = s.V;
     p.V_dot = s.V_dot;
     p.answered_seq = s.answered_seq;

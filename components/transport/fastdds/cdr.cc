@@ -8,6 +8,7 @@
 #include <fastcdr/exceptions/Exception.h>
 
 #include <string>
+#include <type_traits>
 
 #include "../src/common.h"
 #include "convert.h"
@@ -16,6 +17,22 @@ namespace imp::transport {
 namespace {
 
 constexpr std::size_t kEncapsulationSize = 4;
+
+/// Throws if an enum member holds a value outside its enum (fastcdr reads any 32-bit number).
+template <class T>
+void CheckEnums(const T& value, const std::string& type) {
+  msg::ForEachField<T>([&](const auto& field) {
+    using M = typename std::decay_t<decltype(field)>::Type;
+    if constexpr (std::is_enum_v<M>) {
+      const M v = value.*field.member;
+      if (!msg::IsValid(v)) {
+        throw TransportError("malformed CDR payload of " + type + ": " + field.name + " = " +
+                             std::to_string(static_cast<std::uint32_t>(v)) + " is not a " +
+                             msg::EnumTraits<M>::kTypeName);
+      }
+    }
+  });
+}
 
 }  // namespace
 
@@ -86,6 +103,7 @@ T DeserializeCdr(const std::uint8_t* data, std::size_t size) {
   } catch (const std::exception& e) {
     throw TransportError("malformed CDR payload of " + type + ": " + e.what());
   }
+  CheckEnums(value, type);
   return value;
 }
 

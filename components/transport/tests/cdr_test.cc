@@ -170,6 +170,24 @@ TEST(CdrTest, SampleFactorySetsEveryMember) {
   }
 }
 
+// A Fast DDS writer puts any 32-bit number into an enum member; the recorded payload is then not
+// a valid sample, and reading it says which member and value.
+TEST(CdrTest, EnumValueOutsideItsEnumThrowsTransportError) {
+  msg::Diagnostics d = MakeSample<msg::Diagnostics>(2);
+  d.mode = static_cast<msg::Mode>(9);
+  const std::vector<std::uint8_t> bytes = SerializeCdr(d);
+  try {
+    DeserializeCdr<msg::Diagnostics>(bytes.data(), bytes.size());
+    FAIL() << "mode 9 was accepted";
+  } catch (const TransportError& e) {
+    EXPECT_NE(std::string(e.what()).find("mode = 9 is not a imp_msgs::Mode"), std::string::npos)
+        << e.what();
+  }
+  d.mode = msg::Mode::kFault;
+  const std::vector<std::uint8_t> good = SerializeCdr(d);
+  EXPECT_EQ(DeserializeCdr<msg::Diagnostics>(good.data(), good.size()).mode, msg::Mode::kFault);
+}
+
 TEST(CdrTest, MalformedInputThrowsTransportError) {
   const std::vector<std::uint8_t> good = SerializeCdr(MakeSample<msg::Diagnostics>(7));
   // Every truncation of a valid payload fails cleanly (beyond the alignment padding).

@@ -14,6 +14,7 @@ namespace {
 constexpr int kJointStateDomainBase = 100;  // 100..103
 constexpr int kAllTypesDomainBase = 104;    // 104..107 (and 108..111 for TakeLatest)
 constexpr int kTransientDomainBase = 122;   // 122..125
+constexpr int kEnumDomain = 130;
 constexpr int kSamples = 50;
 
 contract::TopicQos ReliableQos() {
@@ -160,6 +161,54 @@ TEST_P(RoundTripTest, TransientLocalDeliversEverySampleWithoutWarmUp) {
 }
 
 INSTANTIATE_TEST_SUITE_P(VendorPairs, RoundTripTest, ::testing::ValuesIn(AllPairs()), PairName);
+
+// An enum member holding a value outside its enum (docs/messages.md, "Enums"): a Fast DDS writer
+// sends it, a Cyclone reader drops it on receipt, a Fast DDS reader delivers it (the process's
+// input check refuses it), and a Cyclone writer refuses to write it.
+TEST(EnumOnTheWire, AValueOutsideTheEnumIsDroppedByCycloneAndDeliveredByFastDds) {
+  constexpr int kDomain = kEnumDomain;
+  auto pub = CreateParticipant(Config(Vendor::kFastDds, kDomain, "enum_pub"));
+  auto fast = CreateParticipant(Config(Vendor::kFastDds, kDomain, "enum_fast"));
+  auto cyclone = CreateParticipant(Config(Vendor::kCyclone, kDomain, "enum_cyclone"));
+  Collector<msg::Diagnostics> to_fast, to_cyclone, warm_fast, warm_cyclone;
+  const auto reader = [&](Participant& p, Collector<msg::Diagnostics>& into,
+                          Collector<msg::Diagnostics>& warmups) {
+    return p.CreateReader<msg::Diagnostics>(
+        "imp/test/enum", ReliableQos(), [&into, &warmups](const msg::Diagnostics& d) {
+          (d.header.source == kWarmupSource ? warmups : into).Add(d);
+        });
+  };
+  auto fast_reader = reader(*fast, to_fast, warm_fast);
+  auto cyclone_reader = reader(*cyclone, to_cyclone, warm_cyclone);
+  auto writer = pub->CreateWriter<msg::Diagnostics>("imp/test/enum", ReliableQos());
+  ASSERT_TRUE(writer.WaitForMatch(2, kWait));
+  ASSERT_TRUE(fast_reader.WaitForMatch(1, kWait));
+  ASSERT_TRUE(cyclone_reader.WaitForMatch(1, kWait));
+  msg::Diagnostics probe = MakeSample<msg::Diagnostics>(0);
+  probe.header.source = kWarmupSource;
+  ASSERT_TRUE(WarmUp(writer, warm_fast, probe)) << "the Fast DDS reader never saw the warm-up";
+  ASSERT_TRUE(WarmUp(writer, warm_cyclone, probe)) << "the Cyclone reader never saw the warm-up";
+
+  msg::Diagnostics bad = MakeSample<msg::Diagnostics>(1);
+  bad.header.source = "rogue";
+  bad.mode = static_cast<msg::Mode>(9);
+  msg::Diagnostics marker = MakeSample<msg::Diagnostics>(2);
+  marker.header.source = "marker";
+  marker.mode = msg::Mode::kFault;
+  writer.Write(bad);
+  writer.Write(marker);  // reliable and ordered: `bad` is delivered before it, or never
+
+  const auto at_fast = to_fast.WaitFor(2);
+  ASSERT_EQ(at_fast.size(), 2u);
+  EXPECT_EQ(static_cast<std::uint32_t>(at_fast[0].mode), 9u);
+  EXPECT_EQ(at_fast[1].header.source, "marker");
+  const auto at_cyclone = to_cyclone.WaitFor(1);
+  ASSERT_EQ(at_cyclone.size(), 1u);
+  EXPECT_EQ(at_cyclone[0].header.source, "marker");
+
+  auto cyclone_writer = cyclone->CreateWriter<msg::Diagnostics>("imp/test/enum", ReliableQos());
+  EXPECT_THROW(cyclone_writer.Write(bad), TransportError);
+}
 
 }  // namespace
 }  // namespace imp::transport::testing

@@ -114,7 +114,8 @@ template <class T, std::size_t N>
 struct IsArray<std::array<T, N>> : std::true_type {};
 
 /// Fills one member from sample number i and the member's running index: every byte of an
-/// integer varies, doubles include -0, sub-normals and huge values, strings run up to their bound.
+/// integer varies, doubles include -0, sub-normals and huge values, strings run up to their bound,
+/// enums take each of their values.
 template <class M>
 void Fill(M& m, int i, int& field, std::size_t max_length) {
   ++field;
@@ -128,6 +129,8 @@ void Fill(M& m, int i, int& field, std::size_t max_length) {
     m = (i + field) % 2 == 1;
   } else if constexpr (std::is_floating_point_v<M>) {
     m = static_cast<M>(AwkwardDouble(i, field));
+  } else if constexpr (std::is_enum_v<M>) {  // a valid enumerator: Cyclone refuses any other
+    m = static_cast<M>(static_cast<std::size_t>(i + field) % msg::EnumTraits<M>::kNames.size());
   } else {
     static_assert(std::is_integral_v<M>);
     const std::uint64_t pattern =

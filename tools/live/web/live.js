@@ -5,7 +5,7 @@
 "use strict";
 
 const WINDOW_S = 10;  // seconds of curves shown
-const MODES = ["starting", "ready", "running", "safe-stop", "fault"];
+const MODES = ["starting", "ready", "running", "safe_stop", "fault"];
 const WANTED = ["imp/joint_state", "imp/controller_state", "imp/diagnostics"];
 
 const state = {
@@ -62,7 +62,11 @@ function readGeometry(m) {
   g.wallNormal = pair(m.wall_normal, g.wallNormal);
 }
 
-function modeName(m) { return typeof m === "number" ? (MODES[m] || String(m)) : String(m); }
+// idl_cdr.js decodes an enum to its enumerator ("MODE_SAFE_STOP"); shown as "safe_stop".
+function modeName(m) {
+  if (typeof m === "number") return MODES[m] || String(m);
+  return String(m).replace(/^MODE_/, "").toLowerCase();
+}
 
 function onSample(topic, s) {
   if (topic === "imp/joint_state") state.joint = s;
@@ -173,14 +177,14 @@ function drawTable() {
   const rows = Object.keys(state.processes).sort().map((name) => {
     const d = state.processes[name];
     const mode = modeName(d.mode);
-    const bad = mode === "fault" || mode === "safe-stop" ? ' class="bad"' : "";
+    const bad = mode === "fault" || mode === "safe_stop" ? ' class="bad"' : "";
     return `<tr><td>${name}</td><td${bad}>${mode}</td><td>${d.deadline_missed}</td>` +
       `<td>${d.overruns}</td><td>${d.latency_p99_us.toFixed(1)}</td></tr>`;
   });
   body.innerHTML = rows.join("");
   const cs = state.controller;
   document.getElementById("law").textContent = cs
-    ? `controller: law ${cs.law}, mode ${modeName(cs.mode)}, V = ${cs.V.toFixed(3)}` : "";
+    ? `controller: law ${cs.law_name}, mode ${modeName(cs.mode)}, V = ${cs.V.toFixed(3)}` : "";
   document.getElementById("status").textContent =
     `${state.connection || ""}; ${state.received} messages` +
     (state.statusText ? `; server: ${state.statusText}` : "");

@@ -10,8 +10,10 @@ namespace imp::contract {
 /// (docs/recording.md, "Schema versions"). 1 (no such key): the schema kept the IDL escapes
 /// `_header`/`_component`, log time = receive time, publish time = header.stamp_ns. 2: the
 /// escapes are dropped, log time = the sample's stamp on the run's clock, publish time = receive
-/// time. The CDR payloads are the same in both.
-inline constexpr int kSchemaVersion = 2;
+/// time. The CDR payloads are the same in both. 3: mode, command and law are IDL enums (4 bytes;
+/// ControllerState gained law_name), so ControllerState, ModeCommand and Diagnostics payloads
+/// differ from 1 and 2 (transport::DeserializeRecordedCdr reads every version).
+inline constexpr int kSchemaVersion = 3;
 
 /// The text of idl/impedance.idl with its escaped identifiers written plainly (`header`,
 /// `component`, as OMG IDL defines the escape; idl/generate.py viewer_idl).
