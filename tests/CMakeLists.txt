@@ -339,7 +339,8 @@ if(IMP_BUILD_DDS)
     add_executable(${test} ${test}.cc)
     target_link_libraries(${test} PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
     target_compile_definitions(${test} PRIVATE
-      IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+      IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      IMP_BUILD_DIR="${PROJECT_BINARY_DIR}")
     add_dependencies(${test} imp_run imp_reproduce imp_plant imp_force_sensor imp_netft_emulator
                      imp_udp_image_emulator imp_joint_io imp_joint_device_udp_image
                      imp_trajectory_generator imp_impedance_controller)

@@ -259,6 +259,40 @@ TEST_F(SshDeployTest, SshHostRunsItsComponentAndStopsCleanly) {
   sshd_->Stop();
 }
 
+// The sensor host has the project installed under a prefix (`prefix:` of the host, as a machine
+// with the .deb has it under /usr): its component is PREFIX/bin/imp_force_sensor reading the
+// configuration and QoS file of PREFIX/share/impedance_dds, and the run's numbers are the same.
+// The prefix's program is wrapped so that its start leaves a mark: the mark, not a path in a
+// log, proves which program ran over there.
+TEST_F(SshDeployTest, SshHostRunsItsComponentFromAnInstalledPrefix) {
+  StartSshSensor("ssh_prefix");
+  if (HasFatalFailure() || IsSkipped()) return;
+  const std::string prefix = dir_ + "/prefix";
+  const CommandResult install = Execute("cmake --install " IMP_BUILD_DIR " --prefix " + prefix);
+  ASSERT_EQ(install.status, 0) << install.out;
+  const std::string program = prefix + "/bin/imp_force_sensor";
+  ASSERT_EQ(std::rename(program.c_str(), (program + ".installed").c_str()), 0);
+  std::ofstream(program) << "#!/bin/sh\ntouch " << dir_ << "/prefix_program_ran\nexec " << program
+                         << ".installed \"$@\"\n";
+  ASSERT_EQ(Execute("chmod +x " + program).status, 0);
+  const std::string file = DeploymentVariant(
+      "two_hosts_netns.yaml", dir_,
+      {{"    reach: netns sensor\n", "    reach: ssh root@sensorbox\n    ssh_config: " + dir_ +
+                                          "/ssh_config\n    prefix: " + prefix + "\n"}});
+  const std::string one = InProcess("pd");
+  const std::string two = Up(file, "pd", 216);
+  ExpectSameNumbers(one, two);
+  EXPECT_TRUE(std::ifstream(dir_ + "/prefix_program_ran").good())
+      << "the sensor host did not run " << program << "\n"
+      << last_.out;
+  const std::string log = ReadFile(run_ + "/pd_force_sensor.log");
+  EXPECT_NE(log.find("QoS " + prefix + "/share/impedance_dds/deploy/config/qos.yaml"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("stopped in mode"), std::string::npos) << log;
+  sshd_->Stop();
+}
+
 // A silently dead link to the ssh host (its link down: packets dropped, no FIN on either side,
 // wall mode): the remote wrapper misses deploy/ssh_run.py's heartbeat (a line every 0.5 s) and
 // stops the component after 3 s without one; nothing but sshd is left there within the bound.
