@@ -83,8 +83,8 @@ TEST(SchemaVersions, Version2RecordingDecodesIntoTodaysEnums) {
   for (const auto& p : Payloads(reader, contract::kJointState)) {
     const auto a = tp::DeserializeRecordedCdr<msg::JointState>(p.data(), p.size(), 2);
     EXPECT_EQ(a.mode, msg::Mode::kRunning);
-    EXPECT_EQ(tp::SerializeCdr(a), tp::SerializeCdr(tp::DeserializeCdr<msg::JointState>(p.data(),
-                                                                                      p.size())));
+    EXPECT_EQ(tp::SerializeCdr(a),
+              tp::SerializeCdr(tp::DeserializeCdr<msg::JointState>(p.data(), p.size())));
   }
 }
 
@@ -128,8 +128,7 @@ TEST(SchemaVersions, TodaysVersionRoundTripsAndANewerOneIsRefused) {
   s.law_name = "hogan";
   s.mode = msg::Mode::kSafeStop;
   const auto bytes = tp::SerializeCdr(s);
-  const auto back =
-      tp::DeserializeRecordedCdr<msg::ControllerState>(bytes.data(), bytes.size(), 3);
+  const auto back = tp::DeserializeRecordedCdr<msg::ControllerState>(bytes.data(), bytes.size(), 3);
   EXPECT_EQ(back.law, msg::Law::kHogan);
   EXPECT_EQ(back.law_name, "hogan");
   EXPECT_EQ(back.mode, msg::Mode::kSafeStop);
