@@ -278,7 +278,7 @@ TEST_F(SshDeployTest, SshHostRunsItsComponentFromAnInstalledPrefix) {
   const std::string file = DeploymentVariant(
       "two_hosts_netns.yaml", dir_,
       {{"    reach: netns sensor\n", "    reach: ssh root@sensorbox\n    ssh_config: " + dir_ +
-                                          "/ssh_config\n    prefix: " + prefix + "\n"}});
+                                         "/ssh_config\n    prefix: " + prefix + "\n"}});
   const std::string one = InProcess("pd");
   const std::string two = Up(file, "pd", 216);
   ExpectSameNumbers(one, two);
