@@ -131,9 +131,9 @@ msg::Diagnostics ReadLegacy(LegacyReader& r, msg::Diagnostics m) {
 }
 
 template <class T>
-constexpr bool kChangedInVersion3 = std::is_same_v<T, msg::ControllerState> ||
-                                    std::is_same_v<T, msg::ModeCommand> ||
-                                    std::is_same_v<T, msg::Diagnostics>;
+constexpr bool kChangedInVersion3 =
+    std::is_same_v<T, msg::ControllerState> || std::is_same_v<T, msg::ModeCommand> ||
+    std::is_same_v<T, msg::Diagnostics>;
 
 }  // namespace
 
@@ -161,9 +161,9 @@ T DeserializeRecordedCdr(const std::uint8_t* data, std::size_t size, int schema_
   return DeserializeCdr<T>(data, size);
 }
 
-#define IMP_RECORDED_CDR_INSTANTIATE(Type)                                                      \
+#define IMP_RECORDED_CDR_INSTANTIATE(Type)                                                         \
   template msg::Type DeserializeRecordedCdr<msg::Type>(const std::uint8_t* data, std::size_t size, \
-                                                      int schema_version);
+                                                       int schema_version);
 
 IMP_MSG_FOR_EACH_MESSAGE(IMP_RECORDED_CDR_INSTANTIATE)
 
