@@ -1,7 +1,7 @@
 // imp_run --study for real: a small Monte Carlo study (3 draws, PD and Tanh-D, 1 s of the
 // trajectory) run across the five processes in lockstep is the in-process study of imp_design
-// sweep run by run, and its paired statistics are the sweep's; bad input stops before anything
-// starts. DDS domains 61 and 62.
+// sweep run by run, and its paired statistics are the sweep's; in wall mode the runs track the
+// in-process ones; bad input stops before anything starts. DDS domains 61, 62 and 63.
 
 #include <gtest/gtest.h>
 
@@ -101,6 +101,40 @@ TEST(StudyRunsSystem, ThreeDrawsAcrossProcessesAreTheInProcessStudy) {
   EXPECT_TRUE(std::filesystem::is_regular_file(logs + "/run_002/1_tanhd/config.yaml"));
   EXPECT_TRUE(std::filesystem::is_regular_file(logs + "/run_002/1_tanhd/rig_run002.yaml"));
   EXPECT_NE(r.out.find("Paired differences"), std::string::npos) << r.out;
+}
+
+// In wall mode the distributed runs are real-time runs: not identical to in-process (and not
+// claimed to be), but the same draws and, per run, ‖ξ‖L2 within 25 % of the in-process run's
+// (the tolerance of every wall-mode tracking test). 2 draws x 2 laws of 1 s: about 15 s.
+TEST(StudyRunsSystem, WallClockRunsTrackTheInProcessStudy) {
+  const std::string study_file = WriteStudy("wall", kStudy);
+  const std::string logs = ::testing::TempDir() + "/study_runs_wall";
+  std::filesystem::remove_all(logs);
+  std::filesystem::create_directories(logs);
+  const CommandResult r =
+      ImpRun(logs, "--study " + study_file + " --runs 2 --seed 7 --clock wall --json --domain 63");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("wall clock: "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("confirmed: "), std::string::npos) << r.out;
+  const std::vector<std::string> lines = test::JsonLines(r.out);
+  ASSERT_EQ(lines.size(), 1u) << r.out;
+  const Json j = test::ParseJson(lines[0]);
+  ASSERT_TRUE(j.is_object()) << lines[0];
+  EXPECT_EQ(j["clock"], "wall");
+  EXPECT_FALSE(j["in_process"]["confirmed"].get<bool>());
+  const StudyResult sweep = RunStudy(LoadStudy(study_file), 2, 7, 2);
+  ASSERT_EQ(j["per_run"].size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    const Json& run = j["per_run"][k];
+    EXPECT_EQ(run["wall_x_m"].get<double>(), sweep.draws[k].wall_x_m);
+    for (size_t d = 0; d < 2; ++d) {
+      const double wall = run["designs"][d]["distributed"]["xi_L2_m"].get<double>();
+      const double ideal = run["designs"][d]["in_process"]["xi_L2_m"].get<double>();
+      EXPECT_NEAR(ideal, sweep.runs[d][k].xi_L2_m, 1e-12 * ideal);
+      EXPECT_LE(std::abs(wall - ideal), 0.25 * ideal)
+          << "run " << k << " design " << d << ": wall " << wall << " m, in-process " << ideal;
+    }
+  }
 }
 
 TEST(StudyRunsSystem, BadInputIsRefusedBeforeAnythingStarts) {
