@@ -147,15 +147,26 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
       killed_run_s = std::max(killed_run_s, a.at_s + lease_s + 1.0);
     }
   }
+  // A wall run is real time: it ends with its clock even if ControllerStates went missing (a
+  // controller that skipped cycles, a lost sample), kWallGrace_s after the task's duration.
+  constexpr double kWallGrace_s = 1.0;
   children.WaitUntil(
       [&] {
         const double t = SecondsSince(started);
         faults.Step(t);
         if (!plan.killed.empty()) return faults.Killed() && t >= killed_run_s;
+        if (o.wall() && t >= config.duration_s + kWallGrace_s) return faults.Done();
         return faults.Done() && monitor.states_received() >= steps;
       },
       o.timeout_s + config.duration_s, "waiting for the task to finish");
   const double run_s = SecondsSince(started);
+  if (monitor.states_received() < steps) {
+    std::fprintf(stderr,
+                 "imp_run: the run's clock ended it with %llu of %llu ControllerStates received "
+                 "(cycles the controller skipped or samples lost)\n",
+                 static_cast<unsigned long long>(monitor.states_received()),
+                 static_cast<unsigned long long>(steps));
+  }
 
   RunRecord r;
   MeasureCosts(stall_probe.get(), children, r);
