@@ -686,6 +686,21 @@ def leaf_owner(module, struct, path):
     return s.name
 
 
+def cyclone_copy(module, path, f, to_c):
+    """The line copying one member: value struct -> idlc C struct (to_c) or back."""
+    value, target = "in." + ".".join(path), "out." + ".".join(path)
+    if f.bound is not None:
+        return (f"  CopyString({value}, {target}, \"{'.'.join(path)}\");\n" if to_c
+                else f"  {target} = ReadString({value});\n")
+    if f.array:
+        return (f"  CopyArray({value}, {target});\n" if to_c
+                else f"  {target} = ReadArray({value});\n")
+    if f.enum:
+        cast = f"::{module.name}_{f.type}" if to_c else f"msg::{f.type}"
+        return f"  {target} = static_cast<{cast}>({value});\n"
+    return f"  {target} = {value};\n"
+
+
 def emit_cyclone(module, sources):
     out = [BANNER.format(sources=sources)]
     out.append("// Member-by-member copies between the value structs and the idlc C structs. Bounded\n"
@@ -694,30 +709,11 @@ def emit_cyclone(module, sources):
                "#include \"cyclone/convert.h\"\n\nnamespace imp::transport::cyclone_backend {\n\n")
     for m in module.messages():
         cname = f"{module.name}_{m.name}"
-        out.append(f"void ToC(const msg::{m.name}& in, ::{cname}& out) {{\n")
-        for path, f in leaves(module, m):
-            value, target = "in." + ".".join(path), "out." + ".".join(path)
-            if f.bound is not None:
-                out.append(f"  CopyString({value}, {target}, \"{'.'.join(path)}\");\n")
-            elif f.array:
-                out.append(f"  CopyArray({value}, {target});\n")
-            elif f.enum:
-                out.append(f"  {target} = static_cast<::{module.name}_{f.type}>({value});\n")
-            else:
-                out.append(f"  {target} = {value};\n")
-        out.append("}\n\n")
-        out.append(f"void FromC(const ::{cname}& in, msg::{m.name}& out) {{\n")
-        for path, f in leaves(module, m):
-            value, target = "in." + ".".join(path), "out." + ".".join(path)
-            if f.bound is not None:
-                out.append(f"  {target} = ReadString({value});\n")
-            elif f.array:
-                out.append(f"  {target} = ReadArray({value});\n")
-            elif f.enum:
-                out.append(f"  {target} = static_cast<msg::{f.type}>({value});\n")
-            else:
-                out.append(f"  {target} = {value};\n")
-        out.append("}\n\n")
+        for signature, to_c in ((f"ToC(const msg::{m.name}& in, ::{cname}& out)", True),
+                                (f"FromC(const ::{cname}& in, msg::{m.name}& out)", False)):
+            out.append(f"void {signature} {{\n")
+            out.extend(cyclone_copy(module, path, f, to_c) for path, f in leaves(module, m))
+            out.append("}\n\n")
     out.append("}  // namespace imp::transport::cyclone_backend\n")
     return "".join(out)
 
