@@ -172,6 +172,29 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(info.param.name);
     });
 
+// The discovery-server deployment starts every time (issue 17: a start once timed out "waiting
+// for every process to match its peers"): 20 starts in a row of a 0.25 s lockstep task on the
+// emulated hosts, each matching, running and stopping (about 5 s each).
+TEST_F(DeployTest, DiscoveryServerDeploymentStartsTwentyTimesInARow) {
+  const std::string dir = TempDir("server_starts");
+  const std::string shipped = kSource + "/deploy/config/paper_experiment.yaml";
+  std::ofstream(dir + "/short.yaml") << std::regex_replace(
+      ReadFile(shipped), std::regex("duration_s: *[0-9.]+"), "duration_s: 0.25");
+  std::ofstream(dir + "/qos.yaml") << ReadFile(kSource + "/deploy/config/qos.yaml");  // beside it
+  const std::string file = DeploymentVariant(
+      "two_hosts_server.yaml", dir, {{"config: " + shipped, "config: " + dir + "/short.yaml"}});
+  int failed = 0;
+  for (int start = 1; start <= 20; ++start) {
+    const std::string json = Up(file, "pd", 217);
+    if (json.empty() || last_.status != 0) {
+      ++failed;
+      ADD_FAILURE() << "start " << start << " of 20 failed:\n" << last_.out;
+    }
+  }
+  std::printf("discovery server: %d of 20 starts failed\n", failed);
+  EXPECT_EQ(failed, 0);
+}
+
 // The sensor host reached over ssh: sshd in the emulated host, keys made for this test only.
 class SshDeployTest : public DeployTest {
  protected:
