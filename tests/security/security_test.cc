@@ -3,7 +3,7 @@
 // (written on each vendor's own API) that see nothing of it, an identity without the permission
 // to command the arm, bad identities refused before any DDS entity exists, a revoked identity
 // refused by the running system, and a secure run recorded and replayed with the recorder's and
-// imp_replay's own identities. DDS domains 210-217, 228, 229.
+// imp_replay's own identities. DDS domains 208, 210-217, 228, 229.
 
 #include <gtest/gtest.h>
 
@@ -166,6 +166,18 @@ TEST(SecureLockstep, FastDdsEqualsInProcessAndPlainParticipantsSeeNothing) {
 
 TEST(SecureLockstep, CycloneEqualsInProcessAndPlainParticipantsSeeNothing) {
   ExpectSecureRunUnseen("cyclone", 212);
+}
+
+// `--protection sign` (periodic streams signed, commands encrypted): on each vendor the run
+// completes with the in-process numbers (Fast DDS 2.9 could not verify signed payloads whose
+// length is not a multiple of 4, so `sign` signs the DATA submessages: docs/security.md).
+TEST(SecureLockstep, SignedStreamsEqualInProcessOnBothVendors) {
+  const std::string keys = Keys("sign", "--protection sign");
+  for (const char* vendor : {"fastdds", "cyclone"}) {
+    SCOPED_TRACE(vendor);
+    ExpectSameAsInProcess(
+        ImpRun(std::string("--vendor ") + vendor + " --law pd --security " + keys, 208), "pd");
+  }
 }
 
 // What imp_run and an imp_rogue beside it printed.
