@@ -179,22 +179,18 @@ def revoke(outdir, identities):
 def governance_xml(protection):
     """The domain's rules: authenticated participants only, join access control, discovery and
     liveliness encrypted, each topic signed or encrypted (ALWAYS_ENCRYPTED, `protection`)."""
-    # `sign` signs each periodic DATA submessage (GMAC over the submessage, payload included), not
-    # the payload itself: Fast DDS 2.9 cannot verify a signed payload whose length is not a
-    # multiple of 4 (docs/security.md, "Why sign signs the submessage").
-    periodic = ("ENCRYPT", "ENCRYPT") if protection == "encrypt" else ("SIGN", "NONE")
+    periodic = "ENCRYPT" if protection == "encrypt" else "SIGN"
 
-    def rule(expression, kinds):
-        metadata, data = kinds
+    def rule(expression, kind):
         return (f"        <topic_rule><topic_expression>{expression}</topic_expression>"
                 "<enable_discovery_protection>true</enable_discovery_protection>"
                 "<enable_liveliness_protection>true</enable_liveliness_protection>"
                 "<enable_read_access_control>true</enable_read_access_control>"
                 "<enable_write_access_control>true</enable_write_access_control>"
-                f"<metadata_protection_kind>{metadata}</metadata_protection_kind>"
-                f"<data_protection_kind>{data}</data_protection_kind></topic_rule>\n")
+                f"<metadata_protection_kind>{kind}</metadata_protection_kind>"
+                f"<data_protection_kind>{kind}</data_protection_kind></topic_rule>\n")
 
-    rules = "".join(rule(t, ("ENCRYPT", "ENCRYPT")) for t in ALWAYS_ENCRYPTED) + rule("*", periodic)
+    rules = "".join(rule(t, "ENCRYPT") for t in ALWAYS_ENCRYPTED) + rule("*", periodic)
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
