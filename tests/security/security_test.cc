@@ -169,8 +169,8 @@ TEST(SecureLockstep, CycloneEqualsInProcessAndPlainParticipantsSeeNothing) {
 }
 
 // `--protection sign` (periodic streams signed, commands encrypted): on each vendor the run
-// completes with the in-process numbers (Fast DDS 2.9 could not verify signed payloads whose
-// length is not a multiple of 4, so `sign` signs the DATA submessages: docs/security.md).
+// completes with the in-process numbers (Fast DDS 2.9.1 verifies a signed payload only if its
+// length is a multiple of 4, which the transport's padding ensures: docs/security.md).
 TEST(SecureLockstep, SignedStreamsEqualInProcessOnBothVendors) {
   const std::string keys = Keys("sign", "--protection sign");
   for (const char* vendor : {"fastdds", "cyclone"}) {
