@@ -10,11 +10,12 @@ add_executable(imp_transport_tests
   roundtrip_test.cc
   interface_test.cc
   cdr_test.cc
+  fastdds_payload_test.cc
   liveliness_test.cc
   origin_test.cc
   participant_id_test.cc)
 target_link_libraries(imp_transport_tests PRIVATE Imp::transport Imp::warnings GTest::gtest_main
-  imp_idl_cyclone)
+  imp_idl_cyclone imp_idl_fastdds)
 # liveliness_test kills writers in processes of their own.
 add_executable(lively_writer lively_writer.cc)
 target_link_libraries(lively_writer PRIVATE Imp::transport Imp::warnings)
