@@ -185,7 +185,7 @@ TEST_F(DeployTest, DiscoveryServerDeploymentStartsTwentyTimesInARow) {
       "two_hosts_server.yaml", dir, {{"config: " + shipped, "config: " + dir + "/short.yaml"}});
   int failed = 0;
   for (int start = 1; start <= 20; ++start) {
-    const std::string json = Up(file, "pd", 217);
+    const std::string json = Up(file, "pd", 89);
     if (json.empty() || last_.status != 0) {
       ++failed;
       ADD_FAILURE() << "start " << start << " of 20 failed:\n" << last_.out;
@@ -303,7 +303,7 @@ TEST_F(SshDeployTest, SshHostRunsItsComponentFromAnInstalledPrefix) {
       {{"    reach: netns sensor\n", "    reach: ssh root@sensorbox\n    ssh_config: " + dir_ +
                                          "/ssh_config\n    prefix: " + prefix + "\n"}});
   const std::string one = InProcess("pd");
-  const std::string two = Up(file, "pd", 216);
+  const std::string two = Up(file, "pd", 88);
   ExpectSameNumbers(one, two);
   EXPECT_TRUE(std::ifstream(dir_ + "/prefix_program_ran").good())
       << "the sensor host did not run " << program << "\n"
