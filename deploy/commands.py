@@ -48,13 +48,23 @@ def _ip():
     return shutil.which("ip") or "/usr/sbin/ip"
 
 
-def wrapper(host):
-    """Command tokens that run a program on `host` (a model.Host; empty for local)."""
+# imp_run's stop order (tools/run/system_launch.cc StopOrder): an ssh host's wrappers stop
+# their processes in it when the link dies (ssh_run.py --stop-rank).
+STOP_ORDER = ("joint_io", "impedance_controller", "trajectory_generator", "force_sensor",
+              "netft_emulator", "udp_image_emulator", "plant")
+
+
+def wrapper(host, stop=None):
+    """Command tokens that run a program on `host` (a model.Host; empty for local). `stop`:
+    (deployment name, process name) of a process of the stop order, whose ssh wrapper then
+    waits for the earlier ones of the host when it stops it on a dead link."""
     if host.reach.kind == "netns":
         return [_ip(), "netns", "exec", NETNS_PREFIX + host.reach.netns]
     if host.reach.kind == "ssh":  # ssh_run.py: a stop becomes SIGTERM on the remote side
         ssh = [sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                             "ssh_run.py")]
+        if stop is not None:
+            ssh += ["--stop-rank", str(STOP_ORDER.index(stop[1])), "--stop-group", stop[0]]
         if host.ssh_config:
             ssh += ["-F", host.ssh_config]
         return ssh + [host.reach.target, "--"]
@@ -171,17 +181,16 @@ def launch_plan(d):
         host = d.hosts[comp.host]
         env = [f"{k}={v}" for k, v in sorted(comp.env.items())]
         hole = f"{{prefix={host.prefix}}}" if host.prefix else "{}"
-        tokens = wrapper(host) + ((["/usr/bin/env"] + env) if env else []) + [hole]
-        tokens += _dds_options(d, comp.host, comp.vendor)
+        program = ((["/usr/bin/env"] + env) if env else []) + [hole]
+        program += _dds_options(d, comp.host, comp.vendor)
         if host.prefix:
-            tokens += ["--config", on_host(host, comp.config), "--qos", on_host(host, d.qos)]
+            program += ["--config", on_host(host, comp.config), "--qos", on_host(host, d.qos)]
         elif comp.config != d.config:
-            tokens += ["--config", comp.config]
-        lines.append("\t".join([name] + tokens))
-        if comp.device == "netft":  # its box, on its host, with the same options
-            lines.append("\t".join(["netft_emulator"] + tokens))
-        if comp.device == "udp_image":  # its I/O box, on its host, with the same options
-            lines.append("\t".join(["udp_image_emulator"] + tokens))
+            program += ["--config", comp.config]
+        boxes = {"netft": "netft_emulator", "udp_image": "udp_image_emulator"}
+        # the device's box, if any: on its host, with the same options
+        for process in [name] + ([boxes[comp.device]] if comp.device in boxes else []):
+            lines.append("\t".join([process] + wrapper(host, (d.name, process)) + program))
     return "\n".join(lines) + "\n"
 
 

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <regex>
 #include <sstream>
@@ -176,8 +177,9 @@ INSTANTIATE_TEST_SUITE_P(
 class SshDeployTest : public DeployTest {
  protected:
   // Creates the sensor host, starts sshd in it and writes the deployment that reaches it over
-  // ssh into file_ (skips without openssh).
-  void StartSshSensor(const std::string& tag) {
+  // ssh, with the further `edits`, into file_ (skips without openssh).
+  void StartSshSensor(const std::string& tag,
+                      const std::vector<std::pair<std::string, std::string>>& edits = {}) {
     if (!Installed("/usr/sbin/sshd") || !Installed("/usr/bin/ssh-keygen")) {
       GTEST_SKIP() << "openssh-server / openssh-client are not installed";
     }
@@ -221,10 +223,42 @@ class SshDeployTest : public DeployTest {
         dir_ + "/sshd.log");
     ASSERT_TRUE(sshd_->WaitForLog("Server listening on 10.77.0.3", std::chrono::seconds(10)))
         << ReadFile(dir_ + "/sshd.log");
-    file_ = DeploymentVariant(
-        "two_hosts_netns.yaml", dir_,
-        {{"    reach: netns sensor\n",
-          "    reach: ssh root@sensorbox\n    ssh_config: " + dir_ + "/ssh_config\n"}});
+    std::vector<std::pair<std::string, std::string>> all = {
+        {"    reach: netns sensor\n",
+         "    reach: ssh root@sensorbox\n    ssh_config: " + dir_ + "/ssh_config\n"}};
+    all.insert(all.end(), edits.begin(), edits.end());
+    file_ = DeploymentVariant("two_hosts_netns.yaml", dir_, all);
+  }
+  // Brings file_ up (wall, law pd, `domain`) in the background into run_, cuts the sensor
+  // host's link once the task runs, and returns how long after the cut every process there
+  // but sshd was gone (the wait is bounded by `bound_s` + 5 s); joins the run before returning.
+  double CutTheLinkMidRun(const std::string& tag, int domain, double bound_s) {
+    run_ = TempDir(tag);
+    std::thread up([&] {
+      last_ = Execute(ImpDeploy(state_) + " up " + file_ + " --law pd --run-dir " + run_ +
+                      " -- --domain " + std::to_string(domain) + " --clock wall --timeout 120");
+    });
+    const bool running = imp::test::WaitUntil(
+        [&] {
+          const imp::Json s = imp::test::ParseJson(ReadFile(run_ + "/status.json"));
+          return s.is_object() && s.value("phase", "") == "running";
+        },
+        std::chrono::seconds(90));
+    EXPECT_TRUE(running) << ReadFile(run_ + "/imp_run.log");
+    double took = -1;
+    if (running) {
+      std::this_thread::sleep_for(std::chrono::seconds(1));  // into the task: every stream flowing
+      EXPECT_FALSE(RemoteProcesses().empty());
+      EXPECT_EQ(Execute(kSource + "/deploy/hosts.sh link sensor down").status, 0);
+      const auto cut = std::chrono::steady_clock::now();
+      imp::test::WaitUntil([&] { return RemoteProcesses().empty(); },
+                           std::chrono::milliseconds(static_cast<int>(bound_s * 1000) + 5000));
+      took = std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
+      EXPECT_EQ(RemoteProcesses(), std::vector<std::string>{});
+    }
+    up.join();
+    Execute(kSource + "/deploy/hosts.sh link sensor up");
+    return took;
   }
   // The processes in the sensor host other than sshd's (the component, its shell wrapper).
   std::vector<std::string> RemoteProcesses() const {
@@ -301,41 +335,59 @@ TEST_F(SshDeployTest, SshHostRunsItsComponentFromAnInstalledPrefix) {
 TEST_F(SshDeployTest, ASilentlyDeadLinkStopsTheRemoteSideWithinTheHeartbeatBound) {
   StartSshSensor("ssh_dead_link");
   if (HasFatalFailure() || IsSkipped()) return;
-  const std::string run = TempDir("run_dead_link");
-  run_ = run;
-  std::thread up([&] {
-    last_ = Execute(ImpDeploy(state_) + " up " + file_ + " --law pd --run-dir " + run +
-                    " -- --domain 72 --clock wall --timeout 120");
-  });
-  const bool running = imp::test::WaitUntil(
-      [&] {
-        const imp::Json s = imp::test::ParseJson(ReadFile(run + "/status.json"));
-        return s.is_object() && s.value("phase", "") == "running";
-      },
-      std::chrono::seconds(90));
-  EXPECT_TRUE(running) << ReadFile(run + "/imp_run.log");
-  if (running) {
-    std::this_thread::sleep_for(std::chrono::seconds(1));  // into the task: every stream flowing
-    EXPECT_FALSE(RemoteProcesses().empty());
-    EXPECT_EQ(Execute(kSource + "/deploy/hosts.sh link sensor down").status, 0);
-    const auto cut = std::chrono::steady_clock::now();
-    constexpr double kBound_s = 3.0 + 0.5 + 2.0;  // silence, a heartbeat period, its stop
-    imp::test::WaitUntil([&] { return RemoteProcesses().empty(); },
-                         std::chrono::milliseconds(static_cast<int>(kBound_s * 1000) + 5000));
-    const double took =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
-    std::printf("link dead: every remote process gone %.2f s after the cut\n", took);
-    EXPECT_EQ(RemoteProcesses(), std::vector<std::string>{});
-    EXPECT_LE(took, kBound_s);
-  }
-  up.join();
+  constexpr double kBound_s = 3.0 + 0.5 + 2.0;  // silence, a heartbeat period, its stop
+  const double took = CutTheLinkMidRun("run_dead_link", 72, kBound_s);
+  std::printf("link dead: every remote process gone %.2f s after the cut\n", took);
+  EXPECT_GE(took, 0);
+  EXPECT_LE(took, kBound_s);
   EXPECT_EQ(last_.status, 1) << last_.out;
   EXPECT_NE(last_.out.find("force_sensor ended early"), std::string::npos) << last_.out;
-  const std::string controller = ReadFile(run + "/pd_impedance_controller.log");
+  const std::string controller = ReadFile(run_ + "/pd_impedance_controller.log");
   EXPECT_NE(controller.find("safe stop at t="), std::string::npos) << controller;
-  const std::string joint_io = ReadFile(run + "/pd_joint_io.log");
+  const std::string joint_io = ReadFile(run_ + "/pd_joint_io.log");
   EXPECT_NE(joint_io.find("stopped in mode"), std::string::npos) << joint_io;
-  Execute(kSource + "/deploy/hosts.sh link sensor up");
+  sshd_->Stop();
+}
+
+// Two components on the ssh host (the force sensor and the plant) and a silently dead link:
+// both wrappers miss the heartbeat at about the same time, and the remote side stops them in
+// imp_run's stop order (ssh_run.py --stop-rank: force_sensor 3 before plant 6) — the plant gets
+// its SIGTERM only after the force sensor has ended — within silence + the order wait + stops.
+// The wrappers' own log on that host (what they did cannot cross the dead link) gives the times.
+TEST_F(SshDeployTest, ADeadLinkStopsTheRemoteComponentsInStopOrder) {
+  StartSshSensor("ssh_dead_link_order", {{"name: two_hosts_netns", "name: ssh_stop_order"},
+                                         {"  plant: {host: robot}", "  plant: {host: sensor}"}});
+  if (HasFatalFailure() || IsSkipped()) return;
+  Execute("rm -f /tmp/imp_ssh_run.ssh_stop_order-*.log");
+  constexpr double kBound_s = 3.0 + 0.5 + 5.0 + 2.0;  // silence, heartbeat, order wait, stops
+  const double took = CutTheLinkMidRun("run_dead_link_order", 74, kBound_s);
+  std::printf("link dead: both remote components gone %.2f s after the cut\n", took);
+  EXPECT_GE(took, 0);
+  EXPECT_LE(took, kBound_s);
+  EXPECT_EQ(last_.status, 1) << last_.out;
+  const CommandResult logs = Execute("cat /tmp/imp_ssh_run.ssh_stop_order-*.log");
+  // "ssh_run: WHAT at SECONDS (stop rank N, pid P)", one per event and wrapper.
+  std::map<std::string, double> at;
+  const std::regex line(
+      "ssh_run: (no heartbeat|the command ended)[^\n]* at ([0-9.]+) \\(stop "
+      "rank ([0-9]+)");
+  for (std::sregex_iterator m(logs.out.begin(), logs.out.end(), line), end; m != end; ++m)
+    at[(*m)[1].str() + " " + (*m)[3].str()] = std::stod((*m)[2].str());
+  ASSERT_EQ(at.size(), 4u) << logs.out;
+  const double sensor_term = at["no heartbeat 3"], sensor_end = at["the command ended 3"];
+  const double plant_term = at["no heartbeat 6"], plant_end = at["the command ended 6"];
+  std::printf(
+      "remote stop: force_sensor SIGTERM +0 s, ended +%.3f s; plant SIGTERM +%.3f s, ended "
+      "+%.3f s\n",
+      sensor_end - sensor_term, plant_term - sensor_term, plant_end - sensor_term);
+  EXPECT_LE(sensor_end, plant_term) << logs.out;
+  // Each stopped through its SIGTERM path, which exits 0.
+  const std::regex ended_0("the command ended \\(status 0\\)");
+  EXPECT_EQ(std::distance(std::sregex_iterator(logs.out.begin(), logs.out.end(), ended_0),
+                          std::sregex_iterator()),
+            2)
+      << logs.out;
+  Execute("rm -f /tmp/imp_ssh_run.ssh_stop_order-*.log");
   sshd_->Stop();
 }
 

@@ -289,6 +289,70 @@ TEST_F(DeployTest, AKilledBridgeIsReportedAndTheRunGoesOnToItsEnd) {
   }
 }
 
+// imp_bridge killed by SIGKILL mid-run in lockstep (the server_mixed_vendors layout: plant and
+// force sensor on Cyclone, behind the bridge): their steps come only through it, so simulated
+// time stands still. imp_run stops the run at once in the stop order instead of waiting for its
+// --timeout (120 s here): the bridge is named on stderr, in the JSON (`bridge_failure`,
+// `stopped_early`, fewer states than the task's) and in Diagnostics; exit 1.
+TEST_F(DeployTest, AKilledBridgeInLockstepStopsTheRunAtOnce) {
+  const std::string run = TempDir("bridge_killed_lockstep");
+  const std::string file = DeploymentVariant(
+      "two_hosts_server.yaml", run,
+      {{"force_sensor: {host: sensor}", "force_sensor: {host: sensor, vendor: cyclone}"},
+       {"plant: {host: robot}", "plant: {host: robot, vendor: cyclone}"}});
+  CommandResult up;
+  std::chrono::steady_clock::time_point ended;
+  std::thread deployment([&] {
+    up = Execute(ImpDeploy(state_) + " up " + file + " --law pd --run-dir " + run +
+                 " -- --domain 75 --clock lockstep --timeout 120");
+    ended = std::chrono::steady_clock::now();
+  });
+  imp::test::WaitUntil(
+      [&] {
+        const imp::Json s = imp::test::ParseJson(ReadFile(run + "/status.json"));
+        return s.is_object() && s.value("phase", "") == "running";
+      },
+      std::chrono::seconds(90));
+  const std::vector<int> bridge =
+      AlivePids(Execute(ImpDeploy(state_) + " status").out, "(imp_bridge) +pid +([0-9]+) alive");
+  EXPECT_EQ(bridge.size(), 1u) << ReadFile(run + "/imp_run.log");
+  const auto killed = std::chrono::steady_clock::now();
+  if (bridge.size() == 1) EXPECT_EQ(::kill(bridge[0], SIGKILL), 0);
+  deployment.join();
+  const double took = std::chrono::duration<double>(ended - killed).count();
+  std::printf("bridge killed in lockstep: imp_deploy up ended %.1f s later\n", took);
+  constexpr double kBound_s = 45.0;  // the stop sequence (DDS teardowns), far below --timeout
+  EXPECT_LT(took, kBound_s) << up.out;
+  EXPECT_EQ(up.status, 1) << up.out;
+  const std::string how =
+      "bridge (pid " + std::to_string(bridge.empty() ? 0 : bridge[0]) + ") ended during the run";
+  EXPECT_NE(up.out.find("imp_run: " + how), std::string::npos) << up.out;
+  EXPECT_NE(up.out.find("the control run cannot go on without the bridge"), std::string::npos)
+      << up.out;
+  EXPECT_NE(up.out.find("the lockstep run cannot advance without the bridge (force_sensor, "
+                        "plant behind it)"),
+            std::string::npos)
+      << up.out;
+  EXPECT_EQ(up.out.find("timed out"), std::string::npos) << up.out;
+  const std::string j = JsonLine(up.out);
+  ASSERT_FALSE(j.empty()) << up.out;
+  const imp::Json run_json = imp::test::ParseJson(j);
+  EXPECT_LT(run_json.value("received", 0), run_json.value("expected", 0)) << j;
+  EXPECT_NE(run_json.value("stopped_early", "").find("cannot advance without the bridge"),
+            std::string::npos)
+      << j;
+  EXPECT_NE(run_json.value("bridge_failure", "").find(how), std::string::npos) << j;
+  EXPECT_NE(
+      run_json.value("observers_in_diagnostics", imp::Json::object()).value("bridge", "").find(how),
+      std::string::npos)
+      << j;
+  for (const char* c :
+       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
+    const std::string log = ReadFile(run + "/pd_" + std::string(c) + ".log");
+    EXPECT_NE(log.find("stopped in mode"), std::string::npos) << c << ":\n" << log;
+  }
+}
+
 // A failure at any step of `up` (IMP_DEPLOY_FAIL_AFTER=STEP, deploy/resources.py) undoes exactly
 // what was made: exit 1, and no process of this test, emulated host, Fast DDS shared-memory file
 // or state record is left. `made` is what the output shows the step had made before it failed.

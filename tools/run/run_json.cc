@@ -78,6 +78,7 @@ Json RunJson(const RunRecord& r) {
   for (const auto& [name, what] : r.observer_failures) {
     if (name != "recorder") j[name + "_failure"] = what;
   }
+  if (!r.stopped_early.empty()) j["stopped_early"] = r.stopped_early;
   if (!r.observer_reports.empty()) j["observers_in_diagnostics"] = r.observer_reports;
   if (r.recording) {
     j["recording_streams_before_fault"] = r.recording->streams;

@@ -45,6 +45,8 @@ struct RunRecord {
   std::optional<std::string> recorder_failure;
   /// Every observer that failed (recorder, live, bridge): (name, how).
   std::vector<std::pair<std::string, std::string>> observer_failures;
+  /// Why the run ended before its task did ("" it did not): a dead imp_bridge in lockstep.
+  std::string stopped_early;
   /// imp_run's Diagnostics about them as its own reader received them: component → reason.
   std::map<std::string, std::string> observer_reports;
 };

@@ -71,6 +71,14 @@ void MeasureCosts(runtime::StallProbe* stall_probe, const Supervisor& children, 
   }
 }
 
+/// The components a dead imp_bridge cuts off in lockstep, where the run cannot advance without
+/// them (simulated time stands still): those of the other vendor behind the bridge once its end
+/// is noted; none in wall mode (there the run goes on and the holds cover them) or while it runs.
+std::vector<std::string> CutOffByBridge(const RunOptions& o, const Supervisor& children) {
+  if (o.wall() || children.ObserverFailure("bridge").empty()) return {};
+  return BridgedComponents(o);
+}
+
 /// One law from start to stop; throws imp::Error with the reason (and the failing process's
 /// log) on failure. `states` (if given) receives the run's ControllerStates.
 RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPlan& plan, Law law,
@@ -90,7 +98,10 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
     report(false);
     monitor.ReportObservers(children.observer_failures());
   });
-  for (const auto& [name, pid] : o.observed) children.WatchExternal(name, pid);
+  // In lockstep the processes behind imp_bridge take their steps only through it.
+  for (const auto& [name, pid] : o.observed)
+    children.WatchExternal(name, pid,
+                           name == "bridge" && !BridgedComponents(o).empty() && !o.wall());
 
   // Start-up: every process has matched its peers (Diagnostics mode >= ready).
   children.WaitUntil([&] { return monitor.AllReady(SystemComponents()); }, 60,
@@ -151,6 +162,7 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
       [&] {
         const double t = SecondsSince(started);
         faults.Step(t);
+        if (!CutOffByBridge(o, children).empty()) return true;  // it cannot advance: stop now
         if (!plan.killed.empty()) return faults.Killed() && t >= killed_run_s;
         return faults.Done() && monitor.states_received() >= steps;
       },
@@ -158,6 +170,16 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   const double run_s = SecondsSince(started);
 
   RunRecord r;
+  if (const std::vector<std::string> behind = CutOffByBridge(o, children); !behind.empty()) {
+    std::string names;
+    for (const std::string& name : behind) names += (names.empty() ? "" : ", ") + name;
+    r.stopped_early = "the lockstep run cannot advance without the bridge (" + names +
+                      " behind it): stopped after " + std::to_string(monitor.states_received()) +
+                      " of " + std::to_string(steps) + " steps";
+    std::fprintf(stderr, "imp_run: %s; stopping the processes in stop order\n",
+                 r.stopped_early.c_str());
+    monitor.ReportObservers(children.observer_failures());  // at once, not at the next poll
+  }
   MeasureCosts(stall_probe.get(), children, r);
   std::fprintf(stderr, "imp_run: %s %s: %llu steps in %.2f s (%.0f steps/s)\n", LawName(law),
                o.clock.c_str(), static_cast<unsigned long long>(steps), run_s,

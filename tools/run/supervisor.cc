@@ -59,7 +59,8 @@ void Supervisor::StartLive(const std::string& exe, const std::vector<std::string
   if (!live_->failure().empty()) NoteObserverFailure("live", live_->failure());
 }
 
-void Supervisor::WatchExternal(const std::string& name, pid_t pid) {
+void Supervisor::WatchExternal(const std::string& name, pid_t pid, bool run_needs_it) {
+  if (run_needs_it) needed_.insert(name);
   const std::string start = StartTimeOf(pid);
   if (start.empty()) {
     NoteObserverFailure(name, name + " (pid " + std::to_string(pid) + ") is not running");
@@ -78,6 +79,11 @@ std::string Supervisor::ObserverFailure(const std::string& name) const {
 void Supervisor::NoteObserverFailure(const std::string& name, const std::string& what) {
   if (!ObserverFailure(name).empty()) return;  // the first one counts
   observer_failures_.emplace_back(name, what);
+  if (needed_.count(name) != 0) {
+    std::fprintf(stderr, "imp_run: %s\nimp_run: the control run cannot go on without the %s\n",
+                 what.c_str(), name.c_str());
+    return;
+  }
   std::fprintf(stderr, "imp_run: %s\nimp_run: the control run goes on without the %s\n",
                what.c_str(), name == "live" ? "live view" : name.c_str());
 }

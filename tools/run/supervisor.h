@@ -51,8 +51,9 @@ class Supervisor {
   void StartLive(const std::string& exe, const std::vector<std::string>& common,
                  const std::vector<std::string>& own, const std::string& log_path);
   /// Watches process `pid`, which this imp_run did not start, as the observer `name`
-  /// (imp_deploy's imp_bridge: --observe bridge=PID); its end is noted as an observer's.
-  void WatchExternal(const std::string& name, pid_t pid);
+  /// (imp_deploy's imp_bridge: --observe bridge=PID); its end is noted as an observer's. With
+  /// `run_needs_it` (the bridge in lockstep) stderr says the run stops instead of going on.
+  void WatchExternal(const std::string& name, pid_t pid, bool run_needs_it = false);
   /// The observers that failed, in the order they did: (name, one line saying how, with its
   /// log's path). Reported on stderr when noted.
   const std::vector<std::pair<std::string, std::string>>& observer_failures() const {
@@ -110,6 +111,7 @@ class Supervisor {
   std::unique_ptr<LiveChild> live_;
   std::vector<External> external_;
   std::set<std::string> gone_;
+  std::set<std::string> needed_;  ///< observers the run cannot go on without (WatchExternal)
   std::function<void()> each_poll_;
   std::vector<std::pair<std::string, std::string>> observer_failures_;
   bool stopped_ = false;

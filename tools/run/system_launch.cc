@@ -80,14 +80,21 @@ std::vector<std::string> RecorderOptions(const RunOptions& o, const std::string&
     common.insert(common.end(), {"--discovery-server", server});
   }
   // With a discovery server, the processes of another vendor publish through imp_bridge.
-  int bridged = 0;
-  for (const std::string& name : SystemComponents()) bridged += Bridged(o, name) ? 1 : 0;
+  const std::size_t bridged = BridgedComponents(o).size();
   if (bridged > 0) common.insert(common.end(), {"--bridged", std::to_string(bridged)});
   return common;
 }
 
 bool Bridged(const RunOptions& o, const std::string& name) {
   return !o.discovery_servers.empty() && o.VendorOf(name) != o.default_vendor;
+}
+
+std::vector<std::string> BridgedComponents(const RunOptions& o) {
+  std::vector<std::string> names;
+  for (const std::string& name : SystemComponents()) {
+    if (Bridged(o, name)) names.push_back(name);
+  }
+  return names;
 }
 
 std::string RecordingFile(const RunOptions& o, const Law& law) {

@@ -29,6 +29,8 @@ std::vector<std::string> RecorderOptions(const RunOptions& o, const std::string&
 /// Whether process `name` reaches the others only through imp_bridge (a discovery server and
 /// a vendor other than --vendor).
 bool Bridged(const RunOptions& o, const std::string& name);
+/// The components that are Bridged, in SystemComponents' order (none without the server).
+std::vector<std::string> BridgedComponents(const RunOptions& o);
 
 /// The recording of `law`: --record FILE, or FILE_<law>.ext with --law all.
 std::string RecordingFile(const RunOptions& o, const Law& law);
