@@ -317,7 +317,9 @@ TEST_F(DeployTest, AKilledBridgeInLockstepStopsTheRunAtOnce) {
       AlivePids(Execute(ImpDeploy(state_) + " status").out, "(imp_bridge) +pid +([0-9]+) alive");
   EXPECT_EQ(bridge.size(), 1u) << ReadFile(run + "/imp_run.log");
   const auto killed = std::chrono::steady_clock::now();
-  if (bridge.size() == 1) EXPECT_EQ(::kill(bridge[0], SIGKILL), 0);
+  if (bridge.size() == 1) {
+    EXPECT_EQ(::kill(bridge[0], SIGKILL), 0);
+  }
   deployment.join();
   const double took = std::chrono::duration<double>(ended - killed).count();
   std::printf("bridge killed in lockstep: imp_deploy up ended %.1f s later\n", took);
@@ -329,8 +331,8 @@ TEST_F(DeployTest, AKilledBridgeInLockstepStopsTheRunAtOnce) {
   EXPECT_NE(up.out.find("imp_run: " + how), std::string::npos) << up.out;
   EXPECT_NE(up.out.find("the control run cannot go on without the bridge"), std::string::npos)
       << up.out;
-  EXPECT_NE(up.out.find("the lockstep run cannot advance without the bridge (force_sensor, "
-                        "plant behind it)"),
+  EXPECT_NE(up.out.find("the lockstep run cannot advance without the bridge (plant, "
+                        "force_sensor behind it)"),
             std::string::npos)
       << up.out;
   EXPECT_EQ(up.out.find("timed out"), std::string::npos) << up.out;
@@ -351,6 +353,13 @@ TEST_F(DeployTest, AKilledBridgeInLockstepStopsTheRunAtOnce) {
     const std::string log = ReadFile(run + "/pd_" + std::string(c) + ".log");
     EXPECT_NE(log.find("stopped in mode"), std::string::npos) << c << ":\n" << log;
   }
+  // The plant stood still from the bridge's end: stepped only by the torques that answered the
+  // states imp_run received (at most one more in flight), no stale one after them.
+  const std::string plant = ReadFile(run + "/pd_plant.log");
+  std::smatch cycles;
+  ASSERT_TRUE(std::regex_search(plant, cycles, std::regex("stopped in mode \\w+: cycles=([0-9]+)")))
+      << plant;
+  EXPECT_LE(std::stol(cycles[1].str()), run_json.value("received", 0) + 1) << plant;
 }
 
 // A failure at any step of `up` (IMP_DEPLOY_FAIL_AFTER=STEP, deploy/resources.py) undoes exactly

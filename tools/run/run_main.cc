@@ -170,20 +170,22 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   const double run_s = SecondsSince(started);
 
   RunRecord r;
+  std::uint64_t steps_run = steps;  // fewer if the run stopped early
   if (const std::vector<std::string> behind = CutOffByBridge(o, children); !behind.empty()) {
+    steps_run = monitor.states_received();
     std::string names;
     for (const std::string& name : behind) names += (names.empty() ? "" : ", ") + name;
     r.stopped_early = "the lockstep run cannot advance without the bridge (" + names +
-                      " behind it): stopped after " + std::to_string(monitor.states_received()) +
-                      " of " + std::to_string(steps) + " steps";
+                      " behind it): stopped after " + std::to_string(steps_run) + " of " +
+                      std::to_string(steps) + " steps";
     std::fprintf(stderr, "imp_run: %s; stopping the processes in stop order\n",
                  r.stopped_early.c_str());
     monitor.ReportObservers(children.observer_failures());  // at once, not at the next poll
   }
   MeasureCosts(stall_probe.get(), children, r);
   std::fprintf(stderr, "imp_run: %s %s: %llu steps in %.2f s (%.0f steps/s)\n", LawName(law),
-               o.clock.c_str(), static_cast<unsigned long long>(steps), run_s,
-               static_cast<double>(steps) / run_s);
+               o.clock.c_str(), static_cast<unsigned long long>(steps_run), run_s,
+               static_cast<double>(steps_run) / run_s);
   // Judged by ground truth before the stop command changes any mode.
   r.verdict = JudgeFault(monitor.Snapshot(), faults.record());
 
@@ -223,7 +225,7 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   r.received = seen.states.size();
   r.expected = steps;
   r.diagnostics = seen.diagnostics;
-  r.steps_per_s = static_cast<double>(steps) / run_s;
+  r.steps_per_s = static_cast<double>(steps_run) / run_s;
   if (states != nullptr) *states = seen.states;
   r.refused_participants = transport::RefusedParticipants().count;
   return r;
