@@ -163,6 +163,10 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
         const double t = SecondsSince(started);
         faults.Step(t);
         if (!CutOffByBridge(o, children).empty()) return true;  // it cannot advance: stop now
+        // Wall, the bridge gone: the task ends by the clock (the processes behind it may be
+        // holding and no longer answering), as after a kill; 1 s more for the last states.
+        if (o.wall() && !children.ObserverFailure("bridge").empty() && t >= config.duration_s + 1.0)
+          return true;
         if (!plan.killed.empty()) return faults.Killed() && t >= killed_run_s;
         return faults.Done() && monitor.states_received() >= steps;
       },
