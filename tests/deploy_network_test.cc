@@ -238,12 +238,7 @@ class SshDeployTest : public DeployTest {
       last_ = Execute(ImpDeploy(state_) + " up " + file_ + " --law pd --run-dir " + run_ +
                       " -- --domain " + std::to_string(domain) + " --clock wall --timeout 120");
     });
-    const bool running = imp::test::WaitUntil(
-        [&] {
-          const imp::Json s = imp::test::ParseJson(ReadFile(run_ + "/status.json"));
-          return s.is_object() && s.value("phase", "") == "running";
-        },
-        std::chrono::seconds(90));
+    const bool running = WaitUntilRunning(run_);
     EXPECT_TRUE(running) << ReadFile(run_ + "/imp_run.log");
     double took = -1;
     if (running) {

@@ -218,4 +218,15 @@ inline std::string DeploymentVariant(const std::string& shipped, const std::stri
   return path;
 }
 
+// Waits (at most 90 s) until imp_run's status file in the run folder `run` shows the phase
+// "running" (every process ready, the run command sent); false if it did not.
+inline bool WaitUntilRunning(const std::string& run) {
+  return test::WaitUntil(
+      [&] {
+        const Json s = test::ParseJson(ReadFile(run + "/status.json"));
+        return s.is_object() && s.value("phase", "") == "running";
+      },
+      std::chrono::seconds(90));
+}
+
 }  // namespace imp::deploy_test

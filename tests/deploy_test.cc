@@ -253,12 +253,7 @@ TEST_F(DeployTest, AKilledBridgeIsReportedAndTheRunGoesOnToItsEnd) {
     up = Execute(ImpDeploy(state_) + " up " + file + " --law pd --run-dir " + run +
                  " -- --domain 73 --clock wall --timeout 120");
   });
-  imp::test::WaitUntil(
-      [&] {
-        const imp::Json s = imp::test::ParseJson(ReadFile(run + "/status.json"));
-        return s.is_object() && s.value("phase", "") == "running";
-      },
-      std::chrono::seconds(90));
+  WaitUntilRunning(run);
   const std::vector<int> bridge =
       AlivePids(Execute(ImpDeploy(state_) + " status").out, "(imp_bridge) +pid +([0-9]+) alive");
   EXPECT_EQ(bridge.size(), 1u) << ReadFile(run + "/imp_run.log");
@@ -307,12 +302,7 @@ TEST_F(DeployTest, AKilledBridgeInLockstepStopsTheRunAtOnce) {
                  " -- --domain 75 --clock lockstep --timeout 120");
     ended = std::chrono::steady_clock::now();
   });
-  imp::test::WaitUntil(
-      [&] {
-        const imp::Json s = imp::test::ParseJson(ReadFile(run + "/status.json"));
-        return s.is_object() && s.value("phase", "") == "running";
-      },
-      std::chrono::seconds(90));
+  WaitUntilRunning(run);
   const std::vector<int> bridge =
       AlivePids(Execute(ImpDeploy(state_) + " status").out, "(imp_bridge) +pid +([0-9]+) alive");
   EXPECT_EQ(bridge.size(), 1u) << ReadFile(run + "/imp_run.log");
