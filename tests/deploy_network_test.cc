@@ -332,6 +332,7 @@ TEST_F(SshDeployTest, ASilentlyDeadLinkStopsTheRemoteSideWithinTheHeartbeatBound
   if (HasFatalFailure() || IsSkipped()) return;
   constexpr double kBound_s = 3.0 + 0.5 + 2.0;  // silence, a heartbeat period, its stop
   const double took = CutTheLinkMidRun("run_dead_link", 72, kBound_s);
+  Execute("rm -f /tmp/imp_ssh_run.two_hosts_netns-*.log");  // the wrapper's log over there
   std::printf("link dead: every remote process gone %.2f s after the cut\n", took);
   EXPECT_GE(took, 0);
   EXPECT_LE(took, kBound_s);
