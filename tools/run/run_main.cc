@@ -71,6 +71,14 @@ void MeasureCosts(runtime::StallProbe* stall_probe, const Supervisor& children, 
   }
 }
 
+/// The components a dead imp_bridge cuts off in lockstep, where the run cannot advance without
+/// them (simulated time stands still): those of the other vendor behind the bridge once its end
+/// is noted; none in wall mode (there the run goes on and the holds cover them) or while it runs.
+std::vector<std::string> CutOffByBridge(const RunOptions& o, const Supervisor& children) {
+  if (o.wall() || children.ObserverFailure("bridge").empty()) return {};
+  return BridgedComponents(o);
+}
+
 /// One law from start to stop; throws imp::Error with the reason (and the failing process's
 /// log) on failure. `states` (if given) receives the run's ControllerStates.
 RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPlan& plan, Law law,
@@ -90,7 +98,10 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
     report(false);
     monitor.ReportObservers(children.observer_failures());
   });
-  for (const auto& [name, pid] : o.observed) children.WatchExternal(name, pid);
+  // In lockstep the processes behind imp_bridge take their steps only through it.
+  for (const auto& [name, pid] : o.observed)
+    children.WatchExternal(name, pid,
+                           name == "bridge" && !BridgedComponents(o).empty() && !o.wall());
 
   // Start-up: every process has matched its peers (Diagnostics mode >= ready).
   children.WaitUntil([&] { return monitor.AllReady(SystemComponents()); }, 60,
@@ -154,6 +165,11 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
       [&] {
         const double t = SecondsSince(started);
         faults.Step(t);
+        if (!CutOffByBridge(o, children).empty()) return true;  // it cannot advance: stop now
+        // Wall, the bridge gone: the task ends by the clock (the processes behind it may be
+        // holding and no longer answering), as after a kill; 1 s more for the last states.
+        if (o.wall() && !children.ObserverFailure("bridge").empty() && t >= config.duration_s + 1.0)
+          return true;
         if (!plan.killed.empty()) return faults.Killed() && t >= killed_run_s;
         if (o.wall() && t >= config.duration_s + kWallGrace_s) return faults.Done();
         return faults.Done() && monitor.states_received() >= steps;
@@ -169,10 +185,22 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   }
 
   RunRecord r;
+  std::uint64_t steps_run = steps;  // fewer if the run stopped early
+  if (const std::vector<std::string> behind = CutOffByBridge(o, children); !behind.empty()) {
+    steps_run = monitor.states_received();
+    std::string names;
+    for (const std::string& name : behind) names += (names.empty() ? "" : ", ") + name;
+    r.stopped_early = "the lockstep run cannot advance without the bridge (" + names +
+                      " behind it): stopped after " + std::to_string(steps_run) + " of " +
+                      std::to_string(steps) + " steps";
+    std::fprintf(stderr, "imp_run: %s; stopping the processes in stop order\n",
+                 r.stopped_early.c_str());
+    monitor.ReportObservers(children.observer_failures());  // at once, not at the next poll
+  }
   MeasureCosts(stall_probe.get(), children, r);
   std::fprintf(stderr, "imp_run: %s %s: %llu steps in %.2f s (%.0f steps/s)\n", LawName(law),
-               o.clock.c_str(), static_cast<unsigned long long>(steps), run_s,
-               static_cast<double>(steps) / run_s);
+               o.clock.c_str(), static_cast<unsigned long long>(steps_run), run_s,
+               static_cast<double>(steps_run) / run_s);
   // Judged by ground truth before the stop command changes any mode.
   r.verdict = JudgeFault(monitor.Snapshot(), faults.record());
 
@@ -212,7 +240,7 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   r.received = seen.states.size();
   r.expected = steps;
   r.diagnostics = seen.diagnostics;
-  r.steps_per_s = static_cast<double>(steps) / run_s;
+  r.steps_per_s = static_cast<double>(steps_run) / run_s;
   if (states != nullptr) *states = seen.states;
   r.refused_participants = transport::RefusedParticipants().count;
   return r;
