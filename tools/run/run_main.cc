@@ -159,24 +159,21 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
     }
   }
   // A wall run is real time: it ends with its clock even if ControllerStates went missing (a
-  // controller that skipped cycles, a lost sample), kWallGrace_s after the task's duration.
+  // controller that skipped cycles or holds behind a dead bridge, a lost sample), kWallGrace_s
+  // after the task's duration (for the last states).
   constexpr double kWallGrace_s = 1.0;
   children.WaitUntil(
       [&] {
         const double t = SecondsSince(started);
         faults.Step(t);
         if (!CutOffByBridge(o, children).empty()) return true;  // it cannot advance: stop now
-        // Wall, the bridge gone: the task ends by the clock (the processes behind it may be
-        // holding and no longer answering), as after a kill; 1 s more for the last states.
-        if (o.wall() && !children.ObserverFailure("bridge").empty() && t >= config.duration_s + 1.0)
-          return true;
         if (!plan.killed.empty()) return faults.Killed() && t >= killed_run_s;
         if (o.wall() && t >= config.duration_s + kWallGrace_s) return faults.Done();
         return faults.Done() && monitor.states_received() >= steps;
       },
       o.timeout_s + config.duration_s, "waiting for the task to finish");
   const double run_s = SecondsSince(started);
-  if (monitor.states_received() < steps) {
+  if (o.wall() && monitor.states_received() < steps) {
     std::fprintf(stderr,
                  "imp_run: the run's clock ended it with %llu of %llu ControllerStates received "
                  "(cycles the controller skipped or samples lost)\n",
