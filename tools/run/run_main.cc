@@ -158,17 +158,25 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
       killed_run_s = std::max(killed_run_s, a.at_s + lease_s + 1.0);
     }
   }
-  // A wall run is real time: it ends with its clock even if ControllerStates went missing (a
-  // controller that skipped cycles or holds behind a dead bridge, a lost sample), kWallGrace_s
-  // after the task's duration (for the last states).
+  // A wall run normally ends when every step's ControllerState has arrived; states lost on the
+  // way (a cut link) are made up by the cycles after the task. If they stop coming instead (a
+  // controller that holds behind a dead bridge, one that skipped cycles), the run ends by its
+  // clock: once kWallGrace_s after the task's duration no state arrived for kWallGrace_s.
   constexpr double kWallGrace_s = 1.0;
+  std::uint64_t states_seen = 0;
+  double last_state_t = 0;
   children.WaitUntil(
       [&] {
         const double t = SecondsSince(started);
         faults.Step(t);
+        if (monitor.states_received() != states_seen) {
+          states_seen = monitor.states_received();
+          last_state_t = t;
+        }
         if (!CutOffByBridge(o, children).empty()) return true;  // it cannot advance: stop now
         if (!plan.killed.empty()) return faults.Killed() && t >= killed_run_s;
-        if (o.wall() && t >= config.duration_s + kWallGrace_s) return faults.Done();
+        if (o.wall() && t >= config.duration_s + kWallGrace_s && t - last_state_t >= kWallGrace_s)
+          return faults.Done();
         return faults.Done() && monitor.states_received() >= steps;
       },
       o.timeout_s + config.duration_s, "waiting for the task to finish");
@@ -176,9 +184,9 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   if (o.wall() && monitor.states_received() < steps) {
     std::fprintf(stderr,
                  "imp_run: the run's clock ended it with %llu of %llu ControllerStates received "
-                 "(cycles the controller skipped or samples lost)\n",
+                 "(none for %.1f s: the controller stopped answering)\n",
                  static_cast<unsigned long long>(monitor.states_received()),
-                 static_cast<unsigned long long>(steps));
+                 static_cast<unsigned long long>(steps), kWallGrace_s);
   }
 
   RunRecord r;
