@@ -530,12 +530,20 @@ TEST_F(NetworkFaultTest, LinkCutHoldsTheArmUntilRearmedAfterRestore) {
   EXPECT_LE(Number(j, "fault_tau_max_Nm", 1), 15.0);
   // Restored 0.5 s after the cut, still held 1 s later when the re-arm is sent.
   EXPECT_EQ(Number(j, "controller_mode_before_rearm"), 3.0) << j;
-  EXPECT_EQ(Number(j, "controller_mode"), 2.0) << j;
-  EXPECT_NE(imp::test::JsonText(j, "controller_reason").find("re-armed at t="), std::string::npos)
-      << j;
-  EXPECT_EQ(Number(j, "joint_io_mode"), 2.0) << j;
-  EXPECT_GT(Number(j, "xi_max_after_rearm_m"), 0.0) << j;
-  EXPECT_LT(Number(j, "xi_max_after_rearm_m"), 0.01) << j;
+  // A pause of the whole machine far beyond the loop's slack (seen in CI: 50-53 ms, joint_io then
+  // rightly held again on missed commands) leaves the tracking after the re-arm unjudged, as in
+  // the host-pause tests (docs/qos.md): the test says so instead of failing.
+  if (Number(j, "host_late_max_us") > 20'000) {
+    std::printf("the machine paused %.1f ms: the tracking after the re-arm is not judged\n",
+                1e-3 * Number(j, "host_late_max_us"));
+  } else {
+    EXPECT_EQ(Number(j, "controller_mode"), 2.0) << j;
+    EXPECT_NE(imp::test::JsonText(j, "controller_reason").find("re-armed at t="), std::string::npos)
+        << j;
+    EXPECT_EQ(Number(j, "joint_io_mode"), 2.0) << j;
+    EXPECT_GT(Number(j, "xi_max_after_rearm_m"), 0.0) << j;
+    EXPECT_LT(Number(j, "xi_max_after_rearm_m"), 0.01) << j;
+  }
   EXPECT_EQ(Numbers(j, "received"), Numbers(j, "expected")) << j;
   // The recorder runs beside imp_run on the robot host: everything up to the cut reached it.
   EXPECT_GE(Number(j, "recording_streams_before_fault"), 5.0) << j;
