@@ -103,16 +103,27 @@ TEST(Lockstep, MixedVendorsEqualInProcess) {
   ExpectSameAsInProcess("--vendor fastdds --vendors plant=cyclone,force_sensor=cyclone", 143);
 }
 
+// Whether the run's hold was for lost timing (a missed, stale or silent input) rather than for
+// a bad value.
+bool HeldForTiming(const std::string& json) {
+  for (const char* who : {"joint_io_reason", "controller_reason"}) {
+    const std::string reason = JsonText(json, who);
+    for (const char* timing : {"missed", "stale", "missing", "liveliness lost", "stream lost"}) {
+      if (reason.find(timing) != std::string::npos) return true;
+    }
+  }
+  return false;
+}
+
 // The 10 s task at 400 Hz in wall time with `vendor_flags`, on DDS domain `domain`.
 void ExpectWallRunTracksLockstepWithoutMisses(const std::string& vendor_flags, int domain) {
   const CommandResult r = ImpRun(vendor_flags + " --law pd --clock wall", domain);
   ASSERT_EQ(r.status, 0) << r.out;
   const std::vector<std::string> runs = JsonLines(r.out);
   ASSERT_EQ(runs.size(), 1u) << r.out;
-  const double lockstep =
-      RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), ParseLaw("pd")).xi_L2_m;
+  const SystemConfig config = LoadSystemConfig(IMP_DEFAULT_CONFIG);
+  const double lockstep = RunExperiment(config, ParseLaw("pd")).xi_L2_m;
   const double wall = Number(runs[0], "xi_L2_m");
-  EXPECT_NEAR(wall, lockstep, 0.25 * lockstep);
   const double cycles = Number(runs[0], "expected");
   const double misses = Number(runs[0], "deadline_missed");
   std::printf(
@@ -120,7 +131,24 @@ void ExpectWallRunTracksLockstepWithoutMisses(const std::string& vendor_flags, i
       "us\n",
       vendor_flags.c_str(), misses, cycles, Number(runs[0], "latency_p50_us"),
       Number(runs[0], "latency_p99_us"), Number(runs[0], "latency_max_us"));
-  EXPECT_LT(misses, 0.10 * cycles);  // whatever the machine did
+  // A process starved for missed_limit periods (10 ms) is rightly held: joint_io cannot tell a
+  // starved controller from a dead one. A whole-machine pause is recovered (Stalls.*), but a
+  // machine that runs other real-time work (seen: a second CI run) starves one process at a
+  // time. Such a hold is judged as a hold, and only when the stall probe measured a pause that
+  // long; any other hold, or a timing hold without such a pause, fails.
+  const double host_late_us = Number(runs[0], "host_late_max_us");
+  const double hold_after_us = config.joint_io.safety.missed_limit * config.h_s * 1e6;
+  if (!JsonText(runs[0], "safe_by").empty() && HeldForTiming(runs[0]) &&
+      host_late_us >= hold_after_us) {
+    std::printf(
+        "tracking not judged: the arm was held (%s) after the machine paused %.1f ms, over the "
+        "%.1f ms of missed commands that hold it\n",
+        JsonText(runs[0], "joint_io_reason").c_str(), host_late_us / 1e3, hold_after_us / 1e3);
+    EXPECT_LT(Number(runs[0], "safe_drop_m"), 1e-3) << runs[0];
+    return;
+  }
+  EXPECT_NEAR(wall, lockstep, 0.25 * lockstep) << runs[0];
+  EXPECT_LT(misses, 0.10 * cycles) << runs[0];  // whatever the machine did
   EXPECT_GT(Number(runs[0], "latency_p50_us"), 0.0);
   // Zero misses unless the machine itself paused long enough to cause one. The tightest slack
   // is joint_io's own: the answer to a JointState must arrive within 80 % of the period, i.e.
@@ -128,9 +156,8 @@ void ExpectWallRunTracksLockstepWithoutMisses(const std::string& vendor_flags, i
   // SCHED_FIFO 99 thread on each CPU, waking every 0.5 ms) sees a pause P as a wake-up at
   // least P - 0.5 ms late. So below that lateness no pause can explain a miss, and any miss is
   // the software's. On this 2-vCPU VM most runs see a longer pause (docs/qos.md).
-  const double h_us = LoadSystemConfig(IMP_DEFAULT_CONFIG).h_s * 1e6;
+  const double h_us = config.h_s * 1e6;
   const double quiet_us = 0.8 * h_us - 500.0 - Number(runs[0], "latency_p50_us");
-  const double host_late_us = Number(runs[0], "host_late_max_us");
   ASSERT_EQ(test::ParseJson(runs[0]).value("host_probe_realtime", false), true) << runs[0];
   if (host_late_us < quiet_us) {
     EXPECT_EQ(misses, 0) << "deadline misses though the machine never paused " << quiet_us

@@ -38,10 +38,20 @@ ctest --test-dir "$root/build" -j "$(nproc)" -L unit --output-on-failure
 # Every attempt is logged; the tests that needed more than one are listed at the end of the run.
 system_log="$root/build/system_tests.log"
 stage "system tests (DDS, real processes, one at a time)"
-ctest --test-dir "$root/build" -LE unit --output-on-failure --repeat until-pass:3 2>&1 | tee "$system_log"
+# One run's system tests at a time on this machine: they judge real-time timing, and two runs'
+# SCHED_FIFO processes and host-stall tests starve each other (a second CI run once made every
+# wall test hold). Another run holding the lock is waited for, and said so.
+exec 9>"${IMP_TIMING_LOCK:-/tmp/imp-system-tests.lock}"
+if ! flock -n 9; then
+  echo "== waiting for another run's system tests to end (${IMP_TIMING_LOCK:-/tmp/imp-system-tests.lock})"
+  flock 9
+fi
+ctest --test-dir "$root/build" -LE unit --output-on-failure --repeat until-pass:3 9>&- 2>&1 | tee "$system_log" 9>&-
+flock -u 9
 
 # Assertions on, at -O1: at -O0 the Eigen-heavy design checks ran 300 times slower than in the
 # release build (18 min for one test) and the stage alone neared CI's limit.
+
 stage "build for ASan + UBSan (-O1, assertions on)"
 bash "$root/tools/build.sh" "$root/build-asan" -DIMP_SANITIZE=ON -DIMP_BUILD_BENCHMARKS=OFF -DIMP_BUILD_DDS=OFF \
   -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1"
