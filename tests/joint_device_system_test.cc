@@ -12,6 +12,7 @@
 
 #include "experiment/experiment.h"
 #include "support/device_run.h"
+#include "support/machine_pause.h"
 
 namespace imp {
 namespace {
@@ -46,12 +47,17 @@ TEST(UdpImage, PaperExperimentInWallTimeTracksLikeThePlantDevice) {
   ASSERT_EQ(runs.size(), 1u) << r.out;
   // The plant device in wall time tracks the lockstep reproduction within 25 % (system_test's
   // Wall tests); through the plug-in and the box it must too.
-  const double lockstep =
-      RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), ParseLaw("pd")).xi_L2_m;
+  const SystemConfig config = LoadSystemConfig(IMP_DEFAULT_CONFIG);
+  if (test::HoldExplainedByAMachinePause(runs[0],
+                                         config.joint_io.safety.missed_limit * config.h_s)) {
+    EXPECT_LT(RunNumber(runs[0], "safe_drop_m"), 0.01) << runs[0];
+    return;
+  }
+  const double lockstep = RunExperiment(config, ParseLaw("pd")).xi_L2_m;
   const double udp = RunNumber(runs[0], "xi_L2_m");
   std::printf("xi_L2: udp_image (wall) %.6f m, lockstep reproduction %.6f m (%+.1f %%)\n", udp,
               lockstep, 100 * (udp / lockstep - 1));
-  EXPECT_NEAR(udp, lockstep, 0.25 * lockstep);
+  EXPECT_NEAR(udp, lockstep, 0.25 * lockstep) << runs[0];
   EXPECT_EQ(RunNumber(runs[0], "joint_io_mode"), 2.0) << runs[0];  // never held
   EXPECT_EQ(RunNumber(runs[0], "controller_mode"), 2.0) << runs[0];
   const std::string log = kRuns.ReadLog(200, "joint_io");
@@ -133,6 +139,27 @@ TEST(UdpImage, AStalledBoxIsALostStreamAndJointIoHolds) {
   EXPECT_GE(DriverCount(log, "lost"), 60.0) << log;  // 200 ms = 80 frames
   EXPECT_GE(RunNumber(j, "joint_io_deadline_missed"), 60.0) << j;
   EXPECT_GE(BoxCount(box, "stalled"), 70.0) << box;  // the box did stall
+}
+
+// joint_io frozen for 80 ms in contact (6 s into the task, the arm stretched out against the
+// wall): the box's 50 ms watchdog turns the amplifiers off, and with them off no setpoint
+// reaches the arm: the drives' brakes hold it (the plant's command watchdog, 100 ms). Before,
+// the box applied zero torque and the arm fell 0.61 m. Judged by the plant's ground truth.
+TEST(UdpImage, AFrozenHostTripsTheBoxWatchdogAndTheBrakesHoldTheArm) {
+  const std::string j = FaultRun("", 85, 6.0, "--pause joint_io@6.0:0.08", 7.5);
+  ASSERT_FALSE(j.empty());
+  const std::string box = kRuns.ReadLog(85, "udp_image_emulator");
+  std::printf("box: watchdog trips %g, answers while off %g; drop %.2f mm; plant: %s\n",
+              BoxCount(box, "watchdog_trips"), BoxCount(box, "disabled_outputs"),
+              1e3 * RunNumber(j, "fault_drop_m"), test::JsonText(j, "plant_reason").c_str());
+  EXPECT_GE(BoxCount(box, "watchdog_trips"), 1.0) << box;
+  EXPECT_GE(BoxCount(box, "disabled_outputs"), 1.0) << box;  // joint_io's answers, not applied
+  EXPECT_NE(test::JsonText(j, "plant_reason").find("amplifier command watchdog"), std::string::npos)
+      << j;
+  EXPECT_EQ(RunNumber(j, "joint_io_mode"), 3.0) << j;  // joint_io held too, once it ran again
+  EXPECT_LT(RunNumber(j, "fault_drop_m"), 0.01) << j;
+  EXPECT_LE(test::JsonNumber(j, "fault_tau_max_Nm", 0), 150.0) << j;
+  EXPECT_LE(test::JsonNumber(j, "fault_tau_max_Nm", 1), 15.0) << j;
 }
 
 // A re-arm after an amplifier fault that is gone (100 ms, latched by the box): joint_io resets

@@ -218,11 +218,11 @@ TEST(ImageBox, TheWatchdogTurnsTheAmplifiersOffWithoutOutputFrames) {
   box.Tick(0.025);
   EXPECT_FALSE(box.enabled());
   EXPECT_NE(box.status(0.025) & pi::kWatchdog, 0);
-  // Amplifiers off: the plant gets zero torque, even if asked for more.
+  // Amplifiers off: no torque reaches the plant (the brakes hold), even if asked for one; the
+  // answer is counted.
   const Bytes answer = Output(2, 1, 5.0, pi::kEnable);
-  const auto torque = box.OnOutput(answer.data(), answer.size(), 0.026);
-  ASSERT_TRUE(torque.has_value());
-  EXPECT_EQ(torque->tau_Nm, Vec2::Zero());
+  EXPECT_FALSE(box.OnOutput(answer.data(), answer.size(), 0.026).has_value());
+  EXPECT_EQ(box.counters().disabled_outputs, 1u);
 }
 
 }  // namespace

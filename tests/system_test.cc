@@ -15,6 +15,7 @@
 #include "experiment/experiment.h"
 #include "experiment/run_report.h"
 #include "support/command.h"
+#include "support/machine_pause.h"
 
 namespace imp {
 namespace {
@@ -103,18 +104,6 @@ TEST(Lockstep, MixedVendorsEqualInProcess) {
   ExpectSameAsInProcess("--vendor fastdds --vendors plant=cyclone,force_sensor=cyclone", 143);
 }
 
-// Whether the run's hold was for lost timing (a missed, stale or silent input) rather than for
-// a bad value.
-bool HeldForTiming(const std::string& json) {
-  for (const char* who : {"joint_io_reason", "controller_reason"}) {
-    const std::string reason = JsonText(json, who);
-    for (const char* timing : {"missed", "stale", "missing", "liveliness lost", "stream lost"}) {
-      if (reason.find(timing) != std::string::npos) return true;
-    }
-  }
-  return false;
-}
-
 // The 10 s task at 400 Hz in wall time with `vendor_flags`, on DDS domain `domain`.
 void ExpectWallRunTracksLockstepWithoutMisses(const std::string& vendor_flags, int domain) {
   const CommandResult r = ImpRun(vendor_flags + " --law pd --clock wall", domain);
@@ -131,19 +120,10 @@ void ExpectWallRunTracksLockstepWithoutMisses(const std::string& vendor_flags, i
       "us\n",
       vendor_flags.c_str(), misses, cycles, Number(runs[0], "latency_p50_us"),
       Number(runs[0], "latency_p99_us"), Number(runs[0], "latency_max_us"));
-  // A process starved for missed_limit periods (10 ms) is rightly held: joint_io cannot tell a
-  // starved controller from a dead one. A whole-machine pause is recovered (Stalls.*), but a
-  // machine that runs other real-time work (seen: a second CI run) starves one process at a
-  // time. Such a hold is judged as a hold, and only when the stall probe measured a pause that
-  // long; any other hold, or a timing hold without such a pause, fails.
+  // A hold after a measured pause over missed_limit periods is judged as a hold.
   const double host_late_us = Number(runs[0], "host_late_max_us");
-  const double hold_after_us = config.joint_io.safety.missed_limit * config.h_s * 1e6;
-  if (!JsonText(runs[0], "safe_by").empty() && HeldForTiming(runs[0]) &&
-      host_late_us >= hold_after_us) {
-    std::printf(
-        "tracking not judged: the arm was held (%s) after the machine paused %.1f ms, over the "
-        "%.1f ms of missed commands that hold it\n",
-        JsonText(runs[0], "joint_io_reason").c_str(), host_late_us / 1e3, hold_after_us / 1e3);
+  if (test::HoldExplainedByAMachinePause(runs[0],
+                                         config.joint_io.safety.missed_limit * config.h_s)) {
     EXPECT_LT(Number(runs[0], "safe_drop_m"), 1e-3) << runs[0];
     return;
   }

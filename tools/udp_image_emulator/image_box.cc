@@ -84,11 +84,15 @@ std::optional<ImageBox::Torque> ImageBox::OnOutput(const std::uint8_t* data, std
     ++counters_.stale_outputs;  // the host answers an older frame: the setpoint it had stays
     return std::nullopt;
   }
+  if (!enabled_) {
+    // Amplifiers off: the drives' holding brakes hold the arm, and no setpoint reaches it (the
+    // simulated drive brakes on that silence: plant.command_watchdog_s).
+    ++counters_.disabled_outputs;
+    return std::nullopt;
+  }
   Torque t;
   t.plant_seq = *plant_seq_;
-  if (enabled_) {
-    t.tau_Nm = Vec2(f->torque_uNm[0] * pi::kTorqueUnitNm, f->torque_uNm[1] * pi::kTorqueUnitNm);
-  }
+  t.tau_Nm = Vec2(f->torque_uNm[0] * pi::kTorqueUnitNm, f->torque_uNm[1] * pi::kTorqueUnitNm);
   return t;
 }
 

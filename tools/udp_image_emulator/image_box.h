@@ -33,6 +33,7 @@ struct ImageBoxConfig {
 struct ImageBoxCounters {
   std::uint64_t samples = 0, sent = 0, dropped = 0, stalled = 0, status_frames = 0;
   std::uint64_t outputs = 0, bad_outputs = 0, stale_outputs = 0, watchdog_trips = 0;
+  std::uint64_t disabled_outputs = 0;  ///< answers while the amplifiers were off (not applied)
 };
 
 class ImageBox {
@@ -51,8 +52,9 @@ class ImageBox {
   /// A status-only frame (the cycle is not running yet: no plant sample so far).
   Input StatusFrame(double t_s);
   /// A datagram from the host at box time t_s. The torque for the newest plant sample if it
-  /// answers the last input frame sent (the amplifiers off: zero); none for a frame that is
-  /// not an output frame, a hello, or one answering an older input frame (the host is behind).
+  /// answers the last input frame sent with the amplifiers on; none for a frame that is not an
+  /// output frame, a hello, one answering an older input frame (the host is behind), or one
+  /// while the amplifiers are off (their brakes hold the arm).
   std::optional<Torque> OnOutput(const std::uint8_t* data, std::size_t size, double t_s);
   /// The watchdog at box time t_s.
   void Tick(double t_s);

@@ -3,9 +3,12 @@
 // plant's: each PlantJoints sample becomes one input frame to the host that last sent an
 // output frame, and each output frame answering the newest input frame becomes the
 // ActuatorCommand of that plant sample, so the simulated rig runs through joint_io's udp_image
-// plug-in over real UDP. Before the plant's first sample it sends a status-only frame every
-// 100 ms (what the driver's self-check reads). Faults from the command line, at T s of wall
-// time since the plant's first sample (imp_run's run command, within a period).
+// plug-in over real UDP. With the amplifiers off (never enabled, or the box's watchdog) no
+// setpoint goes out: the drives' holding brakes hold the arm, which the simulated drive models
+// by braking when its commands stop (plant.command_watchdog_s). Before the plant's first sample it
+// sends a status-only frame every 100 ms (what the driver's self-check reads). Faults from the
+// command line, at T s of wall time since the plant's first sample (imp_run's run command, within a
+// period).
 //
 // Subscribes  sim/plant_joints (PlantJoints, periodic QoS).
 // Publishes   sim/actuator_command (ActuatorCommand, periodic QoS).
@@ -107,13 +110,14 @@ int Run(runtime::ProcessContext& ctx, const EmulatorOptions& o, const EmulatorCo
   std::snprintf(
       line, sizeof(line),
       "samples=%llu sent=%llu dropped=%llu stalled=%llu status_frames=%llu "
-      "outputs=%llu bad_outputs=%llu stale_outputs=%llu watchdog_trips=%llu",
+      "outputs=%llu bad_outputs=%llu stale_outputs=%llu watchdog_trips=%llu disabled_outputs=%llu",
       static_cast<unsigned long long>(c.samples), static_cast<unsigned long long>(c.sent),
       static_cast<unsigned long long>(c.dropped), static_cast<unsigned long long>(c.stalled),
       static_cast<unsigned long long>(c.status_frames), static_cast<unsigned long long>(c.outputs),
       static_cast<unsigned long long>(c.bad_outputs),
       static_cast<unsigned long long>(c.stale_outputs),
-      static_cast<unsigned long long>(c.watchdog_trips));
+      static_cast<unsigned long long>(c.watchdog_trips),
+      static_cast<unsigned long long>(c.disabled_outputs));
   runtime::Log(ctx.name, line);
   close(fd);
   return 0;
