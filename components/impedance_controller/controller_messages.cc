@@ -1,5 +1,6 @@
 #include "impedance_controller/controller_messages.h"
 
+#include "imp/contract/law.h"
 #include "imp/contract/topics.h"
 #include "wire/convert.h"
 
@@ -19,7 +20,7 @@ msg::ControllerState ToMessage(const ControllerOutput& out, const Law& law, doub
   m.tau_Nm = ToArray(out.tau_Nm);
   m.near_singular = out.near_singular;
   // A law registered outside the IDL's enum is LAW_OTHER; law_name names every law.
-  m.law = msg::EnumFromName<msg::Law>(law.name).value_or(msg::Law::kOther);
+  m.law = contract::LawOf(law.name);
   m.law_name = law.name;
   return m;
 }

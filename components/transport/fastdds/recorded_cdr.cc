@@ -12,6 +12,7 @@
 
 #include "../src/common.h"
 #include "imp/contract/idl_text.h"
+#include "imp/contract/law.h"
 #include "imp/transport/cdr.h"
 
 namespace imp::transport {
@@ -28,7 +29,11 @@ class LegacyReader {
     if (data == nullptr || size < 4 || data[0] != 0x00 || (data[1] != 0x00 && data[1] != 0x01)) {
       throw Malformed("no CDR encapsulation header");
     }
-    cdr_.read_encapsulation();
+    try {
+      cdr_.read_encapsulation();
+    } catch (const eprosima::fastcdr::exception::Exception& e) {
+      throw Malformed(e.what());
+    }
   }
 
   template <class V>
@@ -100,7 +105,7 @@ msg::ControllerState ReadLegacy(LegacyReader& r, msg::ControllerState m) {
   m.V = r.Get<double>();
   m.tau_Nm = r.Doubles<2>();
   m.law_name = r.String(msg::ControllerState::kLawNameMaxLength, "law");
-  m.law = msg::EnumFromName<msg::Law>(m.law_name).value_or(msg::Law::kOther);
+  m.law = contract::LawOf(m.law_name);
   m.mode = r.Enum<msg::Mode>("mode");
   return m;
 }
