@@ -261,6 +261,8 @@ if(IMP_BUILD_DDS)
   # folder; plain participants written on each vendor's own API try to join a secure run.
   add_executable(plain_fastdds_probe security/plain_fastdds_probe.cc)
   target_link_libraries(plain_fastdds_probe PRIVATE imp_idl_fastdds Imp::warnings)
+  add_executable(secure_ds_probe security/secure_ds_probe.cc)
+  target_link_libraries(secure_ds_probe PRIVATE imp_idl_fastdds Imp::warnings)
   add_executable(plain_cyclone_probe security/plain_cyclone_probe.cc)
   target_link_libraries(plain_cyclone_probe PRIVATE imp_idl_cyclone Imp::warnings)
   add_executable(security_test security/security_test.cc
@@ -274,7 +276,7 @@ if(IMP_BUILD_DDS)
     IMP_NODE="${IMP_NODE}" IMP_INTEROP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mcap_interop")
   add_dependencies(security_test imp_run imp_rogue imp_plant imp_force_sensor imp_joint_io
                    imp_trajectory_generator imp_impedance_controller plain_fastdds_probe
-                   plain_cyclone_probe imp_record imp_replay imp_mcap)
+                   plain_cyclone_probe secure_ds_probe imp_record imp_replay imp_mcap)
   gtest_discover_tests(security_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300)
 

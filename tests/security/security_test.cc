@@ -431,9 +431,89 @@ TEST(SecureRecording, IsCompleteAndReplaysWhileAnUnkeyedRecorderGetsNothing) {
   EXPECT_EQ(controller->Stop(SIGINT, 30s), 0) << controller->LogTail(10);
 }
 
+// Why `imp_deploy check` refuses a secure deployment with the discovery server (docs/security.md,
+// "Discovery server"), measured on Fast DDS's own API (tests/security/secure_ds_probe.cc, valid
+// identities of one key set): the controller's and joint_io's identities on imp/joint_command
+// authenticate each other and match with simple discovery, and the same two participants
+// without security match as clients of a discovery server (the controls); but as clients of a
+// secure Fast DDS 2.9 discovery server (given the GUID prefix that security derived from the
+// server's certificate, not the standard one) none authenticates anyone and nothing matches.
+// Fails, usefully, once the installed Fast DDS has a secure discovery server (2.10 and later).
+// Domains 132..134; about 17 s.
+TEST(SecureDiscoveryServer, FastDdsClientsNeverAuthenticate) {
+  using namespace std::chrono_literals;
+  const std::string probe = std::string(IMP_PROBE_DIR) + "/secure_ds_probe";
+  const std::string keys = Keys("a");
+  // joint_io's reader in the background, the controller's writer in the foreground; with
+  // `secure` false both without security.
+  const auto pair = [&](const std::string& mode, bool secure, int domain, double seconds,
+                        const std::string& prefix) {
+    const std::string tail = " " + std::to_string(domain) + " " + std::to_string(seconds) + " " +
+                             std::to_string(11700 + domain) + " ";
+    const std::string reader = secure ? keys + "/joint_io" : "-";
+    const std::string writer = secure ? keys + "/impedance_controller" : "-";
+    return test::JsonLines(Execute("(" + probe + " " + mode + " " + reader + tail + "reader " +
+                                   prefix + " & " + probe + " " + mode + " " + writer + tail +
+                                   "writer " + prefix + "; wait) 2>/dev/null")
+                               .out);
+  };
+  // A discovery server on loopback port 11700 + domain (its GUID prefix in `prefix`).
+  const auto start_server = [&](bool secure, int domain, std::string* prefix) {
+    const std::string log = ::testing::TempDir() + "/secure_ds_server_" + std::to_string(domain);
+    auto server = std::make_unique<tools::ChildProcess>(
+        "secure_ds_probe",
+        std::vector<std::string>{probe, "server", secure ? keys + "/bridge" : "-",
+                                 std::to_string(domain), "30", std::to_string(11700 + domain)},
+        log);
+    EXPECT_TRUE(test::WaitUntil(
+        [&] {
+          const std::string text = test::ReadText(log);
+          const auto end = text.find('\n');
+          if (end != std::string::npos) *prefix = text.substr(0, end);
+          return end != std::string::npos;
+        },
+        10s))
+        << server->LogTail(10);
+    return server;
+  };
+  const auto expect_matched = [](const std::vector<std::string>& reports, bool authorized) {
+    ASSERT_EQ(reports.size(), 2u);
+    for (const std::string& r : reports) {
+      if (authorized) {
+        EXPECT_GE(Number(r, "authorized"), 1.0) << r;
+      }
+      EXPECT_GE(Number(r, "matched"), 1.0) << r;
+    }
+  };
+  const std::vector<std::string> simple = pair("simple", true, 132, 4, "");
+  expect_matched(simple, true);
+
+  std::string plain_prefix;
+  auto plain_server = start_server(false, 134, &plain_prefix);
+  EXPECT_EQ(plain_prefix, "44.53.00.5f.45.50.52.4f.53.49.4d.41");  // server id 0's standard one
+  const std::vector<std::string> plain = pair("client", false, 134, 4, plain_prefix);
+  expect_matched(plain, false);
+  plain_server->Stop(SIGTERM, 10s);  // it only served
+
+  std::string prefix;
+  auto server = start_server(true, 133, &prefix);
+  EXPECT_NE(prefix, plain_prefix);  // derived from the server's certificate by DDS Security
+  const std::vector<std::string> secure = pair("client", true, 133, 8, prefix);
+  ASSERT_EQ(secure.size(), 2u);
+  for (const std::string& r : secure) {
+    EXPECT_EQ(Number(r, "authorized"), 0.0) << r;
+    EXPECT_EQ(Number(r, "matched"), 0.0) << r;
+  }
+  server->Stop(SIGTERM, 10s);
+  std::printf(
+      "secure discovery server (prefix %s): clients %s / %s; plain discovery server: %s / %s; "
+      "secure simple discovery: %s / %s\n",
+      prefix.c_str(), secure[0].c_str(), secure[1].c_str(), plain[0].c_str(), plain[1].c_str(),
+      simple[0].c_str(), simple[1].c_str());
+}
+
 // imp_bridge with its own identity joins two secure domains of different vendors (each side
 // talks only to its own vendor, so the mixed-vendor handshake never happens): the recording
-// replayed on Fast DDS (domain 229) into a Cyclone controller (domain 228) behind the bridge
 // comes back bit for bit. Uses SecureRecording.*'s recording (made here if absent). About 20 s.
 TEST(SecureBridge, ReplaysIntoACycloneControllerBehindTheBridge) {
   using namespace std::chrono_literals;
