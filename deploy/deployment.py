@@ -184,21 +184,29 @@ def load(path):
 
 
 def _security(c, doc, hosts, components):
-    """security: on by default for more than one host (but the discovery server, which has no
-    identity, stays unsecured unless asked). What the secure run cannot honour is refused here,
-    before anything starts (docs/security.md, "Mixed vendors")."""
+    """security: on by default for more than one host (but not with the discovery server, whose
+    protocol has no DDS Security in Fast DDS 2.9, SECURE_SERVER_REFUSED). What the secure run
+    cannot honour is refused here, before anything starts (docs/security.md, "Discovery server",
+    "Mixed vendors")."""
     default = len(hosts) > 1 and doc["discovery"] != "server"
     on = default if doc["security"] is None else doc["security"]
     if not on:
         return False
     if doc["discovery"] == "server":
-        c.fail("security", "a secure run cannot use 'discovery: server' (the discovery server "
-                           "has no identity of its own); use 'discovery: unicast' or 'security: off'")
+        c.fail("security", SECURE_SERVER_REFUSED)
     for reason in security_refusals({n: comp.vendor for n, comp in components.items()},
                                     doc["vendor"]):
         c.fail("security", reason)
     return True
 
+
+# Why a secure deployment cannot use the discovery server (measured and read in Fast DDS 2.9.1:
+# docs/security.md, "Discovery server"; SecureDiscoveryServer.FastDdsClientsNeverAuthenticate).
+SECURE_SERVER_REFUSED = (
+    "a secure run cannot use 'discovery: server': Fast DDS 2.9's discovery-server clients and "
+    "server never run the DDS Security handshake, so no participant would authenticate or match "
+    "(secure discovery servers came with Fast DDS 2.10); use 'discovery: unicast' or "
+    "'security: off'")
 
 # Vendor pairs whose secure handshake fails with this machine's packages: {(a, b): why}
 # (measured; docs/security.md, "Mixed vendors").

@@ -450,6 +450,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"server_with_cyclone_launcher", "two_hosts_server.yaml", "discovery: server",
                 "discovery: server\nvendor: cyclone",
                 "vendor: 'cyclone' cannot be imp_run's vendor in 'discovery: server'"},
+        // Fast DDS 2.9's discovery server has no DDS Security (docs/security.md).
+        BadCase{"secure_server", "two_hosts_server.yaml", "security: off", "security: on",
+                "security: a secure run cannot use 'discovery: server': Fast DDS 2.9's"},
         BadCase{"server_on_undefined_host", "two_hosts_server.yaml", "{host: robot, port",
                 "{host: robut, port", "discovery_server.host: host 'robut' is used but not"},
         BadCase{"qos_override_unknown_key", "two_hosts_netns.yaml", "launcher: robot",

@@ -8,7 +8,7 @@ domain: 0
 clock: lockstep
 discovery: server           # unicast | multicast | server
 discovery_server: {host: robot, port: 11811}
-security: off               # `fastdds discovery` has no identity of its own (docs/security.md)
+security: off               # Fast DDS 2.9's discovery server has no DDS Security (docs/security.md)
 config: ../config/paper_experiment.yaml
 launcher: robot
 hosts:

@@ -180,6 +180,8 @@ CASES = [
     ("server_ssh_host", {"hosts": SSH, "discovery": "server",
                          "discovery_server": {"host": "sensor"}},
      "discovery_server.host: the discovery server runs on a local or netns host"),
+    ("server_secure", {"discovery": "server", "security": True},
+     "security: " + deployment.SECURE_SERVER_REFUSED),
     ("server_cyclone_launcher", {"discovery": "server", "vendor": "cyclone"},
      "vendor: 'cyclone' cannot be imp_run's vendor in 'discovery: server': the launcher joins "
      "as a discovery-server client, which only Fast DDS has (components may still be "
