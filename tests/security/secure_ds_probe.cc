@@ -1,7 +1,7 @@
 // Whether Fast DDS's own discovery server works with DDS Security, on Fast DDS's API alone (no
 // code of this project's transport): a participant with an identity folder of `imp_deploy keys`
-// (or "-": none) on loopback, as the discovery server, as its client, or with simple discovery. A client or
-// simple participant writes (or reads) imp/joint_command for SECONDS and prints
+// (or "-": none) on loopback, as the discovery server, as its client, or with simple discovery. A
+// client or simple participant writes (or reads) imp/joint_command for SECONDS and prints
 // {"prefix": "...", "authorized": A, "matched": M}: A = remote participants whose authentication
 // handshake succeeded, M = matched readers (or writers). The server prints its GUID prefix
 // (which DDS Security derives from its certificate) on its first line, then serves for SECONDS.
