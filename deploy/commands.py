@@ -8,6 +8,7 @@ import shutil
 import sys
 from typing import List, Optional
 
+from contract import STOP_ORDER  # imp_run's: an ssh host's wrappers stop in it (--stop-rank)
 from model import Deployment
 
 NETNS_PREFIX = os.environ.get("IMP_NETNS_PREFIX", "imp-")  # as deploy/hosts.sh
@@ -46,12 +47,6 @@ SERVER_XML = """<?xml version="1.0" encoding="UTF-8"?>
 
 def _ip():
     return shutil.which("ip") or "/usr/sbin/ip"
-
-
-# imp_run's stop order (tools/run/system_launch.cc StopOrder): an ssh host's wrappers stop
-# their processes in it when the link dies (ssh_run.py --stop-rank).
-STOP_ORDER = ("joint_io", "impedance_controller", "trajectory_generator", "force_sensor",
-              "netft_emulator", "udp_image_emulator", "plant")
 
 
 def wrapper(host, stop=None):

@@ -7,6 +7,18 @@
 
 components: [plant, force_sensor, joint_io, trajectory_generator, impedance_controller]
 
+# The emulated hardware boxes imp_run starts beside their client (--device netft, --joint-device
+# udp_image); they publish no Diagnostics.
+device_boxes: [netft_emulator, udp_image_emulator]
+
+# The order every process is stopped in when a run ends (imp_run's stop sequence; ssh_run.py's
+# --stop-rank on an ssh host): joint_io first — the loop's clock, so that no cycle runs on the
+# inputs of a process already gone (the controller would rightly hold the arm on a stale
+# Wrench) — then the controller, the trajectory, the sensor side and the boxes, the plant (the
+# hardware) last. Every component and box exactly once (idl/generate.py refuses anything else).
+stop_order: [joint_io, impedance_controller, trajectory_generator, force_sensor, netft_emulator,
+             udp_image_emulator, plant]
+
 vendors: [fastdds, cyclone]
 
 # Stream classes of qos.yaml, each with the keys it accepts.

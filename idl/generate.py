@@ -7,7 +7,7 @@ tree only. It writes, under --out:
   include/imp/contract/messages.h  value structs (imp::msg), MessageType, MessageTraits,
                                    StructTraits (field names, member pointers, string bounds),
                                    the X-macro IMP_MSG_FOR_EACH_MESSAGE and VisitMessageType
-  include/imp/contract/topics.h    topic names and table, QoS classes, components
+  include/imp/contract/topics.h    topic names and table, QoS classes, components, stop order
   src/idl_text.cc                  the IDL text (MCAP "omgidl" schema data)
   transport/fastdds_convert.cc     value struct <-> fastddsgen class, for every message
   transport/cyclone_convert.cc     value struct <-> idlc C struct, for every message
@@ -383,6 +383,40 @@ def topic_constant(name):
     return "k" + camel(name.rsplit("/", 1)[-1])
 
 
+def top_key_lines(text):
+    """{key: line} of the top-level mapping's keys of a YAML text already loaded once."""
+    root = yaml.compose(text, Loader=yaml.SafeLoader)
+    if not isinstance(root, yaml.MappingNode):
+        return {}
+    return {k.value: k.start_mark.line + 1 for k, _ in root.value}
+
+
+def check_stop_order(path, doc, line):
+    """The contract's stop order: a list naming every component and device box exactly once."""
+    with open(path, encoding="utf-8") as f:
+        lines = top_key_lines(f.read())
+    for key in ("device_boxes", "stop_order"):
+        if key not in doc:
+            raise GenerateError(path, line, f"missing key '{key}'")
+        if not isinstance(doc[key], list) or not all(isinstance(n, str) for n in doc[key]):
+            raise GenerateError(path, lines.get(key, line), f"'{key}' must be a list of names")
+    processes = list(doc["components"]) + list(doc["device_boxes"])
+    where = lines.get("stop_order", line)
+    order = doc["stop_order"]
+    for name in order:
+        if name not in processes:
+            raise GenerateError(path, where, f"stop_order: unknown process '{name}' (expected "
+                                f"a component or device box: {', '.join(processes)})")
+        if order.count(name) > 1:
+            raise GenerateError(path, where, f"stop_order: '{name}' is named {order.count(name)} "
+                                "times (every component and device box exactly once)")
+    missing = [name for name in processes if name not in order]
+    if missing:
+        raise GenerateError(path, where, f"stop_order: {', '.join(missing)} missing (every "
+                            "component and device box exactly once)")
+    return order
+
+
 def load_contract(path, module):
     with open(path, encoding="utf-8") as f:
         try:
@@ -430,6 +464,7 @@ def load_contract(path, module):
         if key in doc:
             raise GenerateError(path, line, f"'{key}' is declared in the IDL now (enum "
                                 f"{'Mode' if key == 'modes' else 'Command'})")
+    contract["stop_order"] = check_stop_order(path, doc, line)
     return contract
 
 
@@ -610,6 +645,12 @@ def emit_topics_h(contract, sources):
     out.append(f"/// The processes of the system (Diagnostics.component, the system YAML's sections).\n"
                f"inline constexpr std::array<const char*, {len(comps)}> kComponents = {{\n")
     out.extend(f"    \"{c}\",\n" for c in comps)
+    out.append("};\n\n")
+    order = contract["stop_order"]
+    out.append(f"/// The order a run's processes are stopped in: contract.yaml's stop_order (every\n"
+               f"/// component and device box exactly once, checked by the generator).\n"
+               f"inline constexpr std::array<const char*, {len(order)}> kStopOrder = {{\n")
+    out.extend(f"    \"{c}\",\n" for c in order)
     out.append("};\n\n}  // namespace imp::contract\n")
     return "".join(out)
 

@@ -16,6 +16,7 @@ SOURCE = os.path.dirname(os.path.dirname(HERE))
 CONFIG = os.path.join(SOURCE, "deploy", "config", "paper_experiment.yaml")
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(SOURCE, "deploy"))
+import commands  # noqa: E402
 import contract  # noqa: E402
 import deployment  # noqa: E402
 import schema  # noqa: E402
@@ -256,6 +257,11 @@ class ContractTest(unittest.TestCase):
         self.assertEqual(contract.COMPONENTS, tuple(doc["components"]))
         self.assertEqual(contract.VENDORS, tuple(doc["vendors"]))
         self.assertEqual(contract.QOS_KEYS, tuple(doc["qos_keys"]))
+        # One stop order for imp_run (contract::kStopOrder) and the ssh wrappers' --stop-rank.
+        self.assertEqual(contract.STOP_ORDER, tuple(doc["stop_order"]))
+        self.assertIs(commands.STOP_ORDER, contract.STOP_ORDER)
+        self.assertEqual(sorted(contract.STOP_ORDER),
+                         sorted(contract.COMPONENTS + contract.DEVICE_BOXES))
         components = schema.DEPLOYMENT["properties"]["components"]
         self.assertEqual(components["required"], list(doc["components"]))
         self.assertEqual(schema.DEPLOYMENT["properties"]["vendor"]["enum"], doc["vendors"])

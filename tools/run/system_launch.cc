@@ -1,5 +1,6 @@
 #include "run/system_launch.h"
 
+#include "imp/contract/topics.h"
 #include "imp/error.h"
 
 namespace imp::tools {
@@ -61,9 +62,7 @@ std::vector<ChildSpec> SystemProcesses(const RunOptions& o, const Law& law,
 }
 
 std::vector<std::string> StopOrder() {
-  return {"joint_io",     "impedance_controller", "trajectory_generator",
-          "force_sensor", kNetFtEmulator,         kUdpImageEmulator,
-          "plant"};
+  return {contract::kStopOrder.begin(), contract::kStopOrder.end()};
 }
 
 std::vector<std::string> RecorderOptions(const RunOptions& o, const std::string& tool) {

@@ -16,7 +16,8 @@ namespace imp::tools {
 std::vector<ChildSpec> SystemProcesses(const RunOptions& o, const Law& law,
                                        const std::string& bin_dir);
 
-/// The order to stop them in: the loop's clock first, so that no cycle runs on the inputs of a
+/// The order to stop them and the device boxes in, as idl/contract.yaml's stop_order gives it
+/// (contract::kStopOrder): the loop's clock first, so that no cycle runs on the inputs of a
 /// process already gone (the controller would rightly hold the arm on a stale Wrench), and the
 /// hardware last.
 std::vector<std::string> StopOrder();
