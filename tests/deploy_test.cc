@@ -352,6 +352,103 @@ TEST_F(DeployTest, AKilledBridgeInLockstepStopsTheRunAtOnce) {
   EXPECT_LE(std::stol(cycles[1].str()), run_json.value("received", 0) + 1) << plant;
 }
 
+// imp_bridge killed by SIGKILL mid-run in wall mode, the plant behind it (the server_mixed_vendors
+// layout, a 2 s task): joint_io no longer gets encoder samples nor reaches the amplifiers. It
+// holds on the lost encoder stream (docs/safety.md: 8 periods without a new sample, + one for the
+// fault's instant and one for the last sample's: 10 periods of the bridge's end, the newest ground
+// truth that came through it), the controller holds on the missing JointStates, the run ends by
+// its clock and stops in the stop order, the bridge is named, exit 1, no process left.
+TEST_F(DeployTest, AKilledBridgeInWallModeIsHeldByJointIo) {
+  const std::string run = TempDir("bridge_killed_wall");
+  const std::string shipped = kSource + "/deploy/config/paper_experiment.yaml";
+  std::ofstream(run + "/short.yaml") << std::regex_replace(
+      ReadFile(shipped), std::regex("duration_s: *[0-9.]+"), "duration_s: 2.0");
+  std::ofstream(run + "/qos.yaml") << ReadFile(kSource + "/deploy/config/qos.yaml");  // beside it
+  const std::string file = DeploymentVariant(
+      "two_hosts_server.yaml", run,
+      {{"config: " + shipped, "config: " + run + "/short.yaml"},
+       {"force_sensor: {host: sensor}", "force_sensor: {host: sensor, vendor: cyclone}"},
+       {"plant: {host: robot}", "plant: {host: robot, vendor: cyclone}"}});
+  CommandResult up;
+  std::chrono::steady_clock::time_point ended;
+  std::thread deployment([&] {
+    up = Execute(ImpDeploy(state_) + " up " + file + " --law pd --run-dir " + run +
+                 " -- --domain 76 --clock wall --timeout 60");
+    ended = std::chrono::steady_clock::now();
+  });
+  // joint_io applies the controller's torques (mode running) before the bridge goes.
+  const bool running = imp::test::WaitUntil(
+      [&] {
+        const imp::Json s = imp::test::ParseJson(ReadFile(run + "/status.json"));
+        const imp::Json none = imp::Json::object();
+        return s.is_object() && s.value("phase", "") == "running" &&
+               s.value("processes", none).value("joint_io", none).value("mode", "") == "running";
+      },
+      std::chrono::seconds(90));
+  EXPECT_TRUE(running) << ReadFile(run + "/imp_run.log");
+  const std::vector<int> bridge =
+      AlivePids(Execute(ImpDeploy(state_) + " status").out, "(imp_bridge) +pid +([0-9]+) alive");
+  EXPECT_EQ(bridge.size(), 1u) << ReadFile(run + "/imp_run.log");
+  const auto killed = std::chrono::steady_clock::now();
+  if (bridge.size() == 1) {
+    EXPECT_EQ(::kill(bridge[0], SIGKILL), 0);
+  }
+  deployment.join();
+  const double took = std::chrono::duration<double>(ended - killed).count();
+  EXPECT_EQ(up.status, 1) << up.out;
+  const std::string how =
+      "bridge (pid " + std::to_string(bridge.empty() ? 0 : bridge[0]) + ") ended during the run";
+  EXPECT_NE(up.out.find("imp_run: " + how), std::string::npos) << up.out;
+  EXPECT_EQ(up.out.find("did not stop within"), std::string::npos) << up.out;  // no SIGKILL
+  const std::string j = JsonLine(up.out);
+  ASSERT_FALSE(j.empty()) << up.out;
+  const imp::Json run_json = imp::test::ParseJson(j);
+  EXPECT_NE(run_json.value("bridge_failure", "").find(how), std::string::npos) << j;
+  EXPECT_LT(run_json.value("received", 0), run_json.value("expected", 0)) << j;
+  // Held by joint_io on the lost encoder stream, within its bound of the bridge's end.
+  EXPECT_EQ(run_json.value("safe_by", ""), "joint_io") << j;
+  EXPECT_EQ(run_json.value("joint_io_mode", -1), 3) << j;
+  EXPECT_NE(run_json.value("joint_io_reason", "").find("encoder stream lost"), std::string::npos)
+      << j;
+  const double held_after_s = run_json.value("fault_safe_after_s", -1.0);
+  std::printf("bridge killed in wall mode: joint_io held %.1f ms after its end (%s), %d of %d "
+              "states, imp_deploy up ended %.1f s after the kill\n",
+              1e3 * held_after_s, run_json.value("joint_io_reason", "").c_str(),
+              run_json.value("received", 0), run_json.value("expected", 0), took);
+  constexpr double kH = 0.0025;  // timing.h_s of the shipped configuration
+  EXPECT_GE(held_after_s, 0.0) << j;
+  EXPECT_LE(held_after_s, 10 * kH) << j;
+  // The controller stops acting on frozen positions: JointState missing within its own 13
+  // periods of joint_io's bound.
+  EXPECT_EQ(run_json.value("controller_mode", -1), 3) << j;
+  const std::string controller = run_json.value("controller_reason", "");
+  std::smatch held;
+  ASSERT_TRUE(std::regex_search(
+      controller, held, std::regex("safe stop at t=([0-9.]+) s: JointState missing")))
+      << j;
+  const double controller_after_s = std::stod(held[1].str()) - run_json.value("fault_at_s", 0.0);
+  std::printf("the controller held %.1f ms after the bridge's end\n", 1e3 * controller_after_s);
+  EXPECT_LE(controller_after_s, (10 + 13) * kH) << j;
+  // Ground truth behind the dead bridge (its Diagnostics cannot come through): the amplifiers,
+  // no longer commanded, braked on their watchdog.
+  const std::string plant = ReadFile(run + "/pd_plant.log");
+  std::smatch brake;
+  EXPECT_TRUE(std::regex_search(
+      plant, brake, std::regex("safe stop at t=([0-9.]+) s: amplifier command watchdog")))
+      << plant;
+  if (!brake.empty()) {
+    std::printf("the plant's amplifiers braked %.1f ms after the bridge's end (plant time)\n",
+                1e3 * (std::stod(brake[1].str()) - run_json.value("fault_at_s", 0.0)));
+  }
+  // Stopped by the stop sequence (each logs its end), nothing left running.
+  for (const char* c :
+       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
+    const std::string log = ReadFile(run + "/pd_" + std::string(c) + ".log");
+    EXPECT_NE(log.find("stopped in mode"), std::string::npos) << c << ":\n" << log;
+  }
+  EXPECT_EQ(OwnProcesses(), std::vector<int>{}) << CommandLines(OwnProcesses());
+}
+
 // A failure at any step of `up` (IMP_DEPLOY_FAIL_AFTER=STEP, deploy/resources.py) undoes exactly
 // what was made: exit 1, and no process of this test, emulated host, Fast DDS shared-memory file
 // or state record is left. `made` is what the output shows the step had made before it failed.

@@ -206,8 +206,15 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   std::fprintf(stderr, "imp_run: %s %s: %llu steps in %.2f s (%.0f steps/s)\n", LawName(law),
                o.clock.c_str(), static_cast<unsigned long long>(steps_run), run_s,
                static_cast<double>(steps_run) / run_s);
-  // Judged by ground truth before the stop command changes any mode.
-  r.verdict = JudgeFault(monitor.Snapshot(), faults.record());
+  // Judged by ground truth before the stop command changes any mode. A wall run whose plant
+  // is behind a dead imp_bridge has that end as its fault: its instant is the newest ground
+  // truth that came through the bridge, and the holds (joint_io: encoder stream lost) are
+  // judged from there.
+  FaultRecord judged = faults.record();
+  if (o.wall() && Bridged(o, "plant") && judged.fault_t_s < 0 &&
+      !children.ObserverFailure("bridge").empty())
+    judged.fault_t_s = monitor.PlantAtLastTruth();
+  r.verdict = JudgeFault(monitor.Snapshot(), judged);
 
   // End of task: every process freezes its counters and reports them, then all are stopped;
   // every process must exit 0 on SIGTERM.

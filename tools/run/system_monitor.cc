@@ -57,6 +57,7 @@ SystemMonitor::SystemMonitor(const RunOptions& o, const contract::QosProfile& qo
       truth_(participant_->CreateReader<msg::PlantTruth>(contract::kPlantTruth, qos.state,
                                                          [this](const msg::PlantTruth& t) {
                                                            std::lock_guard<std::mutex> lock(mutex_);
+                                                           last_truth_ns_ = runtime::MonotonicNs();
                                                            if (seen_.truth.size() < truth_limit_)
                                                              seen_.truth.push_back(t);
                                                          })),
@@ -133,17 +134,22 @@ std::size_t SystemMonitor::states_received() const {
   return seen_.states.size();
 }
 
-double SystemMonitor::PlantNowLocked() const {
+double SystemMonitor::PlantAtLocked(std::uint64_t monotonic_ns) const {
   if (seen_.states.empty()) return 0.0;
   const msg::ControllerState& last = seen_.states.back();
   if (!wall_) return last.t_s;
-  const auto since_ns = static_cast<std::int64_t>(runtime::MonotonicNs() - last.header.stamp_ns);
+  const auto since_ns = static_cast<std::int64_t>(monotonic_ns - last.header.stamp_ns);
   return last.t_s + 1e-9 * static_cast<double>(since_ns);
 }
 
 double SystemMonitor::PlantNow() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return PlantNowLocked();
+  return PlantAtLocked(runtime::MonotonicNs());
+}
+
+double SystemMonitor::PlantAtLastTruth() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return last_truth_ns_ == 0 ? -1.0 : PlantAtLocked(last_truth_ns_);
 }
 
 void SystemMonitor::SendRun() {

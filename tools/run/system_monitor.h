@@ -49,6 +49,9 @@ class SystemMonitor {
   /// CLOCK_MONOTONIC time since its stamp, so that this process's own delivery lag does not
   /// shift a fault's instant; in lockstep the newest t_s; 0 before any.
   double PlantNow() const;
+  /// Plant time [s] as PlantNow reckons it, at the arrival of the newest PlantTruth (the last
+  /// sample that came through a bridge before its end); -1 before any.
+  double PlantAtLastTruth() const;
 
   void SendRun();    ///< ModeCommand run to "*" (seq 0)
   void SendRearm();  ///< the run command again with seq 2: an explicit re-arm
@@ -63,13 +66,14 @@ class SystemMonitor {
   std::map<std::string, msg::Diagnostics> Diagnostics() const;
 
  private:
-  double PlantNowLocked() const;
+  double PlantAtLocked(std::uint64_t monotonic_ns) const;
   bool ReadyLocked(const std::string& name) const;
 
   const bool wall_;
   const std::size_t steps_, truth_limit_;
   mutable std::mutex mutex_;
   Observations seen_;
+  std::uint64_t last_truth_ns_ = 0;  ///< CLOCK_MONOTONIC arrival of the newest PlantTruth
   msg::ModeCommand run_;
   // After the data they write to: readers stop delivering before it is destroyed.
   std::unique_ptr<transport::Participant> participant_;
