@@ -154,6 +154,17 @@ std::vector<int> AlivePids(const std::string& status, const std::string& pattern
   return pids;
 }
 
+// SIGKILLs the imp_bridge that `imp_deploy status` (its output `status`) lists, and returns
+// imp_run's words for its end, "bridge (pid N) ended during the run" (N = 0: none listed, which
+// fails the test with imp_run's log of the run folder `run`).
+std::string KillTheBridge(const std::string& status, const std::string& run) {
+  const std::vector<int> bridge = AlivePids(status, "(imp_bridge) +pid +([0-9]+) alive");
+  EXPECT_EQ(bridge.size(), 1u) << status << ReadFile(run + "/imp_run.log");
+  if (bridge.size() == 1) EXPECT_EQ(::kill(bridge[0], SIGKILL), 0);
+  return "bridge (pid " + std::to_string(bridge.size() == 1 ? bridge[0] : 0) +
+         ") ended during the run";
+}
+
 TEST_F(DeployTest, DownLeavesNoProcessAndNoNamespace) {
   const std::string run = TempDir("detached");
   const CommandResult up = Execute(ImpDeploy(state_) + " up " + kDeployments +
@@ -303,21 +314,15 @@ TEST_F(DeployTest, AKilledBridgeInLockstepStopsTheRunAtOnce) {
     ended = std::chrono::steady_clock::now();
   });
   WaitUntilRunning(run);
-  const std::vector<int> bridge =
-      AlivePids(Execute(ImpDeploy(state_) + " status").out, "(imp_bridge) +pid +([0-9]+) alive");
-  EXPECT_EQ(bridge.size(), 1u) << ReadFile(run + "/imp_run.log");
+  const std::string status = Execute(ImpDeploy(state_) + " status").out;
   const auto killed = std::chrono::steady_clock::now();
-  if (bridge.size() == 1) {
-    EXPECT_EQ(::kill(bridge[0], SIGKILL), 0);
-  }
+  const std::string how = KillTheBridge(status, run);
   deployment.join();
   const double took = std::chrono::duration<double>(ended - killed).count();
   std::printf("bridge killed in lockstep: imp_deploy up ended %.1f s later\n", took);
   constexpr double kBound_s = 45.0;  // the stop sequence (DDS teardowns), far below --timeout
   EXPECT_LT(took, kBound_s) << up.out;
   EXPECT_EQ(up.status, 1) << up.out;
-  const std::string how =
-      "bridge (pid " + std::to_string(bridge.empty() ? 0 : bridge[0]) + ") ended during the run";
   EXPECT_NE(up.out.find("imp_run: " + how), std::string::npos) << up.out;
   EXPECT_NE(up.out.find("the control run cannot go on without the bridge"), std::string::npos)
       << up.out;
@@ -386,18 +391,12 @@ TEST_F(DeployTest, AKilledBridgeInWallModeIsHeldByJointIo) {
       },
       std::chrono::seconds(90));
   EXPECT_TRUE(running) << ReadFile(run + "/imp_run.log");
-  const std::vector<int> bridge =
-      AlivePids(Execute(ImpDeploy(state_) + " status").out, "(imp_bridge) +pid +([0-9]+) alive");
-  EXPECT_EQ(bridge.size(), 1u) << ReadFile(run + "/imp_run.log");
+  const std::string status = Execute(ImpDeploy(state_) + " status").out;
   const auto killed = std::chrono::steady_clock::now();
-  if (bridge.size() == 1) {
-    EXPECT_EQ(::kill(bridge[0], SIGKILL), 0);
-  }
+  const std::string how = KillTheBridge(status, run);
   deployment.join();
   const double took = std::chrono::duration<double>(ended - killed).count();
   EXPECT_EQ(up.status, 1) << up.out;
-  const std::string how =
-      "bridge (pid " + std::to_string(bridge.empty() ? 0 : bridge[0]) + ") ended during the run";
   EXPECT_NE(up.out.find("imp_run: " + how), std::string::npos) << up.out;
   EXPECT_EQ(up.out.find("did not stop within"), std::string::npos) << up.out;  // no SIGKILL
   const std::string j = JsonLine(up.out);
@@ -411,10 +410,11 @@ TEST_F(DeployTest, AKilledBridgeInWallModeIsHeldByJointIo) {
   EXPECT_NE(run_json.value("joint_io_reason", "").find("encoder stream lost"), std::string::npos)
       << j;
   const double held_after_s = run_json.value("fault_safe_after_s", -1.0);
-  std::printf("bridge killed in wall mode: joint_io held %.1f ms after its end (%s), %d of %d "
-              "states, imp_deploy up ended %.1f s after the kill\n",
-              1e3 * held_after_s, run_json.value("joint_io_reason", "").c_str(),
-              run_json.value("received", 0), run_json.value("expected", 0), took);
+  std::printf(
+      "bridge killed in wall mode: joint_io held %.1f ms after its end (%s), %d of %d "
+      "states, imp_deploy up ended %.1f s after the kill\n",
+      1e3 * held_after_s, run_json.value("joint_io_reason", "").c_str(),
+      run_json.value("received", 0), run_json.value("expected", 0), took);
   constexpr double kH = 0.0025;  // timing.h_s of the shipped configuration
   EXPECT_GE(held_after_s, 0.0) << j;
   EXPECT_LE(held_after_s, 10 * kH) << j;
@@ -423,8 +423,8 @@ TEST_F(DeployTest, AKilledBridgeInWallModeIsHeldByJointIo) {
   EXPECT_EQ(run_json.value("controller_mode", -1), 3) << j;
   const std::string controller = run_json.value("controller_reason", "");
   std::smatch held;
-  ASSERT_TRUE(std::regex_search(
-      controller, held, std::regex("safe stop at t=([0-9.]+) s: JointState missing")))
+  ASSERT_TRUE(std::regex_search(controller, held,
+                                std::regex("safe stop at t=([0-9.]+) s: JointState missing")))
       << j;
   const double controller_after_s = std::stod(held[1].str()) - run_json.value("fault_at_s", 0.0);
   std::printf("the controller held %.1f ms after the bridge's end\n", 1e3 * controller_after_s);
