@@ -160,7 +160,9 @@ std::vector<int> AlivePids(const std::string& status, const std::string& pattern
 std::string KillTheBridge(const std::string& status, const std::string& run) {
   const std::vector<int> bridge = AlivePids(status, "(imp_bridge) +pid +([0-9]+) alive");
   EXPECT_EQ(bridge.size(), 1u) << status << ReadFile(run + "/imp_run.log");
-  if (bridge.size() == 1) EXPECT_EQ(::kill(bridge[0], SIGKILL), 0);
+  if (bridge.size() == 1) {
+    EXPECT_EQ(::kill(bridge[0], SIGKILL), 0);
+  }
   return "bridge (pid " + std::to_string(bridge.size() == 1 ? bridge[0] : 0) +
          ") ended during the run";
 }
