@@ -154,6 +154,16 @@ std::vector<int> AlivePids(const std::string& status, const std::string& pattern
   return pids;
 }
 
+// Every component of the run in folder `run` ended through the stop sequence: each logs its
+// "stopped in mode" line (one SIGKILLed by cleanup would not).
+void ExpectEveryComponentStoppedInOrder(const std::string& run) {
+  for (const char* c :
+       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
+    const std::string log = ReadFile(run + "/pd_" + std::string(c) + ".log");
+    EXPECT_NE(log.find("stopped in mode"), std::string::npos) << c << ":\n" << log;
+  }
+}
+
 // SIGKILLs the imp_bridge that `imp_deploy status` (its output `status`) lists, and returns
 // imp_run's words for its end, "bridge (pid N) ended during the run" (N = 0: none listed, which
 // fails the test with imp_run's log of the run folder `run`).
@@ -290,11 +300,7 @@ TEST_F(DeployTest, AKilledBridgeIsReportedAndTheRunGoesOnToItsEnd) {
       std::string::npos)
       << j;
   EXPECT_EQ(run_json.value("controller_mode", -1), 3) << j;  // held: no Wrench after the kill
-  for (const char* c :
-       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
-    const std::string log = ReadFile(run + "/pd_" + std::string(c) + ".log");
-    EXPECT_NE(log.find("stopped in mode"), std::string::npos) << c << ":\n" << log;
-  }
+  ExpectEveryComponentStoppedInOrder(run);
 }
 
 // imp_bridge killed by SIGKILL mid-run in lockstep (the server_mixed_vendors layout: plant and
@@ -345,11 +351,7 @@ TEST_F(DeployTest, AKilledBridgeInLockstepStopsTheRunAtOnce) {
       run_json.value("observers_in_diagnostics", imp::Json::object()).value("bridge", "").find(how),
       std::string::npos)
       << j;
-  for (const char* c :
-       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
-    const std::string log = ReadFile(run + "/pd_" + std::string(c) + ".log");
-    EXPECT_NE(log.find("stopped in mode"), std::string::npos) << c << ":\n" << log;
-  }
+  ExpectEveryComponentStoppedInOrder(run);
   // The plant stood still from the bridge's end: stepped only by the torques that answered the
   // states imp_run received (at most one more in flight), no stale one after them.
   const std::string plant = ReadFile(run + "/pd_plant.log");
@@ -443,11 +445,7 @@ TEST_F(DeployTest, AKilledBridgeInWallModeIsHeldByJointIo) {
                 1e3 * (std::stod(brake[1].str()) - run_json.value("fault_at_s", 0.0)));
   }
   // Stopped by the stop sequence (each logs its end), nothing left running.
-  for (const char* c :
-       {"plant", "force_sensor", "joint_io", "trajectory_generator", "impedance_controller"}) {
-    const std::string log = ReadFile(run + "/pd_" + std::string(c) + ".log");
-    EXPECT_NE(log.find("stopped in mode"), std::string::npos) << c << ":\n" << log;
-  }
+  ExpectEveryComponentStoppedInOrder(run);
   EXPECT_EQ(OwnProcesses(), std::vector<int>{}) << CommandLines(OwnProcesses());
 }
 
