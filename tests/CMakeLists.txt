@@ -11,6 +11,26 @@ function(imp_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 endfunction()
 
+# System tests (real processes, DDS): each binary's tests through a main that gives every test
+# process a fresh TempDir (support/fresh_tmpdir_main.cc). Those matching PARALLEL (a gtest
+# filter) judge no wall-clock timing — lockstep runs, refusals, security handshakes — and may run
+# beside each other (ctest -j); the rest judge real-time behaviour and run alone (RUN_SERIAL), so
+# that no deadline is judged on a machine other tests are loading. (Not a label of their own:
+# gtest_discover_tests cannot pass a list-valued property such as two labels.)
+add_library(imp_test_main STATIC support/fresh_tmpdir_main.cc)
+target_link_libraries(imp_test_main PUBLIC GTest::gtest Imp::warnings)
+function(imp_discover_system_tests target)
+  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT;PARALLEL" "PROPERTIES;EXTRA" ${ARGN})
+  set(serial "")
+  if(ARG_PARALLEL)
+    gtest_discover_tests(${target} ${ARG_EXTRA} DISCOVERY_TIMEOUT 30 TEST_FILTER "${ARG_PARALLEL}"
+      PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT} ${ARG_PROPERTIES})
+    set(serial "-${ARG_PARALLEL}")
+  endif()
+  gtest_discover_tests(${target} ${ARG_EXTRA} DISCOVERY_TIMEOUT 30 TEST_FILTER "${serial}"
+    PROPERTIES LABELS ${ARG_LABEL} RUN_SERIAL TRUE TIMEOUT ${ARG_TIMEOUT} ${ARG_PROPERTIES})
+endfunction()
+
 imp_add_test(arm_model_test)
 imp_add_test(force_filter_test)
 imp_add_test(trajectory_test)
@@ -130,33 +150,31 @@ if(IMP_BUILD_DDS)
   gtest_discover_tests(cpu_idle_poll_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 
   add_executable(system_test system_test.cc)
-  target_link_libraries(system_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
+  target_link_libraries(system_test PRIVATE Imp::sim imp_test_main Imp::warnings)
   target_compile_definitions(system_test PRIVATE
     IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
     IMP_HOST_STALL_EXE="$<TARGET_FILE:imp_host_stall>"
     IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
   add_dependencies(system_test imp_run imp_rogue imp_host_stall imp_plant imp_force_sensor imp_joint_io
                    imp_trajectory_generator imp_impedance_controller)
-  gtest_discover_tests(system_test DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+  imp_discover_system_tests(system_test LABEL system TIMEOUT 600
+    PARALLEL "Lockstep.*:Processes.*:Faults.ASecondAnswererIsRefusedAndTheArmHeldLockstep")
 
   # imp_run --study: a Monte Carlo study confirmed across processes (about 30 s).
   add_executable(study_runs_system_test study_runs_system_test.cc)
-  target_link_libraries(study_runs_system_test PRIVATE imp_design_lib GTest::gtest
-                        GTest::gtest_main Imp::warnings)
+  target_link_libraries(study_runs_system_test PRIVATE imp_design_lib imp_test_main Imp::warnings)
   target_compile_definitions(study_runs_system_test PRIVATE
     IMP_RUN_EXE="$<TARGET_FILE:imp_run>"
     IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
   add_dependencies(study_runs_system_test imp_run imp_plant imp_force_sensor imp_joint_io
                    imp_trajectory_generator imp_impedance_controller)
-  gtest_discover_tests(study_runs_system_test DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300)
+  imp_discover_system_tests(study_runs_system_test LABEL system TIMEOUT 300
+    PARALLEL "StudyRunsSystem.ThreeDrawsAcrossProcessesAreTheInProcessStudy:StudyRunsSystem.BadInput*")
 
   # joint_io through the udp_image plug-in and imp_udp_image_emulator (UDP on loopback), and
   # the refused plug-ins of joint_device_plugins/.
   add_executable(joint_device_system_test joint_device_system_test.cc)
-  target_link_libraries(joint_device_system_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main
-                        Imp::warnings)
+  target_link_libraries(joint_device_system_test PRIVATE Imp::sim imp_test_main Imp::warnings)
   target_compile_definitions(joint_device_system_test PRIVATE
     IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
     IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml"
@@ -164,19 +182,18 @@ if(IMP_BUILD_DDS)
   add_dependencies(joint_device_system_test imp_run imp_udp_image_emulator imp_plant
                    imp_force_sensor imp_joint_io imp_trajectory_generator imp_impedance_controller
                    imp_joint_device_udp_image ${IMP_TEST_DEVICE_PLUGINS})
-  gtest_discover_tests(joint_device_system_test DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300)
+  imp_discover_system_tests(joint_device_system_test LABEL system TIMEOUT 300
+    PARALLEL "UdpImage.RefusedPlugins*:UdpImage.LockstepIsRefused*")
   # The simulated rig through the Net F/T driver and imp_netft_emulator (UDP on loopback).
   add_executable(netft_system_test netft_system_test.cc)
-  target_link_libraries(netft_system_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main
-                        Imp::warnings)
+  target_link_libraries(netft_system_test PRIVATE Imp::sim imp_test_main Imp::warnings)
   target_compile_definitions(netft_system_test PRIVATE
     IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
     IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
   add_dependencies(netft_system_test imp_run imp_netft_emulator imp_plant imp_force_sensor
                    imp_joint_io imp_trajectory_generator imp_impedance_controller)
-  gtest_discover_tests(netft_system_test DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300)
+  imp_discover_system_tests(netft_system_test LABEL system TIMEOUT 300
+    PARALLEL "NetFt.LockstepIsRefused*")
 endif()
 
 # imp_run's parts without DDS: its options, launch plan, fault plan, fault judge, JSON report,
@@ -226,15 +243,14 @@ if(IMP_BUILD_DDS)
   find_program(IMP_NODE node REQUIRED)
   add_executable(record_test record_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
   target_include_directories(record_test PRIVATE ${PROJECT_SOURCE_DIR}/tools)
-  target_link_libraries(record_test PRIVATE Imp::mcap Imp::json GTest::gtest GTest::gtest_main
-                        Imp::warnings)
+  target_link_libraries(record_test PRIVATE Imp::mcap Imp::json imp_test_main Imp::warnings)
   target_compile_definitions(record_test PRIVATE
     IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>" IMP_NODE="${IMP_NODE}"
     IMP_INTEROP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mcap_interop")
   add_dependencies(record_test imp_run imp_record imp_mcap imp_live imp_plant imp_force_sensor
                    imp_joint_io imp_trajectory_generator imp_impedance_controller)
-  gtest_discover_tests(record_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)
+  imp_discover_system_tests(record_test LABEL system TIMEOUT 120 EXTRA NO_PRETTY_VALUES
+    PARALLEL "Recorder/RecordInteropTest.*")
 
   # imp_live with real clients during a wall-clock run: Foxglove's ws-protocol client decodes
   # every channel, headless Chromium shows the page changing (tests/live_system_test.py; npm
@@ -269,7 +285,7 @@ if(IMP_BUILD_DDS)
                  ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
   target_include_directories(security_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                              ${PROJECT_SOURCE_DIR}/tools)
-  target_link_libraries(security_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
+  target_link_libraries(security_test PRIVATE Imp::sim imp_test_main Imp::warnings)
   target_compile_definitions(security_test PRIVATE
     IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>" IMP_DEPLOY="${PROJECT_SOURCE_DIR}/deploy/imp_deploy"
     IMP_PROBE_DIR="$<TARGET_FILE_DIR:plain_fastdds_probe>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -277,19 +293,19 @@ if(IMP_BUILD_DDS)
   add_dependencies(security_test imp_run imp_rogue imp_plant imp_force_sensor imp_joint_io
                    imp_trajectory_generator imp_impedance_controller plain_fastdds_probe
                    plain_cyclone_probe secure_ds_probe imp_record imp_replay imp_mcap)
-  gtest_discover_tests(security_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 300)
+  # Serial: PlainProbes (its probes listen for a fixed time) and Capture (tcpdump on lo would
+  # also see the other tests' plain traffic).
+  imp_discover_system_tests(security_test LABEL system TIMEOUT 300 EXTRA NO_PRETTY_VALUES
+    PARALLEL "SecureLockstep.*:Permissions.*:BadIdentity.*:Revocation.*:SecureRecording.*:SecureDiscoveryServer.*:SecureBridge.*")
 
   # imp_run as a supervisor: no orphans when it is killed, usage errors before anything starts.
   add_executable(supervise_test supervise_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
   target_include_directories(supervise_test PRIVATE ${PROJECT_SOURCE_DIR}/tools)
-  target_link_libraries(supervise_test PRIVATE Imp::core Imp::json GTest::gtest GTest::gtest_main
-                        Imp::warnings)
+  target_link_libraries(supervise_test PRIVATE Imp::core Imp::json imp_test_main Imp::warnings)
   target_compile_definitions(supervise_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>")
   add_dependencies(supervise_test imp_run imp_record imp_plant imp_force_sensor imp_joint_io
                    imp_trajectory_generator imp_impedance_controller)
-  gtest_discover_tests(supervise_test NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
-    PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 120)
+  imp_discover_system_tests(supervise_test LABEL system TIMEOUT 120 EXTRA NO_PRETTY_VALUES)
   if(IMP_BUILD_BENCHMARKS)  # figures for tools/benchmark.sh, not a test
     add_executable(record_bench bench/record_bench.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
     target_include_directories(record_bench PRIVATE ${PROJECT_SOURCE_DIR}/tools)
@@ -301,14 +317,13 @@ endif()
 # before any DDS socket exists (observed with strace). Label "dds": it runs the DDS binaries.
 if(IMP_BUILD_DDS)
   add_executable(config_errors_test config_errors_test.cc)
-  target_link_libraries(config_errors_test PRIVATE Imp::sim GTest::gtest GTest::gtest_main
-                        Imp::warnings)
+  target_link_libraries(config_errors_test PRIVATE Imp::sim imp_test_main Imp::warnings)
   target_compile_definitions(config_errors_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
     IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
   add_dependencies(config_errors_test imp_run imp_rogue imp_bridge imp_record imp_replay
                    imp_wake_probe imp_plant imp_force_sensor imp_joint_io
                    imp_trajectory_generator imp_impedance_controller imp_reproduce)
-  gtest_discover_tests(config_errors_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS dds TIMEOUT 120)
+  imp_discover_system_tests(config_errors_test LABEL dds TIMEOUT 120 PARALLEL "*")
 endif()
 
 # Hostile files (issue 18): every reader of recordings and configurations refuses a directory,
@@ -339,16 +354,15 @@ if(IMP_BUILD_DDS)
   set(IMP_DEPLOY_ENV "IMP_NETNS_PREFIX=impd-")
   foreach(test deploy_test deploy_network_test)
     add_executable(${test} ${test}.cc)
-    target_link_libraries(${test} PRIVATE Imp::sim GTest::gtest GTest::gtest_main Imp::warnings)
+    target_link_libraries(${test} PRIVATE Imp::sim imp_test_main Imp::warnings)
     target_compile_definitions(${test} PRIVATE
       IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       IMP_BUILD_DIR="${PROJECT_BINARY_DIR}")
     add_dependencies(${test} imp_run imp_reproduce imp_plant imp_force_sensor imp_netft_emulator
                      imp_udp_image_emulator imp_joint_io imp_joint_device_udp_image
                      imp_trajectory_generator imp_impedance_controller)
-    gtest_discover_tests(${test} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
-      PROPERTIES LABELS deploy RUN_SERIAL TRUE TIMEOUT 300 FIXTURES_REQUIRED deploy_hosts
-                 ENVIRONMENT "${IMP_DEPLOY_ENV}")
+    imp_discover_system_tests(${test} LABEL deploy TIMEOUT 300 EXTRA NO_PRETTY_VALUES
+      PROPERTIES FIXTURES_REQUIRED deploy_hosts ENVIRONMENT "${IMP_DEPLOY_ENV}")
   endforeach()
   add_test(NAME deploy_cleanup COMMAND sh -c
     "[ \"$(id -u)\" -ne 0 ] || ${PROJECT_SOURCE_DIR}/deploy/hosts.sh destroy --all")
@@ -362,14 +376,14 @@ if(IMP_BUILD_DDS)
                  ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
   target_include_directories(replay_report_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                              ${PROJECT_SOURCE_DIR}/tools)
-  target_link_libraries(replay_report_test PRIVATE Imp::core Imp::json GTest::gtest
-                        GTest::gtest_main Imp::warnings)
+  target_link_libraries(replay_report_test PRIVATE Imp::core Imp::json imp_test_main
+                        Imp::warnings)
   target_compile_definitions(replay_report_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>")
   add_dependencies(replay_report_test imp_run imp_record imp_replay imp_report imp_plant
                    imp_force_sensor imp_joint_io imp_trajectory_generator imp_impedance_controller)
   # One ctest test for the whole binary: its tests share one recording (SetUpTestSuite).
   add_test(NAME replay_report COMMAND replay_report_test)
-  set_tests_properties(replay_report PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+  set_tests_properties(replay_report PROPERTIES LABELS system TIMEOUT 600)
   # imp_report on a 2 s wall-clock recording (plant on Cyclone): every figure drawn, the
   # provenance the run's, the recording read by @mcap/core (tests/report_system_test.py).
   add_test(NAME report_wall
@@ -386,7 +400,8 @@ if(IMP_BUILD_DDS)
   target_include_directories(bridge_test PRIVATE ${PROJECT_SOURCE_DIR}/components/transport/tests)
   target_link_libraries(bridge_test PRIVATE imp_bridge_lib GTest::gtest GTest::gtest_main
                         Imp::warnings)
-  gtest_discover_tests(bridge_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS dds TIMEOUT 60)
+  gtest_discover_tests(bridge_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS dds RUN_SERIAL TRUE
+    TIMEOUT 60)
 endif()
 
 # The command line every program shares (Imp::cli): each executable defined outside a tests folder
@@ -408,5 +423,5 @@ set_tests_properties(programs_cli PROPERTIES LABELS unit TIMEOUT 300)
 if(IMP_BUILD_DDS)
   add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
            ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(install PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+  set_tests_properties(install PROPERTIES LABELS system TIMEOUT 600)
 endif()

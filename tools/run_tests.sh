@@ -29,15 +29,14 @@ bash "$root/tools/install_deps.sh"
 stage "build (RelWithDebInfo, -O2 -g1)"
 bash "$root/tools/build.sh" "$root/build"
 stage "unit tests"
-# Unit tests in parallel; the rest (DDS timing, real processes) one at a time, so that no test's
-# deadlines are judged on a machine that other tests are loading.
+# Unit tests in parallel; the system tests after them (see below).
 ctest --test-dir "$root/build" -j "$(nproc)" -L unit --output-on-failure
 # Wall-clock fault tests judge real-time behaviour on a 2-vCPU VM whose scheduling stalls of
 # 10+ ms cause occasional spurious safe holds (docs/safety.md, "Flakiness seen"): each of these
 # tests gets up to three attempts, and every failed attempt stays in the log.
 # Every attempt is logged; the tests that needed more than one are listed at the end of the run.
 system_log="$root/build/system_tests.log"
-stage "system tests (DDS, real processes, one at a time)"
+stage "system tests (DDS, real processes; timing tests one at a time)"
 # One run's system tests at a time on this machine: they judge real-time timing, and two runs'
 # SCHED_FIFO processes and host-stall tests starve each other (a second CI run once made every
 # wall test hold). Another run holding the lock is waited for, and said so.
@@ -46,7 +45,11 @@ if ! flock -n 9; then
   echo "== waiting for another run's system tests to end (${IMP_TIMING_LOCK:-/tmp/imp-system-tests.lock})"
   flock 9
 fi
-ctest --test-dir "$root/build" -LE unit --output-on-failure --repeat until-pass:3 9>&- 2>&1 | tee "$system_log" 9>&-
+# Tests without RUN_SERIAL judge no wall-clock timing (lockstep runs, refusals, security
+# handshakes; each test in a TempDir of its own) and run three at a time, mostly waiting on DDS;
+# every other one has RUN_SERIAL and runs with nothing beside it (tests/CMakeLists.txt).
+ctest --test-dir "$root/build" -LE unit -j 3 --output-on-failure --repeat until-pass:3 9>&- 2>&1 \
+  | tee "$system_log" 9>&-
 flock -u 9
 
 # Assertions on, at -O1: at -O0 the Eigen-heavy design checks ran 300 times slower than in the

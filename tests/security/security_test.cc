@@ -3,7 +3,8 @@
 // (written on each vendor's own API) that see nothing of it, an identity without the permission
 // to command the arm, bad identities refused before any DDS entity exists, a revoked identity
 // refused by the running system, and a secure run recorded and replayed with the recorder's and
-// imp_replay's own identities. DDS domains 208, 210-217, 228, 229.
+// imp_replay's own identities. DDS domains 93, 94, 208, 210-217, 228, 229 (each test its own:
+// the tests of label "parallel" run side by side).
 
 #include <gtest/gtest.h>
 
@@ -365,12 +366,13 @@ TEST(Revocation, ARevokedIdentityIsRefused) {
 // The folder of the secure recording (made once by SecureRecording.*) and its JointCommands.
 const std::string kRecordingDir = ::testing::TempDir() + "/secure_recording";
 
-// imp_replay (identity `replay`, Fast DDS, domain 229) of the secure recording's sensor and
+// imp_replay (identity `replay`, Fast DDS, on `domain`) of the secure recording's sensor and
 // setpoint streams, paced by the answers of a fresh controller and compared with the recorded
 // JointCommands: every one of the 4000 must come back bit for bit.
-void ExpectReplayReproducesTheRecording() {
+void ExpectReplayReproducesTheRecording(int domain) {
   const CommandResult replay = Execute(
-      kBin + "/imp_replay --domain 229 --security " + Keys("a") + "/replay --input " +
+      kBin + "/imp_replay --domain " + std::to_string(domain) + " --security " + Keys("a") +
+      "/replay --input " +
       kRecordingDir +
       "/secure.mcap --allow imp/joint_state,imp/wrench,imp/cartesian_setpoint --lockstep --arm "
       "--compare");
@@ -427,7 +429,7 @@ TEST(SecureRecording, IsCompleteAndReplaysWhileAnUnkeyedRecorderGetsNothing) {
   EXPECT_NE(nothing.out.find("messages:  0 in"), std::string::npos) << nothing.out;
 
   const auto controller = SecureController("fastdds", 229);
-  ExpectReplayReproducesTheRecording();
+  ExpectReplayReproducesTheRecording(229);
   EXPECT_EQ(controller->Stop(SIGINT, 30s), 0) << controller->LogTail(10);
 }
 
@@ -514,20 +516,21 @@ TEST(SecureDiscoveryServer, FastDdsClientsNeverAuthenticate) {
 
 // imp_bridge with its own identity joins two secure domains of different vendors (each side
 // talks only to its own vendor, so the mixed-vendor handshake never happens): the recording
-// comes back bit for bit. Uses SecureRecording.*'s recording (made here if absent). About 20 s.
+// comes back bit for bit. Uses SecureRecording.*'s recording, made here if absent (as it is when
+// each test process has a TempDir of its own). About 30 s.
 TEST(SecureBridge, ReplaysIntoACycloneControllerBehindTheBridge) {
   using namespace std::chrono_literals;
   if (!std::ifstream(kRecordingDir + "/secure.mcap")) {  // SecureRecording.* did not run
     Execute("mkdir -p " + kRecordingDir);
     ExpectSameAsInProcess(
         ImpRun("--law pd --security " + Keys("a") + " --record " + kRecordingDir + "/secure.mcap",
-               229),
+               93),
         "pd");
   }
   tools::ChildProcess bridge(
       "imp_bridge",
-      {kBin + "/imp_bridge", "--vendor", "fastdds", "--domain", "229", "--clock", "lockstep",
-       "--security", Keys("a") + "/bridge", "--b-vendor", "cyclone", "--b-domain", "228",
+      {kBin + "/imp_bridge", "--vendor", "fastdds", "--domain", "93", "--clock", "lockstep",
+       "--security", Keys("a") + "/bridge", "--b-vendor", "cyclone", "--b-domain", "94",
        "--b-sources", "impedance_controller"},
       kRecordingDir + "/bridge.log");
   ASSERT_TRUE(test::WaitUntil(
@@ -536,8 +539,8 @@ TEST(SecureBridge, ReplaysIntoACycloneControllerBehindTheBridge) {
       },
       30s))
       << bridge.LogTail(10);
-  const auto controller = SecureController("cyclone", 228);
-  ExpectReplayReproducesTheRecording();
+  const auto controller = SecureController("cyclone", 94);
+  ExpectReplayReproducesTheRecording(93);
   EXPECT_EQ(controller->Stop(SIGINT, 30s), 0) << controller->LogTail(10);
   EXPECT_EQ(bridge.Stop(SIGINT, 30s), 0) << bridge.LogTail(10);
 }

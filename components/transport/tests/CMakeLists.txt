@@ -28,4 +28,4 @@ target_include_directories(imp_transport_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 gtest_discover_tests(imp_transport_tests
   NO_PRETTY_VALUES
   DISCOVERY_TIMEOUT 30
-  PROPERTIES TIMEOUT 60 LABELS dds)
+  PROPERTIES TIMEOUT 60 LABELS dds RUN_SERIAL TRUE)
