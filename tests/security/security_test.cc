@@ -372,8 +372,7 @@ const std::string kRecordingDir = ::testing::TempDir() + "/secure_recording";
 void ExpectReplayReproducesTheRecording(int domain) {
   const CommandResult replay = Execute(
       kBin + "/imp_replay --domain " + std::to_string(domain) + " --security " + Keys("a") +
-      "/replay --input " +
-      kRecordingDir +
+      "/replay --input " + kRecordingDir +
       "/secure.mcap --allow imp/joint_state,imp/wrench,imp/cartesian_setpoint --lockstep --arm "
       "--compare");
   EXPECT_EQ(replay.status, 0) << replay.out;
