@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Figures, not tests: one control cycle (Google Benchmark), lockstep steps per second of the
-# whole system, wall-mode loop latency JointState → JointCommand (p50/p99/max) per vendor, and
+# whole system beside the middleware's floor, wall-mode loop latency JointState → JointCommand (p50/p99/max) per vendor, and
 # CPU and peak RSS per process, recorder throughput and recording size, and this machine's own
 # wake-up latency (imp_wake_probe), the floor under every deadline. Run after tools/build.sh.
 # `tools/benchmark.sh security`: only the wall-mode runs with DDS Security off, sign and encrypt
@@ -47,6 +47,8 @@ for threads in 1 "$(nproc)"; do
   "$bin/imp_design" sweep "$root/tools/design/studies/gains.yaml" --threads "$threads" --no-plot \
     --out "$logs/sweep_$threads" 2>/dev/null | grep -E "experiments/s"
 done
+echo "== lockstep steps/s beside the middleware's floor (tools/lockstep_floor.sh)"
+bash "$root/tools/lockstep_floor.sh" "$bin"
 echo "== the middleware's floor beside the system's loop (tools/loop_floor.sh)"
 bash "$root/tools/loop_floor.sh" "$bin"
 echo "== the platform: wake-up lateness of a SCHED_FIFO 99 thread, 10 s, idle poll off / on"

@@ -22,9 +22,24 @@ for vendor in $vendors; do
       # The configuration at this rate; below 2 ms Fast DDS 2.9 cannot time a deadline
       # (components/transport/fastdds/qos.cc), so the periodic deadline stays at >= 2 ms.
       periods=$(python3 -c "import math; print(max(2, math.ceil(0.002 * $rate - 1e-9)))")
-      sed -E "s/^(\s*h_s:\s*)[0-9.eE+-]+/\1$h/" "$config" > "$work/config.yaml"
-      sed -E "s/deadline_periods: 2,/deadline_periods: $periods,/" "$root/deploy/config/qos.yaml" \
-        > "$work/qos.yaml"
+      # The safety bounds counted in periods keep the times they have at the paper's 400 Hz
+      # (missed_limit 4 = 10 ms, device_lost_periods 8 = 20 ms, ...): 4 periods at 4 kHz would be
+      # 1 ms, and a single host pause of a millisecond would hold the arm.
+      python3 - "$config" "$h" > "$work/config.yaml" <<'PY'
+import math, re, sys
+text, h = open(sys.argv[1]).read(), float(sys.argv[2])
+scale = 0.0025 / h
+text = re.sub(r"^(\s*h_s:\s*)[0-9.eE+-]+", lambda m: f"{m.group(1)}{h}", text, flags=re.M)
+for key in ("max_age_periods", "event_limit", "missed_limit", "device_lost_periods"):
+    def scaled(m):
+        value = float(m.group(2)) * scale
+        return m.group(1) + (f"{value:.1f}" if "." in m.group(2) else str(math.ceil(value)))
+    text = re.sub(rf"^(\s*{key}:\s*)([0-9.]+)", scaled, text, flags=re.M)
+print(text, end="")
+PY
+      lease=$(python3 -c "import math; print(math.ceil(10 * 0.0025 * $rate))")  # 25 ms
+      sed -E "s/deadline_periods: 2,/deadline_periods: $periods,/; s/lease_periods: 10,/lease_periods: $lease,/" \
+        "$root/deploy/config/qos.yaml" > "$work/qos.yaml"
       raw() {
         "$bin/imp_dds_pingpong" --vendor "$vendor" --rate "$rate" --seconds 10 \
           --idle-poll "$poll" --domain 148
