@@ -31,6 +31,25 @@ function(imp_discover_system_tests target)
     PROPERTIES LABELS ${ARG_LABEL} RUN_SERIAL TRUE TIMEOUT ${ARG_TIMEOUT} ${ARG_PROPERTIES})
 endfunction()
 
+# A system test binary of SOURCES (and INCLUDES, LIBS): the system test main, where the build's programs are
+# (IMP_RUN_EXE, IMP_BIN_DIR, IMP_DEFAULT_QOS) and DEFINITIONS, built after imp_run, the five
+# processes and DEPENDS; DISCOVER: the arguments of imp_discover_system_tests (none: the caller
+# registers the binary itself).
+function(imp_add_system_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;INCLUDES;LIBS;DEFINITIONS;DEPENDS;DISCOVER" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${ARG_INCLUDES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} imp_test_main Imp::warnings)
+  target_compile_definitions(${name} PRIVATE
+    IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
+    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml" ${ARG_DEFINITIONS})
+  add_dependencies(${name} imp_run imp_plant imp_force_sensor imp_joint_io imp_trajectory_generator
+                   imp_impedance_controller ${ARG_DEPENDS})
+  if(ARG_DISCOVER)
+    imp_discover_system_tests(${name} ${ARG_DISCOVER})
+  endif()
+endfunction()
+
 imp_add_test(arm_model_test)
 imp_add_test(force_filter_test)
 imp_add_test(trajectory_test)
@@ -149,51 +168,28 @@ if(IMP_BUILD_DDS)
                         Imp::warnings)
   gtest_discover_tests(cpu_idle_poll_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 
-  add_executable(system_test system_test.cc)
-  target_link_libraries(system_test PRIVATE Imp::sim imp_test_main Imp::warnings)
-  target_compile_definitions(system_test PRIVATE
-    IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
-    IMP_HOST_STALL_EXE="$<TARGET_FILE:imp_host_stall>"
-    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
-  add_dependencies(system_test imp_run imp_rogue imp_host_stall imp_plant imp_force_sensor imp_joint_io
-                   imp_trajectory_generator imp_impedance_controller)
-  imp_discover_system_tests(system_test LABEL system TIMEOUT 600
-    PARALLEL "Lockstep.*:Processes.*:Faults.ASecondAnswererIsRefusedAndTheArmHeldLockstep")
+  imp_add_system_test(system_test SOURCES system_test.cc LIBS Imp::sim
+    DEFINITIONS IMP_HOST_STALL_EXE="$<TARGET_FILE:imp_host_stall>"
+    DEPENDS imp_rogue imp_host_stall
+    DISCOVER LABEL system TIMEOUT 600
+      PARALLEL "Lockstep.*:Processes.*:Faults.ASecondAnswererIsRefusedAndTheArmHeldLockstep")
 
   # imp_run --study: a Monte Carlo study confirmed across processes (about 30 s).
-  add_executable(study_runs_system_test study_runs_system_test.cc)
-  target_link_libraries(study_runs_system_test PRIVATE imp_design_lib imp_test_main Imp::warnings)
-  target_compile_definitions(study_runs_system_test PRIVATE
-    IMP_RUN_EXE="$<TARGET_FILE:imp_run>"
-    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
-  add_dependencies(study_runs_system_test imp_run imp_plant imp_force_sensor imp_joint_io
-                   imp_trajectory_generator imp_impedance_controller)
-  imp_discover_system_tests(study_runs_system_test LABEL system TIMEOUT 300
-    PARALLEL "StudyRunsSystem.ThreeDrawsAcrossProcessesAreTheInProcessStudy:StudyRunsSystem.BadInput*")
+  imp_add_system_test(study_runs_system_test SOURCES study_runs_system_test.cc LIBS imp_design_lib
+    DISCOVER LABEL system TIMEOUT 300 PARALLEL
+      "StudyRunsSystem.ThreeDrawsAcrossProcessesAreTheInProcessStudy:StudyRunsSystem.BadInput*")
 
   # joint_io through the udp_image plug-in and imp_udp_image_emulator (UDP on loopback), and
   # the refused plug-ins of joint_device_plugins/.
-  add_executable(joint_device_system_test joint_device_system_test.cc)
-  target_link_libraries(joint_device_system_test PRIVATE Imp::sim imp_test_main Imp::warnings)
-  target_compile_definitions(joint_device_system_test PRIVATE
-    IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
-    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml"
-    IMP_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
-  add_dependencies(joint_device_system_test imp_run imp_udp_image_emulator imp_plant
-                   imp_force_sensor imp_joint_io imp_trajectory_generator imp_impedance_controller
-                   imp_joint_device_udp_image ${IMP_TEST_DEVICE_PLUGINS})
-  imp_discover_system_tests(joint_device_system_test LABEL system TIMEOUT 300
-    PARALLEL "UdpImage.RefusedPlugins*:UdpImage.LockstepIsRefused*")
+  imp_add_system_test(joint_device_system_test SOURCES joint_device_system_test.cc LIBS Imp::sim
+    DEFINITIONS IMP_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins"
+    DEPENDS imp_udp_image_emulator imp_joint_device_udp_image ${IMP_TEST_DEVICE_PLUGINS}
+    DISCOVER LABEL system TIMEOUT 300
+      PARALLEL "UdpImage.RefusedPlugins*:UdpImage.LockstepIsRefused*")
   # The simulated rig through the Net F/T driver and imp_netft_emulator (UDP on loopback).
-  add_executable(netft_system_test netft_system_test.cc)
-  target_link_libraries(netft_system_test PRIVATE Imp::sim imp_test_main Imp::warnings)
-  target_compile_definitions(netft_system_test PRIVATE
-    IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
-    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
-  add_dependencies(netft_system_test imp_run imp_netft_emulator imp_plant imp_force_sensor
-                   imp_joint_io imp_trajectory_generator imp_impedance_controller)
-  imp_discover_system_tests(netft_system_test LABEL system TIMEOUT 300
-    PARALLEL "NetFt.LockstepIsRefused*")
+  imp_add_system_test(netft_system_test SOURCES netft_system_test.cc LIBS Imp::sim
+    DEPENDS imp_netft_emulator
+    DISCOVER LABEL system TIMEOUT 300 PARALLEL "NetFt.LockstepIsRefused*")
 endif()
 
 # imp_run's parts without DDS: its options, launch plan, fault plan, fault judge, JSON report,
@@ -241,16 +237,13 @@ if(IMP_BUILD_DDS)
   gtest_discover_tests(schema_versions_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
 
   find_program(IMP_NODE node REQUIRED)
-  add_executable(record_test record_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
-  target_include_directories(record_test PRIVATE ${PROJECT_SOURCE_DIR}/tools)
-  target_link_libraries(record_test PRIVATE Imp::mcap Imp::json imp_test_main Imp::warnings)
-  target_compile_definitions(record_test PRIVATE
-    IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>" IMP_NODE="${IMP_NODE}"
-    IMP_INTEROP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mcap_interop")
-  add_dependencies(record_test imp_run imp_record imp_mcap imp_live imp_plant imp_force_sensor
-                   imp_joint_io imp_trajectory_generator imp_impedance_controller)
-  imp_discover_system_tests(record_test LABEL system TIMEOUT 120 EXTRA NO_PRETTY_VALUES
-    PARALLEL "Recorder/RecordInteropTest.*")
+  imp_add_system_test(record_test
+    SOURCES record_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc
+    INCLUDES ${PROJECT_SOURCE_DIR}/tools LIBS Imp::mcap Imp::json
+    DEFINITIONS IMP_NODE="${IMP_NODE}" IMP_INTEROP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mcap_interop"
+    DEPENDS imp_record imp_mcap imp_live
+    DISCOVER LABEL system TIMEOUT 120 EXTRA NO_PRETTY_VALUES
+      PARALLEL "Recorder/RecordInteropTest.*")
 
   # imp_live with real clients during a wall-clock run: Foxglove's ws-protocol client decodes
   # every channel, headless Chromium shows the page changing (tests/live_system_test.py; npm
@@ -281,31 +274,24 @@ if(IMP_BUILD_DDS)
   target_link_libraries(secure_ds_probe PRIVATE imp_idl_fastdds Imp::warnings)
   add_executable(plain_cyclone_probe security/plain_cyclone_probe.cc)
   target_link_libraries(plain_cyclone_probe PRIVATE imp_idl_cyclone Imp::warnings)
-  add_executable(security_test security/security_test.cc
-                 ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
-  target_include_directories(security_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                             ${PROJECT_SOURCE_DIR}/tools)
-  target_link_libraries(security_test PRIVATE Imp::sim imp_test_main Imp::warnings)
-  target_compile_definitions(security_test PRIVATE
-    IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>" IMP_DEPLOY="${PROJECT_SOURCE_DIR}/deploy/imp_deploy"
-    IMP_PROBE_DIR="$<TARGET_FILE_DIR:plain_fastdds_probe>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    IMP_NODE="${IMP_NODE}" IMP_INTEROP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mcap_interop")
-  add_dependencies(security_test imp_run imp_rogue imp_plant imp_force_sensor imp_joint_io
-                   imp_trajectory_generator imp_impedance_controller plain_fastdds_probe
-                   plain_cyclone_probe secure_ds_probe imp_record imp_replay imp_mcap)
   # Serial: PlainProbes (its probes listen for a fixed time) and Capture (tcpdump on lo would
   # also see the other tests' plain traffic).
-  imp_discover_system_tests(security_test LABEL system TIMEOUT 300 EXTRA NO_PRETTY_VALUES
-    PARALLEL "SecureLockstep.*:Permissions.*:BadIdentity.*:Revocation.*:SecureRecording.*:SecureDiscoveryServer.*:SecureBridge.*")
+  imp_add_system_test(security_test
+    SOURCES security/security_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc
+    INCLUDES ${PROJECT_SOURCE_DIR}/tools LIBS Imp::sim
+    DEFINITIONS IMP_DEPLOY="${PROJECT_SOURCE_DIR}/deploy/imp_deploy"
+      IMP_PROBE_DIR="$<TARGET_FILE_DIR:plain_fastdds_probe>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      IMP_NODE="${IMP_NODE}" IMP_INTEROP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/mcap_interop"
+    DEPENDS imp_rogue plain_fastdds_probe plain_cyclone_probe secure_ds_probe imp_record
+      imp_replay imp_mcap
+    DISCOVER LABEL system TIMEOUT 300 EXTRA NO_PRETTY_VALUES PARALLEL
+      "SecureLockstep.*:Permissions.*:BadIdentity.*:Revocation.*:SecureRecording.*:SecureDiscoveryServer.*:SecureBridge.*")
 
   # imp_run as a supervisor: no orphans when it is killed, usage errors before anything starts.
-  add_executable(supervise_test supervise_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
-  target_include_directories(supervise_test PRIVATE ${PROJECT_SOURCE_DIR}/tools)
-  target_link_libraries(supervise_test PRIVATE Imp::core Imp::json imp_test_main Imp::warnings)
-  target_compile_definitions(supervise_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>")
-  add_dependencies(supervise_test imp_run imp_record imp_plant imp_force_sensor imp_joint_io
-                   imp_trajectory_generator imp_impedance_controller)
-  imp_discover_system_tests(supervise_test LABEL system TIMEOUT 120 EXTRA NO_PRETTY_VALUES)
+  imp_add_system_test(supervise_test
+    SOURCES supervise_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc
+    INCLUDES ${PROJECT_SOURCE_DIR}/tools LIBS Imp::core Imp::json DEPENDS imp_record
+    DISCOVER LABEL system TIMEOUT 120 EXTRA NO_PRETTY_VALUES)
   if(IMP_BUILD_BENCHMARKS)  # figures for tools/benchmark.sh, not a test
     add_executable(record_bench bench/record_bench.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
     target_include_directories(record_bench PRIVATE ${PROJECT_SOURCE_DIR}/tools)
@@ -316,14 +302,9 @@ endif()
 # The configuration error contract of every process binary: exit 2 with file:line and key,
 # before any DDS socket exists (observed with strace). Label "dds": it runs the DDS binaries.
 if(IMP_BUILD_DDS)
-  add_executable(config_errors_test config_errors_test.cc)
-  target_link_libraries(config_errors_test PRIVATE Imp::sim imp_test_main Imp::warnings)
-  target_compile_definitions(config_errors_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>"
-    IMP_DEFAULT_QOS="${PROJECT_SOURCE_DIR}/deploy/config/qos.yaml")
-  add_dependencies(config_errors_test imp_run imp_rogue imp_bridge imp_record imp_replay
-                   imp_wake_probe imp_plant imp_force_sensor imp_joint_io
-                   imp_trajectory_generator imp_impedance_controller imp_reproduce)
-  imp_discover_system_tests(config_errors_test LABEL dds TIMEOUT 120 PARALLEL "*")
+  imp_add_system_test(config_errors_test SOURCES config_errors_test.cc LIBS Imp::sim
+    DEPENDS imp_rogue imp_bridge imp_record imp_replay imp_wake_probe imp_reproduce
+    DISCOVER LABEL dds TIMEOUT 120 PARALLEL "*")
 endif()
 
 # Hostile files (issue 18): every reader of recordings and configurations refuses a directory,
@@ -353,16 +334,11 @@ if(IMP_BUILD_DDS)
   # using emulated hosts at the same time neither collide with nor remove these.
   set(IMP_DEPLOY_ENV "IMP_NETNS_PREFIX=impd-")
   foreach(test deploy_test deploy_network_test)
-    add_executable(${test} ${test}.cc)
-    target_link_libraries(${test} PRIVATE Imp::sim imp_test_main Imp::warnings)
-    target_compile_definitions(${test} PRIVATE
-      IMP_RUN_EXE="$<TARGET_FILE:imp_run>" IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      IMP_BUILD_DIR="${PROJECT_BINARY_DIR}")
-    add_dependencies(${test} imp_run imp_reproduce imp_plant imp_force_sensor imp_netft_emulator
-                     imp_udp_image_emulator imp_joint_io imp_joint_device_udp_image
-                     imp_trajectory_generator imp_impedance_controller)
-    imp_discover_system_tests(${test} LABEL deploy TIMEOUT 300 EXTRA NO_PRETTY_VALUES
-      PROPERTIES FIXTURES_REQUIRED deploy_hosts ENVIRONMENT "${IMP_DEPLOY_ENV}")
+    imp_add_system_test(${test} SOURCES ${test}.cc LIBS Imp::sim
+      DEFINITIONS IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" IMP_BUILD_DIR="${PROJECT_BINARY_DIR}"
+      DEPENDS imp_reproduce imp_netft_emulator imp_udp_image_emulator imp_joint_device_udp_image
+      DISCOVER LABEL deploy TIMEOUT 300 EXTRA NO_PRETTY_VALUES
+        PROPERTIES FIXTURES_REQUIRED deploy_hosts ENVIRONMENT "${IMP_DEPLOY_ENV}")
   endforeach()
   add_test(NAME deploy_cleanup COMMAND sh -c
     "[ \"$(id -u)\" -ne 0 ] || ${PROJECT_SOURCE_DIR}/deploy/hosts.sh destroy --all")
@@ -372,15 +348,10 @@ endif()
 
 # Recordings replayed into a fresh controller and turned into the report (label "system").
 if(IMP_BUILD_DDS)
-  add_executable(replay_report_test replay_report_test.cc
-                 ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc)
-  target_include_directories(replay_report_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                             ${PROJECT_SOURCE_DIR}/tools)
-  target_link_libraries(replay_report_test PRIVATE Imp::core Imp::json imp_test_main
-                        Imp::warnings)
-  target_compile_definitions(replay_report_test PRIVATE IMP_BIN_DIR="$<TARGET_FILE_DIR:imp_run>")
-  add_dependencies(replay_report_test imp_run imp_record imp_replay imp_report imp_plant
-                   imp_force_sensor imp_joint_io imp_trajectory_generator imp_impedance_controller)
+  imp_add_system_test(replay_report_test
+    SOURCES replay_report_test.cc ${PROJECT_SOURCE_DIR}/tools/run/child_process.cc
+    INCLUDES ${PROJECT_SOURCE_DIR}/tools LIBS Imp::core Imp::json
+    DEPENDS imp_record imp_replay imp_report)
   # One ctest test for the whole binary: its tests share one recording (SetUpTestSuite).
   add_test(NAME replay_report COMMAND replay_report_test)
   set_tests_properties(replay_report PROPERTIES LABELS system TIMEOUT 600)
