@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -102,6 +103,44 @@ TEST(Lockstep, CycloneEverywhereEqualsInProcess) { ExpectSameAsInProcess("--vend
 TEST(Lockstep, MixedVendorsEqualInProcess) {
   // The sensor side and the plant on Cyclone, the robot side on Fast DDS.
   ExpectSameAsInProcess("--vendor fastdds --vendors plant=cyclone,force_sensor=cyclone", 143);
+}
+
+// imp_run paused (SIGSTOP) for 6 s as soon as its lockstep run is under way: the processes step
+// on without it (nothing in lockstep waits for the scorer), the controller's state writer keeps
+// the last 1,000, and imp_run, resumed, can never receive the rest. It must say so and exit 1
+// within seconds of the plant's end, not wait for its --timeout (600 s). 6 s cover the 1,000
+// steps at 170 steps/s or more. About 15 s.
+TEST(Lockstep, StatesLostByAPausedImpRunEndTheRunWithTheCause) {
+  const std::string dir = ::testing::TempDir() + "/lost_states";
+  const std::string status = dir + "/status.json", out = dir + "/out.txt";
+  ASSERT_EQ(Execute("mkdir -p " + dir).status, 0);
+  ASSERT_EQ(Execute("(" IMP_RUN_EXE " --law pd --vendor fastdds --domain 95 --logs " + dir +
+                    " --status-file " + status + " > " + out + " 2>&1; echo \"exit=$?\" >> " + out +
+                    ") > /dev/null 2>&1 &")
+                .status,
+            0);
+  ASSERT_TRUE(test::WaitUntil(
+      [&] { return test::ReadText(status).find("\"phase\":\"running\"") != std::string::npos; },
+      std::chrono::seconds(60)))
+      << test::ReadText(out);
+  const double pid = test::JsonNumber(test::ReadText(status), "imp_run_pid");
+  ASSERT_GT(pid, 1.0) << test::ReadText(status);
+  const auto started = std::chrono::steady_clock::now();
+  ASSERT_EQ(kill(static_cast<pid_t>(pid), SIGSTOP), 0);
+  std::this_thread::sleep_for(std::chrono::seconds(6));  // the fault: a 6 s pause of imp_run
+  ASSERT_EQ(kill(static_cast<pid_t>(pid), SIGCONT), 0);
+  ASSERT_TRUE(
+      test::WaitUntil([&] { return test::ReadText(out).find("exit=") != std::string::npos; },
+                      std::chrono::seconds(120)))
+      << test::ReadText(out);
+  const double took_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const std::string text = test::ReadText(out);
+  EXPECT_NE(text.find("exit=1"), std::string::npos) << text;
+  EXPECT_NE(text.find("ControllerStates came (none for 5 s)"), std::string::npos) << text;
+  EXPECT_NE(text.find("the run cannot be scored"), std::string::npos) << text;
+  EXPECT_LT(took_s, 60.0) << text;  // the plant's end + 5 s + the stop, not --timeout
+  std::printf("imp_run ended %.1f s after its pause began\n", took_s);
 }
 
 // The 10 s task at 400 Hz in wall time with `vendor_flags`, on DDS domain `domain`.

@@ -163,6 +163,10 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   // controller that holds behind a dead bridge, one that skipped cycles), the run ends by its
   // clock: once kWallGrace_s after the task's duration no state arrived for kWallGrace_s.
   constexpr double kWallGrace_s = 1.0;
+  // A lockstep state is never made up: once the plant has finished the task, the states that
+  // have not come kLostGrace_s after the last one never will (this participant fell more than
+  // the state stream's history behind), and waiting on would only wait for --timeout.
+  constexpr double kLostGrace_s = 5.0;
   std::uint64_t states_seen = 0;
   double last_state_t = 0;
   children.WaitUntil(
@@ -177,6 +181,8 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
         if (!plan.killed.empty()) return faults.Killed() && t >= killed_run_s;
         if (o.wall() && t >= config.duration_s + kWallGrace_s && t - last_state_t >= kWallGrace_s)
           return faults.Done();
+        if (!o.wall() && t - last_state_t >= kLostGrace_s && monitor.AllFinished({"plant"}))
+          return faults.Done();
         return faults.Done() && monitor.states_received() >= steps;
       },
       o.timeout_s + config.duration_s, "waiting for the task to finish");
@@ -187,6 +193,18 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
                  "(none for %.1f s: the controller stopped answering)\n",
                  static_cast<unsigned long long>(monitor.states_received()),
                  static_cast<unsigned long long>(steps), kWallGrace_s);
+  }
+
+  std::string lost;  // lockstep states that never came: the run cannot be scored
+  if (!o.wall() && plan.killed.empty() && CutOffByBridge(o, children).empty() &&
+      monitor.states_received() < steps) {
+    lost = "lockstep: the plant finished its task, but only " +
+           std::to_string(monitor.states_received()) + " of " + std::to_string(steps) +
+           " ControllerStates came (none for " + std::to_string(static_cast<int>(kLostGrace_s)) +
+           " s): the controller stopped publishing them, or imp_run's reader fell more than the "
+           "state stream's history behind (was imp_run paused or starved?); the run cannot be "
+           "scored";
+    std::fprintf(stderr, "imp_run: %s\n", lost.c_str());
   }
 
   RunRecord r;
@@ -244,6 +262,7 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   phase = failures.empty() ? "done" : "failed";
   report(true);
   if (!failures.empty()) throw Error(failures);
+  if (!lost.empty()) throw Error(lost);
 
   // Scored exactly as the in-process reproduction scores (joint_io's saturation on τ).
   const Observations seen = monitor.Snapshot();
