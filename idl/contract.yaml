@@ -21,8 +21,9 @@ stop_order: [joint_io, impedance_controller, trajectory_generator, force_sensor,
 
 vendors: [fastdds, cyclone]
 
-# Stream classes of qos.yaml, each with the keys it accepts.
-qos_classes: [periodic, state, diagnostics, command]
+# Stream classes of qos.yaml, each with the keys it accepts. periodic_ahead: a periodic stream
+# written ahead of the step it is for (lockstep: the setpoint of step k + 1 on JointState k).
+qos_classes: [periodic, periodic_ahead, state, diagnostics, command]
 qos_keys: [reliable, history, transient_local, deadline_periods, deadline_s, lease_periods,
            lease_s, liveliness]
 
@@ -32,7 +33,7 @@ topics:
   - {name: imp/joint_state,        type: JointState,        qos: periodic,    writers: 1}
   - {name: imp/joint_command,      type: JointCommand,      qos: periodic,    writers: 1}
   - {name: imp/wrench,             type: Wrench,            qos: periodic,    writers: 1}
-  - {name: imp/cartesian_setpoint, type: CartesianSetpoint, qos: periodic,    writers: 1}
+  - {name: imp/cartesian_setpoint, type: CartesianSetpoint, qos: periodic_ahead, writers: 1}
   - {name: imp/controller_state,   type: ControllerState,   qos: state,       writers: 1}
   - {name: imp/mode_command,       type: ModeCommand,       qos: command,     writers: 1}
   - {name: imp/diagnostics,        type: Diagnostics,       qos: diagnostics, writers: 5}

@@ -24,7 +24,7 @@ constexpr const char* kTopic = contract::kJointState;
 
 contract::QosProfile Profile(const contract::TopicQos& periodic) {
   contract::QosProfile p;
-  p.periodic = p.state = p.diagnostics = p.command = periodic;
+  p.periodic = p.periodic_ahead = p.state = p.diagnostics = p.command = periodic;
   return p;
 }
 

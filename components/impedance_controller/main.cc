@@ -1,10 +1,12 @@
 // imp_impedance_controller: one cycle of the impedance controller per JointState.
 //
-// Subscribes  imp/joint_state (JointState), imp/wrench (Wrench), imp/cartesian_setpoint
-//             (CartesianSetpoint) — periodic QoS, deadline offered and requested.
+// Subscribes  imp/joint_state (JointState), imp/wrench (Wrench) — periodic QoS — and
+//             imp/cartesian_setpoint (CartesianSetpoint, periodic_ahead QoS), deadline offered
+//             and requested.
 // Publishes   imp/joint_command (JointCommand, periodic QoS), imp/controller_state
 //             (ControllerState, state QoS), imp/diagnostics.
-// Lockstep: cycle k runs once JointState, Wrench and CartesianSetpoint of step k are all in.
+// Lockstep: cycle k runs once JointState, Wrench and CartesianSetpoint of step k are all in
+// (the setpoint usually first: it is written a step ahead, so that of k + 1 may be in too).
 // Wall: every new JointState runs a cycle, on the middleware thread that delivers it, with the
 // newest Wrench and CartesianSetpoint, whose ages the cycle checks (Fast DDS rounds deadline
 // timers to whole milliseconds); between cycles, every period, the JointState stream's silence
@@ -34,7 +36,7 @@ int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
                                              ctx.qos.periodic);
   runtime::CycleInput<msg::Wrench> wrench(ctx, notifier, contract::kWrench, ctx.qos.periodic);
   runtime::CycleInput<msg::CartesianSetpoint> setpoint(ctx, notifier, contract::kCartesianSetpoint,
-                                                       ctx.qos.periodic);
+                                                       ctx.qos.periodic_ahead);
   auto command_writer =
       ctx.participant->CreateWriter<msg::JointCommand>(contract::kJointCommand, ctx.qos.periodic);
   auto state_writer = ctx.participant->CreateWriter<msg::ControllerState>(
@@ -86,7 +88,7 @@ int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
       }
     });
   }
-  driver.RunOnInputs(
+  return driver.RunOnInputs(
       [&](const msg::JointState& js, const runtime::Arrived<msg::Wrench>& w,
           const runtime::Arrived<msg::CartesianSetpoint>& sp) {
         const std::uint64_t now = runtime::MonotonicNs();
@@ -126,7 +128,6 @@ int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
         ++component.counters().cycles;
       },
       joint, wrench, setpoint);
-  return 0;
 }
 
 }  // namespace

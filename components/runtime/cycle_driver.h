@@ -21,21 +21,27 @@
 
 namespace imp::runtime {
 
-/// A DDS reader whose newest sample waits in a Mailbox for the cycle; in wall mode a hook may
-/// run the cycle on the thread that delivers it (CycleDriver::RunOnArrival).
+/// A DDS reader whose newest samples wait in a Mailbox for the cycle: the newest, and in
+/// lockstep the one of the step being run among the last contract::kStepsAhead + 1 (an input
+/// published ahead, such as the CartesianSetpoint); in wall mode a hook may run the cycle on
+/// the thread that delivers it (CycleDriver::RunOnArrival).
 template <class T>
 class CycleInput {
  public:
+  using Box = Mailbox<T, contract::kStepsAhead + 1>;
+
   CycleInput(ProcessContext& ctx, Notifier& notifier, const char* topic,
              const contract::TopicQos& qos)
-      : box_(&notifier),
+      : topic_(topic),
+        box_(&notifier),
         reader_(ctx.participant->template CreateReader<T>(topic, qos, [this](const T& m) {
           box_.Put(m);
           std::lock_guard<std::mutex> lock(hook_mutex_);
           if (hook_) hook_(m);
         })) {}
 
-  Mailbox<T>& box() { return box_; }
+  Box& box() { return box_; }
+  const char* topic() const { return topic_; }
   std::uint64_t taken = 0;  ///< Samples judged by CycleDriver::AwaitAnswer (wall).
   transport::Reader<T>& reader() { return reader_; }
   /// Runs `hook` after each arrival, on the middleware thread; empty: none.
@@ -47,22 +53,9 @@ class CycleInput {
  private:
   std::mutex hook_mutex_;
   std::function<void(const T&)> hook_;
-  Mailbox<T> box_;
+  const char* topic_;
+  Box box_;
   transport::Reader<T> reader_;  // last member: no callback outlives the others
-};
-
-/// A sample of a non-triggering input with the CLOCK_MONOTONIC time it arrived here.
-template <class T>
-struct Arrived {
-  T sample;
-  std::uint64_t arrival_ns = 0;
-  /// Time since arrival at `now_ns` in periods of `period_ns`, counted from no earlier than
-  /// `not_before_ns` (CycleDriver::paused_until_ns(): a pause of this process is no age).
-  double AgePeriods(std::uint64_t now_ns, std::uint64_t period_ns,
-                    std::uint64_t not_before_ns = 0) const {
-    const std::uint64_t from = std::max(arrival_ns, std::min(not_before_ns, now_ns));
-    return static_cast<double>(now_ns - from) / static_cast<double>(period_ns);
-  }
 };
 
 class CycleDriver {
@@ -74,11 +67,15 @@ class CycleDriver {
 
   /// Runs `cycle(trigger_sample, Arrived<U>...)` for each sample of `trigger`. Lockstep: on
   /// this thread, once a new trigger sample and the samples of the same step (header.seq) of
-  /// every other input are in. Wall: on the middleware thread that delivers the trigger sample
-  /// (two thread wake-ups fewer on the latency path), with the newest of each other input; no
-  /// cycle until each has one.
+  /// every other input are in — found among each input's last contract::kStepsAhead + 1, as an
+  /// input may already hold the next step's. Wall: on the middleware thread that delivers the
+  /// trigger sample (two thread wake-ups fewer on the latency path), with the newest of each
+  /// other input; no cycle until each has one. Returns 0 on the stop signal; 1 if a lockstep
+  /// input's sample of a step can never come (a later one is in: it ran more steps ahead than
+  /// its mailbox holds, or skipped one), which is logged and ends the loop instead of a hang.
   template <class Cycle, class T, class... U>
-  void RunOnInputs(Cycle&& cycle, CycleInput<T>& trigger, CycleInput<U>&... others) {
+  [[nodiscard]] int RunOnInputs(Cycle&& cycle, CycleInput<T>& trigger,
+                                CycleInput<U>&... others) {
     T t{};
     std::tuple<Arrived<U>...> o;
     const auto run = [&] { std::apply([&](const Arrived<U>&... a) { cycle(t, a...); }, o); };
@@ -94,23 +91,43 @@ class CycleDriver {
         component_.StartCounting();
         run();
       });
-      return;
+      return 0;
     }
     std::uint64_t consumed = 0;  // trigger samples used
+    std::string missed;          // the input whose sample of a step will never come
     const auto step_complete = [&] {
       if (ctx_.stop->requested() || trigger.box().CountLocked() <= consumed) return false;
-      [[maybe_unused]] const std::uint64_t seq = trigger.box().LatestLocked()->header.seq;
-      if (!((others.box().LatestLocked() && others.box().LatestLocked()->header.seq == seq) &&
-            ...)) {
-        return false;
-      }
+      const std::uint64_t seq = trigger.box().LatestLocked()->header.seq;
+      bool all = true;
+      std::apply(
+          [&](Arrived<U>&... a) {
+            [[maybe_unused]] const auto find = [&](auto& input, auto& into) {
+              if (!all) return;
+              const StepLookup found = input.box().FindStepLocked(seq, &into);
+              all = found == StepLookup::kFound;
+              if (found == StepLookup::kMissed) {
+                missed = std::string(input.topic()) + ": the sample of step " +
+                         std::to_string(seq) + " never came, step " +
+                         std::to_string(input.box().LatestLocked()->header.seq) +
+                         "'s is in (the mailbox holds " + std::to_string(input.box().kDepth) +
+                         ")";
+              }
+            };
+            (find(others, a), ...);
+          },
+          o);
+      if (!missed.empty()) ctx_.stop->Request();
+      if (!all) return !missed.empty();
       consumed = trigger.box().CountLocked();
       t = *trigger.box().LatestLocked();
-      o = std::tuple<Arrived<U>...>{
-          Arrived<U>{*others.box().LatestLocked(), others.box().ArrivalLocked()}...};
       return true;
     };
-    RunEachStep([&](auto timeout) { return notifier_.WaitFor(step_complete, timeout); }, run);
+    RunEachStep(
+        [&](auto timeout) { return notifier_.WaitFor(step_complete, timeout) && missed.empty(); },
+        run);
+    if (missed.empty()) return 0;
+    Log(LogLevel::kError, ctx_.name, "lockstep input lost: " + missed);
+    return 1;
   }
 
   /// Wall, periodic: `cycle(newest sample of each input...)` once every `period_ns`; no cycle

@@ -1,11 +1,18 @@
-// imp_trajectory_generator: the desired task motion, eq. (26) through (27–28), for each
-// JointState's time. In wall mode it looks one period ahead, so that the setpoint the
-// controller holds when the next JointState arrives is the one for that instant.
+// imp_trajectory_generator: the desired task motion, eq. (26) through (27–28), one step ahead.
+// The trajectory is a function of time alone, so the setpoint of step k + 1 is written when
+// JointState k arrives (and that of step 0 once the peers have matched): the controller holds
+// the setpoint of a step before that step's JointState reaches it, and the generator is off
+// the loop's critical path. Lockstep: setpoint k + 1 is for t = (k + 1) h exactly as the plant
+// computes it (header.seq k + 1, simulated stamp), none after the task's last step. Wall:
+// for the JointState's t_s + h.
 //
-// Subscribes  imp/joint_state (JointState, periodic QoS) — its t_s is the time base.
-// Publishes   imp/cartesian_setpoint (CartesianSetpoint, periodic QoS), imp/diagnostics.
+// Subscribes  imp/joint_state (JointState, periodic QoS) — the step clock.
+// Publishes   imp/cartesian_setpoint (CartesianSetpoint, periodic_ahead QoS), imp/diagnostics.
 // Lockstep: one setpoint per JointState, on this thread. Wall: one per JointState, on the
 // middleware thread that delivers it.
+
+#include <cmath>
+#include <cstdint>
 
 #include "runtime/cycle_driver.h"
 #include "trajectory_generator/process_config.h"
@@ -26,7 +33,7 @@ int Run(runtime::ProcessContext& ctx, const TrajectoryProcessConfig& config) {
   runtime::CycleInput<msg::JointState> joint(ctx, notifier, contract::kJointState,
                                              ctx.qos.periodic);
   auto writer = ctx.participant->CreateWriter<msg::CartesianSetpoint>(contract::kCartesianSetpoint,
-                                                                      ctx.qos.periodic);
+                                                                      ctx.qos.periodic_ahead);
   runtime::Component component(
       ctx,
       {{"JointState writer (joint_io)", [&] { return joint.reader().MatchedWriters() >= 1; }},
@@ -39,23 +46,30 @@ int Run(runtime::ProcessContext& ctx, const TrajectoryProcessConfig& config) {
 
   const TrajectoryGenerator generator(config.nominal, config.trajectory);
   const bool lockstep = driver.lockstep();
-  const double lead_s = lockstep ? 0.0 : ctx.timing.h_s;
-  if (!lockstep) {  // the controller needs a setpoint already for the first JointState
-    msg::CartesianSetpoint first = wire::ToMessage(generator.Update(0.0));
-    first.header = wire::MakeHeader(0, runtime::MonotonicNs(), ctx.name);
-    writer.Write(first);
-  }
-  driver.RunOnInputs(
+  const double h = ctx.timing.h_s;
+  const auto steps = static_cast<std::uint64_t>(std::llround(ctx.timing.duration_s / h));
+  // The setpoint of step `seq` for time `t_s`. Lockstep: t_s = seq h, the plant's double (not
+  // t_k + h), on the simulated stamp of that step.
+  const auto write = [&](std::uint64_t seq, double t_s) {
+    msg::CartesianSetpoint msg = wire::ToMessage(generator.Update(t_s));
+    msg.header =
+        wire::MakeHeader(seq, lockstep ? wire::SimStampNs(seq, h) : runtime::MonotonicNs(), ctx.name);
+    writer.Write(msg);
+  };
+  // The controller needs the setpoints of the first steps before their JointStates.
+  const std::uint64_t ahead = lockstep ? contract::kStepsAhead : 1;
+  for (std::uint64_t seq = 0; seq < ahead; ++seq) write(seq, static_cast<double>(seq) * h);
+  return driver.RunOnInputs(
       [&](const msg::JointState& js) {
-        msg::CartesianSetpoint msg = wire::ToMessage(generator.Update(js.t_s + lead_s));
-        msg.header =
-            wire::MakeHeader(js.header.seq + (lockstep ? 0 : 1),
-                             lockstep ? js.header.stamp_ns : runtime::MonotonicNs(), ctx.name);
-        writer.Write(msg);
+        const std::uint64_t next = js.header.seq + ahead;
+        if (!lockstep) {
+          write(next, js.t_s + h);
+        } else if (next < steps) {  // none after the task's last step
+          write(next, static_cast<double>(next) * h);
+        }
         ++component.counters().cycles;
       },
       joint);
-  return 0;
 }
 
 }  // namespace

@@ -38,6 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const contract::QosProfile p = contract::LoadQosProfile(path, mode, h_s);
     CheckTopic(p.periodic, "periodic");
+    CheckTopic(p.periodic_ahead, "periodic_ahead");
     CheckTopic(p.state, "state");
     CheckTopic(p.diagnostics, "diagnostics");
     CheckTopic(p.command, "command");

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
 
 #include "imp/error.h"
 
@@ -72,9 +73,20 @@ QosProfile LoadQosProfile(const std::string& path, ClockMode mode, double h_s) {
   QosProfile chosen;
   for (ClockMode m : {ClockMode::kWall, ClockMode::kLockstep}) {
     const ConfigNode section = root[ClockModeName(m)];
-    section.AllowOnly({"periodic", "state", "diagnostics", "command"});
+    section.AllowOnly({"periodic", "periodic_ahead", "state", "diagnostics", "command"});
     QosProfile p;
     p.periodic = LoadTopicQos(section["periodic"], h_s);
+    p.periodic_ahead = LoadTopicQos(section["periodic_ahead"], h_s);
+    // Lockstep: sample k + kStepsAhead is written once the controller has received sample
+    // k - 1, so k and the ones after it may all be unacknowledged then; a shallower keep-last
+    // history could drop k before it is delivered, and the run would stop at step k.
+    const int ahead = p.periodic_ahead.history_depth;
+    if (m == ClockMode::kLockstep && ahead != 0 && ahead < kStepsAhead + 1) {
+      const ConfigNode n = section["periodic_ahead"];
+      (n.Has("history") ? n["history"] : n).Fail(
+          "must be 0 (keep all) or at least " + std::to_string(kStepsAhead + 1) +
+          ": the stream is written " + std::to_string(kStepsAhead) + " step(s) ahead");
+    }
     p.state = LoadTopicQos(section["state"], h_s);
     p.diagnostics = LoadTopicQos(section["diagnostics"], h_s);
     p.command = LoadTopicQos(section["command"], h_s);

@@ -11,6 +11,8 @@ const TopicQos& QosOf(const QosProfile& profile, QosClass qos_class) {
   switch (qos_class) {
     case QosClass::kPeriodic:
       return profile.periodic;
+    case QosClass::kPeriodicAhead:
+      return profile.periodic_ahead;
     case QosClass::kState:
       return profile.state;
     case QosClass::kDiagnostics:
