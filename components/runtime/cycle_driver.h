@@ -66,13 +66,16 @@ class CycleDriver {
   bool lockstep() const { return ctx_.options.clock == contract::ClockMode::kLockstep; }
 
   /// Runs `cycle(trigger_sample, Arrived<U>...)` for each sample of `trigger`. Lockstep: on
-  /// this thread, once a new trigger sample and the samples of the same step (header.seq) of
-  /// every other input are in — found among each input's last contract::kStepsAhead + 1, as an
-  /// input may already hold the next step's. Wall: on the middleware thread that delivers the
-  /// trigger sample (two thread wake-ups fewer on the latency path), with the newest of each
-  /// other input; no cycle until each has one. Returns 0 on the stop signal; 1 if a lockstep
-  /// input's sample of a step can never come (a later one is in: it ran more steps ahead than
-  /// its mailbox holds, or skipped one), which is logged and ends the loop instead of a hang.
+  /// this thread, for each step in turn (header.seq: the newest trigger's first, then one
+  /// after another, none skipped) once the trigger's sample and every other input's of that
+  /// step are in, each found among the input's last contract::kStepsAhead + 1 samples (an
+  /// input written ahead may hold the next step's already; a trigger's next sample may come
+  /// before this thread has run the step before). Wall: on the middleware thread that delivers
+  /// the trigger sample (two thread wake-ups fewer on the latency path), with the newest of
+  /// each other input; no cycle until each has one. Returns 0 on the stop signal; 1 if a
+  /// lockstep input's sample of a step can never come (a later one is in: it ran further
+  /// ahead than its mailbox holds, or skipped one), which is logged and ends the loop instead
+  /// of a hang.
   template <class Cycle, class T, class... U>
   [[nodiscard]] int RunOnInputs(Cycle&& cycle, CycleInput<T>& trigger,
                                 CycleInput<U>&... others) {
@@ -93,33 +96,33 @@ class CycleDriver {
       });
       return 0;
     }
-    std::uint64_t consumed = 0;  // trigger samples used
-    std::string missed;          // the input whose sample of a step will never come
+    std::optional<std::uint64_t> next;  // the step to run (the first: the newest trigger's)
+    std::string missed;                 // the input whose sample of a step will never come
+    Arrived<T> trigger_in;
+    const auto find = [&](auto& input, std::uint64_t seq, auto* into) {
+      const StepLookup found = input.box().FindStepLocked(seq, into);
+      if (found == StepLookup::kMissed) {
+        missed = std::string(input.topic()) + ": the sample of step " + std::to_string(seq) +
+                 " never came, step " + std::to_string(input.box().LatestLocked()->header.seq) +
+                 "'s is in (the mailbox holds the last " + std::to_string(input.box().kDepth) +
+                 ")";
+      }
+      return found == StepLookup::kFound;
+    };
     const auto step_complete = [&] {
-      if (ctx_.stop->requested() || trigger.box().CountLocked() <= consumed) return false;
-      const std::uint64_t seq = trigger.box().LatestLocked()->header.seq;
-      bool all = true;
-      std::apply(
-          [&](Arrived<U>&... a) {
-            [[maybe_unused]] const auto find = [&](auto& input, auto& into) {
-              if (!all) return;
-              const StepLookup found = input.box().FindStepLocked(seq, &into);
-              all = found == StepLookup::kFound;
-              if (found == StepLookup::kMissed) {
-                missed = std::string(input.topic()) + ": the sample of step " +
-                         std::to_string(seq) + " never came, step " +
-                         std::to_string(input.box().LatestLocked()->header.seq) +
-                         "'s is in (the mailbox holds " + std::to_string(input.box().kDepth) +
-                         ")";
-              }
-            };
-            (find(others, a), ...);
-          },
-          o);
-      if (!missed.empty()) ctx_.stop->Request();
-      if (!all) return !missed.empty();
-      consumed = trigger.box().CountLocked();
-      t = *trigger.box().LatestLocked();
+      if (ctx_.stop->requested() || !trigger.box().LatestLocked()) return false;
+      const std::uint64_t seq = next ? *next : trigger.box().LatestLocked()->header.seq;
+      // Every step in turn, none skipped: a trigger's sample may wait while the next arrives.
+      const bool all = find(trigger, seq, &trigger_in) &&
+                       std::apply([&](Arrived<U>&... a) { return (find(others, seq, &a) && ...); },
+                                  o);
+      if (!missed.empty()) {
+        ctx_.stop->Request();
+        return true;
+      }
+      if (!all) return false;
+      t = trigger_in.sample;
+      next = seq + 1;
       return true;
     };
     RunEachStep(
