@@ -8,8 +8,7 @@
 //
 // Subscribes  imp/joint_state (JointState, periodic QoS) — the step clock.
 // Publishes   imp/cartesian_setpoint (CartesianSetpoint, periodic_ahead QoS), imp/diagnostics.
-// Lockstep: one setpoint per JointState, on this thread. Wall: one per JointState, on the
-// middleware thread that delivers it.
+// One setpoint per JointState, on the middleware thread that delivers it.
 
 #include <cmath>
 #include <cstdint>
@@ -59,17 +58,19 @@ int Run(runtime::ProcessContext& ctx, const TrajectoryProcessConfig& config) {
   // The controller needs the setpoints of the first steps before their JointStates.
   const std::uint64_t ahead = lockstep ? contract::kStepsAhead : 1;
   for (std::uint64_t seq = 0; seq < ahead; ++seq) write(seq, static_cast<double>(seq) * h);
-  return driver.RunOnInputs(
-      [&](const msg::JointState& js) {
-        const std::uint64_t next = js.header.seq + ahead;
-        if (!lockstep) {
-          write(next, js.t_s + h);
-        } else if (next < steps) {  // none after the task's last step
-          write(next, static_cast<double>(next) * h);
-        }
-        ++component.counters().cycles;
-      },
-      joint);
+  // On the middleware thread that delivers each JointState, in both modes: one thread wake-up
+  // fewer, and every JointState in turn (one callback per sample).
+  driver.RunOnArrival(joint, [&](const msg::JointState& js) {
+    component.StartCounting();
+    const std::uint64_t next = js.header.seq + ahead;
+    if (!lockstep) {
+      write(next, js.t_s + h);
+    } else if (next < steps) {  // none after the task's last step
+      write(next, static_cast<double>(next) * h);
+    }
+    ++component.counters().cycles;
+  });
+  return 0;
 }
 
 }  // namespace
