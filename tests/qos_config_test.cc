@@ -85,5 +85,30 @@ TEST(QosConfig, LockstepLeaseInSecondsIsBounded) {
   EXPECT_NE(m.find("lockstep.periodic.lease_s: must be in (0, 86400] s"), std::string::npos) << m;
 }
 
+// The setpoint stream is written a step ahead in lockstep: a keep-last history of 1 could drop a
+// sample not yet delivered, so the loader refuses it (keep-all, 0, and 2 or more load).
+TEST(QosConfig, LockstepPeriodicAheadKeepsAtLeastTwo) {
+  const std::string shipped = ShippedQos();
+  const std::string lockstep_ahead = "periodic_ahead:\n    {reliable: true, history: 2";
+  ASSERT_NE(shipped.find(lockstep_ahead), std::string::npos);
+  std::string path;
+  const std::string m = QosError(
+      Replace(shipped, lockstep_ahead, "periodic_ahead:\n    {reliable: true, history: 1"), &path,
+      contract::ClockMode::kWall);  // both sections are checked whichever clock runs
+  EXPECT_NE(m.find("lockstep.periodic_ahead.history: must be 0 (keep all) or at least 2"),
+            std::string::npos)
+      << m;
+  for (const char* ok : {"history: 0", "history: 3"}) {
+    const std::string text = Replace(shipped, lockstep_ahead,
+                                     std::string("periodic_ahead:\n    {reliable: true, ") + ok);
+    EXPECT_EQ(QosError(text, &path, contract::ClockMode::kLockstep), "") << ok;
+  }
+  ASSERT_EQ(QosError(shipped, &path, contract::ClockMode::kLockstep), "");
+  const contract::QosProfile p =
+      contract::LoadQosProfile(path, contract::ClockMode::kLockstep, 0.0025);
+  EXPECT_EQ(p.periodic_ahead.history_depth, contract::kStepsAhead + 1);
+  EXPECT_EQ(p.periodic.history_depth, 1);
+}
+
 }  // namespace
 }  // namespace imp::runtime

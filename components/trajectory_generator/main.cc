@@ -8,8 +8,10 @@
 //
 // Subscribes  imp/joint_state (JointState, periodic QoS) — the step clock.
 // Publishes   imp/cartesian_setpoint (CartesianSetpoint, periodic_ahead QoS), imp/diagnostics.
-// One setpoint per JointState, on the middleware thread that delivers it.
+// One setpoint per JointState (lockstep: also any a missed JointState left unwritten), on the
+// middleware thread that delivers it.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -57,16 +59,28 @@ int Run(runtime::ProcessContext& ctx, const TrajectoryProcessConfig& config) {
   };
   // The controller needs the setpoints of the first steps before their JointStates.
   const std::uint64_t ahead = lockstep ? contract::kStepsAhead : 1;
-  for (std::uint64_t seq = 0; seq < ahead; ++seq) write(seq, static_cast<double>(seq) * h);
+  std::uint64_t unwritten = 0;  // lockstep: the first step whose setpoint is not yet written
+  const auto write_up_to = [&](std::uint64_t last) {
+    for (; unwritten <= last && unwritten < steps; ++unwritten) {
+      write(unwritten, static_cast<double>(unwritten) * h);
+    }
+  };
+  if (lockstep) {
+    write_up_to(ahead - 1);
+  } else {
+    write(0, 0.0);
+  }
   // On the middleware thread that delivers each JointState, in both modes: one thread wake-up
-  // fewer, and every JointState in turn (one callback per sample).
+  // fewer. Lockstep: JointState k + 1 may come without k (joint_io's keep-last 1 writer need
+  // not wait for this reader, which is off the loop), so every setpoint up to k + 1 + ahead
+  // not yet written is written then; none after the task's last step.
   driver.RunOnArrival(joint, [&](const msg::JointState& js) {
     component.StartCounting();
-    const std::uint64_t next = js.header.seq + ahead;
-    if (!lockstep) {
-      write(next, js.t_s + h);
-    } else if (next < steps) {  // none after the task's last step
-      write(next, static_cast<double>(next) * h);
+    if (lockstep) {
+      unwritten = std::max(unwritten, js.header.seq);  // none for steps already past
+      write_up_to(js.header.seq + ahead);
+    } else {
+      write(js.header.seq + 1, js.t_s + h);
     }
     ++component.counters().cycles;
   });
