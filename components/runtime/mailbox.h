@@ -113,7 +113,8 @@ class Mailbox {
     for (std::size_t i = 0; i < std::min<std::uint64_t>(count_, Depth); ++i) {
       const std::size_t at = (count_ - 1 - i) % Depth;  // newest first
       if (ring_[at]->header.seq == seq) {
-        *out = Arrived<T>{*ring_[at], arrival_ns_[at]};
+        out->sample = *ring_[at];  // assigned: a string's capacity is reused, nothing allocated
+        out->arrival_ns = arrival_ns_[at];
         return StepLookup::kFound;
       }
     }
