@@ -77,8 +77,7 @@ class CycleDriver {
   /// ahead than its mailbox holds, or skipped one), which is logged and ends the loop instead
   /// of a hang.
   template <class Cycle, class T, class... U>
-  [[nodiscard]] int RunOnInputs(Cycle&& cycle, CycleInput<T>& trigger,
-                                CycleInput<U>&... others) {
+  [[nodiscard]] int RunOnInputs(Cycle&& cycle, CycleInput<T>& trigger, CycleInput<U>&... others) {
     T t{};
     std::tuple<Arrived<U>...> o;
     const auto run = [&] { std::apply([&](const Arrived<U>&... a) { cycle(t, a...); }, o); };
@@ -104,8 +103,7 @@ class CycleDriver {
       if (found == StepLookup::kMissed) {
         missed = std::string(input.topic()) + ": the sample of step " + std::to_string(seq) +
                  " never came, step " + std::to_string(input.box().LatestLocked()->header.seq) +
-                 "'s is in (the mailbox holds the last " + std::to_string(input.box().kDepth) +
-                 ")";
+                 "'s is in (the mailbox holds the last " + std::to_string(input.box().kDepth) + ")";
       }
       return found == StepLookup::kFound;
     };
@@ -113,9 +111,9 @@ class CycleDriver {
       if (ctx_.stop->requested() || !trigger.box().LatestLocked()) return false;
       const std::uint64_t seq = next ? *next : trigger.box().LatestLocked()->header.seq;
       // Every step in turn, none skipped: a trigger's sample may wait while the next arrives.
-      const bool all = find(trigger, seq, &trigger_in) &&
-                       std::apply([&](Arrived<U>&... a) { return (find(others, seq, &a) && ...); },
-                                  o);
+      const bool all =
+          find(trigger, seq, &trigger_in) &&
+          std::apply([&](Arrived<U>&... a) { return (find(others, seq, &a) && ...); }, o);
       if (!missed.empty()) {
         ctx_.stop->Request();
         return true;

@@ -53,8 +53,8 @@ int Run(runtime::ProcessContext& ctx, const TrajectoryProcessConfig& config) {
   // t_k + h), on the simulated stamp of that step.
   const auto write = [&](std::uint64_t seq, double t_s) {
     msg::CartesianSetpoint msg = wire::ToMessage(generator.Update(t_s));
-    msg.header =
-        wire::MakeHeader(seq, lockstep ? wire::SimStampNs(seq, h) : runtime::MonotonicNs(), ctx.name);
+    msg.header = wire::MakeHeader(seq, lockstep ? wire::SimStampNs(seq, h) : runtime::MonotonicNs(),
+                                  ctx.name);
     writer.Write(msg);
   };
   // The controller needs the setpoints of the first steps before their JointStates.

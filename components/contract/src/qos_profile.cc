@@ -83,9 +83,9 @@ QosProfile LoadQosProfile(const std::string& path, ClockMode mode, double h_s) {
     const int ahead = p.periodic_ahead.history_depth;
     if (m == ClockMode::kLockstep && ahead != 0 && ahead < kStepsAhead + 1) {
       const ConfigNode n = section["periodic_ahead"];
-      (n.Has("history") ? n["history"] : n).Fail(
-          "must be 0 (keep all) or at least " + std::to_string(kStepsAhead + 1) +
-          ": the stream is written " + std::to_string(kStepsAhead) + " step(s) ahead");
+      (n.Has("history") ? n["history"] : n)
+          .Fail("must be 0 (keep all) or at least " + std::to_string(kStepsAhead + 1) +
+                ": the stream is written " + std::to_string(kStepsAhead) + " step(s) ahead");
     }
     p.state = LoadTopicQos(section["state"], h_s);
     p.diagnostics = LoadTopicQos(section["diagnostics"], h_s);

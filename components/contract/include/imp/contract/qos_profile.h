@@ -22,7 +22,7 @@ inline constexpr int kStepsAhead = 1;
 struct QosProfile {
   TopicQos periodic;        ///< JointState, JointCommand, Wrench, plant I/O.
   TopicQos periodic_ahead;  ///< CartesianSetpoint: periodic, published a step ahead.
-  TopicQos state;     ///< ControllerState, plant truth.
+  TopicQos state;           ///< ControllerState, plant truth.
   TopicQos diagnostics;
   TopicQos command;  ///< ModeCommand: reliable, transient local.
 };
