@@ -114,7 +114,7 @@ CASES = [
      "qos_override.walll: unknown key (expected one of lockstep, wall)"),
     ("qos_unknown_stream", {"qos_override": {"wall": {"periodical": {}}}},
      "qos_override.wall.periodical: unknown key (expected one of command, diagnostics, "
-     "periodic, state)"),
+     "periodic, periodic_ahead, state)"),
     ("qos_unknown_key", {"qos_override": {"wall": {"periodic": {"deadline_ms": 1}}}},
      "qos_override.wall.periodic.deadline_ms: unknown key (expected one of deadline_periods, "
      "deadline_s, history, lease_periods, lease_s, liveliness, reliable, transient_local)"),
