@@ -21,21 +21,27 @@
 
 namespace imp::runtime {
 
-/// A DDS reader whose newest sample waits in a Mailbox for the cycle; in wall mode a hook may
-/// run the cycle on the thread that delivers it (CycleDriver::RunOnArrival).
+/// A DDS reader whose newest samples wait in a Mailbox for the cycle: the newest, and in
+/// lockstep the one of the step being run among the last contract::kStepsAhead + 1 (an input
+/// published ahead, such as the CartesianSetpoint); in wall mode a hook may run the cycle on
+/// the thread that delivers it (CycleDriver::RunOnArrival).
 template <class T>
 class CycleInput {
  public:
+  using Box = Mailbox<T, contract::kStepsAhead + 1>;
+
   CycleInput(ProcessContext& ctx, Notifier& notifier, const char* topic,
              const contract::TopicQos& qos)
-      : box_(&notifier),
+      : topic_(topic),
+        box_(&notifier),
         reader_(ctx.participant->template CreateReader<T>(topic, qos, [this](const T& m) {
           box_.Put(m);
           std::lock_guard<std::mutex> lock(hook_mutex_);
           if (hook_) hook_(m);
         })) {}
 
-  Mailbox<T>& box() { return box_; }
+  Box& box() { return box_; }
+  const char* topic() const { return topic_; }
   std::uint64_t taken = 0;  ///< Samples judged by CycleDriver::AwaitAnswer (wall).
   transport::Reader<T>& reader() { return reader_; }
   /// Runs `hook` after each arrival, on the middleware thread; empty: none.
@@ -47,22 +53,9 @@ class CycleInput {
  private:
   std::mutex hook_mutex_;
   std::function<void(const T&)> hook_;
-  Mailbox<T> box_;
+  const char* topic_;
+  Box box_;
   transport::Reader<T> reader_;  // last member: no callback outlives the others
-};
-
-/// A sample of a non-triggering input with the CLOCK_MONOTONIC time it arrived here.
-template <class T>
-struct Arrived {
-  T sample;
-  std::uint64_t arrival_ns = 0;
-  /// Time since arrival at `now_ns` in periods of `period_ns`, counted from no earlier than
-  /// `not_before_ns` (CycleDriver::paused_until_ns(): a pause of this process is no age).
-  double AgePeriods(std::uint64_t now_ns, std::uint64_t period_ns,
-                    std::uint64_t not_before_ns = 0) const {
-    const std::uint64_t from = std::max(arrival_ns, std::min(not_before_ns, now_ns));
-    return static_cast<double>(now_ns - from) / static_cast<double>(period_ns);
-  }
 };
 
 class CycleDriver {
@@ -73,12 +66,18 @@ class CycleDriver {
   bool lockstep() const { return ctx_.options.clock == contract::ClockMode::kLockstep; }
 
   /// Runs `cycle(trigger_sample, Arrived<U>...)` for each sample of `trigger`. Lockstep: on
-  /// this thread, once a new trigger sample and the samples of the same step (header.seq) of
-  /// every other input are in. Wall: on the middleware thread that delivers the trigger sample
-  /// (two thread wake-ups fewer on the latency path), with the newest of each other input; no
-  /// cycle until each has one.
+  /// this thread, for each step in turn (header.seq: the newest trigger's first, then one
+  /// after another, none skipped) once the trigger's sample and every other input's of that
+  /// step are in, each found among the input's last contract::kStepsAhead + 1 samples (an
+  /// input written ahead may hold the next step's already; a trigger's next sample may come
+  /// before this thread has run the step before). Wall: on the middleware thread that delivers
+  /// the trigger sample (two thread wake-ups fewer on the latency path), with the newest of
+  /// each other input; no cycle until each has one. Returns 0 on the stop signal; 1 if a
+  /// lockstep input's sample of a step can never come (a later one is in: it ran further
+  /// ahead than its mailbox holds, or skipped one), which is logged and ends the loop instead
+  /// of a hang.
   template <class Cycle, class T, class... U>
-  void RunOnInputs(Cycle&& cycle, CycleInput<T>& trigger, CycleInput<U>&... others) {
+  [[nodiscard]] int RunOnInputs(Cycle&& cycle, CycleInput<T>& trigger, CycleInput<U>&... others) {
     T t{};
     std::tuple<Arrived<U>...> o;
     const auto run = [&] { std::apply([&](const Arrived<U>&... a) { cycle(t, a...); }, o); };
@@ -94,23 +93,42 @@ class CycleDriver {
         component_.StartCounting();
         run();
       });
-      return;
+      return 0;
     }
-    std::uint64_t consumed = 0;  // trigger samples used
-    const auto step_complete = [&] {
-      if (ctx_.stop->requested() || trigger.box().CountLocked() <= consumed) return false;
-      [[maybe_unused]] const std::uint64_t seq = trigger.box().LatestLocked()->header.seq;
-      if (!((others.box().LatestLocked() && others.box().LatestLocked()->header.seq == seq) &&
-            ...)) {
-        return false;
+    std::optional<std::uint64_t> next;  // the step to run (the first: the newest trigger's)
+    std::string missed;                 // the input whose sample of a step will never come
+    Arrived<T> trigger_in;
+    const auto find = [&](auto& input, std::uint64_t seq, auto* into) {
+      const StepLookup found = input.box().FindStepLocked(seq, into);
+      if (found == StepLookup::kMissed) {
+        missed = std::string(input.topic()) + ": the sample of step " + std::to_string(seq) +
+                 " never came, step " + std::to_string(input.box().LatestLocked()->header.seq) +
+                 "'s is in (the mailbox holds the last " + std::to_string(input.box().kDepth) + ")";
       }
-      consumed = trigger.box().CountLocked();
-      t = *trigger.box().LatestLocked();
-      o = std::tuple<Arrived<U>...>{
-          Arrived<U>{*others.box().LatestLocked(), others.box().ArrivalLocked()}...};
+      return found == StepLookup::kFound;
+    };
+    const auto step_complete = [&] {
+      if (ctx_.stop->requested() || !trigger.box().LatestLocked()) return false;
+      const std::uint64_t seq = next ? *next : trigger.box().LatestLocked()->header.seq;
+      // Every step in turn, none skipped: a trigger's sample may wait while the next arrives.
+      const bool all =
+          find(trigger, seq, &trigger_in) &&
+          std::apply([&](Arrived<U>&... a) { return (find(others, seq, &a) && ...); }, o);
+      if (!missed.empty()) {
+        ctx_.stop->Request();
+        return true;
+      }
+      if (!all) return false;
+      t = trigger_in.sample;
+      next = seq + 1;
       return true;
     };
-    RunEachStep([&](auto timeout) { return notifier_.WaitFor(step_complete, timeout); }, run);
+    RunEachStep(
+        [&](auto timeout) { return notifier_.WaitFor(step_complete, timeout) && missed.empty(); },
+        run);
+    if (missed.empty()) return 0;
+    Log(LogLevel::kError, ctx_.name, "lockstep input lost: " + missed);
+    return 1;
   }
 
   /// Wall, periodic: `cycle(newest sample of each input...)` once every `period_ns`; no cycle
