@@ -89,25 +89,39 @@ TEST(QosConfig, LockstepLeaseInSecondsIsBounded) {
 // sample not yet delivered, so the loader refuses it (keep-all, 0, and 2 or more load).
 TEST(QosConfig, LockstepPeriodicAheadKeepsAtLeastTwo) {
   const std::string shipped = ShippedQos();
-  const std::string lockstep_ahead = "periodic_ahead:\n    {reliable: true, history: 2";
-  ASSERT_NE(shipped.find(lockstep_ahead), std::string::npos);
   std::string path;
-  const std::string m = QosError(
-      Replace(shipped, lockstep_ahead, "periodic_ahead:\n    {reliable: true, history: 1"), &path,
-      contract::ClockMode::kWall);  // both sections are checked whichever clock runs
+  // Without an entry of its own it is periodic's (so an override of periodic reaches it),
+  // with the history raised to two in lockstep.
+  ASSERT_EQ(shipped.find("\n  periodic_ahead:"), std::string::npos);  // no entry of its own
+  ASSERT_EQ(QosError(shipped, &path, contract::ClockMode::kLockstep), "");
+  const contract::QosProfile lockstep =
+      contract::LoadQosProfile(path, contract::ClockMode::kLockstep, 0.0025);
+  EXPECT_EQ(lockstep.periodic_ahead.history_depth, contract::kStepsAhead + 1);
+  EXPECT_EQ(lockstep.periodic.history_depth, 1);
+  EXPECT_EQ(lockstep.periodic_ahead.deadline, lockstep.periodic.deadline);
+  EXPECT_EQ(lockstep.periodic_ahead.liveliness_lease, lockstep.periodic.liveliness_lease);
+  const contract::QosProfile wall =
+      contract::LoadQosProfile(path, contract::ClockMode::kWall, 0.0025);
+  EXPECT_EQ(wall.periodic_ahead.history_depth, 1);
+  EXPECT_EQ(wall.periodic_ahead.deadline, wall.periodic.deadline);
+  // An entry of its own is taken as written, and refused below two in lockstep.
+  const std::string lockstep_head = "lockstep:\n";
+  ASSERT_NE(shipped.find(lockstep_head), std::string::npos);
+  const auto with_entry = [&](const std::string& history) {
+    return Replace(shipped, lockstep_head,
+                   lockstep_head + "  periodic_ahead:\n    {reliable: true, " + history + "}\n");
+  };
+  const std::string m =
+      QosError(with_entry("history: 1"), &path, contract::ClockMode::kWall);  // both checked
   EXPECT_NE(m.find("lockstep.periodic_ahead.history: must be 0 (keep all) or at least 2"),
             std::string::npos)
       << m;
   for (const char* ok : {"history: 0", "history: 3"}) {
-    const std::string text = Replace(shipped, lockstep_ahead,
-                                     std::string("periodic_ahead:\n    {reliable: true, ") + ok);
-    EXPECT_EQ(QosError(text, &path, contract::ClockMode::kLockstep), "") << ok;
+    EXPECT_EQ(QosError(with_entry(ok), &path, contract::ClockMode::kLockstep), "") << ok;
   }
-  ASSERT_EQ(QosError(shipped, &path, contract::ClockMode::kLockstep), "");
-  const contract::QosProfile p =
-      contract::LoadQosProfile(path, contract::ClockMode::kLockstep, 0.0025);
-  EXPECT_EQ(p.periodic_ahead.history_depth, contract::kStepsAhead + 1);
-  EXPECT_EQ(p.periodic.history_depth, 1);
+  EXPECT_EQ(contract::LoadQosProfile(path, contract::ClockMode::kLockstep, 0.0025)
+                .periodic_ahead.history_depth,
+            3);
 }
 
 }  // namespace

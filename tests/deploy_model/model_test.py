@@ -114,7 +114,7 @@ CASES = [
      "qos_override.walll: unknown key (expected one of lockstep, wall)"),
     ("qos_unknown_stream", {"qos_override": {"wall": {"periodical": {}}}},
      "qos_override.wall.periodical: unknown key (expected one of command, diagnostics, "
-     "periodic, periodic_ahead, state)"),
+     "periodic, state)"),
     ("qos_unknown_key", {"qos_override": {"wall": {"periodic": {"deadline_ms": 1}}}},
      "qos_override.wall.periodic.deadline_ms: unknown key (expected one of deadline_periods, "
      "deadline_s, history, lease_periods, lease_s, liveliness, reliable, transient_local)"),
@@ -272,8 +272,11 @@ class ContractTest(unittest.TestCase):
     def test_the_shipped_qos_file_has_the_contracts_classes(self):
         with open(os.path.join(SOURCE, "deploy", "config", "qos.yaml"), encoding="utf-8") as f:
             qos = yaml.safe_load(f)
+        # periodic_ahead (the setpoints) is periodic's unless a file gives it an entry of its own
+        # (components/contract/src/qos_profile.cc), so that an override of periodic reaches it.
         for clock in schema.CLOCKS:
-            self.assertEqual(sorted(qos[clock]), sorted(contract.QOS_CLASSES), clock)
+            self.assertEqual(sorted(qos[clock]),
+                             sorted(set(contract.QOS_CLASSES) - {"periodic_ahead"}), clock)
 
 
 class ModelTest(unittest.TestCase):

@@ -76,16 +76,25 @@ QosProfile LoadQosProfile(const std::string& path, ClockMode mode, double h_s) {
     section.AllowOnly({"periodic", "periodic_ahead", "state", "diagnostics", "command"});
     QosProfile p;
     p.periodic = LoadTopicQos(section["periodic"], h_s);
-    p.periodic_ahead = LoadTopicQos(section["periodic_ahead"], h_s);
     // Lockstep: sample k + kStepsAhead is written once the controller has received sample
     // k - 1, so k and the ones after it may all be unacknowledged then; a shallower keep-last
     // history could drop k before it is delivered, and the run would stop at step k.
-    const int ahead = p.periodic_ahead.history_depth;
-    if (m == ClockMode::kLockstep && ahead != 0 && ahead < kStepsAhead + 1) {
-      const ConfigNode n = section["periodic_ahead"];
-      (n.Has("history") ? n["history"] : n)
-          .Fail("must be 0 (keep all) or at least " + std::to_string(kStepsAhead + 1) +
-                ": the stream is written " + std::to_string(kStepsAhead) + " step(s) ahead");
+    const bool lockstep = m == ClockMode::kLockstep;
+    const auto too_shallow = [&](int depth) {
+      return lockstep && depth != 0 && depth < kStepsAhead + 1;
+    };
+    if (section.Has("periodic_ahead")) {  // a class of its own
+      p.periodic_ahead = LoadTopicQos(section["periodic_ahead"], h_s);
+      if (too_shallow(p.periodic_ahead.history_depth)) {
+        const ConfigNode n = section["periodic_ahead"];
+        (n.Has("history") ? n["history"] : n)
+            .Fail("must be 0 (keep all) or at least " + std::to_string(kStepsAhead + 1) +
+                  ": the stream is written " + std::to_string(kStepsAhead) + " step(s) ahead");
+      }
+    } else {  // periodic's, deep enough (an override of periodic reaches the setpoints too)
+      p.periodic_ahead = p.periodic;
+      if (too_shallow(p.periodic_ahead.history_depth))
+        p.periodic_ahead.history_depth = kStepsAhead + 1;
     }
     p.state = LoadTopicQos(section["state"], h_s);
     p.diagnostics = LoadTopicQos(section["diagnostics"], h_s);

@@ -28,9 +28,10 @@ struct QosProfile {
 };
 
 /// Reads the file's `wall:` or `lockstep:` section (both are checked). Deadlines and leases are
-/// given in periods of h (`deadline_periods`) or in seconds (`deadline_s`), at most one day;
-/// a lockstep `periodic_ahead` history keeps all or at least kStepsAhead + 1 samples; errors
-/// are imp::Error "file:line:col: key: reason".
+/// given in periods of h (`deadline_periods`) or in seconds (`deadline_s`), at most one day.
+/// `periodic_ahead` is `periodic` unless the section gives it its own entry; in lockstep its
+/// history keeps all or at least kStepsAhead + 1 samples (raised to that when taken from
+/// `periodic`, refused below it when given). Errors are imp::Error "file:line:col: key: reason".
 QosProfile LoadQosProfile(const std::string& path, ClockMode mode, double h_s);
 
 }  // namespace imp::contract
