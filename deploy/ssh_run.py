@@ -49,7 +49,8 @@ ORDER_WAIT_S = 5   # then waits at most this long for the earlier ranks of its g
 # 10 Hz, at most ORDER_WAIT_S), says so (`say`: stderr, fd 4, and with a GROUP the host's
 # $TMPDIR/imp_ssh_run.GROUP.log, since stderr cannot cross a dead link) and sends SIGTERM to the
 # command. At EOF the watcher sends SIGTERM at once. A timer ended early ends its sleep; at the
-# command's end (said in that log if it exists: only after a missed heartbeat) the watcher
+# command's end (said in that log if it exists: only after a missed heartbeat; said before the
+# marker goes, so that the end stamped is never after a later rank's SIGTERM) the watcher
 # (SIGKILL: dash defers a trapped signal during `read`), its current timer (its pid in a
 # temporary file) and the marker are removed: no process is left. Exit: the command's status.
 REMOTE = (r'exec 3<&0 4>&2 </dev/null; g=$1; k=$2; shift 2; "$@" 4>&- & pid=$!; f=$(mktemp); '
@@ -68,8 +69,8 @@ REMOTE = (r'exec 3<&0 4>&2 </dev/null; g=$1; k=$2; shift 2; "$@" 4>&- & pid=$!; 
           r'n=$((n+1)); done; say "no heartbeat for ' + str(SILENCE_S) +
           r' s: SIGTERM"; kill -TERM "$pid" ) & t=$!; echo "$t" >"$f"; }; '
           r'arm; while read -r _ <&3; do arm; done; kill -TERM "$pid" ) >/dev/null 2>&1 & '
-          r'watcher=$!; wait "$pid"; rc=$?; [ -n "$m" ] && rm -f "$m"; '
-          r'say "the command ended (status $rc)"; '
+          r'watcher=$!; wait "$pid"; rc=$?; say "the command ended (status $rc)"; '
+          r'[ -n "$m" ] && rm -f "$m"; '
           r'kill -KILL "$watcher" 2>/dev/null; kill $(cat "$f") 2>/dev/null; rm -f "$f"; '
           r'[ -n "$m" ] && rmdir "$d" 2>/dev/null; exit "$rc"')
 
