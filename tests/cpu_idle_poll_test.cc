@@ -6,15 +6,20 @@
 
 #include <dirent.h>
 #include <gtest/gtest.h>
+#include <pthread.h>
 #include <sched.h>
 #include <sys/types.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "imp/error.h"
+#include "runtime/cpus.h"
+#include "runtime/periodic_clock.h"
 #include "runtime/stall_probe.h"
 
 namespace imp::runtime {
@@ -79,6 +84,45 @@ TEST(StallProbe, OneRealtimeThreadPerCpuCountsItsWakeups) {
   EXPECT_LE(s.late_p99_us, s.late_max_us + 10.0);
   EXPECT_TRUE(NoThreadsWithPolicy(SCHED_FIFO));  // joined (seen listed once right after)
   EXPECT_EQ(probe.Stop().wakeups, s.wakeups);    // once
+}
+
+// A pause of the machine as the probe sees it: a SCHED_FIFO 99 thread spinning for 20 ms on
+// every CPU keeps the probe's threads (FIFO 1) off them; the wake-up after it is kept as a
+// pause of about that length, ending when the spinning did.
+TEST(StallProbe, APauseOfEveryCpuIsKeptWithItsLengthAndEnd) {
+  StallProbe probe(std::chrono::milliseconds(1), 1);
+  if (ThreadsWithPolicy(SCHED_FIFO) == 0) GTEST_SKIP() << "no permission for SCHED_FIFO";
+  constexpr std::uint64_t kSpinNs = 20000000;
+  const std::uint64_t start = MonotonicNs();
+  std::atomic<int> realtime{0};
+  std::vector<std::thread> spinners;
+  for (int cpu : AllowedCpus()) {
+    spinners.emplace_back([&, cpu] {
+      PinThisThreadTo(cpu);
+      sched_param p{};
+      p.sched_priority = 99;
+      if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0) ++realtime;
+      while (MonotonicNs() < start + kSpinNs) {
+      }
+    });
+  }
+  for (std::thread& t : spinners) t.join();
+  const std::uint64_t end = MonotonicNs();
+  const StallSummary s = probe.Stop();  // each probe thread notes its late wake-up first
+  ASSERT_EQ(realtime.load(), static_cast<int>(spinners.size()));
+  EXPECT_EQ(s.pauses.size() + s.pauses_dropped, s.late_over_100us);
+  int seen = 0;
+  for (const HostPause& p : s.pauses) {
+    if (p.late_ns >= kSpinNs / 2 && p.woke_ns >= start + kSpinNs / 2) {
+      ++seen;
+      EXPECT_LE(p.late_ns, end - start + 1000000) << "longer than the spinning";
+      // Kept off its CPU by a higher-priority thread: runnable, so queued nearly all along.
+      if (s.run_delay_known) {
+        EXPECT_GE(p.queued_ns, p.late_ns / 2) << p.late_ns;
+      }
+    }
+  }
+  EXPECT_GE(seen, 1) << s.pauses.size() << " pauses kept, the longest " << s.late_max_us << " us";
 }
 
 TEST(StallProbe, RejectsABadPeriodOrPriority) {

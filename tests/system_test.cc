@@ -674,6 +674,19 @@ void ExpectHostPauseRecovered(const std::string& vendor, int domain) {
       vendor.c_str(), kPauseMs, pause_periods, skipped, Number(j, "joint_io_deadline_missed"),
       Number(j, "deadline_missed"));
   EXPECT_GE(skipped, pause_periods - 2) << j;  // the pause's periods are counted, not hidden
+  // Every miss is timed, and those of the pause are put down to it: none the attribution leaves
+  // unexplained falls within the pause or the 50 ms after it (misses elsewhere, on this VM's
+  // own pauses, may be either).
+  EXPECT_EQ(Number(j, "misses_untimed"), 0.0) << j;
+  EXPECT_EQ(Number(j, "misses_timed"), Number(j, "deadline_missed")) << j;
+  EXPECT_GE(Number(j, "misses_explained"), 1.0) << "the pause caused no explained miss: " << j;
+  const double pause_at_s = std::stod(r.out.substr(at + std::string("imp_run: at ").size()));
+  for (int i = 0; i < static_cast<int>(Number(j, "misses_unexplained")) && i < 20; ++i) {
+    const double t = Number(j, "misses_unexplained_first_s", i);
+    EXPECT_FALSE(t >= pause_at_s && t <= pause_at_s + kPauseMs * 1e-3 + 0.05)
+        << "a miss at " << t << " s, during the pause at " << pause_at_s
+        << " s, unexplained: " << j;
+  }
   EXPECT_LT(Number(j, "joint_io_deadline_missed"), 0.10 * Number(j, "expected")) << j;
   if (host_late_ms < 1.5 * kPauseMs + 5) {
     const double lockstep =

@@ -54,7 +54,7 @@ if(IMP_BUILD_DDS)
   add_library(imp_run_lib STATIC
     run/child_process.cc run/run_options.cc run/system_launch.cc run/supervisor.cc
     run/system_monitor.cc run/fault_plan.cc run/fault_runner.cc run/fault_judge.cc
-    run/run_json.cc run/status_file.cc run/recording_check.cc run/study_runs.cc)
+    run/run_json.cc run/miss_report.cc run/status_file.cc run/recording_check.cc run/study_runs.cc)
   target_include_directories(imp_run_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(imp_run_lib PUBLIC Imp::runtime Imp::score Imp::cli imp_record_lib
                         imp_design_lib nlohmann_json::nlohmann_json PRIVATE Imp::warnings)

@@ -9,6 +9,8 @@ add_library(imp_runtime_lib STATIC
   cpus.cc
   latency_stats.cc
   log.cc
+  miss_attribution.cc
+  miss_timeline.cc
   periodic_clock.cc
   stall_probe.cc
   stop_signal.cc)

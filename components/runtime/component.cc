@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "imp/error.h"
 #include "runtime/periodic_clock.h"
 #include "wire/convert.h"
 #include "wire/inbound.h"
@@ -17,7 +18,19 @@ Component::Component(ProcessContext& ctx, std::vector<PeerRequirement> peers)
                                                                    ctx.qos.diagnostics)),
       commands_(ctx.participant->CreateReader<msg::ModeCommand>(
           contract::kModeCommand, ctx.qos.command,
-          [this](const msg::ModeCommand& c) { command_box_.Put(c); })) {}
+          [this](const msg::ModeCommand& c) { command_box_.Put(c); })) {
+  // An observation aid: a file that cannot be written costs the timeline, never the run
+  // (imp_run then reports the misses as untimed). Tried now, so that the warning comes early.
+  if (!ctx.options.miss_timeline.empty()) {
+    try {
+      auto misses = std::make_unique<MissTimeline>();
+      WriteMissTimeline(*misses, ctx.options.miss_timeline);
+      misses_ = std::move(misses);
+    } catch (const Error& e) {
+      Log(LogLevel::kWarn, ctx_.name, std::string(e.what()) + " (no miss timeline kept)");
+    }
+  }
+}
 
 std::optional<msg::ModeCommand> Component::TakeCommand() {
   std::lock_guard<std::mutex> lock(command_notifier_.mutex());
@@ -120,12 +133,23 @@ ComponentCounters Component::Reported() const {
   return r;
 }
 
+void Component::NoteMisses() {
+  if (!misses_ || !counting_ || finished_) return;
+  if (poll_) {
+    dds_counts_ = ComponentCounters{};
+    poll_(&dds_counts_);
+  }
+  misses_->Note(MonotonicNs(), Reported().deadline_missed);
+}
+
 void Component::Publish() {
   last_publish_ns_ = MonotonicNs();
   if (poll_ && !finished_) {
     dds_counts_ = ComponentCounters{};
     poll_(&dds_counts_);
   }
+  if (misses_ && counting_ && !finished_)
+    misses_->Note(last_publish_ns_, Reported().deadline_missed);
   msg::Diagnostics d;
   d.header = wire::MakeHeader(seq_++, last_publish_ns_, ctx_.name);
   d.component = ctx_.name;
@@ -163,6 +187,13 @@ void Component::LogSummary() const {
       static_cast<unsigned long long>(r.torque_rate_limited),
       static_cast<unsigned long long>(r.conflicting_answers), s.p50_us, s.p99_us, s.max_us);
   Log(ctx_.name, line);
+  if (misses_) {
+    try {
+      WriteMissTimeline(*misses_, ctx_.options.miss_timeline);
+    } catch (const Error& e) {
+      Log(LogLevel::kError, ctx_.name, e.what());
+    }
+  }
 }
 
 }  // namespace imp::runtime

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "imp/transport/transport.h"
 #include "runtime/latency_stats.h"
 #include "runtime/mailbox.h"
+#include "runtime/miss_timeline.h"
 #include "runtime/process.h"
 
 namespace imp::runtime {
@@ -67,7 +69,10 @@ class Component {
   LatencyStats& latency() { return latency_; }
   /// Adds DDS status counts gathered by `poll` (called on every Publish()).
   void SetStatusPoll(std::function<void(ComponentCounters*)> poll) { poll_ = std::move(poll); }
-  /// Logs the final summary line.
+  /// With --miss-timeline: notes the misses counted since the last call, at this instant
+  /// (CycleDriver calls it every cycle). Same thread rules as Publish().
+  void NoteMisses();
+  /// Logs the final summary line (and writes the miss timeline, if kept).
   void LogSummary() const;
 
  private:
@@ -97,6 +102,7 @@ class Component {
   LatencyStats latency_{1 << 20};
   std::uint64_t seq_ = 0;
   std::uint64_t last_publish_ns_ = 0;
+  std::unique_ptr<MissTimeline> misses_;  // with --miss-timeline only
 };
 
 }  // namespace imp::runtime

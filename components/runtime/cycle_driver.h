@@ -155,6 +155,7 @@ class CycleDriver {
     while (!ctx_.stop->requested()) {
       const bool ready = take(kPoll);
       component_.MaybePublish();
+      component_.NoteMisses();
       if (!ready) continue;
       component_.StartCounting();
       cycle();
@@ -181,6 +182,7 @@ class CycleDriver {
       }
       ++ticks;
       component_.MaybePublish();
+      component_.NoteMisses();  // those of the tick before, at about when they were counted
       if (!take()) continue;
       component_.StartCounting();
       cycle();
@@ -197,6 +199,7 @@ class CycleDriver {
     trigger.OnArrival([&](const T& m) {
       std::lock_guard<std::mutex> lock(cycle_mutex);
       cycle(m);
+      component_.NoteMisses();
     });
     auto next_publish = std::chrono::steady_clock::now();
     while (!ctx_.stop->requested()) {
@@ -209,6 +212,7 @@ class CycleDriver {
       if (woke_ns > due_ns + static_cast<std::uint64_t>(every.count())) paused_until_ns_ = woke_ns;
       std::lock_guard<std::mutex> lock(cycle_mutex);
       if (between_cycles_) between_cycles_();
+      component_.NoteMisses();  // those of a silence, with no cycle to note them
       if (std::chrono::steady_clock::now() >= next_publish) {
         component_.MaybePublish();
         next_publish = std::chrono::steady_clock::now() + kPoll;

@@ -53,6 +53,10 @@ void AddCommonOptions(CLI::App& app, ProcessOptions& o) {
   app.add_option("--security", o.security_folder,
                  "DDS Security with the identity in DIR (made by imp_deploy keys; default: none)")
       ->type_name("DIR");
+  app.add_option("--miss-timeline", o.miss_timeline,
+                 "write when each deadline miss was noticed (CLOCK_MONOTONIC ns) to FILE at exit, "
+                 "for imp_run's attribution to host pauses (docs/qos.md)")
+      ->type_name("FILE");
   app.add_option("--profile", o.profile, "plant profile override (ideal, rig or a path)");
   app.add_option("--law", o.law, "control law override (" + LawNameList() + ")")
       ->check(cli::ParsedBy([](const std::string& v) { ParseLaw(v); }, "LAW"));

@@ -38,6 +38,8 @@ struct ProcessOptions {
   std::vector<std::string> discovery_servers;
   bool loopback_only = true;
   std::string security_folder;  ///< --security: this process's identity folder; empty: none
+  /// --miss-timeline: where the times of its deadline misses go at exit; empty: not kept.
+  std::string miss_timeline;
 };
 
 /// Everything a process body needs, built and validated by RunProcess. The process's own

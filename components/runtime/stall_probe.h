@@ -10,6 +10,8 @@
 #include <thread>
 #include <vector>
 
+#include "runtime/miss_attribution.h"
+
 namespace imp::runtime {
 
 /// Lateness of the probe's wake-ups over its lifetime.
@@ -20,6 +22,13 @@ struct StallSummary {
   std::uint64_t late_over_100us = 0, late_over_1ms = 0, late_over_5ms = 0;
   double late_p50_us = 0, late_p99_us = 0;  ///< to the 10 us of the histogram
   double late_max_us = 0;
+  /// Every wake-up late by more than 100 us (those late_over_100us counts), all CPUs, in no
+  /// particular order (the first kPausesKept per CPU; the rest counted in pauses_dropped).
+  std::vector<HostPause> pauses;
+  std::uint64_t pauses_dropped = 0;
+  /// Whether each thread could read its run delay (/proc/thread-self/schedstat): if not, every
+  /// pause's queued_ns is 0.
+  bool run_delay_known = false;
 };
 
 /// One SCHED_FIFO thread pinned to each online CPU sleeps `period` at a time (absolute
@@ -27,7 +36,8 @@ struct StallSummary {
 /// than a stream's deadline slack shows that the machine itself (another vCPU's host, an
 /// interrupt storm) paused, so a deadline missed then is not the software's: on this project's
 /// 2-vCPU rig such pauses of 1.5–4.7 ms come several times in 10 s. Costs one short wake-up
-/// per period and CPU. Preconditions: period > 0, priority 1..99.
+/// per period and CPU (and one 2 us read of its own schedstat: how much of a late wake-up it
+/// spent queued). Preconditions: period > 0, priority 1..99.
 class StallProbe {
  public:
   StallProbe(std::chrono::nanoseconds period, int priority);
@@ -39,12 +49,16 @@ class StallProbe {
   StallSummary Stop();
 
  private:
-  static constexpr int kBucketNs = 10000;  // histogram: 10 us buckets up to 50 ms
+  static constexpr std::uint64_t kPauseFloorNs = 100000;  // below: scheduling noise
+  static constexpr std::size_t kPausesKept = 1 << 16;     // 1 MiB per CPU, reserved up front
+  static constexpr int kBucketNs = 10000;                 // histogram: 10 us buckets up to 50 ms
   static constexpr int kBuckets = 5000;
   struct PerCpu {
     std::vector<std::uint32_t> buckets = std::vector<std::uint32_t>(kBuckets + 1, 0);
     std::uint64_t wakeups = 0, over_100us = 0, over_1ms = 0, over_5ms = 0, max_ns = 0;
-    bool realtime = false;
+    std::vector<HostPause> pauses;
+    std::uint64_t pauses_dropped = 0;
+    bool realtime = false, run_delay_known = false;
   };
   void Probe(PerCpu* mine, int cpu);
 

@@ -69,6 +69,19 @@ Json RunJson(const RunRecord& r) {
     j["host_late_max_us"] = p.late_max_us;
     j["host_probe_realtime"] = p.realtime_cpus == p.cpus && p.cpus > 0;
   }
+  if (r.misses) {
+    const MissReport& m = *r.misses;
+    j["misses_timed"] = m.attribution.timed;
+    j["misses_explained"] = m.attribution.explained;
+    j["misses_explained_queued"] = m.attribution.explained_queued;
+    j["misses_unexplained"] = m.attribution.unexplained();
+    j["misses_untimed"] = m.untimed;
+    Json first = Json::array();
+    for (std::uint64_t t : m.attribution.unexplained_ns)
+      first.push_back(1e-9 * static_cast<double>(static_cast<std::int64_t>(t - m.run_start_ns)));
+    j["misses_unexplained_first_s"] = first;  // since the run command
+    if (!m.missing.empty()) j["misses_timelines_missing"] = m.missing;
+  }
   for (const auto& [name, u] : r.usage) {
     j[name + "_cpu_s"] = u.cpu_s;
     j[name + "_peak_rss_mib"] = u.peak_rss_mib;

@@ -15,6 +15,7 @@
 #include "imp/contract/messages.h"
 #include "run/child_process.h"
 #include "run/fault_judge.h"
+#include "run/miss_report.h"
 #include "runtime/stall_probe.h"
 
 namespace imp::tools {
@@ -38,6 +39,7 @@ struct RunRecord {
   /// imp/transport/refusals.h: counted on Fast DDS; Cyclone 0.10 reports none).
   std::uint64_t refused_participants = 0;
   std::optional<runtime::StallSummary> platform;  ///< the stall probe's (wall mode)
+  std::optional<MissReport> misses;  ///< the misses set against the probe's pauses (wall mode)
   std::vector<std::pair<std::string, ChildProcess::Usage>> usage;  ///< per process, start order
   FaultVerdict verdict;
   std::optional<RecordingBeforeFault> recording;

@@ -38,6 +38,7 @@
 #include "run/system_launch.h"
 #include "run/system_monitor.h"
 #include "runtime/cpu_idle_poll.h"
+#include "runtime/periodic_clock.h"
 #include "runtime/stall_probe.h"
 #include "runtime/stop_signal.h"
 #include "score/state_score.h"
@@ -46,6 +47,8 @@ namespace {
 
 using namespace imp;
 using namespace imp::tools;
+
+constexpr double kProbePeriod_s = 0.0005;  // the stall probe's period
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -139,7 +142,9 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   // paused shows here as a late wake-up of a real-time thread.
   std::unique_ptr<runtime::StallProbe> stall_probe;
   if (o.stall_probe && o.wall())
-    stall_probe = std::make_unique<runtime::StallProbe>(std::chrono::microseconds(500), 99);
+    stall_probe = std::make_unique<runtime::StallProbe>(
+        std::chrono::nanoseconds(std::llround(kProbePeriod_s * 1e9)), 99);
+  const std::uint64_t run_start_ns = runtime::MonotonicNs();
   monitor.SendRun();
   phase = "running";
   report(true);
@@ -271,6 +276,27 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
   r.received = seen.states.size();
   r.expected = steps;
   r.diagnostics = seen.diagnostics;
+  if (r.platform) {  // the processes have exited: their miss timelines are written
+    const double deadline_s = qos.periodic.deadline
+                                  ? std::chrono::duration<double>(*qos.periodic.deadline).count()
+                                  : 2 * config.h_s;
+    r.misses =
+        AttributeRunMisses(prefix, seen.diagnostics, r.platform->pauses,
+                           runtime::RuleFor(config.h_s, deadline_s, kProbePeriod_s), run_start_ns);
+    const MissReport& m = *r.misses;
+    std::fprintf(stderr,
+                 "imp_run: deadline misses: %llu timed, %llu of them explained by host pauses "
+                 "(>= %.0f us within %.1f ms before; %llu by pauses in which this kernel kept "
+                 "the probe queued), %llu unexplained, %llu untimed\n",
+                 static_cast<unsigned long long>(m.attribution.timed),
+                 static_cast<unsigned long long>(m.attribution.explained), 0.5e6 * config.h_s,
+                 1e3 * (deadline_s + 2 * config.h_s),
+                 static_cast<unsigned long long>(m.attribution.explained_queued),
+                 static_cast<unsigned long long>(m.attribution.unexplained()),
+                 static_cast<unsigned long long>(m.untimed));
+    for (const std::string& why : m.missing)
+      std::fprintf(stderr, "imp_run: no miss timeline for %s\n", why.c_str());
+  }
   r.steps_per_s = static_cast<double>(steps_run) / run_s;
   if (states != nullptr) *states = seen.states;
   r.refused_participants = transport::RefusedParticipants().count;

@@ -2,6 +2,7 @@
 
 #include "imp/contract/topics.h"
 #include "imp/error.h"
+#include "run/miss_report.h"
 
 namespace imp::tools {
 
@@ -46,6 +47,9 @@ std::vector<ChildSpec> SystemProcesses(const RunOptions& o, const Law& law,
       argv.insert(argv.end(), {"--device", o.device});
     if (name == "joint_io" && !o.joint_device.empty())
       argv.insert(argv.end(), {"--device", o.joint_device});
+    if (o.wall() && o.stall_probe)  // the times of its misses, for their attribution
+      argv.insert(argv.end(),
+                  {"--miss-timeline", MissTimelinePath(o.logs + "/" + LawName(law) + "_", name)});
     specs.push_back(Launched(o, law, name, argv));
     if (name == "plant" && o.netft()) {  // the box, before its client, on its host's vendor
       std::vector<std::string> box = Common(o, bin_dir, kNetFtEmulator, o.VendorOf("force_sensor"));
