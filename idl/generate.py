@@ -465,7 +465,40 @@ def load_contract(path, module):
             raise GenerateError(path, line, f"'{key}' is declared in the IDL now (enum "
                                 f"{'Mode' if key == 'modes' else 'Command'})")
     contract["stop_order"] = check_stop_order(path, doc, line)
+    contract["publishers"] = topic_publishers(path, doc, line, contract)
     return contract
+
+
+def topic_publishers(path, doc, line, contract):
+    """{topic: [identity, ...]} of the `access:` table: who may publish each topic by name (the
+    components with `all:` added; identities allowed "*" — the bridge — are left out, they only
+    forward). Without an `access:` table every topic's list is empty (unknown)."""
+    access = doc.get("access")
+    if access is None:
+        return {t["name"]: [] for t in contract["topics"]}
+    where = access.get("__line__", line) if isinstance(access, dict) else line
+    if not isinstance(access, dict) or "all" not in access:
+        raise GenerateError(path, where, "access: expected a mapping with an 'all' entry")
+    known = {t["name"] for t in contract["topics"]}
+    rules = {}
+    for identity, rule in access.items():
+        if identity == "__line__":
+            continue
+        rl = rule.get("__line__", where) if isinstance(rule, dict) else where
+        if not isinstance(rule, dict) or not isinstance(rule.get("publish"), list):
+            raise GenerateError(path, rl, f"access: {identity}: expected {{publish: [...], ...}}")
+        for topic in rule["publish"]:
+            if topic != "*" and topic not in known:
+                raise GenerateError(path, rl, f"access: {identity}: unknown topic {topic!r}")
+        rules[identity] = rule["publish"]
+    common = rules.pop("all")
+    publishers = {name: [] for name in known}
+    for identity, publish in rules.items():
+        topics = publish + (common if identity in contract["components"] else [])
+        for topic in topics:
+            if topic != "*" and identity not in publishers[topic]:
+                publishers[topic].append(identity)
+    return publishers
 
 
 # --------------------------------------------------------------------------------------------------
@@ -634,12 +667,16 @@ def emit_topics_h(contract, sources):
     out.append("/// One topic of the system.\nstruct TopicInfo {\n  const char* name;\n"
                "  msg::MessageType type;\n  QosClass qos_class;\n"
                "  int system_writers;  ///< writers in the paper's system (imp_run and its five processes)\n"
+               "  /// Who contract.yaml's access: lets publish it, comma-separated (components and\n"
+               "  /// tools by name, e.g. \"impedance_controller\"); empty: not declared.\n"
+               "  const char* publishers;\n"
                "};\n\n")
     out.append(f"/// Every topic, in the order of contract.yaml.\n"
                f"inline constexpr std::array<TopicInfo, {len(topics)}> kTopics = {{{{\n")
     for t in topics:
         out.append(f"    {{\"{t['name']}\", msg::MessageType::k{t['type']}, "
-                   f"QosClass::k{camel(t['qos'])}, {t['writers']}}},\n")
+                   f"QosClass::k{camel(t['qos'])}, {t['writers']}, "
+                   f"\"{','.join(contract['publishers'][t['name']])}\"}},\n")
     out.append("}};\n\n")
     comps = contract["components"]
     out.append(f"/// The processes of the system (Diagnostics.component, the system YAML's sections).\n"

@@ -9,6 +9,7 @@
 
 #include "bridge/vendor_bridge.h"
 #include "imp/contract/topics.h"
+#include "imp/error.h"
 #include "test_support.h"
 
 namespace imp::bridge {
@@ -170,6 +171,60 @@ TEST(VendorBridgeTest, ReaderBehindTheBridgeSeesItsWriterFallSilent) {
   EXPECT_TRUE(reader_b.WaitFor(
       [&](const tp::ReaderStatus& s) { return s.liveliness_lost > before.liveliness_lost; }, kWait))
       << "no liveliness event behind the bridge";
+}
+
+}  // namespace
+}  // namespace imp::bridge
+
+namespace imp::bridge {
+namespace {
+
+// As imp_bridge runs it (contract directions): with the controller behind the bridge (side B),
+// JointCommand gets a bridge writer on side A only and JointState (joint_io's, side A) one on
+// side B only, so joint_io sees one JointCommand writer, not a silent second one; Diagnostics,
+// which every component writes, both ways. (Domains of the first test: these tests run alone.)
+TEST(VendorBridgeTest, ContractDirectionsMakeAWriterOnlyWhereThePublishersSendTo) {
+  BridgeOptions o;
+  o.b_sources = {"impedance_controller"};
+  o.contract_directions = true;
+  const auto topic = [](const char* name) {
+    for (const contract::TopicInfo& t : contract::AllTopics()) {
+      if (std::string(t.name) == name) return t;
+    }
+    throw Error(std::string("no topic ") + name);
+  };
+  using Ways = std::pair<bool, bool>;  // {A to B, B to A}
+  EXPECT_EQ(Directions(topic(contract::kJointCommand), o), Ways(false, true));
+  EXPECT_EQ(Directions(topic(contract::kJointState), o), Ways(true, false));
+  EXPECT_EQ(Directions(topic(contract::kDiagnostics), o), Ways(true, true));
+  EXPECT_EQ(Directions(topic(contract::kModeCommand), o), Ways(true, false));  // the operator's
+  BridgeOptions generic = o;
+  generic.contract_directions = false;
+  EXPECT_EQ(Directions(topic(contract::kJointCommand), generic), Ways(true, true));
+
+  contract::TopicQos qos;
+  qos.reliable = true;
+  auto a = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA, "a"));
+  auto b = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 1, "b"));
+  auto bridge_a =
+      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA, "bridge_a"));
+  auto bridge_b =
+      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 1, "bridge_b"));
+  const auto ignore = [](const auto&) {};
+  auto a_command = a->CreateReader<msg::JointCommand>(contract::kJointCommand, qos, ignore);
+  auto b_command = b->CreateReader<msg::JointCommand>(contract::kJointCommand, qos, ignore);
+  auto a_state = a->CreateReader<msg::JointState>(contract::kJointState, qos, ignore);
+  auto b_state = b->CreateReader<msg::JointState>(contract::kJointState, qos, ignore);
+  auto a_diagnostics = a->CreateReader<msg::Diagnostics>(contract::kDiagnostics, qos, ignore);
+  auto b_diagnostics = b->CreateReader<msg::Diagnostics>(contract::kDiagnostics, qos, ignore);
+  VendorBridge bridge(*bridge_a, *bridge_b, Profile(qos), o);
+  EXPECT_TRUE(a_command.WaitForMatch(1, kWait));
+  EXPECT_TRUE(b_state.WaitForMatch(1, kWait));
+  EXPECT_TRUE(a_diagnostics.WaitForMatch(1, kWait));
+  EXPECT_TRUE(b_diagnostics.WaitForMatch(1, kWait));
+  // Discovered with the writers above (Diagnostics' are made last), so absent, not late.
+  EXPECT_EQ(b_command.MatchedWriters(), 0);
+  EXPECT_EQ(a_state.MatchedWriters(), 0);
 }
 
 }  // namespace

@@ -186,7 +186,7 @@ TEST_F(DeployTest, DownLeavesNoProcessAndNoNamespace) {
   const CommandResult status = Execute(ImpDeploy(state_) + " status");
   EXPECT_EQ(status.status, 0) << status.out;
   const std::vector<int> pids =
-      AlivePids(status.out, "(\\w+) +pid +([0-9]+) alive mode (ready|running)");
+      AlivePids(status.out, "(\\w+) +pid +([0-9]+) alive mode \\S+");  // any mode (a hold too)
   EXPECT_EQ(pids.size(), 5u) << status.out;
   // What UpFailureTest's leftover check finds while a run is up: supervisor, imp_run, five
   // components (and the `ip netns exec` and /usr/bin/env wrappers until they exec).
@@ -218,8 +218,9 @@ TEST_F(DeployTest, AKilledSupervisorLeavesNoProcessRunning) {
   const CommandResult status = Execute(ImpDeploy(state_) + " status");
   const std::vector<int> supervisor = AlivePids(status.out, "(supervisor) pid ([0-9]+) alive");
   ASSERT_EQ(supervisor.size(), 1u) << status.out;
-  const std::vector<int> pids =
-      AlivePids(status.out, "(\\w+) +pid +([0-9]+) alive mode (ready|running)");
+  // Alive in any mode: a host pause may have put joint_io in its hold already (seen in CI:
+  // 9-35 deadline misses at once), which changes nothing of what a killed supervisor leaves.
+  const std::vector<int> pids = AlivePids(status.out, "(\\w+) +pid +([0-9]+) alive mode \\S+");
   ASSERT_EQ(pids.size(), 5u) << status.out;
   ASSERT_EQ(::kill(supervisor[0], SIGKILL), 0);
   constexpr double kBound_s = 15.0;  // imp_run's stop sequence, each process's DDS teardown

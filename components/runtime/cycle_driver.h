@@ -114,17 +114,19 @@ class CycleDriver {
       const bool all =
           find(trigger, seq, &trigger_in) &&
           std::apply([&](Arrived<U>&... a) { return (find(others, seq, &a) && ...); }, o);
-      if (!missed.empty()) {
-        ctx_.stop->Request();
-        return true;
-      }
+      if (!missed.empty()) return true;  // ends the wait; the stop is requested outside the lock
       if (!all) return false;
       t = trigger_in.sample;
       next = seq + 1;
       return true;
     };
     RunEachStep(
-        [&](auto timeout) { return notifier_.WaitFor(step_complete, timeout) && missed.empty(); },
+        [&](auto timeout) {
+          const bool complete = notifier_.WaitFor(step_complete, timeout);
+          if (missed.empty()) return complete;
+          ctx_.stop->Request();  // RunEachStep then returns: the loop cannot go on
+          return false;
+        },
         run);
     if (missed.empty()) return 0;
     Log(LogLevel::kError, ctx_.name, "lockstep input lost: " + missed);

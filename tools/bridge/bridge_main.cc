@@ -46,6 +46,7 @@ tp::Vendor VendorNamed(const std::string& option, const std::string& name) {
 
 int main(int argc, char** argv) {
   bridge::BridgeOptions options;
+  options.contract_directions = true;  // each topic only the ways its publishers can send it
   std::optional<tp::Vendor> b_vendor;
   std::optional<int> b_domain;
   std::vector<std::string> b_peers;

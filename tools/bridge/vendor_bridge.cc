@@ -10,6 +10,7 @@
 #include "imp/contract/messages.h"
 #include "imp/contract/qos_profile.h"
 #include "record/recorder.h"
+#include "record/topic_filter.h"
 
 namespace imp::bridge {
 
@@ -87,25 +88,39 @@ class Forwarder {
 
 }  // namespace
 
+std::pair<bool, bool> Directions(const contract::TopicInfo& topic, const BridgeOptions& options) {
+  if (!options.contract_directions || topic.publishers[0] == '\0') return {true, true};
+  bool a_to_b = false, b_to_a = false;
+  for (const std::string& p : record::SplitPatterns(topic.publishers, topic.name)) {
+    (options.b_sources.count(p) != 0 ? b_to_a : a_to_b) = true;
+  }
+  return {a_to_b, b_to_a};
+}
+
 template <class T>
 struct VendorBridge::TypedLink final : VendorBridge::Link {
   TypedLink(tp::Participant& a, tp::Participant& b, const contract::TopicInfo& topic,
-            const contract::QosProfile& qos, const std::set<std::string>& b_sources)
-      : name(topic.name), b_sources(b_sources) {
+            const contract::QosProfile& qos, const BridgeOptions& options)
+      : name(topic.name), b_sources(options.b_sources) {
     const contract::TopicQos& offered = contract::QosOf(qos, topic.qos_class);
     const contract::TopicQos reader_qos = record::RecorderQos(offered, /*best_effort=*/false);
-    to_a.emplace(a.CreateWriter<T>(name, offered));
-    to_b.emplace(b.CreateWriter<T>(name, offered));
-    a_forwarder.emplace(*to_b, a_to_b, write_errors);
-    b_forwarder.emplace(*to_a, b_to_a, write_errors);
+    const auto [forward_a_to_b, forward_b_to_a] = Directions(topic, options);
+    if (forward_b_to_a) to_a.emplace(a.CreateWriter<T>(name, offered));
+    if (forward_a_to_b) to_b.emplace(b.CreateWriter<T>(name, offered));
+    if (forward_a_to_b) a_forwarder.emplace(*to_b, a_to_b, write_errors);
+    if (forward_b_to_a) b_forwarder.emplace(*to_a, b_to_a, write_errors);
     // A sample whose source lives on the far side is one this bridge wrote there itself (or a
     // far-side writer seen twice): forwarding it back would loop.
-    from_a.emplace(a.CreateReader<T>(name, reader_qos, [this](const T& v) {
-      if (this->b_sources.count(v.header.source) == 0) a_forwarder->Push(v);
-    }));
-    from_b.emplace(b.CreateReader<T>(name, reader_qos, [this](const T& v) {
-      if (this->b_sources.count(v.header.source) != 0) b_forwarder->Push(v);
-    }));
+    if (forward_a_to_b) {
+      from_a.emplace(a.CreateReader<T>(name, reader_qos, [this](const T& v) {
+        if (this->b_sources.count(v.header.source) == 0) a_forwarder->Push(v);
+      }));
+    }
+    if (forward_b_to_a) {
+      from_b.emplace(b.CreateReader<T>(name, reader_qos, [this](const T& v) {
+        if (this->b_sources.count(v.header.source) != 0) b_forwarder->Push(v);
+      }));
+    }
   }
   ~TypedLink() override {
     from_a.reset();  // no callback runs once the readers are gone
@@ -129,7 +144,7 @@ VendorBridge::VendorBridge(tp::Participant& a, tp::Participant& b, const contrac
   for (const contract::TopicInfo& topic : options.topics) {
     msg::VisitMessageType(topic.type, [&](auto tag) {
       using T = typename decltype(tag)::type;
-      links_.push_back(std::make_unique<TypedLink<T>>(a, b, topic, qos, options.b_sources));
+      links_.push_back(std::make_unique<TypedLink<T>>(a, b, topic, qos, options));
     });
   }
 }

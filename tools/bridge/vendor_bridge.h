@@ -13,6 +13,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "imp/contract/qos_profile.h"
@@ -27,7 +28,15 @@ struct BridgeOptions {
   /// header.source of every writer on side B (e.g. "plant", "force_sensor"); every other source
   /// is taken to be on side A.
   std::set<std::string> b_sources;
+  /// Forward a topic only the ways its publishers (contract.yaml's access:) can send it: no
+  /// writer on a side where nothing would be forwarded to (to joint_io a silent second
+  /// JointCommand writer is a rogue answerer), and nothing forwarded that the contract does not
+  /// let that side's sources publish. Off: every topic both ways (a generic bridge).
+  bool contract_directions = false;
 };
+
+/// Which ways `topic` is forwarded under `options`: {A to B, B to A}.
+std::pair<bool, bool> Directions(const contract::TopicInfo& topic, const BridgeOptions& options);
 
 /// Forwarded samples of one topic.
 struct BridgeTopicStats {
