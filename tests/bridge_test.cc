@@ -39,6 +39,19 @@ BridgeOptions JointStateOnly() {
   return o;
 }
 
+// Two sides that meet only through a bridge: `a` (Fast DDS, `domain`) and `b` (Cyclone,
+// domain + 1), and the bridge's own participant on each.
+struct Sides {
+  explicit Sides(int domain)
+      : a(tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, domain, "a"))),
+        b(tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, domain + 1, "b"))),
+        bridge_a(
+            tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, domain, "bridge_a"))),
+        bridge_b(tp::CreateParticipant(
+            tp::testing::Config(tp::Vendor::kCyclone, domain + 1, "bridge_b"))) {}
+  std::unique_ptr<tp::Participant> a, b, bridge_a, bridge_b;
+};
+
 msg::JointState Sample(const char* source, int i) {
   msg::JointState s = tp::testing::MakeSample<msg::JointState>(i);
   s.header.source = source;
@@ -65,12 +78,8 @@ TEST(VendorBridgeTest, ForwardsEveryTopicSampleEachWayAndNeverBack) {
   contract::TopicQos qos;
   qos.reliable = true;
   qos.history_depth = 0;  // keep all: this test is about the bridge, not about history depth
-  auto a = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA, "a"));
-  auto b = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 1, "b"));
-  auto bridge_a =
-      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA, "bridge_a"));
-  auto bridge_b =
-      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 1, "bridge_b"));
+  Sides sides(kDomainA);
+  auto& [a, b, bridge_a, bridge_b] = sides;
   Collector<msg::JointState> on_a, on_b;
   auto reader_a = a->CreateReader<msg::JointState>(kTopic, qos, [&](auto& s) { on_a.Add(s); });
   auto reader_b = b->CreateReader<msg::JointState>(kTopic, qos, [&](auto& s) { on_b.Add(s); });
@@ -146,12 +155,8 @@ TEST(VendorBridgeTest, ReaderBehindTheBridgeSeesItsWriterFallSilent) {
   qos.deadline = 20ms;
   qos.liveliness_lease = 100ms;
   qos.liveliness_kind = contract::LivelinessKind::kManualByTopic;
-  auto a = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA + 2, "a"));
-  auto b = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 3, "b"));
-  auto bridge_a =
-      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA + 2, "bridge_a"));
-  auto bridge_b =
-      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 3, "bridge_b"));
+  Sides sides(kDomainA + 2);
+  auto& [a, b, bridge_a, bridge_b] = sides;
   Collector<msg::JointState> on_b;
   auto reader_b = b->CreateReader<msg::JointState>(kTopic, qos, [&](auto& s) { on_b.Add(s); });
   auto writer_a = a->CreateWriter<msg::JointState>(kTopic, qos);
@@ -204,12 +209,8 @@ TEST(VendorBridgeTest, ContractDirectionsMakeAWriterOnlyWhereThePublishersSendTo
 
   contract::TopicQos qos;
   qos.reliable = true;
-  auto a = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA, "a"));
-  auto b = tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 1, "b"));
-  auto bridge_a =
-      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kFastDds, kDomainA, "bridge_a"));
-  auto bridge_b =
-      tp::CreateParticipant(tp::testing::Config(tp::Vendor::kCyclone, kDomainA + 1, "bridge_b"));
+  Sides sides(kDomainA);
+  auto& [a, b, bridge_a, bridge_b] = sides;
   const auto ignore = [](const auto&) {};
   auto a_command = a->CreateReader<msg::JointCommand>(contract::kJointCommand, qos, ignore);
   auto b_command = b->CreateReader<msg::JointCommand>(contract::kJointCommand, qos, ignore);
