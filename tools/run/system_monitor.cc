@@ -41,11 +41,12 @@ SystemMonitor::SystemMonitor(const RunOptions& o, const contract::QosProfile& qo
             std::lock_guard<std::mutex> lock(mutex_);
             if (seen_.states.size() < steps_) seen_.states.push_back(s);
           })),
-      diagnostics_(participant_->CreateReader<msg::Diagnostics>(
+      diagnostics_(participant_->CreateReaderWithOrigin<msg::Diagnostics>(
           contract::kDiagnostics, qos.diagnostics,
-          [this](const msg::Diagnostics& d) {
+          [this](const msg::Diagnostics& d, const tp::SampleOrigin& origin) {
             if (!wire::ValidDiagnostics(d)) return;  // malformed (a rogue writer): never used
             std::lock_guard<std::mutex> lock(mutex_);
+            diagnostics_writers_.emplace(tp::ToString(origin.writer), d.header.source);
             if (d.header.source == "imp_run") {  // its own report of a failed observer
               seen_.observer_reports[d.component] = d.reason;
               return;
@@ -104,9 +105,24 @@ std::string SystemMonitor::WhyNotReady(const std::vector<std::string>& names) co
       }
     }
   }
-  return out + "\n    imp_run matched " + std::to_string(diagnostics_.MatchedWriters()) +
+  // Which writers matched, by whose samples came from them: a component missing here was not
+  // discovered (or not authenticated); one listed as silent matched but sent nothing.
+  const tp::ReaderStatus s = diagnostics_.Status();
+  std::string matched;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (int i = 0; i < s.listed_writers; ++i) {
+      const std::string guid = tp::ToString(s.writers[i].guid);
+      const auto who = diagnostics_writers_.find(guid);
+      matched +=
+          "\n      " + guid + " " +
+          (who != diagnostics_writers_.end() ? who->second
+                                             : "(nothing received: imp_run's own, or silent)");
+    }
+  }
+  return out + "\n    imp_run matched " + std::to_string(s.matched_writers) +
          " Diagnostics writers and " + std::to_string(states_.MatchedWriters()) +
-         " ControllerState writers";
+         " ControllerState writers; the Diagnostics writers:" + matched;
 }
 
 bool SystemMonitor::AllFinished(const std::vector<std::string>& names) const {

@@ -9,6 +9,7 @@
 //             observer: component "recorder", "live" or "bridge", mode fault, source imp_run).
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -74,6 +75,9 @@ class SystemMonitor {
   mutable std::mutex mutex_;
   Observations seen_;
   std::uint64_t last_truth_ns_ = 0;  ///< CLOCK_MONOTONIC arrival of the newest PlantTruth
+  /// The writer each component's Diagnostics came from (to name the matched writers when a
+  /// start-up times out).
+  std::map<std::string, std::string> diagnostics_writers_;  ///< GUID text -> component
   msg::ModeCommand run_;
   // After the data they write to: readers stop delivering before it is destroyed.
   std::unique_ptr<transport::Participant> participant_;

@@ -44,7 +44,7 @@ struct MatchedWriter {
 
 /// Cumulative status of one reader, as reported by the DDS listener callbacks.
 struct ReaderStatus {
-  static constexpr int kListedWriters = 4;      ///< Matched writers whose GUIDs are kept.
+  static constexpr int kListedWriters = 8;      ///< Matched writers whose GUIDs are kept.
   std::uint64_t requested_deadline_missed = 0;  ///< periods in which no sample arrived
   std::uint64_t liveliness_changed = 0;         ///< liveliness-changed events received
   std::uint64_t liveliness_lost = 0;            ///< matched writers that went alive -> not alive
