@@ -75,9 +75,11 @@ int Run(runtime::ProcessContext& ctx, const PlantProcessConfig& process) {
       ctx.participant->CreateWriter<msg::PlantTruth>(contract::kPlantTruth, ctx.qos.state);
   runtime::Component component(
       ctx,
-      {{"encoder reader (joint_io)", [&] { return joints_writer.MatchedReaders() >= 1; }},
-       {"F/T reader (force_sensor, or imp_netft_emulator for --device netft)",
-        [&] { return wrench_writer.MatchedReaders() >= 1; }},
+      {runtime::ReadersMatched(ctx, "encoder reader (joint_io)", joints_writer, 1),
+       runtime::ReadersMatched(
+           ctx, "F/T reader (force_sensor, or imp_netft_emulator for --device netft)",
+           wrench_writer, 1),
+       runtime::ReadersMatched(ctx, "ground-truth readers", truth_writer, 0),
        {"actuator writer (joint_io)", [&] { return actuators.reader().MatchedWriters() >= 1; }}});
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
     c->deadline_missed = actuators.reader().RequestedDeadlineMissed();

@@ -301,6 +301,13 @@ if(IMP_BUILD_DDS)
   endif()
 endif()
 
+# --observers: a writer's readiness counts the recorder's reader beyond the system's (real
+# participants of each vendor, domains 221..222).
+if(IMP_BUILD_DDS)
+  imp_add_system_test(observers_test SOURCES observers_test.cc LIBS Imp::runtime
+    DISCOVER LABEL dds TIMEOUT 60 EXTRA NO_PRETTY_VALUES PARALLEL "*")
+endif()
+
 # The configuration error contract of every process binary: exit 2 with file:line and key,
 # before any DDS socket exists (observed with strace). Label "dds": it runs the DDS binaries.
 if(IMP_BUILD_DDS)

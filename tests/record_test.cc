@@ -161,7 +161,8 @@ TEST_P(RecordInteropTest, LockstepRecordingReadsBackCompletelyWithMcapCore) {
               " --record-compression " + c.compression);
   ASSERT_EQ(run.status, 0) << run.out;
   // 4000 steps of 2.5 ms; 11 topics, each with messages.
-  const CommandResult check = NodeCheck(file, "--no-gaps --min-messages 36000 --topics 11");
+  const CommandResult check =
+      NodeCheck(file, "--no-gaps --min-messages 36000 --topics 11 --steps 4000");
   ASSERT_EQ(check.status, 0) << check.out;
   std::printf("%s", check.out.c_str());
   EXPECT_GE(Count(check.out, "controller_states"), 4000);

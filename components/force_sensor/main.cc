@@ -57,7 +57,7 @@ int Run(runtime::ProcessContext& ctx, const ForceSensorProcessConfig& config) {
   runtime::Notifier notifier;  // the driver's; the device has its own
   runtime::Component component(
       ctx, {{device->Describe(), [&] { return device->Ready(); }},
-            {"Wrench reader (controller)", [&] { return writer.MatchedReaders() >= 1; }}});
+            runtime::ReadersMatched(ctx, "Wrench reader (controller)", writer, 1)});
   std::uint64_t restarts_logged = 0;
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
     const FtDeviceStatus s = device->Status();

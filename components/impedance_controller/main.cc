@@ -46,12 +46,11 @@ int Run(runtime::ProcessContext& ctx, const ControllerProcessConfig& config) {
       {"Wrench writer (force_sensor)", [&] { return wrench.reader().MatchedWriters() >= 1; }},
       {"CartesianSetpoint writer (trajectory_generator)",
        [&] { return setpoint.reader().MatchedWriters() >= 1; }},
-      {"JointCommand reader (joint_io)", [&] { return command_writer.MatchedReaders() >= 1; }}};
+      runtime::ReadersMatched(ctx, "JointCommand reader (joint_io)", command_writer, 1)};
+  // Simulated runs are always observed: nothing may be written to no one.
   const bool lockstep = ctx.options.clock == contract::ClockMode::kLockstep;
-  if (lockstep) {  // simulated runs are always observed: nothing may be written to no one
-    peers.push_back({"ControllerState reader (scorer or recorder)",
-                     [&] { return state_writer.MatchedReaders() >= 1; }});
-  }
+  peers.push_back(runtime::ReadersMatched(ctx, "ControllerState reader (scorer)", state_writer,
+                                          lockstep ? 1 : 0));
   runtime::Component component(ctx, peers);
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
     c->deadline_missed =

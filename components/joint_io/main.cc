@@ -81,7 +81,7 @@ void LogLine(void* name, const char* line) {
 
 int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
   const JointIoProcessConfig& config = setup.config;
-  const PlantDeviceContext plant{ctx.participant.get(), &ctx.qos, ctx.name};
+  const PlantDeviceContext plant{ctx.participant.get(), &ctx.qos, ctx.name, ctx.options.observers};
   const ImpJointDeviceHost host{const_cast<PlantDeviceContext*>(&plant), LogLine, &ctx.name};
   const std::shared_ptr<JointDevice> device =
       setup.plugin_device ? setup.plugin_device
@@ -98,8 +98,8 @@ int Run(runtime::ProcessContext& ctx, const JointIoSetup& setup) {
       ctx.participant->CreateWriter<msg::JointState>(contract::kJointState, ctx.qos.periodic);
   runtime::Component component(
       ctx, {{device->Describe(), [&] { return device->Ready(); }},
-            {"JointState readers (controller, trajectory_generator)",
-             [&] { return state_writer.MatchedReaders() >= 2; }},
+            runtime::ReadersMatched(ctx, "JointState readers (controller, trajectory_generator)",
+                                    state_writer, 2),
             {"JointCommand writer (controller)", [&] { return commands.MatchedWriters() >= 1; }}});
   std::string writers_reported;
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {

@@ -15,13 +15,15 @@ struct ImpJointDevice {
             [this](const imp::msg::PlantJoints& m) { samples.Put(m); })),
         writer(c.participant->CreateWriter<imp::msg::ActuatorCommand>(
             imp::contract::kActuatorCommand, c.qos->periodic)),
-        source(c.source) {}
+        source(c.source),
+        observers(c.observers) {}
 
   imp::runtime::Notifier notifier;
   imp::runtime::Mailbox<imp::msg::PlantJoints> samples{&notifier};
   imp::transport::Reader<imp::msg::PlantJoints> reader;
   imp::transport::Writer<imp::msg::ActuatorCommand> writer;
   std::string source;
+  int observers = 0;  // readers the writer waits for beyond the plant's (--observers)
 };
 
 namespace imp {
@@ -59,7 +61,7 @@ void Destroy(ImpJointDevice* d) { delete d; }
 int SelfCheck(ImpJointDevice*, char*, std::size_t) { return 0; }
 
 int Ready(ImpJointDevice* d) {
-  return d->reader.MatchedWriters() >= 1 && d->writer.MatchedReaders() >= 1 ? 1 : 0;
+  return d->reader.MatchedWriters() >= 1 && d->writer.MatchedReaders() >= 1 + d->observers ? 1 : 0;
 }
 
 int Enable(ImpJointDevice*, int) { return 0; }  // the plant's amplifiers are always on

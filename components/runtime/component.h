@@ -25,6 +25,18 @@ struct PeerRequirement {
   std::function<bool()> met;
 };
 
+/// A writer's requirement: `readers` of the system's readers matched (`what` names them), and
+/// beyond them one per observer of --observers (a recorder), whose readers a writer must have
+/// matched before the run's first sample or that sample never reaches them. `writer` must outlive
+/// the requirement.
+template <class T>
+PeerRequirement ReadersMatched(const ProcessContext& ctx, const std::string& what,
+                               const transport::Writer<T>& writer, int readers) {
+  const int observers = ctx.options.observers;
+  return {observers > 0 ? what + " and " + std::to_string(observers) + " observer(s)" : what,
+          [&writer, wanted = readers + observers] { return writer.MatchedReaders() >= wanted; }};
+}
+
 /// Counters a component reports; the cycle thread updates them, Publish() reads them.
 struct ComponentCounters {
   std::uint64_t cycles = 0;

@@ -57,6 +57,10 @@ void AddCommonOptions(CLI::App& app, ProcessOptions& o) {
                  "write when each deadline miss was noticed (CLOCK_MONOTONIC ns) to FILE at exit, "
                  "for imp_run's attribution to host pauses (docs/qos.md)")
       ->type_name("FILE");
+  app.add_option("--observers", o.observers,
+                 "N readers beyond the system's own (a recorder) that every writer of the run's "
+                 "streams must match before this process is ready (default: 0)")
+      ->check(IntIn(0, 8));
   app.add_option("--profile", o.profile, "plant profile override (ideal, rig or a path)");
   app.add_option("--law", o.law, "control law override (" + LawNameList() + ")")
       ->check(cli::ParsedBy([](const std::string& v) { ParseLaw(v); }, "LAW"));

@@ -40,6 +40,10 @@ struct ProcessOptions {
   std::string security_folder;  ///< --security: this process's identity folder; empty: none
   /// --miss-timeline: where the times of its deadline misses go at exit; empty: not kept.
   std::string miss_timeline;
+  /// --observers: readers beyond the system's own that each of its periodic and state writers
+  /// waits for before the process is ready (imp_run --record: 1, the recorder), so that an
+  /// observer misses no sample of the run: a writer sends only to the readers it has matched.
+  int observers = 0;
 };
 
 /// Everything a process body needs, built and validated by RunProcess. The process's own

@@ -36,9 +36,8 @@ int Run(runtime::ProcessContext& ctx, const TrajectoryProcessConfig& config) {
   auto writer = ctx.participant->CreateWriter<msg::CartesianSetpoint>(contract::kCartesianSetpoint,
                                                                       ctx.qos.periodic_ahead);
   runtime::Component component(
-      ctx,
-      {{"JointState writer (joint_io)", [&] { return joint.reader().MatchedWriters() >= 1; }},
-       {"CartesianSetpoint reader (controller)", [&] { return writer.MatchedReaders() >= 1; }}});
+      ctx, {{"JointState writer (joint_io)", [&] { return joint.reader().MatchedWriters() >= 1; }},
+            runtime::ReadersMatched(ctx, "CartesianSetpoint reader (controller)", writer, 1)});
   component.SetStatusPoll([&](runtime::ComponentCounters* c) {
     c->deadline_missed = joint.reader().RequestedDeadlineMissed() + writer.OfferedDeadlineMissed();
   });

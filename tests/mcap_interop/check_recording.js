@@ -1,5 +1,5 @@
 // Independent check of an imp_record MCAP file with @mcap/core (not our C++ reader):
-//   node check_recording.js FILE [--no-gaps] [--min-messages N] [--topics N]
+//   node check_recording.js FILE [--no-gaps] [--min-messages N] [--topics N] [--steps N]
 // Reads the file twice (stream reader with CRC checks, and indexed reader through the summary,
 // chunk and message indexes), decodes every payload with its schema (OMG IDL text, XCDR1) and
 // checks: both passes agree with the statistics record; each (topic, header.source) has strictly
@@ -11,7 +11,9 @@
 // message has a publish time (system clock) and the "recording" metadata holds the provenance
 // (date_utc, commit, config_sha256, h_s); 3: also every member `mode`, `command` and `law` is an
 // IDL enum and every recorded enum value is one of its enumerators; ControllerState values are
-// finite. Prints one JSON summary line; exit status 1 on a failure.
+// finite; with --steps N (a lockstep run of N steps), each of the streams written once per step
+// has at least N messages: none is missing from its start, which no seq gap shows. Prints one
+// JSON summary line; exit status 1 on a failure.
 "use strict";
 
 const fs = require("fs");
@@ -40,12 +42,13 @@ function fail(message) {
 }
 
 function parseArgs(argv) {
-  const args = { file: undefined, noGaps: false, minMessages: 1, topics: 0 };
+  const args = { file: undefined, noGaps: false, minMessages: 1, topics: 0, steps: 0 };
   for (let i = 0; i < argv.length; ++i) {
     const a = argv[i];
     if (a === "--no-gaps") args.noGaps = true;
     else if (a === "--min-messages") args.minMessages = Number(argv[++i]);
     else if (a === "--topics") args.topics = Number(argv[++i]);
+    else if (a === "--steps") args.steps = Number(argv[++i]);
     else if (!args.file) args.file = a;
     else fail(`unknown argument '${a}'`);
   }
@@ -209,6 +212,15 @@ async function main() {
   }
   if (messages.length < args.minMessages) {
     fail(`${messages.length} messages, expected at least ${args.minMessages}`);
+  }
+  // Written once per lockstep step (Diagnostics and ModeCommand are not).
+  const perStep = ["imp/joint_state", "imp/joint_command", "imp/wrench", "imp/cartesian_setpoint",
+    "imp/controller_state", "sim/plant_joints", "sim/plant_wrench", "sim/actuator_command",
+    "sim/plant_truth"];
+  for (const topic of args.steps > 0 ? perStep : []) {
+    if ((perTopic[topic] ?? 0) < args.steps) {
+      fail(`${topic}: ${perTopic[topic] ?? 0} messages, expected one per step (${args.steps})`);
+    }
   }
   if (args.topics > 0 && Object.keys(perTopic).length < args.topics) {
     fail(`messages on ${Object.keys(perTopic).length} topics, expected ${args.topics}`);

@@ -363,8 +363,11 @@ TEST(Revocation, ARevokedIdentityIsRefused) {
   }
 }
 
-// The folder of the secure recording (made once by SecureRecording.*) and its JointCommands.
-const std::string kRecordingDir = ::testing::TempDir() + "/secure_recording";
+// The folder of the secure recording (made once by SecureRecording.*) and its JointCommands. A
+// function, not a constant: TempDir() is this test process's own folder only once main has set
+// TEST_TMPDIR (a constant made before main was /tmp/secure_recording, shared with every other
+// test process, and SecureBridge.* once replayed SecureRecording.*'s file while it was written).
+std::string RecordingDir() { return ::testing::TempDir() + "/secure_recording"; }
 
 // imp_replay (identity `replay`, Fast DDS, on `domain`) of the secure recording's sensor and
 // setpoint streams, paced by the answers of a fresh controller and compared with the recorded
@@ -372,7 +375,7 @@ const std::string kRecordingDir = ::testing::TempDir() + "/secure_recording";
 void ExpectReplayReproducesTheRecording(int domain) {
   const CommandResult replay = Execute(
       kBin + "/imp_replay --domain " + std::to_string(domain) + " --security " + Keys("a") +
-      "/replay --input " + kRecordingDir +
+      "/replay --input " + RecordingDir() +
       "/secure.mcap --allow imp/joint_state,imp/wrench,imp/cartesian_setpoint --lockstep --arm "
       "--compare");
   EXPECT_EQ(replay.status, 0) << replay.out;
@@ -388,7 +391,7 @@ std::unique_ptr<tools::ChildProcess> SecureController(const std::string& vendor,
       std::vector<std::string>{kBin + "/imp_impedance_controller", "--vendor", vendor, "--clock",
                                "lockstep", "--law", "pd", "--domain", std::to_string(domain),
                                "--security", Keys("a") + "/impedance_controller"},
-      kRecordingDir + "/controller_" + vendor + ".log");
+      RecordingDir() + "/controller_" + vendor + ".log");
 }
 
 // A secure run recorded by imp_run --record (the recorder with its own, read-only identity) is
@@ -397,7 +400,7 @@ std::unique_ptr<tools::ChildProcess> SecureController(const std::string& vendor,
 // fresh secure controller, every recorded JointCommand comes back bit for bit. About 30 s.
 TEST(SecureRecording, IsCompleteAndReplaysWhileAnUnkeyedRecorderGetsNothing) {
   using namespace std::chrono_literals;
-  const std::string& dir = kRecordingDir;
+  const std::string dir = RecordingDir();
   Execute("rm -rf " + dir + " && mkdir -p " + dir);
   tools::ChildProcess plain(
       "imp_record", {kBin + "/imp_record", "--domain", "229", "--output", dir + "/plain.mcap"},
@@ -418,7 +421,7 @@ TEST(SecureRecording, IsCompleteAndReplaysWhileAnUnkeyedRecorderGetsNothing) {
   // 4000 steps of 2.5 ms, 11 topics, no gap: the decrypted CDR, as in an unsecured recording.
   const CommandResult check =
       Execute(std::string(IMP_NODE) + " " + IMP_INTEROP_DIR + "/check_recording.js " + dir +
-              "/secure.mcap --no-gaps --min-messages 36000 --topics 11");
+              "/secure.mcap --no-gaps --min-messages 36000 --topics 11 --steps 4000");
   EXPECT_EQ(check.status, 0) << check.out;
   const CommandResult info = Execute(kBin + "/imp_mcap info " + dir + "/secure.mcap");
   EXPECT_EQ(info.status, 0) << info.out;
@@ -519,10 +522,10 @@ TEST(SecureDiscoveryServer, FastDdsClientsNeverAuthenticate) {
 // each test process has a TempDir of its own). About 30 s.
 TEST(SecureBridge, ReplaysIntoACycloneControllerBehindTheBridge) {
   using namespace std::chrono_literals;
-  if (!std::ifstream(kRecordingDir + "/secure.mcap")) {  // SecureRecording.* did not run
-    Execute("mkdir -p " + kRecordingDir);
+  if (!std::ifstream(RecordingDir() + "/secure.mcap")) {  // SecureRecording.* did not run
+    Execute("mkdir -p " + RecordingDir());
     ExpectSameAsInProcess(
-        ImpRun("--law pd --security " + Keys("a") + " --record " + kRecordingDir + "/secure.mcap",
+        ImpRun("--law pd --security " + Keys("a") + " --record " + RecordingDir() + "/secure.mcap",
                93),
         "pd");
   }
@@ -531,10 +534,10 @@ TEST(SecureBridge, ReplaysIntoACycloneControllerBehindTheBridge) {
       {kBin + "/imp_bridge", "--vendor", "fastdds", "--domain", "93", "--clock", "lockstep",
        "--security", Keys("a") + "/bridge", "--b-vendor", "cyclone", "--b-domain", "94",
        "--b-sources", "impedance_controller"},
-      kRecordingDir + "/bridge.log");
+      RecordingDir() + "/bridge.log");
   ASSERT_TRUE(test::WaitUntil(
       [&] {
-        return test::ReadText(kRecordingDir + "/bridge.log").find("ready") != std::string::npos;
+        return test::ReadText(RecordingDir() + "/bridge.log").find("ready") != std::string::npos;
       },
       30s))
       << bridge.LogTail(10);

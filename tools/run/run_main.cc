@@ -106,14 +106,12 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
     children.WatchExternal(name, pid,
                            name == "bridge" && !BridgedComponents(o).empty() && !o.wall());
 
-  // Start-up: every process has matched its peers (Diagnostics mode >= ready).
-  children.WaitUntil([&] { return monitor.AllReady(SystemComponents()); }, 60,
-                     "waiting for every process to match its peers",
-                     [&] { return monitor.WhyNotReady(SystemComponents()); });
-  // The recorder joins once the processes are ready, not before: its readers would otherwise
-  // count as the peers a process waits for (the plant's "F/T reader" matched by the recorder
-  // while the force sensor's is still being discovered, seen over a lossy link), and the run
-  // starts only when it has matched every writer, so nothing of the run is missed.
+  // The recorder starts with the processes, which know of it (--observers 1): each writer is
+  // ready once it has matched the system's readers and the recorder's too. A writer sends only
+  // to the readers it has matched, and that the recorder's readers matched every writer says
+  // nothing of the writers' side (with DDS Security that side once came 124 lockstep steps
+  // later: never recorded). A count, so that the recorder's reader never stands in for a system
+  // reader still being discovered (the plant's "F/T reader", seen over a lossy link).
   const std::string record_file = o.record.empty() ? "" : RecordingFile(o, law);
   if (!record_file.empty()) {
     std::vector<std::string> recorder_options = RecorderOptions(o, "recorder");
@@ -128,10 +126,16 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
          "plant_substeps=" + std::to_string(config.plant.substeps)});
     children.StartRecorder(bin + "/imp_record", recorder_options, record_file, o.record_compression,
                            prefix + "recorder.log");
+  }
+  // Start-up: every process has matched its peers (Diagnostics mode >= ready).
+  children.WaitUntil([&] { return monitor.AllReady(SystemComponents()); }, 60,
+                     "waiting for every process to match its peers",
+                     [&] { return monitor.WhyNotReady(SystemComponents()); });
+  if (!record_file.empty()) {
     children.WaitUntil([&] { return children.RecorderReady(); }, 60,
                        "waiting for the recorder to match");
   }
-  // The live view, like the recorder once the processes are ready; it only watches.
+  // The live view once the processes are ready: it only watches, and may miss the first samples.
   if (o.live) {
     children.StartLive(
         bin + "/imp_live", RecorderOptions(o, "live"),

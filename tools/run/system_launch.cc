@@ -47,6 +47,9 @@ std::vector<ChildSpec> SystemProcesses(const RunOptions& o, const Law& law,
       argv.insert(argv.end(), {"--device", o.device});
     if (name == "joint_io" && !o.joint_device.empty())
       argv.insert(argv.end(), {"--device", o.joint_device});
+    // Recorded: its writers wait for the recorder's readers too (run_main.cc). Not behind
+    // imp_bridge: there the bridge's reader stands for every reader of the other side.
+    if (!o.record.empty() && !Bridged(o, name)) argv.insert(argv.end(), {"--observers", "1"});
     if (o.wall() && o.stall_probe)  // the times of its misses, for their attribution
       argv.insert(argv.end(),
                   {"--miss-timeline", MissTimelinePath(o.logs + "/" + LawName(law) + "_", name)});
