@@ -11,10 +11,23 @@
 
 #include "deploy_support.h"
 #include "experiment/experiment.h"
+#include "support/machine_pause.h"
 
 namespace {
 
 using namespace imp::deploy_test;
+
+// True if the wall run `json` was held for timing after the stall probe measured a pause longer
+// than the silence that holds the arm (support/machine_pause.h): then only the hold is judged
+// (the tool dropped < 1 cm), not the tracking.
+bool HeldAfterAMachinePause(const std::string& json) {
+  const imp::SystemConfig config = imp::LoadSystemConfig(IMP_DEFAULT_CONFIG);
+  if (!imp::test::HoldExplainedByAMachinePause(json,
+                                               config.joint_io.safety.missed_limit * config.h_s))
+    return false;
+  EXPECT_LT(Numbers(json, "safe_drop_m").at(0), 0.01) << json;
+  return true;
+}
 
 // Fast DDS everywhere, unicast initial peers: the shipped files.
 TEST_F(DeployTest, TwoEmulatedHostsGiveTheSameNumbersAsOneHost) {
@@ -49,7 +62,9 @@ TEST_F(DeployTest, TwoHostsThroughTheNetFtDriverTrackLikeTheSimDevice) {
       "deadline misses %.0f, Wrench latency p50 %.0f us\n",
       xi, lockstep, Numbers(json, "force_sensor_deadline_missed").at(0),
       Numbers(json, "wrench_latency_p50_us").at(0));
-  EXPECT_NEAR(xi, lockstep, 0.25 * lockstep) << json;
+  if (!HeldAfterAMachinePause(json)) {
+    EXPECT_NEAR(xi, lockstep, 0.25 * lockstep) << json;
+  }
   EXPECT_NE(ReadFile(run_ + "/pd_force_sensor.log").find("Net F/T at 127.0.0.1:49152: samples="),
             std::string::npos);
   EXPECT_NE(ReadFile(run_ + "/pd_netft_emulator.log").find("records="), std::string::npos);
@@ -58,7 +73,8 @@ TEST_F(DeployTest, TwoHostsThroughTheNetFtDriverTrackLikeTheSimDevice) {
 
 // Both real driver paths: the sensor host as above, and the robot host's joint_io through the
 // udp_image plug-in and imp_udp_image_emulator (an I/O box on its loopback serving the plant's
-// encoders and amplifiers); it must track as the reproduction does within 25 %, never held.
+// encoders and amplifiers); it must track as the reproduction does within 25 %, never held
+// unless a measured pause of the machine explains the hold.
 TEST_F(DeployTest, TwoHostsThroughBothDriversTrackLikeTheSimulatedDevices) {
   const std::string json = Up(kDeployments + "two_hosts_drivers.yaml", "pd", 207);
   ASSERT_FALSE(json.empty()) << last_.out;
@@ -67,8 +83,10 @@ TEST_F(DeployTest, TwoHostsThroughBothDriversTrackLikeTheSimulatedDevices) {
   const double xi = Numbers(json, "xi_L2_m").at(0);
   std::printf("two hosts through netft and udp_image: xi_L2 %.6f m (reproduction %.6f m)\n", xi,
               lockstep);
-  EXPECT_NEAR(xi, lockstep, 0.25 * lockstep) << json;
-  EXPECT_EQ(Numbers(json, "joint_io_mode").at(0), 2.0) << json;
+  if (!HeldAfterAMachinePause(json)) {
+    EXPECT_NEAR(xi, lockstep, 0.25 * lockstep) << json;
+    EXPECT_EQ(Numbers(json, "joint_io_mode").at(0), 2.0) << json;
+  }
   EXPECT_NE(
       ReadFile(run_ + "/pd_joint_io.log").find("UDP process image at 127.0.0.1:34980: frames="),
       std::string::npos);

@@ -356,14 +356,22 @@ TEST(Faults, RogueStaleAndRepeatedCommandsAreRefusedWithoutStoppingTheTask) {
     EXPECT_LE(Number(r, "tau_max_Nm", 0), 150.0);
     EXPECT_LE(Number(r, "tau_max_Nm", 1), 15.0);
     // Never used: the rogue's torque (1, 0.1) N·m would drop the arm and no refusal reason may
-    // stop it. The extra participant's load can still cause real deadline misses on this
-    // 2-vCPU machine, and then a safe stop for that reason (docs/qos.md) is the right outcome.
-    const std::string reason = JsonText(r, "joint_io_reason");
-    EXPECT_EQ(reason.find("stale"), std::string::npos) << r;
-    EXPECT_EQ(reason.find("sequence"), std::string::npos) << r;
-    EXPECT_EQ(reason.find("source"), std::string::npos) << r;
-    if (reason.find("missed their deadline") == std::string::npos) {
-      EXPECT_EQ(Number(r, "joint_io_mode"), 2.0) << r;  // still running on the real answers
+    // stop it, while the rogue sends (its report) or after (the run's end). The extra
+    // participant's load can still cause real deadline misses on this 2-vCPU machine, and then a
+    // safe stop for that reason (docs/qos.md) is the right outcome; so is a hold for timing
+    // after a measured pause of the machine (a CI run held at 7.1 s, after the rogue had ended).
+    for (const std::string& j : {r, run}) {
+      const std::string reason = JsonText(j, "joint_io_reason");
+      EXPECT_EQ(reason.find("stale"), std::string::npos) << j;
+      EXPECT_EQ(reason.find("sequence"), std::string::npos) << j;
+      EXPECT_EQ(reason.find("source"), std::string::npos) << j;
+    }
+    const bool missed =
+        JsonText(run, "joint_io_reason").find("missed their deadline") != std::string::npos;
+    const SystemConfig config = LoadSystemConfig(IMP_DEFAULT_CONFIG);
+    const double hold_after_s = config.joint_io.safety.missed_limit * config.h_s;
+    if (!missed && !test::HoldExplainedByAMachinePause(run, hold_after_s)) {
+      EXPECT_EQ(Number(run, "joint_io_mode"), 2.0) << run;  // still running on the real answers
       EXPECT_NEAR(Number(run, "xi_L2_m"), lockstep, 0.25 * lockstep) << run;
     }
     std::printf("run: xi_L2_m %g, joint_io deadline misses %g\n", Number(run, "xi_L2_m"),
