@@ -198,7 +198,7 @@ endif()
 # status file.
 if(IMP_BUILD_DDS)
   foreach(test run_options_test fault_plan_test fault_judge_test run_json_test
-               status_file_test launch_plan_test study_runs_test)
+               status_file_test launch_plan_test study_runs_test recording_check_test)
     add_executable(${test} ${test}.cc)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${test} PRIVATE imp_run_lib GTest::gtest GTest::gtest_main
@@ -302,7 +302,7 @@ if(IMP_BUILD_DDS)
 endif()
 
 # --observers: a writer's readiness counts the recorder's reader beyond the system's (real
-# participants of each vendor, domains 221..222).
+# participants of each vendor, domains 171 and 172).
 if(IMP_BUILD_DDS)
   imp_add_system_test(observers_test SOURCES observers_test.cc LIBS Imp::runtime
     DISCOVER LABEL dds TIMEOUT 60 EXTRA NO_PRETTY_VALUES PARALLEL "*")

@@ -354,6 +354,9 @@ TEST_F(ConfigErrors, EveryProcessRefusesBadCommandLineOptions) {
     for (const auto& c : cases) {
       ExpectRefused(binary, c.args, {c.expect}, "cli" + std::to_string(n++));
     }
+    if (std::string(binary) != "imp_run")  // a process option, which imp_run passes
+      ExpectRefused(binary, {"--observers", "9"},
+                    {"--observers: expected an integer in 0..8, got '9'"}, "cli_observers");
   }
   ExpectRefused("imp_reproduce", {"--bogus"}, {"imp_reproduce: usage error: ", "--bogus"}, "cli");
   ExpectRefused("imp_reproduce", {"--law", "pid"},
@@ -418,6 +421,33 @@ TEST_F(ConfigErrors, StraceSeesTheParticipantOfAValidStart) {
     ExpectStarts("imp_joint_io",
                  {"--config", IMP_DEFAULT_CONFIG, "--domain", "217", "--vendor", vendor},
                  std::string("valid_") + vendor);
+  }
+}
+
+// --miss-timeline is an observation aid: a file that cannot be written is a warning naming it,
+// and the process runs on (imp_run then counts its misses as untimed) and stops with 0.
+TEST_F(ConfigErrors, AnUnwritableMissTimelineIsAWarningAndTheProcessRunsOn) {
+  const std::string file = "/nonexistent/x.misses";
+  for (const char* binary : {"imp_plant", "imp_force_sensor", "imp_joint_io",
+                             "imp_trajectory_generator", "imp_impedance_controller"}) {
+    const Traced t = Start(binary,
+                           {"--config", IMP_DEFAULT_CONFIG, "--domain", "218", "--clock", "wall",
+                            "--miss-timeline", file},
+                           std::string(binary) + "_timeline");
+    const std::string warning = "miss timeline " + file + ": cannot write";
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (Read(t.log).find("(no miss timeline kept)") == std::string::npos &&
+           std::chrono::steady_clock::now() < until && !Exited(t)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling the log file
+    }
+    EXPECT_FALSE(Exited(t)) << binary << ":\n" << Read(t.log);
+    const std::string log = Read(t.log);
+    EXPECT_NE(log.find(warning), std::string::npos) << binary << ":\n" << log;
+    EXPECT_NE(log.find("(no miss timeline kept)"), std::string::npos) << binary << ":\n" << log;
+    const pid_t traced = static_cast<pid_t>(std::atol(Read(t.trace).c_str()));
+    ASSERT_GT(traced, 0) << Read(t.trace);
+    kill(traced, SIGTERM);
+    EXPECT_EQ(Wait(t, 30), 0) << binary << ":\n" << Read(t.log);
   }
 }
 

@@ -1,7 +1,7 @@
 // --observers (imp_run --record: 1): a writer's peer requirement counts the observer's reader
 // beyond the system's, on real participants of each vendor. A writer sends only to the readers
 // it has matched, so a recorder that a writer has not matched yet loses the run's first samples
-// although its own reader reports the writer matched. Domains 221 and 222.
+// although its own reader reports the writer matched. Domains 171 and 172.
 
 #include <gtest/gtest.h>
 
@@ -29,7 +29,7 @@ class ObserversTest : public ::testing::TestWithParam<transport::Vendor> {};
 
 TEST_P(ObserversTest, AWriterIsReadyOnlyOnceTheObserversReaderMatchedToo) {
   const transport::Vendor vendor = GetParam();
-  const int domain = vendor == transport::Vendor::kFastDds ? 221 : 222;
+  const int domain = vendor == transport::Vendor::kFastDds ? 171 : 172;
   auto pub = transport::CreateParticipant(Loopback(vendor, domain, "observers_pub"));
   auto sub = transport::CreateParticipant(Loopback(vendor, domain, "observers_sub"));
   contract::TopicQos qos;  // best effort, volatile: what the wall-clock periodic class offers

@@ -133,23 +133,31 @@ ComponentCounters Component::Reported() const {
   return r;
 }
 
+void Component::PollDdsCounts() {
+  if (!poll_ || finished_) return;
+  dds_counts_ = ComponentCounters{};
+  poll_(&dds_counts_);
+}
+
+void Component::NoteMissesAt(std::uint64_t now_ns) {
+  if (misses_ && counting_ && !finished_) misses_->Note(now_ns, Reported().deadline_missed);
+}
+
 void Component::NoteMisses() {
   if (!misses_ || !counting_ || finished_) return;
-  if (poll_) {
-    dds_counts_ = ComponentCounters{};
-    poll_(&dds_counts_);
+  if (noted_by_publish_) {  // this cycle's Publish() polled and noted them already
+    noted_by_publish_ = false;
+    return;
   }
-  misses_->Note(MonotonicNs(), Reported().deadline_missed);
+  PollDdsCounts();
+  NoteMissesAt(MonotonicNs());
 }
 
 void Component::Publish() {
   last_publish_ns_ = MonotonicNs();
-  if (poll_ && !finished_) {
-    dds_counts_ = ComponentCounters{};
-    poll_(&dds_counts_);
-  }
-  if (misses_ && counting_ && !finished_)
-    misses_->Note(last_publish_ns_, Reported().deadline_missed);
+  PollDdsCounts();
+  NoteMissesAt(last_publish_ns_);
+  noted_by_publish_ = misses_ != nullptr;
   msg::Diagnostics d;
   d.header = wire::MakeHeader(seq_++, last_publish_ns_, ctx_.name);
   d.component = ctx_.name;

@@ -102,6 +102,10 @@ class Component {
   std::string reason_ = "starting";
   std::string command_writers_;
   void PollCommands();
+  /// The DDS status counts into dds_counts_ (poll_), unless the counters are frozen.
+  void PollDdsCounts();
+  /// With --miss-timeline: the misses counted so far, noted at `now_ns`.
+  void NoteMissesAt(std::uint64_t now_ns);
   std::optional<msg::ModeCommand> TakeCommand();
   ComponentCounters Reported() const;
 
@@ -109,6 +113,7 @@ class Component {
   ComponentCounters dds_counts_, dds_baseline_, frozen_;
   bool counting_ = false, finished_ = false, rearm_ = false;
   bool armed_once_ = false;
+  bool noted_by_publish_ = false;  // NoteMisses() need not poll again
   std::uint64_t armed_seq_ = 0;
   std::function<void(ComponentCounters*)> poll_;
   LatencyStats latency_{1 << 20};

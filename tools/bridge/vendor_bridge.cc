@@ -105,18 +105,19 @@ struct VendorBridge::TypedLink final : VendorBridge::Link {
     const contract::TopicQos& offered = contract::QosOf(qos, topic.qos_class);
     const contract::TopicQos reader_qos = record::RecorderQos(offered, /*best_effort=*/false);
     const auto [forward_a_to_b, forward_b_to_a] = Directions(topic, options);
-    if (forward_b_to_a) to_a.emplace(a.CreateWriter<T>(name, offered));
-    if (forward_a_to_b) to_b.emplace(b.CreateWriter<T>(name, offered));
-    if (forward_a_to_b) a_forwarder.emplace(*to_b, a_to_b, write_errors);
-    if (forward_b_to_a) b_forwarder.emplace(*to_a, b_to_a, write_errors);
-    // A sample whose source lives on the far side is one this bridge wrote there itself (or a
-    // far-side writer seen twice): forwarding it back would loop.
+    // Each way: the far side's writer, the forwarder that writes to it, the near side's reader
+    // that queues to the forwarder. A sample whose source lives on the far side is one this
+    // bridge wrote there itself (or a far-side writer seen twice): forwarding it back would loop.
     if (forward_a_to_b) {
+      to_b.emplace(b.CreateWriter<T>(name, offered));
+      a_forwarder.emplace(*to_b, a_to_b, write_errors);
       from_a.emplace(a.CreateReader<T>(name, reader_qos, [this](const T& v) {
         if (this->b_sources.count(v.header.source) == 0) a_forwarder->Push(v);
       }));
     }
     if (forward_b_to_a) {
+      to_a.emplace(a.CreateWriter<T>(name, offered));
+      b_forwarder.emplace(*to_a, b_to_a, write_errors);
       from_b.emplace(b.CreateReader<T>(name, reader_qos, [this](const T& v) {
         if (this->b_sources.count(v.header.source) != 0) b_forwarder->Push(v);
       }));

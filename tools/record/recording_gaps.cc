@@ -90,6 +90,17 @@ std::vector<StreamGaps> RecordingGapsBefore(const std::string& path, std::uint64
   return out;
 }
 
+std::map<std::string, std::uint64_t> MessagesPerTopic(const std::string& path) {
+  mcap::Reader reader(path);
+  std::map<std::string, std::uint64_t> count;
+  mcap::Message m;
+  while (reader.Next(&m)) {
+    const auto c = reader.channels().find(m.channel_id);
+    if (c != reader.channels().end()) ++count[c->second.topic];
+  }
+  return count;
+}
+
 std::uint64_t MissingFromRecording(const std::string& path, const std::string& topic,
                                    const std::string& source,
                                    const std::vector<std::uint64_t>& seqs) {

@@ -3,6 +3,7 @@
 // reader) but never reached the file.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,10 @@ const std::vector<std::string>& CountedStreams();
 /// are not seen (nothing tells that they were published before it). Throws imp::Error naming the
 /// file if it cannot be read or a payload does not decode.
 std::vector<StreamGaps> RecordingGapsBefore(const std::string& path, std::uint64_t before_log_ns);
+
+/// Messages per topic in the file, every channel's (read through its index; nothing decoded).
+/// Throws like RecordingGapsBefore.
+std::map<std::string, std::uint64_t> MessagesPerTopic(const std::string& path);
 
 /// How many of `seqs` (header.seq of samples another reader received from `source` on `topic`)
 /// are not in the recording at all. Throws like RecordingGapsBefore.

@@ -1,8 +1,8 @@
 #pragma once
-// imp_run --record FILE: imp_record as one more child process. It is started before the
-// system's processes, is ready once its readers have matched every writer of the system (it
-// creates a ready file), and is stopped with SIGINT after them, so the recording holds the whole
-// run. Header-only: imp_run is one target.
+// imp_run --record FILE: imp_record as one more child process. It is started right after the
+// system's processes (which wait for its readers: --observers), is ready once its readers have
+// matched every writer of the system (it creates a ready file), and is stopped with SIGINT after
+// them, so the recording holds the whole run. Header-only: imp_run is one target.
 
 #include <signal.h>
 #include <sys/stat.h>
@@ -33,9 +33,8 @@ class RecorderChild {
     argv.insert(argv.end(),
                 {"--output", output, "--compression", compression, "--ready-file", ready_file_});
     child_ = std::make_unique<ChildProcess>("recorder", argv, log_path);
-    // Returns once its DDS participant exists: Fast DDS participant indices are picked by
-    // probing free UDP ports, which two processes starting at the same instant can both find
-    // free (then one receives the other's unicast traffic); imp_run starts nothing meanwhile.
+    // Returns once its DDS participant exists (its failures to start then show here, before
+    // imp_run waits for the processes).
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (child_->LogTail(50).find("imp_record: recording") == std::string::npos) {
       Check();

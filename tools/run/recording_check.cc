@@ -1,7 +1,9 @@
 #include "run/recording_check.h"
 
 #include <cstdio>
+#include <map>
 
+#include "imp/contract/topic_table.h"
 #include "imp/contract/topics.h"
 #include "record/recording_gaps.h"
 
@@ -40,6 +42,24 @@ RecordingBeforeFault CheckRecordingBeforeFault(const std::string& file, std::uin
   r.states = state_seqs.size();
   r.gaps = missing + states_missing;
   return r;
+}
+
+std::string StepStreamsShort(const std::string& file, std::uint64_t steps) {
+  const std::map<std::string, std::uint64_t> count = record::MessagesPerTopic(file);
+  std::string out;
+  for (const contract::TopicInfo& t : contract::AllTopics()) {
+    if (t.qos_class != contract::QosClass::kPeriodic &&
+        t.qos_class != contract::QosClass::kPeriodicAhead &&
+        t.qos_class != contract::QosClass::kState)
+      continue;
+    const auto n = count.find(t.name);
+    const std::uint64_t messages = n == count.end() ? 0 : n->second;
+    if (messages < steps) {
+      out += std::string(t.name) + ": " + std::to_string(messages) + " of " +
+             std::to_string(steps) + " steps; ";
+    }
+  }
+  return out;
 }
 
 }  // namespace imp::tools

@@ -19,4 +19,11 @@ RecordingBeforeFault CheckRecordingBeforeFault(const std::string& file, std::uin
                                                double fault_t_s,
                                                const std::vector<msg::ControllerState>& states);
 
+/// A lockstep run of `steps` steps without a fault, read back: every stream written once per step
+/// (QoS class periodic, periodic_ahead or state) holds at least `steps` messages. Returns
+/// "TOPIC: N of STEPS steps; " for each that does not ("" if all do): a writer that had not yet
+/// matched the recorder sent its first steps to no one, and no seq gap shows that. Throws
+/// imp::Error if the file cannot be read.
+std::string StepStreamsShort(const std::string& file, std::uint64_t steps);
+
 }  // namespace imp::tools

@@ -90,7 +90,7 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
       contract::LoadQosProfile(o.qos, contract::ParseClockMode(o.clock), config.h_s);
   const auto steps = static_cast<std::uint64_t>(std::llround(config.duration_s / config.h_s));
   SystemMonitor monitor(o, qos, steps);
-  const std::string bin = cli::ProgramDirectory(), prefix = o.logs + "/" + LawName(law) + "_";
+  const std::string bin = cli::ProgramDirectory(), prefix = LogPrefix(o, law);
   Supervisor children(SystemProcesses(o, law, bin), StopOrder(), stop);
   StatusFile status(o.status_file);
   std::string phase = "starting";
@@ -268,6 +268,14 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
     r.recording = CheckRecordingBeforeFault(record_file, fault.fault_log_ns, fault.fault_t_s,
                                             monitor.Snapshot().states);
   }
+  // Lockstep, no fault, nothing behind imp_bridge (whose writers stand for the processes there):
+  // every step of every per-step stream is in the file, from the first step on.
+  if (!record_file.empty() && !o.wall() && plan.actions.empty() && BridgedComponents(o).empty() &&
+      failures.empty() && children.recorder_failure().empty()) {
+    const std::string short_streams = StepStreamsShort(record_file, steps);
+    if (!short_streams.empty())
+      r.recorder_failure = "steps missing from the file: " + short_streams;
+  }
   phase = failures.empty() ? "done" : "failed";
   report(true);
   if (!failures.empty()) throw Error(failures);
@@ -284,17 +292,17 @@ RunRecord RunLaw(const RunOptions& o, const SystemConfig& config, const FaultPla
     const double deadline_s = qos.periodic.deadline
                                   ? std::chrono::duration<double>(*qos.periodic.deadline).count()
                                   : 2 * config.h_s;
-    r.misses =
-        AttributeRunMisses(prefix, seen.diagnostics, r.platform->pauses,
-                           runtime::RuleFor(config.h_s, deadline_s, kProbePeriod_s), run_start_ns);
+    const runtime::AttributionRule rule = runtime::RuleFor(config.h_s, deadline_s, kProbePeriod_s);
+    r.misses = AttributeRunMisses(prefix, seen.diagnostics, r.platform->pauses, rule, run_start_ns);
     const MissReport& m = *r.misses;
     std::fprintf(stderr,
                  "imp_run: deadline misses: %llu timed, %llu of them explained by host pauses "
                  "(>= %.0f us within %.1f ms before; %llu by pauses in which this kernel kept "
                  "the probe queued), %llu unexplained, %llu untimed\n",
                  static_cast<unsigned long long>(m.attribution.timed),
-                 static_cast<unsigned long long>(m.attribution.explained), 0.5e6 * config.h_s,
-                 1e3 * (deadline_s + 2 * config.h_s),
+                 static_cast<unsigned long long>(m.attribution.explained),
+                 1e-3 * static_cast<double>(rule.min_pause_ns),
+                 1e-6 * static_cast<double>(rule.before_ns),
                  static_cast<unsigned long long>(m.attribution.explained_queued),
                  static_cast<unsigned long long>(m.attribution.unexplained()),
                  static_cast<unsigned long long>(m.untimed));

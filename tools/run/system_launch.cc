@@ -31,7 +31,7 @@ ChildSpec Launched(const RunOptions& o, const Law& law, const std::string& name,
                    std::vector<std::string> argv) {
   const auto launch = o.plan.find(name);
   if (launch != o.plan.end()) argv = ExpandLaunch(launch->second, argv);
-  return {name, argv, o.logs + "/" + LawName(law) + "_" + name + ".log"};
+  return {name, argv, LogPrefix(o, law) + name + ".log"};
 }
 
 }  // namespace
@@ -51,8 +51,7 @@ std::vector<ChildSpec> SystemProcesses(const RunOptions& o, const Law& law,
     // imp_bridge: there the bridge's reader stands for every reader of the other side.
     if (!o.record.empty() && !Bridged(o, name)) argv.insert(argv.end(), {"--observers", "1"});
     if (o.wall() && o.stall_probe)  // the times of its misses, for their attribution
-      argv.insert(argv.end(),
-                  {"--miss-timeline", MissTimelinePath(o.logs + "/" + LawName(law) + "_", name)});
+      argv.insert(argv.end(), {"--miss-timeline", MissTimelinePath(LogPrefix(o, law), name)});
     specs.push_back(Launched(o, law, name, argv));
     if (name == "plant" && o.netft()) {  // the box, before its client, on its host's vendor
       std::vector<std::string> box = Common(o, bin_dir, kNetFtEmulator, o.VendorOf("force_sensor"));
@@ -101,6 +100,10 @@ std::vector<std::string> BridgedComponents(const RunOptions& o) {
     if (Bridged(o, name)) names.push_back(name);
   }
   return names;
+}
+
+std::string LogPrefix(const RunOptions& o, const Law& law) {
+  return o.logs + "/" + LawName(law) + "_";
 }
 
 std::string RecordingFile(const RunOptions& o, const Law& law) {

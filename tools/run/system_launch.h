@@ -33,6 +33,9 @@ bool Bridged(const RunOptions& o, const std::string& name);
 /// The components that are Bridged, in SystemComponents' order (none without the server).
 std::vector<std::string> BridgedComponents(const RunOptions& o);
 
+/// Where the files of `law`'s run go: "LOGS/<law>_" (then "<name>.log", "<name>.misses", ...).
+std::string LogPrefix(const RunOptions& o, const Law& law);
+
 /// The recording of `law`: --record FILE, or FILE_<law>.ext with --law all.
 std::string RecordingFile(const RunOptions& o, const Law& law);
 

@@ -46,7 +46,7 @@ SystemMonitor::SystemMonitor(const RunOptions& o, const contract::QosProfile& qo
           [this](const msg::Diagnostics& d, const tp::SampleOrigin& origin) {
             if (!wire::ValidDiagnostics(d)) return;  // malformed (a rogue writer): never used
             std::lock_guard<std::mutex> lock(mutex_);
-            diagnostics_writers_.emplace(tp::ToString(origin.writer), d.header.source);
+            diagnostics_writers_.try_emplace(origin.writer.bytes, d.header.source);  // once each
             if (d.header.source == "imp_run") {  // its own report of a failed observer
               seen_.observer_reports[d.component] = d.reason;
               return;
@@ -113,7 +113,7 @@ std::string SystemMonitor::WhyNotReady(const std::vector<std::string>& names) co
     std::lock_guard<std::mutex> lock(mutex_);
     for (int i = 0; i < s.listed_writers; ++i) {
       const std::string guid = tp::ToString(s.writers[i].guid);
-      const auto who = diagnostics_writers_.find(guid);
+      const auto who = diagnostics_writers_.find(s.writers[i].guid.bytes);
       matched +=
           "\n      " + guid + " " +
           (who != diagnostics_writers_.end() ? who->second

@@ -8,6 +8,7 @@
 // Publishes   imp/mode_command (ModeCommand kRun / kStop to "*"), imp/diagnostics (a failed
 //             observer: component "recorder", "live" or "bridge", mode fault, source imp_run).
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -77,7 +78,8 @@ class SystemMonitor {
   std::uint64_t last_truth_ns_ = 0;  ///< CLOCK_MONOTONIC arrival of the newest PlantTruth
   /// The writer each component's Diagnostics came from (to name the matched writers when a
   /// start-up times out).
-  std::map<std::string, std::string> diagnostics_writers_;  ///< GUID text -> component
+  /// Diagnostics writer GUID -> the header.source of its first sample.
+  std::map<std::array<std::uint8_t, 16>, std::string> diagnostics_writers_;
   msg::ModeCommand run_;
   // After the data they write to: readers stop delivering before it is destroyed.
   std::unique_ptr<transport::Participant> participant_;

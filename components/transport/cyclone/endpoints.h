@@ -32,6 +32,8 @@ class CycloneWriter final : public detail::WriterImpl {
     }
   }
 
+  // dds_delete itself lingers (up to Cyclone's WriterLingerDuration, 1 s) until the readers
+  // still there have acknowledged what was written (linger.h: Fast DDS needs it asked).
   ~CycloneWriter() override { dds_delete(writer_); }
 
   void Write(const void* value) override {

@@ -15,6 +15,7 @@
 
 #include "imp/transport/transport.h"
 #include "participant_id.h"
+#include "src/linger.h"
 
 namespace imp::transport::fastdds_backend {
 
@@ -46,12 +47,15 @@ class FastCore {
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
   const ParticipantConfig& config() const { return config_; }
+  /// What the writers may still wait for acknowledgments as they are deleted (linger.h).
+  detail::LingerBudget& linger() { return linger_; }
 
  private:
   void Destroy();
 
   ParticipantConfig config_;
   ParticipantIdLease id_;
+  detail::LingerBudget linger_{detail::kWriterLinger};
   std::mutex mutex_;
   std::unique_ptr<SecurityListener> listener_;  ///< with security only; outlives participant_
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;

@@ -29,7 +29,15 @@ class FastWriter final : public detail::WriterImpl {
     if (writer_ == nullptr) throw TransportError("cannot create Fast DDS writer on " + topic);
   }
 
-  ~FastWriter() override { core_->publisher()->delete_datawriter(writer_); }
+  ~FastWriter() override {
+    // What was written reaches the readers that are still there (linger.h); a best-effort
+    // writer returns at once.
+    const auto ns = core_->linger().Remaining().count();
+    writer_->wait_for_acknowledgments(
+        eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1'000'000'000),
+                                       static_cast<std::uint32_t>(ns % 1'000'000'000)));
+    core_->publisher()->delete_datawriter(writer_);
+  }
 
   void Write(const void* value) override {
     typename DdsTypes<V>::Data data;
