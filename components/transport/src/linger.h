@@ -36,7 +36,10 @@ class LingerBudget {
   std::optional<std::chrono::steady_clock::time_point> deadline_;
 };
 
-/// The budget of every Fast DDS participant: six of its heartbeats.
-inline constexpr std::chrono::milliseconds kWriterLinger{300};
+/// The budget of every Fast DDS participant, as Cyclone's default linger: 300 ms (six
+/// heartbeats) was too short once, on a loaded machine where the recorder ran behind (the run's
+/// last two JointStates missing); the arm is not affected, the amplifiers' watchdog brakes it
+/// once joint_io stops commanding.
+inline constexpr std::chrono::milliseconds kWriterLinger{1000};
 
 }  // namespace imp::transport::detail

@@ -101,6 +101,7 @@ TEST_P(LingerTest, AWriterWaitsForAcknowledgmentsAtDeletionWithinTheBudget) {
       vendor == Vendor::kFastDds
           ? std::chrono::duration<double>(transport::detail::kWriterLinger).count()
           : 1.0;
+  std::printf("bound %.3f s\n", budget_s);
   EXPECT_LT(acknowledged_s, 0.5 * budget_s);
   EXPECT_GE(unacknowledged_s, 0.9 * budget_s);
   EXPECT_LT(unacknowledged_s, budget_s + 0.5);
