@@ -22,9 +22,7 @@ using namespace imp::deploy_test;
 // (the tool dropped < 1 cm), not the tracking.
 bool HeldAfterAMachinePause(const std::string& json) {
   const imp::SystemConfig config = imp::LoadSystemConfig(IMP_DEFAULT_CONFIG);
-  if (!imp::test::HoldExplainedByAMachinePause(json,
-                                               config.joint_io.safety.missed_limit * config.h_s))
-    return false;
+  if (!imp::test::HoldExplainedByAMachinePause(json, imp::test::HoldAfter_s(config))) return false;
   EXPECT_LT(Numbers(json, "safe_drop_m").at(0), 0.01) << json;
   return true;
 }

@@ -48,8 +48,7 @@ TEST(UdpImage, PaperExperimentInWallTimeTracksLikeThePlantDevice) {
   // The plant device in wall time tracks the lockstep reproduction within 25 % (system_test's
   // Wall tests); through the plug-in and the box it must too.
   const SystemConfig config = LoadSystemConfig(IMP_DEFAULT_CONFIG);
-  if (test::HoldExplainedByAMachinePause(runs[0],
-                                         config.joint_io.safety.missed_limit * config.h_s)) {
+  if (test::HoldExplainedByAMachinePause(runs[0], test::HoldAfter_s(config))) {
     EXPECT_LT(RunNumber(runs[0], "safe_drop_m"), 0.01) << runs[0];
     return;
   }

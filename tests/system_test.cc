@@ -161,8 +161,7 @@ void ExpectWallRunTracksLockstepWithoutMisses(const std::string& vendor_flags, i
       Number(runs[0], "latency_p99_us"), Number(runs[0], "latency_max_us"));
   // A hold after a measured pause over missed_limit periods is judged as a hold.
   const double host_late_us = Number(runs[0], "host_late_max_us");
-  if (test::HoldExplainedByAMachinePause(runs[0],
-                                         config.joint_io.safety.missed_limit * config.h_s)) {
+  if (test::HoldExplainedByAMachinePause(runs[0], test::HoldAfter_s(config))) {
     EXPECT_LT(Number(runs[0], "safe_drop_m"), 1e-3) << runs[0];
     return;
   }
@@ -368,8 +367,7 @@ TEST(Faults, RogueStaleAndRepeatedCommandsAreRefusedWithoutStoppingTheTask) {
     }
     const bool missed =
         JsonText(run, "joint_io_reason").find("missed their deadline") != std::string::npos;
-    const SystemConfig config = LoadSystemConfig(IMP_DEFAULT_CONFIG);
-    const double hold_after_s = config.joint_io.safety.missed_limit * config.h_s;
+    const double hold_after_s = test::HoldAfter_s(LoadSystemConfig(IMP_DEFAULT_CONFIG));
     if (!missed && !test::HoldExplainedByAMachinePause(run, hold_after_s)) {
       EXPECT_EQ(Number(run, "joint_io_mode"), 2.0) << run;  // still running on the real answers
       EXPECT_NEAR(Number(run, "xi_L2_m"), lockstep, 0.25 * lockstep) << run;

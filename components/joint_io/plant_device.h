@@ -17,8 +17,8 @@ struct PlantDeviceContext {
   transport::Participant* participant = nullptr;
   const contract::QosProfile* qos = nullptr;
   std::string source;  ///< This process's name (the ActuatorCommand's header.source).
-  int observers =
-      0;  ///< --observers: readers the ActuatorCommand writer waits for beyond the plant's.
+  /// --observers: readers the ActuatorCommand writer waits for beyond the plant's.
+  int observers = 0;
 };
 
 /// The plant device's table (`joint_io.device: {kind: plant}`, the default); no params.

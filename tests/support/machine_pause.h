@@ -9,6 +9,7 @@
 #include <string>
 
 #include "command.h"
+#include "experiment/system_config.h"
 
 namespace imp::test {
 
@@ -22,6 +23,11 @@ inline bool HeldForTiming(const std::string& json) {
     }
   }
   return false;
+}
+
+/// The shortest silence that holds the arm [s]: joint_io's missed_limit periods.
+inline double HoldAfter_s(const SystemConfig& config) {
+  return config.joint_io.safety.missed_limit * config.h_s;
 }
 
 /// True, after printing why, if the run `json` was held for timing and its stall probe measured
