@@ -306,6 +306,8 @@ endif()
 if(IMP_BUILD_DDS)
   imp_add_system_test(observers_test SOURCES observers_test.cc LIBS Imp::runtime
     DISCOVER LABEL dds TIMEOUT 60 EXTRA NO_PRETTY_VALUES PARALLEL "*")
+  imp_add_system_test(realtime_test SOURCES realtime_test.cc LIBS Imp::runtime
+    DISCOVER LABEL dds TIMEOUT 60 EXTRA NO_PRETTY_VALUES PARALLEL "*")
 endif()
 
 # The configuration error contract of every process binary: exit 2 with file:line and key,

@@ -12,6 +12,7 @@ add_library(imp_runtime_lib STATIC
   miss_attribution.cc
   miss_timeline.cc
   periodic_clock.cc
+  realtime.cc
   stall_probe.cc
   stop_signal.cc)
 add_library(Imp::runtime ALIAS imp_runtime_lib)

@@ -1,8 +1,5 @@
 #include "runtime/periodic_clock.h"
 
-#include <sched.h>
-#include <sys/mman.h>
-
 #include <cerrno>
 
 namespace imp::runtime {
@@ -46,16 +43,6 @@ bool PeriodicClock::WaitNext() {
   }
   next_ns_ += period_ns_;
   return true;
-}
-
-const char* TryRealtime(int priority) {
-  sched_param p{};
-  p.sched_priority = priority;
-  const bool fifo = sched_setscheduler(0, SCHED_FIFO, &p) == 0;
-  const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
-  if (fifo && locked) return "";
-  if (!fifo && !locked) return "SCHED_FIFO and mlockall not permitted";
-  return fifo ? "mlockall not permitted" : "SCHED_FIFO not permitted";
 }
 
 }  // namespace imp::runtime

@@ -31,8 +31,4 @@ class PeriodicClock {
   std::uint64_t overruns_ = 0;
 };
 
-/// Best effort real-time set-up: SCHED_FIFO at `priority` and mlockall. Returns a description of
-/// what could not be done ("" if all was done); never fails the process.
-const char* TryRealtime(int priority);
-
 }  // namespace imp::runtime

@@ -8,6 +8,7 @@
 #include "imp/transport/security.h"
 #include "runtime/cli.h"
 #include "runtime/periodic_clock.h"
+#include "runtime/realtime.h"
 
 namespace imp::runtime {
 namespace {
@@ -118,14 +119,11 @@ int RunProcess(int argc, char** argv, const ProcessSpec& spec,
   Log(ctx.name, "QoS " + ctx.options.qos_path + ": periodic deadline " +
                     (deadline ? std::to_string(static_cast<double>(deadline->count()) / 1e6) + " ms"
                               : std::string("none")));
-  if (ctx.options.clock == contract::ClockMode::kWall && spec.realtime_priority > 0) {
-    // Real time where permitted (root or CAP_SYS_NICE): SCHED_FIFO and locked memory, so that
-    // page faults and ordinary processes do not stretch the control period.
-    const std::string missing = TryRealtime(spec.realtime_priority);
-    Log(ctx.name, missing.empty() ? "real-time: SCHED_FIFO " +
-                                        std::to_string(spec.realtime_priority) + ", memory locked"
-                                  : "real-time: " + missing);
-  }
+  // Real time where permitted (root or CAP_SYS_NICE), entered by StartRealtime at the end of
+  // the start-up: SCHED_FIFO and locked memory, so that page faults and ordinary processes do
+  // not stretch the control period.
+  if (ctx.options.clock == contract::ClockMode::kWall)
+    ctx.realtime_priority = spec.realtime_priority;
   try {
     transport::ParticipantConfig pc;
     pc.vendor = ctx.options.vendor;
@@ -149,6 +147,15 @@ int RunProcess(int argc, char** argv, const ProcessSpec& spec,
     Log(ctx.name, e.what());
     return cli::kExitFailure;
   }
+}
+
+void StartRealtime(ProcessContext& ctx) {
+  if (ctx.realtime_priority <= 0) return;
+  const std::string missing = MakeProcessRealtime(ctx.realtime_priority);
+  Log(ctx.name, missing.empty() ? "real-time: SCHED_FIFO " + std::to_string(ctx.realtime_priority) +
+                                      ", memory locked"
+                                : "real-time: " + missing);
+  ctx.realtime_priority = 0;  // entered: once
 }
 
 }  // namespace imp::runtime

@@ -28,6 +28,7 @@
 #include "runtime/cpu_idle_poll.h"
 #include "runtime/latency_stats.h"
 #include "runtime/periodic_clock.h"
+#include "runtime/realtime.h"
 #include "runtime/stop_signal.h"
 
 namespace imp::pingpong {
@@ -172,7 +173,7 @@ int Ping(const Options& o) {
 }
 
 int Run(const Options& o) {
-  if (o.priority > 0) runtime::TryRealtime(o.priority);  // before DDS starts its threads
+  if (o.priority > 0) runtime::MakeProcessRealtime(o.priority);  // its threads inherit it
   if (o.role == "echo") {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     return Echo(o);

@@ -1,0 +1,146 @@
+// Real time entered at the end of the start-up (runtime::StartRealtime, via
+// Component::AwaitPeers): while a wall-clock process creates its participant and waits for its
+// peers every thread stays SCHED_OTHER, and once they matched every such thread runs at
+// SCHED_FIFO with the process's memory locked; a SCHED_IDLE thread keeps its policy. On real
+// participants of each vendor. Needs CAP_SYS_NICE and CAP_IPC_LOCK (root in CI); skipped
+// without. Domains 176 and 177.
+
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <string>
+#include <thread>
+
+#include "imp/transport/transport.h"
+#include "runtime/component.h"
+#include "runtime/stop_signal.h"
+
+namespace imp {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Policy of each of this process's threads, by thread id.
+std::map<int, int> ThreadPolicies() {
+  std::map<int, int> policies;
+  DIR* dir = opendir("/proc/self/task");
+  while (const dirent* e = dir ? readdir(dir) : nullptr) {
+    if (e->d_name[0] == '.') continue;
+    const int tid = std::atoi(e->d_name);
+    policies[tid] = sched_getscheduler(tid) & ~SCHED_RESET_ON_FORK;
+  }
+  if (dir) closedir(dir);
+  return policies;
+}
+
+int CountPolicy(const std::map<int, int>& policies, int policy) {
+  int n = 0;
+  for (const auto& [tid, p] : policies) n += p == policy ? 1 : 0;
+  return n;
+}
+
+// VmLck of /proc/self/status, in kB.
+long LockedKb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  long kb = 0;
+  while (status >> key) {
+    if (key == "VmLck:") status >> kb;
+  }
+  return kb;
+}
+
+// Back to normal: every SCHED_FIFO thread to SCHED_OTHER, memory unlocked, so that the next
+// test of this binary (run in one process outside ctest) starts as a process does.
+void BackToNormal() {
+  sched_param p{};
+  for (const auto& [tid, policy] : ThreadPolicies()) {
+    if (policy == SCHED_FIFO) sched_setscheduler(tid, SCHED_OTHER, &p);
+  }
+  munlockall();
+}
+
+bool MayRealtime() {  // CAP_SYS_NICE: try it on a thread of its own, which then ends
+  bool ok = false;
+  std::thread([&ok] {
+    sched_param p{};
+    p.sched_priority = 1;
+    ok = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+  }).join();
+  return ok;
+}
+
+class RealtimeTest : public ::testing::TestWithParam<transport::Vendor> {};
+
+TEST_P(RealtimeTest, EnteredOnlyOnceThePeersMatchedByEveryNormalThread) {
+  if (!MayRealtime()) GTEST_SKIP() << "SCHED_FIFO not permitted here";
+  const transport::Vendor vendor = GetParam();
+  runtime::StopSignal stop;  // first, as in a process main: it blocks the signals for all
+  std::atomic<bool> idle_started{false}, done{false};
+  std::thread idle([&] {  // as the idle poller's spinners: SCHED_IDLE, to be left so
+    sched_param p{};
+    pthread_setschedparam(pthread_self(), SCHED_IDLE, &p);
+    idle_started = true;
+    while (!done) std::this_thread::sleep_for(1ms);
+  });
+  while (!idle_started) std::this_thread::yield();
+
+  runtime::ProcessContext ctx;
+  ctx.name = "realtime_test";
+  ctx.options.clock = contract::ClockMode::kWall;
+  ctx.stop = &stop;
+  ctx.realtime_priority = 20;
+  transport::ParticipantConfig c;
+  c.vendor = vendor;
+  c.domain_id = vendor == transport::Vendor::kFastDds ? 176 : 177;
+  c.name = "realtime_test";
+  ctx.participant = transport::CreateParticipant(c);
+  contract::TopicQos qos;
+  auto writer = ctx.participant->CreateWriter<msg::JointState>("imp/test/realtime", qos);
+  {
+    runtime::Component component(
+        ctx, {runtime::ReadersMatched(ctx, "JointState reader (test)", writer, 1)});
+    EXPECT_FALSE(component.AwaitPeers(1s));  // no reader yet: the start-up goes on
+    const std::map<int, int> waiting = ThreadPolicies();
+    EXPECT_GE(waiting.size(), 3u);  // this one, the idle one and the middleware's
+    EXPECT_EQ(CountPolicy(waiting, SCHED_FIFO), 0);
+    EXPECT_EQ(CountPolicy(waiting, SCHED_IDLE), 1);
+
+    c.name = "realtime_test_reader";
+    auto peer = transport::CreateParticipant(c);
+    auto reader = peer->CreateReader<msg::JointState>("imp/test/realtime", qos);
+    ASSERT_TRUE(component.AwaitPeers(15s));
+    const std::map<int, int> running = ThreadPolicies();
+    // The peer's threads were made by a SCHED_FIFO thread after the switch: FIFO by inheritance.
+    EXPECT_EQ(CountPolicy(running, SCHED_OTHER), 0);
+    EXPECT_EQ(CountPolicy(running, SCHED_IDLE), 1);
+    EXPECT_EQ(CountPolicy(running, SCHED_FIFO), static_cast<int>(running.size()) - 1);
+    sched_param p{};
+    int policy = 0;
+    pthread_getschedparam(pthread_self(), &policy, &p);
+    EXPECT_EQ(p.sched_priority, 20);
+    EXPECT_GT(LockedKb(), 0);
+    EXPECT_EQ(ctx.realtime_priority, 0);  // entered: a second AwaitPeers does not again
+  }
+  done = true;
+  idle.join();
+  BackToNormal();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, RealtimeTest,
+                         ::testing::Values(transport::Vendor::kFastDds,
+                                           transport::Vendor::kCyclone),
+                         [](const auto& info) {
+                           return std::string(transport::ToString(info.param));
+                         });
+
+}  // namespace
+}  // namespace imp
