@@ -32,11 +32,10 @@ stage "unit tests"
 # Unit tests in parallel; the system tests after them (see below).
 ctest --test-dir "$root/build" -j "$(nproc)" -L unit --output-on-failure
 # Wall-clock fault tests judge real-time behaviour on a 2-vCPU VM whose scheduling stalls of
-# 10+ ms cause occasional spurious safe holds (docs/safety.md, "Flakiness seen"): each of these
-# tests gets up to three attempts, and every failed attempt stays in the log.
-# Every attempt is logged; the tests that needed more than one are listed at the end of the run.
-system_log="$root/build/system_tests.log"
-stage "system tests (DDS, real processes; timing tests one at a time)"
+# 10+ ms cause occasional spurious safe holds (docs/safety.md, "Flakiness seen"): each system
+# test gets up to three attempts, every failed attempt stays in the log, and the tests that
+# needed more than one are listed at the end of the run.
+stage "system tests (DDS, real processes): timing tests one at a time, the others beside them"
 # One run's system tests at a time on this machine: they judge real-time timing, and two runs'
 # SCHED_FIFO processes and host-stall tests starve each other (a second CI run once made every
 # wall test hold). Another run holding the lock is waited for, and said so.
@@ -45,11 +44,46 @@ if ! flock -n 9; then
   echo "== waiting for another run's system tests to end (${IMP_TIMING_LOCK:-/tmp/imp-system-tests.lock})"
   flock 9
 fi
-# Tests without RUN_SERIAL judge no wall-clock timing (lockstep runs, refusals, security
-# handshakes; each test in a TempDir of its own) and run three at a time, mostly waiting on DDS;
-# every other one has RUN_SERIAL and runs with nothing beside it (tests/CMakeLists.txt).
-ctest --test-dir "$root/build" -LE unit -j 3 --output-on-failure --repeat until-pass:3 9>&- 2>&1 \
-  | tee "$system_log" 9>&-
+# Two lanes (tools/system_test_lanes.py). The timing lane: every test with RUN_SERIAL, one at a
+# time. The other lane: tests that judge no wall-clock timing (lockstep runs, refusals, security
+# handshakes; each in a TempDir of its own), three at a time at nice 19, beside the timing lane.
+# Measured: wall runs beside a nice-19 lockstep load had 0 misses in 6 of 6 runs, where alone
+# they had 0-142 (docs/running.md, "Tests and benchmarks"). With root, the timing lane runs in a
+# network namespace of its own, so that no DDS packet crosses between the lanes whatever their
+# domains; without, the lanes run one after the other.
+lanes="$root/build/system_test_lanes"
+mkdir -p "$lanes"
+python3 "$root/tools/system_test_lanes.py" "$root/build" "$lanes/timing" "$lanes/other"
+system_log="$root/build/system_tests.log" other_log="$root/build/system_tests_other.log"
+: >"$system_log"
+: >"$other_log"
+lane() {  # FILE J [PREFIX...]: ctest on one lane's tests, under PREFIX (none if FILE is empty)
+  local file="$1" jobs="$2"
+  shift 2
+  [ ! -s "$file" ] || "$@" ctest --test-dir "$root/build" -I "$file" -j "$jobs" \
+    --output-on-failure --repeat until-pass:3
+}
+lane_ns="imp-timing-lane-$$"
+if [ "$(id -u)" -eq 0 ] && ip netns add "$lane_ns" 2>/dev/null; then
+  trap 'ip netns delete "$lane_ns" 2>/dev/null || true; print_stages' EXIT
+  ip netns exec "$lane_ns" ip link set lo up
+  lane "$lanes/other" 3 nice -n 19 >"$other_log" 2>&1 9>&- &
+  other_pid=$!
+  timing_status=0 other_status=0
+  lane "$lanes/timing" 1 ip netns exec "$lane_ns" 2>&1 9>&- | tee "$system_log" 9>&- ||
+    timing_status=$?
+  wait "$other_pid" || other_status=$?
+  echo "== the other system tests, run beside the timing lane at nice 19 ($other_log)"
+  cat "$other_log"
+  ip netns delete "$lane_ns"
+  if [ "$timing_status" -ne 0 ] || [ "$other_status" -ne 0 ]; then
+    echo "== system tests failed (timing lane: exit $timing_status, other lane: exit $other_status)"
+    exit 1
+  fi
+else
+  lane "$lanes/other" 3 2>&1 9>&- | tee "$other_log" 9>&-
+  lane "$lanes/timing" 1 2>&1 9>&- | tee "$system_log" 9>&-
+fi
 flock -u 9
 
 # Assertions on, at -O1: at -O0 the Eigen-heavy design checks ran 300 times slower than in the
@@ -69,10 +103,10 @@ stage "clang-format check"
 bash "$root/tools/check_format.sh"
 
 # A test that passed only on a later attempt is a finding, not a pass: name each one.
-retried=$(grep -E 'Test +#[0-9]+: .*\*\*\*(Failed|Timeout|Exception)' "$system_log" \
+retried=$(cat "$system_log" "$other_log" | grep -E 'Test +#[0-9]+: .*\*\*\*(Failed|Timeout|Exception)' \
   | sed -E 's/.*Test +#[0-9]+: ([^ ]+) .*/\1/' | sort -u || true)
 if [ -n "$retried" ]; then
-  echo "== RETRIED (failed at least one attempt, passed a later one; see $system_log):"
+  echo "== RETRIED (failed at least one attempt, passed a later one; see $system_log, $other_log):"
   echo "$retried" | sed 's/^/  /'
 else
   echo "== no test needed a retry"

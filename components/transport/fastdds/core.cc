@@ -3,8 +3,13 @@
 #include "core.h"
 
 #include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
+#include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
+#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "imp/transport/refusals.h"
@@ -19,18 +24,52 @@ std::string Where(const ParticipantConfig& config) {
   return "Fast DDS participant '" + config.name + "' on domain " + std::to_string(config.domain_id);
 }
 
+Guid ToGuid(const eprosima::fastrtps::rtps::GUID_t& g) {
+  Guid guid;
+  std::memcpy(guid.bytes.data(), g.guidPrefix.value, 12);
+  std::memcpy(guid.bytes.data() + 12, g.entityId.value, 4);
+  return guid;
+}
+
 }  // namespace
+
+void SecurityListener::Trace(const std::string& what) const {
+  timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  std::fprintf(stderr, "%s: dds trace %ld.%06ld %s\n", name_.c_str(), static_cast<long>(t.tv_sec),
+               t.tv_nsec / 1000, what.c_str());
+}
 
 void SecurityListener::onParticipantAuthentication(
     dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
-  if (info.status !=
-      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) {
-    return;
-  }
-  Guid guid;
-  std::memcpy(guid.bytes.data(), info.guid.guidPrefix.value, 12);
-  std::memcpy(guid.bytes.data() + 12, info.guid.entityId.value, 4);
-  detail::CountRefusal(name_, ToString(guid));
+  const bool refused =
+      info.status ==
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT;
+  if (trace_) Trace((refused ? "unauthorized " : "authorized ") + ToString(ToGuid(info.guid)));
+  if (refused) detail::CountRefusal(name_, ToString(ToGuid(info.guid)));
+}
+
+void SecurityListener::on_participant_discovery(
+    dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  if (!trace_) return;
+  static const char* const kStatus[] = {"discovered", "changed", "removed", "dropped", "ignored"};
+  const auto status = static_cast<unsigned>(info.status);
+  Trace(std::string("participant ") + (status < 5 ? kStatus[status] : "?") + " " +
+        ToString(ToGuid(info.info.m_guid)) + " '" + info.info.m_participantName.to_string() + "'");
+}
+
+void SecurityListener::on_subscriber_discovery(
+    dds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) {
+  if (!trace_) return;
+  Trace("reader status " + std::to_string(static_cast<int>(info.status)) + " " +
+        ToString(ToGuid(info.info.guid())) + " " + info.info.topicName().to_string());
+}
+
+void SecurityListener::on_publisher_discovery(
+    dds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
+  if (!trace_) return;
+  Trace("writer status " + std::to_string(static_cast<int>(info.status)) + " " +
+        ToString(ToGuid(info.info.guid())) + " " + info.info.topicName().to_string());
 }
 
 FastCore::FastCore(const ParticipantConfig& config)
@@ -38,7 +77,10 @@ FastCore::FastCore(const ParticipantConfig& config)
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // The security callbacks only: StatusMask::none() leaves every DDS status to the endpoints'
   // own listeners (Fast DDS calls onParticipantAuthentication whatever the mask).
-  if (!config.security_folder.empty()) listener_ = std::make_unique<SecurityListener>(config.name);
+  const bool trace = std::getenv("IMP_DDS_TRACE") != nullptr;
+  if (!config.security_folder.empty() || trace) {
+    listener_ = std::make_unique<SecurityListener>(config.name, trace);
+  }
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id),
                                              MakeParticipantQos(config, id_.id()), listener_.get(),
                                              dds::StatusMask::none());

@@ -21,15 +21,26 @@ namespace imp::transport::fastdds_backend {
 
 /// The participant's listener for what DDS Security reports: a remote participant that failed
 /// authentication or whose permissions did not validate is counted (refusals.h) and logged.
+/// With IMP_DDS_TRACE set in the environment it also prints every discovery and
+/// authentication event on stderr (remote participant, endpoint and topic), to tell a
+/// participant never discovered from one discovered but never authenticated or matched.
 class SecurityListener final : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  explicit SecurityListener(std::string name) : name_(std::move(name)) {}
+  SecurityListener(std::string name, bool trace) : name_(std::move(name)), trace_(trace) {}
   void onParticipantAuthentication(
       eprosima::fastdds::dds::DomainParticipant* participant,
       eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  void on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override;
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
 
  private:
+  void Trace(const std::string& what) const;
   std::string name_;
+  bool trace_;
 };
 
 /// Shared owner of a Fast DDS participant, its single publisher and subscriber, and its topics.
