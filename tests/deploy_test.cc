@@ -670,8 +670,8 @@ TEST_F(NetworkFaultTest, LinkCutHoldsTheArmUntilRearmedAfterRestore) {
 
 // What a lossy or slow link may do: go on with its effects counted and ‖ξ‖L2 within
 // `xi_tolerance` (relative) of lockstep's, or end in the controller's safe hold for a stale input
-// (or joint_io's for missed commands) with the arm held; never a torque beyond Table 1. Returns
-// true if it held.
+// (or joint_io's for missed commands, or any timing hold after a measured machine pause) with
+// the arm held; never a torque beyond Table 1. Returns true if it held.
 bool ExpectRunningOrHeld(const std::string& j, double xi_tolerance) {
   const double lockstep =
       imp::RunExperiment(imp::LoadSystemConfig(IMP_DEFAULT_CONFIG), imp::ParseLaw("pd")).xi_L2_m;
@@ -692,6 +692,9 @@ bool ExpectRunningOrHeld(const std::string& j, double xi_tolerance) {
     }
     return false;
   }
+  // A hold that a measured pause of the machine explains is judged as a hold, whatever its
+  // timing reason (seen: a 29.8 ms pause outlasted the controller's 25 ms liveliness lease).
+  if (HeldAfterAMachinePause(j)) return true;
   const bool stale = j.find("stale Wrench or CartesianSetpoint") != std::string::npos;
   const bool missed = j.find("commands missed their deadline") != std::string::npos;
   EXPECT_TRUE(stale || missed) << j;

@@ -55,6 +55,14 @@ bool Component::AwaitPeers(std::chrono::seconds timeout) {
         if (!p.met())
           Log(ctx_.name, "not matched after " + std::to_string(timeout.count()) + " s: " + p.what);
       }
+      const std::vector<std::string> stalled = ctx_.participant->Unauthenticated();
+      if (!stalled.empty()) {
+        std::string names;
+        for (const std::string& n : stalled) names += (names.empty() ? "" : ", ") + n;
+        Log(ctx_.name, "discovered but not authenticated after " + std::to_string(timeout.count()) +
+                           " s: " + names +
+                           " (a DDS Security handshake that stalled; docs/deploy.md)");
+      }
       return false;
     }
     MaybePublish();

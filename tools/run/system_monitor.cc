@@ -1,5 +1,7 @@
 #include "run/system_monitor.h"
 
+#include <algorithm>
+
 #include "imp/contract/topics.h"
 #include "runtime/periodic_clock.h"
 #include "wire/convert.h"
@@ -92,13 +94,19 @@ bool SystemMonitor::AllReady(const std::vector<std::string>& names) const {
 
 std::string SystemMonitor::WhyNotReady(const std::vector<std::string>& names) const {
   std::string out;
+  const std::vector<std::string> stalled = participant_->Unauthenticated();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const std::string& name : names) {
       if (ReadyLocked(name)) continue;
       const auto d = seen_.diagnostics.find(name);
       out += "\n    " + name + ": ";
-      if (d == seen_.diagnostics.end()) {
+      if (d == seen_.diagnostics.end() &&
+          std::find(stalled.begin(), stalled.end(), name) != stalled.end()) {
+        out +=
+            "discovered by imp_run but never authenticated (a DDS Security handshake that "
+            "stalled; docs/deploy.md)";
+      } else if (d == seen_.diagnostics.end()) {
         out += "no Diagnostics received (not discovered by imp_run, or not authenticated)";
       } else {
         out += std::string("mode ") + msg::EnumName(d->second.mode) + " (" + d->second.reason + ")";

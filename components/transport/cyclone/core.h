@@ -28,6 +28,8 @@ class CycloneCore {
 
   dds_entity_t participant() const { return participant_; }
   const ParticipantConfig& config() const { return config_; }
+  /// Cyclone 0.10 has no authentication callback: nothing to report.
+  std::vector<std::string> Unauthenticated() const { return {}; }
 
  private:
   struct TopicEntry {

@@ -45,17 +45,42 @@ void SecurityListener::onParticipantAuthentication(
   const bool refused =
       info.status ==
       eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT;
-  if (trace_) Trace((refused ? "unauthorized " : "authorized ") + ToString(ToGuid(info.guid)));
-  if (refused) detail::CountRefusal(name_, ToString(ToGuid(info.guid)));
+  const std::string guid = ToString(ToGuid(info.guid));
+  if (trace_) Trace((refused ? "unauthorized " : "authorized ") + guid);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.erase(guid);
+    settled_.insert(guid);
+  }
+  if (refused) detail::CountRefusal(name_, guid);
+}
+
+std::vector<std::string> SecurityListener::Unauthenticated() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> names;
+  for (const auto& [guid, name] : pending_) names.push_back(name);
+  return names;
 }
 
 void SecurityListener::on_participant_discovery(
     dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+  const std::string guid = ToString(ToGuid(info.info.m_guid));
+  const std::string name = info.info.m_participantName.to_string();
+  if (secure_) {  // Fast DDS reports the discovery first, the authentication after it
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (info.status == Status::DISCOVERED_PARTICIPANT && settled_.count(guid) == 0)
+      pending_.try_emplace(guid, name);
+    if (info.status == Status::REMOVED_PARTICIPANT || info.status == Status::DROPPED_PARTICIPANT) {
+      pending_.erase(guid);
+      settled_.erase(guid);  // a participant found again is authenticated again
+    }
+  }
   if (!trace_) return;
   static const char* const kStatus[] = {"discovered", "changed", "removed", "dropped", "ignored"};
   const auto status = static_cast<unsigned>(info.status);
-  Trace(std::string("participant ") + (status < 5 ? kStatus[status] : "?") + " " +
-        ToString(ToGuid(info.info.m_guid)) + " '" + info.info.m_participantName.to_string() + "'");
+  Trace(std::string("participant ") + (status < 5 ? kStatus[status] : "?") + " " + guid + " '" +
+        name + "'");
 }
 
 void SecurityListener::on_subscriber_discovery(
@@ -79,7 +104,8 @@ FastCore::FastCore(const ParticipantConfig& config)
   // own listeners (Fast DDS calls onParticipantAuthentication whatever the mask).
   const bool trace = std::getenv("IMP_DDS_TRACE") != nullptr;
   if (!config.security_folder.empty() || trace) {
-    listener_ = std::make_unique<SecurityListener>(config.name, trace);
+    listener_ =
+        std::make_unique<SecurityListener>(config.name, !config.security_folder.empty(), trace);
   }
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id),
                                              MakeParticipantQos(config, id_.id()), listener_.get(),

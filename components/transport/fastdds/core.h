@@ -9,9 +9,12 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "imp/transport/transport.h"
 #include "participant_id.h"
@@ -20,13 +23,18 @@
 namespace imp::transport::fastdds_backend {
 
 /// The participant's listener for what DDS Security reports: a remote participant that failed
-/// authentication or whose permissions did not validate is counted (refusals.h) and logged.
+/// authentication or whose permissions did not validate is counted (refusals.h) and logged; one
+/// discovered and neither authorized nor refused yet is listed (Unauthenticated).
 /// With IMP_DDS_TRACE set in the environment it also prints every discovery and
 /// authentication event on stderr (remote participant, endpoint and topic), to tell a
 /// participant never discovered from one discovered but never authenticated or matched.
 class SecurityListener final : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  SecurityListener(std::string name, bool trace) : name_(std::move(name)), trace_(trace) {}
+  /// `secure`: the participant has DDS Security (else only the trace is of use).
+  SecurityListener(std::string name, bool secure, bool trace)
+      : name_(std::move(name)), secure_(secure), trace_(trace) {}
+  /// Names of the participants discovered and neither authorized nor refused yet.
+  std::vector<std::string> Unauthenticated() const;
   void onParticipantAuthentication(
       eprosima::fastdds::dds::DomainParticipant* participant,
       eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
@@ -40,7 +48,10 @@ class SecurityListener final : public eprosima::fastdds::dds::DomainParticipantL
  private:
   void Trace(const std::string& what) const;
   std::string name_;
-  bool trace_;
+  bool secure_, trace_;
+  mutable std::mutex mutex_;
+  std::map<std::string, std::string> pending_;  ///< GUID → name, guarded by mutex_
+  std::set<std::string> settled_;               ///< GUIDs authorized or refused, by mutex_
 };
 
 /// Shared owner of a Fast DDS participant, its single publisher and subscriber, and its topics.
@@ -58,6 +69,10 @@ class FastCore {
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
   const ParticipantConfig& config() const { return config_; }
+  /// Participant::Unauthenticated (security only).
+  std::vector<std::string> Unauthenticated() const {
+    return listener_ ? listener_->Unauthenticated() : std::vector<std::string>{};
+  }
   /// What the writers may still wait for acknowledgments as they are deleted (linger.h).
   detail::LingerBudget& linger() { return linger_; }
 

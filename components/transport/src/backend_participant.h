@@ -23,6 +23,7 @@ class BackendParticipant final : public Participant {
 
   Vendor vendor() const override { return kVendor; }
   int domain_id() const override { return core_->config().domain_id; }
+  std::vector<std::string> Unauthenticated() const override { return core_->Unauthenticated(); }
 
  protected:
   std::unique_ptr<WriterImpl> CreateWriterImpl(msg::MessageType type, const std::string& topic,

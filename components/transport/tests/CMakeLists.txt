@@ -14,7 +14,8 @@ add_executable(imp_transport_tests
   liveliness_test.cc
   origin_test.cc
   participant_id_test.cc
-  linger_test.cc)
+  linger_test.cc
+  security_listener_test.cc)
 target_link_libraries(imp_transport_tests PRIVATE Imp::transport Imp::warnings GTest::gtest_main
   imp_idl_cyclone imp_idl_fastdds)
 # liveliness_test kills writers in processes of their own.

@@ -143,6 +143,10 @@ class Participant {
 
   virtual Vendor vendor() const = 0;
   virtual int domain_id() const = 0;
+  /// Names of the remote participants discovered but not (yet) authenticated by DDS Security:
+  /// a handshake under way, or one that stalled (docs/deploy.md, "What the trace showed").
+  /// Empty without security, and on Cyclone, which does not report authentication.
+  virtual std::vector<std::string> Unauthenticated() const = 0;
 
   /// Creates a writer on `topic` (type name imp_msgs::<T>); throws TransportError.
   template <class T>
