@@ -1,9 +1,8 @@
-// Real time entered at the end of the start-up (runtime::StartRealtime, via
-// Component::AwaitPeers): while a wall-clock process creates its participant and waits for its
-// peers every thread stays SCHED_OTHER, and once they matched every such thread runs at
-// SCHED_FIFO with the process's memory locked; a SCHED_IDLE thread keeps its policy. On real
-// participants of each vendor. Needs CAP_SYS_NICE and CAP_IPC_LOCK (root in CI); skipped
-// without. Domains 176 and 177.
+// Real time for a whole process (runtime::StartRealtime, runtime::MakeProcessRealtime): every
+// thread at SCHED_OTHER, the middleware's included, moves to SCHED_FIFO at the process's
+// priority with its memory locked, once; a SCHED_IDLE thread (the idle poller's kind) keeps its
+// policy. On real participants of each vendor. Needs CAP_SYS_NICE and CAP_IPC_LOCK (root in CI);
+// skipped without. Domains 176 and 177.
 
 #include <dirent.h>
 #include <gtest/gtest.h>
@@ -20,7 +19,7 @@
 #include <thread>
 
 #include "imp/transport/transport.h"
-#include "runtime/component.h"
+#include "runtime/process.h"
 #include "runtime/stop_signal.h"
 
 namespace imp {
@@ -80,7 +79,7 @@ bool MayRealtime() {  // CAP_SYS_NICE: try it on a thread of its own, which then
 
 class RealtimeTest : public ::testing::TestWithParam<transport::Vendor> {};
 
-TEST_P(RealtimeTest, EnteredOnlyOnceThePeersMatchedByEveryNormalThread) {
+TEST_P(RealtimeTest, EveryNormalThreadRunsAtTheProcessPriorityOnceAndTheOthersKeepTheirs) {
   if (!MayRealtime()) GTEST_SKIP() << "SCHED_FIFO not permitted here";
   const transport::Vendor vendor = GetParam();
   runtime::StopSignal stop;  // first, as in a process main: it blocks the signals for all
@@ -102,34 +101,30 @@ TEST_P(RealtimeTest, EnteredOnlyOnceThePeersMatchedByEveryNormalThread) {
   c.vendor = vendor;
   c.domain_id = vendor == transport::Vendor::kFastDds ? 176 : 177;
   c.name = "realtime_test";
-  ctx.participant = transport::CreateParticipant(c);
-  contract::TopicQos qos;
-  auto writer = ctx.participant->CreateWriter<msg::JointState>("imp/test/realtime", qos);
-  {
-    runtime::Component component(
-        ctx, {runtime::ReadersMatched(ctx, "JointState reader (test)", writer, 1)});
-    EXPECT_FALSE(component.AwaitPeers(1s));  // no reader yet: the start-up goes on
-    const std::map<int, int> waiting = ThreadPolicies();
-    EXPECT_GE(waiting.size(), 3u);  // this one, the idle one and the middleware's
-    EXPECT_EQ(CountPolicy(waiting, SCHED_FIFO), 0);
-    EXPECT_EQ(CountPolicy(waiting, SCHED_IDLE), 1);
+  ctx.participant = transport::CreateParticipant(c);  // its threads: SCHED_OTHER
+  const std::map<int, int> before = ThreadPolicies();
+  EXPECT_GE(before.size(), 4u);  // this one, the signal waiter, the idle one, the middleware's
+  EXPECT_EQ(CountPolicy(before, SCHED_FIFO), 0);
 
-    c.name = "realtime_test_reader";
-    auto peer = transport::CreateParticipant(c);
-    auto reader = peer->CreateReader<msg::JointState>("imp/test/realtime", qos);
-    ASSERT_TRUE(component.AwaitPeers(15s));
-    const std::map<int, int> running = ThreadPolicies();
-    // The peer's threads were made by a SCHED_FIFO thread after the switch: FIFO by inheritance.
-    EXPECT_EQ(CountPolicy(running, SCHED_OTHER), 0);
-    EXPECT_EQ(CountPolicy(running, SCHED_IDLE), 1);
-    EXPECT_EQ(CountPolicy(running, SCHED_FIFO), static_cast<int>(running.size()) - 1);
-    sched_param p{};
-    int policy = 0;
-    pthread_getschedparam(pthread_self(), &policy, &p);
-    EXPECT_EQ(p.sched_priority, 20);
-    EXPECT_GT(LockedKb(), 0);
-    EXPECT_EQ(ctx.realtime_priority, 0);  // entered: a second AwaitPeers does not again
-  }
+  runtime::StartRealtime(ctx);
+  const std::map<int, int> after = ThreadPolicies();
+  EXPECT_EQ(CountPolicy(after, SCHED_OTHER), 0);
+  EXPECT_EQ(CountPolicy(after, SCHED_IDLE), 1);
+  EXPECT_EQ(CountPolicy(after, SCHED_FIFO), static_cast<int>(after.size()) - 1);
+  sched_param p{};
+  int policy = 0;
+  pthread_getschedparam(pthread_self(), &policy, &p);
+  EXPECT_EQ(p.sched_priority, 20);
+  EXPECT_GT(LockedKb(), 0);
+  EXPECT_EQ(ctx.realtime_priority, 0);  // entered: a second call does nothing
+  // A thread made afterwards inherits the policy of the thread that makes it.
+  int inherited = -1;
+  std::thread([&inherited] {
+    sched_param q{};
+    pthread_getschedparam(pthread_self(), &inherited, &q);
+  }).join();
+  EXPECT_EQ(inherited, SCHED_FIFO);
+  ctx.participant.reset();
   done = true;
   idle.join();
   BackToNormal();

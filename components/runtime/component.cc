@@ -46,7 +46,6 @@ bool Component::AwaitPeers(std::chrono::seconds timeout) {
     bool all = true;
     for (const PeerRequirement& p : peers_) all = all && p.met();
     if (all) {
-      StartRealtime(ctx_);  // the start-up is over: entities made, discovery of the peers done
       SetMode(msg::Mode::kReady, "all peers matched");
       return true;
     }

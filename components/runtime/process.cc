@@ -119,11 +119,15 @@ int RunProcess(int argc, char** argv, const ProcessSpec& spec,
   Log(ctx.name, "QoS " + ctx.options.qos_path + ": periodic deadline " +
                     (deadline ? std::to_string(static_cast<double>(deadline->count()) / 1e6) + " ms"
                               : std::string("none")));
-  // Real time where permitted (root or CAP_SYS_NICE), entered by StartRealtime at the end of
-  // the start-up: SCHED_FIFO and locked memory, so that page faults and ordinary processes do
-  // not stretch the control period.
-  if (ctx.options.clock == contract::ClockMode::kWall)
+  // Real time where permitted (root or CAP_SYS_NICE): SCHED_FIFO and locked memory, so that
+  // page faults and ordinary processes do not stretch the control period. Entered before the
+  // participant exists, not once the peers matched: later spared a loop already running on the
+  // host its misses, but a restarted controller then took 0.5-1.9 s longer to discover its peers
+  // (6 of 7 restarts, against 0 of 6; docs/qos.md, "Starting beside a running loop").
+  if (ctx.options.clock == contract::ClockMode::kWall) {
     ctx.realtime_priority = spec.realtime_priority;
+    StartRealtime(ctx);
+  }
   try {
     transport::ParticipantConfig pc;
     pc.vendor = ctx.options.vendor;

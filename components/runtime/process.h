@@ -59,11 +59,10 @@ struct ProcessContext {
   int realtime_priority = 0;
 };
 
-/// Ends the start-up of a process: from here on its threads run at ctx.realtime_priority with
-/// its memory locked, where permitted (logged once; later calls do nothing). Called once its
-/// DDS entities exist and its peers matched: creating participants and handling discovery at
-/// SCHED_FIFO cost a loop already running on the host 36–84 missed deadlines in 4,000 periods
-/// (a second system started beside it; docs/qos.md, "Starting beside a running loop").
+/// From here on the process's threads run at ctx.realtime_priority with its memory locked,
+/// where permitted (logged once; later calls do nothing). RunProcess calls it in wall mode
+/// before the participant exists (docs/qos.md, "Starting beside a running loop", says why not
+/// later).
 void StartRealtime(ProcessContext& ctx);
 
 /// How one process is started, beyond the common options.
@@ -83,8 +82,8 @@ struct ProcessSpec {
   std::function<void(const ProcessOptions& common)> check;
   /// Loads and validates the process's own section(s) of the system file (imp::Error: exit 2).
   std::function<void(const SystemFile& file, const ProcessOptions& common)> load_config;
-  /// --clock wall: SCHED_FIFO priority (with locked memory) that StartRealtime enters once the
-  /// start-up is over; 0: stay SCHED_OTHER.
+  /// --clock wall: SCHED_FIFO priority (with locked memory) that StartRealtime enters; 0: stay
+  /// SCHED_OTHER.
   int realtime_priority = 50;
   int socket_receive_buffer_bytes = 0;  ///< ParticipantConfig::socket_receive_buffer_bytes
 };

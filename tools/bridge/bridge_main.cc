@@ -101,7 +101,6 @@ int main(int argc, char** argv) {
                                std::to_string(ctx.options.domain_id) + " <-> B " +
                                std::string(tp::ToString(b.vendor)) + " domain " +
                                std::to_string(b.domain_id) + " (B sources " + sources + ")");
-    runtime::StartRealtime(ctx);
     std::printf("ready\n");
     std::fflush(stdout);
     auto total = [&bridge] {

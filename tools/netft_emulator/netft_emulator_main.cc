@@ -61,7 +61,6 @@ int Run(runtime::ProcessContext& ctx, const EmulatorOptions& o, const tools::Box
                  sizeof(client));
         }
       });
-  runtime::StartRealtime(ctx);  // a box is always on: it waits for no peer
   runtime::Log(ctx.name, "Net F/T box on " + address + ":" + std::to_string(port) + " (seed " +
                              std::to_string(o.box.seed) + ")");
   std::uint8_t buffer[64];

@@ -178,7 +178,6 @@ int main(int argc, char** argv) {
       const auto now = std::chrono::steady_clock::now();
       if (!ready && recorder.AllMatched()) {
         ready = true;
-        runtime::StartRealtime(ctx);
         runtime::Log(ctx.name, "ready: every topic has matched the system's writers");
         if (!ready_file.empty()) record::WriteReadyFile(ready_file, "ready");
       }

@@ -74,7 +74,6 @@ int Run(runtime::ProcessContext& ctx, const EmulatorOptions& o, const EmulatorCo
         const auto frame = box.OnSample(clock.t_s(), m.header.seq, wire::FromMessage(m));
         if (frame && have_host) send(*frame);
       });
-  runtime::StartRealtime(ctx);  // a box is always on: it waits for no peer
   runtime::Log(ctx.name, "process image box on " + config.address + ":" +
                              std::to_string(config.port) + " (seed " + std::to_string(o.box.seed) +
                              ")");
