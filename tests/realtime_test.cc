@@ -1,8 +1,9 @@
-// Real time for a whole process (runtime::StartRealtime, runtime::MakeProcessRealtime): every
-// thread at SCHED_OTHER, the middleware's included, moves to SCHED_FIFO at the process's
-// priority with its memory locked, once; a SCHED_IDLE thread (the idle poller's kind) keeps its
-// policy. On real participants of each vendor. Needs CAP_SYS_NICE and CAP_IPC_LOCK (root in CI);
-// skipped without. Domains 176 and 177.
+// Real time for a process (runtime::StartRealtime, runtime::MakeProcessRealtime): the calling
+// thread moves to SCHED_FIFO at the process's priority with the memory locked, once; the
+// participant made afterwards has every middleware thread at SCHED_FIFO by inheritance; threads
+// made before (a SCHED_IDLE one, the idle poller's kind; a normal one, as the log writer) keep
+// their policy. On real participants of each vendor. Needs CAP_SYS_NICE and CAP_IPC_LOCK (root
+// in CI); skipped without. Domains 176 and 177.
 
 #include <dirent.h>
 #include <gtest/gtest.h>
@@ -79,51 +80,47 @@ bool MayRealtime() {  // CAP_SYS_NICE: try it on a thread of its own, which then
 
 class RealtimeTest : public ::testing::TestWithParam<transport::Vendor> {};
 
-TEST_P(RealtimeTest, EveryNormalThreadRunsAtTheProcessPriorityOnceAndTheOthersKeepTheirs) {
+TEST_P(RealtimeTest, TheMiddlewareInheritsItAndEarlierThreadsKeepTheirPolicy) {
   if (!MayRealtime()) GTEST_SKIP() << "SCHED_FIFO not permitted here";
   const transport::Vendor vendor = GetParam();
   runtime::StopSignal stop;  // first, as in a process main: it blocks the signals for all
-  std::atomic<bool> idle_started{false}, done{false};
+  std::atomic<bool> started{false}, done{false};
   std::thread idle([&] {  // as the idle poller's spinners: SCHED_IDLE, to be left so
     sched_param p{};
     pthread_setschedparam(pthread_self(), SCHED_IDLE, &p);
-    idle_started = true;
+    started = true;
     while (!done) std::this_thread::sleep_for(1ms);
   });
-  while (!idle_started) std::this_thread::yield();
+  while (!started) std::this_thread::yield();
+  const std::map<int, int> before = ThreadPolicies();  // this one, the signal waiter, the idle one
+  ASSERT_EQ(CountPolicy(before, SCHED_IDLE), 1);
+  const int normal_before = CountPolicy(before, SCHED_OTHER);
 
   runtime::ProcessContext ctx;
   ctx.name = "realtime_test";
   ctx.options.clock = contract::ClockMode::kWall;
   ctx.stop = &stop;
   ctx.realtime_priority = 20;
+  runtime::StartRealtime(ctx);
+  sched_param p{};
+  int policy = 0;
+  pthread_getschedparam(pthread_self(), &policy, &p);
+  EXPECT_EQ(policy, SCHED_FIFO);
+  EXPECT_EQ(p.sched_priority, 20);
+  EXPECT_GT(LockedKb(), 0);
+  EXPECT_EQ(ctx.realtime_priority, 0);  // entered: a second call does nothing
+
   transport::ParticipantConfig c;
   c.vendor = vendor;
   c.domain_id = vendor == transport::Vendor::kFastDds ? 176 : 177;
   c.name = "realtime_test";
-  ctx.participant = transport::CreateParticipant(c);  // its threads: SCHED_OTHER
-  const std::map<int, int> before = ThreadPolicies();
-  EXPECT_GE(before.size(), 4u);  // this one, the signal waiter, the idle one, the middleware's
-  EXPECT_EQ(CountPolicy(before, SCHED_FIFO), 0);
-
-  runtime::StartRealtime(ctx);
+  ctx.participant = transport::CreateParticipant(c);
   const std::map<int, int> after = ThreadPolicies();
-  EXPECT_EQ(CountPolicy(after, SCHED_OTHER), 0);
+  EXPECT_GT(after.size(), before.size());  // the middleware's threads
   EXPECT_EQ(CountPolicy(after, SCHED_IDLE), 1);
-  EXPECT_EQ(CountPolicy(after, SCHED_FIFO), static_cast<int>(after.size()) - 1);
-  sched_param p{};
-  int policy = 0;
-  pthread_getschedparam(pthread_self(), &policy, &p);
-  EXPECT_EQ(p.sched_priority, 20);
-  EXPECT_GT(LockedKb(), 0);
-  EXPECT_EQ(ctx.realtime_priority, 0);  // entered: a second call does nothing
-  // A thread made afterwards inherits the policy of the thread that makes it.
-  int inherited = -1;
-  std::thread([&inherited] {
-    sched_param q{};
-    pthread_getschedparam(pthread_self(), &inherited, &q);
-  }).join();
-  EXPECT_EQ(inherited, SCHED_FIFO);
+  // Normal: the threads made before but this one; every one made after: SCHED_FIFO.
+  EXPECT_EQ(CountPolicy(after, SCHED_OTHER), normal_before - 1);
+  EXPECT_EQ(CountPolicy(after, SCHED_FIFO), static_cast<int>(after.size() - before.size()) + 1);
   ctx.participant.reset();
   done = true;
   idle.join();

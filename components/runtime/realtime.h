@@ -1,17 +1,15 @@
 #pragma once
-// Real-time scheduling of a whole process, entered once its start-up is over.
+// Real-time scheduling of a process, entered before it starts its middleware.
 
 #include <string>
 
 namespace imp::runtime {
 
-/// Best effort real-time set-up of this process: locks its memory (current and future pages),
-/// then moves each of its threads at SCHED_OTHER to SCHED_FIFO at `priority`. Threads of another
-/// policy keep theirs (the idle poller's SCHED_IDLE spinners, the stall probe's SCHED_FIFO 99);
-/// threads made later inherit their creator's. Memory is locked first, at normal priority:
-/// faulting in every page is the heaviest step, and at SCHED_FIFO it would keep a running loop's
-/// threads of equal priority off the CPU. Returns what could not be done ("" if all was done);
-/// never fails the process.
+/// Best effort real-time set-up: locks the process's memory (current and future pages) and
+/// moves the calling thread to SCHED_FIFO at `priority`. Threads made afterwards inherit it (the
+/// middleware's, when called before the participant exists); threads made before keep their
+/// policy (the log writer stays SCHED_OTHER, off the control path). Returns what could not be
+/// done ("" if all was done); never fails the process.
 std::string MakeProcessRealtime(int priority);
 
 }  // namespace imp::runtime
