@@ -305,8 +305,10 @@ endif()
 # participants of each vendor, domains 171 and 172).
 if(IMP_BUILD_DDS)
   imp_add_system_test(observers_test SOURCES observers_test.cc LIBS Imp::runtime
+    INCLUDES ${PROJECT_SOURCE_DIR}/components/transport/tests
     DISCOVER LABEL dds TIMEOUT 60 EXTRA NO_PRETTY_VALUES PARALLEL "*")
   imp_add_system_test(realtime_test SOURCES realtime_test.cc LIBS Imp::runtime
+    INCLUDES ${PROJECT_SOURCE_DIR}/components/transport/tests
     DISCOVER LABEL dds TIMEOUT 60 EXTRA NO_PRETTY_VALUES PARALLEL "*")
 endif()
 

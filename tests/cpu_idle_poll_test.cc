@@ -4,7 +4,6 @@
 
 #include "runtime/cpu_idle_poll.h"
 
-#include <dirent.h>
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sched.h>
@@ -12,7 +11,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
 #include <string>
 #include <thread>
 #include <vector>
@@ -21,23 +19,12 @@
 #include "runtime/cpus.h"
 #include "runtime/periodic_clock.h"
 #include "runtime/stall_probe.h"
+#include "support/threads.h"
 
 namespace imp::runtime {
 namespace {
 
-// Threads of this process by scheduling policy.
-int ThreadsWithPolicy(int policy) {
-  int n = 0;
-  DIR* dir = opendir("/proc/self/task");
-  if (dir == nullptr) return -1;
-  while (dirent* e = readdir(dir)) {
-    if (e->d_name[0] == '.') continue;
-    const pid_t tid = static_cast<pid_t>(std::atoi(e->d_name));
-    if (sched_getscheduler(tid) == policy) ++n;
-  }
-  closedir(dir);
-  return n;
-}
+using test::ThreadsWithPolicy;
 
 // True once no thread of this process has `policy` (within 2 s). A joined thread may still be
 // listed in /proc/self/task for a moment: the kernel wakes the joiner before it reaps the task.

@@ -10,6 +10,7 @@
 
 #include "imp/transport/transport.h"
 #include "runtime/component.h"
+#include "test_support.h"
 
 namespace imp {
 namespace {
@@ -57,11 +58,8 @@ TEST_P(ObserversTest, AWriterIsReadyOnlyOnceTheObserversReaderMatchedToo) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, ObserversTest,
-                         ::testing::Values(transport::Vendor::kFastDds,
-                                           transport::Vendor::kCyclone),
-                         [](const auto& info) {
-                           return std::string(transport::ToString(info.param));
-                         });
+                         ::testing::ValuesIn(transport::testing::AllVendors()),
+                         transport::testing::VendorName);
 
 }  // namespace
 }  // namespace imp

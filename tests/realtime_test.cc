@@ -1,11 +1,12 @@
-// Real time for a process (runtime::StartRealtime, runtime::MakeProcessRealtime): the calling
-// thread moves to SCHED_FIFO at the process's priority with the memory locked, once; the
+// Real time for a process (runtime::MakeProcessRealtime, as RunProcess calls it): the calling
+// thread moves to SCHED_FIFO at the process's priority with the memory locked; the
 // participant made afterwards has every middleware thread at SCHED_FIFO by inheritance; threads
 // made before (a SCHED_IDLE one, the idle poller's kind; a normal one, as the log writer) keep
 // their policy. On real participants of each vendor. Needs CAP_SYS_NICE and CAP_IPC_LOCK (root
 // in CI); skipped without. Domains 176 and 177.
 
-#include <dirent.h>
+#include "runtime/realtime.h"
+
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sched.h>
@@ -13,39 +14,24 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <string>
 #include <thread>
 
 #include "imp/transport/transport.h"
-#include "runtime/process.h"
 #include "runtime/stop_signal.h"
+#include "support/threads.h"
+#include "test_support.h"
 
 namespace imp {
 namespace {
 
 using namespace std::chrono_literals;
 
-// Policy of each of this process's threads, by thread id.
-std::map<int, int> ThreadPolicies() {
-  std::map<int, int> policies;
-  DIR* dir = opendir("/proc/self/task");
-  while (const dirent* e = dir ? readdir(dir) : nullptr) {
-    if (e->d_name[0] == '.') continue;
-    const int tid = std::atoi(e->d_name);
-    policies[tid] = sched_getscheduler(tid) & ~SCHED_RESET_ON_FORK;
-  }
-  if (dir) closedir(dir);
-  return policies;
-}
-
-int CountPolicy(const std::map<int, int>& policies, int policy) {
-  int n = 0;
-  for (const auto& [tid, p] : policies) n += p == policy ? 1 : 0;
-  return n;
-}
+using test::CountPolicy;
+using test::ThreadPolicies;
 
 // VmLck of /proc/self/status, in kB.
 long LockedKb() {
@@ -96,43 +82,34 @@ TEST_P(RealtimeTest, TheMiddlewareInheritsItAndEarlierThreadsKeepTheirPolicy) {
   ASSERT_EQ(CountPolicy(before, SCHED_IDLE), 1);
   const int normal_before = CountPolicy(before, SCHED_OTHER);
 
-  runtime::ProcessContext ctx;
-  ctx.name = "realtime_test";
-  ctx.options.clock = contract::ClockMode::kWall;
-  ctx.stop = &stop;
-  ctx.realtime_priority = 20;
-  runtime::StartRealtime(ctx);
+  EXPECT_EQ(runtime::MakeProcessRealtime(20), "");
   sched_param p{};
   int policy = 0;
   pthread_getschedparam(pthread_self(), &policy, &p);
   EXPECT_EQ(policy, SCHED_FIFO);
   EXPECT_EQ(p.sched_priority, 20);
   EXPECT_GT(LockedKb(), 0);
-  EXPECT_EQ(ctx.realtime_priority, 0);  // entered: a second call does nothing
 
   transport::ParticipantConfig c;
   c.vendor = vendor;
   c.domain_id = vendor == transport::Vendor::kFastDds ? 176 : 177;
   c.name = "realtime_test";
-  ctx.participant = transport::CreateParticipant(c);
+  std::unique_ptr<transport::Participant> participant = transport::CreateParticipant(c);
   const std::map<int, int> after = ThreadPolicies();
   EXPECT_GT(after.size(), before.size());  // the middleware's threads
   EXPECT_EQ(CountPolicy(after, SCHED_IDLE), 1);
   // Normal: the threads made before but this one; every one made after: SCHED_FIFO.
   EXPECT_EQ(CountPolicy(after, SCHED_OTHER), normal_before - 1);
   EXPECT_EQ(CountPolicy(after, SCHED_FIFO), static_cast<int>(after.size() - before.size()) + 1);
-  ctx.participant.reset();
+  participant.reset();
   done = true;
   idle.join();
   BackToNormal();
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, RealtimeTest,
-                         ::testing::Values(transport::Vendor::kFastDds,
-                                           transport::Vendor::kCyclone),
-                         [](const auto& info) {
-                           return std::string(transport::ToString(info.param));
-                         });
+                         ::testing::ValuesIn(transport::testing::AllVendors()),
+                         transport::testing::VendorName);
 
 }  // namespace
 }  // namespace imp

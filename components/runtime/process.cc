@@ -124,9 +124,11 @@ int RunProcess(int argc, char** argv, const ProcessSpec& spec,
   // participant exists, not once the peers matched: later spared a loop already running on the
   // host its misses, but a restarted controller then took 0.5-1.9 s longer to discover its peers
   // (6 of 7 restarts, against 0 of 6; docs/qos.md, "Starting beside a running loop").
-  if (ctx.options.clock == contract::ClockMode::kWall) {
-    ctx.realtime_priority = spec.realtime_priority;
-    StartRealtime(ctx);
+  if (ctx.options.clock == contract::ClockMode::kWall && spec.realtime_priority > 0) {
+    const std::string missing = MakeProcessRealtime(spec.realtime_priority);
+    Log(ctx.name, missing.empty() ? "real-time: SCHED_FIFO " +
+                                        std::to_string(spec.realtime_priority) + ", memory locked"
+                                  : "real-time: " + missing);
   }
   try {
     transport::ParticipantConfig pc;
@@ -151,15 +153,6 @@ int RunProcess(int argc, char** argv, const ProcessSpec& spec,
     Log(ctx.name, e.what());
     return cli::kExitFailure;
   }
-}
-
-void StartRealtime(ProcessContext& ctx) {
-  if (ctx.realtime_priority <= 0) return;
-  const std::string missing = MakeProcessRealtime(ctx.realtime_priority);
-  Log(ctx.name, missing.empty() ? "real-time: SCHED_FIFO " + std::to_string(ctx.realtime_priority) +
-                                      ", memory locked"
-                                : "real-time: " + missing);
-  ctx.realtime_priority = 0;  // entered: once
 }
 
 }  // namespace imp::runtime

@@ -55,15 +55,7 @@ struct ProcessContext {
   contract::QosProfile qos;
   StopSignal* stop = nullptr;
   std::unique_ptr<transport::Participant> participant;
-  /// SCHED_FIFO priority StartRealtime is yet to enter (wall clock); 0: none, or entered.
-  int realtime_priority = 0;
 };
-
-/// From here on the process's threads run at ctx.realtime_priority with its memory locked,
-/// where permitted (logged once; later calls do nothing). RunProcess calls it in wall mode
-/// before the participant exists (docs/qos.md, "Starting beside a running loop", says why not
-/// later).
-void StartRealtime(ProcessContext& ctx);
 
 /// How one process is started, beyond the common options.
 struct ProcessSpec {
@@ -82,8 +74,9 @@ struct ProcessSpec {
   std::function<void(const ProcessOptions& common)> check;
   /// Loads and validates the process's own section(s) of the system file (imp::Error: exit 2).
   std::function<void(const SystemFile& file, const ProcessOptions& common)> load_config;
-  /// --clock wall: SCHED_FIFO priority (with locked memory) that StartRealtime enters; 0: stay
-  /// SCHED_OTHER.
+  /// --clock wall: SCHED_FIFO priority (with locked memory) that RunProcess enters before the
+  /// participant exists (docs/qos.md, "Starting beside a running loop", says why not later);
+  /// 0: stay SCHED_OTHER.
   int realtime_priority = 50;
   int socket_receive_buffer_bytes = 0;  ///< ParticipantConfig::socket_receive_buffer_bytes
 };

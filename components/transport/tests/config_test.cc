@@ -92,10 +92,7 @@ TEST_P(BoundsTest, OverlongStringsThrowAndBadQosIsRejected) {
       TransportError);
 }
 
-INSTANTIATE_TEST_SUITE_P(Vendors, BoundsTest, ::testing::Values(Vendor::kFastDds, Vendor::kCyclone),
-                         [](const ::testing::TestParamInfo<Vendor>& info) {
-                           return std::string(ToString(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(Vendors, BoundsTest, ::testing::ValuesIn(AllVendors()), VendorName);
 
 }  // namespace
 }  // namespace imp::transport::testing

@@ -107,8 +107,7 @@ TEST_P(LingerTest, AWriterWaitsForAcknowledgmentsAtDeletionWithinTheBudget) {
   EXPECT_LT(unacknowledged_s, budget_s + 0.5);
 }
 
-INSTANTIATE_TEST_SUITE_P(Vendors, LingerTest, ::testing::Values(Vendor::kFastDds, Vendor::kCyclone),
-                         [](const auto& info) { return std::string(ToString(info.param)); });
+INSTANTIATE_TEST_SUITE_P(Vendors, LingerTest, ::testing::ValuesIn(AllVendors()), VendorName);
 
 }  // namespace
 }  // namespace imp::transport::testing

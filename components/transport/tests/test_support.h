@@ -1,8 +1,8 @@
 #pragma once
 
-// Helpers for the transport tests: vendor pairs, a thread-safe sample collector, and sample
-// factories and exact comparisons for every message type (through msg::StructTraits, so a member
-// added to the IDL is filled and compared without editing the tests).
+// Helpers for the transport tests: vendors and vendor pairs, a thread-safe sample collector, and
+// sample factories and exact comparisons for every message type (through msg::StructTraits, so a
+// member added to the IDL is filled and compared without editing the tests).
 
 #include <gtest/gtest.h>
 
@@ -37,6 +37,13 @@ inline std::vector<VendorPair> AllPairs() {
           {Vendor::kCyclone, Vendor::kCyclone, 1},
           {Vendor::kFastDds, Vendor::kCyclone, 2},
           {Vendor::kCyclone, Vendor::kFastDds, 3}};
+}
+
+/// Each vendor once, for tests that run on one participant or one vendor at a time.
+inline std::vector<Vendor> AllVendors() { return {Vendor::kFastDds, Vendor::kCyclone}; }
+
+inline std::string VendorName(const ::testing::TestParamInfo<Vendor>& info) {
+  return std::string(ToString(info.param));
 }
 
 inline std::string PairName(const ::testing::TestParamInfo<VendorPair>& info) {
