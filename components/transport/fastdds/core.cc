@@ -11,6 +11,7 @@
 #include <cstring>
 #include <ctime>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <memory>
 
 #include "imp/transport/refusals.h"
 #include "qos.h"
@@ -29,6 +30,17 @@ Guid ToGuid(const eprosima::fastrtps::rtps::GUID_t& g) {
   std::memcpy(guid.bytes.data(), g.guidPrefix.value, 12);
   std::memcpy(guid.bytes.data() + 12, g.entityId.value, 4);
   return guid;
+}
+
+// The factory, kept for the rest of the process. Fast DDS 2.9's factory destructor, run at exit,
+// sleeps 100 ms unconditionally (DomainParticipantFactory.cpp) with no participant left: every
+// process paid it, and imp_run, stopping a system's processes one after the other, paid it five
+// times per run. Every participant is deleted before exit (FastCore::Destroy), and the factory's
+// log thread is joined by its own static's destructor, so nothing is lost by never destroying it.
+dds::DomainParticipantFactory* Factory() {
+  static const auto* const kept = new std::shared_ptr<dds::DomainParticipantFactory>(
+      dds::DomainParticipantFactory::get_shared_instance());
+  return kept->get();
 }
 
 }  // namespace
@@ -99,7 +111,7 @@ void SecurityListener::on_publisher_discovery(
 
 FastCore::FastCore(const ParticipantConfig& config)
     : config_(config), id_(config.domain_id, config.max_participants_per_host) {
-  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantFactory* factory = Factory();
   // The security callbacks only: StatusMask::none() leaves every DDS status to the endpoints'
   // own listeners (Fast DDS calls onParticipantAuthentication whatever the mask).
   const bool trace = std::getenv("IMP_DDS_TRACE") != nullptr;
@@ -125,7 +137,7 @@ FastCore::~FastCore() { Destroy(); }
 void FastCore::Destroy() {
   if (participant_ == nullptr) return;
   participant_->delete_contained_entities();
-  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  Factory()->delete_participant(participant_);
   participant_ = nullptr;
 }
 

@@ -30,6 +30,11 @@ target_compile_definitions(imp_transport_tests PRIVATE
   IMP_STOPPED_READER="$<TARGET_FILE:stopped_reader>")
 # cdr_test compares with Cyclone's own serialisation through the backend's conversions.
 target_include_directories(imp_transport_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# The Fast DDS backend's process exit (its own binary: it interposes nanosleep).
+add_executable(imp_fastdds_exit_test fastdds_exit_test.cc)
+target_link_libraries(imp_fastdds_exit_test PRIVATE Imp::transport Imp::warnings GTest::gtest_main
+  imp_idl_fastdds ${CMAKE_DL_LIBS})
+gtest_discover_tests(imp_fastdds_exit_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60 LABELS dds)
 # Tests talk over UDP on loopback only; distinct domain ids let them run in parallel.
 gtest_discover_tests(imp_transport_tests
   NO_PRETTY_VALUES
