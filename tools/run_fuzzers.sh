@@ -5,12 +5,19 @@
 # 2 CPUs ≈ 1.5 min). New inputs go to a scratch corpus, not the
 # repository; a crash, a broken invariant, a leak or a timeout fails with the reproducer saved
 # under <build>/fuzz-artifacts/ (see docs/safety.md, Fuzzing).
+# FUZZ_TIMEOUT: seconds one input may take (default 10). FUZZ_STEPS=build builds only,
+# FUZZ_STEPS=run runs what was built (run_tests.sh builds before the system tests and fuzzes
+# beside them); default: both.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build_dir="${1:-$root/build-fuzz}"
 seconds="${FUZZ_SECONDS:-15}"
-bash "$root/tools/build.sh" "$build_dir" -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DIMP_BUILD_FUZZERS=ON -DIMP_BUILD_DDS=OFF -DIMP_BUILD_TESTS=OFF -DIMP_BUILD_BENCHMARKS=OFF
+steps="${FUZZ_STEPS:-build run}"
+case " $steps " in *" build "*)
+  bash "$root/tools/build.sh" "$build_dir" -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DIMP_BUILD_FUZZERS=ON -DIMP_BUILD_DDS=OFF -DIMP_BUILD_TESTS=OFF -DIMP_BUILD_BENCHMARKS=OFF ;;
+esac
+case " $steps " in *" run "*) ;; *) exit 0 ;; esac
 artifacts="$build_dir/fuzz-artifacts"
 mkdir -p "$artifacts"
 jobs_max="${FUZZ_JOBS:-$(nproc)}"  # harnesses at once: each is one CPU-bound process
@@ -22,7 +29,7 @@ fuzz_one() {
   {
     echo "== $name: ${seconds} s from $(ls "$seeds" | wc -l) seeds"
     if ! UBSAN_OPTIONS=print_stacktrace=1 "$build_dir/bin/$name" "$scratch" "$seeds" \
-        -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
+        -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -max_len=16384 \
         -artifact_prefix="$artifacts/$name-" -print_final_stats=1 >"$artifacts/$name.log" 2>&1; then
       echo "FAILED: $name (reproducer and log in $artifacts)"
       tail -40 "$artifacts/$name.log"
