@@ -12,6 +12,7 @@
 
 #include "experiment/experiment.h"
 #include "support/device_run.h"
+#include "support/machine_pause.h"
 
 namespace imp {
 namespace {
@@ -45,8 +46,14 @@ TEST(NetFt, PaperExperimentInWallTimeTracksLikeTheSimDevice) {
   ASSERT_EQ(runs.size(), 1u) << r.out;
   // The sim device in wall time tracks the lockstep reproduction within 25 % (system_test's
   // Wall tests); through the Net F/T driver it must too.
-  const double lockstep =
-      RunExperiment(LoadSystemConfig(IMP_DEFAULT_CONFIG), ParseLaw("pd")).xi_L2_m;
+  // A hold after a measured pause over missed_limit periods is judged as a hold (CI of
+  // 2026-12-22: a 100 ms pause of the whole machine, every miss explained).
+  const SystemConfig config = LoadSystemConfig(IMP_DEFAULT_CONFIG);
+  if (test::HoldExplainedByAMachinePause(runs[0], test::HoldAfter_s(config))) {
+    EXPECT_LT(RunNumber(runs[0], "safe_drop_m"), 0.01) << runs[0];
+    return;
+  }
+  const double lockstep = RunExperiment(config, ParseLaw("pd")).xi_L2_m;
   const double netft = RunNumber(runs[0], "xi_L2_m");
   std::printf("xi_L2: netft (wall) %.6f m, lockstep reproduction %.6f m (%+.1f %%)\n", netft,
               lockstep, 100 * (netft / lockstep - 1));
