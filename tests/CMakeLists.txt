@@ -346,37 +346,17 @@ if(IMP_BUILD_DDS)
   # Namespaces impd-NAME of their own (deploy/hosts.sh IMP_NETNS_PREFIX), so that other suites
   # using emulated hosts at the same time neither collide with nor remove these.
   set(IMP_DEPLOY_ENV "IMP_NETNS_PREFIX=impd-")
-  # The lockstep deployments that judge no wall-clock timing (the same numbers as one host, the
-  # discovery server's 20 starts) run beside the timing lane instead: namespaces impl-NAME of
-  # their own, one at a time among themselves (RESOURCE_LOCK), with a clean-up of their own.
-  # The multicast discovery case keeps RUN_SERIAL: its secure handshake race (docs/deploy.md)
-  # is not to be made likelier by load.
-  set(IMP_LOCKSTEP_DEPLOY_ENV "IMP_NETNS_PREFIX=impl-")
-  set(lockstep_deploy_deploy_test
-    "DeployTest.TwoEmulatedHostsGiveTheSameNumbersAsOneHost:DeployTest.MixedVendorsWithMulticastDiscoveryGiveTheSameNumbers")
-  set(lockstep_deploy_deploy_network_test
-    "DeployTest.DiscoveryServerDeploymentStartsTwentyTimesInARow:Modes/DiscoveryModeTest.*/unicast:Modes/DiscoveryModeTest.*/server:Modes/DiscoveryModeTest.*/server_mixed_vendors")
   foreach(test deploy_test deploy_network_test)
     imp_add_system_test(${test} SOURCES ${test}.cc LIBS Imp::sim
       DEFINITIONS IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" IMP_BUILD_DIR="${PROJECT_BINARY_DIR}"
-      DEPENDS imp_reproduce imp_netft_emulator imp_udp_image_emulator imp_joint_device_udp_image)
-    gtest_discover_tests(${test} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
-      TEST_FILTER "${lockstep_deploy_${test}}"
-      PROPERTIES LABELS deploy TIMEOUT 300 RESOURCE_LOCK impl_hosts
-        FIXTURES_REQUIRED lockstep_deploy_hosts ENVIRONMENT "${IMP_LOCKSTEP_DEPLOY_ENV}")
-    gtest_discover_tests(${test} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30
-      TEST_FILTER "-${lockstep_deploy_${test}}"
-      PROPERTIES LABELS deploy TIMEOUT 300 RUN_SERIAL TRUE
-        FIXTURES_REQUIRED deploy_hosts ENVIRONMENT "${IMP_DEPLOY_ENV}")
+      DEPENDS imp_reproduce imp_netft_emulator imp_udp_image_emulator imp_joint_device_udp_image
+      DISCOVER LABEL deploy TIMEOUT 300 EXTRA NO_PRETTY_VALUES
+        PROPERTIES FIXTURES_REQUIRED deploy_hosts ENVIRONMENT "${IMP_DEPLOY_ENV}")
   endforeach()
   add_test(NAME deploy_cleanup COMMAND sh -c
     "[ \"$(id -u)\" -ne 0 ] || ${PROJECT_SOURCE_DIR}/deploy/hosts.sh destroy --all")
   set_tests_properties(deploy_cleanup PROPERTIES LABELS deploy RUN_SERIAL TRUE
     FIXTURES_CLEANUP deploy_hosts ENVIRONMENT "${IMP_DEPLOY_ENV}")
-  add_test(NAME lockstep_deploy_cleanup COMMAND sh -c
-    "[ \"$(id -u)\" -ne 0 ] || ${PROJECT_SOURCE_DIR}/deploy/hosts.sh destroy --all")
-  set_tests_properties(lockstep_deploy_cleanup PROPERTIES LABELS deploy RESOURCE_LOCK impl_hosts
-    FIXTURES_CLEANUP lockstep_deploy_hosts ENVIRONMENT "${IMP_LOCKSTEP_DEPLOY_ENV}")
 endif()
 
 # Recordings replayed into a fresh controller and turned into the report (label "system").

@@ -64,6 +64,7 @@ export FUZZ_SECONDS="${FUZZ_SECONDS:-60}"
 FUZZ_STEPS=run FUZZ_TIMEOUT=60 setsid nice -n 19 bash "$root/tools/run_fuzzers.sh" "$root/build-fuzz" \
   >"$fuzz_log" 2>&1 9>&- &
 fuzz_pid=$!  # its own process group (setsid): a failed run stops every harness with it
+fuzz_started=$SECONDS
 stop_fuzzers() { [ -z "$fuzz_pid" ] || kill -- "-$fuzz_pid" 2>/dev/null || true; }
 trap 'stop_fuzzers; print_stages' EXIT
 # Two lanes (tools/system_test_lanes.py). The timing lane: every test with RUN_SERIAL, one at a
@@ -109,7 +110,7 @@ fi
 fuzz_status=0
 wait "$fuzz_pid" || fuzz_status=$?
 fuzz_pid=""
-echo "== libFuzzer harnesses, ${FUZZ_SECONDS} s each on the committed corpus, run beside the system tests"
+echo "== libFuzzer harnesses, ${FUZZ_SECONDS} s each on the committed corpus, beside the system tests (ended $((SECONDS - fuzz_started)) s after they began)"
 cat "$fuzz_log"
 [ "$fuzz_status" -eq 0 ] || { echo "== a fuzzing harness failed (see above)"; exit 1; }
 flock -u 9

@@ -18,27 +18,18 @@ def main() -> int:
     build, timing_file, other_file = sys.argv[1:]
     shown = subprocess.run(["ctest", "--test-dir", build, "--show-only=json-v1"],
                            capture_output=True, text=True, check=True).stdout
-    tests = [(number, test["name"], {p["name"]: p["value"] for p in test.get("properties", [])})
-             for number, test in enumerate(json.loads(shown)["tests"], start=1)]
-    fixtures = lambda props: set(props.get("FIXTURES_REQUIRED", [])) | set(
-        props.get("FIXTURES_CLEANUP", []))
-    # A fixture of a timing test: its set-up and clean-up belong to the timing lane.
-    timing_fixtures = set()
-    for _, _, props in tests:
-        if props.get("RUN_SERIAL", False):
-            timing_fixtures |= fixtures(props)
     timing, other = [], []
-    for number, name, props in tests:
+    for number, test in enumerate(json.loads(shown)["tests"], start=1):
+        props = {p["name"]: p["value"] for p in test.get("properties", [])}
         if "unit" in props.get("LABELS", []):
             continue
         if props.get("RUN_SERIAL", False):
             timing.append(number)
-        elif fixtures(props) & timing_fixtures:
+        elif "FIXTURES_REQUIRED" in props or "FIXTURES_CLEANUP" in props:
             # Its fixture's set-up or clean-up would run in this lane, beside the timing lane's
             # users of the same fixture (deploy_cleanup removes every emulated host).
-            print(f"system_test_lanes: {name} shares a fixture with RUN_SERIAL tests but has no "
-                  "RUN_SERIAL: give it RUN_SERIAL or a fixture of its own (tests/CMakeLists.txt)",
-                  file=sys.stderr)
+            print(f"system_test_lanes: {test['name']} uses a fixture but has no RUN_SERIAL: "
+                  "give it RUN_SERIAL (tests/CMakeLists.txt)", file=sys.stderr)
             return 1
         else:
             other.append(number)
