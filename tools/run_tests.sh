@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: installs dependencies, builds (release, ASan + UBSan, fuzzers), runs
-# every test with the libFuzzer harnesses beside the system tests for a fixed budget
-# (tools/run_fuzzers.sh), then the unit tests again under AddressSanitizer +
-# UndefinedBehaviorSanitizer, and a formatting check.
+# every test, then the libFuzzer harnesses for a fixed budget (tools/run_fuzzers.sh), the unit
+# tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and a formatting check.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 # Each stage's wall time, printed at the end (a developer runs this often: see where it goes).
@@ -45,7 +44,7 @@ ctest --test-dir "$root/build" -j "$(nproc)" -L unit --output-on-failure
 # 10+ ms cause occasional spurious safe holds (docs/safety.md, "Flakiness seen"): each system
 # test gets up to three attempts, every failed attempt stays in the log, and the tests that
 # needed more than one are listed at the end of the run.
-stage "system tests (DDS, real processes): timing tests one at a time, the others and the fuzzers beside them"
+stage "system tests (DDS, real processes): timing tests one at a time, the others beside them"
 # One run's system tests at a time on this machine: they judge real-time timing, and two runs'
 # SCHED_FIFO processes and host-stall tests starve each other (a second CI run once made every
 # wall test hold). Another run holding the lock is waited for, and said so.
@@ -54,19 +53,6 @@ if ! flock -n 9; then
   echo "== waiting for another run's system tests to end (${IMP_TIMING_LOCK:-/tmp/imp-system-tests.lock})"
   flock 9
 fi
-# The libFuzzer harnesses run beside the system tests, at nice 19 like the other lane. Measured:
-# wall runs beside two harnesses had 0 deadline misses in 6 of 6 (alone: 0-2), host pauses under
-# 0.7 ms (docs/running.md). Their budget is wall time, so it ends within the system tests' own:
-# FUZZ_SECONDS per harness, one per CPU at a time; an input's timeout is 60 s instead of 10 s,
-# since the timing lane's lockstep tests (nice 0) leave a nice-19 process about 1.5 % of a CPU.
-fuzz_log="$root/build/fuzz.log"
-export FUZZ_SECONDS="${FUZZ_SECONDS:-60}"
-FUZZ_STEPS=run FUZZ_TIMEOUT=60 setsid nice -n 19 bash "$root/tools/run_fuzzers.sh" "$root/build-fuzz" \
-  >"$fuzz_log" 2>&1 9>&- &
-fuzz_pid=$!  # its own process group (setsid): a failed run stops every harness with it
-fuzz_started=$SECONDS
-stop_fuzzers() { [ -z "$fuzz_pid" ] || kill -- "-$fuzz_pid" 2>/dev/null || true; }
-trap 'stop_fuzzers; print_stages' EXIT
 # Two lanes (tools/system_test_lanes.py). The timing lane: every test with RUN_SERIAL, one at a
 # time. The other lane: tests that judge no wall-clock timing (lockstep runs, refusals, security
 # handshakes; each in a TempDir of its own), three at a time at nice 19, beside the timing lane.
@@ -88,7 +74,7 @@ lane() {  # FILE J [PREFIX...]: ctest on one lane's tests, under PREFIX (none if
 }
 lane_ns="imp-timing-lane-$$"
 if [ "$(id -u)" -eq 0 ] && ip netns add "$lane_ns" 2>/dev/null; then
-  trap 'stop_fuzzers; ip netns delete "$lane_ns" 2>/dev/null || true; print_stages' EXIT
+  trap 'ip netns delete "$lane_ns" 2>/dev/null || true; print_stages' EXIT
   ip netns exec "$lane_ns" ip link set lo up
   lane "$lanes/other" 3 nice -n 19 >"$other_log" 2>&1 9>&- &
   other_pid=$!
@@ -107,13 +93,13 @@ else
   lane "$lanes/other" 3 2>&1 9>&- | tee "$other_log" 9>&-
   lane "$lanes/timing" 1 2>&1 9>&- | tee "$system_log" 9>&-
 fi
-fuzz_status=0
-wait "$fuzz_pid" || fuzz_status=$?
-fuzz_pid=""
-echo "== libFuzzer harnesses, ${FUZZ_SECONDS} s each on the committed corpus, beside the system tests (ended $((SECONDS - fuzz_started)) s after they began)"
-cat "$fuzz_log"
-[ "$fuzz_status" -eq 0 ] || { echo "== a fuzzing harness failed (see above)"; exit 1; }
 flock -u 9
+
+# The libFuzzer harnesses after the system tests, not beside them: beside them (2026-12-22) the
+# stall probe saw four pauses of the whole machine of 100 ms in three runs, which held the arm
+# in wall tests; no run without them saw one (docs/running.md).
+stage "libFuzzer harnesses (clang, ASan + UBSan), ${FUZZ_SECONDS:-15} s each on the committed corpus"
+FUZZ_STEPS=run bash "$root/tools/run_fuzzers.sh" "$root/build-fuzz"
 
 stage "unit tests under ASan + UBSan"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
